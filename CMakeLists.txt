@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.25)
+project(Allanite VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Allan-variance workbench for inertial sensors")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(ALLANITE_BUILD_UI "Build the Qt workbench (ui/ and app/allanite)" ON)
+option(ALLANITE_BUILD_TESTS "Build the test suite" ON)
+option(ALLANITE_FUZZ "Build the libFuzzer harnesses (clang, ASan+UBSan)" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Ceres REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+
+if(ALLANITE_BUILD_UI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Concurrent PrintSupport Svg LinguistTools Test)
+  qt_standard_project_setup()
+  find_package(QCustomPlotQt6 REQUIRED)
+endif()
+
+add_subdirectory(core)
+if(ALLANITE_BUILD_UI)
+  add_subdirectory(ui)
+endif()
+add_subdirectory(app)
+
+if(ALLANITE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

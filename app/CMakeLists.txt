@@ -1,0 +1,12 @@
+# Entry points only.
+file(GLOB ALLANITE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(allanite-cli ${ALLANITE_CLI_SOURCES})
+target_include_directories(allanite-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(allanite-cli PRIVATE allanite_core)
+target_compile_options(allanite-cli PRIVATE -Wall -Wextra)
+
+if(ALLANITE_BUILD_UI)
+  add_executable(allanite allanite_main.cpp)
+  target_link_libraries(allanite PRIVATE allanite_ui)
+  set_target_properties(allanite PROPERTIES WIN32_EXECUTABLE ON)
+endif()

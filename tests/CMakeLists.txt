@@ -1,0 +1,59 @@
+# One executable per test_*.cpp, found by folder: tests/core (GoogleTest), tests/cli
+# (GoogleTest driving the real allanite-cli), tests/ui (QtTest, offscreen), tests/bench
+# (benchmarks: built, never run by ctest's default suite).
+include(GoogleTest)
+
+set(ALLANITE_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+file(GLOB ALLANITE_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/test_*.cpp)
+foreach(src IN LISTS ALLANITE_CORE_TESTS)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE allanite_core GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/core/src)
+  target_compile_definitions(${name} PRIVATE ALLANITE_TEST_DATA_DIR="${ALLANITE_TEST_DATA_DIR}")
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS core TIMEOUT 600)
+endforeach()
+
+file(GLOB ALLANITE_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.cpp)
+foreach(src IN LISTS ALLANITE_CLI_TESTS)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE allanite_core GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE ALLANITE_TEST_DATA_DIR="${ALLANITE_TEST_DATA_DIR}"
+                             ALLANITE_CLI="$<TARGET_FILE:allanite-cli>")
+  add_dependencies(${name} allanite-cli)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS cli TIMEOUT 600)
+endforeach()
+
+if(ALLANITE_BUILD_UI)
+  file(GLOB ALLANITE_UI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/test_*.cpp)
+  foreach(src IN LISTS ALLANITE_UI_TESTS)
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE allanite_ui Qt6::Test)
+    target_compile_definitions(${name} PRIVATE ALLANITE_TEST_DATA_DIR="${ALLANITE_TEST_DATA_DIR}")
+    set_target_properties(${name} PROPERTIES AUTOMOC ON RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES LABELS ui TIMEOUT 600
+                         ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  endforeach()
+endif()
+
+file(GLOB ALLANITE_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_*.cpp)
+foreach(src IN LISTS ALLANITE_BENCHES)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE allanite_core Threads::Threads)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/core/src)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+endforeach()
+
+if(ALLANITE_FUZZ)
+  add_subdirectory(fuzz)
+endif()
