@@ -1,0 +1,319 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "plot/allan_plot.hpp"
+
+#include <qcustomplot.h>
+
+#include <QCoreApplication>
+#include <cmath>
+#include <limits>
+
+namespace allanite::ui {
+namespace {
+
+constexpr const char* kRegionLayer = "regions";
+
+QString trPlot(const char* text) { return QCoreApplication::translate("AllanPlot", text); }
+
+bool positive(double v) { return std::isfinite(v) && v > 0.0; }
+
+QCPScatterStyle::ScatterShape runShape(int run_index) {
+  static const QCPScatterStyle::ScatterShape kShapes[] = {
+      QCPScatterStyle::ssDisc, QCPScatterStyle::ssSquare, QCPScatterStyle::ssTriangle,
+      QCPScatterStyle::ssDiamond, QCPScatterStyle::ssCross, QCPScatterStyle::ssStar};
+  return kShapes[static_cast<unsigned>(run_index) % std::size(kShapes)];
+}
+
+QCPLayer* regionLayer(QCustomPlot* plot) {
+  if (QCPLayer* layer = plot->layer(QString::fromLatin1(kRegionLayer))) return layer;
+  plot->addLayer(QString::fromLatin1(kRegionLayer), plot->layer(QStringLiteral("grid")), QCustomPlot::limAbove);
+  return plot->layer(QString::fromLatin1(kRegionLayer));
+}
+
+struct Bounds {
+  double x_lo = std::numeric_limits<double>::infinity(), x_hi = 0.0;
+  double y_lo = std::numeric_limits<double>::infinity(), y_hi = 0.0;
+  void add(double x, double y) {
+    if (!positive(x) || !positive(y)) return;
+    x_lo = std::min(x_lo, x);
+    x_hi = std::max(x_hi, x);
+    y_lo = std::min(y_lo, y);
+    y_hi = std::max(y_hi, y);
+  }
+  [[nodiscard]] bool valid() const { return x_hi > 0.0 && y_hi > 0.0; }
+};
+
+}  // namespace
+
+QColor axisColor(int axis_index) {
+  // Colour-blind-safe (Okabe–Ito): blue, vermilion, bluish green, then purple, orange, sky blue.
+  static const QColor kColors[] = {QColor(0, 114, 178), QColor(213, 94, 0), QColor(0, 158, 115),
+                                   QColor(204, 121, 167), QColor(230, 159, 0), QColor(86, 180, 233)};
+  return kColors[static_cast<unsigned>(axis_index) % std::size(kColors)];
+}
+
+QColor termColor(const QString& term) {
+  if (term == QLatin1String("Q")) return QColor(148, 103, 189);
+  if (term == QLatin1String("N")) return QColor(31, 119, 180);
+  if (term == QLatin1String("B")) return QColor(44, 160, 44);
+  if (term == QLatin1String("K")) return QColor(255, 127, 14);
+  if (term == QLatin1String("R")) return QColor(214, 39, 40);
+  return QColor(127, 127, 127);
+}
+
+Qt::PenStyle runPenStyle(int run_index) {
+  static const Qt::PenStyle kStyles[] = {Qt::SolidLine, Qt::DashLine, Qt::DotLine, Qt::DashDotLine,
+                                         Qt::DashDotDotLine};
+  return kStyles[static_cast<unsigned>(run_index) % std::size(kStyles)];
+}
+
+void setupLogAxes(QCustomPlot* plot) {
+  for (QCPAxis* axis : {plot->xAxis, plot->yAxis}) {
+    auto ticker = QSharedPointer<QCPAxisTickerLog>::create();
+    ticker->setSubTickCount(8);
+    axis->setScaleType(QCPAxis::stLogarithmic);
+    axis->setTicker(ticker);
+    axis->setNumberFormat(QStringLiteral("eb"));  // "eb" + precision 0: 10ⁿ labels
+    axis->setNumberPrecision(0);
+  }
+  plot->xAxis->grid()->setSubGridVisible(true);
+  plot->yAxis->grid()->setSubGridVisible(true);
+}
+
+void applyPlotTheme(QCustomPlot* plot, PlotTheme theme) {
+  const bool dark = theme == PlotTheme::Dark;
+  const QColor bg = dark ? QColor(35, 38, 41) : QColor(Qt::white);
+  const QColor fg = dark ? QColor(220, 220, 220) : QColor(30, 30, 30);
+  const QColor grid = dark ? QColor(80, 84, 88) : QColor(200, 200, 200);
+  const QColor sub_grid = dark ? QColor(55, 58, 62) : QColor(232, 232, 232);
+  plot->setBackground(bg);
+  plot->axisRect()->setBackground(bg);
+  for (QCPAxis* axis : {plot->xAxis, plot->yAxis, plot->xAxis2, plot->yAxis2}) {
+    axis->setBasePen(QPen(fg, 1));
+    axis->setTickPen(QPen(fg, 1));
+    axis->setSubTickPen(QPen(fg, 1));
+    axis->setTickLabelColor(fg);
+    axis->setLabelColor(fg);
+    axis->grid()->setPen(QPen(grid, 1, Qt::SolidLine));
+    axis->grid()->setSubGridPen(QPen(sub_grid, 1, Qt::DotLine));
+    axis->grid()->setZeroLinePen(Qt::NoPen);
+  }
+  plot->legend->setBrush(QBrush(dark ? QColor(45, 48, 52, 230) : QColor(255, 255, 255, 230)));
+  plot->legend->setBorderPen(QPen(grid));
+  plot->legend->setTextColor(fg);
+  if (plot->plotLayout()->rowCount() > 1) {
+    if (auto* title = qobject_cast<QCPTextElement*>(plot->plotLayout()->element(0, 0))) title->setTextColor(fg);
+  }
+}
+
+void addRegionBand(QCustomPlot* plot, const PlotRegion& region, PlotTheme theme, AllanPlotItems* items) {
+  QCPLayer* layer = regionLayer(plot);
+  const QColor c = termColor(region.term);
+  auto* rect = new QCPItemRect(plot);
+  rect->setLayer(layer);
+  rect->topLeft->setTypeX(QCPItemPosition::ptPlotCoords);
+  rect->topLeft->setTypeY(QCPItemPosition::ptAxisRectRatio);
+  rect->bottomRight->setTypeX(QCPItemPosition::ptPlotCoords);
+  rect->bottomRight->setTypeY(QCPItemPosition::ptAxisRectRatio);
+  rect->topLeft->setCoords(region.tau_min, 0.0);
+  rect->bottomRight->setCoords(region.tau_max, 1.0);
+  QColor fill = c;
+  fill.setAlpha(theme == PlotTheme::Dark ? 60 : 40);
+  QColor edge = c;
+  edge.setAlpha(160);
+  rect->setBrush(QBrush(fill));
+  rect->setPen(QPen(edge, 1, Qt::DashLine));
+  rect->setSelectable(false);
+  rect->setClipToAxisRect(true);
+
+  auto* label = new QCPItemText(plot);
+  label->setLayer(layer);
+  label->position->setParentAnchorX(rect->top);
+  label->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
+  label->position->setCoords(0.0, 0.01);
+  label->setPositionAlignment(Qt::AlignTop | Qt::AlignHCenter);
+  label->setText(trPlot("%1 region").arg(region.term));
+  label->setColor(c.darker(theme == PlotTheme::Dark ? 60 : 130));
+  label->setFont(QFont(plot->font().family(), 9, QFont::Bold));
+  label->setSelectable(false);
+  if (items) {
+    items->region_rects.insert(region.term, rect);
+    items->region_labels.insert(region.term, label);
+  }
+}
+
+PlotCurve curveFromPoints(const std::vector<DevPoint>& points, const QString& label, int axis_index,
+                          int run_index) {
+  PlotCurve c;
+  c.label = label;
+  c.axis_index = axis_index;
+  c.run_index = run_index;
+  c.tau.reserve(static_cast<qsizetype>(points.size()));
+  for (const DevPoint& p : points) {
+    c.tau.push_back(p.tau);
+    c.dev.push_back(p.dev);
+    c.lo.push_back(p.dev_lo);
+    c.hi.push_back(p.dev_hi);
+  }
+  return c;
+}
+
+AllanPlotItems fillAllanPlot(QCustomPlot* plot, const AllanPlotContent& content,
+                             const AllanPlotOptions& options) {
+  AllanPlotItems items;
+  plot->clearPlottables();
+  plot->clearItems();
+  setupLogAxes(plot);
+  plot->xAxis->setLabel(options.x_label.isEmpty() ? trPlot("Averaging time τ (s)") : options.x_label);
+  plot->yAxis->setLabel(options.y_label.isEmpty() ? trPlot("Allan deviation σ(τ)") : options.y_label);
+
+  // Title row: present only when asked for.
+  if (!options.title.isEmpty()) {
+    if (plot->plotLayout()->rowCount() < 2) {
+      plot->plotLayout()->insertRow(0);
+      plot->plotLayout()->addElement(0, 0, new QCPTextElement(plot, options.title, QFont(plot->font().family(), 11, QFont::Bold)));
+    } else if (auto* title = qobject_cast<QCPTextElement*>(plot->plotLayout()->element(0, 0))) {
+      title->setText(options.title);
+    }
+  }
+  const bool dark = options.theme == PlotTheme::Dark;
+  Bounds bounds;
+
+  for (const PlotRegion& r : content.regions) {
+    if (positive(r.tau_min) && positive(r.tau_max) && r.tau_max > r.tau_min)
+      addRegionBand(plot, r, options.theme, &items);
+  }
+
+  for (const PlotCurve& c : content.curves) {
+    QCPGraph* g = plot->addGraph();
+    g->setName(c.label);
+    QColor color = axisColor(c.axis_index);
+    if (dark) color = color.lighter(125);
+    g->setPen(QPen(color, 1.4, runPenStyle(c.run_index)));
+    g->setScatterStyle(QCPScatterStyle(runShape(c.run_index), color, color, 5));
+    g->setLineStyle(QCPGraph::lsLine);
+    QVector<double> keys, values, lo_err, hi_err, band_lo, band_hi;
+    for (qsizetype i = 0; i < c.tau.size() && i < c.dev.size(); ++i) {
+      if (!positive(c.tau[i]) || !positive(c.dev[i])) continue;
+      keys.push_back(c.tau[i]);
+      values.push_back(c.dev[i]);
+      bounds.add(c.tau[i], c.dev[i]);
+      const double lo = i < c.lo.size() ? c.lo[i] : std::nan("");
+      const double hi = i < c.hi.size() ? c.hi[i] : std::nan("");
+      const bool has = positive(lo) && positive(hi);
+      lo_err.push_back(has ? c.dev[i] - lo : std::nan(""));
+      hi_err.push_back(has ? hi - c.dev[i] : std::nan(""));
+      band_lo.push_back(has ? lo : c.dev[i]);
+      band_hi.push_back(has ? hi : c.dev[i]);
+      if (has) {
+        bounds.add(c.tau[i], lo);
+        bounds.add(c.tau[i], hi);
+      }
+    }
+    g->setData(keys, values, true);
+    g->setVisible(c.visible);
+    items.curve_graphs.push_back(g);
+    if (options.ci == CiStyle::Bars && !keys.isEmpty()) {
+      auto* bars = new QCPErrorBars(plot->xAxis, plot->yAxis);
+      bars->setDataPlottable(g);
+      bars->setData(lo_err, hi_err);
+      QColor bc = color;
+      bc.setAlpha(150);
+      bars->setPen(QPen(bc, 1));
+      bars->setWhiskerWidth(4);
+      bars->removeFromLegend();
+      bars->setVisible(c.visible);
+      bars->setSelectable(QCP::stNone);
+    } else if (options.ci == CiStyle::Band && !keys.isEmpty()) {
+      QColor fill = color;
+      fill.setAlpha(dark ? 55 : 40);
+      QCPGraph* lo_g = plot->addGraph();
+      QCPGraph* hi_g = plot->addGraph();
+      lo_g->setData(keys, band_lo, true);
+      hi_g->setData(keys, band_hi, true);
+      lo_g->setPen(Qt::NoPen);
+      hi_g->setPen(Qt::NoPen);
+      hi_g->setBrush(QBrush(fill));
+      hi_g->setChannelFillGraph(lo_g);
+      lo_g->removeFromLegend();
+      hi_g->removeFromLegend();
+      lo_g->setVisible(c.visible);
+      hi_g->setVisible(c.visible);
+      lo_g->setSelectable(QCP::stNone);
+      hi_g->setSelectable(QCP::stNone);
+    }
+  }
+
+  if (options.show_fits) {
+    bool first_fit = true, first_opt = true;
+    QSet<QString> legend_terms;  // one legend entry per component term
+    for (const PlotFit& f : content.fits) {
+      QColor color = axisColor(f.axis_index);
+      color = dark ? color.lighter(150) : color.darker(130);
+      QCPGraph* g = plot->addGraph();
+      g->setName(f.label.isEmpty() ? trPlot("fitted model") : f.label);
+      g->setPen(QPen(color, 2.2));
+      QVector<double> keys, values;
+      for (qsizetype i = 0; i < f.tau.size() && i < f.dev.size(); ++i) {
+        if (positive(f.tau[i]) && positive(f.dev[i])) {
+          keys.push_back(f.tau[i]);
+          values.push_back(f.dev[i]);
+        }
+      }
+      g->setData(keys, values, true);
+      g->setVisible(f.visible);
+      if (first_fit) {
+        g->setName(trPlot("fitted model"));
+        first_fit = false;
+      } else {
+        g->removeFromLegend();
+      }
+      items.fit_graphs.push_back(g);
+      if (options.show_components && f.show_components && f.visible) {
+        for (const PlotComponent& comp : f.components) {
+          QCPGraph* cg = plot->addGraph();
+          QColor cc = termColor(comp.term);
+          cg->setPen(QPen(cc, 1.3, Qt::DashLine));
+          QVector<double> ck, cv;
+          for (qsizetype i = 0; i < comp.tau.size() && i < comp.dev.size(); ++i) {
+            if (positive(comp.tau[i]) && positive(comp.dev[i])) {
+              ck.push_back(comp.tau[i]);
+              cv.push_back(comp.dev[i]);
+            }
+          }
+          cg->setData(ck, cv, true);
+          cg->setName(trPlot("%1 term").arg(comp.term));
+          cg->setSelectable(QCP::stNone);
+          if (legend_terms.contains(comp.term)) cg->removeFromLegend(); else legend_terms.insert(comp.term);
+        }
+      }
+      if (options.show_tau_opt && positive(f.tau_opt) && positive(f.sigma_min) && f.visible) {
+        QCPGraph* m = plot->addGraph();
+        m->setData(QVector<double>{f.tau_opt}, QVector<double>{f.sigma_min}, true);
+        m->setLineStyle(QCPGraph::lsNone);
+        m->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDiamond, QPen(color, 1.5),
+                                           QBrush(dark ? QColor(35, 38, 41) : QColor(Qt::white)), 10));
+        m->setName(trPlot("τ_opt (minimum)"));
+        m->setSelectable(QCP::stNone);
+        if (first_opt) first_opt = false; else m->removeFromLegend();
+        bounds.add(f.tau_opt, f.sigma_min);
+      }
+    }
+  }
+
+  plot->legend->setVisible(options.show_legend && plot->legend->itemCount() > 0);
+  plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+  applyPlotTheme(plot, options.theme);
+
+  if (options.rescale && bounds.valid()) {
+    // Whole decades around the data, so the 10ⁿ labels frame the curve.
+    const double x_lo = std::pow(10.0, std::floor(std::log10(bounds.x_lo)));
+    const double x_hi = std::pow(10.0, std::ceil(std::log10(bounds.x_hi)));
+    const double y_lo = std::pow(10.0, std::floor(std::log10(bounds.y_lo)));
+    const double y_hi = std::pow(10.0, std::ceil(std::log10(bounds.y_hi)));
+    plot->xAxis->setRange(x_lo, x_hi > x_lo ? x_hi : x_lo * 10.0);
+    plot->yAxis->setRange(y_lo, y_hi > y_lo ? y_hi : y_lo * 10.0);
+  }
+  return items;
+}
+
+}  // namespace allanite::ui

@@ -1,0 +1,107 @@
+// Fills any QCustomPlot with Allan-deviation curves, fits, components, regions and τ_opt markers.
+// Independent of the main window, so reports can render the same plot headless.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QColor>
+#include <QHash>
+#include <QString>
+#include <QVector>
+#include <vector>
+
+#include "allanite/statistics.hpp"
+
+class QCustomPlot;
+class QCPGraph;
+class QCPItemRect;
+class QCPItemText;
+
+namespace allanite::ui {
+
+enum class PlotTheme { Light, Dark };
+enum class CiStyle { None, Bars, Band };
+
+// One measured stability curve (one run × one axis). lo/hi may be empty or NaN per point.
+struct PlotCurve {
+  QString label;                 // legend text, e.g. "run 1 · X"
+  QVector<double> tau, dev, lo, hi;
+  int axis_index = 0;            // picks the colour
+  int run_index = 0;             // picks the line style and marker
+  bool visible = true;
+};
+
+// A per-term component of a fitted model (drawn dashed).
+struct PlotComponent {
+  QString term;                  // "Q", "N", "B", "K", "R"
+  QVector<double> tau, dev;
+};
+
+// A fitted model curve for one run × axis, with its components and bias-accuracy optimum.
+struct PlotFit {
+  QString label;
+  QVector<double> tau, dev;
+  QVector<PlotComponent> components;
+  int axis_index = 0;
+  int run_index = 0;
+  double tau_opt = 0.0;          // s; <= 0 or NaN: no marker
+  double sigma_min = 0.0;        // deviation at tau_opt
+  bool show_components = true;
+  bool visible = true;
+};
+
+// A weighting region for one noise term: a labelled translucent band over [tau_min, tau_max].
+struct PlotRegion {
+  QString term;
+  double tau_min = 0.0;
+  double tau_max = 0.0;
+};
+
+struct AllanPlotContent {
+  QVector<PlotCurve> curves;
+  QVector<PlotFit> fits;
+  QVector<PlotRegion> regions;
+};
+
+struct AllanPlotOptions {
+  PlotTheme theme = PlotTheme::Light;
+  CiStyle ci = CiStyle::Bars;
+  bool show_fits = true;
+  bool show_components = true;
+  bool show_tau_opt = true;
+  bool show_legend = true;
+  bool rescale = true;           // fit the axis ranges to the content
+  QString title;                 // empty: no title row
+  QString x_label;               // empty: the default "Averaging time τ (s)"
+  QString y_label;               // empty: the default "Allan deviation σ(τ)"
+};
+
+// What fillAllanPlot created, for callers that make items interactive.
+struct AllanPlotItems {
+  QVector<QCPGraph*> curve_graphs;               // parallel to content.curves
+  QVector<QCPGraph*> fit_graphs;                 // parallel to content.fits
+  QHash<QString, QCPItemRect*> region_rects;     // by term
+  QHash<QString, QCPItemText*> region_labels;    // by term
+};
+
+// Colours and styles shared by every Allanite plot.
+QColor axisColor(int axis_index);
+QColor termColor(const QString& term);
+Qt::PenStyle runPenStyle(int run_index);
+
+// Sets log axes with 10ⁿ labels on x and y.
+void setupLogAxes(QCustomPlot* plot);
+// Backgrounds, axis pens, grid and legend for the theme.
+void applyPlotTheme(QCustomPlot* plot, PlotTheme theme);
+
+// Clears the plot's graphs and items and fills it; returns the created objects. Does not replot.
+AllanPlotItems fillAllanPlot(QCustomPlot* plot, const AllanPlotContent& content,
+                             const AllanPlotOptions& options);
+
+// Adds one region band (rectangle spanning the full height plus a label at its top). Does not replot.
+void addRegionBand(QCustomPlot* plot, const PlotRegion& region, PlotTheme theme, AllanPlotItems* items);
+
+// Builds a plot curve from core points (dev_lo/dev_hi NaN stay NaN; the plot skips them).
+PlotCurve curveFromPoints(const std::vector<DevPoint>& points, const QString& label, int axis_index,
+                          int run_index);
+
+}  // namespace allanite::ui

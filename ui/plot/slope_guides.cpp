@@ -1,0 +1,193 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "plot/slope_guides.hpp"
+
+#include <qcustomplot.h>
+
+#include <QMouseEvent>
+#include <cmath>
+
+namespace allanite::ui {
+namespace {
+
+// τ at which each term is read off its guide, and the factor from σ to the coefficient.
+// Q: σ = √3·Q/τ → at τ=√3, σ = Q. N: σ = N/√τ → τ=1. B: σ = 0.6643·B (flat). K: σ = K·√(τ/3) → τ=3.
+// R: σ = R·τ/√2 → τ=√2.
+constexpr std::array<double, SlopeGuides::kCount> kReadTau = {1.7320508075688772, 1.0, 1.0, 3.0,
+                                                              1.4142135623730951};
+constexpr double kFlickerFactor = 0.6643;  // √(2 ln2/π)
+
+const char* const kNames[SlopeGuides::kCount] = {"Q", "N", "B", "K", "R"};
+
+QString slopeText(double s) {
+  if (s == -1.0) return QStringLiteral("−1");
+  if (s == -0.5) return QStringLiteral("−½");
+  if (s == 0.0) return QStringLiteral("0");
+  if (s == 0.5) return QStringLiteral("+½");
+  return QStringLiteral("+1");
+}
+
+}  // namespace
+
+SlopeGuides::SlopeGuides(QCustomPlot* plot, QObject* parent) : QObject(parent), plot_(plot) {
+  for (int i = 0; i < kCount; ++i) anchors_[i] = QPointF(1.0, 1.0);
+  plot_->installEventFilter(this);
+}
+
+int SlopeGuides::itemCount() const {
+  int n = 0;
+  for (auto* line : lines_) n += line != nullptr;
+  return n;
+}
+
+QPointF SlopeGuides::readOffPoint(int index) const {
+  const double s = kSlopes.at(index);
+  const QPointF a = anchors_.at(index);
+  const double tau = index == 2 ? a.x() : kReadTau.at(index);
+  return {tau, a.y() * std::pow(tau / a.x(), s)};
+}
+
+double SlopeGuides::readOff(int index) const {
+  const double sigma = readOffPoint(index).y();
+  return index == 2 ? sigma / kFlickerFactor : sigma;
+}
+
+void SlopeGuides::anchorToCurve(const QVector<double>& tau, const QVector<double>& dev) {
+  for (int i = 0; i < kCount; ++i) {
+    double best = std::numeric_limits<double>::infinity();
+    int best_j = -1;
+    for (qsizetype j = 0; j < tau.size() && j < dev.size(); ++j) {
+      if (!(tau[j] > 0.0) || !(dev[j] > 0.0)) continue;
+      const double v = std::log(dev[j]) - kSlopes[i] * std::log(tau[j]);
+      if (v < best) {
+        best = v;
+        best_j = static_cast<int>(j);
+      }
+    }
+    if (best_j >= 0) anchors_[i] = QPointF(tau[best_j], dev[best_j]);
+  }
+  emit changed();
+}
+
+void SlopeGuides::setAnchor(int index, QPointF tau_sigma) {
+  if (!(tau_sigma.x() > 0.0) || !(tau_sigma.y() > 0.0)) return;
+  anchors_.at(index) = tau_sigma;
+  if (lines_[index]) {
+    const double s = kSlopes[index];
+    lines_[index]->point1->setCoords(tau_sigma);
+    lines_[index]->point2->setCoords(tau_sigma.x() * 10.0, tau_sigma.y() * std::pow(10.0, s));
+    const QPointF r = readOffPoint(index);
+    tracers_[index]->position->setCoords(r);
+    labels_[index]->position->setCoords(r);
+    labels_[index]->setText(QStringLiteral("%1 %2 = %3")
+                                .arg(slopeText(s), QString::fromLatin1(kNames[index]),
+                                     QLocale().toString(readOff(index), 'g', 3)));
+  }
+  emit changed();
+}
+
+void SlopeGuides::rebuild() {
+  for (int i = 0; i < kCount; ++i) {
+    lines_[i] = nullptr;  // the plot owned and deleted them when its items were cleared
+    labels_[i] = nullptr;
+    tracers_[i] = nullptr;
+  }
+  if (!shown_) return;
+  for (int i = 0; i < kCount; ++i) {
+    if (!guide_shown_[i]) continue;
+    auto* line = new QCPItemStraightLine(plot_);
+    line->setPen(QPen(QColor(110, 110, 110), 1.2, Qt::DashDotLine));
+    line->setSelectedPen(QPen(QColor(0, 0, 0), 2.0, Qt::DashDotLine));
+    line->setClipToAxisRect(true);
+    auto* tracer = new QCPItemTracer(plot_);
+    tracer->setStyle(QCPItemTracer::tsCircle);
+    tracer->setSize(8);
+    tracer->setPen(QPen(QColor(60, 60, 60), 1.5));
+    tracer->setBrush(QBrush(QColor(255, 255, 255, 180)));
+    tracer->setSelectable(false);
+    auto* label = new QCPItemText(plot_);
+    label->setPositionAlignment(Qt::AlignLeft | Qt::AlignBottom);
+    label->setPadding(QMargins(6, 0, 0, 4));
+    label->setColor(QColor(90, 90, 90));
+    label->setSelectable(false);
+    label->setClipToAxisRect(true);
+    lines_[i] = line;
+    tracers_[i] = tracer;
+    labels_[i] = label;
+    const QSignalBlocker block(this);
+    setAnchor(i, anchors_[i]);
+  }
+}
+
+void SlopeGuides::setShown(bool shown) {
+  if (shown_ == shown) return;
+  shown_ = shown;
+  if (!shown) {
+    for (int i = 0; i < kCount; ++i) {
+      if (lines_[i]) plot_->removeItem(lines_[i]);
+      if (labels_[i]) plot_->removeItem(labels_[i]);
+      if (tracers_[i]) plot_->removeItem(tracers_[i]);
+      lines_[i] = nullptr;
+      labels_[i] = nullptr;
+      tracers_[i] = nullptr;
+    }
+  } else {
+    rebuild();
+  }
+  plot_->replot();
+  emit changed();
+}
+
+void SlopeGuides::setGuideShown(int index, bool shown) {
+  guide_shown_.at(index) = shown;
+  if (shown_) {
+    setShown(false);
+    setShown(true);
+  }
+}
+
+int SlopeGuides::hitGuide(QPointF pixel) const {
+  int best = -1;
+  double best_d = 7.0;  // px
+  for (int i = 0; i < kCount; ++i) {
+    if (!lines_[i]) continue;
+    const double d = lines_[i]->selectTest(pixel, false);
+    if (d >= 0.0 && d < best_d) {
+      best_d = d;
+      best = i;
+    }
+  }
+  return best;
+}
+
+bool SlopeGuides::eventFilter(QObject* watched, QEvent* event) {
+  if (watched != plot_ || !shown_) return false;
+  switch (event->type()) {
+    case QEvent::MouseButtonPress: {
+      auto* me = static_cast<QMouseEvent*>(event);
+      if (me->button() != Qt::LeftButton) return false;
+      const int hit = hitGuide(me->position());
+      if (hit < 0) return false;
+      drag_index_ = hit;
+      return true;  // keep QCustomPlot from starting a range drag
+    }
+    case QEvent::MouseMove: {
+      if (drag_index_ < 0) return false;
+      auto* me = static_cast<QMouseEvent*>(event);
+      const double tau = plot_->xAxis->pixelToCoord(me->position().x());
+      const double sigma = plot_->yAxis->pixelToCoord(me->position().y());
+      setAnchor(drag_index_, QPointF(tau, sigma));
+      plot_->replot(QCustomPlot::rpQueuedReplot);
+      return true;
+    }
+    case QEvent::MouseButtonRelease: {
+      if (drag_index_ < 0) return false;
+      drag_index_ = -1;
+      plot_->replot();
+      return true;
+    }
+    default:
+      return false;
+  }
+}
+
+}  // namespace allanite::ui

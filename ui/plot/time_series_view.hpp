@@ -1,0 +1,44 @@
+// The raw time-series view: each visible axis decimated to a min/max envelope per pixel column,
+// so 10⁸ samples draw as fast as a few thousand.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QVector>
+#include <QWidget>
+#include <span>
+
+#include "allanite/series.hpp"
+#include "plot/allan_plot.hpp"
+
+class QCustomPlot;
+
+namespace allanite::ui {
+
+// Min/max envelope of samples[first, last) in `columns` buckets: keys are bucket start times
+// (t0 + i·tau0), each bucket contributes two points (min, max) at its time.
+void decimateMinMax(std::span<const double> samples, double tau0, double t0, std::int64_t first,
+                    std::int64_t last, int columns, QVector<double>* keys, QVector<double>* values);
+
+class TimeSeriesView : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit TimeSeriesView(QWidget* parent = nullptr);
+
+  QCustomPlot* plot() const { return plot_; }
+  // Shows run `run_index` of the session (axes in colour order); the session must outlive the view's use.
+  void setRun(const Run* run, int run_index);
+  void setAxisVisible(int axis_index, bool visible);
+  void setTheme(PlotTheme theme);
+
+ private:
+  void redecimate();
+
+  QCustomPlot* plot_;
+  const Run* run_ = nullptr;
+  QVector<bool> visible_;
+  PlotTheme theme_ = PlotTheme::Light;
+  bool updating_ = false;
+};
+
+}  // namespace allanite::ui
