@@ -41,7 +41,7 @@ void printUsageError(std::string_view message);
 // Exit code for an error from core.
 int exitCodeFor(const Error& error);
 
-// Shortest-round-trip-independent, locale-free formatting with `digits` significant digits.
+// Forwards to allanite::formatNumber / allanite::jsonString (core/include/allanite/text_format.hpp).
 std::string formatNumber(double value, int digits = 10);
 // JSON string literal with escapes.
 std::string jsonString(std::string_view text);
