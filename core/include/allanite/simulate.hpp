@@ -1,0 +1,70 @@
+// Static-sensor simulator: logs with known Q, N, B, K, R (+ Gauss-Markov) noise.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "allanite/error.hpp"
+#include "allanite/noise_model.hpp"
+#include "allanite/progress.hpp"
+#include "allanite/series.hpp"
+
+namespace allanite {
+
+// The noise of one simulated axis, SI units of the output U (see noise_model.hpp).
+// Q: white phase (quantisation), N: white rate, B: flicker (Kasdin 1995 fractional
+// integration, two-sided PSD B^2/(2 pi f)), K: random walk, R: deterministic rate ramp R*t.
+struct AxisNoise {
+  double Q = 0.0, N = 0.0, B = 0.0, K = 0.0, R = 0.0;
+  double offset = 0.0;                    // constant bias, U
+  std::optional<GaussMarkov> gauss_markov;
+
+  [[nodiscard]] NoiseModel model() const;  // the matching noise model (all five terms on)
+};
+
+// A static log: `axes.size()` channels at `rate_hz` for `duration_s`.
+struct SimulationSpec {
+  double rate_hz = 100.0;
+  double duration_s = 60.0;
+  std::vector<std::string> axes{"x"};
+  std::vector<AxisNoise> noise{AxisNoise{}};  // one entry for all axes, or one per axis
+  std::uint64_t seed = 1;                     // the same seed gives the same log on every platform
+  std::string unit = "m/s^2";
+  std::string run_name = "simulated";
+};
+
+// Simulates one run. Fails (Usage) on rate <= 0, non-finite or negative coefficients, a noise
+// list whose size is neither 1 nor axes.size(), fewer than 2 samples, or more than 2^31
+// samples per axis; Cancelled when progress returns false.
+Result<Run> simulateRun(const SimulationSpec& spec, const ProgressFn& progress = {});
+
+// Simulates several runs into one session, reusing the work buffers (faster than one call each).
+Result<Session> simulateSession(std::string name, std::span<const SimulationSpec> runs,
+                                const ProgressFn& progress = {});
+
+// Kasdin (1995) power-law noise: filters `inout` (white, unit variance per sample) in place
+// with the fractional-integration filter h_0 = 1, h_k = h_{k-1} (alpha/2 + k - 1)/k, started
+// from rest, so the result has two-sided PSD ~ tau0 / (2 sin(pi f tau0))^alpha.
+// alpha = 1 is flicker, 2 random walk. Done by FFT convolution (exact, not truncated).
+void kasdinFilter(double alpha, std::span<double> inout);
+
+// The deterministic normal generator used by the simulator (xoshiro256** + Marsaglia polar),
+// exposed for tests and Monte Carlo: fills `out` with N(0, 1) values.
+class NormalGenerator {
+ public:
+  explicit NormalGenerator(std::uint64_t seed, std::uint64_t stream = 0);
+  double next();
+  void fill(std::span<double> out);
+
+ private:
+  std::uint64_t s_[4];
+  double spare_ = 0.0;
+  bool has_spare_ = false;
+  std::uint64_t nextU64();
+};
+
+}  // namespace allanite
