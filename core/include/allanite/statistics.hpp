@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -52,7 +53,42 @@ struct StatOptions {
   Statistic stat = Statistic::Oadev;
   TauGrid grid{};
   double ci_level = 0.683;  // two-sided chi-square confidence; <= 0 or NaN: no intervals
+  int threads = 0;          // worker threads; 0: all hardware threads (at most 8)
 };
+
+// Number of phase points the samples of `kind` give (rate and increment: n + 1).
+inline std::int64_t phasePointCount(DataKind kind, std::int64_t n_samples) {
+  return kind == DataKind::Phase ? n_samples : n_samples + 1;
+}
+// Number of terms of the estimator at averaging factor m over n_phase phase points
+// (SP 1065: oadev N-2m, mdev N-3m+1, ohdev N-3m, totdev N-2, ...); <= 0 when m is too large.
+std::int64_t termCount(Statistic stat, std::int64_t n_phase, std::int64_t m);
+// The largest m with at least one term (0 when the series is too short).
+std::int64_t maxAveragingFactor(Statistic stat, std::int64_t n_phase);
+
+// The averaging factors a grid gives for one statistic, ascending and unique; explicit taus
+// are rounded to the nearest m, and those outside [1, maxAveragingFactor] are listed in
+// `rejected_taus`.
+struct TauFactors {
+  std::vector<std::int64_t> m;
+  std::vector<double> rejected_taus;
+};
+TauFactors tauFactors(const TauGrid& grid, Statistic stat, std::int64_t n_phase, double tau0);
+
+// One curve of computeStatistics, with the warnings (e.g. rejected explicit taus).
+struct StatCurve {
+  Statistic stat = Statistic::Oadev;
+  std::vector<DevPoint> points;
+  std::vector<std::string> warnings;
+};
+
+// Several statistics of one series in one go: the phase is built once and shared.
+// options.stat is ignored. Fails like computeStatistic; a statistic for which the series is
+// too short fails the whole call (TooShort).
+Result<std::vector<StatCurve>> computeStatistics(std::span<const double> samples, DataKind kind,
+                                                 double tau0, std::span<const Statistic> stats,
+                                                 const StatOptions& options,
+                                                 const ProgressFn& progress = {});
 
 // Computes one statistic of a series with sample period tau0 (s). Rate, increment and
 // phase input of the same signal give identical results. Fails on too-short input,

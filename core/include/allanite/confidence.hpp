@@ -1,0 +1,64 @@
+// Confidence intervals of stability variances: power-law noise identification, equivalent
+// degrees of freedom, chi-square bounds.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "allanite/statistics.hpp"
+
+namespace allanite {
+
+// The dominant power-law noise S_y(f) ~ f^alpha of the rate data at one averaging factor.
+struct NoiseId {
+  int alpha = 0;              // integer exponent: 2 white PM, 1 flicker PM, 0 white FM, -1 flicker FM, -2 RW FM, ...
+  double alpha_estimate = 0;  // the unrounded estimate (lag-1 method), or alpha itself (B1)
+  int d = 0;                  // differences taken by the lag-1 method
+  double rho = 0;             // lag-1 autocorrelation r1 / (1 + r1) at the last step
+  bool by_b1 = false;         // true: B1 ratio (and R(n)) used because the series was short
+};
+
+// Reusable buffers for identifyNoise (a fresh vector per tau is slow on long series).
+struct NoiseIdWorkspace {
+  std::vector<double> buf;
+};
+
+// Identifies the noise at averaging factor m from phase x (n >= 3 points): the lag-1
+// autocorrelation method (Riley & Greenhall, EFTF 2004) on x decimated by m with a quadratic
+// removed, differenced at most dmax times (2 for Allan-type, 3 for Hadamard statistics);
+// when fewer than 30 decimated points remain, the B1 ratio (Barnes) with R(n) to split white
+// from flicker PM. nullopt when not even the B1 ratio has the 2 clusters it needs.
+std::optional<NoiseId> identifyNoise(std::span<const double> phase, std::int64_t m, int dmax,
+                                     NoiseIdWorkspace* workspace = nullptr);
+
+// Equivalent degrees of freedom by C. A. Greenhall & W. J. Riley, "Uncertainty of stability
+// variances based on finite differences" (35th PTTI, 2003) for a variance of difference order
+// d (1 first difference, 2 Allan, 3 Hadamard) at averaging factor m over n_phase phase points,
+// noise alpha (needs alpha + 2d > 1), overlapping (stride 1) or not, modified or not.
+// NaN when the inputs are outside the method's range.
+double edfGreenhallRiley(int alpha, int d, std::int64_t m, std::int64_t n_phase, bool overlapping,
+                         bool modified);
+
+// EDF of TOTVAR, NIST SP 1065 Table 7: b * T/tau - c for white, flicker and random-walk FM;
+// for PM noise the overlapping Allan EDF (a lower bound).
+double edfTotdev(int alpha, std::int64_t m, std::int64_t n_phase);
+
+// EDF of `stat` at m (dispatches to the two above; tdev uses mdev's).
+double edfFor(Statistic stat, int alpha, std::int64_t m, std::int64_t n_phase);
+
+// Difference order of the noise identification a statistic needs (3 for Hadamard, else 2).
+int noiseIdMaxDifferences(Statistic stat);
+
+// Two-sided chi-square interval of a deviation at confidence `level` in (0, 1):
+// dev_lo = dev * sqrt(edf / chi2(1 - p)), dev_hi = dev * sqrt(edf / chi2(p)), p = (1 - level)/2
+// (SP 1065 eq. 45, Boost.Math quantiles). NaN bounds for edf <= 0 or an invalid level.
+struct DevInterval {
+  double lo = 0.0;
+  double hi = 0.0;
+};
+DevInterval chiSquareInterval(double dev, double edf, double level);
+
+}  // namespace allanite

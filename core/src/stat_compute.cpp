@@ -1,0 +1,155 @@
+// computeStatistic(s): phase once, numerators per m, then noise identification and CIs.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "allanite/confidence.hpp"
+#include "allanite/statistics.hpp"
+#include "stat_engine.hpp"
+
+namespace allanite {
+namespace {
+
+using detail::ProgressScope;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Above this many term evaluations an all-tau OADEV goes through the FFT path.
+constexpr double kFftWorkThreshold = 2.0e8;
+// Relative rounding error of a variance above which the FFT path recomputes it directly.
+constexpr double kFftRelTol = 1.0e-11;
+
+std::string formatTau(double tau) {
+  char buf[32];
+  auto res = std::to_chars(buf, buf + sizeof buf, tau, std::chars_format::general, 10);
+  return std::string(buf, res.ptr);
+}
+
+}  // namespace
+
+Result<std::vector<StatCurve>> computeStatistics(std::span<const double> samples, DataKind kind,
+                                                 double tau0, std::span<const Statistic> stats,
+                                                 const StatOptions& options, const ProgressFn& progress) {
+  if (!(tau0 > 0.0) || !std::isfinite(tau0))
+    return Error{ErrorCode::Usage, "the sample period must be positive and finite", "", 0, 0};
+  if (stats.empty()) return Error{ErrorCode::Usage, "no statistic requested", "", 0, 0};
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    if (!std::isfinite(samples[i]))
+      return Error{ErrorCode::Number, "sample " + std::to_string(i + 1) + " is not finite", "", 0, 0};
+  }
+  const auto n_samples = static_cast<std::int64_t>(samples.size());
+  const std::int64_t np = phasePointCount(kind, n_samples);
+  ProgressScope root(progress);
+  if (!root.report(0.0, true)) return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0};
+
+  // Factors per statistic first, so that a too-short series fails before any work.
+  std::vector<TauFactors> factors;
+  double total_work = 0.0;
+  for (Statistic s : stats) {
+    factors.push_back(tauFactors(options.grid, s, np, tau0));
+    if (factors.back().m.empty()) {
+      if (!factors.back().rejected_taus.empty())
+        return Error{ErrorCode::Usage, "no requested tau is within the range of " + std::string(statisticName(s)), "", 0, 0};
+      return Error{ErrorCode::TooShort,
+                   std::to_string(n_samples) + " samples are too few for " + std::string(statisticName(s)), "", 0, 0};
+    }
+    for (auto m : factors.back().m) total_work += static_cast<double>(termCount(s, np, m));
+  }
+
+  std::vector<double> x;
+  detail::buildPhase(samples, kind, tau0, x);
+  const bool want_ci = options.ci_level > 0.0 && options.ci_level < 1.0;
+
+  // Numerators, shared between statistics with the same estimator (mdev and tdev).
+  std::map<detail::SumKind, std::map<std::int64_t, long double>> sums;
+  double work_done = 0.0;
+  const double sum_share = want_ci ? 0.85 : 0.98;
+  for (std::size_t k = 0; k < stats.size(); ++k) {
+    const detail::SumKind sk = detail::sumKindOf(stats[k]);
+    auto& have = sums[sk];
+    std::vector<std::int64_t> todo;
+    double work = 0.0;
+    for (auto m : factors[k].m) {
+      if (!have.count(m)) {
+        todo.push_back(m);
+        work += static_cast<double>(termCount(stats[k], np, m));
+      }
+    }
+    if (todo.empty()) continue;
+    ProgressScope scope = root.sub(0.02 + sum_share * work_done / total_work, sum_share * work / total_work);
+    const bool fft = sk == detail::SumKind::Oadev && options.grid.kind == TauGridKind::All && work > kFftWorkThreshold;
+    std::vector<long double> out;
+    Status st = Ok{};
+    if (fft) {
+      st = detail::oadevAllSums(x, todo.back(), out, options.threads, kFftRelTol, scope);
+      if (st.ok()) {
+        for (auto m : todo) have[m] = out[static_cast<std::size_t>(m)];
+      }
+    } else {
+      st = detail::sumsForFactors(sk, x, todo, out, options.threads, scope);
+      if (st.ok()) {
+        for (std::size_t i = 0; i < todo.size(); ++i) have[todo[i]] = out[i];
+      }
+    }
+    if (!st.ok()) return st.error();
+    work_done += work;
+  }
+
+  std::vector<StatCurve> curves;
+  NoiseIdWorkspace ws;
+  std::map<std::pair<std::int64_t, int>, std::optional<NoiseId>> ids;
+  ProgressScope ci_scope = root.sub(0.02 + sum_share, 0.98 - sum_share);
+  std::size_t ci_done = 0, ci_total = 0;
+  for (const auto& f : factors) ci_total += f.m.size();
+  for (std::size_t k = 0; k < stats.size(); ++k) {
+    const Statistic s = stats[k];
+    StatCurve curve;
+    curve.stat = s;
+    for (double t : factors[k].rejected_taus)
+      curve.warnings.push_back("tau " + formatTau(t) + " s is outside the range of " + std::string(statisticName(s)) +
+                               " for this series (tau0 " + formatTau(tau0) + " s, " + std::to_string(n_samples) +
+                               " samples); left out");
+    const auto& have = sums[detail::sumKindOf(s)];
+    for (auto m : factors[k].m) {
+      DevPoint p;
+      p.m = m;
+      p.tau = static_cast<double>(m) * tau0;
+      p.n = termCount(s, np, m);
+      const double var = detail::varianceFromSum(s, have.at(m), p.n, m, tau0);
+      p.dev = std::sqrt(std::max(var, 0.0));
+      p.dev_lo = p.dev_hi = p.alpha = p.edf = kNaN;
+      if (want_ci) {
+        const int dmax = noiseIdMaxDifferences(s);
+        auto key = std::make_pair(m, dmax);
+        auto it = ids.find(key);
+        if (it == ids.end()) it = ids.emplace(key, identifyNoise(x, m, dmax, &ws)).first;
+        if (it->second) {
+          p.alpha = it->second->alpha;
+          p.edf = edfFor(s, it->second->alpha, m, np);
+          const DevInterval iv = chiSquareInterval(p.dev, p.edf, options.ci_level);
+          p.dev_lo = iv.lo;
+          p.dev_hi = iv.hi;
+        }
+      }
+      curve.points.push_back(p);
+      if (!ci_scope.report(static_cast<double>(++ci_done) / static_cast<double>(std::max<std::size_t>(ci_total, 1))))
+        return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0};
+    }
+    curves.push_back(std::move(curve));
+  }
+  if (!root.report(1.0, true)) return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0};
+  return curves;
+}
+
+Result<std::vector<DevPoint>> computeStatistic(std::span<const double> samples, DataKind kind, double tau0,
+                                               const StatOptions& options, const ProgressFn& progress) {
+  const Statistic one[] = {options.stat};
+  auto r = computeStatistics(samples, kind, tau0, one, options, progress);
+  if (!r.ok()) return r.error();
+  return std::move(r.value().front().points);
+}
+
+}  // namespace allanite

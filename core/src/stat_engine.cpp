@@ -1,0 +1,253 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "stat_engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+
+namespace allanite::detail {
+namespace {
+
+constexpr std::int64_t kBlock = 4096;       // double partial sums, then long double
+constexpr std::int64_t kChunk = 1 << 18;    // terms between progress / cancel checks
+
+// Sum of term(j)^2 over [begin, end): four double accumulators per block of kBlock terms
+// (rounding O(kBlock * eps) relative), blocks added in long double.
+template <class Term>
+long double blockedSquares(std::int64_t begin, std::int64_t end, Term term) {
+  long double total = 0.0L;
+  for (std::int64_t b = begin; b < end; b += kBlock) {
+    const std::int64_t e = std::min(end, b + kBlock);
+    double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0;
+    std::int64_t j = b;
+    for (; j + 4 <= e; j += 4) {
+      const double t0 = term(j), t1 = term(j + 1), t2 = term(j + 2), t3 = term(j + 3);
+      a0 += t0 * t0;
+      a1 += t1 * t1;
+      a2 += t2 * t2;
+      a3 += t3 * t3;
+    }
+    for (; j < e; ++j) {
+      const double t = term(j);
+      a0 += t * t;
+    }
+    total += static_cast<long double>(a0) + a1 + a2 + a3;
+  }
+  return total;
+}
+
+// Knuth's TwoSum accumulator: s + c carries about twice the precision of a double.
+struct Compensated {
+  double s = 0.0, c = 0.0;
+  void add(double v) {
+    const double t = s + v;
+    const double bp = t - s;
+    c += (s - (t - bp)) + (v - bp);
+    s = t;
+  }
+  [[nodiscard]] double value() const { return s + c; }
+};
+
+long double mdevPartial(const double* x, std::int64_t m, std::int64_t begin, std::int64_t end) {
+  auto d2 = [x, m](std::int64_t i) { return x[i + 2 * m] - 2.0 * x[i + m] + x[i]; };
+  // s_j = sum_{i=j}^{j+m-1} d2(i) (SP 1065 eq. for Mod sigma^2), slid one step at a time.
+  Compensated s;
+  for (std::int64_t i = begin; i < begin + m; ++i) s.add(d2(i));
+  long double total = 0.0L;
+  for (std::int64_t b = begin; b < end; b += kBlock) {
+    const std::int64_t e = std::min(end, b + kBlock);
+    double acc = 0.0;
+    for (std::int64_t j = b; j < e; ++j) {
+      const double v = s.value();
+      acc += v * v;
+      if (j + 1 < end) {
+        s.add(d2(j + m));
+        s.add(-d2(j));
+      }
+    }
+    total += acc;
+  }
+  return total;
+}
+
+long double totdevPartial(const double* x, std::int64_t n, std::int64_t m, std::int64_t begin,
+                          std::int64_t end) {
+  // SP 1065 TOTVAR: x extended by reflection, x*_{-j} = 2x_0 - x_j, x*_{n-1+j} = 2x_{n-1} - x_{n-1-j}.
+  auto xs = [x, n](std::int64_t i) {
+    if (i < 0) return 2.0 * x[0] - x[-i];
+    if (i > n - 1) return 2.0 * x[n - 1] - x[2 * (n - 1) - i];
+    return x[i];
+  };
+  auto edge = [&](std::int64_t j) {
+    const std::int64_t i = j + 1;
+    return xs(i - m) - 2.0 * x[i] + xs(i + m);
+  };
+  auto inner = [x, m](std::int64_t j) {
+    const std::int64_t i = j + 1;
+    return x[i - m] - 2.0 * x[i] + x[i + m];
+  };
+  // Interior terms (no reflection) are j in [m - 1, n - 2 - m].
+  const std::int64_t lo = std::clamp<std::int64_t>(m - 1, begin, end);
+  const std::int64_t hi = std::clamp<std::int64_t>(n - 1 - m, lo, end);
+  return blockedSquares(begin, lo, edge) + blockedSquares(lo, hi, inner) + blockedSquares(hi, end, edge);
+}
+
+}  // namespace
+
+SumKind sumKindOf(Statistic stat) {
+  switch (stat) {
+    case Statistic::Adev: return SumKind::Adev;
+    case Statistic::Oadev: return SumKind::Oadev;
+    case Statistic::Mdev:
+    case Statistic::Tdev: return SumKind::Mdev;
+    case Statistic::Hdev: return SumKind::Hdev;
+    case Statistic::Ohdev: return SumKind::Ohdev;
+    case Statistic::Totdev: return SumKind::Totdev;
+  }
+  return SumKind::Oadev;
+}
+
+void buildPhase(std::span<const double> samples, DataKind kind, double tau0, std::vector<double>& x) {
+  const auto n = static_cast<std::int64_t>(samples.size());
+  const std::int64_t np = phasePointCount(kind, n);
+  x.resize(static_cast<std::size_t>(std::max<std::int64_t>(np, 0)));
+  if (np <= 0) return;
+  const std::int64_t increments = np - 1;
+  auto inc = [&](std::int64_t i) -> long double {
+    switch (kind) {
+      case DataKind::Rate: return static_cast<long double>(tau0) * samples[i];
+      case DataKind::Increment: return samples[i];
+      case DataKind::Phase: return static_cast<long double>(samples[i + 1]) - samples[i];
+    }
+    return 0.0L;
+  };
+  long double total = 0.0L;
+  for (std::int64_t i = 0; i < increments; ++i) total += inc(i);
+  const long double mean = increments > 0 ? total / static_cast<long double>(increments) : 0.0L;
+  long double acc = 0.0L;
+  x[0] = 0.0;
+  for (std::int64_t i = 0; i < increments; ++i) {
+    acc += inc(i) - mean;
+    x[i + 1] = static_cast<double>(acc);
+  }
+}
+
+std::int64_t sumTerms(SumKind kind, std::int64_t n, std::int64_t m) {
+  if (m < 1 || n < 3) return 0;
+  switch (kind) {
+    case SumKind::Adev: return (n - 1) / m - 1;
+    case SumKind::Oadev: return n - 2 * m;
+    case SumKind::Mdev: return n - 3 * m + 1;
+    case SumKind::Hdev: return (n - 1) / m - 2;
+    case SumKind::Ohdev: return n - 3 * m;
+    case SumKind::Totdev: return 2 * m <= n - 1 ? n - 2 : 0;
+  }
+  return 0;
+}
+
+long double partialSum(SumKind kind, const double* x, std::int64_t n, std::int64_t m,
+                       std::int64_t begin, std::int64_t end) {
+  if (end <= begin) return 0.0L;
+  switch (kind) {
+    case SumKind::Adev:
+      return blockedSquares(begin, end, [x, m](std::int64_t j) {
+        const double* p = x + j * m;
+        return p[2 * m] - 2.0 * p[m] + p[0];
+      });
+    case SumKind::Oadev:
+      return blockedSquares(begin, end, [x, m](std::int64_t j) {
+        return x[j + 2 * m] - 2.0 * x[j + m] + x[j];
+      });
+    case SumKind::Mdev: return mdevPartial(x, m, begin, end);
+    case SumKind::Hdev:
+      return blockedSquares(begin, end, [x, m](std::int64_t j) {
+        const double* p = x + j * m;
+        return p[3 * m] - 3.0 * p[2 * m] + 3.0 * p[m] - p[0];
+      });
+    case SumKind::Ohdev:
+      return blockedSquares(begin, end, [x, m](std::int64_t j) {
+        return x[j + 3 * m] - 3.0 * x[j + 2 * m] + 3.0 * x[j + m] - x[j];
+      });
+    case SumKind::Totdev: return totdevPartial(x, n, m, begin, end);
+  }
+  return 0.0L;
+}
+
+double varianceFromSum(Statistic stat, long double sum, std::int64_t terms, std::int64_t m, double tau0) {
+  if (terms <= 0) return std::nan("");
+  const long double md = static_cast<long double>(m);
+  const long double t0 = tau0;
+  const long double n = static_cast<long double>(terms);
+  switch (stat) {
+    case Statistic::Adev:
+    case Statistic::Oadev:
+    case Statistic::Totdev: return static_cast<double>(sum / (2.0L * n * md * md * t0 * t0));
+    case Statistic::Mdev: return static_cast<double>(sum / (2.0L * n * md * md * md * md * t0 * t0));
+    case Statistic::Tdev: return static_cast<double>(sum / (6.0L * n * md * md));  // tau^2/3 * mvar
+    case Statistic::Hdev:
+    case Statistic::Ohdev: return static_cast<double>(sum / (6.0L * n * md * md * t0 * t0));
+  }
+  return std::nan("");
+}
+
+bool ProgressScope::report(double fraction, bool force) {
+  if (cancelled()) return false;
+  if (!fn_) return true;
+  const auto now = std::chrono::steady_clock::now();
+  if (!force && now - last_ < std::chrono::milliseconds(20)) return true;
+  last_ = now;
+  if (!fn_(base_ + span_ * std::clamp(fraction, 0.0, 1.0))) {
+    cancel();
+    return false;
+  }
+  return true;
+}
+
+int workerCount(int requested, double work) {
+  int hw = static_cast<int>(std::thread::hardware_concurrency());
+  if (hw <= 0) hw = 1;
+  int n = requested > 0 ? requested : std::min(hw, 8);
+  if (work < 2.0e5) n = 1;
+  return std::max(1, n);
+}
+
+Status sumsForFactors(SumKind kind, std::span<const double> x, std::span<const std::int64_t> ms,
+                      std::vector<long double>& sums, int threads, ProgressScope& progress) {
+  const auto n = static_cast<std::int64_t>(x.size());
+  sums.assign(ms.size(), 0.0L);
+  double total_work = 0.0;
+  for (auto m : ms) total_work += static_cast<double>(std::max<std::int64_t>(sumTerms(kind, n, m), 0));
+  const int workers = workerCount(threads, total_work);
+  std::vector<std::vector<long double>> partial(static_cast<std::size_t>(workers),
+                                                std::vector<long double>(ms.size(), 0.0L));
+  auto work = [&](int w) {
+    double done = 0.0;
+    for (std::size_t k = 0; k < ms.size(); ++k) {
+      const std::int64_t m = ms[k];
+      const std::int64_t terms = sumTerms(kind, n, m);
+      if (terms <= 0) continue;
+      const std::int64_t b = terms * w / workers, e = terms * (w + 1) / workers;
+      long double acc = 0.0L;
+      // Mdev slides a window: its chunks restart the window sum, so keep them long.
+      const std::int64_t chunk = kind == SumKind::Mdev ? std::max<std::int64_t>(kChunk, 8 * m) : kChunk;
+      for (std::int64_t c = b; c < e; c += chunk) {
+        if (progress.cancelled()) return;
+        const std::int64_t ce = std::min(e, c + chunk);
+        acc += partialSum(kind, x.data(), n, m, c, ce);
+        done += static_cast<double>(ce - c);
+        if (w == 0 && !progress.report(done * workers / std::max(total_work, 1.0))) return;
+      }
+      partial[static_cast<std::size_t>(w)][k] = acc;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int w = 1; w < workers; ++w) pool.emplace_back(work, w);
+  work(0);
+  for (auto& t : pool) t.join();
+  if (progress.cancelled()) return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0};
+  for (std::size_t k = 0; k < ms.size(); ++k)
+    for (int w = 0; w < workers; ++w) sums[k] += partial[static_cast<std::size_t>(w)][k];
+  return Ok{};
+}
+
+}  // namespace allanite::detail

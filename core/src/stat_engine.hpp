@@ -1,0 +1,77 @@
+// Internal pieces of the statistics engine: phase building, per-statistic sums, threads.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "allanite/error.hpp"
+#include "allanite/progress.hpp"
+#include "allanite/series.hpp"
+#include "allanite/statistics.hpp"
+
+namespace allanite::detail {
+
+// The estimator numerators that the seven statistics share (tdev reuses mdev's).
+enum class SumKind { Adev, Oadev, Mdev, Hdev, Ohdev, Totdev };
+SumKind sumKindOf(Statistic stat);
+
+// Phase x with x[0] = 0 and the mean increment removed (a linear phase trend does not change
+// any of the seven statistics), integrated in long double so that a large offset (1 g on a
+// 1e-7 noise) costs no precision. Rate y: increments tau0*y; increment: as is; phase: the
+// differences of the given points. `x` is resized to phasePointCount(kind, n).
+void buildPhase(std::span<const double> samples, DataKind kind, double tau0, std::vector<double>& x);
+
+// Number of terms (as termCount) for a sum kind.
+std::int64_t sumTerms(SumKind kind, std::int64_t n_phase, std::int64_t m);
+
+// Numerator of the estimator over the term indices [begin, end) of 0..sumTerms-1.
+long double partialSum(SumKind kind, const double* x, std::int64_t n_phase, std::int64_t m,
+                       std::int64_t begin, std::int64_t end);
+
+// Variance from the full numerator (SP 1065 normalisations), for the statistic itself
+// (tdev: the time variance tau^2/3 * mvar).
+double varianceFromSum(Statistic stat, long double sum, std::int64_t terms, std::int64_t m,
+                       double tau0);
+
+// Throttled progress over a sub-range [base, base + span] of the caller's [0, 1], reported
+// only from the thread that owns it; other threads see the cancel flag.
+class ProgressScope {
+ public:
+  ProgressScope(const ProgressFn& fn, double base = 0.0, double span = 1.0)
+      : fn_(fn), base_(base), span_(span) {}
+  // fraction in [0, 1] of this scope; false once cancelled. Calls fn at most every ~20 ms.
+  bool report(double fraction, bool force = false);
+  [[nodiscard]] bool cancelled() const { return cancelled_.load(std::memory_order_relaxed); }
+  void cancel() { cancelled_.store(true, std::memory_order_relaxed); }
+  [[nodiscard]] ProgressScope sub(double base, double span) const {
+    return ProgressScope(fn_, base_ + span_ * base, span_ * span);
+  }
+
+ private:
+  const ProgressFn& fn_;
+  double base_, span_;
+  std::atomic<bool> cancelled_{false};
+  std::chrono::steady_clock::time_point last_{};
+};
+
+// Worker count for `work` element operations (1 for small jobs), capped by `requested`
+// (0: hardware threads, at most 8).
+int workerCount(int requested, double work);
+
+// Numerators for every m in ms (one per m, into sums), the term range of each split over
+// `threads` workers. Cancelled when progress says so.
+Status sumsForFactors(SumKind kind, std::span<const double> x, std::span<const std::int64_t> ms,
+                      std::vector<long double>& sums, int threads, ProgressScope& progress);
+
+// OADEV numerators for every m = 1..m_max (sums[m]; sums[0] unused) through FFT
+// autocorrelation of x, with the m whose estimated rounding error exceeds rel_tol of the
+// result recomputed directly (their count in *direct_count).
+Status oadevAllSums(std::span<const double> x, std::int64_t m_max, std::vector<long double>& sums,
+                    int threads, double rel_tol, ProgressScope& progress,
+                    std::int64_t* direct_count = nullptr);
+
+}  // namespace allanite::detail

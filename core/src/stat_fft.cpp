@@ -1,0 +1,257 @@
+// All-tau OADEV through FFT autocorrelation, with an error bound per tau and direct fall-back.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// For M = n - 2m terms, sum_i (x[i+2m] - 2x[i+m] + x[i])^2 expands into
+//   Q(m) - 4 sum_{j<n-2m} x_j x_{j+m} - 4 sum_{m<=j<n-m} x_j x_{j+m} + 2 R(2m)
+// with Q the squares (prefix sums of x^2), R(k) = sum_j x_j x_{j+k} the full autocorrelation,
+// and the two range-restricted lag-m sums equal to R(m) - T(m) and R(m) - H(m), where
+// H(m) = sum_{j<m} x_j x_{j+m} (the head) and T(m) the same at the tail. H for all m at once is
+// a "triangular" correlation; it is split into dyadic rectangles, each one FFT correlation,
+// which costs O(n log^2 n). Every FFT adds at most ~eps*log2(L)*|u|*|v| to a coefficient
+// (normwise bound), which is tracked per m; where the bound exceeds rel_tol of the result
+// (cancellation: smooth phase, short tau), the sum is recomputed directly.
+#include <fftw3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include "stat_engine.hpp"
+
+namespace allanite::detail {
+namespace {
+
+constexpr double kEps = std::numeric_limits<double>::epsilon();
+constexpr double kBoundFactor = 4.0;  // safety factor on the normwise FFT bound
+constexpr std::int64_t kDirectBelow = 32;
+
+std::mutex& planMutex() {  // the FFTW planner is not thread-safe
+  static std::mutex m;
+  return m;
+}
+
+std::int64_t nextPow2(std::int64_t v) {
+  std::int64_t p = 1;
+  while (p < v) p *= 2;
+  return p;
+}
+
+// Correlations c[d] = sum_a u[a] v[a + d] through real FFTs of power-of-two sizes, with
+// buffers allocated once for the largest size and plans cached per size.
+class Correlator {
+ public:
+  explicit Correlator(std::int64_t max_size) : max_(std::max<std::int64_t>(max_size, 2)) {
+    a_ = fftw_alloc_real(static_cast<std::size_t>(max_));
+    b_ = fftw_alloc_real(static_cast<std::size_t>(max_));
+    A_ = fftw_alloc_complex(static_cast<std::size_t>(max_ / 2 + 1));
+    B_ = fftw_alloc_complex(static_cast<std::size_t>(max_ / 2 + 1));
+  }
+  ~Correlator() {
+    std::lock_guard<std::mutex> lock(planMutex());
+    for (auto& [size, p] : plans_) {
+      fftw_destroy_plan(p.fa);
+      fftw_destroy_plan(p.fb);
+      fftw_destroy_plan(p.inv);
+    }
+    fftw_free(a_);
+    fftw_free(b_);
+    fftw_free(A_);
+    fftw_free(B_);
+  }
+  Correlator(const Correlator&) = delete;
+  Correlator& operator=(const Correlator&) = delete;
+  [[nodiscard]] bool ok() const { return a_ && b_ && A_ && B_; }
+
+  // FFT size L (power of two, <= max) must satisfy L >= nv and L >= nu - 1 + nd.
+  // Adds c[d] to out[d] for d in [0, nd).
+  void correlateAdd(const double* u, std::int64_t nu, const double* v, std::int64_t nv, std::int64_t nd,
+                    std::int64_t L, long double* out) {
+    const Plans& p = plans(L);
+    std::fill(a_, a_ + L, 0.0);
+    std::fill(b_, b_ + L, 0.0);
+    std::copy(u, u + nu, a_);
+    std::copy(v, v + nv, b_);
+    fftw_execute_dft_r2c(p.fa, a_, A_);
+    fftw_execute_dft_r2c(p.fb, b_, B_);
+    for (std::int64_t k = 0; k <= L / 2; ++k) {
+      const double ar = A_[k][0], ai = -A_[k][1];  // conj(U) * V
+      const double br = B_[k][0], bi = B_[k][1];
+      B_[k][0] = ar * br - ai * bi;
+      B_[k][1] = ar * bi + ai * br;
+    }
+    fftw_execute_dft_c2r(p.inv, B_, a_);
+    const double scale = 1.0 / static_cast<double>(L);
+    for (std::int64_t d = 0; d < nd; ++d) out[d] += a_[d] * scale;
+  }
+
+ private:
+  struct Plans {
+    fftw_plan fa, fb, inv;
+  };
+  const Plans& plans(std::int64_t L) {
+    auto it = plans_.find(L);
+    if (it != plans_.end()) return it->second;
+    std::lock_guard<std::mutex> lock(planMutex());
+    const int n = static_cast<int>(L);
+    Plans p{fftw_plan_dft_r2c_1d(n, a_, A_, FFTW_ESTIMATE), fftw_plan_dft_r2c_1d(n, b_, B_, FFTW_ESTIMATE),
+            fftw_plan_dft_c2r_1d(n, B_, a_, FFTW_ESTIMATE)};
+    return plans_.emplace(L, p).first->second;
+  }
+  std::int64_t max_;
+  double* a_ = nullptr;
+  double* b_ = nullptr;
+  fftw_complex* A_ = nullptr;
+  fftw_complex* B_ = nullptr;
+  std::map<std::int64_t, Plans> plans_;
+};
+
+// out[b] = sum_{a<b} x[a] x[a+b] for b < s_total (x zero-padded to 2*s_total), with the
+// normwise FFT error bound of each out[b] in err[b].
+struct HeadSums {
+  const double* x;                 // padded, length >= 2 * s_total
+  const std::vector<long double>* sq;  // prefix sums of x^2 over the padded x
+  std::int64_t b_limit;            // out[b] needed for b <= b_limit only
+  long double* out;
+  double* err;
+  Correlator* corr;
+  const ProgressScope* progress;   // cancel flag only
+  bool cancelled = false;
+
+  double norm(std::int64_t from, std::int64_t len) const {
+    const long double e = (*sq)[static_cast<std::size_t>(from + len)] - (*sq)[static_cast<std::size_t>(from)];
+    return std::sqrt(static_cast<double>(std::max(e, 0.0L)));
+  }
+
+  void run(std::int64_t j0, std::int64_t L0, std::int64_t s, std::int64_t B0) {
+    if (cancelled || B0 > b_limit) return;
+    if (progress->cancelled()) {
+      cancelled = true;
+      return;
+    }
+    if (s <= kDirectBelow) {
+      for (std::int64_t b = 0; b < s; ++b) {
+        long double acc = 0.0L;
+        for (std::int64_t a = 0; a < b; ++a) acc += static_cast<long double>(x[j0 + a]) * x[j0 + a + L0 + b];
+        out[B0 + b] += acc;
+      }
+      return;
+    }
+    const std::int64_t h = s / 2;
+    // The rectangle a < h, b in [h, s): one correlation of size s.
+    const double* u = x + j0;
+    const double* v = x + j0 + L0 + h;
+    corr->correlateAdd(u, h, v, s - 1, h, s, out + B0 + h);
+    const double bound = kEps * std::log2(static_cast<double>(s)) * norm(j0, h) * norm(j0 + L0 + h, s - 1);
+    for (std::int64_t d = 0; d < h; ++d) err[B0 + h + d] += bound;
+    run(j0, L0, h, B0);
+    run(j0 + h, L0 + h, h, B0 + h);
+  }
+};
+
+}  // namespace
+
+Status oadevAllSums(std::span<const double> x_in, std::int64_t m_max, std::vector<long double>& sums,
+                    int threads, double rel_tol, ProgressScope& progress, std::int64_t* direct_count) {
+  const auto n = static_cast<std::int64_t>(x_in.size());
+  sums.assign(static_cast<std::size_t>(std::max<std::int64_t>(m_max, 0) + 1), 0.0L);
+  if (m_max < 1 || n < 3) return Ok{};
+  m_max = std::min(m_max, (n - 1) / 2);
+  const std::int64_t s_total = nextPow2(m_max + 1);
+  const std::int64_t padded = std::max(2 * s_total, n) + 1;
+
+  // Centre and detrend (least-squares line): second differences do not see it, the
+  // products get smaller.
+  std::vector<double> xc(static_cast<std::size_t>(padded), 0.0), xr(static_cast<std::size_t>(padded), 0.0);
+  {
+    long double st = 0, sx = 0, stt = 0, stx = 0;
+    for (std::int64_t i = 0; i < n; ++i) {
+      st += i;
+      sx += x_in[i];
+      stt += static_cast<long double>(i) * i;
+      stx += static_cast<long double>(i) * x_in[i];
+    }
+    const long double den = n * stt - st * st;
+    const long double slope = den != 0 ? (n * stx - st * sx) / den : 0.0L;
+    const long double icpt = (sx - slope * st) / n;
+    for (std::int64_t i = 0; i < n; ++i) xc[i] = static_cast<double>(x_in[i] - (icpt + slope * i));
+    for (std::int64_t i = 0; i < n; ++i) xr[i] = xc[n - 1 - i];
+  }
+  auto prefixSquares = [padded](const std::vector<double>& v) {
+    std::vector<long double> p(static_cast<std::size_t>(padded) + 1, 0.0L);
+    for (std::int64_t i = 0; i < padded; ++i) p[i + 1] = p[i] + static_cast<long double>(v[i]) * v[i];
+    return p;
+  };
+  const std::vector<long double> P = prefixSquares(xc);
+  const std::vector<long double> Pr = prefixSquares(xr);
+  if (!progress.report(0.05)) return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0};
+
+  std::vector<long double> H(static_cast<std::size_t>(s_total), 0.0L), T(static_cast<std::size_t>(s_total), 0.0L);
+  std::vector<double> errH(static_cast<std::size_t>(s_total), 0.0), errT(static_cast<std::size_t>(s_total), 0.0);
+  std::vector<long double> R(static_cast<std::size_t>(2 * m_max + 1), 0.0L);
+  double errR = 0.0;
+  bool alloc_ok = true;
+
+  auto headTask = [&](const std::vector<double>& v, const std::vector<long double>& sq, std::vector<long double>& out,
+                      std::vector<double>& err) {
+    Correlator corr(s_total);
+    if (!corr.ok()) {
+      alloc_ok = false;
+      return;
+    }
+    HeadSums hs{v.data(), &sq, m_max, out.data(), err.data(), &corr, &progress};
+    hs.run(0, 0, s_total, 0);
+  };
+  auto autoTask = [&]() {
+    // Full autocorrelation R(k), k <= 2 m_max, from one FFT of size >= 2n.
+    const std::int64_t L = nextPow2(2 * n);
+    Correlator corr(L);
+    if (!corr.ok()) {
+      alloc_ok = false;
+      return;
+    }
+    corr.correlateAdd(xc.data(), n, xc.data(), n, 2 * m_max + 1, L, R.data());
+    errR = kEps * std::log2(static_cast<double>(L)) * static_cast<double>(P[n]);
+  };
+  const int workers = workerCount(threads, static_cast<double>(n) * 100.0);
+  if (workers >= 2) {
+    std::thread t1([&] { headTask(xr, Pr, T, errT); });
+    autoTask();
+    if (!progress.report(0.2)) progress.cancel();
+    headTask(xc, P, H, errH);
+    t1.join();
+  } else {
+    autoTask();
+    if (!progress.report(0.15)) progress.cancel();
+    headTask(xc, P, H, errH);
+    if (!progress.report(0.3)) progress.cancel();
+    headTask(xr, Pr, T, errT);
+  }
+  if (progress.cancelled()) return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0};
+  if (!alloc_ok) return Error{ErrorCode::Computation, "out of memory for the FFT work buffers", "", 0, 0};
+  if (!progress.report(0.5)) return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0};
+
+  std::vector<std::int64_t> direct;
+  for (std::int64_t m = 1; m <= m_max; ++m) {
+    const std::int64_t M = n - 2 * m;
+    const long double q = (P[n] - P[2 * m]) + 4.0L * (P[M + m] - P[m]) + P[M];
+    const long double s = q - 8.0L * R[m] + 4.0L * (H[m] + T[m]) + 2.0L * R[2 * m];
+    const double bound = kBoundFactor * (10.0 * errR + 4.0 * (errH[m] + errT[m])) +
+                         64.0 * std::numeric_limits<long double>::epsilon() * static_cast<double>(q);
+    sums[m] = s;
+    if (!(s > 0.0L) || bound > rel_tol * static_cast<double>(s)) direct.push_back(m);
+  }
+  if (direct_count) *direct_count = static_cast<std::int64_t>(direct.size());
+  if (!direct.empty()) {
+    std::vector<long double> exact;
+    ProgressScope sub = progress.sub(0.5, 0.5);
+    Status st = sumsForFactors(SumKind::Oadev, x_in, direct, exact, threads, sub);
+    if (!st.ok()) return st;
+    for (std::size_t k = 0; k < direct.size(); ++k) sums[direct[k]] = exact[k];
+  }
+  return Ok{};
+}
+
+}  // namespace allanite::detail
