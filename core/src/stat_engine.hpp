@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "allanite/error.hpp"
@@ -41,8 +42,8 @@ double varianceFromSum(Statistic stat, long double sum, std::int64_t terms, std:
 // only from the thread that owns it; other threads see the cancel flag.
 class ProgressScope {
  public:
-  ProgressScope(const ProgressFn& fn, double base = 0.0, double span = 1.0)
-      : fn_(fn), base_(base), span_(span) {}
+  explicit ProgressScope(ProgressFn fn = {}, double base = 0.0, double span = 1.0)
+      : fn_(std::move(fn)), base_(base), span_(span) {}
   // fraction in [0, 1] of this scope; false once cancelled. Calls fn at most every ~20 ms.
   bool report(double fraction, bool force = false);
   [[nodiscard]] bool cancelled() const { return cancelled_.load(std::memory_order_relaxed); }
@@ -52,7 +53,7 @@ class ProgressScope {
   }
 
  private:
-  const ProgressFn& fn_;
+  ProgressFn fn_;
   double base_, span_;
   std::atomic<bool> cancelled_{false};
   std::chrono::steady_clock::time_point last_{};

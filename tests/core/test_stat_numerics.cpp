@@ -1,0 +1,360 @@
+// The statistics engine against direct long-double evaluations and simulated power-law noise.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "allanite/confidence.hpp"
+#include "allanite/statistics.hpp"
+#include "stat_engine.hpp"
+
+using namespace allanite;
+
+namespace {
+
+// A small deterministic normal generator (splitmix64 + Marsaglia polar), independent of the
+// library's simulator.
+class Normal {
+ public:
+  explicit Normal(std::uint64_t seed) : s_(seed) {}
+  double next() {
+    if (has_) {
+      has_ = false;
+      return spare_;
+    }
+    double u, v, q;
+    do {
+      u = 2.0 * uniform() - 1.0;
+      v = 2.0 * uniform() - 1.0;
+      q = u * u + v * v;
+    } while (q >= 1.0 || q == 0.0);
+    const double f = std::sqrt(-2.0 * std::log(q) / q);
+    spare_ = v * f;
+    has_ = true;
+    return u * f;
+  }
+
+ private:
+  double uniform() {
+    std::uint64_t z = (s_ += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    z ^= z >> 31;
+    return static_cast<double>(z >> 11) * 0x1.0p-53;
+  }
+  std::uint64_t s_;
+  double spare_ = 0.0;
+  bool has_ = false;
+};
+
+std::vector<double> white(std::int64_t n, std::uint64_t seed, double sigma = 1.0) {
+  Normal g(seed);
+  std::vector<double> v(static_cast<std::size_t>(n));
+  for (auto& e : v) e = sigma * g.next();
+  return v;
+}
+
+// Kasdin & Walter (1992) fractional integration: h_0 = 1, h_k = h_{k-1} (a/2 + k - 1) / k,
+// S(f) ~ f^-a. Direct convolution (short series only).
+std::vector<double> kasdin(const std::vector<double>& w, double a) {
+  const auto n = w.size();
+  std::vector<double> h(n);
+  h[0] = 1.0;
+  for (std::size_t k = 1; k < n; ++k) h[k] = h[k - 1] * (a / 2.0 + static_cast<double>(k) - 1.0) / static_cast<double>(k);
+  std::vector<double> out(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    long double acc = 0.0L;
+    for (std::size_t k = 0; k <= i; ++k) acc += h[k] * w[i - k];
+    out[i] = static_cast<double>(acc);
+  }
+  return out;
+}
+
+std::vector<double> randomWalk(const std::vector<double>& w) {
+  std::vector<double> out(w.size());
+  long double acc = 0.0L;
+  for (std::size_t i = 0; i < w.size(); ++i) out[i] = static_cast<double>(acc += w[i]);
+  return out;
+}
+
+// Direct OADEV from a phase array in long double (the O(N)-per-tau definition).
+long double directOadevSum(const std::vector<double>& x, std::int64_t m) {
+  long double s = 0.0L;
+  const auto n = static_cast<std::int64_t>(x.size());
+  for (std::int64_t i = 0; i + 2 * m < n; ++i) {
+    const long double d = static_cast<long double>(x[i + 2 * m]) - 2.0L * x[i + m] + x[i];
+    s += d * d;
+  }
+  return s;
+}
+
+double slope(const std::vector<DevPoint>& p, double tau_lo, double tau_hi) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int n = 0;
+  for (const auto& q : p) {
+    if (q.tau < tau_lo || q.tau > tau_hi) continue;
+    const double lx = std::log(q.tau), ly = std::log(q.dev);
+    sx += lx;
+    sy += ly;
+    sxx += lx * lx;
+    sxy += lx * ly;
+    ++n;
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+StatOptions opts(Statistic s, TauGridKind g, double ci = 0.683) {
+  StatOptions o;
+  o.stat = s;
+  o.grid.kind = g;
+  o.ci_level = ci;
+  return o;
+}
+
+}  // namespace
+
+// 1 g offset + 1e-7 m/s^2 white noise: cluster means in long double straight from the raw
+// samples (no mean removal) against the engine.
+TEST(StatNumerics, OneGOffsetMatchesDirectClusterMeans) {
+  const double tau0 = 0.01;
+  auto y = white(200000, 7, 1e-7);
+  for (auto& v : y) v += 9.80665;
+  for (Statistic s : {Statistic::Adev, Statistic::Oadev}) {
+    auto r = computeStatistic(y, DataKind::Rate, tau0, opts(s, TauGridKind::Octave, 0.0));
+    ASSERT_TRUE(r.ok());
+    for (const auto& p : *r) {
+      const std::int64_t m = p.m;
+      const std::int64_t n = static_cast<std::int64_t>(y.size());
+      const std::int64_t stride = s == Statistic::Adev ? m : 1;
+      long double sum = 0.0L;
+      std::int64_t terms = 0;
+      for (std::int64_t i = 0; i + 2 * m <= n; i += stride) {
+        long double a = 0.0L, b = 0.0L;
+        for (std::int64_t k = 0; k < m; ++k) {
+          a += y[i + k];
+          b += y[i + m + k];
+        }
+        const long double d = (b - a) / m;
+        sum += d * d;
+        ++terms;
+        if (s == Statistic::Oadev && m > 64 && terms > 2000) break;  // keep the reference quick
+      }
+      if (s == Statistic::Oadev && m > 64) continue;  // only checked where complete
+      ASSERT_EQ(terms, p.n);
+      const double direct = std::sqrt(static_cast<double>(sum / (2.0L * terms)));
+      EXPECT_NEAR(p.dev / direct, 1.0, 1e-6) << statisticName(s) << " m=" << m;
+    }
+  }
+}
+
+TEST(StatNumerics, RateIncrementPhaseAgree) {
+  auto y = white(5000, 11);
+  for (auto& v : y) v = 3.0 + 0.01 * v;
+  const double tau0 = 0.005;
+  std::vector<double> inc(y.size()), phase{0.0};
+  long double acc = 0.0L;
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    inc[i] = y[i] * tau0;
+    phase.push_back(static_cast<double>(acc += static_cast<long double>(y[i]) * tau0));
+  }
+  for (Statistic s : kAllStatistics) {
+    auto a = computeStatistic(y, DataKind::Rate, tau0, opts(s, TauGridKind::Octave));
+    auto b = computeStatistic(inc, DataKind::Increment, tau0, opts(s, TauGridKind::Octave));
+    auto c = computeStatistic(phase, DataKind::Phase, tau0, opts(s, TauGridKind::Octave));
+    ASSERT_TRUE(a.ok() && b.ok() && c.ok());
+    ASSERT_EQ(a->size(), b->size());
+    ASSERT_EQ(a->size(), c->size());
+    for (std::size_t k = 0; k < a->size(); ++k) {
+      EXPECT_NEAR((*b)[k].dev / (*a)[k].dev, 1.0, 1e-9) << statisticName(s);
+      EXPECT_NEAR((*c)[k].dev / (*a)[k].dev, 1.0, 1e-9) << statisticName(s);
+      EXPECT_EQ((*a)[k].alpha, (*c)[k].alpha);
+    }
+  }
+}
+
+// Every m of the `all` grid (FFT path with error-bounded fall-back) against the direct sum.
+TEST(StatNumerics, AllTauOadevMatchesDirectWhiteAndRandomWalk) {
+  const std::int64_t n = 60000;
+  for (int kind = 0; kind < 2; ++kind) {
+    auto w = white(n, 100 + kind);
+    const auto y = kind == 0 ? w : randomWalk(w);
+    std::vector<double> x;
+    detail::buildPhase(y, DataKind::Rate, 1.0, x);
+    std::vector<long double> sums;
+    detail::ProgressScope progress;
+    std::int64_t direct = 0;
+    const std::int64_t m_max = (static_cast<std::int64_t>(x.size()) - 1) / 2;
+    ASSERT_TRUE(detail::oadevAllSums(x, m_max, sums, 0, 1e-11, progress, &direct).ok());
+    double worst = 0.0;
+    for (std::int64_t m = 1; m <= m_max; m += (m < 200 ? 1 : 37)) {
+      const long double ref = directOadevSum(x, m);
+      worst = std::max(worst, static_cast<double>(std::abs(sums[m] / ref - 1.0L)));
+    }
+    EXPECT_LT(worst, 1e-9) << (kind == 0 ? "white" : "random walk") << ", direct fall-backs " << direct;
+    EXPECT_LT(direct, m_max) << "the FFT path must carry some taus";
+  }
+  // Through the public entry point.
+  const auto y = white(n, 5);
+  StatOptions o = opts(Statistic::Oadev, TauGridKind::All, 0.0);
+  auto r = computeStatistic(y, DataKind::Rate, 1.0, o);
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(static_cast<std::int64_t>(r->size()), n / 2);
+  std::vector<double> x;
+  detail::buildPhase(y, DataKind::Rate, 1.0, x);
+  for (std::int64_t m : {1, 2, 3, 50, 999, 12345, 29999, 30000}) {
+    const auto& p = (*r)[static_cast<std::size_t>(m - 1)];
+    ASSERT_EQ(p.m, m);
+    const double ref = std::sqrt(static_cast<double>(directOadevSum(x, m) / (2.0L * p.n * m * m)));
+    EXPECT_NEAR(p.dev / ref, 1.0, 1e-9) << m;
+  }
+}
+
+TEST(StatNumerics, SimulatedPowerLawNoiseIdAndSlopes) {
+  const std::int64_t n = 8192;
+  struct Sim {
+    const char* name;
+    std::vector<double> y;
+    int alpha;
+    double slope;
+  };
+  const auto w = white(n, 2024);
+  std::vector<Sim> sims = {{"white FM", w, 0, -0.5}, {"flicker FM", kasdin(w, 1.0), -1, 0.0},
+                           {"random-walk FM", randomWalk(w), -2, 0.5}};
+  for (const auto& s : sims) {
+    auto r = computeStatistic(s.y, DataKind::Rate, 1.0, opts(Statistic::Oadev, TauGridKind::Octave));
+    ASSERT_TRUE(r.ok());
+    EXPECT_NEAR(slope(*r, 1.0, 256.0), s.slope, 0.12) << s.name;
+    int checked = 0;
+    for (const auto& p : *r) {
+      if (p.m > 64) break;
+      EXPECT_EQ(p.alpha, s.alpha) << s.name << " m=" << p.m;
+      EXPECT_GT(p.edf, 0.0);
+      EXPECT_LT(p.dev_lo, p.dev);
+      EXPECT_GT(p.dev_hi, p.dev);
+      ++checked;
+    }
+    EXPECT_GE(checked, 6);
+    // Direct noise identification, lag-1 method for the Hadamard range too.
+    std::vector<double> x;
+    detail::buildPhase(s.y, DataKind::Rate, 1.0, x);
+    auto id = identifyNoise(x, 4, 3);
+    ASSERT_TRUE(id.has_value());
+    EXPECT_EQ(id->alpha, s.alpha) << s.name;
+    EXPECT_FALSE(id->by_b1);
+  }
+  // White PM (phase white) -> alpha 2.
+  auto xw = white(n, 9);
+  auto id = identifyNoise(xw, 2, 2);
+  ASSERT_TRUE(id.has_value());
+  EXPECT_EQ(id->alpha, 2);
+}
+
+TEST(StatNumerics, B1NoiseIdForShortSeries) {
+  // 600 points at m = 30: 20 decimated points, below the lag-1 method's 30.
+  const auto w = white(600, 77);
+  std::vector<double> x;
+  detail::buildPhase(w, DataKind::Rate, 1.0, x);
+  auto id = identifyNoise(x, 30, 2);
+  ASSERT_TRUE(id.has_value());
+  EXPECT_TRUE(id->by_b1);
+  EXPECT_EQ(id->alpha, 0);
+  auto rw = randomWalk(white(600, 78));
+  detail::buildPhase(rw, DataKind::Rate, 1.0, x);
+  id = identifyNoise(x, 30, 2);
+  ASSERT_TRUE(id.has_value());
+  EXPECT_EQ(id->alpha, -2);
+}
+
+TEST(StatNumerics, EdfGreenhallRileyKnownValues) {
+  // m = 1, N = 1001, white FM: the overlapping and the non-overlapping estimators coincide.
+  EXPECT_NEAR(edfGreenhallRiley(0, 2, 1, 1001, true, false) / edfGreenhallRiley(0, 2, 1, 1001, false, false), 1.0, 1e-12);
+  // White PM, non-overlapping Allan: large-r limit (a0 - a1/r)/M with a0 = C(8,4)/C(4,2)^2 = 35/18.
+  const double edf = edfGreenhallRiley(2, 2, 10, 100001, false, false);
+  const double M = 1.0 + std::floor((100001.0 - 21.0) / 10.0);  // L = m/F + m d = 21
+  EXPECT_NEAR(edf, 1.0 / ((35.0 / 18.0 - 1.0 / M) / M), 1e-6 * edf);
+  // EDF grows with the record and shrinks with tau.
+  EXPECT_GT(edfFor(Statistic::Oadev, -1, 8, 20000), edfFor(Statistic::Oadev, -1, 8, 2000));
+  EXPECT_GT(edfFor(Statistic::Mdev, 0, 4, 5000), edfFor(Statistic::Mdev, 0, 64, 5000));
+  EXPECT_TRUE(std::isnan(edfGreenhallRiley(-3, 2, 4, 1000, true, false)));  // alpha + 2d must exceed 1
+  EXPECT_NEAR(edfTotdev(0, 10, 1001), 150.0, 1e-9);
+  // Chi-square interval: wider at 95 % than at 68.3 %, brackets the deviation.
+  const auto a = chiSquareInterval(1.0, 50.0, 0.683), b = chiSquareInterval(1.0, 50.0, 0.95);
+  EXPECT_LT(b.lo, a.lo);
+  EXPECT_GT(b.hi, a.hi);
+  EXPECT_LT(a.lo, 1.0);
+  EXPECT_GT(a.hi, 1.0);
+  EXPECT_TRUE(std::isnan(chiSquareInterval(1.0, 50.0, 1.5).lo));
+}
+
+TEST(StatNumerics, TauGrids) {
+  const std::int64_t np = 1001;
+  auto octave = tauFactors(TauGrid{}, Statistic::Oadev, np, 1.0);
+  EXPECT_EQ(octave.m, (std::vector<std::int64_t>{1, 2, 4, 8, 16, 32, 64, 128, 256}));
+  TauGrid decade{TauGridKind::Decade, 20, {}};
+  EXPECT_EQ(tauFactors(decade, Statistic::Oadev, np, 1.0).m,
+            (std::vector<std::int64_t>{1, 2, 5, 10, 20, 50, 100, 200, 500}));
+  EXPECT_EQ(tauFactors(decade, Statistic::Mdev, np, 1.0).m, (std::vector<std::int64_t>{1, 2, 5, 10, 20, 50, 100, 200}));
+  TauGrid many{TauGridKind::Many, 20, {}};
+  auto mm = tauFactors(many, Statistic::Oadev, 10000001, 1.0).m;
+  EXPECT_GT(mm.size(), 120u);
+  EXPECT_LT(mm.size(), 140u);
+  for (std::size_t i = 1; i < mm.size(); ++i) EXPECT_LT(mm[i - 1], mm[i]);
+  TauGrid all{TauGridKind::All, 20, {}};
+  EXPECT_EQ(tauFactors(all, Statistic::Ohdev, np, 1.0).m.size(), 333u);
+  auto ex = parseTauGrid("0.01, 0.02,0.021,5,1e9");
+  ASSERT_TRUE(ex.has_value());
+  auto f = tauFactors(*ex, Statistic::Oadev, np, 0.01);
+  EXPECT_EQ(f.m, (std::vector<std::int64_t>{1, 2, 500}));
+  EXPECT_EQ(f.rejected_taus, (std::vector<double>{1e9}));
+  EXPECT_FALSE(parseTauGrid("1,,2").has_value());
+  EXPECT_FALSE(parseTauGrid("-1").has_value());
+  EXPECT_FALSE(parseTauGrid("weekly").has_value());
+  EXPECT_EQ(parseTauGrid("many:40")->per_decade, 40);
+  for (Statistic s : kAllStatistics) {
+    EXPECT_EQ(parseStatistic(statisticName(s)), s);
+    const std::int64_t mx = maxAveragingFactor(s, np);
+    EXPECT_GE(termCount(s, np, mx), 1);
+    EXPECT_LT(termCount(s, np, mx + 1), 1) << statisticName(s);
+  }
+}
+
+TEST(StatNumerics, ErrorsAndCancel) {
+  const std::vector<double> two = {1.0, 2.0};
+  auto r = computeStatistic(two, DataKind::Phase, 1.0, opts(Statistic::Oadev, TauGridKind::Octave));
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::TooShort);
+  const std::vector<double> bad = {1.0, NAN, 2.0, 3.0};
+  r = computeStatistic(bad, DataKind::Rate, 1.0, opts(Statistic::Oadev, TauGridKind::Octave));
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::Number);
+  r = computeStatistic(two, DataKind::Rate, 0.0, opts(Statistic::Oadev, TauGridKind::Octave));
+  EXPECT_EQ(r.error().code, ErrorCode::Usage);
+
+  const auto y = white(400000, 3);
+  int calls = 0;
+  r = computeStatistic(y, DataKind::Rate, 1.0, opts(Statistic::Mdev, TauGridKind::Many),
+                       [&](double f) {
+                         EXPECT_GE(f, 0.0);
+                         EXPECT_LE(f, 1.0);
+                         return ++calls < 2;
+                       });
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::Cancelled);
+}
+
+TEST(StatNumerics, SeveralStatisticsShareOnePass) {
+  const auto y = white(20000, 15);
+  const Statistic stats[] = {Statistic::Mdev, Statistic::Tdev, Statistic::Totdev};
+  StatOptions o = opts(Statistic::Oadev, TauGridKind::Decade);
+  auto r = computeStatistics(y, DataKind::Rate, 0.1, stats, o);
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r->size(), 3u);
+  for (std::size_t k = 0; k < (*r)[0].points.size(); ++k) {
+    const auto& md = (*r)[0].points[k];
+    const auto& td = (*r)[1].points[k];
+    EXPECT_NEAR(td.dev, md.dev * md.tau / std::sqrt(3.0), 1e-12 * td.dev);
+    EXPECT_EQ(td.edf, md.edf);
+  }
+}
