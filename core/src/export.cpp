@@ -10,26 +10,13 @@ namespace {
 
 std::string csvNumber(double v) { return std::isfinite(v) ? formatExact(v) : std::string(); }
 
-// TODO(reports): call statisticName() once statistics.cpp defines it (not linked yet at 05:30).
-const char* statName(Statistic s) {
-  switch (s) {
-    case Statistic::Adev: return "adev";
-    case Statistic::Oadev: return "oadev";
-    case Statistic::Mdev: return "mdev";
-    case Statistic::Tdev: return "tdev";
-    case Statistic::Hdev: return "hdev";
-    case Statistic::Ohdev: return "ohdev";
-    case Statistic::Totdev: return "totdev";
-  }
-  return "?";
-}
 
 }  // namespace
 
 std::string curvesCsv(std::span<const CurveExport> curves) {
   std::string s = "run,axis,statistic,unit,tau_s,m,n,dev,dev_lo,dev_hi,alpha,edf,ci_level\n";
   for (const auto& c : curves) {
-    const std::string prefix = csvField(c.run) + ',' + csvField(c.axis) + ',' + statName(c.stat) +
+    const std::string prefix = csvField(c.run) + ',' + csvField(c.axis) + ',' + std::string(statisticName(c.stat)) +
                                ',' + csvField(c.unit) + ',';
     const std::string level = csvNumber(c.ci_level);
     for (const auto& p : c.points) {
@@ -50,7 +37,7 @@ std::string curvesJson(std::span<const CurveExport> curves) {
     s += first_curve ? "\n" : ",\n";
     first_curve = false;
     s += "{\"run\":" + jsonString(c.run) + ",\"axis\":" + jsonString(c.axis) + ",\"unit\":" + jsonString(c.unit) +
-         ",\"statistic\":" + jsonString(statName(c.stat)) + ",\"ci_level\":" + jsonNumber(c.ci_level) +
+         ",\"statistic\":" + jsonString(std::string(statisticName(c.stat))) + ",\"ci_level\":" + jsonNumber(c.ci_level) +
          ",\"points\":[";
     bool first = true;
     for (const auto& p : c.points) {

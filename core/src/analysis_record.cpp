@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "allanite/analysis_record.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+
+namespace allanite {
+
+NoiseModel AxisRecord::model() const {
+  NoiseModel m;
+  m.enabled.fill(false);
+  for (const auto& t : terms) {
+    if (!t.determined || !std::isfinite(t.coefficient.value)) continue;
+    m.set(t.term, t.coefficient.value);
+  }
+  m.gauss_markov = gauss_markov;
+  return m;
+}
+
+std::vector<double> AxisRecord::residuals() const {
+  std::vector<double> r;
+  r.reserve(curve.size());
+  const NoiseModel m = model();
+  for (const auto& p : curve) {
+    const double model_dev = m.adev(p.tau);
+    r.push_back(model_dev > 0.0 && std::isfinite(model_dev) ? (p.dev - model_dev) / model_dev : kNaN);
+  }
+  return r;
+}
+
+std::string termUnit(Term term, const std::string& unit) {
+  const std::string u = unit.empty() ? std::string("U") : unit;
+  switch (term) {
+    case Term::Q: return u + "*s";
+    case Term::N: return u + "*sqrt(s)";
+    case Term::B: return u;
+    case Term::K: return u + "/sqrt(s)";
+    case Term::R: return u + "/s";
+  }
+  return u;
+}
+
+std::vector<CurveExport> curveExports(const AnalysisRecord& record) {
+  std::vector<CurveExport> out;
+  out.reserve(record.axes.size());
+  for (const auto& a : record.axes) {
+    CurveExport c;
+    c.run = a.run;
+    c.axis = a.axis;
+    c.unit = record.settings.stat == Statistic::Tdev ? a.unit + "*s" : a.unit;
+    c.stat = record.settings.stat;
+    c.ci_level = record.settings.ci_level;
+    c.points = a.curve;
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+std::vector<CoefficientExport> coefficientExports(const AnalysisRecord& record) {
+  std::vector<CoefficientExport> out;
+  for (const auto& a : record.axes) {
+    if (!a.has_fit) continue;
+    for (const auto& t : a.terms) {
+      out.push_back({a.run, a.axis, std::string(termName(t.term)), t.coefficient.value, t.coefficient.lo,
+                     t.coefficient.hi, termUnit(t.term, a.unit), t.determined});
+    }
+    if (a.gauss_markov) {
+      out.push_back({a.run, a.axis, "GM_sigma", a.gauss_markov->sigma, kNaN, kNaN, a.unit, true});
+      out.push_back({a.run, a.axis, "GM_T", a.gauss_markov->correlation, kNaN, kNaN, "s", true});
+    }
+  }
+  return out;
+}
+
+std::string utcNowIso8601() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+}  // namespace allanite
