@@ -385,6 +385,17 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
   if (skipped > 0)
     result.warnings.push_back(std::to_string(skipped) + " point(s) with non-finite or non-positive tau or deviation skipped");
 
+  // The log length the curve implies, T = max (n + 2m) tau0. No estimate at tau can have more
+  // than ~1.5 T/tau degrees of freedom (white noise, overlapping estimator); larger edf values
+  // (e.g. a mis-identified noise type at the last tau) are capped so they cannot dominate.
+  double total_time = 0.0;
+  for (std::size_t i : order) {
+    const auto& p = curve[i];
+    if (p.m > 0 && p.n > 0)
+      total_time = std::max(total_time, static_cast<double>(p.n + 2 * p.m) * p.tau / static_cast<double>(p.m));
+  }
+  int capped = 0;
+
   FitProblem prob;
   prob.options = options;
   prob.progress = progress;
@@ -395,10 +406,19 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
       ++no_edf;
       edf = p.n > 0 ? static_cast<double>(p.n) : 1.0;
     }
+    if (total_time > 0.0) {
+      const double cap = 1.5 * total_time / p.tau + 2.0;
+      if (edf > cap) {
+        edf = cap;
+        ++capped;
+      }
+    }
     prob.tau.push_back(p.tau);
     prob.y.push_back(p.dev * p.dev);
     prob.edf.push_back(std::max(edf, 0.5));
   }
+  if (capped > 0)
+    result.warnings.push_back(std::to_string(capped) + " point(s) had an edf above 1.5 T/tau; capped");
   if (no_edf > 0)
     result.warnings.push_back(std::to_string(no_edf) + " point(s) without edf: their number of terms was used instead");
 
@@ -458,7 +478,9 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
     double worst_ratio = std::numeric_limits<double>::infinity();
     for (std::size_t j = 0; j < sol.params.size(); ++j) {
       const double sd = std::sqrt(std::max(0.0, (*cov)(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(j))));
-      const double ratio = sd > 0.0 ? sol.theta(static_cast<Eigen::Index>(j)) / sd : std::numeric_limits<double>::infinity();
+      // c / sigma_c = 2 theta / sigma_theta (sigma_c = sigma_theta / (2 c)).
+      const double ratio =
+          sd > 0.0 ? 2.0 * sol.theta(static_cast<Eigen::Index>(j)) / sd : std::numeric_limits<double>::infinity();
       if (ratio < worst_ratio) {
         worst_ratio = ratio;
         worst = j;

@@ -48,7 +48,7 @@ struct FitOptions {
   std::array<std::optional<TauRange>, kNumTerms> regions{};
   int max_iterations = 100;       // IWLS refinement / reweighting iterations (bounded)
   double tolerance = 1e-9;        // relative change of the squared coefficients that ends the loop
-  double identify_sigmas = 2.0;   // identified when the term's share theta = c^2 exceeds this many sigma
+  double identify_sigmas = 2.0;   // identified when the coefficient exceeds this many of its sigmas
   double bound_sigmas = 2.0;      // upper bound of a not-identified term: theta_hat+ + this many sigma
 };
 
