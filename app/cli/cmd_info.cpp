@@ -1,0 +1,212 @@
+// allanite-cli info: what the importer sees in each file.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <iostream>
+#include <sstream>
+
+#include "cli_common.hpp"
+#include "cli_import.hpp"
+
+namespace allanite::cli {
+namespace {
+
+std::string errorCodeName(ErrorCode c) {
+  switch (c) {
+    case ErrorCode::Io: return "io";
+    case ErrorCode::Encoding: return "encoding";
+    case ErrorCode::Layout: return "layout";
+    case ErrorCode::Number: return "number";
+    case ErrorCode::Time: return "time";
+    case ErrorCode::Usage: return "usage";
+    case ErrorCode::TooShort: return "too-short";
+    case ErrorCode::Computation: return "computation";
+    case ErrorCode::Cancelled: return "cancelled";
+    case ErrorCode::Format: return "format";
+  }
+  return "io";
+}
+
+std::string num(double v) { return formatNumber(v, 12); }
+
+std::string joinLines(const std::vector<std::int64_t>& lines) {
+  std::string s;
+  for (auto l : lines) s += (s.empty() ? "" : ", ") + std::to_string(l);
+  return s;
+}
+
+std::string textReport(const ImportSummary& s) {
+  std::ostringstream o;
+  o << s.path << '\n';
+  o << "  encoding:    " << s.encoding << (s.gzip ? " (gzip)" : "") << '\n';
+  o << "  delimiter:   " << s.delimiter_name << (s.decimal_comma ? ", decimal comma" : "") << '\n';
+  o << "  header:      " << (s.has_header ? "yes (line " + std::to_string(s.header_line) + ")" : "no") << '\n';
+  o << "  columns:     ";
+  for (std::size_t i = 0; i < s.column_names.size(); ++i) o << (i ? ", " : "") << s.column_names[i];
+  o << '\n';
+  if (s.time.has_time_column)
+    o << "  time column: " << s.time.column << " (" << timeUnitName(s.time.unit) << ")\n";
+  else
+    o << "  time column: none\n";
+  o << "  axes:        ";
+  for (std::size_t i = 0; i < s.axis_names.size(); ++i) {
+    o << (i ? ", " : "") << s.axis_names[i];
+    if (!s.axis_units[i].empty()) o << " [" << s.axis_units[i] << "]";
+    if (s.axis_factors[i] != 1.0) o << " x" << num(s.axis_factors[i]);
+  }
+  o << '\n';
+  o << "  data kind:   " << dataKindName(s.kind) << '\n';
+  o << "  rows:        " << s.rows_read << " (first data line " << s.first_data_line << ", " << s.lines
+    << " lines)\n";
+  if (!s.skipped.empty()) {
+    o << "  skipped:     ";
+    for (std::size_t i = 0; i < s.skipped.size(); ++i)
+      o << (i ? ", " : "") << s.skipped[i].reason << ' ' << s.skipped[i].count << " (from line "
+        << s.skipped[i].first_line << ')';
+    o << '\n';
+  }
+  o << "  tau0:        " << num(s.tau0) << " s (rate " << num(s.rate_hz) << " Hz, "
+    << (s.rate_from_option ? "from --rate" : "median time step") << ")\n";
+  o << "  duration:    " << num(s.duration) << " s\n";
+  if (s.time.has_time_column) {
+    const auto& t = s.time;
+    o << "  time QA:     median dt " << num(t.median_dt) << " s, jitter SD " << num(t.jitter_sd)
+      << " s, max |dt - median| " << num(t.jitter_max) << " s\n";
+    o << "               gaps " << t.gaps << (t.gap_lines.empty() ? "" : " (lines " + joinLines(t.gap_lines) + ")")
+      << ", steps back " << t.non_monotonic
+      << (t.non_monotonic_lines.empty() ? "" : " (lines " + joinLines(t.non_monotonic_lines) + ")")
+      << ", duplicates " << t.duplicates
+      << (t.duplicate_lines.empty() ? "" : " (lines " + joinLines(t.duplicate_lines) + ")")
+      << ", counter wraps " << t.wraps << '\n';
+  }
+  o << "  runs:        " << s.runs << '\n';
+  if (s.warnings.empty()) {
+    o << "  warnings:    none\n";
+  } else {
+    o << "  warnings:\n";
+    for (const auto& w : s.warnings) {
+      o << "    ";
+      if (w.line > 0) o << "line " << w.line << ": ";
+      o << '[' << w.code << "] " << w.message << '\n';
+    }
+    if (s.warnings_dropped > 0) o << "    (" << s.warnings_dropped << " more)\n";
+  }
+  return o.str();
+}
+
+std::string jsonLines(const std::vector<std::int64_t>& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (i) s += ',';
+    s += std::to_string(v[i]);
+  }
+  s += ']';
+  return s;
+}
+
+std::string jsonNum(double v) {
+  std::string s = formatNumber(v, 17);
+  if (s == "nan" || s == "inf" || s == "-inf") return "null";
+  return s;
+}
+
+std::string jsonReport(const ImportSummary& s) {
+  std::ostringstream o;
+  o << "{\"path\":" << jsonString(s.path) << ",\"ok\":true,\"encoding\":" << jsonString(s.encoding)
+    << ",\"gzip\":" << (s.gzip ? "true" : "false") << ",\"bytes\":" << s.bytes
+    << ",\"delimiter\":" << jsonString(s.delimiter_name) << ",\"decimal_comma\":" << (s.decimal_comma ? "true" : "false")
+    << ",\"header\":" << (s.has_header ? "true" : "false") << ",\"header_line\":" << s.header_line
+    << ",\"first_data_line\":" << s.first_data_line << ",\"columns\":[";
+  for (std::size_t i = 0; i < s.column_names.size(); ++i) o << (i ? "," : "") << jsonString(s.column_names[i]);
+  o << "],\"axes\":[";
+  for (std::size_t i = 0; i < s.axis_names.size(); ++i)
+    o << (i ? "," : "") << "{\"name\":" << jsonString(s.axis_names[i]) << ",\"unit\":" << jsonString(s.axis_units[i])
+      << ",\"factor\":" << jsonNum(s.axis_factors[i]) << '}';
+  o << "],\"kind\":" << jsonString(dataKindName(s.kind)) << ",\"lines\":" << s.lines << ",\"rows\":" << s.rows_read
+    << ",\"skipped\":[";
+  for (std::size_t i = 0; i < s.skipped.size(); ++i)
+    o << (i ? "," : "") << "{\"reason\":" << jsonString(s.skipped[i].reason) << ",\"count\":" << s.skipped[i].count
+      << ",\"first_line\":" << s.skipped[i].first_line << '}';
+  o << "],\"tau0\":" << jsonNum(s.tau0) << ",\"rate_hz\":" << jsonNum(s.rate_hz)
+    << ",\"rate_from_option\":" << (s.rate_from_option ? "true" : "false") << ",\"duration\":" << jsonNum(s.duration)
+    << ",\"runs\":" << s.runs << ",\"time\":";
+  if (s.time.has_time_column) {
+    const auto& t = s.time;
+    o << "{\"column\":" << jsonString(t.column) << ",\"unit\":" << jsonString(timeUnitName(t.unit))
+      << ",\"start\":" << jsonNum(t.start_time) << ",\"median_dt\":" << jsonNum(t.median_dt)
+      << ",\"mean_dt\":" << jsonNum(t.mean_dt) << ",\"min_dt\":" << jsonNum(t.min_dt) << ",\"max_dt\":" << jsonNum(t.max_dt)
+      << ",\"jitter_sd\":" << jsonNum(t.jitter_sd) << ",\"jitter_max\":" << jsonNum(t.jitter_max)
+      << ",\"gaps\":" << t.gaps << ",\"gap_lines\":" << jsonLines(t.gap_lines) << ",\"non_monotonic\":" << t.non_monotonic
+      << ",\"non_monotonic_lines\":" << jsonLines(t.non_monotonic_lines) << ",\"duplicates\":" << t.duplicates
+      << ",\"duplicate_lines\":" << jsonLines(t.duplicate_lines) << ",\"wraps\":" << t.wraps << '}';
+  } else {
+    o << "null";
+  }
+  o << ",\"warnings\":[";
+  for (std::size_t i = 0; i < s.warnings.size(); ++i) {
+    const auto& w = s.warnings[i];
+    o << (i ? "," : "") << "{\"code\":" << jsonString(w.code) << ",\"message\":" << jsonString(w.message)
+      << ",\"line\":" << w.line << ",\"column\":" << w.column << '}';
+  }
+  o << "],\"warnings_dropped\":" << s.warnings_dropped << '}';
+  return o.str();
+}
+
+std::string jsonError(const std::string& path, const Error& e) {
+  return "{\"path\":" + jsonString(path) + ",\"ok\":false,\"error\":{\"code\":" + jsonString(errorCodeName(e.code)) +
+         ",\"message\":" + jsonString(e.message) + ",\"line\":" + std::to_string(e.line) +
+         ",\"column\":" + std::to_string(e.column) + "}}";
+}
+
+int runInfo(Args& args) {
+  if (args.flag("--help") || args.flag("-h")) {
+    std::cout << "usage: allanite-cli info [import options] [--json] FILE...\n"
+                 "Prints what the importer sees in each file: delimiter, header, columns, rows, tau0/rate,\n"
+                 "duration, data kind, time-stamp QA and warnings.\n\n"
+              << importOptionsHelp() << "  --json                  JSON on stdout\n";
+    return kExitOk;
+  }
+  const bool json = args.flag("--json");
+  auto options = takeImportOptions(args);
+  if (!options) {
+    printUsageError(options.error().message);
+    return kExitUsage;
+  }
+  std::string unknown;
+  auto files = args.positionals(&unknown);
+  if (!files) {
+    printUsageError("unknown option '" + unknown + "'");
+    return kExitUsage;
+  }
+  if (files->empty()) {
+    printUsageError("info needs at least one FILE");
+    return kExitUsage;
+  }
+  int code = kExitOk;
+  std::string out = json ? "{\"files\":[" : "";
+  bool first = true;
+  for (const auto& path : *files) {
+    auto r = importFile(path, options.value());
+    if (json) out += first ? "" : ",";
+    first = false;
+    if (!r) {
+      printError(r.error());
+      int c = exitCodeFor(r.error());
+      if (code == kExitOk || c == kExitCancelled) code = c;
+      if (json) out += jsonError(path, r.error());
+      continue;
+    }
+    if (json) {
+      out += jsonReport(r->summary);
+    } else {
+      if (!out.empty()) out += '\n';
+      out += textReport(r->summary);
+    }
+  }
+  if (json) out += "]}\n";
+  if (!writeOutput("", out)) return kExitInput;
+  return code;
+}
+
+const Command kInfo("info", "what the importer sees in each file (delimiter, columns, rate, QA)", runInfo);
+
+}  // namespace
+}  // namespace allanite::cli

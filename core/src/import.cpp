@@ -1,0 +1,1302 @@
+// The importer: file access (plain, .gz, UTF-16), parallel parse, time and signal QA, runs.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "allanite/import.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <zlib.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <numbers>
+#include <thread>
+
+#include "import_text.hpp"
+
+namespace allanite {
+
+using detail::Layout;
+using detail::RegionState;
+using detail::RowOutput;
+using detail::TimeFixed;
+
+std::string_view gapPolicyName(GapPolicy policy) {
+  switch (policy) {
+    case GapPolicy::Stop: return "stop";
+    case GapPolicy::Split: return "split";
+    case GapPolicy::Ignore: return "ignore";
+  }
+  return "stop";
+}
+
+std::optional<GapPolicy> parseGapPolicy(std::string_view name) {
+  if (name == "stop") return GapPolicy::Stop;
+  if (name == "split") return GapPolicy::Split;
+  if (name == "ignore") return GapPolicy::Ignore;
+  return std::nullopt;
+}
+
+std::string_view timeUnitName(TimeUnit unit) {
+  switch (unit) {
+    case TimeUnit::Seconds: return "s";
+    case TimeUnit::Milliseconds: return "ms";
+    case TimeUnit::Microseconds: return "us";
+    case TimeUnit::Nanoseconds: return "ns";
+  }
+  return "s";
+}
+
+std::optional<TimeUnit> parseTimeUnit(std::string_view n) {
+  if (n == "s" || n == "sec" || n == "secs" || n == "second" || n == "seconds") return TimeUnit::Seconds;
+  if (n == "ms" || n == "msec" || n == "millisecond" || n == "milliseconds") return TimeUnit::Milliseconds;
+  if (n == "us" || n == "usec" || n == "\xC2\xB5s" || n == "\xCE\xBCs" || n == "microsecond" || n == "microseconds")
+    return TimeUnit::Microseconds;
+  if (n == "ns" || n == "nsec" || n == "nanosecond" || n == "nanoseconds") return TimeUnit::Nanoseconds;
+  return std::nullopt;
+}
+
+double timeUnitSeconds(TimeUnit unit) {
+  switch (unit) {
+    case TimeUnit::Seconds: return 1.0;
+    case TimeUnit::Milliseconds: return 1e-3;
+    case TimeUnit::Microseconds: return 1e-6;
+    case TimeUnit::Nanoseconds: return 1e-9;
+  }
+  return 1.0;
+}
+
+std::optional<UnitConversion> lookupInputUnit(std::string_view unit, DataKind kind) {
+  constexpr double kG0 = 9.80665;  // standard gravity, m/s^2 (CGPM 1901)
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  struct Entry {
+    const char* name;
+    double factor;
+    const char* si;
+    bool rate;  // a rate unit (sensor output) rather than an integrated one
+  };
+  static const Entry kUnits[] = {
+      {"m/s^2", 1.0, "m/s^2", true},         {"m/s2", 1.0, "m/s^2", true},
+      {"m/s\xC2\xB2", 1.0, "m/s^2", true},   {"mps2", 1.0, "m/s^2", true},
+      {"g", kG0, "m/s^2", true},             {"mg", kG0 * 1e-3, "m/s^2", true},
+      {"ug", kG0 * 1e-6, "m/s^2", true},     {"\xC2\xB5g", kG0 * 1e-6, "m/s^2", true},
+      {"\xCE\xBCg", kG0 * 1e-6, "m/s^2", true},
+      {"rad/s", 1.0, "rad/s", true},         {"mrad/s", 1e-3, "rad/s", true},
+      {"deg/s", kDeg, "rad/s", true},        {"dps", kDeg, "rad/s", true},
+      {"\xC2\xB0/s", kDeg, "rad/s", true},   {"deg/h", kDeg / 3600.0, "rad/s", true},
+      {"dph", kDeg / 3600.0, "rad/s", true}, {"\xC2\xB0/h", kDeg / 3600.0, "rad/s", true},
+      {"rad/h", 1.0 / 3600.0, "rad/s", true},
+      {"m/s", 1.0, "m/s", false},            {"mm/s", 1e-3, "m/s", false},
+      {"rad", 1.0, "rad", false},            {"mrad", 1e-3, "rad", false},
+      {"urad", 1e-6, "rad", false},          {"deg", kDeg, "rad", false},
+      {"\xC2\xB0", kDeg, "rad", false},      {"arcsec", kDeg / 3600.0, "rad", false},
+  };
+  if (unit == "counts" || unit == "count" || unit == "lsb" || unit == "raw" || unit == "1" || unit.empty())
+    return UnitConversion{1.0, ""};
+  const bool want_rate = kind == DataKind::Rate;
+  for (const auto& e : kUnits)
+    if (unit == e.name && e.rate == want_rate) return UnitConversion{e.factor, e.si};
+  return std::nullopt;
+}
+
+namespace {
+
+constexpr std::size_t kWindow = std::size_t{4} << 20;       // parse window
+constexpr std::size_t kHead = std::size_t{1} << 20;         // bytes given to layout detection
+constexpr std::int64_t kParallelMin = std::int64_t{8} << 20; // smaller data is parsed on one thread
+constexpr std::size_t kMaxWarnings = 100;
+constexpr std::size_t kMaxLines = 20;
+
+Error ioError(const std::string& path, const std::string& what) {
+  return Error{ErrorCode::Io, what, path, 0, 0};
+}
+
+// ---- byte sources and a reader that hands out windows of complete lines -----------------
+
+class ByteSource {
+ public:
+  virtual ~ByteSource() = default;
+  // Reads up to n bytes; 0 at the end, -1 on error.
+  virtual std::int64_t read(char* dst, std::size_t n) = 0;
+};
+
+class FileRange final : public ByteSource {
+ public:
+  FileRange(int fd, std::int64_t begin, std::int64_t end) : fd_(fd), pos_(begin), end_(end) {}
+  std::int64_t read(char* dst, std::size_t n) override {
+    std::size_t want = static_cast<std::size_t>(std::min<std::int64_t>(static_cast<std::int64_t>(n), end_ - pos_));
+    if (want == 0) return 0;
+    for (;;) {
+      ssize_t r = ::pread(fd_, dst, want, pos_);
+      if (r < 0 && errno == EINTR) continue;
+      if (r < 0) return -1;
+      pos_ += r;
+      return r;
+    }
+  }
+
+ private:
+  int fd_;
+  std::int64_t pos_, end_;
+};
+
+class GzSource final : public ByteSource {
+ public:
+  explicit GzSource(gzFile f) : f_(f) {}
+  std::int64_t read(char* dst, std::size_t n) override {
+    unsigned want = static_cast<unsigned>(std::min<std::size_t>(n, 1u << 30));
+    int r = gzread(f_, dst, want);
+    if (r < 0) return -1;
+    return r;
+  }
+
+ private:
+  gzFile f_;
+};
+
+class WindowReader {
+ public:
+  WindowReader(ByteSource& src, std::size_t window) : src_(src), buf_(window + static_cast<std::size_t>(kMaxLineLength) + 16) {}
+  // Bytes given before the source's own (e.g. the part of the head after the header).
+  void prime(std::string_view bytes) {
+    if (bytes.size() > buf_.size()) buf_.resize(bytes.size());
+    std::memcpy(buf_.data(), bytes.data(), bytes.size());
+    fill_ = bytes.size();
+  }
+  // Next window of complete lines. 0 = done, 1 = window, -1 = read error, -2 = line too long.
+  int next(const char** b, const char** e, bool* at_eof) {
+    if (start_ > 0) {
+      std::memmove(buf_.data(), buf_.data() + start_, fill_ - start_);
+      fill_ -= start_;
+      start_ = 0;
+    }
+    while (!eof_ && fill_ < buf_.size()) {
+      std::int64_t r = src_.read(buf_.data() + fill_, buf_.size() - fill_);
+      if (r < 0) return -1;
+      if (r == 0) eof_ = true;
+      fill_ += static_cast<std::size_t>(r);
+      consumed_ += r;
+    }
+    if (fill_ == 0) return 0;
+    if (eof_) {
+      *b = buf_.data();
+      *e = buf_.data() + fill_;
+      *at_eof = true;
+      start_ = fill_;
+      return 1;
+    }
+    // the last terminator; a final '\r' may pair with a '\n' still to come
+    std::size_t i = fill_;
+    while (i > 0) {
+      char c = buf_[i - 1];
+      if (c == '\n' || (c == '\r' && i < fill_)) break;
+      --i;
+    }
+    if (i == 0) return -2;
+    *b = buf_.data();
+    *e = buf_.data() + i;
+    *at_eof = false;
+    start_ = i;
+    return 1;
+  }
+  [[nodiscard]] std::int64_t consumed() const { return consumed_; }
+
+ private:
+  ByteSource& src_;
+  std::vector<char> buf_;
+  std::size_t fill_ = 0, start_ = 0;
+  bool eof_ = false;
+  std::int64_t consumed_ = 0;
+};
+
+// Reads up to n bytes (fewer at the end); false on a read error.
+bool readUpTo(ByteSource& src, std::size_t n, std::string& out) {
+  out.assign(n, '\0');
+  std::size_t got = 0;
+  while (got < n) {
+    auto r = src.read(out.data() + got, n - got);
+    if (r < 0) return false;
+    if (r == 0) break;
+    got += static_cast<std::size_t>(r);
+  }
+  out.resize(got);
+  return true;
+}
+
+struct Fd {
+  int fd = -1;
+  ~Fd() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+// ---- parsed columns ------------------------------------------------------------------
+
+struct Parsed {
+  std::vector<std::vector<double>> axes;
+  std::vector<float> dt;
+  RegionState st;  // merged: counts, events, jumps, checkpoints with global rows
+  std::vector<TimeFixed> sample_steps;
+};
+
+void addWarning(ImportSummary& s, ImportWarning w) {
+  if (s.warnings.size() < kMaxWarnings) s.warnings.push_back(std::move(w));
+  else ++s.warnings_dropped;
+}
+
+std::string fmt(double v) {
+  char buf[64];
+  auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 6);
+  return std::string(buf, r.ptr);
+}
+
+std::string stemOf(const std::string& path) {
+  std::string name = std::filesystem::path(path).filename().string();
+  if (name.size() > 3 && name.compare(name.size() - 3, 3, ".gz") == 0) name.resize(name.size() - 3);
+  auto dot = name.rfind('.');
+  if (dot != std::string::npos && dot > 0) name.resize(dot);
+  return name.empty() ? path : name;
+}
+
+// Exact lower median of the strictly positive floats dt[1..n) (radix select on the bit pattern).
+float medianPositive(const float* dt, std::int64_t n, std::int64_t* count) {
+  std::vector<std::int64_t> hist(65536, 0);
+  std::int64_t k = 0;
+  for (std::int64_t i = 1; i < n; ++i) {
+    if (dt[i] > 0.0f) {
+      std::uint32_t b;
+      std::memcpy(&b, &dt[i], 4);
+      ++hist[b >> 16];
+      ++k;
+    }
+  }
+  *count = k;
+  if (k == 0) return 0.0f;
+  std::int64_t target = (k - 1) / 2, acc = 0;
+  std::uint32_t hi = 0;
+  for (std::uint32_t h = 0; h < 65536; ++h) {
+    if (acc + hist[h] > target) {
+      hi = h;
+      break;
+    }
+    acc += hist[h];
+  }
+  target -= acc;
+  std::fill(hist.begin(), hist.end(), 0);
+  for (std::int64_t i = 1; i < n; ++i) {
+    if (dt[i] > 0.0f) {
+      std::uint32_t b;
+      std::memcpy(&b, &dt[i], 4);
+      if ((b >> 16) == hi) ++hist[b & 0xFFFF];
+    }
+  }
+  acc = 0;
+  for (std::uint32_t l = 0; l < 65536; ++l) {
+    if (acc + hist[l] > target) {
+      std::uint32_t b = (hi << 16) | l;
+      float f;
+      std::memcpy(&f, &b, 4);
+      return f;
+    }
+    acc += hist[l];
+  }
+  return 0.0f;
+}
+
+// Classifies time steps and applies the gap policy; shared by importFile and streamFile.
+class TimeChecker {
+ public:
+  enum Kind { Ok, Gap, Duplicate, Back, Wrap };
+  TimeChecker(const Layout& L, const ImportOptions& opt, double tau0, double median, bool integral, TimeQa& qa,
+              ImportSummary& summary)
+      : tau0_(tau0), median_(median), integral_(integral), qa_(qa) {
+    (void)opt;
+    (void)summary;
+    unit_s_ = timeUnitSeconds(L.time_unit);
+    median_f_ = static_cast<float>(median);
+  }
+  // Classifies the step d (exact when `exact` is set, the float dt otherwise); wraps fix dt.
+  Kind classify(float& dt, const TimeFixed* exact) {
+    double v = dt;
+    if (exact) {
+      v = detail::timeFixedToDouble(*exact) * unit_s_;
+      if (*exact == 0) return note(Duplicate, 0.0, true);
+      if (integral_ && *exact < 0) {
+        for (int k : {16, 32, 64}) {
+          TimeFixed m = static_cast<TimeFixed>(1) << k;
+          TimeFixed one = static_cast<TimeFixed>(1000000000) * 1000000000;  // 1 unit in fixed
+          double unwrapped = detail::timeFixedToDouble(*exact + m * one) * unit_s_;
+          if (std::abs(unwrapped - tau0_) <= 0.5 * tau0_) {
+            dt = static_cast<float>(unwrapped);
+            ++qa_.wraps;
+            kind_bits_ = k;
+            return note(Wrap, unwrapped, true);
+          }
+        }
+      }
+      return note(Back, v, true);
+    }
+    if (v > 1.5 * tau0_) return note(Gap, v);
+    return note(Ok, v);
+  }
+  int wrapBits() const { return kind_bits_; }
+  void finish() {
+    if (n_ok_ > 0) {
+      double mean_dev = sum_ / static_cast<double>(n_ok_);
+      qa_.jitter_sd = std::sqrt(std::max(0.0, sumsq_ / static_cast<double>(n_ok_) - mean_dev * mean_dev));
+      qa_.jitter_max = maxdev_;
+    }
+    if (n_all_ > 0) {
+      qa_.mean_dt = median_ + all_sum_ / static_cast<double>(n_all_);
+      qa_.min_dt = median_ + min_;
+      qa_.max_dt = median_ + max_;
+    }
+  }
+
+ private:
+  // Deviations from the median are taken in the precision the step was stored in (float steps
+  // against the float median), so that perfectly regular stamps show zero jitter.
+  Kind note(Kind k, double v, bool exact = false) {
+    const double dev = exact ? v - median_ : v - static_cast<double>(median_f_);
+    ++n_all_;
+    all_sum_ += dev;
+    min_ = std::min(min_, dev);
+    max_ = std::max(max_, dev);
+    if (k == Ok || k == Wrap) {
+      ++n_ok_;
+      sum_ += dev;
+      sumsq_ += dev * dev;
+      maxdev_ = std::max(maxdev_, std::abs(dev));
+    }
+    return k;
+  }
+  double tau0_, median_;
+  float median_f_ = 0.0f;
+  bool integral_;
+  TimeQa& qa_;
+  double unit_s_ = 1.0;
+  std::int64_t n_ok_ = 0, n_all_ = 0;
+  double sum_ = 0, sumsq_ = 0, maxdev_ = 0, all_sum_ = 0;
+  double min_ = INFINITY, max_ = -INFINITY;
+  int kind_bits_ = 0;
+};
+
+// Records a time problem; returns an Error under the Stop policy.
+std::optional<Error> timeProblem(TimeChecker::Kind kind, double dt, double tau0, std::int64_t line,
+                                 const ImportOptions& opt, ImportSummary& s, int wrap_bits) {
+  TimeQa& qa = s.time;
+  std::string msg;
+  std::string code;
+  switch (kind) {
+    case TimeChecker::Gap:
+      ++qa.gaps;
+      if (qa.gap_lines.size() < kMaxLines) qa.gap_lines.push_back(line);
+      msg = "gap in the time column: step " + fmt(dt) + " s = " + fmt(dt / tau0) + " tau0 (tau0 " + fmt(tau0) +
+            " s) before this line";
+      code = "gap";
+      break;
+    case TimeChecker::Duplicate:
+      ++qa.duplicates;
+      if (qa.duplicate_lines.size() < kMaxLines) qa.duplicate_lines.push_back(line);
+      msg = "duplicate time stamp (same as the previous row)";
+      code = "duplicate-time";
+      break;
+    case TimeChecker::Back:
+      ++qa.non_monotonic;
+      if (qa.non_monotonic_lines.size() < kMaxLines) qa.non_monotonic_lines.push_back(line);
+      msg = "time goes backwards by " + fmt(-dt) + " s";
+      code = "non-monotonic";
+      break;
+    case TimeChecker::Wrap:
+      addWarning(s, {"counter-wrap", "the time counter wrapped at 2^" + std::to_string(wrap_bits) +
+                                         " ticks; unwrapped (step " + fmt(dt) + " s)", line, 0});
+      return std::nullopt;
+    case TimeChecker::Ok: return std::nullopt;
+  }
+  if (opt.gaps == GapPolicy::Stop)
+    return Error{ErrorCode::Time, msg + " (use --gaps split or --gaps ignore)", s.path, line, 0};
+  addWarning(s, {code, msg + (opt.gaps == GapPolicy::Split ? "; a new run starts here" : "; ignored as asked"),
+                 line, 0});
+  return std::nullopt;
+}
+
+void signalWarnings(const Layout& L, const std::vector<double>& x, std::size_t k, int frac_digits, bool exponent,
+                    ImportSummary& s) {
+  const auto n = x.size();
+  if (n == 0) return;
+  const std::string& name = L.names[static_cast<std::size_t>(L.axis_cols[k])];
+  double mn = x[0], mx = x[0], sum = 0;
+  for (double v : x) {
+    mn = std::min(mn, v);
+    mx = std::max(mx, v);
+    sum += v;
+  }
+  const double mean = sum / static_cast<double>(n);
+  double ss = 0;
+  std::int64_t run_min = 0, run_max = 0, cur_min = 0, cur_max = 0;
+  for (double v : x) {
+    double d = v - mean;
+    ss += d * d;
+    cur_min = v == mn ? cur_min + 1 : 0;
+    cur_max = v == mx ? cur_max + 1 : 0;
+    run_min = std::max(run_min, cur_min);
+    run_max = std::max(run_max, cur_max);
+  }
+  const double sd = n > 1 ? std::sqrt(ss / static_cast<double>(n - 1)) : 0.0;
+  if (mn == mx) {
+    if (n > 1)
+      addWarning(s, {"constant-signal", "axis '" + name + "' is constant (" + fmt(mn) +
+                                            "): zero variance, no noise to analyse", 0, 0});
+    return;
+  }
+  constexpr std::int64_t kClipRun = 20;
+  if (run_max >= kClipRun || run_min >= kClipRun) {
+    bool hi = run_max >= kClipRun;
+    addWarning(s, {"clipped", "axis '" + name + "' looks clipped/saturated: " +
+                                  std::to_string(hi ? run_max : run_min) + " consecutive samples at its " +
+                                  (hi ? "maximum " + fmt(mx) : "minimum " + fmt(mn)), 0, 0});
+  }
+  if (!exponent) {
+    // printed resolution: a step of 10^-digits (in the file's unit) -> quantization SD step/sqrt(12)
+    double step = std::pow(10.0, -frac_digits) * std::abs(L.factors[k]);
+    double q = step / std::sqrt(12.0);
+    if (q > 0.3 * sd)
+      addWarning(s, {"quantization", "axis '" + name + "': the printed resolution (" + std::to_string(frac_digits) +
+                                         " decimals, step " + fmt(step) + ") gives a quantization noise " + fmt(q) +
+                                         " near the sample SD " + fmt(sd) + "; the short-tau results show it", 0, 0});
+  }
+}
+
+// The layout part of a summary: delimiter, header, columns, axes, layout warnings.
+void describeLayout(const Layout& L, const ImportOptions& opt, ImportSummary& s) {
+  s.has_header = L.has_header;
+  s.header_line = L.header_line;
+  s.first_data_line = L.data_line;
+  s.column_names = L.names;
+  s.delimiter = L.whitespace ? ' ' : L.delim;
+  s.delimiter_name = L.whitespace ? "whitespace" : L.delim == ',' ? "comma" : L.delim == ';' ? "semicolon"
+                                                 : L.delim == '\t' ? "tab" : std::string(1, L.delim);
+  s.decimal_comma = L.point == ',';
+  s.kind = opt.kind;
+  for (std::size_t k = 0; k < L.axis_cols.size(); ++k) {
+    s.axis_names.push_back(L.names[static_cast<std::size_t>(L.axis_cols[k])]);
+    s.axis_units.push_back(L.units[k]);
+    s.axis_factors.push_back(L.factors[k]);
+  }
+  for (const auto& w : L.warnings) addWarning(s, w);
+}
+
+// Skipped lines by reason, and the truncated-last-line warning.
+void describeSkipped(const Layout& L, const RegionState& st, ImportSummary& s) {
+  if (L.preamble_lines) s.skipped.push_back({"preamble", L.preamble_lines, L.preamble_first});
+  if (L.comment_lines || st.comment)
+    s.skipped.push_back({"comment", L.comment_lines + st.comment, L.comment_lines ? L.comment_first : st.comment_first});
+  if (st.blank) s.skipped.push_back({"blank", st.blank, st.blank_first});
+  if (st.truncated) {
+    s.skipped.push_back({"truncated", 1, st.truncated_line});
+    addWarning(s, {"truncated-last-line", "the last line is cut off (" + st.truncated_reason + "); skipped",
+                   st.truncated_line, 0});
+  }
+}
+
+// Everything after the parse: time QA, policy, warnings, runs.
+Result<ImportResult> finish(const Layout& L, Parsed& P, const ImportOptions& opt, ImportSummary s) {
+  RegionState& st = P.st;
+  const std::int64_t rows = st.rows;
+  describeLayout(L, opt, s);
+  describeSkipped(L, st, s);
+  s.rows_read = rows;
+  if (rows == 0) {
+    return Error{ErrorCode::Layout,
+                 L.has_header ? "header only: the file has no data rows" : "the file has no data rows", s.path,
+                 st.truncated ? st.truncated_line : L.data_line, 0};
+  }
+
+  // time
+  std::vector<std::int64_t> starts{0};
+  double tau0 = 0.0;
+  const double unit_s = timeUnitSeconds(L.time_unit);
+  if (L.time_col >= 0) {
+    TimeQa& qa = s.time;
+    qa.has_time_column = true;
+    qa.column = L.names[static_cast<std::size_t>(L.time_col)];
+    qa.unit = L.time_unit;
+    qa.start_time = detail::timeFixedToDouble(st.first_time) * unit_s;
+    std::int64_t npos = 0;
+    float med = medianPositive(P.dt.data(), rows, &npos);
+    double median = med;
+    for (TimeFixed d : P.sample_steps) {  // the exact value of the median step, when seen early
+      if (static_cast<float>(detail::timeFixedToDouble(d) * unit_s) == med) {
+        median = detail::timeFixedToDouble(d) * unit_s;
+        break;
+      }
+    }
+    qa.median_dt = median;
+    if (rows == 1 && !opt.rate_hz)
+      return Error{ErrorCode::Time, "a single data row: the sample period cannot be found from the time column; "
+                                    "give --rate HZ", s.path, L.data_line, 0};
+    if (npos == 0 && !opt.rate_hz) {
+      bool constant = std::all_of(st.events.begin(), st.events.end(), [](const auto& e) { return e.dt == 0; });
+      if (constant)
+        return Error{ErrorCode::Time, "the time column is constant", s.path, st.lineOfRow(1), 0};
+      return Error{ErrorCode::Time, "the time column never increases", s.path, st.lineOfRow(1), 0};
+    }
+    tau0 = opt.rate_hz ? 1.0 / *opt.rate_hz : median;
+    if (opt.rate_hz && npos > 0 && std::abs(median - tau0) > 0.01 * tau0)
+      addWarning(s, {"rate-mismatch", "the time column's median step " + fmt(median) + " s differs from 1/--rate = " +
+                                          fmt(tau0) + " s", 0, 0});
+    if (L.time_unit == TimeUnit::Seconds && st.time_integral && median >= 1000.0)
+      addWarning(s, {"time-unit", "the time stamps are integers with a median step of " + fmt(median) +
+                                      " s; if they are device ticks give --time-unit ms|us|ns", 0, 0});
+    TimeChecker tc(L, opt, tau0, median, st.time_integral, qa, s);
+    std::size_t ei = 0;
+    for (std::int64_t r = 1; r < rows; ++r) {
+      const TimeFixed* exact = nullptr;
+      if (ei < st.events.size() && st.events[ei].row == r) exact = &st.events[ei++].dt;
+      auto kind = tc.classify(P.dt[static_cast<std::size_t>(r)], exact);
+      if (kind == TimeChecker::Ok) continue;
+      auto err = timeProblem(kind, P.dt[static_cast<std::size_t>(r)], tau0, st.lineOfRow(r), opt, s, tc.wrapBits());
+      if (err) return *err;
+      if (kind != TimeChecker::Wrap && opt.gaps == GapPolicy::Split) starts.push_back(r);
+    }
+    tc.finish();
+    if (qa.jitter_sd > 0.05 * tau0)
+      addWarning(s, {"jitter", "the time steps jitter: SD " + fmt(qa.jitter_sd) + " s = " +
+                                   fmt(100.0 * qa.jitter_sd / tau0) + " % of tau0; tau0 is the median step", 0, 0});
+  } else {
+    tau0 = 1.0 / *opt.rate_hz;
+  }
+  s.tau0 = tau0;
+  s.rate_hz = 1.0 / tau0;
+  s.rate_from_option = opt.rate_hz.has_value();
+  s.duration = static_cast<double>(rows) * tau0;
+
+  for (std::size_t k = 0; k < P.axes.size(); ++k)
+    signalWarnings(L, P.axes[k], k, st.frac_digits[k], st.exponent[k] != 0, s);
+
+  // runs
+  ImportResult result;
+  const std::string stem = stemOf(s.path);
+  starts.push_back(rows);
+  const std::size_t nseg = starts.size() - 1;
+  for (std::size_t g = 0; g < nseg; ++g) {
+    const std::int64_t a = starts[g], b = starts[g + 1];
+    Run run;
+    run.name = nseg == 1 ? stem : stem + " #" + std::to_string(g + 1);
+    run.source_path = s.path;
+    run.first_line = st.lineOfRow(a);
+    if (L.time_col >= 0) {
+      // exact checkpoint + float steps after it
+      auto it = std::upper_bound(st.checkpoints.begin(), st.checkpoints.end(), a,
+                                 [](std::int64_t r, const detail::TimeCheckpoint& c) { return r < c.row; });
+      double t = s.time.start_time;
+      if (it != st.checkpoints.begin()) {
+        --it;
+        t = detail::timeFixedToDouble(it->t) * unit_s;
+        for (std::int64_t r = it->row + 1; r <= a; ++r) t += P.dt[static_cast<std::size_t>(r)];
+      }
+      run.start_time = t;
+    }
+    for (std::size_t k = 0; k < P.axes.size(); ++k) {
+      Axis ax;
+      ax.name = s.axis_names[k];
+      ax.unit = s.axis_units[k];
+      ax.tau0 = tau0;
+      ax.kind = opt.kind;
+      if (nseg == 1) ax.data = std::move(P.axes[k]);
+      else ax.data.assign(P.axes[k].begin() + a, P.axes[k].begin() + b);
+      run.axes.push_back(std::move(ax));
+    }
+    result.runs.push_back(std::move(run));
+  }
+  s.runs = static_cast<std::int64_t>(result.runs.size());
+  result.summary = std::move(s);
+  return result;
+}
+
+Error regionError(const RegionState& st, int code, const std::string& path) {
+  if (code == -1) return ioError(path, "read error");
+  return Error{ErrorCode::Layout, "line longer than 1 MiB", path, st.line, 0};
+}
+
+
+// Parses the windows of a reader. make_out() gives where rows go; on_full() runs when the output
+// is full (grow or flush; an Error stops); tick(bytes) after each window, false = cancel.
+template <class MakeOut, class OnFull, class Tick>
+std::optional<Error> parseWindows(const Layout& L, WindowReader& reader, const std::string& path, RegionState& st,
+                                  MakeOut&& make_out, OnFull&& on_full, Tick&& tick) {
+  const double unit_s = timeUnitSeconds(L.time_unit);
+  for (;;) {
+    const char* b = nullptr;
+    const char* e = nullptr;
+    bool at_eof = false;
+    int r = reader.next(&b, &e, &at_eof);
+    if (r == 0) break;
+    if (r < 0) return regionError(st, r, path);
+    while (b < e) {
+      const char* stop = detail::parseLines(L, b, e, at_eof, path, unit_s, st, make_out());
+      if (!stop) return *st.error;
+      if (stop < e) {
+        if (auto err = on_full()) return err;
+      }
+      b = stop;
+    }
+    if (!tick(reader.consumed())) return Error{ErrorCode::Cancelled, "cancelled", path, 0, 0};
+  }
+  return std::nullopt;
+}
+
+// Parses one region into preallocated columns starting at `base`, growing them when `grow` is set.
+template <class Tick>
+std::optional<Error> parseRegion(const Layout& L, WindowReader& reader, const std::string& path, RegionState& st,
+                                 Parsed& P, std::int64_t base, std::int64_t capacity, bool grow, Tick&& tick) {
+  const std::size_t na = static_cast<std::size_t>(L.axes());
+  std::vector<double*> ptrs(na);
+  auto make_out = [&] {
+    for (std::size_t k = 0; k < na; ++k) ptrs[k] = P.axes[k].data() + base;
+    return RowOutput{ptrs.data(), L.time_col >= 0 ? P.dt.data() + base : nullptr, capacity};
+  };
+  auto on_full = [&]() -> std::optional<Error> {
+    if (!grow) return Error{ErrorCode::Layout, "internal: more rows than lines", path, st.line, 0};
+    std::int64_t cap = std::max<std::int64_t>(capacity * 3 / 2, capacity + 65536);
+    for (auto& v : P.axes) v.resize(static_cast<std::size_t>(base + cap));
+    if (L.time_col >= 0) P.dt.resize(static_cast<std::size_t>(base + cap));
+    capacity = cap;
+    return std::nullopt;
+  };
+  return parseWindows(L, reader, path, st, make_out, on_full, tick);
+}
+
+// Collects the first exact positive steps (for an exact tau0) from the start of the data.
+void collectSampleSteps(const Layout& L, std::string_view data, const std::string& path, Parsed& P) {
+  if (L.time_col < 0) return;
+  constexpr std::int64_t kRows = 64;
+  RegionState st;
+  st.reset(L, L.data_line);
+  std::vector<std::vector<double>> cols(static_cast<std::size_t>(L.axes()), std::vector<double>(kRows));
+  std::vector<double*> ptrs;
+  for (auto& c : cols) ptrs.push_back(c.data());
+  std::vector<float> dt(kRows);
+  std::vector<TimeFixed> times;
+  // parse row by row to get the exact stamps; complete lines only
+  const char* p = data.data();
+  const char* end = data.data() + data.size();
+  while (end > p && end[-1] != '\n' && end[-1] != '\r') --end;
+  RowOutput out{ptrs.data(), dt.data(), 1};
+  TimeFixed prev = 0;
+  bool have = false;
+  for (std::int64_t i = 0; i < kRows && p < end; ++i) {
+    st.rows = 0;
+    const char* stop = detail::parseLines(L, p, end, false, path, 1.0, st, out);
+    if (!stop || st.rows == 0) break;
+    if (have && st.prev_time - prev > 0) P.sample_steps.push_back(st.prev_time - prev);
+    prev = st.prev_time;
+    have = true;
+    p = stop;
+  }
+}
+
+
+}  // namespace
+
+// ---- entry points -------------------------------------------------------------------------
+
+namespace {
+
+Result<ImportResult> importMemory(std::string_view text, const std::string& path, const ImportOptions& opt,
+                                  const ProgressFn& progress, ImportSummary s) {
+  if (opt.rate_hz && !(std::isfinite(*opt.rate_hz) && *opt.rate_hz > 0 && *opt.rate_hz <= 1e9))
+    return Error{ErrorCode::Usage, "the rate must be a finite number in (0, 1e9] Hz", path, 0, 0};
+  if (text.size() >= 3 && static_cast<unsigned char>(text[0]) == 0xEF && static_cast<unsigned char>(text[1]) == 0xBB &&
+      static_cast<unsigned char>(text[2]) == 0xBF) {
+    text.remove_prefix(3);
+    s.encoding = "utf-8 bom";
+  }
+  if (s.encoding.empty()) s.encoding = "utf-8";
+  if (s.bytes == 0) s.bytes = static_cast<std::int64_t>(text.size());
+  auto layout = detail::analyzeLayout(text.substr(0, std::min(text.size(), kHead)), text.size() <= kHead, opt, path);
+  if (!layout) return layout.error();
+  Layout& L = layout.value();
+  Parsed P;
+  collectSampleSteps(L, text.substr(L.data_offset), path, P);
+  const char* b = text.data() + L.data_offset;
+  const char* e = text.data() + text.size();
+  const std::int64_t cap = detail::countLines(b, e) + 1;
+  P.axes.assign(static_cast<std::size_t>(L.axes()), std::vector<double>(static_cast<std::size_t>(cap)));
+  if (L.time_col >= 0) P.dt.assign(static_cast<std::size_t>(cap), 0.0f);
+  P.st.reset(L, L.data_line);
+  std::vector<double*> ptrs;
+  for (auto& v : P.axes) ptrs.push_back(v.data());
+  RowOutput out{ptrs.data(), P.dt.empty() ? nullptr : P.dt.data(), cap};
+  // in slices so that progress is reported
+  const char* p = b;
+  const double unit_s = timeUnitSeconds(L.time_unit);
+  while (p < e) {
+    const char* slice_end = p + std::min<std::ptrdiff_t>(e - p, static_cast<std::ptrdiff_t>(kWindow));
+    if (slice_end < e) slice_end = detail::nextLineStart(slice_end, e);
+    const char* stop = detail::parseLines(L, p, slice_end, slice_end == e, path, unit_s, P.st, out);
+    if (!stop) return *P.st.error;
+    if (stop < slice_end) return Error{ErrorCode::Layout, "internal: more rows than lines", path, P.st.line, 0};
+    p = stop;
+    if (!reportProgress(progress, static_cast<double>(p - text.data()) / static_cast<double>(text.size())))
+      return Error{ErrorCode::Cancelled, "cancelled", path, 0, 0};
+  }
+  for (auto& v : P.axes) v.resize(static_cast<std::size_t>(P.st.rows));
+  if (!P.dt.empty()) P.dt.resize(static_cast<std::size_t>(P.st.rows));
+  s.lines = P.st.line - 1;
+  return finish(L, P, opt, std::move(s));
+}
+
+bool isGzPath(const std::string& path) {
+  return path.size() > 3 && (path.compare(path.size() - 3, 3, ".gz") == 0 || path.compare(path.size() - 3, 3, ".GZ") == 0);
+}
+
+Result<ImportResult> importGz(const std::string& path, const ImportOptions& opt, const ProgressFn& progress,
+                              std::int64_t compressed) {
+  gzFile f = gzopen(path.c_str(), "rb");
+  if (!f) return ioError(path, "cannot open the file");
+  std::unique_ptr<gzFile_s, int (*)(gzFile)> guard(f, gzclose);
+  gzbuffer(f, 256 * 1024);
+  ImportSummary s;
+  s.path = path;
+  s.gzip = true;
+  // the head for layout detection
+  GzSource src(f);
+  std::string head;
+  if (!readUpTo(src, kHead + 1, head)) {
+    int errnum = 0;
+    return Error{ErrorCode::Io, std::string("cannot decompress: ") + gzerror(f, &errnum), path, 0, 0};
+  }
+  const std::size_t got = head.size();
+  if (got <= kHead) {
+    // small: parse in memory
+    s.bytes = static_cast<std::int64_t>(got);
+    if (got >= 2 && ((head[0] == '\xFF' && head[1] == '\xFE') || (head[0] == '\xFE' && head[1] == '\xFF'))) {
+      auto u = detail::utf16ToUtf8(std::string_view(head).substr(2), head[0] == '\xFF');
+      if (!u) return Error{ErrorCode::Encoding, "malformed UTF-16 text", path, 0, 0};
+      s.encoding = head[0] == '\xFF' ? "utf-16le" : "utf-16be";
+      return importMemory(*u, path, opt, progress, std::move(s));
+    }
+    return importMemory(head, path, opt, progress, std::move(s));
+  }
+  if (opt.rate_hz && !(std::isfinite(*opt.rate_hz) && *opt.rate_hz > 0 && *opt.rate_hz <= 1e9))
+    return Error{ErrorCode::Usage, "the rate must be a finite number in (0, 1e9] Hz", path, 0, 0};
+  std::string_view text = head;
+  std::size_t bom = 0;
+  if (text.size() >= 3 && text.compare(0, 3, "\xEF\xBB\xBF") == 0) {
+    bom = 3;
+    s.encoding = "utf-8 bom";
+  } else {
+    s.encoding = "utf-8";
+  }
+  if (text.size() >= 2 && ((text[0] == '\xFF' && text[1] == '\xFE') || (text[0] == '\xFE' && text[1] == '\xFF')))
+    return Error{ErrorCode::Encoding, "UTF-16 text larger than 1 MiB inside .gz is not supported; save it as UTF-8",
+                 path, 0, 0};
+  auto layout = detail::analyzeLayout(text.substr(bom, kHead - bom), false, opt, path);
+  if (!layout) return layout.error();
+  Layout& L = layout.value();
+  Parsed P;
+  collectSampleSteps(L, text.substr(bom + L.data_offset), path, P);
+  WindowReader reader(src, kWindow);
+  reader.prime(text.substr(bom + L.data_offset));
+  std::int64_t cap = std::max<std::int64_t>(65536, compressed * 4 / 40);
+  P.axes.assign(static_cast<std::size_t>(L.axes()), std::vector<double>());
+  for (auto& v : P.axes) v.resize(static_cast<std::size_t>(cap));
+  if (L.time_col >= 0) P.dt.resize(static_cast<std::size_t>(cap));
+  P.st.reset(L, L.data_line);
+  auto tick = [&](std::int64_t) {
+    double frac = compressed > 0 ? static_cast<double>(gzoffset(f)) / static_cast<double>(compressed) : 0.0;
+    return reportProgress(progress, std::min(0.99, frac));
+  };
+  if (auto err = parseRegion(L, reader, path, P.st, P, 0, cap, true, tick)) return *err;
+  for (auto& v : P.axes) v.resize(static_cast<std::size_t>(P.st.rows));
+  if (!P.dt.empty()) P.dt.resize(static_cast<std::size_t>(P.st.rows));
+  s.bytes = reader.consumed() + static_cast<std::int64_t>(got);
+  s.lines = P.st.line - 1;
+  return finish(L, P, opt, std::move(s));
+}
+
+Result<int> openChecked(const std::string& path, struct stat* sb) {
+  if (path.empty()) return ioError(path, "no file name given");
+  if (::stat(path.c_str(), sb) != 0) {
+    if (errno == ENOENT) return ioError(path, "no such file");
+    return ioError(path, std::string("cannot access the file: ") + std::strerror(errno));
+  }
+  if (S_ISDIR(sb->st_mode)) return ioError(path, "is a directory, not a file");
+  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return ioError(path, std::string("cannot open the file: ") + std::strerror(errno));
+  return fd;
+}
+
+}  // namespace
+
+Result<ImportResult> importBuffer(std::string_view text, const std::string& display_path, const ImportOptions& options,
+                                  const ProgressFn& progress) {
+  ImportSummary s;
+  s.path = display_path;
+  if (text.size() >= 2 && ((text[0] == '\xFF' && text[1] == '\xFE') || (text[0] == '\xFE' && text[1] == '\xFF'))) {
+    auto u = detail::utf16ToUtf8(text.substr(2), text[0] == '\xFF');
+    if (!u) return Error{ErrorCode::Encoding, "malformed UTF-16 text", display_path, 0, 0};
+    s.encoding = text[0] == '\xFF' ? "utf-16le" : "utf-16be";
+    s.bytes = static_cast<std::int64_t>(text.size());
+    return importMemory(*u, display_path, options, progress, std::move(s));
+  }
+  return importMemory(text, display_path, options, progress, std::move(s));
+}
+
+Result<ImportResult> importFile(const std::string& path, const ImportOptions& opt, const ProgressFn& progress) {
+  try {
+    struct stat sb {};
+    auto fdr = openChecked(path, &sb);
+    if (!fdr) return fdr.error();
+    Fd fd{fdr.value()};
+    const std::int64_t size = sb.st_size;
+    if (isGzPath(path)) {
+      ::close(fd.fd);
+      fd.fd = -1;
+      return importGz(path, opt, progress, size);
+    }
+    if (opt.rate_hz && !(std::isfinite(*opt.rate_hz) && *opt.rate_hz > 0 && *opt.rate_hz <= 1e9))
+      return Error{ErrorCode::Usage, "the rate must be a finite number in (0, 1e9] Hz", path, 0, 0};
+    // head
+    std::string head;
+    {
+      FileRange src(fd.fd, 0, size);
+      if (!readUpTo(src, static_cast<std::size_t>(std::min<std::int64_t>(size, static_cast<std::int64_t>(kHead))), head))
+        return ioError(path, std::string("read error: ") + std::strerror(errno));
+    }
+    ImportSummary s;
+    s.path = path;
+    s.bytes = size;
+    // UTF-16: decoded in memory; small files likewise
+    const bool utf16 = head.size() >= 2 && ((head[0] == '\xFF' && head[1] == '\xFE') || (head[0] == '\xFE' && head[1] == '\xFF'));
+    if (utf16 || size <= static_cast<std::int64_t>(kHead)) {
+      std::string all;
+      if (size <= static_cast<std::int64_t>(kHead)) {
+        all = std::move(head);
+      } else {
+        FileRange src(fd.fd, 0, size);
+        if (!readUpTo(src, static_cast<std::size_t>(size), all)) return ioError(path, "read error");
+      }
+      return importBuffer(all, path, opt, progress);
+    }
+    std::size_t bom = head.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
+    s.encoding = bom ? "utf-8 bom" : "utf-8";
+    auto layout = detail::analyzeLayout(std::string_view(head).substr(bom), false, opt, path);
+    if (!layout) return layout.error();
+    Layout& L = layout.value();
+    Parsed P;
+    collectSampleSteps(L, std::string_view(head).substr(bom + L.data_offset), path, P);
+    const std::int64_t data_begin = static_cast<std::int64_t>(bom + L.data_offset);
+    const std::int64_t data_bytes = size - data_begin;
+
+    int threads = opt.threads > 0 ? std::min(opt.threads, 2)
+                                  : static_cast<int>(std::min(2u, std::max(1u, std::thread::hardware_concurrency())));
+    // region split at a line start near the middle
+    std::int64_t split = size;
+    if (threads >= 2 && data_bytes >= kParallelMin) {
+      std::int64_t mid = data_begin + data_bytes / 2;
+      std::string probe;
+      FileRange src(fd.fd, mid, size);
+      if (!readUpTo(src, static_cast<std::size_t>(std::min<std::int64_t>(size - mid, kMaxLineLength + 2)), probe))
+        return ioError(path, "read error");
+      const std::size_t got = probe.size();
+      const char* pb = probe.data();
+      const char* pe = pb + got;
+      const char* q = pb;
+      while (q < pe && *q != '\n' && *q != '\r') ++q;
+      if (q + 1 < pe) {  // a terminator with a known next byte
+        split = mid + (detail::nextLineStart(q, pe) - pb);
+      }
+    }
+    const bool two = split < size;
+    const double total = static_cast<double>(std::max<std::int64_t>(1, data_bytes));
+    std::atomic<std::int64_t> done_b{0};
+    std::atomic<bool> cancel{false};
+
+    // pass 1: count lines per region (for the exact capacity and the second region's first line)
+    std::int64_t lines_a = 0, lines_b = 0;
+    std::optional<Error> err_a, err_b;
+    auto countRegion = [&](std::int64_t from, std::int64_t to, std::int64_t& lines, std::optional<Error>& err,
+                           bool report) {
+      FileRange src(fd.fd, from, to);
+      WindowReader reader(src, kWindow);
+      RegionState dummy;
+      for (;;) {
+        const char* b = nullptr;
+        const char* e = nullptr;
+        bool eof = false;
+        int r = reader.next(&b, &e, &eof);
+        if (r == 0) break;
+        if (r < 0) {
+          dummy.line = L.data_line + lines;
+          err = regionError(dummy, r, path);
+          return;
+        }
+        lines += detail::countLines(b, e);
+        if (eof && e > b && e[-1] != '\n' && e[-1] != '\r') ++lines;
+        if (cancel.load()) return;
+        if (report && !reportProgress(progress, 0.1 * static_cast<double>(reader.consumed()) / total)) {
+          cancel = true;
+          return;
+        }
+      }
+    };
+    if (two) {
+      std::thread tb([&] { countRegion(split, size, lines_b, err_b, false); });
+      countRegion(data_begin, split, lines_a, err_a, true);
+      tb.join();
+    } else {
+      countRegion(data_begin, size, lines_a, err_a, true);
+    }
+    if (cancel) return Error{ErrorCode::Cancelled, "cancelled", path, 0, 0};
+    if (err_a) return *err_a;
+    if (err_b) {
+      err_b->line += lines_a;
+      return *err_b;
+    }
+    const std::int64_t cap = lines_a + lines_b + 1;
+    P.axes.assign(static_cast<std::size_t>(L.axes()), std::vector<double>());
+    for (auto& v : P.axes) v.resize(static_cast<std::size_t>(cap));
+    if (L.time_col >= 0) P.dt.resize(static_cast<std::size_t>(cap));
+
+    // pass 2: parse
+    RegionState st_a, st_b;
+    st_a.reset(L, L.data_line);
+    st_b.reset(L, L.data_line + lines_a);
+    std::int64_t done_a = 0;
+    auto tick_a = [&](std::int64_t bytes) {
+      done_a = bytes;
+      if (cancel.load()) return false;
+      double frac = 0.1 + 0.85 * static_cast<double>(done_a + done_b.load()) / total;
+      if (!reportProgress(progress, frac)) {
+        cancel = true;
+        return false;
+      }
+      return true;
+    };
+    auto tick_b = [&](std::int64_t bytes) {
+      done_b = bytes;
+      return !cancel.load();
+    };
+    std::atomic<bool> b_finished{false};
+    std::thread tb;
+    if (two) {
+      tb = std::thread([&] {
+        FileRange src(fd.fd, split, size);
+        WindowReader reader(src, kWindow);
+        err_b = parseRegion(L, reader, path, st_b, P, lines_a, lines_b + 1, false, tick_b);
+        b_finished = true;
+      });
+    }
+    {
+      FileRange src(fd.fd, data_begin, split);
+      WindowReader reader(src, kWindow);
+      err_a = parseRegion(L, reader, path, st_a, P, 0, lines_a + (two ? 0 : 1), false, tick_a);
+      if (err_a) cancel = true;  // region B's result no longer matters
+    }
+    if (two) {
+      while (!b_finished.load()) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        double frac = 0.1 + 0.85 * static_cast<double>(done_a + done_b.load()) / total;
+        if (!cancel.load() && !reportProgress(progress, frac)) cancel = true;
+      }
+      tb.join();
+    }
+    if (err_a) return *err_a;
+    if (err_b) return *err_b;
+    if (cancel) return Error{ErrorCode::Cancelled, "cancelled", path, 0, 0};
+
+    // stitch region B after region A
+    RegionState& st = P.st;
+    st = std::move(st_a);
+    if (two && st_b.rows > 0) {
+      const std::int64_t r1 = st.rows;
+      for (auto& v : P.axes)
+        std::memmove(v.data() + r1, v.data() + lines_a, static_cast<std::size_t>(st_b.rows) * sizeof(double));
+      if (L.time_col >= 0) {
+        std::memmove(P.dt.data() + r1, P.dt.data() + lines_a, static_cast<std::size_t>(st_b.rows) * sizeof(float));
+        if (st.have_time) {
+          TimeFixed d = st_b.first_time - st.prev_time;
+          P.dt[static_cast<std::size_t>(r1)] =
+              static_cast<float>(detail::timeFixedToDouble(d) * timeUnitSeconds(L.time_unit));
+          if (d <= 0) st.events.push_back({r1, d});
+        } else {
+          st.first_time = st_b.first_time;
+          st.have_time = true;
+        }
+        st.prev_time = st_b.prev_time;
+        st.time_integral = st.time_integral && st_b.time_integral;
+      }
+      for (const auto& e : st_b.events) st.events.push_back({e.row + r1, e.dt});
+      for (const auto& j : st_b.jumps) st.jumps.push_back({j.row + r1, j.line});
+      for (const auto& c : st_b.checkpoints) st.checkpoints.push_back({c.row + r1, c.t});
+      for (std::size_t k = 0; k < st.frac_digits.size(); ++k) {
+        st.frac_digits[k] = std::max(st.frac_digits[k], st_b.frac_digits[k]);
+        st.exponent[k] = static_cast<char>(st.exponent[k] | st_b.exponent[k]);
+      }
+      st.rows = r1 + st_b.rows;
+    }
+    if (two) {
+      if (st_b.blank) {
+        if (!st.blank) st.blank_first = st_b.blank_first;
+        st.blank += st_b.blank;
+      }
+      if (st_b.comment) {
+        if (!st.comment) st.comment_first = st_b.comment_first;
+        st.comment += st_b.comment;
+      }
+      st.truncated = st_b.truncated;
+      st.truncated_line = st_b.truncated_line;
+      st.truncated_reason = st_b.truncated_reason;
+      st.line = st_b.line;
+    }
+    for (auto& v : P.axes) v.resize(static_cast<std::size_t>(st.rows));
+    if (!P.dt.empty()) P.dt.resize(static_cast<std::size_t>(st.rows));
+    s.lines = st.line - 1;
+    auto res = finish(L, P, opt, std::move(s));
+    if (res) reportProgress(progress, 1.0);
+    return res;
+  } catch (const std::bad_alloc&) {
+    return Error{ErrorCode::Io, "out of memory while importing", path, 0, 0};
+  }
+}
+
+Result<Session> importFiles(const std::vector<std::string>& paths, const ImportOptions& options,
+                            std::vector<ImportSummary>* summaries, const ProgressFn& progress) {
+  Session session;
+  if (paths.empty()) return Error{ErrorCode::Usage, "no input file given", "", 0, 0};
+  std::vector<std::string> axes;
+  const double n = static_cast<double>(paths.size());
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    ProgressFn sub;
+    if (progress) sub = [&, i](double f) { return progress((static_cast<double>(i) + f) / n); };
+    auto r = importFile(paths[i], options, sub);
+    if (!r) return r.error();
+    auto& res = r.value();
+    if (i == 0) {
+      axes = res.summary.axis_names;
+      session.name = stemOf(paths[0]);
+    } else if (res.summary.axis_names != axes) {
+      std::string a, b;
+      for (const auto& x : axes) a += (a.empty() ? "" : ", ") + x;
+      for (const auto& x : res.summary.axis_names) b += (b.empty() ? "" : ", ") + x;
+      return Error{ErrorCode::Layout, "the axes (" + b + ") differ from those of " + paths[0] + " (" + a + ")",
+                   paths[i], res.summary.header_line, 0};
+    } else if (!session.runs.empty() && session.runs[0].axes[0].tau0 > 0) {
+      double t0 = session.runs[0].axes[0].tau0;
+      if (std::abs(res.summary.tau0 - t0) > 0.01 * t0)
+        addWarning(res.summary, {"rate-mismatch", "tau0 " + fmt(res.summary.tau0) + " s differs from " + fmt(t0) +
+                                                      " s of " + paths[0], 0, 0});
+    }
+    for (auto& run : res.runs) session.runs.push_back(std::move(run));
+    if (summaries) summaries->push_back(std::move(res.summary));
+  }
+  return session;
+}
+
+// ---- streaming ----------------------------------------------------------------------------
+
+Status streamFile(const std::string& path, const ImportOptions& opt, const std::function<bool(const StreamChunk&)>& sink,
+                  ImportSummary* summary_out, const ProgressFn& progress) {
+  try {
+    if (opt.rate_hz && !(std::isfinite(*opt.rate_hz) && *opt.rate_hz > 0 && *opt.rate_hz <= 1e9))
+      return Error{ErrorCode::Usage, "the rate must be a finite number in (0, 1e9] Hz", path, 0, 0};
+    struct stat sb {};
+    auto fdr = openChecked(path, &sb);
+    if (!fdr) return fdr.error();
+    Fd fd{fdr.value()};
+    const std::int64_t size = sb.st_size;
+    const bool gz = isGzPath(path);
+    gzFile gzf = nullptr;
+    std::unique_ptr<ByteSource> src;
+    if (gz) {
+      ::close(fd.fd);
+      fd.fd = -1;
+      gzf = gzopen(path.c_str(), "rb");
+      if (!gzf) return ioError(path, "cannot open the file");
+      src = std::make_unique<GzSource>(gzf);
+    } else {
+      src = std::make_unique<FileRange>(fd.fd, 0, size);
+    }
+    std::unique_ptr<gzFile_s, int (*)(gzFile)> guard(gzf, [](gzFile f) { return f ? gzclose(f) : 0; });
+    ImportSummary s;
+    s.path = path;
+    s.gzip = gz;
+    // head
+    std::string head;
+    if (!readUpTo(*src, kHead + 1, head)) return ioError(path, "read error");
+    const std::size_t got = head.size();
+    const bool complete = got <= kHead;
+    if (head.size() >= 2 && ((head[0] == '\xFF' && head[1] == '\xFE') || (head[0] == '\xFE' && head[1] == '\xFF')))
+      return Error{ErrorCode::Encoding, "UTF-16 text cannot be streamed; import it whole or save it as UTF-8", path, 0, 0};
+    std::size_t bom = head.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
+    s.encoding = bom ? "utf-8 bom" : "utf-8";
+    std::string_view hv(head);
+    auto layout = detail::analyzeLayout(hv.substr(bom, std::min(hv.size() - bom, kHead)), complete, opt, path);
+    if (!layout) return layout.error();
+    Layout& L = layout.value();
+    Parsed P;
+    collectSampleSteps(L, hv.substr(bom + L.data_offset), path, P);
+    WindowReader reader(*src, kWindow);
+    reader.prime(hv.substr(bom + L.data_offset));
+
+    constexpr std::int64_t kChunk = 65536;
+    const std::size_t na = static_cast<std::size_t>(L.axes());
+    std::vector<std::vector<double>> cols(na, std::vector<double>(kChunk));
+    std::vector<float> dt(kChunk);
+    std::vector<double*> ptrs;
+    for (auto& c : cols) ptrs.push_back(c.data());
+    RowOutput out{ptrs.data(), L.time_col >= 0 ? dt.data() : nullptr, kChunk};
+    RegionState st;
+    st.reset(L, L.data_line);
+    const double unit_s = timeUnitSeconds(L.time_unit);
+
+    double tau0 = opt.rate_hz ? 1.0 / *opt.rate_hz : 0.0;
+    std::optional<TimeChecker> tc;
+    std::int64_t total_rows = 0, segment = 0, seg_sample = 0;
+    TimeFixed last_time = 0;
+    bool have_last = false;
+    // running signal stats per axis
+    std::vector<double> mn(na, INFINITY), mx(na, -INFINITY), mean(na, 0.0), m2(na, 0.0);
+    s.time.has_time_column = L.time_col >= 0;
+    if (L.time_col >= 0) {
+      s.time.column = L.names[static_cast<std::size_t>(L.time_col)];
+      s.time.unit = L.time_unit;
+    }
+    std::vector<std::string_view> names;
+    for (int c : L.axis_cols) names.push_back(L.names[static_cast<std::size_t>(c)]);
+
+    auto deliver = [&](std::int64_t a, std::int64_t b, std::int64_t first_line) -> bool {
+      if (b <= a) return true;
+      StreamChunk ch;
+      ch.segment = segment;
+      ch.first_sample = seg_sample;
+      ch.first_line = first_line;
+      ch.tau0 = tau0;
+      ch.axis_names = names;
+      for (std::size_t k = 0; k < na; ++k)
+        ch.axes.emplace_back(cols[k].data() + a, static_cast<std::size_t>(b - a));
+      seg_sample += b - a;
+      return sink(ch);
+    };
+    auto flush = [&]() -> std::optional<Error> {
+      const std::int64_t n = st.rows;
+      if (n == 0) return std::nullopt;
+      for (std::size_t k = 0; k < na; ++k) {
+        for (std::int64_t i = 0; i < n; ++i) {
+          double v = cols[k][static_cast<std::size_t>(i)];
+          mn[k] = std::min(mn[k], v);
+          mx[k] = std::max(mx[k], v);
+          double cnt = static_cast<double>(total_rows + i + 1);
+          double d = v - mean[k];
+          mean[k] += d / cnt;
+          m2[k] += d * (v - mean[k]);
+        }
+      }
+      std::int64_t seg_begin = 0;
+      if (L.time_col >= 0) {
+        // the step into this chunk
+        if (have_last) {
+          TimeFixed d = st.first_time - last_time;
+          dt[0] = static_cast<float>(detail::timeFixedToDouble(d) * unit_s);
+          if (d <= 0) st.events.insert(st.events.begin(), detail::TimeEvent{0, d});
+        } else {
+          s.time.start_time = detail::timeFixedToDouble(st.first_time) * unit_s;
+        }
+        if (!tc) {
+          std::int64_t npos = 0;
+          float med = medianPositive(dt.data(), n, &npos);
+          double median = med;
+          for (TimeFixed d : P.sample_steps)
+            if (static_cast<float>(detail::timeFixedToDouble(d) * unit_s) == med) {
+              median = detail::timeFixedToDouble(d) * unit_s;
+              break;
+            }
+          if (npos == 0 && !opt.rate_hz)
+            return Error{ErrorCode::Time, n == 1 ? "a single data row: give --rate HZ" : "the time column is constant",
+                         path, st.lineOfRow(n > 1 ? 1 : 0), 0};
+          s.time.median_dt = median;
+          if (!opt.rate_hz) tau0 = median;
+          tc.emplace(L, opt, tau0, median, st.time_integral, s.time, s);
+        }
+        std::size_t ei = 0;
+        for (std::int64_t r = (have_last ? 0 : 1); r < n; ++r) {
+          const TimeFixed* exact = nullptr;
+          if (ei < st.events.size() && st.events[ei].row == r) exact = &st.events[ei++].dt;
+          auto kind = tc->classify(dt[static_cast<std::size_t>(r)], exact);
+          if (kind == TimeChecker::Ok) continue;
+          auto err = timeProblem(kind, dt[static_cast<std::size_t>(r)], tau0, st.lineOfRow(r), opt, s, tc->wrapBits());
+          if (err) return err;
+          if (kind != TimeChecker::Wrap && opt.gaps == GapPolicy::Split) {
+            if (!deliver(seg_begin, r, st.lineOfRow(seg_begin))) return Error{ErrorCode::Cancelled, "cancelled", path, 0, 0};
+            ++segment;
+            seg_sample = 0;
+            seg_begin = r;
+          }
+        }
+        last_time = st.prev_time;
+        have_last = true;
+      }
+      if (!deliver(seg_begin, n, st.lineOfRow(seg_begin))) return Error{ErrorCode::Cancelled, "cancelled", path, 0, 0};
+      total_rows += n;
+      // keep counters, reset the per-chunk parts
+      st.rows = 0;
+      st.events.clear();
+      st.jumps.clear();
+      st.checkpoints.clear();
+      st.have_time = false;
+      st.next_expected_line = -1;
+      return std::nullopt;
+    };
+
+    auto tick = [&](std::int64_t consumed) {
+      double frac = gz ? (size > 0 ? static_cast<double>(gzoffset(gzf)) / static_cast<double>(size) : 0.0)
+                       : static_cast<double>(consumed) / static_cast<double>(std::max<std::int64_t>(1, size));
+      return reportProgress(progress, std::min(0.99, frac));
+    };
+    if (auto err = parseWindows(L, reader, path, st, [&] { return out; }, flush, tick)) return *err;
+    if (st.rows > 0 || total_rows == 0) {
+      if (st.rows == 0 && total_rows == 0)
+        return Error{ErrorCode::Layout, L.has_header ? "header only: the file has no data rows" : "no data rows", path,
+                     L.data_line, 0};
+      if (auto err = flush()) return *err;
+    }
+    if (tc) tc->finish();
+    // summary
+    s.rows_read = total_rows;
+    describeLayout(L, opt, s);
+    for (std::size_t k = 0; k < na; ++k) {
+      if (mn[k] == mx[k] && total_rows > 1)
+        addWarning(s, {"constant-signal", "axis '" + s.axis_names[k] + "' is constant", 0, 0});
+      else if (!st.exponent[k] && total_rows > 1) {
+        double sd = std::sqrt(m2[k] / static_cast<double>(total_rows - 1));
+        double step = std::pow(10.0, -st.frac_digits[k]) * std::abs(L.factors[k]);
+        if (step / std::sqrt(12.0) > 0.3 * sd)
+          addWarning(s, {"quantization", "axis '" + s.axis_names[k] + "': the printed resolution (step " + fmt(step) +
+                                             ") gives quantization noise near the sample SD " + fmt(sd), 0, 0});
+      }
+    }
+    describeSkipped(L, st, s);
+    s.tau0 = tau0;
+    s.rate_hz = tau0 > 0 ? 1.0 / tau0 : 0.0;
+    s.rate_from_option = opt.rate_hz.has_value();
+    s.duration = static_cast<double>(total_rows) * tau0;
+    s.runs = segment + 1;
+    s.lines = st.line - 1;
+    s.bytes = gz ? reader.consumed() + static_cast<std::int64_t>(got) : size;
+    if (summary_out) *summary_out = std::move(s);
+    reportProgress(progress, 1.0);
+    return Ok{};
+  } catch (const std::bad_alloc&) {
+    return Error{ErrorCode::Io, "out of memory while importing", path, 0, 0};
+  }
+}
+
+}  // namespace allanite
