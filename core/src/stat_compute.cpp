@@ -20,7 +20,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Above this many term evaluations an all-tau OADEV goes through the FFT path.
 constexpr double kFftWorkThreshold = 2.0e8;
 // Relative rounding error of a variance above which the FFT path recomputes it directly.
-constexpr double kFftRelTol = 1.0e-11;
+constexpr double kFftRelTol = 1.0e-10;
 
 std::string formatTau(double tau) {
   char buf[32];
@@ -60,7 +60,11 @@ Result<std::vector<StatCurve>> computeStatistics(std::span<const double> samples
   }
 
   std::vector<double> x;
-  detail::buildPhase(samples, kind, tau0, x);
+  {
+    ProgressScope phase_scope = root.sub(0.0, 0.02);
+    if (!detail::buildPhase(samples, kind, tau0, x, &phase_scope))
+      return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0};
+  }
   const bool want_ci = options.ci_level > 0.0 && options.ci_level < 1.0;
 
   // Numerators, shared between statistics with the same estimator (mdev and tdev).

@@ -107,11 +107,21 @@ SumKind sumKindOf(Statistic stat) {
   return SumKind::Oadev;
 }
 
-void buildPhase(std::span<const double> samples, DataKind kind, double tau0, std::vector<double>& x) {
+bool buildPhase(std::span<const double> samples, DataKind kind, double tau0, std::vector<double>& x,
+                ProgressScope* progress) {
   const auto n = static_cast<std::int64_t>(samples.size());
   const std::int64_t np = phasePointCount(kind, n);
-  x.resize(static_cast<std::size_t>(std::max<std::int64_t>(np, 0)));
-  if (np <= 0) return;
+  // First touch of a large fresh buffer costs a page fault per 4 KiB: resize in steps so
+  // that progress (and cancel) keep flowing.
+  const auto target = static_cast<std::size_t>(std::max<std::int64_t>(np, 0));
+  if (x.capacity() < target) x.reserve(target);
+  for (std::size_t done = x.size(); done < target;) {
+    done = std::min(target, done + (std::size_t{1} << 20));
+    x.resize(done);
+    if (progress && !progress->report(0.5 * static_cast<double>(done) / static_cast<double>(target))) return false;
+  }
+  x.resize(target);
+  if (np <= 0) return true;
   const std::int64_t increments = np - 1;
   auto inc = [&](std::int64_t i) -> long double {
     switch (kind) {
@@ -129,7 +139,10 @@ void buildPhase(std::span<const double> samples, DataKind kind, double tau0, std
   for (std::int64_t i = 0; i < increments; ++i) {
     acc += inc(i) - mean;
     x[i + 1] = static_cast<double>(acc);
+    if (progress && (i & 0xFFFFF) == 0xFFFFF && !progress->report(0.5 + 0.5 * static_cast<double>(i) / increments))
+      return false;
   }
+  return true;
 }
 
 std::int64_t sumTerms(SumKind kind, std::int64_t n, std::int64_t m) {

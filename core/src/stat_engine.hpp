@@ -24,7 +24,11 @@ SumKind sumKindOf(Statistic stat);
 // any of the seven statistics), integrated in long double so that a large offset (1 g on a
 // 1e-7 noise) costs no precision. Rate y: increments tau0*y; increment: as is; phase: the
 // differences of the given points. `x` is resized to phasePointCount(kind, n).
-void buildPhase(std::span<const double> samples, DataKind kind, double tau0, std::vector<double>& x);
+class ProgressScope;
+
+// Returns false when progress (optional, reported every ~1 M samples) cancels.
+bool buildPhase(std::span<const double> samples, DataKind kind, double tau0, std::vector<double>& x,
+                ProgressScope* progress = nullptr);
 
 // Number of terms (as termCount) for a sum kind.
 std::int64_t sumTerms(SumKind kind, std::int64_t n_phase, std::int64_t m);
@@ -73,6 +77,6 @@ Status sumsForFactors(SumKind kind, std::span<const double> x, std::span<const s
 // result recomputed directly (their count in *direct_count).
 Status oadevAllSums(std::span<const double> x, std::int64_t m_max, std::vector<long double>& sums,
                     int threads, double rel_tol, ProgressScope& progress,
-                    std::int64_t* direct_count = nullptr);
+                    std::int64_t* direct_count = nullptr, std::vector<double>* error_bounds = nullptr);
 
 }  // namespace allanite::detail

@@ -154,7 +154,8 @@ struct HeadSums {
 }  // namespace
 
 Status oadevAllSums(std::span<const double> x_in, std::int64_t m_max, std::vector<long double>& sums,
-                    int threads, double rel_tol, ProgressScope& progress, std::int64_t* direct_count) {
+                    int threads, double rel_tol, ProgressScope& progress, std::int64_t* direct_count,
+                    std::vector<double>* error_bounds) {
   const auto n = static_cast<std::int64_t>(x_in.size());
   sums.assign(static_cast<std::size_t>(std::max<std::int64_t>(m_max, 0) + 1), 0.0L);
   if (m_max < 1 || n < 3) return Ok{};
@@ -234,6 +235,7 @@ Status oadevAllSums(std::span<const double> x_in, std::int64_t m_max, std::vecto
   if (!progress.report(0.5)) return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0};
 
   std::vector<std::int64_t> direct;
+  if (error_bounds) error_bounds->assign(sums.size(), 0.0);
   for (std::int64_t m = 1; m <= m_max; ++m) {
     const std::int64_t M = n - 2 * m;
     const long double q = (P[n] - P[2 * m]) + 4.0L * (P[M + m] - P[m]) + P[M];
@@ -241,6 +243,7 @@ Status oadevAllSums(std::span<const double> x_in, std::int64_t m_max, std::vecto
     const double bound = kBoundFactor * (10.0 * errR + 4.0 * (errH[m] + errT[m])) +
                          64.0 * std::numeric_limits<long double>::epsilon() * static_cast<double>(q);
     sums[m] = s;
+    if (error_bounds) (*error_bounds)[static_cast<std::size_t>(m)] = bound;
     if (!(s > 0.0L) || bound > rel_tol * static_cast<double>(s)) direct.push_back(m);
   }
   if (direct_count) *direct_count = static_cast<std::int64_t>(direct.size());
