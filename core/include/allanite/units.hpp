@@ -36,7 +36,7 @@ std::optional<DisplayUnit> findDisplayUnit(SensorKind kind, Quantity quantity, s
 // (e.g. N for "m/s^2" is "m/s/√s"; for a generic unit U it is "U·√s").
 std::string siLabel(Quantity quantity, std::string_view base_unit);
 
-inline double toDisplay(double si_value, const DisplayUnit& unit) { return si_value * unit.per_si; }
+inline double toDisplay(double value_si, const DisplayUnit& unit) { return value_si * unit.per_si; }
 inline double fromDisplay(double value, const DisplayUnit& unit) { return value / unit.per_si; }
 
 // "N [m/s/√h]": a table header with its unit.
