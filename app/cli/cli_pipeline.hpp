@@ -1,0 +1,28 @@
+// The analysis options of `report`, `export-kalibr` and `run`, and loading + analysing their input
+// into an AnalysisRecord (files or the demo session).
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "allanite/analysis_record.hpp"
+#include "allanite/import.hpp"
+#include "allanite/record_builder.hpp"
+#include "cli_common.hpp"
+
+namespace allanite::cli {
+
+// Takes --stat, --tau, --ci, --fit, --terms, --region TERM=TMIN:TMAX (repeatable), --gauss-markov and
+// --no-fit out of args. Bad values: ErrorCode::Usage.
+Result<PipelineOptions> takePipelineOptions(Args& args);
+
+// One line per option, for --help.
+const char* pipelineOptionsHelp();
+
+// Imports `files` (or simulates the demo session when demo is set), hashes every file (SHA-256) and
+// runs analyzeSession. Prints errors in the house format; returns the exit code (0 on success).
+int analyzeInputs(const std::vector<std::string>& files, bool demo, const ImportOptions& import,
+                  const PipelineOptions& pipeline, AnalysisRecord& out);
+
+}  // namespace allanite::cli
