@@ -157,25 +157,10 @@ std::optional<NoiseId> noiseIdB1(std::span<const double> x, std::int64_t m, int 
   var /= (clusters - 1);
   avar /= 2.0L * (clusters - 1);
   if (!(avar > 0.0L)) return std::nullopt;
-  const double b1 = static_cast<double>(var / avar);
-  const double N = static_cast<double>(clusters);
-  // Nearest theoretical B1 in log terms (boundaries at geometric means).
-  const int mu_max = dmax >= 3 ? 3 : 1;
-  int best_mu = -2;
-  double best = kInf;
-  for (int mu = -2; mu <= mu_max; ++mu) {
-    const double t = b1Theory(N, mu);
-    const double dist = std::abs(std::log(std::max(b1, 1e-300)) - std::log(t));
-    if (t > 0.0 && dist < best) {
-      best = dist;
-      best_mu = mu;
-    }
-  }
   NoiseId id;
   id.by_b1 = true;
-  if (best_mu > -2) {
-    id.alpha = -best_mu - 1;
-  } else {
+  id.alpha = alphaFromB1(static_cast<double>(var / avar), clusters, dmax);
+  if (id.alpha == 2) {
     // White or flicker PM: R(n) = Mod AVAR / AVAR (1/m for white PM).
     id.alpha = 2;
     if (m > 1 && n >= 3 * m + 1) {
@@ -195,6 +180,23 @@ std::optional<NoiseId> noiseIdB1(std::span<const double> x, std::int64_t m, int 
 }
 
 }  // namespace
+
+int alphaFromB1(double b1, std::int64_t clusters, int dmax) {
+  const double N = static_cast<double>(std::max<std::int64_t>(clusters, 2));
+  // Nearest theoretical B1 in log terms (boundaries at geometric means).
+  const int mu_max = dmax >= 3 ? 3 : 1;
+  int best_mu = -2;
+  double best = kInf;
+  for (int mu = -2; mu <= mu_max; ++mu) {
+    const double t = b1Theory(N, mu);
+    const double dist = std::abs(std::log(std::max(b1, 1e-300)) - std::log(t));
+    if (t > 0.0 && dist < best) {
+      best = dist;
+      best_mu = mu;
+    }
+  }
+  return best_mu > -2 ? -best_mu - 1 : 2;
+}
 
 int noiseIdMaxDifferences(Statistic stat) {
   return stat == Statistic::Hdev || stat == Statistic::Ohdev ? 3 : 2;

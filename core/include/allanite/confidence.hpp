@@ -35,6 +35,11 @@ struct NoiseIdWorkspace {
 std::optional<NoiseId> identifyNoise(std::span<const double> phase, std::int64_t m, int dmax,
                                      NoiseIdWorkspace* workspace = nullptr);
 
+// Noise exponent alpha from Barnes' B1 ratio (standard variance / Allan variance of `clusters`
+// cluster means): the theoretical B1 nearest in log terms, mu = -1..1 (2, 3 with dmax = 3)
+// mapped to alpha = -mu - 1; mu = -2 (white or flicker PM, which B1 cannot split) gives 2.
+int alphaFromB1(double b1, std::int64_t clusters, int dmax);
+
 // Equivalent degrees of freedom by C. A. Greenhall & W. J. Riley, "Uncertainty of stability
 // variances based on finite differences" (35th PTTI, 2003) for a variance of difference order
 // d (1 first difference, 2 Allan, 3 Hadamard) at averaging factor m over n_phase phase points,

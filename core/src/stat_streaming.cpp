@@ -1,0 +1,163 @@
+// Streaming ADEV (octave, non-overlapping) and OADEV (bounded tau range).
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "allanite/confidence.hpp"
+#include "allanite/streaming.hpp"
+
+namespace allanite {
+namespace {
+
+constexpr int kMaxLevels = 62;
+
+}  // namespace
+
+StreamingAllan::StreamingAllan(const StreamingOptions& options) : options_(options) {
+  levels_.reserve(kMaxLevels);
+  if (options_.max_overlap_m > 0) {
+    for (std::int64_t m = 1; m <= options_.max_overlap_m && m <= (std::int64_t{1} << 40); m *= 2) overlap_m_.push_back(m);
+    std::size_t cap = 1;
+    while (cap < static_cast<std::size_t>(2 * overlap_m_.back() + 1)) cap *= 2;
+    ring_.assign(cap, 0.0L);
+    mask_ = cap - 1;
+    overlap_sum_.assign(overlap_m_.size(), 0.0L);
+  }
+}
+
+void StreamingAllan::push(std::span<const double> samples) {
+  for (double v : samples) {
+    ++samples_;
+    if (!std::isfinite(v)) {
+      ++non_finite_;
+      continue;
+    }
+    long double u = 0.0L;
+    switch (options_.kind) {
+      case DataKind::Rate: u = static_cast<long double>(options_.tau0) * v; break;
+      case DataKind::Increment: u = v; break;
+      case DataKind::Phase:
+        if (samples_ == 1) {  // the first phase point is the origin
+          last_phase_sample_ = v;
+          points_ = 1;
+          continue;
+        }
+        u = static_cast<long double>(v) - last_phase_sample_;
+        last_phase_sample_ = v;
+        break;
+    }
+    addIncrement(u);
+  }
+}
+
+void StreamingAllan::addIncrement(long double u) {
+  if (!have_offset_) {
+    // A constant offset is a linear phase trend, which none of the differences sees; removing
+    // the first increment keeps the cluster sums at noise size (1 g on 1e-7 noise).
+    offset_ = u;
+    have_offset_ = true;
+    if (points_ == 0) points_ = 1;  // rate / increment: the origin x_0 = 0
+  }
+  u -= offset_;
+  // Overlapping: phase ring buffer, one second difference per m once 2m points exist.
+  phase_ += u;
+  const std::int64_t t = points_;  // index of the new phase point
+  ++points_;
+  if (!ring_.empty()) {
+    ring_[static_cast<std::size_t>(t) & mask_] = phase_;
+    for (std::size_t k = 0; k < overlap_m_.size(); ++k) {
+      const std::int64_t m = overlap_m_[k];
+      if (t < 2 * m) break;
+      const long double d = phase_ - 2.0L * ring_[static_cast<std::size_t>(t - m) & mask_] +
+                            ring_[static_cast<std::size_t>(t - 2 * m) & mask_];
+      overlap_sum_[k] += d * d;
+    }
+  }
+  // Non-overlapping: the level-0 cluster is the increment itself; complete clusters cascade up.
+  long double c = u;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(kMaxLevels); ++k) {
+    if (k == levels_.size()) levels_.emplace_back();
+    Level& L = levels_[k];
+    if (k > 0) {
+      if (!L.half) {
+        L.partial = c;
+        L.half = true;
+        return;
+      }
+      c += L.partial;
+      L.half = false;
+    }
+    if (L.has_prev) L.sum_sq_diff += (c - L.prev) * (c - L.prev);
+    L.prev = c;
+    L.has_prev = true;
+    L.sum += c;
+    L.sum_sq += c * c;
+    ++L.clusters;
+  }
+}
+
+Result<StreamingAllan::Curves> StreamingAllan::finish() const {
+  if (!(options_.tau0 > 0.0) || !std::isfinite(options_.tau0))
+    return Error{ErrorCode::Usage, "the sample period must be positive and finite", "", 0, 0};
+  if (non_finite_ > 0)
+    return Error{ErrorCode::Number, std::to_string(non_finite_) + " samples are not finite", "", 0, 0};
+  if (points_ < 3) return Error{ErrorCode::TooShort, "fewer than 3 phase points", "", 0, 0};
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const bool ci = options_.ci_level > 0.0 && options_.ci_level < 1.0;
+  const double t0 = options_.tau0;
+  Curves out;
+  out.samples = samples_;
+  std::vector<int> alphas;
+  for (std::size_t k = 0; k < levels_.size(); ++k) {
+    const Level& L = levels_[k];
+    const std::int64_t terms = L.clusters - 1;
+    if (terms < 1) break;
+    const std::int64_t m = std::int64_t{1} << k;
+    DevPoint p;
+    p.m = m;
+    p.tau = static_cast<double>(m) * t0;
+    p.n = terms;
+    const long double md = static_cast<long double>(m);
+    // S_{j+1} - S_j is the phase second difference x_{(j+2)m} - 2x_{(j+1)m} + x_{jm}.
+    p.dev = std::sqrt(static_cast<double>(L.sum_sq_diff / (2.0L * terms * md * md * t0 * t0)));
+    p.dev_lo = p.dev_hi = p.alpha = p.edf = nan;
+    int alpha = 0;
+    if (ci && L.clusters >= 2) {
+      const long double n = static_cast<long double>(L.clusters);
+      const long double var = (L.sum_sq - L.sum * L.sum / n) / (n - 1.0L);
+      const long double avar = L.sum_sq_diff / (2.0L * terms);
+      alpha = avar > 0.0L ? alphaFromB1(static_cast<double>(var / avar), L.clusters, 2) : 0;
+      p.alpha = alpha;
+      p.edf = edfFor(Statistic::Adev, alpha, m, points_);
+      const DevInterval iv = chiSquareInterval(p.dev, p.edf, options_.ci_level);
+      p.dev_lo = iv.lo;
+      p.dev_hi = iv.hi;
+    }
+    alphas.push_back(alpha);
+    out.adev.push_back(p);
+  }
+  for (std::size_t k = 0; k < overlap_m_.size(); ++k) {
+    const std::int64_t m = overlap_m_[k];
+    const std::int64_t terms = points_ - 2 * m;
+    if (terms < 1) break;
+    DevPoint p;
+    p.m = m;
+    p.tau = static_cast<double>(m) * t0;
+    p.n = terms;
+    const long double md = static_cast<long double>(m);
+    p.dev = std::sqrt(static_cast<double>(overlap_sum_[k] / (2.0L * terms * md * md * t0 * t0)));
+    p.dev_lo = p.dev_hi = p.alpha = p.edf = nan;
+    if (ci && k < alphas.size()) {
+      p.alpha = alphas[k];
+      p.edf = edfFor(Statistic::Oadev, alphas[k], m, points_);
+      const DevInterval iv = chiSquareInterval(p.dev, p.edf, options_.ci_level);
+      p.dev_lo = iv.lo;
+      p.dev_hi = iv.hi;
+    }
+    out.oadev.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace allanite
