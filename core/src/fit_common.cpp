@@ -103,6 +103,17 @@ Eigen::VectorXd solveNonNegative(const Eigen::MatrixXd& A, const Eigen::VectorXd
   Eigen::VectorXd best = Eigen::VectorXd::Zero(p);
   if (p == 0) return best;
   const ScaledSystem s = buildSystem(A, y, W);
+  // Same weights in every column: an ordinary weighted least-squares problem, solved by QR on
+  // sqrt(w) A (the normal equations would square its condition number, ~1e6 for five terms).
+  bool symmetric = true;
+  for (Eigen::Index j = 1; j < p && symmetric; ++j) symmetric = W.col(j) == W.col(0);
+  Eigen::MatrixXd As;
+  Eigen::VectorXd ys;
+  if (symmetric) {
+    const Eigen::VectorXd sw = W.col(0).cwiseMax(0.0).cwiseSqrt();
+    As = sw.asDiagonal() * A * s.scale.asDiagonal();
+    ys = sw.cwiseProduct(y);
+  }
   double best_cost = std::numeric_limits<double>::infinity();
   bool best_kkt = false;
   int best_size = -1;
@@ -119,6 +130,16 @@ Eigen::VectorXd solveNonNegative(const Eigen::MatrixXd& A, const Eigen::VectorXd
     Eigen::VectorXd x = Eigen::VectorXd::Zero(p);
     if (!idx.empty()) {
       const auto k = static_cast<Eigen::Index>(idx.size());
+      if (symmetric) {
+        Eigen::MatrixXd Asub(As.rows(), k);
+        for (Eigen::Index a = 0; a < k; ++a) Asub.col(a) = As.col(idx[a]);
+        Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(Asub);
+        qr.setThreshold(1e-13);
+        if (qr.rank() < k) continue;
+        const Eigen::VectorXd xs = qr.solve(ys);
+        if (!xs.allFinite() || (xs.array() <= 0.0).any()) continue;
+        for (Eigen::Index a = 0; a < k; ++a) x(idx[a]) = xs(a);
+      } else {
       Eigen::MatrixXd Ms(k, k);
       Eigen::VectorXd bs(k);
       for (Eigen::Index a = 0; a < k; ++a) {
@@ -126,11 +147,12 @@ Eigen::VectorXd solveNonNegative(const Eigen::MatrixXd& A, const Eigen::VectorXd
         for (Eigen::Index c = 0; c < k; ++c) Ms(a, c) = s.M(idx[a], idx[c]);
       }
       Eigen::FullPivLU<Eigen::MatrixXd> lu(Ms);
-      lu.setThreshold(1e-12);
+      lu.setThreshold(1e-15);
       if (lu.rank() < k) continue;
       const Eigen::VectorXd xs = lu.solve(bs);
       if (!xs.allFinite() || (xs.array() <= 0.0).any()) continue;
       for (Eigen::Index a = 0; a < k; ++a) x(idx[a]) = xs(a);
+      }
     }
     // KKT for the excluded columns: moving them off zero must not lower the cost.
     const Eigen::VectorXd grad = s.b - s.M * x;
@@ -141,9 +163,11 @@ Eigen::VectorXd solveNonNegative(const Eigen::MatrixXd& A, const Eigen::VectorXd
     const Eigen::VectorXd theta = s.scale.cwiseProduct(x);
     const double cost = (wbase.array() * (y - A * theta).array().square()).sum();
     const int size = static_cast<int>(idx.size());
-    // Prefer KKT points; among them (and otherwise) the lowest cost.
-    const bool better = (kkt && !best_kkt) || (kkt == best_kkt && (cost < best_cost * (1.0 - 1e-12) ||
-                                                                   (cost <= best_cost && size > best_size)));
+    // The lowest cost wins (for equal weights that is the exact NNLS optimum; for per-term
+    // weights, several active sets can solve their equations, and the one that fits the data
+    // best is taken); KKT breaks near-ties.
+    const bool better = cost < best_cost * (1.0 - 1e-9) ||
+                        (cost <= best_cost * (1.0 + 1e-9) && ((kkt && !best_kkt) || (kkt == best_kkt && size > best_size)));
     if (better) {
       best = theta;
       best_cost = cost;
@@ -160,7 +184,7 @@ std::optional<Eigen::VectorXd> solveUnconstrained(const Eigen::MatrixXd& A, cons
   for (bool u : s.usable)
     if (!u) return std::nullopt;
   Eigen::FullPivLU<Eigen::MatrixXd> lu(s.M);
-  lu.setThreshold(1e-12);
+  lu.setThreshold(1e-15);
   if (lu.rank() < s.M.rows()) return std::nullopt;
   const Eigen::VectorXd x = lu.solve(s.b);
   if (!x.allFinite()) return std::nullopt;
@@ -182,7 +206,7 @@ std::optional<Eigen::MatrixXd> sandwichCovariance(const Eigen::MatrixXd& J, cons
   const Eigen::MatrixXd M = WJ.transpose() * Js;
   const Eigen::MatrixXd S = WJ.transpose() * v.asDiagonal() * WJ;
   Eigen::FullPivLU<Eigen::MatrixXd> lu(M);
-  lu.setThreshold(1e-12);
+  lu.setThreshold(1e-15);
   if (lu.rank() < p) return std::nullopt;
   const Eigen::MatrixXd Minv = lu.inverse();
   Eigen::MatrixXd cov = Minv * S * Minv.transpose();

@@ -1,0 +1,268 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The noise-model fit on analytic curves (exact model values with realistic edf), its
+// validation, regions, identification, covariance and the IEEE 952 read-offs.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "allanite/fit.hpp"
+
+using namespace allanite;
+
+namespace {
+
+// An OADEV-like grid over a 3 h log at 100 Hz: ~20 points per decade, edf ~ 1.5 T/tau.
+std::vector<DevPoint> analyticCurve(const NoiseModel& m, double per_decade = 20.0, double edf_scale = 1.0) {
+  std::vector<DevPoint> c;
+  const double tau0 = 0.01, T = 10800.0;
+  const std::int64_t total = 1080000;
+  std::int64_t last = 0;
+  for (double k = 0;; k += 1.0) {
+    const auto mm = static_cast<std::int64_t>(std::llround(std::pow(10.0, k / per_decade)));
+    if (mm == last) continue;
+    if (mm > total / 4) break;
+    last = mm;
+    DevPoint p;
+    p.m = mm;
+    p.tau = static_cast<double>(mm) * tau0;
+    p.n = static_cast<std::int64_t>(static_cast<double>(total - 2 * mm + 1) * edf_scale);  // a longer log
+    p.dev = m.adev(p.tau);
+    p.edf = std::max(1.0, 1.5 * T / p.tau - 2.0) * edf_scale;
+    p.dev_lo = p.dev_hi = p.dev;
+    c.push_back(p);
+  }
+  return c;
+}
+
+NoiseModel nbk(double N, double B, double K) {
+  NoiseModel m;
+  m.enabled.fill(false);
+  m.set(Term::N, N);
+  m.set(Term::B, B);
+  m.set(Term::K, K);
+  return m;
+}
+
+FitOptions allTerms(FitMethod method) {
+  FitOptions o;
+  o.method = method;
+  o.terms = {true, true, true, true, true};
+  return o;
+}
+
+}  // namespace
+
+class FitBothMethods : public ::testing::TestWithParam<FitMethod> {};
+
+TEST_P(FitBothMethods, RecoversAnExactCurve) {
+  const NoiseModel truth = nbk(1e-3, 1e-4, 1e-5);
+  const auto curve = analyticCurve(truth);
+  FitOptions o;
+  o.method = GetParam();
+  auto f = fitNoiseModel(curve, o);
+  ASSERT_TRUE(f.ok()) << f.error().message;
+  for (Term t : {Term::N, Term::B, Term::K}) {
+    const auto& c = f->coefficient(t);
+    EXPECT_TRUE(c.identified) << termName(t);
+    EXPECT_NEAR(c.value / truth.coefficient(t), 1.0, 1e-6) << termName(t);
+    EXPECT_GT(c.sigma, 0.0);
+    EXPECT_LT(c.sigma, c.value);
+  }
+  EXPECT_LT(f->reduced_chi2, 1e-8);
+  EXPECT_TRUE(f->converged);
+  EXPECT_EQ(f->points_used, static_cast<int>(curve.size()));
+  EXPECT_EQ(f->residuals.size(), curve.size());
+}
+
+TEST_P(FitBothMethods, AbsentTermsAreNotIdentifiedButBounded) {
+  const NoiseModel truth = nbk(1e-3, 1e-4, 1e-5);
+  const auto curve = analyticCurve(truth);
+  auto f = fitNoiseModel(curve, allTerms(GetParam()));
+  ASSERT_TRUE(f.ok());
+  for (Term t : {Term::Q, Term::R}) {
+    const auto& c = f->coefficient(t);
+    EXPECT_TRUE(c.requested);
+    EXPECT_FALSE(c.identified) << termName(t);
+    EXPECT_EQ(c.value, 0.0);
+    EXPECT_TRUE(std::isfinite(c.upper_bound));
+    EXPECT_GT(c.upper_bound, 0.0) << termName(t);
+    // The bound is consistent: that much of the term would be visible on some point at ~2 sigma.
+  }
+  for (Term t : {Term::N, Term::B, Term::K}) EXPECT_NEAR(f->coefficient(t).value / truth.coefficient(t), 1.0, 1e-4);
+  EXPECT_FALSE(f->model.isEnabled(Term::Q));
+}
+
+TEST_P(FitBothMethods, AllFiveTermsAndTheirComponents) {
+  // Five terms need far more data than 3 h to be told apart: exact values, edf x 1e6.
+  NoiseModel truth = makeNoiseModel(2e-4, 1e-3, 1e-4, 1e-5, 1e-7);
+  const auto curve = analyticCurve(truth, 20.0, 1e6);
+  auto f = fitNoiseModel(curve, allTerms(GetParam()));
+  ASSERT_TRUE(f.ok());
+  for (Term t : kAllTerms) {
+    EXPECT_TRUE(f->coefficient(t).identified) << termName(t);
+    EXPECT_NEAR(f->coefficient(t).value / truth.coefficient(t), 1.0, 1e-4) << termName(t);
+  }
+  // Correlations are in [-1, 1] with a unit diagonal for the used parameters.
+  for (int a = 0; a < kNumTerms; ++a) {
+    EXPECT_DOUBLE_EQ(f->correlation(a, a), 1.0);
+    for (int b = 0; b < kNumTerms; ++b) EXPECT_LE(std::abs(f->correlation(a, b)), 1.0 + 1e-12);
+  }
+  EXPECT_EQ(f->covariance(kParamMarkovSigma, kParamMarkovSigma), 0.0);
+}
+
+TEST_P(FitBothMethods, RegionsRestrictTheirTerm) {
+  // White noise everywhere plus a K that only shows at long tau. If K is told to use only
+  // short taus (where it is invisible) it cannot be identified; with the long region it is.
+  const NoiseModel truth = nbk(1e-3, 1e-4, 1e-5);
+  const auto curve = analyticCurve(truth);
+  FitOptions o;
+  o.method = GetParam();
+  o.regions[termIndex(Term::K)] = TauRange{200.0, 1e9};
+  o.regions[termIndex(Term::N)] = TauRange{0.0, 1.0};
+  auto good = fitNoiseModel(curve, o);
+  ASSERT_TRUE(good.ok());
+  EXPECT_NEAR(good->coefficient(Term::K).value / 1e-5, 1.0, 1e-5);
+  EXPECT_NEAR(good->coefficient(Term::N).value / 1e-3, 1.0, 1e-5);
+  EXPECT_NEAR(good->coefficient(Term::B).value / 1e-4, 1.0, 1e-5);
+  // Distorted data outside K's region must not move K: add a bump at short tau.
+  auto bumped = curve;
+  for (auto& p : bumped)
+    if (p.tau > 0.05 && p.tau < 0.5) p.dev *= 1.3;  // inside N's region only
+  auto f = fitNoiseModel(bumped, o);
+  ASSERT_TRUE(f.ok());
+  EXPECT_NEAR(f->coefficient(Term::K).value / 1e-5, 1.0, 0.15);  // only through N^2/tau at long tau
+  FitOptions bad = o;
+  bad.regions[termIndex(Term::K)] = TauRange{0.01, 0.1};
+  auto g = fitNoiseModel(curve, bad);
+  ASSERT_TRUE(g.ok());
+  EXPECT_FALSE(g->coefficient(Term::K).identified);
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, FitBothMethods, ::testing::Values(FitMethod::Paper, FitMethod::Weighted),
+                         [](const auto& info) { return std::string(fitMethodName(info.param)); });
+
+TEST(Fit, CeresAgreesWithTheLinearSolutionAndCovarianceIsSane) {
+  // Perturb the exact curve: the weighted fit must still be close and sigma must scale.
+  const NoiseModel truth = nbk(1e-3, 1e-4, 1e-5);
+  auto curve = analyticCurve(truth, 10.0);
+  for (std::size_t i = 0; i < curve.size(); ++i) curve[i].dev *= 1.0 + 0.5 / std::sqrt(curve[i].edf) * std::sin(3.7 * i);
+  auto f = fitNoiseModel(curve, FitOptions{});
+  auto p = fitNoiseModel(curve, FitOptions{FitMethod::Paper});
+  ASSERT_TRUE(f.ok() && p.ok());
+  for (Term t : {Term::N, Term::B, Term::K}) {
+    EXPECT_NEAR(f->coefficient(t).value / truth.coefficient(t), 1.0, 5 * f->coefficient(t).sigma / truth.coefficient(t))
+        << termName(t);
+    EXPECT_NEAR(p->coefficient(t).value / truth.coefficient(t), 1.0, 0.2) << termName(t);
+  }
+  EXPECT_GT(f->reduced_chi2, 0.0);
+  EXPECT_GT(f->dof, 0);
+  // A symmetric covariance with positive diagonal.
+  for (int a = 1; a <= 3; ++a) {
+    EXPECT_GT(f->covariance(a, a), 0.0);
+    for (int b = 1; b <= 3; ++b) EXPECT_DOUBLE_EQ(f->covariance(a, b), f->covariance(b, a));
+  }
+}
+
+TEST(Fit, GaussMarkovHump) {
+  NoiseModel truth = nbk(1e-3, 0.0, 0.0);
+  truth.enabled[termIndex(Term::B)] = truth.enabled[termIndex(Term::K)] = false;
+  truth.gauss_markov = GaussMarkov{2e-4, 30.0};
+  const auto curve = analyticCurve(truth);
+  for (FitMethod m : {FitMethod::Weighted, FitMethod::Paper}) {
+    FitOptions o;
+    o.method = m;
+    o.terms = {false, true, false, false, false};
+    o.gauss_markov = true;
+    auto f = fitNoiseModel(curve, o);
+    ASSERT_TRUE(f.ok()) << f.error().message;
+    EXPECT_TRUE(f->markov_sigma.identified) << fitMethodName(m);
+    EXPECT_NEAR(f->markov_sigma.value / 2e-4, 1.0, 1e-3) << fitMethodName(m);
+    EXPECT_NEAR(f->markov_time.value / 30.0, 1.0, 1e-3) << fitMethodName(m);
+    EXPECT_NEAR(f->coefficient(Term::N).value / 1e-3, 1.0, 1e-4);
+    ASSERT_TRUE(f->model.gauss_markov);
+    EXPECT_NEAR(f->model.avar(50.0) / truth.avar(50.0), 1.0, 1e-4);
+  }
+}
+
+TEST(Fit, BadInputNeverCrashes) {
+  const auto curve = analyticCurve(nbk(1e-3, 1e-4, 1e-5));
+  EXPECT_EQ(fitNoiseModel({}, FitOptions{}).error().code, ErrorCode::TooShort);
+  std::vector<DevPoint> two(curve.begin(), curve.begin() + 3);
+  EXPECT_EQ(fitNoiseModel(two, FitOptions{}).error().code, ErrorCode::TooShort);
+  FitOptions none;
+  none.terms.fill(false);
+  EXPECT_EQ(fitNoiseModel(curve, none).error().code, ErrorCode::Usage);
+  FitOptions badregion;
+  badregion.regions[1] = TauRange{10.0, 1.0};
+  EXPECT_EQ(fitNoiseModel(curve, badregion).error().code, ErrorCode::Usage);
+  badregion.regions[1] = TauRange{NAN, 1.0};
+  EXPECT_EQ(fitNoiseModel(curve, badregion).error().code, ErrorCode::Usage);
+  // Garbage points are skipped with a warning; all-garbage is too short.
+  auto dirty = curve;
+  dirty[3].dev = NAN;
+  dirty[4].tau = -1.0;
+  dirty[5].dev = 0.0;
+  dirty[6].edf = NAN;
+  dirty[7].dev = INFINITY;
+  auto f = fitNoiseModel(dirty, FitOptions{});
+  ASSERT_TRUE(f.ok());
+  EXPECT_FALSE(f->warnings.empty());
+  EXPECT_FALSE(f->used[3]);
+  EXPECT_TRUE(f->used[6]);
+  std::vector<DevPoint> junk(20);
+  for (auto& p : junk) p.dev = NAN;
+  EXPECT_EQ(fitNoiseModel(junk, FitOptions{}).error().code, ErrorCode::TooShort);
+  // Constant deviation at every tau: only B, N and K cannot be identified; no NaN anywhere.
+  auto flat = curve;
+  for (auto& p : flat) p.dev = 1e-3;
+  for (FitMethod m : {FitMethod::Paper, FitMethod::Weighted}) {
+    auto g = fitNoiseModel(flat, allTerms(m));
+    ASSERT_TRUE(g.ok());
+    EXPECT_TRUE(g->coefficient(Term::B).identified);
+    for (const auto& c : g->coefficients) {
+      EXPECT_TRUE(std::isfinite(c.value) && c.value >= 0.0);
+      EXPECT_TRUE(std::isfinite(c.sigma) && std::isfinite(c.upper_bound));
+    }
+  }
+  // Wildly scaled values.
+  auto tiny = curve;
+  for (auto& p : tiny) p.dev *= 1e-150;
+  EXPECT_TRUE(fitNoiseModel(tiny, FitOptions{}).ok());
+  EXPECT_EQ(fitNoiseModel(curve, FitOptions{}, [](double) { return false; }).error().code, ErrorCode::Cancelled);
+}
+
+TEST(Fit, FastEnoughForLiveRefits) {
+  const auto curve = analyticCurve(makeNoiseModel(1e-4, 1e-3, 1e-4, 1e-5, 1e-8));
+  ASSERT_GE(curve.size(), 95u);
+  for (FitMethod m : {FitMethod::Paper, FitMethod::Weighted}) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const int reps = 10;
+    for (int r = 0; r < reps; ++r) ASSERT_TRUE(fitNoiseModel(curve, allTerms(m)).ok());
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / reps;
+    EXPECT_LT(ms, 30.0) << fitMethodName(m) << " " << curve.size() << " points";
+    std::printf("fit %s, %zu points, 5 terms: %.2f ms\n", std::string(fitMethodName(m)).c_str(), curve.size(), ms);
+  }
+}
+
+TEST(Fit, Ieee952ReadOffs) {
+  // Pure power laws: each read-off returns its coefficient exactly.
+  const double v[kNumTerms] = {3e-4, 2e-3, 5e-5, 4e-6, 1e-8};
+  for (Term t : kAllTerms) {
+    NoiseModel m;
+    m.enabled.fill(false);
+    m.set(t, v[termIndex(t)]);
+    const auto r = readOffSlopes(analyticCurve(m));
+    EXPECT_NEAR(r.terms[termIndex(t)].value / v[termIndex(t)], 1.0, 1e-9) << termName(t);
+    EXPECT_TRUE(r.terms[termIndex(t)].valid) << termName(t);
+  }
+  // On N + B + K the N line at 1 s and K line at 3 s bound the truth from above.
+  const auto r = readOffSlopes(analyticCurve(nbk(1e-3, 1e-4, 1e-5)));
+  EXPECT_GE(r.terms[termIndex(Term::N)].value, 1e-3 * (1 - 1e-12));
+  EXPECT_NEAR(r.terms[termIndex(Term::N)].value / 1e-3, 1.0, 0.01);
+  EXPECT_GE(r.terms[termIndex(Term::K)].value, 1e-5 * (1 - 1e-12));
+  EXPECT_TRUE(r.terms[termIndex(Term::N)].valid);
+  EXPECT_FALSE(r.terms[termIndex(Term::Q)].valid);
+  EXPECT_NEAR(r.terms[termIndex(Term::B)].value, r.dev_min / 0.6643, 1e-4 * r.dev_min);
+}
