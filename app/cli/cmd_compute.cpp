@@ -1,0 +1,243 @@
+// allanite-cli compute: Allan-family deviations with confidence intervals as CSV or JSON.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "allanite/import.hpp"
+#include "allanite/statistics.hpp"
+#include "allanite/streaming.hpp"
+#include "allanite/text_format.hpp"
+#include "cli_common.hpp"
+#include "cli_import.hpp"
+
+namespace allanite::cli {
+namespace {
+
+// Overlapping ADEV in --streaming mode stops at this octave factor (ring buffer of ~2x this).
+constexpr std::int64_t kStreamingOverlapMax = std::int64_t{1} << 16;
+
+const char* kHelp =
+    "usage: allanite-cli compute [import options] [--stat LIST] [--taus GRID] [--ci LEVEL|none]\n"
+    "                            [--format csv|json] [-o FILE] [--streaming] [--threads N] FILE...\n"
+    "Computes Allan-family deviations of every axis of every file.\n\n"
+    "  --stat LIST             comma list of adev, oadev (default), mdev, tdev, hdev, ohdev, totdev\n"
+    "  --taus GRID             octave (default), decade, many (many:N for N per decade), all,\n"
+    "                          or a comma list of taus in s (rounded to the nearest sample multiple)\n"
+    "  --ci LEVEL|none         two-sided chi-square confidence level in (0,1) (default 0.683)\n"
+    "  --format csv|json       output format (default csv)\n"
+    "  -o FILE                 write to FILE instead of stdout\n"
+    "  --streaming             read the file in chunks with bounded memory (adev and oadev on\n"
+    "                          octave taus only; oadev up to m = 65536; CIs from the B1 ratio)\n"
+    "  --threads N             worker threads (default: all cores)\n\n"
+    "CSV columns: file,axis,stat,tau,m,n,dev,dev_lo,dev_hi,alpha,edf (empty cells: no value).\n\n";
+
+struct Series {
+  std::string file;
+  std::string axis;
+  Statistic stat;
+  std::vector<DevPoint> points;
+};
+
+std::string cell(double v) { return std::isnan(v) ? std::string() : formatNumber(v, 10); }
+std::string jnum(double v) { return std::isfinite(v) ? formatNumber(v, 10) : std::string("null"); }
+
+std::string toCsv(const std::vector<Series>& all) {
+  std::string out = "file,axis,stat,tau,m,n,dev,dev_lo,dev_hi,alpha,edf\n";
+  for (const auto& s : all) {
+    const std::string head = csvField(s.file) + ',' + csvField(s.axis) + ',' + std::string(statisticName(s.stat)) + ',';
+    for (const auto& p : s.points) {
+      out += head + formatNumber(p.tau, 10) + ',' + std::to_string(p.m) + ',' + std::to_string(p.n) + ',' +
+             formatNumber(p.dev, 10) + ',' + cell(p.dev_lo) + ',' + cell(p.dev_hi) + ',' + cell(p.alpha) + ',' +
+             cell(p.edf) + '\n';
+    }
+  }
+  return out;
+}
+
+std::string toJson(const std::vector<Series>& all) {
+  std::string out = "{\"results\":[";
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const auto& s = all[i];
+    out += (i ? ",\n" : "\n");
+    out += "{\"file\":" + jsonString(s.file) + ",\"axis\":" + jsonString(s.axis) + ",\"stat\":" +
+           jsonString(statisticName(s.stat)) + ",\"points\":[";
+    for (std::size_t k = 0; k < s.points.size(); ++k) {
+      const auto& p = s.points[k];
+      out += (k ? "," : "");
+      out += "{\"tau\":" + jnum(p.tau) + ",\"m\":" + std::to_string(p.m) + ",\"n\":" + std::to_string(p.n) +
+             ",\"dev\":" + jnum(p.dev) + ",\"dev_lo\":" + jnum(p.dev_lo) + ",\"dev_hi\":" + jnum(p.dev_hi) +
+             ",\"alpha\":" + jnum(p.alpha) + ",\"edf\":" + jnum(p.edf) + "}";
+    }
+    out += "]}";
+  }
+  out += "\n]}\n";
+  return out;
+}
+
+void warn(const std::string& file, const std::string& message) {
+  std::cerr << "allanite: warning: " << file << ": " << message << '\n';
+}
+
+// The label of run k of a file that gave `runs` runs.
+std::string runLabel(const std::string& path, std::size_t k, std::size_t runs) {
+  return runs <= 1 ? path : path + "#" + std::to_string(k + 1);
+}
+
+int computeInMemory(const std::string& path, const ImportOptions& import, const std::vector<Statistic>& stats,
+                    const StatOptions& options, std::vector<Series>& out) {
+  Session session;
+  const int rc = loadSessionOrReport({path}, import, session, nullptr);
+  if (rc != kExitOk) return rc;
+  int code = kExitOk;
+  for (std::size_t k = 0; k < session.runs.size(); ++k) {
+    const Run& run = session.runs[k];
+    const std::string label = runLabel(path, k, session.runs.size());
+    for (const Axis& axis : run.axes) {
+      auto r = computeStatistics(axis.data, axis.kind, axis.tau0, stats, options);
+      if (!r) {
+        Error e = r.error();
+        if (e.path.empty()) e.path = label;
+        e.message = "axis " + axis.name + ": " + e.message;
+        printError(e);
+        if (code == kExitOk) code = exitCodeFor(e);
+        continue;
+      }
+      for (auto& curve : r.value()) {
+        for (const auto& w : curve.warnings) warn(label, "axis " + axis.name + ": " + w);
+        out.push_back({label, axis.name, curve.stat, std::move(curve.points)});
+      }
+    }
+  }
+  return code;
+}
+
+int computeStreaming(const std::string& path, const ImportOptions& import, const std::vector<Statistic>& stats,
+                     const StatOptions& options, std::vector<Series>& out) {
+  // One accumulator per (segment, axis), created at the first chunk of a segment.
+  std::map<std::int64_t, std::vector<std::unique_ptr<StreamingAllan>>> acc;
+  std::vector<std::string> names;
+  const bool want_oadev = std::find(stats.begin(), stats.end(), Statistic::Oadev) != stats.end();
+  auto sink = [&](const StreamChunk& c) {
+    auto& list = acc[c.segment];
+    if (list.empty()) {
+      names.assign(c.axis_names.begin(), c.axis_names.end());
+      for (std::size_t a = 0; a < c.axes.size(); ++a)
+        list.push_back(std::make_unique<StreamingAllan>(
+            StreamingOptions{c.tau0, import.kind, want_oadev ? kStreamingOverlapMax : 0, options.ci_level}));
+    }
+    for (std::size_t a = 0; a < c.axes.size() && a < list.size(); ++a) list[a]->push(c.axes[a]);
+    return true;
+  };
+  Status st = streamFile(path, import, sink);
+  if (!st) {
+    printError(st.error());
+    return exitCodeFor(st.error());
+  }
+  int code = kExitOk;
+  std::size_t k = 0;
+  for (auto& [segment, list] : acc) {
+    const std::string label = runLabel(path, k++, acc.size());
+    for (std::size_t a = 0; a < list.size(); ++a) {
+      auto r = list[a]->finish();
+      const std::string axis = a < names.size() ? names[a] : "col" + std::to_string(a + 1);
+      if (!r) {
+        Error e = r.error();
+        e.path = label;
+        e.message = "axis " + axis + ": " + e.message;
+        printError(e);
+        if (code == kExitOk) code = exitCodeFor(e);
+        continue;
+      }
+      for (Statistic s : stats) out.push_back({label, axis, s, s == Statistic::Adev ? r->adev : r->oadev});
+    }
+  }
+  return code;
+}
+
+int usage(const std::string& message) {
+  printUsageError(message);
+  return kExitUsage;
+}
+
+int runCompute(Args& args) {
+  if (args.flag("--help") || args.flag("-h")) {
+    std::cout << kHelp << importOptionsHelp();
+    return kExitOk;
+  }
+  StatOptions options;
+  std::vector<Statistic> stats{Statistic::Oadev};
+  if (auto v = args.value("--stat")) {
+    stats.clear();
+    std::string_view rest = *v;
+    while (true) {
+      const auto comma = rest.find(',');
+      const std::string_view name = rest.substr(0, comma);
+      auto s = parseStatistic(name);
+      if (!s) return usage("--stat takes a comma list of adev, oadev, mdev, tdev, hdev, ohdev, totdev (got '" + *v + "')");
+      if (std::find(stats.begin(), stats.end(), *s) == stats.end()) stats.push_back(*s);
+      if (comma == std::string_view::npos) break;
+      rest.remove_prefix(comma + 1);
+    }
+  }
+  if (auto v = args.value("--taus")) {
+    auto g = parseTauGrid(*v);
+    if (!g) return usage("--taus must be octave, decade, many, many:N, all or a comma list of taus in s (got '" + *v + "')");
+    options.grid = *g;
+  }
+  if (auto v = args.value("--ci")) {
+    if (*v == "none") {
+      options.ci_level = 0.0;
+    } else {
+      auto c = parseDouble(*v);
+      if (!c || !(*c > 0.0 && *c < 1.0)) return usage("--ci must be a level in (0,1) or none (got '" + *v + "')");
+      options.ci_level = *c;
+    }
+  }
+  bool json = false;
+  if (auto v = args.value("--format")) {
+    if (*v == "json") json = true;
+    else if (*v != "csv") return usage("--format must be csv or json (got '" + *v + "')");
+  }
+  std::string output;
+  if (auto v = args.value("-o")) output = *v;
+  if (auto v = args.value("--output")) output = *v;
+  if (auto v = args.value("--threads")) {
+    auto t = parseDouble(*v);
+    if (!t || *t < 1 || *t > 256 || *t != std::floor(*t)) return usage("--threads must be an integer in 1..256");
+    options.threads = static_cast<int>(*t);
+  }
+  const bool streaming = args.flag("--streaming");
+  auto import = takeImportOptions(args);
+  if (!import) return usage(import.error().message);
+  if (args.missingValue()) return usage("option " + args.missingValueName() + " needs a value");
+  std::string unknown;
+  auto files = args.positionals(&unknown);
+  if (!files) return usage("unknown option '" + unknown + "'");
+  if (files->empty()) return usage("compute needs at least one FILE");
+  if (streaming) {
+    for (Statistic s : stats)
+      if (s != Statistic::Adev && s != Statistic::Oadev)
+        return usage("--streaming computes adev and oadev only (got " + std::string(statisticName(s)) + ")");
+    if (options.grid.kind != TauGridKind::Octave) return usage("--streaming works on octave taus only");
+  }
+
+  std::vector<Series> all;
+  int code = kExitOk;
+  for (const auto& path : *files) {
+    const int rc = streaming ? computeStreaming(path, import.value(), stats, options, all)
+                             : computeInMemory(path, import.value(), stats, options, all);
+    if (rc != kExitOk && (code == kExitOk || rc == kExitCancelled)) code = rc;
+  }
+  if (all.empty() && code != kExitOk) return code;  // nothing to show: the errors said why
+  if (!writeOutput(output, json ? toJson(all) : toCsv(all))) return kExitInput;
+  return code;
+}
+
+const Command kCommand("compute", "Allan-family deviations with confidence intervals (CSV or JSON)", runCompute);
+
+}  // namespace
+}  // namespace allanite::cli
