@@ -1,9 +1,15 @@
-// allanite: the desktop workbench.
+// allanite: the desktop workbench. Opens the built-in demo session, or the logs given as arguments.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <QApplication>
+#include <QCommandLineParser>
+#include <QSettings>
+#include <QTimer>
 #include <exception>
 #include <iostream>
 
+#include "app/language.hpp"
+#include "app/theme.hpp"
+#include "jobs/job_runner.hpp"
 #include "main_window.hpp"
 
 int main(int argc, char** argv) {
@@ -12,8 +18,57 @@ int main(int argc, char** argv) {
     QApplication::setApplicationName(QStringLiteral("Allanite"));
     QApplication::setOrganizationName(QStringLiteral("Allanite"));
     QApplication::setApplicationVersion(QStringLiteral(ALLANITE_VERSION));
+    QApplication::setWindowIcon(QIcon(QStringLiteral(":/icons/allanite.svg")));
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral("Allan-variance workbench for inertial sensors"));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addPositionalArgument(QStringLiteral("files"), QStringLiteral("Sensor logs to open (one run each)"));
+    QCommandLineOption lang({QStringLiteral("l"), QStringLiteral("language")},
+                            QStringLiteral("UI language: en, uk or system"), QStringLiteral("code"));
+    QCommandLineOption theme({QStringLiteral("t"), QStringLiteral("theme")},
+                             QStringLiteral("Theme: light, dark or system"), QStringLiteral("name"));
+    QCommandLineOption shot(QStringLiteral("screenshot"),
+                            QStringLiteral("Save a PNG of the window once the data is loaded, then quit"),
+                            QStringLiteral("file.png"));
+    QCommandLineOption size(QStringLiteral("size"), QStringLiteral("Window size for --screenshot, WxH"),
+                            QStringLiteral("WxH"), QStringLiteral("1500x950"));
+    parser.addOption(lang);
+    parser.addOption(theme);
+    parser.addOption(shot);
+    parser.addOption(size);
+    parser.process(app);
+
+    QSettings settings;
+    const QString theme_key =
+        parser.isSet(theme) ? parser.value(theme) : settings.value(QStringLiteral("theme"), QStringLiteral("system")).toString();
+    allanite::ui::applyTheme(allanite::ui::parseThemeKey(theme_key));
+
     allanite::ui::MainWindow window;
+    const QString lang_code =
+        parser.isSet(lang) ? parser.value(lang) : settings.value(QStringLiteral("language"), QStringLiteral("system")).toString();
+    window.setLanguage(lang_code);
+    window.setThemeChoice(static_cast<int>(allanite::ui::parseThemeKey(theme_key)));
+    if (parser.isSet(shot)) {
+      const QStringList wh = parser.value(size).split(QLatin1Char('x'));
+      if (wh.size() == 2) window.resize(wh[0].toInt(), wh[1].toInt());
+      const QString path = parser.value(shot);
+      QObject::connect(window.jobs(), &allanite::ui::JobRunner::busyChanged, &window, [&window, path](bool busy) {
+        if (busy) return;
+        QTimer::singleShot(300, &window, [&window, path]() {
+          const bool ok = window.grab().save(path);
+          std::cerr << (ok ? "allanite: wrote " : "allanite: error: cannot write ") << path.toStdString() << '\n';
+          QApplication::exit(ok ? 0 : 2);
+        });
+      });
+    }
     window.show();
+    const QStringList files = parser.positionalArguments();
+    QTimer::singleShot(0, &window, [&window, files]() {
+      if (files.isEmpty()) window.loadDemo();
+      else window.openFiles(files);
+    });
     return QApplication::exec();
   } catch (const std::exception& e) {
     std::cerr << "allanite: error: internal: " << e.what() << '\n';

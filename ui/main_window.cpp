@@ -1,26 +1,912 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "model/number_format.hpp"
 #include "main_window.hpp"
 
 #include <qcustomplot.h>
 
-namespace allanite::ui {
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QElapsedTimer>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QToolBar>
+#include <QUndoStack>
+#include <cmath>
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
-  setWindowTitle(tr("Allanite"));
-  plot_ = new QCustomPlot(this);
-  auto ticker = QSharedPointer<QCPAxisTickerLog>::create();
-  for (QCPAxis* axis : {plot_->xAxis, plot_->yAxis}) {
-    axis->setScaleType(QCPAxis::stLogarithmic);
-    axis->setTicker(ticker);
-    axis->setNumberFormat(QStringLiteral("eb"));
-    axis->setNumberPrecision(0);
+#include "allanite/demo.hpp"
+#include "app/language.hpp"
+#include "app/theme.hpp"
+#include "dialogs/import_dialog.hpp"
+#include "jobs/job_runner.hpp"
+#include "model/analysis_document.hpp"
+#include "model/plot_content.hpp"
+#include "plot/region_editor.hpp"
+#include "plot/slope_guides.hpp"
+#include "plot/time_series_view.hpp"
+#include "widgets/bias_panel.hpp"
+#include "widgets/data_panel.hpp"
+#include "widgets/job_status_widget.hpp"
+#include "widgets/region_panel.hpp"
+#include "widgets/result_table.hpp"
+
+namespace allanite::ui {
+namespace {
+
+constexpr int kMaxRecent = 8;
+const char* const kTerms[] = {"Q", "N", "B", "K", "R"};
+
+QString termTooltip(int term) {
+  switch (term) {
+    case 0: return MainWindow::tr("Q — quantization noise: σ falls with slope −1 (σ² = 3Q²/τ²)");
+    case 1: return MainWindow::tr("N — velocity/angle random walk (white rate noise): slope −½ (σ² = N²/τ); read at τ = 1 s");
+    case 2: return MainWindow::tr("B — bias instability (flicker noise): flat part, slope 0 (σ² = (2 ln2/π)·B²)");
+    case 3: return MainWindow::tr("K — acceleration/rate random walk: slope +½ (σ² = K²τ/3); read at τ = 3 s");
+    case 4: return MainWindow::tr("R — rate ramp (drift): slope +1 (σ² = R²τ²/2)");
+    default: return {};
   }
-  plot_->xAxis->setLabel(tr("Averaging time τ (s)"));
-  plot_->yAxis->setLabel(tr("Allan deviation σ(τ)"));
+}
+
+QString qs(const std::string& s) { return QString::fromStdString(s); }
+
+// Unit of a coefficient for data in `unit` (Q: U·s, N: U·√s, B: U, K: U/√s, R: U/s).
+QString coefficientUnit(int term, const QString& unit) {
+  switch (term) {
+    case 0: return unit + QStringLiteral("·s");
+    case 1: return unit + QStringLiteral("·√s");
+    case 2: return unit;
+    case 3: return unit + QStringLiteral("/√s");
+    case 4: return unit + QStringLiteral("/s");
+    default: return unit;
+  }
+}
+
+QString coefficientText(const Coefficient& c) {
+  const QLocale loc;
+  if (!c.requested) return {};
+  if (!c.identified)
+    return MainWindow::tr("< %1 (n.i.)").arg(formatValue(c.upper_bound, 3).replace(QLatin1Char('E'), QLatin1Char('e')));
+  QString t = formatValue(c.value, 5);
+  if (c.sigma > 0.0) t += QStringLiteral(" ± ") + formatValue(c.sigma, 2);
+  return t.replace(QLatin1Char('E'), QLatin1Char('e'));
+}
+
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent),
+      doc_(new AnalysisDocument(this)),
+      jobs_(new JobRunner(this)),
+      language_(new LanguageManager(this)) {
+  setObjectName(QStringLiteral("MainWindow"));
+  setAcceptDrops(true);
+
+  central_tabs_ = new QTabWidget(this);
+  plot_ = new QCustomPlot(central_tabs_);
+  plot_->setObjectName(QStringLiteral("allanPlot"));
+  plot_->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom | QCP::iSelectLegend);
+  setupLogAxes(plot_);
   plot_->xAxis->setRange(1e-2, 1e4);
   plot_->yAxis->setRange(1e-5, 1e-2);
-  setCentralWidget(plot_);
-  resize(1200, 800);
+  guides_ = new SlopeGuides(plot_, this);
+  region_editor_ = new RegionEditor(plot_, this);
+  ts_view_ = new TimeSeriesView(central_tabs_);
+  central_tabs_->addTab(plot_, QString());
+  central_tabs_->addTab(ts_view_, QString());
+  setCentralWidget(central_tabs_);
+
+  createActions();
+  createMenus();
+  createToolBar();
+  createDocks();
+
+  job_status_ = new JobStatusWidget(jobs_, this);
+  readout_ = new QLabel(this);
+  readout_->setMinimumWidth(360);
+  fit_status_ = new QLabel(this);
+  statusBar()->addWidget(readout_);
+  statusBar()->addWidget(fit_status_, 1);
+  statusBar()->addPermanentWidget(job_status_);
+
+  connect(doc_, &AnalysisDocument::curvesChanged, this, [this]() {
+    refit();
+    refreshPlot(true);
+    if (const Session* s = doc_->session(); s && !s->runs.empty()) {
+      guides_->anchorToCurve(QVector<double>(), QVector<double>());
+      const auto* c = doc_->curve(0, 0);
+      if (c) {
+        QVector<double> t, d;
+        for (const DevPoint& p : *c) {
+          t.push_back(p.tau);
+          d.push_back(p.dev);
+        }
+        guides_->anchorToCurve(t, d);
+      }
+    }
+    syncToolbar();
+  });
+  connect(doc_, &AnalysisDocument::sessionChanged, this, [this]() {
+    const Session* s = doc_->session();
+    ts_view_->setRun(s && !s->runs.empty() ? &s->runs.front() : nullptr, 0);
+    setWindowTitle(tr("%1 — Allanite").arg(doc_->sourceName()));
+  });
+  connect(doc_, &AnalysisDocument::settingsChanged, this, [this](const AnalysisSettings&) {
+    refit();
+    refreshPlot(false);
+    syncToolbar();
+  });
+  connect(doc_, &AnalysisDocument::visibilityChanged, this, [this]() { refreshPlot(false); });
+  connect(data_panel_, &DataPanel::runActivated, this, [this](int run) {
+    const Session* s = doc_->session();
+    if (s && run >= 0 && run < static_cast<int>(s->runs.size())) ts_view_->setRun(&s->runs[run], run);
+  });
+  connect(region_editor_, &RegionEditor::regionEdited, this, &MainWindow::refitLive);
+  connect(region_editor_, &RegionEditor::regionCommitted, this,
+          [this](const QString& term, double lo, double hi, double, double) {
+            AnalysisSettings s = doc_->settings();
+            s.regions[term] = {lo, hi};
+            doc_->changeSettings(s, tr("Set %1 region").arg(term));
+            if (doc_->settings().regions.value(term) != qMakePair(lo, hi)) refit();
+          });
+  connect(plot_, &QCustomPlot::mouseMove, this, &MainWindow::updateReadout);
+  connect(plot_, &QCustomPlot::legendClick, this,
+          [this](QCPLegend*, QCPAbstractLegendItem* item, QMouseEvent*) {
+            auto* pli = qobject_cast<QCPPlottableLegendItem*>(item);
+            if (!pli) return;
+            QCPAbstractPlottable* p = pli->plottable();
+            p->setVisible(!p->visible());
+            pli->setTextColor(p->visible() ? plot_->legend->textColor() : QColor(150, 150, 150));
+            plot_->replot();
+          });
+  connect(jobs_, &JobRunner::failed, this, [this](const QString& title, const QString& message) {
+    statusBar()->showMessage(tr("%1 failed: %2").arg(title, message), 10000);
+    if (isVisible() && !qEnvironmentVariableIsSet("ALLANITE_NO_DIALOGS"))
+      QMessageBox::warning(this, title, message);
+  });
+  connect(jobs_, &JobRunner::cancelled, this, [this](const QString& title) {
+    statusBar()->showMessage(tr("%1 cancelled; the previous results are kept").arg(title), 6000);
+    syncToolbar();
+  });
+  connect(jobs_, &JobRunner::busyChanged, this, [this](bool busy) {
+    act_demo_->setEnabled(!busy);
+    act_open_->setEnabled(!busy);
+  });
+  connect(doc_->undoStack(), &QUndoStack::canUndoChanged, act_undo_, &QAction::setEnabled);
+  connect(doc_->undoStack(), &QUndoStack::canRedoChanged, act_redo_, &QAction::setEnabled);
+
+  bias_panel_->setCalculator([this](int row, double eps) -> QString {
+    // The smallest τ of the fitted model with σ(τ) <= ε (model sampled on the curve's τ range).
+    int index = 0;
+    for (int r = 0; r < fits_.size(); ++r) {
+      for (int a = 0; a < fits_[r].size(); ++a, ++index) {
+        if (index != row) continue;
+        if (!fits_[r][a].fit) return tr("no fit");
+        const auto* c = doc_->curve(r, a);
+        if (!c || c->empty()) return {};
+        const NoiseModel& m = fits_[r][a].fit->model;
+        const double lo = c->front().tau, hi = c->back().tau;
+        double floor_dev = std::numeric_limits<double>::infinity();
+        for (int i = 0; i <= 400; ++i) {
+          const double t = lo * std::pow(hi / lo, i / 400.0);
+          const double d = m.adev(t);
+          floor_dev = std::min(floor_dev, d);
+          if (d <= eps) return tr("τ ≥ %1 s").arg(formatValue(t, 4));
+        }
+        return tr("unreachable: the floor is σ_min = %1").arg(formatValue(floor_dev, 4));
+      }
+    }
+    return {};
+  });
+
+  retranslate();
+  readSettings();
+}
+
+MainWindow::~MainWindow() = default;
+
+ResultTable* MainWindow::table2(int axis) const {
+  return axis >= 0 && axis < table2_.size() ? table2_[axis] : nullptr;
+}
+
+int MainWindow::table2Count() const { return static_cast<int>(table2_.size()); }
+
+void MainWindow::createActions() {
+  act_open_ = new QAction(this);
+  act_open_->setShortcut(QKeySequence::Open);
+  connect(act_open_, &QAction::triggered, this, &MainWindow::openDialog);
+  act_demo_ = new QAction(this);
+  act_demo_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_D));
+  connect(act_demo_, &QAction::triggered, this, &MainWindow::loadDemo);
+  act_export_ = new QAction(this);
+  act_export_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+  connect(act_export_, &QAction::triggered, this, &MainWindow::exportDialog);
+  act_quit_ = new QAction(this);
+  act_quit_->setShortcut(QKeySequence::Quit);
+  connect(act_quit_, &QAction::triggered, this, &QWidget::close);
+  act_undo_ = doc_->undoStack()->createUndoAction(this);
+  act_undo_->setShortcut(QKeySequence::Undo);
+  act_redo_ = doc_->undoStack()->createRedoAction(this);
+  act_redo_->setShortcut(QKeySequence::Redo);
+  act_copy_ = new QAction(this);
+  act_copy_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_C));
+  connect(act_copy_, &QAction::triggered, this, [this]() {
+    if (results_tabs_->currentWidget() == bias_panel_) bias_panel_->table()->copyToClipboard();
+    else if (auto* t = table2(table2_tabs_->currentIndex())) t->copyToClipboard();
+  });
+  act_guides_ = new QAction(this);
+  act_guides_->setCheckable(true);
+  act_guides_->setShortcut(QKeySequence(Qt::Key_G));
+  connect(act_guides_, &QAction::toggled, guides_, &SlopeGuides::setShown);
+  act_components_ = new QAction(this);
+  act_components_->setCheckable(true);
+  act_components_->setChecked(true);
+  act_components_->setShortcut(QKeySequence(Qt::Key_C));
+  connect(act_components_, &QAction::toggled, this, [this]() { refreshPlot(false); });
+  act_fit_ = new QAction(this);
+  act_fit_->setCheckable(true);
+  act_fit_->setChecked(true);
+  act_fit_->setShortcut(QKeySequence(Qt::Key_F));
+  connect(act_fit_, &QAction::toggled, this, [this]() { refreshPlot(false); });
+  act_weighted_ = new QAction(this);
+  act_weighted_->setCheckable(true);
+  connect(act_weighted_, &QAction::toggled, this, [this](bool on) {
+    AnalysisSettings s = doc_->settings();
+    s.weighted_fit = on;
+    doc_->changeSettings(s, on ? tr("Weighted fit") : tr("Paper's fit"));
+  });
+  act_reset_zoom_ = new QAction(this);
+  act_reset_zoom_->setShortcut(QKeySequence(Qt::Key_Home));
+  connect(act_reset_zoom_, &QAction::triggered, this, [this]() { refreshPlot(true); });
+  act_about_ = new QAction(this);
+  connect(act_about_, &QAction::triggered, this, &MainWindow::showAbout);
+  act_about_qt_ = new QAction(this);
+  connect(act_about_qt_, &QAction::triggered, qApp, &QApplication::aboutQt);
+
+  region_group_ = new QActionGroup(this);
+  region_group_->setExclusive(true);
+  for (int i = 0; i <= 5; ++i) {
+    auto* a = new QAction(this);
+    a->setCheckable(true);
+    a->setShortcut(QKeySequence(Qt::ALT | static_cast<Qt::Key>(Qt::Key_0 + i)));
+    region_group_->addAction(a);
+    region_actions_.push_back(a);
+    const QString term = i == 0 ? QString() : QString::fromLatin1(kTerms[i - 1]);
+    connect(a, &QAction::triggered, this, [this, term]() { setRegionTerm(term); });
+  }
+  region_actions_.front()->setChecked(true);
+  for (int i = 0; i < 5; ++i) {
+    auto* a = new QAction(QString::fromLatin1(kTerms[i]), this);
+    a->setCheckable(true);
+    a->setChecked(doc_->settings().terms[i]);
+    connect(a, &QAction::toggled, this, [this, i](bool on) {
+      AnalysisSettings s = doc_->settings();
+      s.terms[i] = on;
+      doc_->changeSettings(s, on ? tr("Fit %1").arg(QString::fromLatin1(kTerms[i]))
+                                 : tr("Do not fit %1").arg(QString::fromLatin1(kTerms[i])));
+    });
+    term_actions_.push_back(a);
+  }
+}
+
+void MainWindow::createMenus() {
+  file_menu_ = menuBar()->addMenu(QString());
+  file_menu_->addAction(act_open_);
+  recent_menu_ = file_menu_->addMenu(QString());
+  file_menu_->addAction(act_demo_);
+  file_menu_->addSeparator();
+  file_menu_->addAction(act_export_);
+  file_menu_->addSeparator();
+  file_menu_->addAction(act_quit_);
+
+  edit_menu_ = menuBar()->addMenu(QString());
+  edit_menu_->addAction(act_undo_);
+  edit_menu_->addAction(act_redo_);
+  edit_menu_->addSeparator();
+  edit_menu_->addAction(act_copy_);
+
+  view_menu_ = menuBar()->addMenu(QString());
+  view_menu_->addAction(act_fit_);
+  view_menu_->addAction(act_components_);
+  view_menu_->addAction(act_guides_);
+  view_menu_->addAction(act_reset_zoom_);
+  view_menu_->addSeparator();
+  theme_menu_ = view_menu_->addMenu(QString());
+  theme_group_ = new QActionGroup(this);
+  for (int i = 0; i < 3; ++i) {
+    auto* a = theme_menu_->addAction(QString());
+    a->setCheckable(true);
+    a->setData(i);
+    theme_group_->addAction(a);
+    connect(a, &QAction::triggered, this, [this, i]() { setThemeChoice(i); });
+  }
+  language_menu_ = view_menu_->addMenu(QString());
+  language_group_ = new QActionGroup(this);
+  for (const QString& code : QStringList{QStringLiteral("system"), QStringLiteral("en"), QStringLiteral("uk")}) {
+    auto* a = language_menu_->addAction(QString());
+    a->setCheckable(true);
+    a->setData(code);
+    language_group_->addAction(a);
+    connect(a, &QAction::triggered, this, [this, code]() {
+      setLanguage(code);
+      QSettings().setValue(QStringLiteral("language"), code);
+    });
+  }
+
+  analysis_menu_ = menuBar()->addMenu(QString());
+  for (QAction* a : std::as_const(term_actions_)) analysis_menu_->addAction(a);
+  analysis_menu_->addSeparator();
+  analysis_menu_->addAction(act_weighted_);
+  analysis_menu_->addSeparator();
+  for (QAction* a : std::as_const(region_actions_)) analysis_menu_->addAction(a);
+
+  help_menu_ = menuBar()->addMenu(QString());
+  help_menu_->addAction(act_about_);
+  help_menu_->addAction(act_about_qt_);
+}
+
+void MainWindow::createToolBar() {
+  toolbar_ = addToolBar(QString());
+  toolbar_->setObjectName(QStringLiteral("mainToolBar"));
+  toolbar_->addAction(act_open_);
+  toolbar_->addAction(act_demo_);
+  toolbar_->addAction(act_export_);
+  toolbar_->addSeparator();
+  stat_box_ = new QComboBox(toolbar_);
+  for (Statistic s : kAllStatistics) stat_box_->addItem(statisticShortName(s), static_cast<int>(s));
+  grid_box_ = new QComboBox(toolbar_);
+  for (int i = 0; i < 4; ++i) grid_box_->addItem(QString(), i);  // TauGridKind order
+  ci_box_ = new QComboBox(toolbar_);
+  for (double level : {0.0, 0.683, 0.90, 0.95, 0.99}) ci_box_->addItem(QString(), level);
+  ci_style_box_ = new QComboBox(toolbar_);
+  for (int i = 0; i < 3; ++i) ci_style_box_->addItem(QString(), i);
+  ci_style_box_->setCurrentIndex(1);
+  toolbar_->addWidget(stat_box_);
+  toolbar_->addWidget(grid_box_);
+  toolbar_->addWidget(ci_box_);
+  toolbar_->addWidget(ci_style_box_);
+  toolbar_->addSeparator();
+  toolbar_->addAction(act_fit_);
+  toolbar_->addAction(act_components_);
+  toolbar_->addAction(act_guides_);
+  toolbar_->addSeparator();
+  region_label_ = new QLabel(toolbar_);
+  toolbar_->addWidget(region_label_);
+  for (QAction* a : std::as_const(region_actions_)) toolbar_->addAction(a);
+  toolbar_->addSeparator();
+  toolbar_->addAction(act_reset_zoom_);
+  connect(stat_box_, &QComboBox::activated, this,
+          [this](int) { setStatistic(static_cast<Statistic>(stat_box_->currentData().toInt())); });
+  connect(grid_box_, &QComboBox::activated, this,
+          [this](int) { setTauGrid(static_cast<TauGridKind>(grid_box_->currentData().toInt())); });
+  connect(ci_box_, &QComboBox::activated, this, [this](int) { setCiLevel(ci_box_->currentData().toDouble()); });
+  connect(ci_style_box_, &QComboBox::activated, this, [this](int) { refreshPlot(false); });
+}
+
+void MainWindow::createDocks() {
+  data_panel_ = new DataPanel(doc_, this);
+  data_dock_ = new QDockWidget(this);
+  data_dock_->setObjectName(QStringLiteral("dataDock"));
+  data_dock_->setWidget(data_panel_);
+  addDockWidget(Qt::LeftDockWidgetArea, data_dock_);
+
+  results_tabs_ = new QTabWidget(this);
+  table2_tabs_ = new QTabWidget(results_tabs_);
+  table2_tabs_->setTabPosition(QTabWidget::West);
+  bias_panel_ = new BiasPanel(results_tabs_);
+  region_panel_ = new RegionPanel(doc_, results_tabs_);
+  results_tabs_->addTab(table2_tabs_, QString());
+  results_tabs_->addTab(bias_panel_, QString());
+  results_tabs_->addTab(region_panel_, QString());
+  results_dock_ = new QDockWidget(this);
+  results_dock_->setObjectName(QStringLiteral("resultsDock"));
+  results_dock_->setWidget(results_tabs_);
+  addDockWidget(Qt::BottomDockWidgetArea, results_dock_);
+  view_menu_->addSeparator();
+  view_menu_->addAction(data_dock_->toggleViewAction());
+  view_menu_->addAction(results_dock_->toggleViewAction());
+  resizeDocks({results_dock_}, {260}, Qt::Vertical);
+  resizeDocks({data_dock_}, {260}, Qt::Horizontal);
+}
+
+void MainWindow::retranslate() {
+  if (doc_->session()) setWindowTitle(tr("%1 — Allanite").arg(doc_->sourceName()));
+  else setWindowTitle(tr("Allanite"));
+  central_tabs_->setTabText(0, tr("Allan deviation"));
+  central_tabs_->setTabText(1, tr("Time series"));
+  act_open_->setText(tr("&Open logs…"));
+  act_open_->setToolTip(tr("Open one or more sensor logs; each file becomes a run (Ctrl+O)"));
+  act_demo_->setText(tr("Open &demo session"));
+  act_demo_->setToolTip(tr("Three simulated 3-hour runs of a 3-axis MEMS accelerometer (Ctrl+D)"));
+  act_export_->setText(tr("&Export plot…"));
+  act_export_->setToolTip(tr("Save the Allan plot as PNG, SVG or PDF (Ctrl+E)"));
+  act_quit_->setText(tr("&Quit"));
+  act_copy_->setText(tr("&Copy table"));
+  act_copy_->setToolTip(tr("Copy the visible results table as TSV and HTML (Ctrl+Shift+C)"));
+  act_guides_->setText(tr("Slope &guides"));
+  act_guides_->setToolTip(tr("Show the −1, −½, 0, +½, +1 slope lines with their IEEE read-offs; drag a line to move it (G)"));
+  act_components_->setText(tr("Model &components"));
+  act_components_->setToolTip(tr("Draw each noise term of the selected run's fit as a dashed line (C)"));
+  act_fit_->setText(tr("&Fitted model"));
+  act_fit_->setToolTip(tr("Draw the fitted noise model over each curve (F)"));
+  act_weighted_->setText(tr("&Weighted fit (Ceres)"));
+  act_weighted_->setToolTip(tr("Weights from each point's confidence interval instead of the paper's iterative least squares"));
+  act_reset_zoom_->setText(tr("&Reset zoom"));
+  act_reset_zoom_->setToolTip(tr("Fit the axes to the data (Home)"));
+  act_about_->setText(tr("&About Allanite"));
+  act_about_qt_->setText(tr("About &Qt"));
+  act_undo_->setText(tr("&Undo"));
+  act_redo_->setText(tr("&Redo"));
+  file_menu_->setTitle(tr("&File"));
+  recent_menu_->setTitle(tr("Open &recent"));
+  edit_menu_->setTitle(tr("&Edit"));
+  view_menu_->setTitle(tr("&View"));
+  theme_menu_->setTitle(tr("&Theme"));
+  language_menu_->setTitle(tr("&Language"));
+  analysis_menu_->setTitle(tr("&Analysis"));
+  help_menu_->setTitle(tr("&Help"));
+  const QStringList themes{tr("System"), tr("Light"), tr("Dark")};
+  for (int i = 0; i < theme_group_->actions().size(); ++i) theme_group_->actions()[i]->setText(themes[i]);
+  const QStringList langs{tr("System language"), QStringLiteral("English"), QStringLiteral("Українська")};
+  for (int i = 0; i < language_group_->actions().size(); ++i) language_group_->actions()[i]->setText(langs[i]);
+  toolbar_->setWindowTitle(tr("Main toolbar"));
+  data_dock_->setWindowTitle(tr("Data"));
+  results_dock_->setWindowTitle(tr("Results"));
+  results_tabs_->setTabText(0, tr("Table 2 (run to run)"));
+  results_tabs_->setTabText(1, tr("Bias accuracy"));
+  results_tabs_->setTabText(2, tr("Regions"));
+  stat_box_->setToolTip(tr("Statistic: ADEV non-overlapping, OADEV overlapping Allan, MDEV modified, TDEV time, HDEV/OHDEV Hadamard, TOTDEV total"));
+  const QStringList grids{tr("Octave τ"), tr("Decade τ (1-2-5)"), tr("Many τ (~20/decade)"), tr("All τ")};
+  for (int i = 0; i < 4; ++i) grid_box_->setItemText(i, grids[i]);
+  grid_box_->setToolTip(tr("Which averaging times τ = m·τ0 to evaluate"));
+  const QStringList cis{tr("No CI"), tr("CI 68.3 %"), tr("CI 90 %"), tr("CI 95 %"), tr("CI 99 %")};
+  for (int i = 0; i < 5; ++i) ci_box_->setItemText(i, cis[i]);
+  ci_box_->setToolTip(tr("Two-sided χ² confidence level of each point (EDF after Greenhall & Riley)"));
+  const QStringList styles{tr("Hide CIs"), tr("Error bars"), tr("Band")};
+  for (int i = 0; i < 3; ++i) ci_style_box_->setItemText(i, styles[i]);
+  ci_style_box_->setToolTip(tr("How the confidence intervals are drawn"));
+  region_label_->setText(tr(" Region: "));
+  region_actions_[0]->setText(tr("Pan"));
+  region_actions_[0]->setToolTip(tr("Drag to pan, wheel to zoom (Alt+0)"));
+  for (int i = 1; i <= 5; ++i) {
+    region_actions_[i]->setText(QString::fromLatin1(kTerms[i - 1]));
+    region_actions_[i]->setIconText(QString::fromLatin1(kTerms[i - 1]));
+    region_actions_[i]->setToolTip(tr("Drag across the plot to set the τ band fitted by this term (Alt+%1). %2")
+                                       .arg(i)
+                                       .arg(termTooltip(i - 1)));
+    term_actions_[i - 1]->setText(tr("Fit term %1").arg(QString::fromLatin1(kTerms[i - 1])));
+    term_actions_[i - 1]->setToolTip(termTooltip(i - 1));
+  }
+  for (QAction* a : region_actions_) a->setStatusTip(a->toolTip());
+  refreshTables();
+  refreshPlot(false);
+}
+
+void MainWindow::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) retranslate();
+  QMainWindow::changeEvent(event);
+}
+
+// ---------------------------------------------------------------- jobs
+
+void MainWindow::loadDemo() {
+  const AnalysisSettings settings = doc_->settings();
+  auto timer = std::make_shared<QElapsedTimer>();
+  timer->start();
+  jobs_->start(tr("Simulating the demo session"), [this, settings, timer](const ProgressFn& progress) {
+    auto session = takeOrThrow(makeDemoSession([&](double f) { return reportProgress(progress, 0.6 * f); }));
+    if (!session) return std::function<void()>();
+    auto shared = std::make_shared<const Session>(std::move(*session));
+    auto curves = takeOrThrow(
+        computeCurves(*shared, settings, [&](double f) { return reportProgress(progress, 0.6 + 0.4 * f); }));
+    if (!curves) return std::function<void()>();
+    auto grid = std::make_shared<CurveGrid>(std::move(*curves));
+    return std::function<void()>([this, shared, grid, settings, timer]() {
+      doc_->setSession(shared, std::move(*grid), settings, QString::fromLatin1(kDemoSessionName.data()));
+      last_load_ms_ = static_cast<double>(timer->nsecsElapsed()) / 1e6;
+      statusBar()->showMessage(tr("Demo session ready in %1 s").arg(QLocale().toString(last_load_ms_ / 1000.0, 'f', 2)), 8000);
+    });
+  });
+}
+
+void MainWindow::openFiles(const QStringList& paths, const ImportOptions& options) {
+  if (paths.isEmpty()) return;
+  const AnalysisSettings settings = doc_->settings();
+  std::vector<std::string> files;
+  for (const QString& p : paths) files.push_back(QFile::encodeName(p).toStdString());
+  auto timer = std::make_shared<QElapsedTimer>();
+  timer->start();
+  const QString source = paths.size() == 1 ? QFileInfo(paths.front()).fileName()
+                                           : tr("%n files", nullptr, static_cast<int>(paths.size()));
+  addRecentFile(paths);
+  jobs_->start(tr("Importing %1").arg(source), [this, files, options, settings, timer, source](const ProgressFn& progress) {
+    std::vector<ImportSummary> summaries;
+    auto session = takeOrThrow(
+        importFiles(files, options, &summaries, [&](double f) { return reportProgress(progress, 0.5 * f); }));
+    if (!session) return std::function<void()>();
+    auto shared = std::make_shared<const Session>(std::move(*session));
+    auto curves = takeOrThrow(
+        computeCurves(*shared, settings, [&](double f) { return reportProgress(progress, 0.5 + 0.5 * f); }));
+    if (!curves) return std::function<void()>();
+    auto grid = std::make_shared<CurveGrid>(std::move(*curves));
+    int warnings = 0;
+    for (const ImportSummary& s : summaries) warnings += static_cast<int>(s.warnings.size());
+    return std::function<void()>([this, shared, grid, settings, timer, source, warnings]() {
+      doc_->setSession(shared, std::move(*grid), settings, source);
+      last_load_ms_ = static_cast<double>(timer->nsecsElapsed()) / 1e6;
+      statusBar()->showMessage(tr("Loaded %1 (%n import warning(s))", nullptr, warnings).arg(source), 8000);
+    });
+  });
+}
+
+void MainWindow::startRecompute(const AnalysisSettings& settings) {
+  auto session = doc_->sharedSession();
+  if (!session) {
+    // Nothing loaded: the choice only applies to the next data.
+    doc_->setCurves({}, settings);
+    syncToolbar();
+    return;
+  }
+  jobs_->start(tr("Computing %1").arg(statisticShortName(settings.stat)), [this, session, settings](const ProgressFn& progress) {
+    auto curves = takeOrThrow(computeCurves(*session, settings, progress));
+    if (!curves) return std::function<void()>();
+    auto grid = std::make_shared<CurveGrid>(std::move(*curves));
+    return std::function<void()>([this, grid, settings, session]() {
+      if (doc_->sharedSession() != session) return;  // another session was loaded meanwhile
+      doc_->setCurves(std::move(*grid), settings);
+    });
+  });
+}
+
+void MainWindow::setStatistic(Statistic stat) {
+  AnalysisSettings s = doc_->settings();
+  s.stat = stat;
+  startRecompute(s);
+}
+
+void MainWindow::setTauGrid(TauGridKind grid) {
+  AnalysisSettings s = doc_->settings();
+  s.grid = grid;
+  startRecompute(s);
+}
+
+void MainWindow::setCiLevel(double level) {
+  AnalysisSettings s = doc_->settings();
+  s.ci_level = level;
+  startRecompute(s);
+}
+
+// ---------------------------------------------------------------- analysis and display
+
+void MainWindow::refit() {
+  QElapsedTimer timer;
+  timer.start();
+  fits_ = fitCurves(doc_->curves(), doc_->settings());
+  last_refit_ms_ = static_cast<double>(timer.nsecsElapsed()) / 1e6;
+  int ok = 0, total = 0;
+  for (const auto& run : fits_)
+    for (const AxisFit& f : run) {
+      ++total;
+      ok += f.fit.has_value();
+    }
+  if (total > 0) {
+    fit_status_->setText(tr("%1 of %2 curves fitted in %3 ms")
+                             .arg(ok)
+                             .arg(total)
+                             .arg(QLocale().toString(last_refit_ms_, 'f', 1)));
+  } else {
+    fit_status_->clear();
+  }
+  refreshTables();
+  emit analysisUpdated();
+}
+
+void MainWindow::refitLive(const QString& term, double tau_min, double tau_max) {
+  AnalysisSettings s = doc_->settings();
+  s.regions[term] = {tau_min, tau_max};
+  QElapsedTimer timer;
+  timer.start();
+  fits_ = fitCurves(doc_->curves(), s);
+  last_refit_ms_ = static_cast<double>(timer.nsecsElapsed()) / 1e6;
+  refreshTables();
+  refreshPlot(false);
+}
+
+void MainWindow::refreshPlot(bool rescale) {
+  if (!plot_ || !ci_style_box_) return;
+  AllanPlotOptions options;
+  options.theme = currentPlotTheme();
+  options.ci = static_cast<CiStyle>(ci_style_box_->currentData().toInt());
+  options.show_fits = act_fit_->isChecked();
+  options.show_components = act_components_->isChecked();
+  options.rescale = rescale;
+  const QString unit = doc_->axisCount() > 0 ? prettyUnit(qs(doc_->session()->runs.front().axes.front().unit)) : QString();
+  options.y_label = statisticAxisLabel(doc_->settings().stat, unit);
+  AllanPlotContent content = buildPlotContent(*doc_, fits_);
+  const RegionMap live = region_editor_->isDragging() ? region_editor_->regions() : doc_->settings().regions;
+  content.regions.clear();  // the region editor draws them (interactive)
+  fillAllanPlot(plot_, content, options);
+  region_editor_->setTheme(options.theme);
+  region_editor_->setRegions(live);
+  guides_->rebuild();
+  plot_->replot();
+}
+
+void MainWindow::refreshTables() {
+  if (!table2_tabs_) return;
+  const Session* session = doc_->session();
+  const int axes = doc_->axisCount();
+  while (table2_.size() > axes) {
+    delete table2_.takeLast();
+  }
+  while (table2_.size() < axes) {
+    auto* t = new ResultTable(table2_tabs_);
+    table2_.push_back(t);
+    table2_tabs_->addTab(t, QString());
+  }
+  const std::array<bool, 5>& terms = doc_->settings().terms;
+  const QLocale loc;
+  QVector<BiasRow> bias_rows;
+  for (int a = 0; a < axes; ++a) {
+    const QString unit = prettyUnit(qs(session->runs.front().axes[a].unit));
+    table2_tabs_->setTabText(a, qs(session->runs.front().axes[a].name));
+    QStringList headers{tr("Run")};
+    for (int t = 0; t < 5; ++t)
+      if (terms[t]) headers << QStringLiteral("%1 (%2)").arg(QString::fromLatin1(kTerms[t]), coefficientUnit(t, unit));
+    headers << tr("τ_opt (s)") << tr("σ_min (%1)").arg(unit) << tr("χ²/dof");
+    QVector<QStringList> rows;
+    for (int r = 0; r < doc_->runCount(); ++r) {
+      QStringList row{qs(session->runs[r].name)};
+      const AxisFit* f = r < fits_.size() && a < fits_[r].size() ? &fits_[r][a] : nullptr;
+      BiasRow br;
+      br.run = qs(session->runs[r].name);
+      br.axis = qs(session->runs[r].axes[a].name);
+      br.unit = unit;
+      if (f && f->fit) {
+        for (int t = 0; t < 5; ++t)
+          if (terms[t]) row << coefficientText(f->fit->coefficients[t]);
+        // τ_opt: the minimum of the fitted model over the curve's τ range.
+        const auto* c = doc_->curve(r, a);
+        if (c && !c->empty()) {
+          const double lo = c->front().tau, hi = c->back().tau;
+          double best_t = lo, best = f->fit->model.avar(lo);
+          for (int i = 1; i <= 600; ++i) {
+            const double t = lo * std::pow(hi / lo, i / 600.0);
+            const double v = f->fit->model.avar(t);
+            if (v < best) {
+              best = v;
+              best_t = t;
+            }
+          }
+          br.found = true;
+          br.tau_opt = best_t;
+          br.avar_min = best;
+          br.sigma_min = std::sqrt(best);
+          if (best_t >= hi * 0.999) br.note = tr("minimum at the longest τ: record longer");
+        }
+        row << (br.found ? formatValue(br.tau_opt, 4) : QString())
+            << (br.found ? formatValue(br.sigma_min, 4) : QString())
+            << formatValue(f->fit->reduced_chi2, 3);
+      } else {
+        for (int t = 0; t < 5; ++t)
+          if (terms[t]) row << QStringLiteral("—");
+        row << QString() << QString() << (f ? f->error : QString());
+      }
+      rows.push_back(row);
+      bias_rows.push_back(br);
+    }
+    table2_[a]->setContent(headers, rows);
+  }
+  bias_panel_->setRows(bias_rows);
+}
+
+void MainWindow::syncToolbar() {
+  const AnalysisSettings& s = doc_->settings();
+  const QSignalBlocker b1(stat_box_), b2(grid_box_), b3(ci_box_);
+  stat_box_->setCurrentIndex(stat_box_->findData(static_cast<int>(s.stat)));
+  grid_box_->setCurrentIndex(grid_box_->findData(static_cast<int>(s.grid)));
+  int ci = 0;
+  for (int i = 0; i < ci_box_->count(); ++i)
+    if (std::abs(ci_box_->itemData(i).toDouble() - s.ci_level) < 1e-9) ci = i;
+  ci_box_->setCurrentIndex(ci);
+  for (int i = 0; i < 5; ++i) {
+    const QSignalBlocker block(term_actions_[i]);
+    term_actions_[i]->setChecked(s.terms[i]);
+  }
+  const QSignalBlocker block(act_weighted_);
+  act_weighted_->setChecked(s.weighted_fit);
+}
+
+void MainWindow::setRegionTerm(const QString& term) {
+  region_editor_->setActiveTerm(term);
+  // While drawing regions the left button belongs to the editor; the wheel still zooms.
+  plot_->setInteraction(QCP::iRangeDrag, term.isEmpty());
+  const int index = term.isEmpty() ? 0 : QStringLiteral("QNBKR").indexOf(term) + 1;
+  if (index >= 0 && index < region_actions_.size()) region_actions_[index]->setChecked(true);
+}
+
+void MainWindow::updateReadout(QMouseEvent* event) {
+  const double tau = plot_->xAxis->pixelToCoord(event->position().x());
+  const double sigma = plot_->yAxis->pixelToCoord(event->position().y());
+  const QLocale loc;
+  QString text = tr("τ = %1 s   σ = %2").arg(formatValue(tau, 4), formatValue(sigma, 4));
+  // The local slope of the nearest visible curve, from the neighbouring points.
+  double best_d = 20.0;
+  QString slope;
+  for (int r = 0; r < doc_->runCount(); ++r) {
+    for (int a = 0; a < doc_->axisCount(); ++a) {
+      const auto* c = doc_->curve(r, a);
+      if (!c || !doc_->isShown(r, a) || c->size() < 2) continue;
+      for (std::size_t i = 0; i < c->size(); ++i) {
+        const double dx = plot_->xAxis->coordToPixel((*c)[i].tau) - event->position().x();
+        const double dy = plot_->yAxis->coordToPixel((*c)[i].dev) - event->position().y();
+        const double d = std::hypot(dx, dy);
+        if (d >= best_d) continue;
+        best_d = d;
+        const std::size_t i0 = i == 0 ? 0 : i - 1, i1 = i + 1 < c->size() ? i + 1 : i;
+        const double s = std::log((*c)[i1].dev / (*c)[i0].dev) / std::log((*c)[i1].tau / (*c)[i0].tau);
+        slope = tr("   %1 · %2: σ(%3 s) = %4, local slope %5")
+                    .arg(qs(doc_->session()->runs[r].name), qs(doc_->session()->runs[r].axes[a].name),
+                         formatValue((*c)[i].tau, 4), formatValue((*c)[i].dev, 4),
+                         loc.toString(s, 'f', 2));
+      }
+    }
+  }
+  readout_->setText(text + slope);
+}
+
+// ---------------------------------------------------------------- export, files, settings
+
+bool MainWindow::exportPlotTo(const QString& path, QSize size, double scale, QString* error) {
+  PlotFormat format;
+  if (!plotFormatFromPath(path, &format)) {
+    if (error) *error = tr("Unknown image type: use .png, .svg or .pdf");
+    return false;
+  }
+  AllanPlotOptions options;  // exports default to the light theme
+  options.theme = PlotTheme::Light;
+  options.ci = static_cast<CiStyle>(ci_style_box_->currentData().toInt());
+  options.show_fits = act_fit_->isChecked();
+  options.show_components = act_components_->isChecked();
+  const QString unit = doc_->axisCount() > 0 ? prettyUnit(qs(doc_->session()->runs.front().axes.front().unit)) : QString();
+  options.y_label = statisticAxisLabel(doc_->settings().stat, unit);
+  options.rescale = false;
+  QCustomPlot offscreen;
+  offscreen.resize(size.isEmpty() ? QSize(1200, 800) : size);
+  fillAllanPlot(&offscreen, buildPlotContent(*doc_, fits_), options);
+  offscreen.xAxis->setRange(plot_->xAxis->range());
+  offscreen.yAxis->setRange(plot_->yAxis->range());
+  RegionEditor regions(&offscreen);
+  regions.setRegions(doc_->settings().regions);
+  offscreen.replot();
+  return exportPlot(&offscreen, path, format, offscreen.size(), scale, error);
+}
+
+void MainWindow::exportDialog() {
+  QSettings settings;
+  const QString folder = settings.value(QStringLiteral("folders/export"), last_folder_).toString();
+  QString selected;
+  const QString path = QFileDialog::getSaveFileName(
+      this, tr("Export plot"), QDir(folder).filePath(QStringLiteral("allan.png")),
+      tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)"), &selected);
+  if (path.isEmpty()) return;
+  settings.setValue(QStringLiteral("folders/export"), QFileInfo(path).absolutePath());
+  QString error;
+  const double scale = settings.value(QStringLiteral("export/scale"), 2.0).toDouble();
+  if (!exportPlotTo(path, QSize(1200, 800), scale, &error)) QMessageBox::warning(this, tr("Export plot"), error);
+  else statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)), 6000);
+}
+
+void MainWindow::openDialog() {
+  const QStringList paths = QFileDialog::getOpenFileNames(
+      this, tr("Open sensor logs"), last_folder_,
+      tr("Logs (*.csv *.txt *.tsv *.dat *.log *.gz);;All files (*)"));
+  if (paths.isEmpty()) return;
+  last_folder_ = QFileInfo(paths.front()).absolutePath();
+  ImportDialog dialog(paths, this);
+  if (dialog.exec() != QDialog::Accepted) return;
+  openFiles(paths, dialog.options());
+}
+
+void MainWindow::addRecentFile(const QStringList& paths) {
+  for (const QString& p : paths) {
+    const QString abs = QFileInfo(p).absoluteFilePath();
+    recent_files_.removeAll(abs);
+    recent_files_.prepend(abs);
+  }
+  while (recent_files_.size() > kMaxRecent) recent_files_.removeLast();
+  QSettings().setValue(QStringLiteral("recentFiles"), recent_files_);
+  rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+  recent_menu_->clear();
+  for (const QString& p : std::as_const(recent_files_)) {
+    QAction* a = recent_menu_->addAction(QFileInfo(p).fileName());
+    a->setToolTip(p);
+    connect(a, &QAction::triggered, this, [this, p]() {
+      ImportDialog dialog({p}, this);
+      if (dialog.exec() == QDialog::Accepted) openFiles({p}, dialog.options());
+    });
+  }
+  recent_menu_->setEnabled(!recent_files_.isEmpty());
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  QStringList paths;
+  for (const QUrl& url : event->mimeData()->urls())
+    if (url.isLocalFile()) paths << url.toLocalFile();
+  if (paths.isEmpty()) return;
+  ImportDialog dialog(paths, this);
+  if (dialog.exec() == QDialog::Accepted) openFiles(paths, dialog.options());
+}
+
+void MainWindow::showAbout() {
+  QMessageBox::about(
+      this, tr("About Allanite"),
+      tr("<h3>Allanite %1</h3>"
+         "<p>An Allan-variance workbench for inertial sensors: Allan-family statistics with confidence "
+         "intervals, the five-term IEEE noise model, and the optimal bias-averaging time after A. V. Rudyk.</p>"
+         "<p>Licence: GNU General Public License, version 3 or later.</p>"
+         "<p>Built with Qt %2, QCustomPlot, Eigen, Ceres Solver, Boost.Math and FFTW.</p>")
+          .arg(QStringLiteral(ALLANITE_VERSION), QString::fromLatin1(qVersion())));
+}
+
+void MainWindow::setThemeChoice(int choice) {
+  theme_choice_ = choice;
+  applyTheme(static_cast<ThemeChoice>(choice));
+  if (QAction* a = theme_group_->actions().value(choice)) a->setChecked(true);
+  QSettings().setValue(QStringLiteral("theme"), themeKey(static_cast<ThemeChoice>(choice)));
+  ts_view_->setTheme(currentPlotTheme());
+  refreshPlot(false);
+}
+
+bool MainWindow::setLanguage(const QString& code) {
+  const bool ok = language_->setLanguage(code);
+  for (QAction* a : language_group_->actions())
+    if (a->data().toString() == code) a->setChecked(true);
+  return ok;
+}
+
+void MainWindow::readSettings() {
+  QSettings settings;
+  restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+  restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+  if (!settings.contains(QStringLiteral("window/geometry"))) resize(1400, 900);
+  recent_files_ = settings.value(QStringLiteral("recentFiles")).toStringList();
+  last_folder_ = settings.value(QStringLiteral("folders/open")).toString();
+  rebuildRecentMenu();
+  theme_choice_ = static_cast<int>(parseThemeKey(settings.value(QStringLiteral("theme")).toString()));
+  if (QAction* a = theme_group_->actions().value(theme_choice_)) a->setChecked(true);
+  const QString lang = settings.value(QStringLiteral("language"), QStringLiteral("system")).toString();
+  for (QAction* a : language_group_->actions())
+    if (a->data().toString() == lang) a->setChecked(true);
+}
+
+void MainWindow::writeSettings() const {
+  QSettings settings;
+  settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+  settings.setValue(QStringLiteral("window/state"), saveState());
+  settings.setValue(QStringLiteral("folders/open"), last_folder_);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  jobs_->cancel();
+  jobs_->waitForFinished();
+  writeSettings();
+  event->accept();
 }
 
 }  // namespace allanite::ui

@@ -3,21 +3,164 @@
 #pragma once
 
 #include <QMainWindow>
+#include <QStringList>
 
+#include "allanite/import.hpp"
+#include "model/analysis_steps.hpp"
+#include "plot/plot_exporter.hpp"
+
+class QAction;
+class QActionGroup;
+class QComboBox;
 class QCustomPlot;
+class QLabel;
+class QMenu;
+class QTabWidget;
 
 namespace allanite::ui {
+
+class AnalysisDocument;
+class BiasPanel;
+class DataPanel;
+class JobRunner;
+class JobStatusWidget;
+class LanguageManager;
+class RegionEditor;
+class RegionPanel;
+class ResultTable;
+class SlopeGuides;
+class TimeSeriesView;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
 
  public:
   explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
 
+  // --- state, for tests and for the reports/project code ---
   QCustomPlot* plot() const { return plot_; }
+  AnalysisDocument* document() const { return doc_; }
+  JobRunner* jobs() const { return jobs_; }
+  SlopeGuides* slopeGuides() const { return guides_; }
+  RegionEditor* regionEditor() const { return region_editor_; }
+  TimeSeriesView* timeSeriesView() const { return ts_view_; }
+  DataPanel* dataPanel() const { return data_panel_; }
+  RegionPanel* regionPanel() const { return region_panel_; }
+  BiasPanel* biasPanel() const { return bias_panel_; }
+  ResultTable* table2(int axis) const;            // nullptr when out of range
+  int table2Count() const;
+  const FitGrid& fits() const { return fits_; }
+  LanguageManager* language() const { return language_; }
+  QAction* slopeGuidesAction() const { return act_guides_; }
+  QAction* undoAction() const { return act_undo_; }
+  QAction* redoAction() const { return act_redo_; }
+  QComboBox* statisticBox() const { return stat_box_; }
+  QComboBox* tauGridBox() const { return grid_box_; }
+  QComboBox* ciBox() const { return ci_box_; }
+  double lastRefitMs() const { return last_refit_ms_; }
+  double lastLoadMs() const { return last_load_ms_; }
+
+  // --- actions without dialogs (the menus call these after asking) ---
+  void loadDemo();                                                  // job
+  void openFiles(const QStringList& paths, const ImportOptions& options = {});  // job
+  void setStatistic(Statistic stat);                                // job (recompute)
+  void setTauGrid(TauGridKind grid);                                // job
+  void setCiLevel(double level);                                    // job
+  void setRegionTerm(const QString& term);                          // "" = pan/zoom
+  bool exportPlotTo(const QString& path, QSize size = {}, double scale = 1.0, QString* error = nullptr);
+  void setThemeChoice(int choice);                                  // ThemeChoice as int
+  bool setLanguage(const QString& code);
+
+ signals:
+  void analysisUpdated();  // after every refit and table refresh
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+  void changeEvent(QEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
 
  private:
+  void createActions();
+  void createMenus();
+  void createToolBar();
+  void createDocks();
+  void retranslate();
+  void startRecompute(const AnalysisSettings& settings);
+  void refit();
+  void refitLive(const QString& term, double tau_min, double tau_max);
+  void refreshPlot(bool rescale);
+  void refreshTables();
+  void syncToolbar();
+  void updateReadout(QMouseEvent* event);
+  void addRecentFile(const QStringList& paths);
+  void rebuildRecentMenu();
+  void openDialog();
+  void exportDialog();
+  void showAbout();
+  void readSettings();
+  void writeSettings() const;
+
+  AnalysisDocument* doc_;
+  JobRunner* jobs_;
+  LanguageManager* language_;
+  FitGrid fits_;
   QCustomPlot* plot_ = nullptr;
+  SlopeGuides* guides_ = nullptr;
+  RegionEditor* region_editor_ = nullptr;
+  TimeSeriesView* ts_view_ = nullptr;
+  QTabWidget* central_tabs_ = nullptr;
+  DataPanel* data_panel_ = nullptr;
+  RegionPanel* region_panel_ = nullptr;
+  BiasPanel* bias_panel_ = nullptr;
+  QTabWidget* table2_tabs_ = nullptr;
+  QVector<ResultTable*> table2_;
+  JobStatusWidget* job_status_ = nullptr;
+  QLabel* readout_ = nullptr;
+  QLabel* fit_status_ = nullptr;
+  QLabel* region_label_ = nullptr;
+  QComboBox* stat_box_ = nullptr;
+  QComboBox* grid_box_ = nullptr;
+  QComboBox* ci_box_ = nullptr;
+  QComboBox* ci_style_box_ = nullptr;
+  QMenu* file_menu_ = nullptr;
+  QMenu* recent_menu_ = nullptr;
+  QMenu* edit_menu_ = nullptr;
+  QMenu* view_menu_ = nullptr;
+  QMenu* theme_menu_ = nullptr;
+  QMenu* language_menu_ = nullptr;
+  QMenu* analysis_menu_ = nullptr;
+  QMenu* help_menu_ = nullptr;
+  QToolBar* toolbar_ = nullptr;
+  QDockWidget* data_dock_ = nullptr;
+  QDockWidget* results_dock_ = nullptr;
+  QTabWidget* results_tabs_ = nullptr;
+  QAction* act_open_ = nullptr;
+  QAction* act_demo_ = nullptr;
+  QAction* act_export_ = nullptr;
+  QAction* act_quit_ = nullptr;
+  QAction* act_undo_ = nullptr;
+  QAction* act_redo_ = nullptr;
+  QAction* act_copy_ = nullptr;
+  QAction* act_guides_ = nullptr;
+  QAction* act_components_ = nullptr;
+  QAction* act_fit_ = nullptr;
+  QAction* act_reset_zoom_ = nullptr;
+  QAction* act_about_ = nullptr;
+  QAction* act_about_qt_ = nullptr;
+  QAction* act_weighted_ = nullptr;
+  QActionGroup* region_group_ = nullptr;
+  QVector<QAction*> region_actions_;  // pan, Q, N, B, K, R
+  QActionGroup* theme_group_ = nullptr;
+  QActionGroup* language_group_ = nullptr;
+  QVector<QAction*> term_actions_;    // fitted terms Q..R
+  int theme_choice_ = 0;
+  double last_refit_ms_ = 0.0;
+  double last_load_ms_ = 0.0;
+  QStringList recent_files_;
+  QString last_folder_;
+  bool live_pending_ = false;
 };
 
 }  // namespace allanite::ui

@@ -7,7 +7,10 @@
 #include <QObject>
 #include <QString>
 #include <functional>
+#include <optional>
+#include <stdexcept>
 
+#include "allanite/error.hpp"
 #include "allanite/progress.hpp"
 
 namespace allanite::ui {
@@ -15,6 +18,15 @@ namespace allanite::ui {
 // The work: runs on a worker thread, polls `progress` (false = cancelled) and returns a closure
 // that the runner calls on the GUI thread to apply the result (may be empty).
 using JobWork = std::function<std::function<void()>(const ProgressFn& progress)>;
+
+// In a job: the value of r; nullopt when r was cancelled (the job then returns an empty closure);
+// otherwise throws the error's text, which the runner reports through failed().
+template <class T>
+std::optional<T> takeOrThrow(Result<T>&& r) {
+  if (r) return std::move(r).value();
+  if (r.error().code == ErrorCode::Cancelled) return std::nullopt;
+  throw std::runtime_error(r.error().toString());
+}
 
 class JobRunner : public QObject {
   Q_OBJECT

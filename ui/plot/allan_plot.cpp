@@ -44,6 +44,14 @@ struct Bounds {
 
 }  // namespace
 
+QString prettyUnit(const QString& unit) {
+  QString u = unit;
+  u.replace(QLatin1String("^2"), QStringLiteral("²"));
+  u.replace(QLatin1String("^3"), QStringLiteral("³"));
+  u.replace(QLatin1String("sqrt("), QStringLiteral("√("));
+  return u;
+}
+
 QColor axisColor(int axis_index) {
   // Colour-blind-safe (Okabe–Ito): blue, vermilion, bluish green, then purple, orange, sky blue.
   static const QColor kColors[] = {QColor(0, 114, 178), QColor(213, 94, 0), QColor(0, 158, 115),
@@ -155,6 +163,42 @@ PlotCurve curveFromPoints(const std::vector<DevPoint>& points, const QString& la
     c.hi.push_back(p.dev_hi);
   }
   return c;
+}
+
+PlotFit fitFromModel(const NoiseModel& model, double tau_lo, double tau_hi, const QString& label,
+                     int axis_index, int run_index, int points) {
+  PlotFit f;
+  f.label = label;
+  f.axis_index = axis_index;
+  f.run_index = run_index;
+  if (!positive(tau_lo) || !positive(tau_hi) || tau_hi <= tau_lo || points < 2) return f;
+  const double l0 = std::log10(tau_lo), l1 = std::log10(tau_hi);
+  QVector<double> taus;
+  for (int i = 0; i < points; ++i) taus.push_back(std::pow(10.0, l0 + (l1 - l0) * i / (points - 1)));
+  for (double t : taus) {
+    f.tau.push_back(t);
+    f.dev.push_back(model.adev(t));
+  }
+  for (Term term : kAllTerms) {
+    if (!model.isEnabled(term) || !(model.coefficient(term) > 0.0)) continue;
+    PlotComponent c;
+    c.term = QString::fromLatin1(termName(term).data(), static_cast<qsizetype>(termName(term).size()));
+    for (double t : taus) {
+      c.tau.push_back(t);
+      c.dev.push_back(std::sqrt(model.termAvar(term, t)));
+    }
+    f.components.push_back(std::move(c));
+  }
+  if (model.gauss_markov && model.gauss_markov->sigma > 0.0) {
+    PlotComponent c;
+    c.term = QStringLiteral("GM");
+    for (double t : taus) {
+      c.tau.push_back(t);
+      c.dev.push_back(std::sqrt(model.gaussMarkovAvar(t)));
+    }
+    f.components.push_back(std::move(c));
+  }
+  return f;
 }
 
 AllanPlotItems fillAllanPlot(QCustomPlot* plot, const AllanPlotContent& content,
@@ -301,7 +345,9 @@ AllanPlotItems fillAllanPlot(QCustomPlot* plot, const AllanPlotContent& content,
   }
 
   plot->legend->setVisible(options.show_legend && plot->legend->itemCount() > 0);
-  plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+  plot->axisRect()->insetLayout()->setInsetAlignment(0, options.legend_alignment);
+  plot->legend->setFont(QFont(plot->font().family(), 8));
+  plot->legend->setRowSpacing(-2);
   applyPlotTheme(plot, options.theme);
 
   if (options.rescale && bounds.valid()) {

@@ -9,6 +9,7 @@
 #include <QVector>
 #include <vector>
 
+#include "allanite/noise_model.hpp"
 #include "allanite/statistics.hpp"
 
 class QCustomPlot;
@@ -69,6 +70,7 @@ struct AllanPlotOptions {
   bool show_components = true;
   bool show_tau_opt = true;
   bool show_legend = true;
+  Qt::Alignment legend_alignment = Qt::AlignBottom | Qt::AlignLeft;  // falling curves leave it free
   bool rescale = true;           // fit the axis ranges to the content
   QString title;                 // empty: no title row
   QString x_label;               // empty: the default "Averaging time τ (s)"
@@ -82,6 +84,9 @@ struct AllanPlotItems {
   QHash<QString, QCPItemRect*> region_rects;     // by term
   QHash<QString, QCPItemText*> region_labels;    // by term
 };
+
+// "m/s^2" -> "m/s²" for labels.
+QString prettyUnit(const QString& unit);
 
 // Colours and styles shared by every Allanite plot.
 QColor axisColor(int axis_index);
@@ -103,5 +108,10 @@ void addRegionBand(QCustomPlot* plot, const PlotRegion& region, PlotTheme theme,
 // Builds a plot curve from core points (dev_lo/dev_hi NaN stay NaN; the plot skips them).
 PlotCurve curveFromPoints(const std::vector<DevPoint>& points, const QString& label, int axis_index,
                           int run_index);
+
+// Samples a noise model as a deviation curve over [tau_lo, tau_hi] (log-spaced points), with one
+// dashed component per enabled term with a positive coefficient (and the Gauss–Markov term).
+PlotFit fitFromModel(const NoiseModel& model, double tau_lo, double tau_hi, const QString& label,
+                     int axis_index, int run_index, int points = 160);
 
 }  // namespace allanite::ui

@@ -8,13 +8,14 @@
 #include <QPair>
 #include <QString>
 
+#include "model/analysis_settings.hpp"
 #include "plot/allan_plot.hpp"
 
 class QCustomPlot;
 
 namespace allanite::ui {
 
-using RegionMap = QMap<QString, QPair<double, double>>;  // term -> [τ_min, τ_max], s
+// RegionMap comes from model/analysis_settings.hpp
 
 class RegionEditor : public QObject {
   Q_OBJECT

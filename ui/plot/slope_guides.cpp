@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "model/number_format.hpp"
 #include "plot/slope_guides.hpp"
 
 #include <qcustomplot.h>
@@ -80,7 +81,7 @@ void SlopeGuides::setAnchor(int index, QPointF tau_sigma) {
     labels_[index]->position->setCoords(r);
     labels_[index]->setText(QStringLiteral("%1 %2 = %3")
                                 .arg(slopeText(s), QString::fromLatin1(kNames[index]),
-                                     QLocale().toString(readOff(index), 'g', 3)));
+                                     formatValue(readOff(index), 3)));
   }
   emit changed();
 }

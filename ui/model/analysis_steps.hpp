@@ -1,0 +1,35 @@
+// The analysis steps the workbench runs on a session: curves for every run × axis, then a noise
+// model fit of each curve. Plain functions (thread-safe), called from jobs or the GUI thread.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QString>
+#include <QVector>
+#include <optional>
+
+#include "allanite/fit.hpp"
+#include "allanite/series.hpp"
+#include "model/analysis_document.hpp"
+
+namespace allanite::ui {
+
+// A fit of one curve, or why there is none.
+struct AxisFit {
+  std::optional<FitResult> fit;
+  QString error;
+};
+using FitGrid = QVector<QVector<AxisFit>>;  // [run][axis]
+
+// The statistic of every axis of every run. Fails on the first error (TooShort, Cancelled, ...).
+Result<CurveGrid> computeCurves(const Session& session, const AnalysisSettings& settings,
+                                const ProgressFn& progress = {});
+
+// Whether the noise model applies to the statistic (Allan-type variances only).
+bool statisticIsFittable(Statistic stat);
+
+FitOptions fitOptions(const AnalysisSettings& settings);
+
+// Fits every curve (a fit of ~100 points takes about a millisecond: run on the GUI thread).
+FitGrid fitCurves(const CurveGrid& curves, const AnalysisSettings& settings);
+
+}  // namespace allanite::ui

@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "model/plot_content.hpp"
+
+#include <QCoreApplication>
+
+namespace allanite::ui {
+namespace {
+QString tr(const char* s) { return QCoreApplication::translate("PlotContent", s); }
+}  // namespace
+
+QString statisticShortName(Statistic stat) {
+  return QString::fromLatin1(statisticName(stat).data(), static_cast<qsizetype>(statisticName(stat).size()))
+      .toUpper();
+}
+
+QString statisticAxisLabel(Statistic stat, const QString& unit) {
+  QString name;
+  switch (stat) {
+    case Statistic::Adev: name = tr("Allan deviation σ(τ)"); break;
+    case Statistic::Oadev: name = tr("Overlapping Allan deviation σ(τ)"); break;
+    case Statistic::Mdev: name = tr("Modified Allan deviation mod σ(τ)"); break;
+    case Statistic::Tdev: name = tr("Time deviation x(τ)"); break;
+    case Statistic::Hdev: name = tr("Hadamard deviation H(τ)"); break;
+    case Statistic::Ohdev: name = tr("Overlapping Hadamard deviation H(τ)"); break;
+    case Statistic::Totdev: name = tr("Total deviation σ_tot(τ)"); break;
+  }
+  if (unit.isEmpty()) return name;
+  return QStringLiteral("%1 (%2)").arg(name, stat == Statistic::Tdev ? unit + QStringLiteral("·s") : unit);
+}
+
+AllanPlotContent buildPlotContent(const AnalysisDocument& doc, const FitGrid& fits, bool all_components) {
+  AllanPlotContent content;
+  const Session* session = doc.session();
+  if (!session) return content;
+  for (int r = 0; r < static_cast<int>(session->runs.size()); ++r) {
+    const Run& run = session->runs[r];
+    for (int a = 0; a < static_cast<int>(run.axes.size()); ++a) {
+      const auto* points = doc.curve(r, a);
+      if (!points) continue;
+      const QString label = QStringLiteral("%1 · %2").arg(QString::fromStdString(run.name),
+                                                          QString::fromStdString(run.axes[a].name));
+      PlotCurve c = curveFromPoints(*points, label, a, r);
+      c.visible = doc.isShown(r, a);
+      content.curves.push_back(c);
+      if (r < fits.size() && a < fits[r].size() && fits[r][a].fit && !points->empty()) {
+        const FitResult& f = *fits[r][a].fit;
+        PlotFit pf = fitFromModel(f.model, points->front().tau, points->back().tau, label, a, r);
+        pf.visible = c.visible;
+        pf.show_components = all_components || (r == doc.focusRun() && a == doc.focusAxis());
+        // τ_opt: the minimum of the fitted model over the curve's τ (the model is sampled finely).
+        double best = 0.0;
+        for (qsizetype i = 0; i < pf.tau.size(); ++i) {
+          if (best == 0.0 || pf.dev[i] < best) {
+            best = pf.dev[i];
+            pf.tau_opt = pf.tau[i];
+          }
+        }
+        pf.sigma_min = best;
+        content.fits.push_back(pf);
+      }
+    }
+  }
+  for (auto it = doc.settings().regions.cbegin(); it != doc.settings().regions.cend(); ++it)
+    content.regions.push_back(PlotRegion{it.key(), it.value().first, it.value().second});
+  return content;
+}
+
+}  // namespace allanite::ui

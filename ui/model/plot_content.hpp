@@ -1,0 +1,21 @@
+// Turns the document (curves, fits, regions, visibility) into AllanPlotContent.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QString>
+
+#include "model/analysis_steps.hpp"
+#include "plot/allan_plot.hpp"
+
+namespace allanite::ui {
+
+// Components are drawn for the focus run × axis only (all runs at once would hide the data); pass
+// all_components = true for a report plot of a single run or to draw every run's components.
+AllanPlotContent buildPlotContent(const AnalysisDocument& doc, const FitGrid& fits, bool all_components = false);
+
+// The y-axis label of a statistic with the unit of the data, e.g. "Allan deviation σ(τ) (m/s^2)".
+QString statisticAxisLabel(Statistic stat, const QString& unit);
+// Short display name: "ADEV", "OADEV", ...
+QString statisticShortName(Statistic stat);
+
+}  // namespace allanite::ui
