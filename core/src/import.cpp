@@ -111,6 +111,10 @@ constexpr std::size_t kWindow = std::size_t{4} << 20;       // parse window
 constexpr std::size_t kHead = std::size_t{1} << 20;         // bytes given to layout detection
 constexpr std::int64_t kParallelMin = std::int64_t{8} << 20; // smaller data is parsed on one thread
 constexpr std::size_t kMaxWarnings = 100;
+
+int unitExp(TimeUnit u) {
+  return u == TimeUnit::Seconds ? 0 : u == TimeUnit::Milliseconds ? 3 : u == TimeUnit::Microseconds ? 6 : 9;
+}
 constexpr std::size_t kMaxLines = 20;
 
 Error ioError(const std::string& path, const std::string& what) {
@@ -452,7 +456,10 @@ void signalWarnings(const Layout& L, const std::vector<double>& x, std::size_t k
   if (mn == mx) {
     if (n > 1)
       addWarning(s, {"constant-signal", "axis '" + name + "' is constant (" + fmt(mn) +
-                                            "): zero variance, no noise to analyse", 0, 0});
+                                            "): zero variance, no noise to analyse" +
+                                            (exponent ? "" : " (or the printed resolution, " +
+                                                                 std::to_string(frac_digits) + " decimals, hides it)"),
+                     0, 0});
     return;
   }
   constexpr std::int64_t kClipRun = 20;
@@ -527,13 +534,13 @@ Result<ImportResult> finish(const Layout& L, Parsed& P, const ImportOptions& opt
     qa.has_time_column = true;
     qa.column = L.names[static_cast<std::size_t>(L.time_col)];
     qa.unit = L.time_unit;
-    qa.start_time = detail::timeFixedToDouble(st.first_time) * unit_s;
+    qa.start_time = detail::timeFixedToSeconds(st.first_time, unitExp(L.time_unit));
     std::int64_t npos = 0;
     float med = medianPositive(P.dt.data(), rows, &npos);
     double median = med;
     for (TimeFixed d : P.sample_steps) {  // the exact value of the median step, when seen early
       if (static_cast<float>(detail::timeFixedToDouble(d) * unit_s) == med) {
-        median = detail::timeFixedToDouble(d) * unit_s;
+        median = detail::timeFixedToSeconds(d, unitExp(L.time_unit));
         break;
       }
     }
@@ -551,7 +558,7 @@ Result<ImportResult> finish(const Layout& L, Parsed& P, const ImportOptions& opt
     if (opt.rate_hz && npos > 0 && std::abs(median - tau0) > 0.01 * tau0)
       addWarning(s, {"rate-mismatch", "the time column's median step " + fmt(median) + " s differs from 1/--rate = " +
                                           fmt(tau0) + " s", 0, 0});
-    if (L.time_unit == TimeUnit::Seconds && st.time_integral && median >= 1000.0)
+    if (st.time_integral && median >= 1000.0)
       addWarning(s, {"time-unit", "the time stamps are integers with a median step of " + fmt(median) +
                                       " s; if they are device ticks give --time-unit ms|us|ns", 0, 0});
     TimeChecker tc(L, opt, tau0, median, st.time_integral, qa, s);
@@ -598,7 +605,7 @@ Result<ImportResult> finish(const Layout& L, Parsed& P, const ImportOptions& opt
       double t = s.time.start_time;
       if (it != st.checkpoints.begin()) {
         --it;
-        t = detail::timeFixedToDouble(it->t) * unit_s;
+        t = detail::timeFixedToSeconds(it->t, unitExp(L.time_unit));
         for (std::int64_t r = it->row + 1; r <= a; ++r) t += P.dt[static_cast<std::size_t>(r)];
       }
       run.start_time = t;
@@ -1208,7 +1215,7 @@ Status streamFile(const std::string& path, const ImportOptions& opt, const std::
           dt[0] = static_cast<float>(detail::timeFixedToDouble(d) * unit_s);
           if (d <= 0) st.events.insert(st.events.begin(), detail::TimeEvent{0, d});
         } else {
-          s.time.start_time = detail::timeFixedToDouble(st.first_time) * unit_s;
+          s.time.start_time = detail::timeFixedToSeconds(st.first_time, unitExp(L.time_unit));
         }
         if (!tc) {
           std::int64_t npos = 0;
@@ -1216,7 +1223,7 @@ Status streamFile(const std::string& path, const ImportOptions& opt, const std::
           double median = med;
           for (TimeFixed d : P.sample_steps)
             if (static_cast<float>(detail::timeFixedToDouble(d) * unit_s) == med) {
-              median = detail::timeFixedToDouble(d) * unit_s;
+              median = detail::timeFixedToSeconds(d, unitExp(L.time_unit));
               break;
             }
           if (npos == 0 && !opt.rate_hz)

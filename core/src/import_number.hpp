@@ -155,4 +155,24 @@ inline double timeFixedToDouble(TimeFixed v) {
   return static_cast<double>(v) * 1e-18;
 }
 
+// v * 1e-18 * 10^-unit_exp seconds with one correct rounding when v has few significant digits
+// (1e7 ns -> exactly the double nearest 0.01), else the plain conversion.
+inline double timeFixedToSeconds(TimeFixed v, int unit_exp) {
+  if (v == 0) return 0.0;
+  const bool neg = v < 0;
+  TimeFixed m = neg ? -v : v;
+  int e = -kTimeFracDigits - unit_exp;
+  while (m % 10 == 0) {
+    m /= 10;
+    ++e;
+  }
+  static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                      1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  if (m < (static_cast<TimeFixed>(1) << 53) && e >= -22 && e <= 22) {
+    double r = e >= 0 ? static_cast<double>(m) * kPow10[e] : static_cast<double>(m) / kPow10[-e];
+    return neg ? -r : r;
+  }
+  return static_cast<double>(v) * 1e-18 * (unit_exp == 0 ? 1.0 : unit_exp == 3 ? 1e-3 : unit_exp == 6 ? 1e-6 : 1e-9);
+}
+
 }  // namespace allanite::detail

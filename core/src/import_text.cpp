@@ -136,7 +136,7 @@ bool looksLikeTimeName(std::string_view name) {
   if (n.empty()) return false;
   auto starts = [&](std::string_view p) { return n.compare(0, p.size(), p) == 0; };
   if (n == "t" || n == "ts" || n == "sec" || n == "seconds" || n == "stamp") return true;
-  if (starts("time") || starts("timestamp") || starts("t[") || starts("t (") || starts("t(") || starts("t_") ||
+  if (starts("time") || starts("timestamp") || starts("tick") || n.find("stamp") != std::string::npos || starts("t[") || starts("t (") || starts("t(") || starts("t_") ||
       starts("t ["))
     return true;
   return false;
@@ -337,14 +337,24 @@ Result<Layout> analyzeLayout(std::string_view sample, bool complete, const Impor
   // Delimiter: the candidate with a constant field count (> 1) over the last lines of the sample.
   const std::size_t tail_n = std::min<std::size_t>(20, content.size());
   std::vector<const Line*> tail(content.end() - static_cast<std::ptrdiff_t>(tail_n), content.end());
+  // The most common field count if at least 70 % of the tail lines have it (a bad row or a
+  // header with another count does not hide the delimiter), else -1.
   auto consistentCount = [&](char d, bool ws) -> int {
-    int count = -1;
-    for (const auto* ln : tail) {
-      int c = static_cast<int>(splitFields(ln->text, d, ws).size());
-      if (count < 0) count = c;
-      else if (c != count) return -1;
+    std::vector<int> counts;
+    for (const auto* ln : tail) counts.push_back(static_cast<int>(splitFields(ln->text, d, ws).size()));
+    std::sort(counts.begin(), counts.end());
+    int best = -1;
+    std::size_t best_n = 0;
+    for (std::size_t i = 0; i < counts.size();) {
+      std::size_t j = i;
+      while (j < counts.size() && counts[j] == counts[i]) ++j;
+      if (j - i > best_n) {
+        best_n = j - i;
+        best = counts[i];
+      }
+      i = j;
     }
-    return count;
+    return 10 * best_n >= 7 * counts.size() ? best : -1;
   };
   if (opt.delimiter) {
     L.delim = *opt.delimiter;
@@ -428,12 +438,13 @@ Result<Layout> analyzeLayout(std::string_view sample, bool complete, const Impor
     return k >= 1 && 2 * k >= L.nfields;
   };
 
-  // Data start: the first line from which three consecutive content lines look like data.
+  // Data start: the first data-like line followed by another data-like line within the next two
+  // (or the last line): one bad row early in the data does not move the start past it.
   std::size_t start = content.size();
   for (std::size_t i = 0; i < content.size(); ++i) {
-    bool ok = true;
-    for (std::size_t k = i; k < std::min(content.size(), i + 3); ++k)
-      if (!dataLike(content[k])) { ok = false; break; }
+    if (!dataLike(content[i])) continue;
+    bool ok = i + 1 == content.size();
+    for (std::size_t k = i + 1; k < std::min(content.size(), i + 3) && !ok; ++k) ok = dataLike(content[k]);
     if (ok) { start = i; break; }
   }
   if (start == content.size()) {
@@ -915,7 +926,11 @@ const char* parseLines(const Layout& L, const char* p, const char* end, bool at_
       } else {
         TimeFixed d = t - st.prev_time;
         if (d <= 0) st.events.push_back({row, d});
-        out.dt[row] = static_cast<float>(timeFixedToDouble(d) * time_unit_s);
+        const float step = static_cast<float>(timeFixedToDouble(d) * time_unit_s);
+        out.dt[row] = step;
+        // an exact stamp where the step grows (a likely gap: a run may start here)
+        if (row > 0 && step > 1.25f * out.dt[row - 1] && row % kCheckpointEvery != 0)
+          st.checkpoints.push_back({row, t});
       }
       if (row % kCheckpointEvery == 0) st.checkpoints.push_back({row, t});
       st.prev_time = t;

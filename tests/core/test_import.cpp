@@ -1,0 +1,964 @@
+// Importer tests: one per case of bad-inputs.md items 1-22 that concerns the importer, on the
+// fixtures of tests/data (made by tests/data/make_fixtures.py) or on files made here at run time.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <clocale>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "allanite/import.hpp"
+#include "import_text.hpp"
+
+namespace fs = std::filesystem;
+using namespace allanite;
+
+namespace {
+
+std::string fixture(const std::string& name) { return std::string(ALLANITE_TEST_DATA_DIR) + "/" + name; }
+
+Result<ImportResult> load(const std::string& name, ImportOptions o = {}) { return importFile(fixture(name), o); }
+
+ImportOptions rate100() {
+  ImportOptions o;
+  o.rate_hz = 100.0;
+  return o;
+}
+
+// The columns of the BASE fixture: ax = (7 i) mod 5 - 2, ay = (3 i) mod 4, t = 0.01 i.
+std::vector<double> baseAx(int n = 10) {
+  std::vector<double> v;
+  for (int i = 0; i < n; ++i) v.push_back((i * 7) % 5 - 2);
+  return v;
+}
+std::vector<double> baseAy(int n = 10) {
+  std::vector<double> v;
+  for (int i = 0; i < n; ++i) v.push_back((i * 3) % 4);
+  return v;
+}
+
+void expectBase(const Result<ImportResult>& r, int n = 10) {
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  ASSERT_EQ(r->runs.size(), 1u);
+  const Run& run = r->runs[0];
+  ASSERT_EQ(run.axes.size(), 2u);
+  EXPECT_EQ(run.axes[0].name, "ax");
+  EXPECT_EQ(run.axes[1].name, "ay");
+  EXPECT_EQ(run.axes[0].data, baseAx(n));
+  EXPECT_EQ(run.axes[1].data, baseAy(n));
+  EXPECT_NEAR(run.axes[0].tau0, 0.01, 1e-15);
+  EXPECT_EQ(r->summary.rows_read, n);
+}
+
+void expectError(const Result<ImportResult>& r, ErrorCode code, std::int64_t line, std::int64_t column = -1) {
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, code) << r.error().toString();
+  EXPECT_EQ(r.error().line, line) << r.error().toString();
+  if (column >= 0) EXPECT_EQ(r.error().column, column) << r.error().toString();
+  EXPECT_FALSE(r.error().path.empty());
+}
+
+bool hasWarning(const ImportSummary& s, const std::string& code, std::int64_t line = -1) {
+  return std::any_of(s.warnings.begin(), s.warnings.end(),
+                     [&](const ImportWarning& w) { return w.code == code && (line < 0 || w.line == line); });
+}
+
+class TempDir {
+ public:
+  TempDir() {
+    path_ = fs::temp_directory_path() / ("allanite-import-" + std::to_string(::getpid()) + "-" + std::to_string(counter_++));
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::permissions(path_, fs::perms::owner_all, ec);
+    fs::remove_all(path_, ec);
+  }
+  [[nodiscard]] fs::path file(const std::string& name, const std::string& content) const {
+    fs::path p = path_ / fs::u8path(name);
+    fs::create_directories(p.parent_path());
+    std::ofstream(p, std::ios::binary) << content;
+    return p;
+  }
+  [[nodiscard]] const fs::path& path() const { return path_; }
+
+ private:
+  static inline int counter_ = 0;
+  fs::path path_;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+std::string shortest(double v) {
+  char buf[64];
+  auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+}  // namespace
+
+// ---- 1, 2: empty and tiny files -------------------------------------------------------------
+
+TEST(ImportFiles, EmptyFileIsLayoutError) {
+  auto r = load("empty.csv");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::Layout);
+  EXPECT_NE(r.error().message.find("empty"), std::string::npos);
+}
+
+TEST(ImportFiles, BlankOnlyIsLayoutError) {
+  auto r = load("blank_only.csv");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::Layout);
+  EXPECT_NE(r.error().message.find("blank"), std::string::npos);
+}
+
+TEST(ImportFiles, CommentsOnlyIsLayoutError) {
+  auto r = load("comments_only.csv");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::Layout);
+  EXPECT_NE(r.error().message.find("comment"), std::string::npos);
+  EXPECT_EQ(r.error().line, 3);
+}
+
+TEST(ImportFiles, HeaderOnlyIsLayoutErrorAtTheHeader) {
+  auto r = load("header_only.csv");
+  expectError(r, ErrorCode::Layout, 1);
+  EXPECT_NE(r.error().message.find("header only"), std::string::npos);
+}
+
+TEST(ImportFiles, SingleRowNeedsARateAndThenImportsOneSample) {
+  expectError(load("single_row.csv"), ErrorCode::Time, 2);
+  auto r = load("single_row.csv", rate100());
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  EXPECT_EQ(r->runs[0].axes[0].data, std::vector<double>{1.5});
+  EXPECT_EQ(r->runs[0].axes[1].data, std::vector<double>{2.5});
+  EXPECT_DOUBLE_EQ(r->summary.tau0, 0.01);
+}
+
+TEST(ImportFiles, FewRowsImportAsTheyAre) {
+  auto r = load("few_rows.csv");
+  expectBase(r, 3);
+}
+
+// ---- 3: encodings -----------------------------------------------------------------------
+
+TEST(ImportEncoding, Utf8BomIsSkipped) {
+  auto r = load("bom_utf8.csv");
+  expectBase(r);
+  EXPECT_EQ(r->summary.column_names[0], "time");
+  EXPECT_EQ(r->summary.encoding, "utf-8 bom");
+}
+
+TEST(ImportEncoding, Utf16LittleEndianIsDecoded) {
+  auto r = load("utf16le.csv");
+  expectBase(r);
+  EXPECT_EQ(r->summary.encoding, "utf-16le");
+}
+
+TEST(ImportEncoding, Utf16BigEndianIsDecoded) {
+  auto r = load("utf16be.csv");
+  expectBase(r);
+  EXPECT_EQ(r->summary.encoding, "utf-16be");
+}
+
+TEST(ImportEncoding, Latin1HeaderBecomesUtf8) {
+  auto r = load("latin1_header.csv");
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  EXPECT_EQ(r->summary.column_names[1], "temp \xC2\xB0" "C");
+  EXPECT_EQ(r->summary.column_names[2], "rate \xC2\xB5g");
+  EXPECT_TRUE(hasWarning(r->summary, "latin1-header", 1));
+  EXPECT_EQ(r->runs[0].axes[0].data, baseAx());
+}
+
+// ---- 4: line endings ---------------------------------------------------------------------
+
+TEST(ImportLineEndings, Crlf) { expectBase(load("crlf.csv")); }
+TEST(ImportLineEndings, LoneCr) { expectBase(load("cr_only.csv")); }
+TEST(ImportLineEndings, Mixed) { expectBase(load("mixed_endings.csv")); }
+TEST(ImportLineEndings, NoNewlineAfterTheLastLine) { expectBase(load("no_final_newline.csv")); }
+
+TEST(ImportLineEndings, LineNumbersCountLoneCrAndCrlf) {
+  // line 5 of a mixed-ending text has too few fields
+  std::string text = "time,ax\r\n0,1\r0.01,2\n0.02,3\r\n0.03\n0.04,5\n";
+  auto r = importBuffer(text, "mixed.csv", {});
+  expectError(r, ErrorCode::Layout, 5);
+}
+
+TEST(ImportLineEndings, TruncatedLastLineIsSkippedWithAWarning) {
+  auto r = load("truncated_last_line.csv");
+  expectBase(r);
+  EXPECT_TRUE(hasWarning(r->summary, "truncated-last-line", 12));
+  ASSERT_FALSE(r->summary.skipped.empty());
+  EXPECT_EQ(r->summary.skipped.back().reason, "truncated");
+  EXPECT_EQ(r->summary.skipped.back().first_line, 12);
+}
+
+// ---- 5: binary, long lines, directories, missing and unreadable files --------------------
+
+TEST(ImportFiles, NulBytesAreAnEncodingError) {
+  expectError(load("binary_nul.csv"), ErrorCode::Encoding, 3, 7);
+}
+
+TEST(ImportFiles, BinaryJunkIsAnEncodingError) {
+  auto r = load("binary_junk.csv");
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::Encoding);
+}
+
+TEST(ImportFiles, TenMegabyteLineWithoutNewlineIsRefusedQuickly) {
+  TempDir dir;
+  std::string text = "time,ax\n0,1\n0.01,2\n0.02,3\n";
+  text += std::string(10u << 20, '7');
+  auto p = dir.file("long.csv", text);
+  auto t0 = std::chrono::steady_clock::now();
+  auto r = importFile(p.string(), {});
+  double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  expectError(r, ErrorCode::Layout, 5);
+  EXPECT_NE(r.error().message.find("longer than"), std::string::npos);
+  EXPECT_LT(secs, 5.0);
+  // the same through the in-memory parser
+  auto m = importBuffer(text, "long.csv", {});
+  expectError(m, ErrorCode::Layout, 5);
+}
+
+TEST(ImportFiles, DirectoryIsAnIoError) {
+  TempDir dir;
+  auto r = importFile(dir.path().string(), {});
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::Io);
+  EXPECT_NE(r.error().message.find("directory"), std::string::npos);
+  EXPECT_EQ(r.error().path, dir.path().string());
+}
+
+TEST(ImportFiles, MissingFileIsAnIoError) {
+  auto r = importFile(fixture("does-not-exist.csv"), {});
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::Io);
+  EXPECT_NE(r.error().message.find("no such file"), std::string::npos);
+}
+
+TEST(ImportFiles, UnreadableFile) {
+  TempDir dir;
+  auto p = dir.file("secret.csv", slurp(fixture("run_a.csv")));
+  ::chmod(p.c_str(), 0);
+  auto r = importFile(p.string(), {});
+  if (::geteuid() == 0) {
+    // root reads a mode-000 file: what can be tested is that the result is the real data
+    ASSERT_TRUE(r.ok()) << r.error().toString();
+    EXPECT_EQ(r->summary.rows_read, 20);
+  } else {
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().code, ErrorCode::Io);
+    EXPECT_NE(r.error().message.find("cannot open"), std::string::npos);
+  }
+}
+
+// ---- 6: paths ---------------------------------------------------------------------------
+
+TEST(ImportFiles, PathsWithSpacesAndNonAscii) {
+  TempDir dir;
+  auto p = dir.file("dir with spaces/d\xC3\xA4t\xC3\xA4 \xC3\xBC \xE2\x88\x86.csv", slurp(fixture("few_rows.csv")));
+  auto r = importFile(p.string(), {});
+  expectBase(r, 3);
+  EXPECT_EQ(r->runs[0].source_path, p.string());
+  EXPECT_EQ(r->runs[0].name, "d\xC3\xA4t\xC3\xA4 \xC3\xBC \xE2\x88\x86");
+  auto bad = dir.file("dir with spaces/bad \xC3\xA9.csv", "time,ax\n0,1\n0.01,x\n0.02,3\n");
+  auto e = importFile(bad.string(), {});
+  ASSERT_FALSE(e.ok());
+  EXPECT_EQ(e.error().path, bad.string());
+  EXPECT_EQ(e.error().toString().rfind(bad.string() + ":3:6: ", 0), 0u) << e.error().toString();
+}
+
+// ---- 7: delimiters ----------------------------------------------------------------------
+
+TEST(ImportLayout, Comma) {
+  auto r = load("run_a.csv");
+  expectBase(r, 20);
+  EXPECT_EQ(r->summary.delimiter_name, "comma");
+}
+
+TEST(ImportLayout, Semicolon) {
+  auto r = load("semicolon.csv");
+  expectBase(r);
+  EXPECT_EQ(r->summary.delimiter_name, "semicolon");
+}
+
+TEST(ImportLayout, Tab) {
+  auto r = load("tab.tsv");
+  expectBase(r);
+  EXPECT_EQ(r->summary.delimiter_name, "tab");
+}
+
+TEST(ImportLayout, RunsOfSpaces) {
+  auto r = load("spaces.txt");
+  expectBase(r);
+  EXPECT_EQ(r->summary.delimiter_name, "whitespace");
+}
+
+TEST(ImportLayout, TabAndSpaceMixed) {
+  auto r = load("tab_space_mixed.txt");
+  expectBase(r);
+  EXPECT_EQ(r->summary.delimiter_name, "whitespace");
+}
+
+TEST(ImportLayout, TrailingDelimiter) {
+  auto r = load("trailing_delimiter.csv");
+  expectBase(r);
+  EXPECT_EQ(r->summary.column_names.size(), 3u);
+}
+
+TEST(ImportLayout, DelimiterOverride) {
+  ImportOptions o;
+  o.delimiter = ';';
+  expectBase(load("semicolon.csv", o));
+  // forcing the wrong one: the fields do not split, a clear number error
+  auto r = load("run_a.csv", o);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::Number);
+  EXPECT_EQ(r.error().line, 2);
+}
+
+// ---- 8: quoting, names, no header --------------------------------------------------------
+
+TEST(ImportLayout, QuotedFieldsWithTheDelimiterInside) {
+  auto r = load("quoted.csv");
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  const auto& s = r->summary;
+  ASSERT_EQ(s.column_names.size(), 3u);
+  EXPECT_EQ(s.column_names[0], "time, s");
+  EXPECT_EQ(s.column_names[1], "acc \"x\"");
+  EXPECT_EQ(s.column_names[2], "note");
+  EXPECT_TRUE(s.time.has_time_column);
+  ASSERT_EQ(r->runs[0].axes.size(), 1u);  // "note" is text
+  EXPECT_EQ(r->runs[0].axes[0].data, baseAx());
+  EXPECT_TRUE(hasWarning(s, "ignored-column"));
+}
+
+TEST(ImportLayout, DuplicateAndEmptyColumnNames) {
+  auto r = load("duplicate_names.csv");
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  const auto& n = r->summary.column_names;
+  ASSERT_EQ(n.size(), 4u);
+  EXPECT_EQ(n[1], "ax");
+  EXPECT_EQ(n[2], "ax#3");
+  EXPECT_EQ(n[3], "col4");
+  EXPECT_TRUE(hasWarning(r->summary, "column-name", 1));
+  EXPECT_EQ(r->runs[0].axes[2].data[9], 27.0);
+}
+
+TEST(ImportLayout, NoHeaderGetsColNames) {
+  auto r = load("no_header.csv", rate100());
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  EXPECT_FALSE(r->summary.has_header);
+  EXPECT_EQ(r->summary.column_names, (std::vector<std::string>{"col1", "col2"}));
+  EXPECT_EQ(r->runs[0].axes[0].data, baseAx());
+  EXPECT_EQ(r->runs[0].axes[1].data, baseAy());
+  // without a rate and without a time column: a clear time error
+  auto e = load("no_header.csv");
+  ASSERT_FALSE(e.ok());
+  EXPECT_EQ(e.error().code, ErrorCode::Time);
+  EXPECT_NE(e.error().message.find("--rate"), std::string::npos);
+}
+
+// ---- 9: preamble ------------------------------------------------------------------------
+
+TEST(ImportLayout, PreambleBeforeTheHeader) {
+  auto r = load("preamble.csv");
+  expectBase(r);
+  const auto& s = r->summary;
+  EXPECT_EQ(s.header_line, 7);
+  EXPECT_EQ(s.first_data_line, 8);
+  EXPECT_TRUE(hasWarning(s, "preamble", 1));
+  std::int64_t preamble = 0, comment = 0;
+  for (const auto& k : s.skipped) {
+    if (k.reason == "preamble") preamble = k.count;
+    if (k.reason == "comment") comment = k.count;
+  }
+  EXPECT_EQ(preamble, 2);
+  EXPECT_EQ(comment, 3);
+}
+
+TEST(ImportLayout, HashTimestampHeaderInNanoseconds) {
+  auto r = load("hash_timestamp.csv");
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  const auto& s = r->summary;
+  EXPECT_TRUE(s.has_header);
+  EXPECT_EQ(s.column_names[0], "timestamp [ns]");
+  EXPECT_EQ(s.time.unit, TimeUnit::Nanoseconds);
+  EXPECT_DOUBLE_EQ(s.tau0, 0.005);
+  EXPECT_EQ(s.time.jitter_max, 0.0);
+  ASSERT_EQ(r->runs[0].axes.size(), 2u);
+  EXPECT_EQ(r->runs[0].axes[1].name, "w_RS_S_y [rad s^-1]");
+  EXPECT_DOUBLE_EQ(r->runs[0].axes[1].data[9], -0.018);
+  EXPECT_NEAR(r->runs[0].start_time, 1403636579.758555392, 1e-6);
+}
+
+// ---- 10: field counts -------------------------------------------------------------------
+
+TEST(ImportLayout, TooFewFields) {
+  auto r = load("too_few_fields.csv");
+  expectError(r, ErrorCode::Layout, 6);
+  EXPECT_NE(r.error().message.find("too few"), std::string::npos);
+}
+
+TEST(ImportLayout, TooManyFields) {
+  auto r = load("too_many_fields.csv");
+  expectError(r, ErrorCode::Layout, 6);
+  EXPECT_NE(r.error().message.find("too many"), std::string::npos);
+}
+
+// ---- 11: number syntax ------------------------------------------------------------------
+
+TEST(ImportNumbers, ValidForms) {
+  auto r = load("numbers_valid.csv");
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  const auto& v = r->runs[0].axes[0].data;
+  ASSERT_EQ(v.size(), 6u);
+  EXPECT_EQ(v[0], 1.0);   // +1
+  EXPECT_EQ(v[1], 1.0);   // " 1 "
+  EXPECT_EQ(v[2], 1.0);   // 1.
+  EXPECT_EQ(v[3], 0.5);   // .5
+  EXPECT_EQ(v[4], 1e-3);  // 1E-3
+  EXPECT_EQ(v[5], 0.0);   // -0
+  EXPECT_TRUE(std::signbit(v[5]));
+}
+
+class InvalidNumber : public ::testing::TestWithParam<const char*> {};
+TEST_P(InvalidNumber, IsAnErrorWithLineAndColumn) {
+  auto r = load(std::string("bad_number_") + GetParam() + ".csv");
+  expectError(r, ErrorCode::Number, 4, 6);
+  EXPECT_NE(r.error().message.find("not a number"), std::string::npos) << r.error().message;
+}
+INSTANTIATE_TEST_SUITE_P(ImportNumbers, InvalidNumber,
+                         ::testing::Values("hex", "underscore", "exp", "double_sign", "double_dot", "thousands"));
+
+TEST(ImportNumbers, ThousandsSeparatorInACommaFileIsAFieldCountError) {
+  expectError(load("thousands_comma.csv"), ErrorCode::Layout, 4);
+}
+
+// ---- 12: decimal comma -------------------------------------------------------------------
+
+TEST(ImportNumbers, DecimalCommaIsAnErrorWithoutTheMode) {
+  auto r = load("decimal_comma.csv");
+  expectError(r, ErrorCode::Number, 2, 1);
+  EXPECT_NE(r.error().message.find("--decimal-comma"), std::string::npos);
+  auto s = load("decimal_comma_no_time.csv", rate100());
+  expectError(s, ErrorCode::Number, 1, 1);
+}
+
+TEST(ImportNumbers, DecimalCommaMode) {
+  ImportOptions o;
+  o.decimal_comma = true;
+  o.time_column = "zeit";
+  auto r = load("decimal_comma.csv", o);
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  EXPECT_EQ(r->summary.delimiter_name, "semicolon");
+  EXPECT_DOUBLE_EQ(r->summary.tau0, 0.01);
+  const auto& ax = r->runs[0].axes[0].data;
+  const auto& ay = r->runs[0].axes[1].data;
+  ASSERT_EQ(ax.size(), 10u);
+  for (int i = 0; i < 10; ++i) {
+    EXPECT_DOUBLE_EQ(ax[static_cast<std::size_t>(i)], 1.5 + i);
+    EXPECT_DOUBLE_EQ(ay[static_cast<std::size_t>(i)], 2.3 - i);
+  }
+  ImportOptions p = rate100();
+  p.decimal_comma = true;
+  auto s = load("decimal_comma_no_time.csv", p);
+  ASSERT_TRUE(s.ok()) << s.error().toString();
+  EXPECT_EQ(s->runs[0].axes[0].data, (std::vector<double>{1.5, 1.6, 1.7, 1.8}));
+  EXPECT_EQ(s->runs[0].axes[1].data, (std::vector<double>{2.3, 2.4, 2.5, 2.6}));
+}
+
+// ---- 13: non-finite, empty, text ---------------------------------------------------------
+
+class NonFinite : public ::testing::TestWithParam<const char*> {};
+TEST_P(NonFinite, IsAnErrorWithLineAndColumn) {
+  auto r = load(std::string("nonfinite_") + GetParam() + ".csv");
+  expectError(r, ErrorCode::Number, 4, 6);
+}
+INSTANTIATE_TEST_SUITE_P(ImportNumbers, NonFinite, ::testing::Values("nan", "NaN", "inf", "minus_infinity", "1e999"));
+
+TEST(ImportNumbers, NanMessageSaysSo) {
+  auto r = load("nonfinite_NaN.csv");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("NaN and infinity are not accepted"), std::string::npos);
+  auto big = load("nonfinite_1e999.csv");
+  ASSERT_FALSE(big.ok());
+  EXPECT_NE(big.error().message.find("range"), std::string::npos);
+}
+
+TEST(ImportNumbers, EmptyCell) {
+  auto r = load("empty_cell.csv");
+  expectError(r, ErrorCode::Number, 3, 6);
+  EXPECT_NE(r.error().message.find("empty"), std::string::npos);
+}
+
+TEST(ImportNumbers, TextInANumericColumn) {
+  auto r = load("text_cell.csv");
+  expectError(r, ErrorCode::Number, 4, 8);
+  EXPECT_NE(r.error().message.find("'oops'"), std::string::npos);
+}
+
+// ---- 14: locale ----------------------------------------------------------------------------
+
+TEST(ImportLocale, ResultsDoNotDependOnTheProcessLocale) {
+  ImportOptions o;
+  auto c_result = load("epoch_9_decimals.csv", o);
+  ASSERT_TRUE(c_result.ok());
+  const char* set = std::setlocale(LC_ALL, "de_DE.UTF-8");
+  if (!set) {
+    GTEST_FAIL() << "the de_DE.UTF-8 locale is missing: scripts/test.sh generates it (install_missing in "
+                    "scripts/common.sh runs locale-gen); run it once as root";
+  }
+  auto de = load("epoch_9_decimals.csv", o);
+  ImportOptions dc;
+  dc.decimal_comma = true;
+  dc.time_column = "zeit";
+  auto de_comma = load("decimal_comma.csv", dc);
+  auto de_bad = load("decimal_comma.csv");
+  std::setlocale(LC_ALL, "C");
+  ASSERT_TRUE(de.ok());
+  EXPECT_EQ(de->runs[0].axes[0].data, c_result->runs[0].axes[0].data);
+  EXPECT_EQ(de->summary.tau0, c_result->summary.tau0);
+  EXPECT_EQ(de->runs[0].start_time, c_result->runs[0].start_time);
+  ASSERT_TRUE(de_comma.ok());
+  EXPECT_DOUBLE_EQ(de_comma->runs[0].axes[0].data[1], 2.5);
+  ASSERT_FALSE(de_bad.ok());  // "1,5" is still not a number without --decimal-comma
+  EXPECT_EQ(de_bad.error().code, ErrorCode::Number);
+}
+
+// ---- 15: time order -------------------------------------------------------------------------
+
+TEST(ImportTime, NonMonotonicStopSplitIgnore) {
+  expectError(load("non_monotonic.csv"), ErrorCode::Time, 7);
+  ImportOptions split;
+  split.gaps = GapPolicy::Split;
+  auto s = load("non_monotonic.csv", split);
+  ASSERT_TRUE(s.ok()) << s.error().toString();
+  ASSERT_EQ(s->runs.size(), 2u);
+  EXPECT_EQ(s->runs[0].axes[0].size(), 5);
+  EXPECT_EQ(s->runs[1].axes[0].size(), 5);
+  EXPECT_EQ(s->runs[1].first_line, 7);
+  ImportOptions ignore;
+  ignore.gaps = GapPolicy::Ignore;
+  auto g = load("non_monotonic.csv", ignore);
+  ASSERT_TRUE(g.ok());
+  EXPECT_EQ(g->runs.size(), 1u);
+  EXPECT_EQ(g->summary.time.non_monotonic, 1);
+  EXPECT_EQ(g->summary.time.non_monotonic_lines, std::vector<std::int64_t>{7});
+  EXPECT_TRUE(hasWarning(g->summary, "non-monotonic", 7));
+}
+
+TEST(ImportTime, DuplicateStamps) {
+  auto r = load("duplicate_time.csv");
+  expectError(r, ErrorCode::Time, 7);
+  EXPECT_NE(r.error().message.find("duplicate"), std::string::npos);
+  ImportOptions ignore;
+  ignore.gaps = GapPolicy::Ignore;
+  auto g = load("duplicate_time.csv", ignore);
+  ASSERT_TRUE(g.ok());
+  EXPECT_EQ(g->summary.time.duplicates, 1);
+  EXPECT_EQ(g->summary.time.duplicate_lines, std::vector<std::int64_t>{7});
+}
+
+TEST(ImportTime, ConstantTimeColumn) {
+  auto r = load("constant_time.csv");
+  expectError(r, ErrorCode::Time, 3);
+  EXPECT_NE(r.error().message.find("constant"), std::string::npos);
+}
+
+// ---- 16: gaps and jitter ----------------------------------------------------------------------
+
+TEST(ImportTime, GapStopSplitIgnore) {
+  auto stop = load("gap.csv");
+  expectError(stop, ErrorCode::Time, 7);
+  EXPECT_NE(stop.error().message.find("gap"), std::string::npos);
+  ImportOptions split;
+  split.gaps = GapPolicy::Split;
+  auto s = load("gap.csv", split);
+  ASSERT_TRUE(s.ok());
+  ASSERT_EQ(s->runs.size(), 2u);
+  EXPECT_EQ(s->runs[0].axes[0].data, baseAx(5));
+  EXPECT_EQ(s->runs[1].axes[0].data, (std::vector<double>{baseAx(13)[8], baseAx(13)[9], baseAx(13)[10],
+                                                           baseAx(13)[11], baseAx(13)[12]}));
+  EXPECT_EQ(s->runs[1].first_line, 7);
+  EXPECT_NEAR(s->runs[1].start_time, 0.08, 1e-9);
+  EXPECT_EQ(s->runs[1].name, "gap #2");
+  ImportOptions ignore;
+  ignore.gaps = GapPolicy::Ignore;
+  auto g = load("gap.csv", ignore);
+  ASSERT_TRUE(g.ok());
+  EXPECT_EQ(g->runs.size(), 1u);
+  EXPECT_EQ(g->runs[0].axes[0].size(), 10);
+  EXPECT_EQ(g->summary.time.gaps, 1);
+  EXPECT_EQ(g->summary.time.gap_lines, std::vector<std::int64_t>{7});
+  EXPECT_DOUBLE_EQ(g->summary.tau0, 0.01);
+}
+
+TEST(ImportTime, ManyGapsSplitIntoRuns) {
+  ImportOptions split;
+  split.gaps = GapPolicy::Split;
+  auto r = load("many_gaps.csv", split);
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r->runs.size(), 5u);
+  for (const auto& run : r->runs) EXPECT_EQ(run.axes[0].size(), 4);
+  EXPECT_EQ(r->summary.time.gaps, 4);
+  EXPECT_EQ(r->summary.time.gap_lines, (std::vector<std::int64_t>{6, 10, 14, 18}));
+}
+
+TEST(ImportTime, JitteryStepsGiveTheMedianAndJitterStatistics) {
+  auto r = load("jitter.csv");
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  // the same stamps computed here, their median step
+  std::vector<double> t, dt;
+  for (int k = 0; k < 50; ++k) t.push_back(std::round((k * 0.01 + ((k * 37) % 11 - 5) * 0.0002) * 1e4) / 1e4);
+  for (std::size_t k = 1; k < t.size(); ++k) dt.push_back(t[k] - t[k - 1]);
+  std::sort(dt.begin(), dt.end());
+  const double median = dt[(dt.size() - 1) / 2];
+  EXPECT_NEAR(r->summary.tau0, median, 1e-9);
+  EXPECT_EQ(r->summary.time.gaps, 0);
+  double mean = 0, ss = 0;
+  for (double d : dt) mean += d / static_cast<double>(dt.size());
+  for (double d : dt) ss += (d - mean) * (d - mean) / static_cast<double>(dt.size());
+  EXPECT_NEAR(r->summary.time.jitter_sd, std::sqrt(ss), 1e-6);
+  EXPECT_NEAR(r->summary.time.max_dt, dt.back(), 1e-6);
+  EXPECT_NEAR(r->summary.time.min_dt, dt.front(), 1e-6);
+}
+
+// ---- 17: time formats -------------------------------------------------------------------------
+
+TEST(ImportTime, EpochSecondsWithNineDecimalsKeepTheStep) {
+  auto r = load("epoch_9_decimals.csv");
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  EXPECT_EQ(r->summary.tau0, 0.0025);        // exact: the step is taken in decimal arithmetic
+  EXPECT_EQ(r->summary.time.jitter_max, 0.0);
+  EXPECT_EQ(r->summary.time.gaps, 0);
+  EXPECT_EQ(r->summary.rows_read, 400);
+  EXPECT_NEAR(r->runs[0].start_time, 1700000000.123456789, 1e-6);
+}
+
+TEST(ImportTime, IntegerNanosecondsNear2To63) {
+  auto r = load("ns_near_2p63.csv");
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  EXPECT_EQ(r->summary.time.unit, TimeUnit::Nanoseconds);
+  EXPECT_EQ(r->summary.tau0, 0.01);
+  EXPECT_EQ(r->summary.time.jitter_max, 0.0);
+  EXPECT_EQ(r->summary.time.non_monotonic, 0);
+}
+
+TEST(ImportTime, NegativeTimes) {
+  auto r = load("negative_times.csv");
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  EXPECT_DOUBLE_EQ(r->summary.tau0, 0.01);
+  EXPECT_NEAR(r->runs[0].start_time, -0.05, 1e-12);
+  EXPECT_EQ(r->summary.time.gaps + r->summary.time.non_monotonic, 0);
+}
+
+TEST(ImportTime, WrappingTickCounterIsUnwrappedAndReported) {
+  auto r = load("tick_wrap_u32.csv");
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  EXPECT_EQ(r->summary.time.unit, TimeUnit::Microseconds);
+  EXPECT_DOUBLE_EQ(r->summary.tau0, 0.01);
+  EXPECT_EQ(r->summary.time.wraps, 1);
+  EXPECT_EQ(r->summary.time.non_monotonic, 0);
+  EXPECT_TRUE(hasWarning(r->summary, "counter-wrap", 6));
+  EXPECT_EQ(r->runs[0].axes[0].size(), 10);
+}
+
+TEST(ImportTime, TimeUnitOptionOverridesTheName) {
+  ImportOptions o;
+  o.time_unit = TimeUnit::Milliseconds;
+  auto r = load("ns_near_2p63.csv", o);
+  ASSERT_TRUE(r.ok());
+  EXPECT_DOUBLE_EQ(r->summary.tau0, 1e4);  // 1e7 ms
+  EXPECT_TRUE(hasWarning(r->summary, "time-unit"));
+}
+
+// ---- 18: rate ---------------------------------------------------------------------------------
+
+TEST(ImportTime, BadRatesAreUsageErrors) {
+  for (double rate : {0.0, -100.0, std::nan(""), static_cast<double>(INFINITY), 1e12}) {
+    ImportOptions o;
+    o.rate_hz = rate;
+    auto r = load("rate_only.csv", o);
+    ASSERT_FALSE(r.ok()) << rate;
+    EXPECT_EQ(r.error().code, ErrorCode::Usage) << rate;
+  }
+  auto ok = load("rate_only.csv", rate100());
+  ASSERT_TRUE(ok.ok());
+  EXPECT_DOUBLE_EQ(ok->summary.tau0, 0.01);
+  EXPECT_TRUE(ok->summary.rate_from_option);
+}
+
+// ---- 19: constant and clipped signals ----------------------------------------------------------
+
+TEST(ImportSignals, ConstantSignalWarns) {
+  auto r = load("constant_signal.csv");
+  ASSERT_TRUE(r.ok());
+  EXPECT_TRUE(hasWarning(r->summary, "constant-signal"));
+  EXPECT_EQ(r->runs[0].axes[0].data, std::vector<double>(100, 1.25));
+}
+
+TEST(ImportSignals, ClippedSignalWarns) {
+  auto r = load("clipped.csv");
+  ASSERT_TRUE(r.ok());
+  EXPECT_TRUE(hasWarning(r->summary, "clipped"));
+  EXPECT_FALSE(hasWarning(r->summary, "constant-signal"));
+  // a clean signal does not warn
+  auto clean = load("jitter.csv");
+  ASSERT_TRUE(clean.ok());
+  EXPECT_FALSE(hasWarning(clean->summary, "clipped"));
+}
+
+// ---- 20: large offset, tiny noise: every digit kept ----------------------------------------------
+
+TEST(ImportSignals, LargeOffsetTinyNoiseRoundTripsExactly) {
+  std::mt19937_64 rng(20);
+  std::normal_distribution<double> noise(0.0, 1e-7);
+  std::vector<double> x;
+  std::string text = "time,ax\n";
+  for (int k = 0; k < 2000; ++k) {
+    x.push_back(9.80665 + noise(rng));
+    text += shortest(k * 0.01) + "," + shortest(x.back()) + "\n";
+  }
+  auto r = importBuffer(text, "offset.csv", {});
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  EXPECT_EQ(r->runs[0].axes[0].data, x);  // bit-exact
+}
+
+// ---- 21: quantization -----------------------------------------------------------------------------
+
+TEST(ImportSignals, PrintedResolutionNearTheNoiseWarns) {
+  auto r = load("quantized_6dp.csv");
+  ASSERT_TRUE(r.ok());
+  EXPECT_TRUE(hasWarning(r->summary, "quantization"));
+  auto counts = load("integer_counts.csv");
+  ASSERT_TRUE(counts.ok());
+  EXPECT_TRUE(hasWarning(counts->summary, "quantization"));
+  // a resolution far below the noise: no warning
+  auto fine = load("jitter.csv");
+  ASSERT_TRUE(fine.ok());
+  EXPECT_FALSE(hasWarning(fine->summary, "quantization"));
+}
+
+// ---- 22: 64-bit sizes --------------------------------------------------------------------------
+
+TEST(ImportHuge, IndexArithmeticIs64Bit) {
+  // rows and lines beyond 2^31 in the row -> line map
+  detail::RegionState st;
+  const std::int64_t big = std::int64_t{3} << 31;
+  st.jumps = {{0, 5}, {big, big + 100}};
+  EXPECT_EQ(st.lineOfRow(10), 15);
+  EXPECT_EQ(st.lineOfRow(big - 1), big + 4);
+  EXPECT_EQ(st.lineOfRow(big + 7), big + 107);
+  // exact stamps beyond 2^63 ns parse (uint64 tick counters)
+  detail::TimeFixed t = 0;
+  bool integral = false;
+  const std::string s = "18446744073709551615";
+  ASSERT_TRUE(detail::toTimeFixed(s.data(), s.data() + s.size(), '.', t, integral));
+  EXPECT_TRUE(integral);
+  EXPECT_EQ(static_cast<unsigned long long>(t / static_cast<detail::TimeFixed>(1000000000) / 1000000000),
+            18446744073709551615ull);
+  static_assert(std::is_same_v<decltype(ImportSummary{}.rows_read), std::int64_t>);
+  static_assert(std::is_same_v<decltype(Axis{}.size()), std::int64_t>);
+}
+
+TEST(ImportHuge, ProgressAndCancel) {
+  TempDir dir;
+  std::string text = "time,ax,ay,az\n";
+  for (int k = 0; k < 400000; ++k)
+    text += shortest(k * 0.01) + "," + std::to_string(k % 7) + "," + std::to_string(k % 5) + ",1.5\n";
+  auto p = dir.file("big.csv", text);
+  std::vector<double> seen;
+  auto r = importFile(p.string(), {}, [&](double f) {
+    seen.push_back(f);
+    return true;
+  });
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  EXPECT_EQ(r->summary.rows_read, 400000);
+  ASSERT_FALSE(seen.empty());
+  EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+  EXPECT_DOUBLE_EQ(seen.back(), 1.0);
+  auto c = importFile(p.string(), {}, [](double f) { return f < 0.05; });
+  ASSERT_FALSE(c.ok());
+  EXPECT_EQ(c.error().code, ErrorCode::Cancelled);
+}
+
+// ---- parallel parse == serial parse, with line numbers ------------------------------------------
+
+TEST(ImportParallel, TwoThreadsGiveTheSameResultAndLines) {
+  TempDir dir;
+  std::string text = "# big file\ntime,ax,ay\n";
+  const int n = 700000;  // ~ 16 MB: above the parallel threshold
+  for (int k = 0; k < n; ++k) {
+    if (k == 600000) text += "\n# a comment in the second half\n";
+    text += shortest(k * 0.01) + "," + shortest(std::sin(k * 0.1)) + "," + std::to_string(k % 11) + "\n";
+  }
+  auto p = dir.file("par.csv", text);
+  ImportOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  auto a = importFile(p.string(), one);
+  auto b = importFile(p.string(), two);
+  ASSERT_TRUE(a.ok()) << a.error().toString();
+  ASSERT_TRUE(b.ok()) << b.error().toString();
+  EXPECT_EQ(a->summary.rows_read, n);
+  EXPECT_EQ(b->summary.rows_read, n);
+  EXPECT_EQ(a->runs[0].axes[0].data, b->runs[0].axes[0].data);
+  EXPECT_EQ(a->runs[0].axes[1].data, b->runs[0].axes[1].data);
+  EXPECT_EQ(a->summary.tau0, b->summary.tau0);
+  EXPECT_EQ(a->summary.time.jitter_max, b->summary.time.jitter_max);
+  EXPECT_EQ(b->summary.lines, n + 4);
+  // an error late in the second half: same line either way
+  std::string bad = text;
+  const std::string needle = "\n" + shortest(650000 * 0.01) + ",";
+  auto at = bad.find(needle);
+  ASSERT_NE(at, std::string::npos);
+  bad.insert(at + needle.size(), "x");
+  auto q = dir.file("bad.csv", bad);
+  auto ea = importFile(q.string(), one);
+  auto eb = importFile(q.string(), two);
+  ASSERT_FALSE(ea.ok());
+  ASSERT_FALSE(eb.ok());
+  EXPECT_EQ(ea.error().line, 650000 + 2 + 2 + 1);
+  EXPECT_EQ(eb.error().line, ea.error().line);
+  EXPECT_EQ(eb.error().column, ea.error().column);
+  // a gap in the second half, split: same runs
+  ImportOptions split2 = two;
+  split2.gaps = GapPolicy::Split;
+  std::string gap = text;
+  auto g = gap.find("\n" + shortest(500000 * 0.01) + ",");
+  auto g_end = gap.find("\n" + shortest(500010 * 0.01) + ",");
+  gap.erase(g, g_end - g);
+  auto gp = dir.file("gap.csv", gap);
+  auto sg = importFile(gp.string(), split2);
+  ASSERT_TRUE(sg.ok()) << sg.error().toString();
+  ASSERT_EQ(sg->runs.size(), 2u);
+  EXPECT_EQ(sg->runs[0].axes[0].size(), 500000);
+  EXPECT_EQ(sg->runs[1].first_line, 500010 + 3 - 10);  // ten rows were removed
+  EXPECT_NEAR(sg->runs[1].start_time, 500010 * 0.01, 1e-6);
+}
+
+// ---- gzip, several files, units, streaming ------------------------------------------------------
+
+TEST(ImportFiles, GzipIsDecompressed) {
+  auto r = load("data.csv.gz");
+  expectBase(r);
+  EXPECT_TRUE(r->summary.gzip);
+  EXPECT_EQ(r->runs[0].name, "data");
+}
+
+TEST(ImportFiles, SeveralFilesAreRunsOfTheSameAxes) {
+  std::vector<ImportSummary> sums;
+  auto r = importFiles({fixture("run_a.csv"), fixture("run_b.csv")}, {}, &sums);
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  ASSERT_EQ(r->runs.size(), 2u);
+  EXPECT_EQ(r->runs[0].axes[0].size(), 20);
+  EXPECT_EQ(r->runs[1].axes[0].size(), 30);
+  EXPECT_NEAR(r->runs[1].start_time, 100.0, 1e-9);
+  EXPECT_EQ(sums.size(), 2u);
+  auto m = importFiles({fixture("run_a.csv"), fixture("run_mismatch.csv")}, {});
+  ASSERT_FALSE(m.ok());
+  EXPECT_EQ(m.error().code, ErrorCode::Layout);
+  EXPECT_EQ(m.error().path, fixture("run_mismatch.csv"));
+}
+
+TEST(ImportUnits, ScaleAndUnitGiveSi) {
+  ImportOptions o;
+  o.columns = {"ax_counts", "3"};
+  o.scales = {0.000061, 1.0};
+  o.units = {"g", "deg/s"};
+  auto r = load("units_g.csv", o);
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  const auto& ax = r->runs[0].axes[0];
+  const auto& gz = r->runs[0].axes[1];
+  EXPECT_EQ(ax.unit, "m/s^2");
+  EXPECT_EQ(gz.unit, "rad/s");
+  EXPECT_DOUBLE_EQ(ax.data[1], 16385 * 0.000061 * 9.80665);
+  EXPECT_DOUBLE_EQ(gz.data[1], 0.5 * std::numbers::pi / 180.0);
+  EXPECT_EQ(r->summary.kind, DataKind::Rate);
+  ImportOptions inc;
+  inc.kind = DataKind::Increment;
+  inc.units = {"deg"};
+  inc.columns = {"gz_dps"};
+  auto i = load("units_g.csv", inc);
+  ASSERT_TRUE(i.ok());
+  EXPECT_EQ(i->runs[0].axes[0].kind, DataKind::Increment);
+  EXPECT_EQ(i->runs[0].axes[0].unit, "rad");
+  ImportOptions wrong;
+  wrong.units = {"furlong"};
+  auto w = load("units_g.csv", wrong);
+  ASSERT_FALSE(w.ok());
+  EXPECT_EQ(w.error().code, ErrorCode::Usage);
+  ImportOptions missing;
+  missing.columns = {"gx"};
+  auto mc = load("units_g.csv", missing);
+  ASSERT_FALSE(mc.ok());
+  EXPECT_EQ(mc.error().code, ErrorCode::Layout);
+  EXPECT_NE(mc.error().message.find("'gx'"), std::string::npos);
+}
+
+TEST(ImportStream, ChunksMatchTheWholeImport) {
+  TempDir dir;
+  std::string text = "time,ax,ay\n";
+  for (int k = 0; k < 200000; ++k)
+    text += shortest(k * 0.01) + "," + shortest(std::cos(k * 0.3)) + "," + std::to_string(k % 9) + "\n";
+  auto p = dir.file("stream.csv", text);
+  auto whole = importFile(p.string(), {});
+  ASSERT_TRUE(whole.ok());
+  std::vector<double> ax, ay;
+  std::int64_t chunks = 0;
+  ImportSummary s;
+  auto st = streamFile(p.string(), {}, [&](const StreamChunk& c) {
+    ++chunks;
+    EXPECT_LE(c.rows(), 65536);
+    EXPECT_EQ(c.first_sample, static_cast<std::int64_t>(ax.size()));
+    EXPECT_EQ(c.tau0, 0.01);
+    ax.insert(ax.end(), c.axes[0].begin(), c.axes[0].end());
+    ay.insert(ay.end(), c.axes[1].begin(), c.axes[1].end());
+    return true;
+  }, &s);
+  ASSERT_TRUE(st.ok()) << st.error().toString();
+  EXPECT_GE(chunks, 4);
+  EXPECT_EQ(ax, whole->runs[0].axes[0].data);
+  EXPECT_EQ(ay, whole->runs[0].axes[1].data);
+  EXPECT_EQ(s.rows_read, 200000);
+  // a gap under split: a new segment; under stop: an error with the line
+  std::string gap = text;
+  auto g = gap.find("\n" + shortest(150000 * 0.01) + ",");
+  auto g_end = gap.find("\n" + shortest(150005 * 0.01) + ",");
+  gap.erase(g, g_end - g);
+  auto gp = dir.file("gap.csv", gap);
+  ImportOptions split;
+  split.gaps = GapPolicy::Split;
+  std::int64_t last_segment = 0, seg1_rows = 0;
+  auto sg = streamFile(gp.string(), split, [&](const StreamChunk& c) {
+    last_segment = c.segment;
+    if (c.segment == 1) seg1_rows += c.rows();
+    return true;
+  });
+  ASSERT_TRUE(sg.ok());
+  EXPECT_EQ(last_segment, 1);
+  EXPECT_EQ(seg1_rows, 200000 - 150005);
+  auto stop = streamFile(gp.string(), {}, [](const StreamChunk&) { return true; });
+  ASSERT_FALSE(stop.ok());
+  EXPECT_EQ(stop.error().code, ErrorCode::Time);
+  EXPECT_EQ(stop.error().line, 150005 + 2 - 5);  // five rows were removed
+  auto cancel = streamFile(p.string(), {}, [](const StreamChunk&) { return false; });
+  ASSERT_FALSE(cancel.ok());
+  EXPECT_EQ(cancel.error().code, ErrorCode::Cancelled);
+}
