@@ -13,8 +13,12 @@ foreach(src IN LISTS ALLANITE_CORE_TESTS)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/core/src)
   target_compile_definitions(${name} PRIVATE ALLANITE_TEST_DATA_DIR="${ALLANITE_TEST_DATA_DIR}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  set(labels core)
+  if(name MATCHES "^test_soak_")  # long runs: excluded from the default suite
+    set(labels soak)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS core TIMEOUT 600)
+                       PROPERTIES LABELS ${labels} TIMEOUT 600)
 endforeach()
 
 file(GLOB ALLANITE_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.cpp)

@@ -1,0 +1,7 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Coefficient recovery on simulated 3-hour 100 Hz logs over 20 seeds (ctest label soak, ~1 min):
+// the true N, B, K inside the weighted fit's reported 2 sigma in >= 80 % of fits.
+#include "core/fit_recovery.hpp"
+
+TEST(FitRecoverySoak, WeightedFitCoversTheTruthTwentySeeds) { allanite::test::checkWeightedCoverage(20); }
+TEST(FitRecoverySoak, PaperFitIsAccurateTwentySeeds) { allanite::test::checkPaperAccuracy(20); }
