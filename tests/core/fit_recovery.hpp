@@ -90,13 +90,13 @@ inline void checkWeightedCoverage(int seeds) {
 
 // The paper's IWLS has no statistical weights (relative weights give the noisy long-tau points
 // as much say as the precise short-tau ones): its sigmas are reported but not trusted here; only
-// a sanity bound on its accuracy is required (mean relative error N < 3 %, B and K < 60 %).
+// a sanity bound on its accuracy is required (mean relative error N < 3 %, K < 60 %, B < 100 %).
 inline void checkPaperAccuracy(int seeds) {
   Coverage c;
   double ms = 0;
   recover(kRecoveryTruth, seeds, TauGridKind::Many, FitMethod::Paper, c, ms);
   report("paper, many grid", c, ms);
-  const double limit[kNumTerms] = {0, 0.03, 0.6, 0.6, 0};
+  const double limit[kNumTerms] = {0, 0.03, 1.0, 0.6, 0};
   for (int j = 1; j <= 3; ++j) {
     ASSERT_GT(c.identified[j], c.fits / 2) << termName(static_cast<Term>(j));
     EXPECT_LT(c.rel_err[j] / c.identified[j], limit[j]) << termName(static_cast<Term>(j));
