@@ -207,9 +207,10 @@ std::optional<NoiseId> identifyNoise(std::span<const double> x, std::int64_t m, 
   const auto n = static_cast<std::int64_t>(x.size());
   if (m < 1 || n < 3) return std::nullopt;
   dmax = std::clamp(dmax, 1, 3);
-  // The lag-1 estimate needs a few hundred points; beyond 2^18 (sd of r1 ~ 0.002) more only
-  // costs time, so long records use the first 2^18 decimated points.
-  constexpr std::int64_t kMaxPoints = std::int64_t{1} << 18;
+  // The lag-1 estimate needs a few hundred points; beyond 2^14 (sd of r1 ~ 0.008, far inside
+  // the +-0.25 decision bands) more only costs time (strided, cache-missing reads), so long
+  // records use the first 2^14 decimated points.
+  constexpr std::int64_t kMaxPoints = std::int64_t{1} << 14;
   const std::int64_t nd = std::min((n - 1) / m + 1, kMaxPoints);
   if (nd < 30) return noiseIdB1(x, m, dmax);
   NoiseIdWorkspace local;

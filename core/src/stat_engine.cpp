@@ -224,8 +224,82 @@ int workerCount(int requested, double work) {
   return std::max(1, n);
 }
 
+namespace {
+
+// Overlapping estimators over several taus: the term range is walked in blocks and every tau
+// is summed over a block before the next, so the phase windows x[i + k m] of neighbouring
+// taus are shared in cache instead of each tau streaming the whole array from memory. The
+// i range is split between workers so that each gets the same number of terms.
+Status blockedOverlapping(SumKind kind, std::span<const double> x, std::span<const std::int64_t> ms,
+                          std::vector<long double>& sums, int threads, ProgressScope& progress) {
+  const auto n = static_cast<std::int64_t>(x.size());
+  constexpr std::int64_t kTermBlock = 16384;
+  std::vector<std::int64_t> terms(ms.size());
+  std::vector<std::size_t> order(ms.size());
+  double total_work = 0.0;
+  for (std::size_t k = 0; k < ms.size(); ++k) {
+    terms[k] = std::max<std::int64_t>(sumTerms(kind, n, ms[k]), 0);
+    total_work += static_cast<double>(terms[k]);
+    order[k] = k;
+  }
+  // Longest term ranges first, so that a block can stop at the first tau it does not reach.
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return terms[a] > terms[b]; });
+  const std::int64_t span = ms.empty() ? 0 : terms[order.front()];
+  const int workers = workerCount(threads, total_work);
+  // Work below i: W(s) = sum_k min(s, terms_k); bisect for equal shares.
+  auto workBelow = [&](std::int64_t s) {
+    double w = 0.0;
+    for (auto t : terms) w += static_cast<double>(std::min(s, t));
+    return w;
+  };
+  std::vector<std::int64_t> cut(static_cast<std::size_t>(workers) + 1, span);
+  cut[0] = 0;
+  for (int w = 1; w < workers; ++w) {
+    const double target = total_work * w / workers;
+    std::int64_t lo = cut[static_cast<std::size_t>(w) - 1], hi = span;
+    while (lo < hi) {
+      const std::int64_t mid = lo + (hi - lo) / 2;
+      if (workBelow(mid) < target) lo = mid + 1;
+      else hi = mid;
+    }
+    cut[static_cast<std::size_t>(w)] = lo;
+  }
+  std::vector<std::vector<long double>> partial(static_cast<std::size_t>(workers),
+                                                std::vector<long double>(ms.size(), 0.0L));
+  auto work = [&](int w) {
+    const std::int64_t lo = cut[static_cast<std::size_t>(w)], hi = cut[static_cast<std::size_t>(w) + 1];
+    const double my_work = std::max(workBelow(hi) - workBelow(lo), 1.0);
+    double done = 0.0;
+    auto& acc = partial[static_cast<std::size_t>(w)];
+    for (std::int64_t b = lo; b < hi; b += kTermBlock) {
+      if (progress.cancelled()) return;
+      const std::int64_t e = std::min(hi, b + kTermBlock);
+      for (std::size_t k : order) {
+        const std::int64_t te = std::min(e, terms[k]);
+        if (te <= b) break;
+        acc[k] += partialSum(kind, x.data(), n, ms[k], b, te);
+        done += static_cast<double>(te - b);
+      }
+      if (w == 0 && !progress.report(done / my_work)) return;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int w = 1; w < workers; ++w) pool.emplace_back(work, w);
+  work(0);
+  for (auto& t : pool) t.join();
+  if (progress.cancelled()) return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0};
+  sums.assign(ms.size(), 0.0L);
+  for (std::size_t k = 0; k < ms.size(); ++k)
+    for (int w = 0; w < workers; ++w) sums[k] += partial[static_cast<std::size_t>(w)][k];
+  return Ok{};
+}
+
+}  // namespace
+
 Status sumsForFactors(SumKind kind, std::span<const double> x, std::span<const std::int64_t> ms,
                       std::vector<long double>& sums, int threads, ProgressScope& progress) {
+  if (ms.size() > 1 && (kind == SumKind::Oadev || kind == SumKind::Ohdev))
+    return blockedOverlapping(kind, x, ms, sums, threads, progress);
   const auto n = static_cast<std::int64_t>(x.size());
   sums.assign(ms.size(), 0.0L);
   double total_work = 0.0;

@@ -50,6 +50,14 @@ std::vector<double> gaussian(std::int64_t n, std::uint64_t seed, double offset =
   return v;
 }
 
+// Process CPU time (all threads), s: steadier than wall time on a shared, loaded machine.
+double cpuSeconds() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+}
+
 long maxRssKb() {
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
@@ -143,28 +151,33 @@ int main(int argc, char** argv) {
     // Warm-up run (page faults of the first allocation), then the timed one.
     auto warm = computeStatistic(y, DataKind::Rate, 0.01, o);
     const auto t0 = Clock::now();
+    const double c0 = cpuSeconds();
     last = t0;
     auto r = computeStatistic(y, DataKind::Rate, 0.01, o, progress);
     const auto t1 = Clock::now();
+    const double ours_cpu = cpuSeconds() - c0;
     if (!r.ok() || !warm.ok()) return 1;
     std::vector<double> x;
     detail::buildPhase(y, DataKind::Rate, 0.01, x);
     std::vector<std::int64_t> ms;
     for (const auto& p : *r) ms.push_back(p.m);
     bandwidthBound(x, ms, threads);  // warm
+    const double c1 = cpuSeconds();
     const double bound = bandwidthBound(x, ms, threads);
+    const double bound_cpu = cpuSeconds() - c1;
     const double ours = seconds(t0, t1);
     const auto tp0 = Clock::now();
     detail::buildPhase(y, DataKind::Rate, 0.01, x);
     const double phase_s = seconds(tp0, Clock::now());
     std::printf("[1] OADEV 1e7 samples, many grid (%zu taus): %.3f s (phase build %.3f s), bandwidth bound %.3f s, "
-                "ratio %.2f (target <= 2); longest progress gap %.1f ms\n",
-                ms.size(), ours, phase_s, bound, ours / bound, max_gap * 1e3);
+                "ratio %.2f (target <= 2); CPU time %.3f s vs %.3f s, ratio %.2f; longest progress gap %.1f ms\n",
+                ms.size(), ours, phase_s, bound, ours / bound, ours_cpu, bound_cpu, ours_cpu / bound_cpu, max_gap * 1e3);
     // With CIs (noise id + EDF on every tau) for information.
     o.ci_level = 0.683;
     const auto t2 = Clock::now();
+    const double c2 = cpuSeconds();
     auto rc = computeStatistic(y, DataKind::Rate, 0.01, o);
-    std::printf("    same with 68.3%% CIs: %.3f s\n", seconds(t2, Clock::now()));
+    std::printf("    same with 68.3%% CIs: %.3f s (CPU %.3f s)\n", seconds(t2, Clock::now()), cpuSeconds() - c2);
     if (!rc.ok()) return 1;
   }
 

@@ -30,7 +30,7 @@ struct NoiseIdWorkspace {
 // autocorrelation method (Riley & Greenhall, EFTF 2004) on x decimated by m with a quadratic
 // removed, differenced at most dmax times (2 for Allan-type, 3 for Hadamard statistics);
 // when fewer than 30 decimated points remain, the B1 ratio (Barnes) with R(n) to split white
-// from flicker PM. At most the first 2^18 decimated points are used. nullopt when not even
+// from flicker PM. At most the first 2^14 decimated points are used. nullopt when not even
 // the B1 ratio has the 2 clusters it needs.
 std::optional<NoiseId> identifyNoise(std::span<const double> phase, std::int64_t m, int dmax,
                                      NoiseIdWorkspace* workspace = nullptr);
