@@ -3,6 +3,7 @@
 #include "allanite/import.hpp"
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <zlib.h>
@@ -240,6 +241,23 @@ struct Fd {
   }
 };
 
+// Sizes a big column; asks for transparent huge pages before the first touch (a 4 KiB page
+// fault costs ~10 us on the target VMs, a 2 MiB one far less per byte).
+template <class T>
+void allocateColumn(std::vector<T>& v, std::size_t n) {
+  v.clear();
+  v.reserve(n);
+#ifdef MADV_HUGEPAGE
+  const std::size_t bytes = n * sizeof(T);
+  if (bytes >= (std::size_t{4} << 20)) {
+    auto b = (reinterpret_cast<std::uintptr_t>(v.data()) + 4095) & ~std::uintptr_t{4095};
+    auto e = reinterpret_cast<std::uintptr_t>(v.data() + n) & ~std::uintptr_t{4095};
+    if (e > b) ::madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
+  }
+#endif
+  v.resize(n);
+}
+
 // ---- parsed columns ------------------------------------------------------------------
 
 struct Parsed {
@@ -435,23 +453,29 @@ void signalWarnings(const Layout& L, const std::vector<double>& x, std::size_t k
   const auto n = x.size();
   if (n == 0) return;
   const std::string& name = L.names[static_cast<std::size_t>(L.axis_cols[k])];
-  double mn = x[0], mx = x[0], sum = 0;
-  for (double v : x) {
-    mn = std::min(mn, v);
-    mx = std::max(mx, v);
-    sum += v;
-  }
-  const double mean = sum / static_cast<double>(n);
-  double ss = 0;
+  // one pass: min, max, sums shifted by the first sample, and the longest runs at the running
+  // min and max (a new extreme restarts its run count: earlier runs were at another value)
+  double mn = x[0], mx = x[0], s1 = 0, s2 = 0;
+  const double c = x[0];
   std::int64_t run_min = 0, run_max = 0, cur_min = 0, cur_max = 0;
   for (double v : x) {
-    double d = v - mean;
-    ss += d * d;
+    if (v < mn) {
+      mn = v;
+      run_min = cur_min = 0;
+    }
+    if (v > mx) {
+      mx = v;
+      run_max = cur_max = 0;
+    }
     cur_min = v == mn ? cur_min + 1 : 0;
     cur_max = v == mx ? cur_max + 1 : 0;
     run_min = std::max(run_min, cur_min);
     run_max = std::max(run_max, cur_max);
+    s1 += v - c;
+    s2 += (v - c) * (v - c);
   }
+  const double nn = static_cast<double>(n);
+  const double ss = std::max(0.0, s2 - s1 * s1 / nn);
   const double sd = n > 1 ? std::sqrt(ss / static_cast<double>(n - 1)) : 0.0;
   if (mn == mx) {
     if (n > 1)
@@ -735,8 +759,9 @@ Result<ImportResult> importMemory(std::string_view text, const std::string& path
   const char* b = text.data() + L.data_offset;
   const char* e = text.data() + text.size();
   const std::int64_t cap = detail::countLines(b, e) + 1;
-  P.axes.assign(static_cast<std::size_t>(L.axes()), std::vector<double>(static_cast<std::size_t>(cap)));
-  if (L.time_col >= 0) P.dt.assign(static_cast<std::size_t>(cap), 0.0f);
+  P.axes.assign(static_cast<std::size_t>(L.axes()), std::vector<double>());
+  for (auto& v : P.axes) allocateColumn(v, static_cast<std::size_t>(cap));
+  if (L.time_col >= 0) allocateColumn(P.dt, static_cast<std::size_t>(cap));
   P.st.reset(L, L.data_line);
   std::vector<double*> ptrs;
   for (auto& v : P.axes) ptrs.push_back(v.data());
@@ -970,8 +995,8 @@ Result<ImportResult> importFile(const std::string& path, const ImportOptions& op
     }
     const std::int64_t cap = lines_a + lines_b + 1;
     P.axes.assign(static_cast<std::size_t>(L.axes()), std::vector<double>());
-    for (auto& v : P.axes) v.resize(static_cast<std::size_t>(cap));
-    if (L.time_col >= 0) P.dt.resize(static_cast<std::size_t>(cap));
+    for (auto& v : P.axes) allocateColumn(v, static_cast<std::size_t>(cap));
+    if (L.time_col >= 0) allocateColumn(P.dt, static_cast<std::size_t>(cap));
 
     // pass 2: parse
     RegionState st_a, st_b;
@@ -1171,7 +1196,7 @@ Status streamFile(const std::string& path, const ImportOptions& opt, const std::
     TimeFixed last_time = 0;
     bool have_last = false;
     // running signal stats per axis
-    std::vector<double> mn(na, INFINITY), mx(na, -INFINITY), mean(na, 0.0), m2(na, 0.0);
+    std::vector<double> mn(na, INFINITY), mx(na, -INFINITY), shift(na, 0.0), sum1(na, 0.0), sum2(na, 0.0);
     s.time.has_time_column = L.time_col >= 0;
     if (L.time_col >= 0) {
       s.time.column = L.names[static_cast<std::size_t>(L.time_col)];
@@ -1196,16 +1221,23 @@ Status streamFile(const std::string& path, const ImportOptions& opt, const std::
     auto flush = [&]() -> std::optional<Error> {
       const std::int64_t n = st.rows;
       if (n == 0) return std::nullopt;
+      // running min, max and shifted sums (shift = the first sample) per axis
       for (std::size_t k = 0; k < na; ++k) {
+        const double* x = cols[k].data();
+        if (total_rows == 0) shift[k] = x[0];
+        double lo = mn[k], hi = mx[k], s1 = 0, s2 = 0;
+        const double c = shift[k];
         for (std::int64_t i = 0; i < n; ++i) {
-          double v = cols[k][static_cast<std::size_t>(i)];
-          mn[k] = std::min(mn[k], v);
-          mx[k] = std::max(mx[k], v);
-          double cnt = static_cast<double>(total_rows + i + 1);
-          double d = v - mean[k];
-          mean[k] += d / cnt;
-          m2[k] += d * (v - mean[k]);
+          const double v = x[i];
+          lo = std::min(lo, v);
+          hi = std::max(hi, v);
+          s1 += v - c;
+          s2 += (v - c) * (v - c);
         }
+        mn[k] = lo;
+        mx[k] = hi;
+        sum1[k] += s1;
+        sum2[k] += s2;
       }
       std::int64_t seg_begin = 0;
       if (L.time_col >= 0) {
@@ -1283,7 +1315,8 @@ Status streamFile(const std::string& path, const ImportOptions& opt, const std::
       if (mn[k] == mx[k] && total_rows > 1)
         addWarning(s, {"constant-signal", "axis '" + s.axis_names[k] + "' is constant", 0, 0});
       else if (!st.exponent[k] && total_rows > 1) {
-        double sd = std::sqrt(m2[k] / static_cast<double>(total_rows - 1));
+        const double nn = static_cast<double>(total_rows);
+        double sd = std::sqrt(std::max(0.0, (sum2[k] - sum1[k] * sum1[k] / nn) / (nn - 1.0)));
         double step = std::pow(10.0, -st.frac_digits[k]) * std::abs(L.factors[k]);
         if (step / std::sqrt(12.0) > 0.3 * sd)
           addWarning(s, {"quantization", "axis '" + s.axis_names[k] + "': the printed resolution (step " + fmt(step) +

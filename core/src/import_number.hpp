@@ -20,6 +20,10 @@ struct NumScan {
   int frac_digits = 0;
   bool exponent = false;
   bool ok = false;
+  bool negative = false;
+  int sig_digits = 0;        // significant digits collected in mant (more than 19: mant is not exact)
+  std::uint64_t mant = 0;    // value = mant * 10^exp10 when sig_digits <= 19
+  int exp10 = 0;
 };
 
 inline bool isDigit(char c) { return static_cast<unsigned char>(c - '0') < 10; }
@@ -27,15 +31,40 @@ inline bool isDigit(char c) { return static_cast<unsigned char>(c - '0') < 10; }
 inline NumScan scanNumber(const char* p, const char* end, char point) {
   NumScan s;
   const char* q = p;
-  if (q < end && (*q == '+' || *q == '-')) ++q;
+  if (q < end && (*q == '+' || *q == '-')) {
+    s.negative = *q == '-';
+    ++q;
+  }
+  std::uint64_t m = 0;
+  int sig = 0, dropped = 0;
   const char* int_begin = q;
-  while (q < end && isDigit(*q)) ++q;
+  for (; q < end && isDigit(*q); ++q) {
+    if (sig == 0 && *q == '0') continue;
+    if (sig < 19) {
+      m = m * 10 + static_cast<std::uint64_t>(*q - '0');
+      ++sig;
+    } else {
+      ++dropped;
+      ++sig;
+    }
+  }
   bool have_int = q != int_begin;
   bool have_frac = false;
+  int frac_taken = 0;
   if (q < end && *q == point) {
     ++q;
     const char* fb = q;
-    while (q < end && isDigit(*q)) ++q;
+    for (; q < end && isDigit(*q); ++q) {
+      if (sig == 0 && *q == '0') {
+        ++frac_taken;
+        continue;
+      }
+      if (sig < 19) {
+        m = m * 10 + static_cast<std::uint64_t>(*q - '0');
+        ++frac_taken;
+      }
+      ++sig;
+    }
     s.frac_digits = static_cast<int>(q - fb);
     have_frac = q != fb;
   }
@@ -43,21 +72,31 @@ inline NumScan scanNumber(const char* p, const char* end, char point) {
     s.end = p;
     return s;
   }
+  int e10 = 0;
   if (q < end && (*q == 'e' || *q == 'E')) {
     const char* e = q + 1;
-    if (e < end && (*e == '+' || *e == '-')) ++e;
+    bool eneg = false;
+    if (e < end && (*e == '+' || *e == '-')) {
+      eneg = *e == '-';
+      ++e;
+    }
     const char* eb = e;
-    while (e < end && isDigit(*e)) ++e;
+    for (; e < end && isDigit(*e); ++e)
+      if (e10 < 100000) e10 = e10 * 10 + (*e - '0');
     if (e == eb) {  // "1e": not a number
       s.end = q;
       s.ok = false;
       return s;
     }
+    if (eneg) e10 = -e10;
     q = e;
     s.exponent = true;
   }
   s.end = q;
   s.ok = true;
+  s.mant = m;
+  s.sig_digits = sig;
+  s.exp10 = e10 + dropped - frac_taken;
   return s;
 }
 
@@ -82,24 +121,82 @@ inline NumStatus convertNumber(const char* p, const char* end, bool decimal_comm
   return NumStatus::Ok;
 }
 
+// Converts a scanned number [p, end) to double, correctly rounded (as std::from_chars). Exact
+// fast path (Clinger 1990): a mantissa below 2^53 times or over an exact power of ten <= 1e22
+// is one correctly rounded IEEE operation; anything else goes to std::from_chars.
+inline NumStatus convertNumber(const NumScan& s, const char* p, const char* end, bool decimal_comma, double& out) {
+  static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                      1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  if (s.sig_digits <= 19 && s.mant < (std::uint64_t{1} << 53) && s.exp10 >= -22 && s.exp10 <= 22) {
+    double v = static_cast<double>(s.mant);
+    v = s.exp10 >= 0 ? v * kPow10[s.exp10] : v / kPow10[-s.exp10];
+    out = s.negative ? -v : v;
+    return NumStatus::Ok;
+  }
+  return convertNumber(p, end, decimal_comma, out);
+}
+
 // Exact time stamps: value * 1e-18 in the time unit, as a 128-bit integer, so that epoch seconds
 // with 9 decimals and int64 nanosecond ticks near 2^63 keep every digit.
 using TimeFixed = __int128;
 inline constexpr int kTimeFracDigits = 18;
 
+namespace time_detail {
+constexpr TimeFixed pow10(int n) {
+  TimeFixed r = 1;
+  for (int i = 0; i < n; ++i) r *= 10;
+  return r;
+}
+struct Pow10Table {
+  TimeFixed p[38];
+  constexpr Pow10Table() : p{} {
+    for (int i = 0; i < 38; ++i) p[i] = pow10(i);
+  }
+};
+inline constexpr Pow10Table kPow10{};
+}  // namespace time_detail
+
 // Parses the scanned number [p, end) exactly; false when it does not fit (|t| >~ 1.7e20 units).
+// `integral` tells whether the value is a whole number of time units.
 inline bool toTimeFixed(const char* p, const char* end, char point, TimeFixed& out, bool& integral) {
   bool neg = false;
   if (p < end && (*p == '+' || *p == '-')) {
     neg = *p == '-';
     ++p;
   }
-  // Collect the significant digits and the decimal exponent.
   constexpr TimeFixed kLimit = static_cast<TimeFixed>(1) << 124;
-  TimeFixed mant = 0;
-  int exp10 = 0;          // value = mant * 10^exp10
-  bool dropped_nonzero = false;
+  // Fast path: up to 19 significant digits in a uint64, no exponent.
+  std::uint64_t m64 = 0;
+  int digits = 0, frac = 0, trailing_zeros = 0;
   bool in_frac = false;
+  const char* q = p;
+  for (; q < end; ++q) {
+    char c = *q;
+    if (c == point && !in_frac) {
+      in_frac = true;
+      continue;
+    }
+    if (!isDigit(c)) break;
+    if (digits == 0 && c == '0') {  // leading zeros do not count
+      if (in_frac) ++frac;
+      continue;
+    }
+    if (digits == 19) break;  // slow path
+    m64 = m64 * 10 + static_cast<std::uint64_t>(c - '0');
+    ++digits;
+    if (in_frac) ++frac;
+    trailing_zeros = c == '0' ? trailing_zeros + 1 : 0;
+  }
+  if ((q == end || !(isDigit(*q) || *q == 'e' || *q == 'E' || *q == point)) && frac <= kTimeFracDigits) {
+    TimeFixed v = static_cast<TimeFixed>(m64) * time_detail::kPow10.p[kTimeFracDigits - frac];
+    integral = frac == 0 || trailing_zeros >= frac || m64 == 0;
+    out = neg ? -v : v;
+    return true;
+  }
+  // General path: any digit count, an exponent.
+  TimeFixed mant = 0;
+  int exp10 = 0;  // value = mant * 10^exp10
+  in_frac = false;
   for (; p < end; ++p) {
     char c = *p;
     if (c == point) {
@@ -110,9 +207,8 @@ inline bool toTimeFixed(const char* p, const char* end, char point, TimeFixed& o
     if (mant < kLimit / 10) {
       mant = mant * 10 + (c - '0');
       if (in_frac) --exp10;
-    } else {
-      if (!in_frac) ++exp10;
-      if (c != '0') dropped_nonzero = true;
+    } else if (!in_frac) {
+      ++exp10;
     }
   }
   if (p < end && (*p == 'e' || *p == 'E')) {
@@ -128,7 +224,6 @@ inline bool toTimeFixed(const char* p, const char* end, char point, TimeFixed& o
     }
     exp10 += eneg ? -e : e;
   }
-  (void)dropped_nonzero;
   int shift = exp10 + kTimeFracDigits;  // value * 1e18 = mant * 10^shift
   integral = true;
   if (shift < 0) {
@@ -143,8 +238,7 @@ inline bool toTimeFixed(const char* p, const char* end, char point, TimeFixed& o
     if (mant > kLimit / 10) return false;
     mant *= 10;
   }
-  // integral: no non-zero digit below the unit (i.e. below 1e18 in fixed units)
-  constexpr TimeFixed kOne = static_cast<TimeFixed>(1000000000) * 1000000000;
+  constexpr TimeFixed kOne = time_detail::pow10(kTimeFracDigits);
   if (mant % kOne != 0) integral = false;
   out = neg ? -mant : mant;
   return true;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 
 namespace allanite::detail {
 namespace {
@@ -242,16 +243,27 @@ std::optional<std::string> utf16ToUtf8(std::string_view b, bool le) {
 
 std::int64_t countLines(const char* p, const char* end) {
   const auto n = static_cast<std::size_t>(end - p);
+  // Counts '\n' and '\r' bytes eight at a time (SWAR: a byte equal to c becomes a zero byte of
+  // w ^ c*0x01..01, and zero bytes are found with the classic carry-free test).
+  constexpr std::uint64_t kOnes = 0x0101010101010101ull, kLow7 = 0x7F7F7F7F7F7F7F7Full;
+  auto zeroBytes = [](std::uint64_t x) { return ~(((x & kLow7) + kLow7) | x | kLow7); };
   std::int64_t nl = 0, cr = 0;
-  for (std::size_t i = 0; i < n; ++i) {
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    std::uint64_t w;
+    std::memcpy(&w, p + i, 8);
+    nl += __builtin_popcountll(zeroBytes(w ^ (kOnes * '\n')));
+    cr += __builtin_popcountll(zeroBytes(w ^ (kOnes * '\r')));
+  }
+  for (; i < n; ++i) {
     nl += p[i] == '\n';
     cr += p[i] == '\r';
   }
   if (cr == 0) return nl;
   std::int64_t lines = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (p[i] == '\n') ++lines;
-    else if (p[i] == '\r' && !(i + 1 < n && p[i + 1] == '\n')) ++lines;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (p[k] == '\n') ++lines;
+    else if (p[k] == '\r' && !(k + 1 < n && p[k + 1] == '\n')) ++lines;
   }
   return lines;
 }
@@ -766,7 +778,7 @@ const char* parseLines(const Layout& L, const char* p, const char* end, bool at_
         return true;
       }
       double v = 0;
-      if (convertNumber(nb, ne, dcomma, v) != NumStatus::Ok) {
+      if (convertNumber(s, nb, ne, dcomma, v) != NumStatus::Ok) {
         row_error = true;
         err_col = fstart - line_start + 1;
         err_msg = fieldLabel(L, f) + " '" + shown(nb, ne) + "' is out of the range of a double";

@@ -962,3 +962,30 @@ TEST(ImportStream, ChunksMatchTheWholeImport) {
   ASSERT_FALSE(cancel.ok());
   EXPECT_EQ(cancel.error().code, ErrorCode::Cancelled);
 }
+
+// ---- the exact fast decimal conversion equals std::from_chars ---------------------------------
+
+TEST(ImportNumbers, FastConversionEqualsFromChars) {
+  std::mt19937_64 rng(11);
+  std::uniform_int_distribution<int> digits(1, 19), frac(0, 19), expo(-30, 30), kind(0, 3);
+  for (int i = 0; i < 200000; ++i) {
+    std::string s;
+    if (rng() & 1) s += '-';
+    int nd = digits(rng);
+    for (int d = 0; d < nd; ++d) s += static_cast<char>('0' + rng() % 10);
+    int k = kind(rng);
+    if (k >= 1) {
+      s += '.';
+      int nf = frac(rng);
+      for (int d = 0; d < nf; ++d) s += static_cast<char>('0' + rng() % 10);
+    }
+    if (k == 3) s += "e" + std::to_string(expo(rng));
+    auto scan = detail::scanNumber(s.data(), s.data() + s.size(), '.');
+    ASSERT_TRUE(scan.ok && scan.end == s.data() + s.size()) << s;
+    double fast = 0, ref = 0;
+    ASSERT_EQ(detail::convertNumber(scan, s.data(), s.data() + s.size(), false, fast), detail::NumStatus::Ok) << s;
+    std::from_chars(s[0] == '+' ? s.data() + 1 : s.data(), s.data() + s.size(), ref);
+    ASSERT_EQ(fast, ref) << s;
+    ASSERT_EQ(std::signbit(fast), std::signbit(ref)) << s;
+  }
+}
