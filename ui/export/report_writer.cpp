@@ -1,0 +1,602 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// PDF layout notes: QPdfWriter defaults to 1200 dpi, and QCustomPlot sizes its fonts in points
+// but its geometry in pixels, so scaling a plot into a high-resolution page scales its fonts
+// twice (the "shrinking/ballooning fonts" trap). The writer therefore sets the resolution
+// explicitly to 96 dpi, the resolution QCustomPlot's pixel geometry assumes; all report fonts
+// are sized in points, so 9 pt is 9 pt on paper. Output stays vector (coordinates are reals).
+#include "export/report_writer.hpp"
+
+#include <qcustomplot.h>
+
+#include <QBuffer>
+#include <QFileInfo>
+#include <QPageLayout>
+#include <QPageSize>
+#include <QPdfWriter>
+#include <QSaveFile>
+#include <QSvgGenerator>
+#include <cmath>
+
+#include "allanite/text_format.hpp"
+#include "export/record_plot.hpp"
+#include "plot/allan_plot.hpp"
+
+namespace allanite::ui {
+namespace {
+
+constexpr int kDpi = 96;
+const char* kSans = "DejaVu Sans";
+const char* kMono = "DejaVu Sans Mono";
+
+QString qs(const std::string& s) { return QString::fromStdString(s); }
+QString unitOf(const std::string& s) { return reportUnit(qs(s)); }
+
+QString termLabel(Term t) {
+  switch (t) {
+    case Term::Q: return ReportWriter::tr("Q (quantisation)");
+    case Term::N: return ReportWriter::tr("N (white noise)");
+    case Term::B: return ReportWriter::tr("B (bias instability)");
+    case Term::K: return ReportWriter::tr("K (rate random walk)");
+    case Term::R: return ReportWriter::tr("R (rate ramp)");
+  }
+  return {};
+}
+
+QString statisticLabel(Statistic s) {
+  switch (s) {
+    case Statistic::Adev: return ReportWriter::tr("Allan deviation (ADEV)");
+    case Statistic::Oadev: return ReportWriter::tr("overlapping Allan deviation (OADEV)");
+    case Statistic::Mdev: return ReportWriter::tr("modified Allan deviation (MDEV)");
+    case Statistic::Tdev: return ReportWriter::tr("time deviation (TDEV)");
+    case Statistic::Hdev: return ReportWriter::tr("Hadamard deviation (HDEV)");
+    case Statistic::Ohdev: return ReportWriter::tr("overlapping Hadamard deviation (OHDEV)");
+    case Statistic::Totdev: return ReportWriter::tr("total deviation (TOTDEV)");
+  }
+  return {};
+}
+
+QString axisTitle(const AnalysisRecord& r, const AxisRecord& a) {
+  bool multi_run = false;
+  for (const auto& x : r.axes) multi_run = multi_run || x.run != r.axes.front().run;
+  QString t = multi_run ? QStringLiteral("%1 · %2").arg(qs(a.run), qs(a.axis)) : qs(a.axis);
+  if (!a.unit.empty()) t += QStringLiteral(" [%1]").arg(unitOf(a.unit));
+  return t;
+}
+
+QString coefficientCell(const TermRecord& t) {
+  if (t.determined) return reportEstimate(t.coefficient);
+  if (std::isfinite(t.coefficient.hi)) return ReportWriter::tr("< %1 (not resolved)").arg(reportNumber(t.coefficient.hi));
+  return ReportWriter::tr("not resolved");
+}
+
+// "m/s^2" -> "(m/s²)²", "rad/s" -> "(rad/s)²", "V" -> "V²".
+QString squaredUnit(const std::string& unit) {
+  const QString u = unitOf(unit);
+  if (u.isEmpty()) return QStringLiteral("U²");
+  return u.contains(QLatin1Char('/')) || u.contains(QStringLiteral("·")) ? QStringLiteral("(%1)²").arg(u) : u + QStringLiteral("²");
+}
+
+const TermRecord* findTerm(const AxisRecord& a, Term t) {
+  for (const auto& x : a.terms)
+    if (x.term == t) return &x;
+  return nullptr;
+}
+
+// ---- plots -----------------------------------------------------------------------------------
+
+void styleAxes(QCustomPlot& plot) {
+  const QFont tick(QString::fromLatin1(kSans), 8);
+  const QFont label(QString::fromLatin1(kSans), 9);
+  plot.setFont(tick);
+  for (QCPAxis* ax : {plot.xAxis, plot.yAxis, plot.xAxis2, plot.yAxis2}) {
+    ax->setTickLabelFont(tick);
+    ax->setLabelFont(label);
+  }
+  plot.legend->setFont(QFont(QString::fromLatin1(kSans), 7.5));
+}
+
+void renderPlot(QCPPainter* painter, const QRectF& rect, const AnalysisRecord& rec, int axis, bool residuals) {
+  QCustomPlot plot;
+  plot.resize(rect.size().toSize());
+  styleAxes(plot);
+  if (residuals) {
+    fillResidualPlot(&plot, rec, axis);
+  } else {
+    AllanPlotOptions o;
+    o.ci = CiStyle::Band;
+    o.y_label = deviationLabel(rec, unitOf(rec.axes[static_cast<std::size_t>(axis)].unit));
+    fillAllanPlot(&plot, plotContentForAxis(rec, axis), o);
+    styleAxes(plot);
+  }
+  plot.replot(QCustomPlot::rpImmediateRefresh);
+  painter->save();
+  painter->translate(rect.topLeft());
+  painter->setMode(QCPPainter::pmVectorized);
+  painter->setMode(QCPPainter::pmNoCaching);
+  plot.toPainter(painter, static_cast<int>(rect.width()), static_cast<int>(rect.height()));
+  painter->restore();
+}
+
+QString svgPlot(const AnalysisRecord& rec, int axis, bool residuals, QSize size) {
+  QBuffer buffer;
+  buffer.open(QIODevice::WriteOnly);
+  QSvgGenerator gen;
+  gen.setOutputDevice(&buffer);
+  gen.setSize(size);
+  gen.setViewBox(QRect(QPoint(0, 0), size));
+  gen.setResolution(kDpi);
+  gen.setTitle(residuals ? ReportWriter::tr("Fit residuals") : ReportWriter::tr("Allan deviation"));
+  QCPPainter painter;
+  if (!painter.begin(&gen)) return {};
+  renderPlot(&painter, QRectF(QPointF(0, 0), QSizeF(size)), rec, axis, residuals);
+  painter.end();
+  QString svg = QString::fromUtf8(buffer.data());
+  const auto start = svg.indexOf(QLatin1String("<svg"));
+  return start >= 0 ? svg.mid(start) : svg;
+}
+
+// ---- PDF layout ------------------------------------------------------------------------------
+
+class PdfLayout {
+ public:
+  PdfLayout(QPdfWriter* writer, QCPPainter* painter, QString footer)
+      : writer_(writer), p_(painter), footer_(std::move(footer)) {
+    page_ = QRectF(0, 0, writer->width(), writer->height());
+    page_.setBottom(page_.bottom() - 24);  // room for the footer
+    y_ = page_.top();
+    drawFooter();
+  }
+
+  [[nodiscard]] double width() const { return page_.width(); }
+  [[nodiscard]] double remaining() const { return page_.bottom() - y_; }
+
+  void newPage() {
+    writer_->newPage();
+    ++page_number_;
+    y_ = page_.top();
+    drawFooter();
+  }
+  void ensure(double h) {
+    if (h > remaining() && y_ > page_.top()) newPage();
+  }
+  void space(double h) { y_ += h; }
+
+  void text(const QString& s, const QFont& font, const QColor& color = QColor(20, 20, 20), double after = 4) {
+    p_->setFont(font);
+    p_->setPen(color);
+    const QRectF box = p_->boundingRect(QRectF(page_.left(), 0, width(), 1e6), Qt::TextWordWrap, s);
+    ensure(box.height());
+    p_->drawText(QRectF(page_.left(), y_, width(), box.height() + 2), Qt::TextWordWrap, s);
+    y_ += box.height() + after;
+  }
+
+  void rule(const QColor& color = QColor(0, 90, 150)) {
+    p_->setPen(QPen(color, 1.2));
+    p_->drawLine(QPointF(page_.left(), y_), QPointF(page_.right(), y_));
+    y_ += 6;
+  }
+
+  void bullets(const QVector<QStringList>& items, const QFont& font) {
+    for (const auto& it : items) text(QStringLiteral("•  ") + it.value(0), font, QColor(60, 60, 60), 1);
+    y_ += 4;
+  }
+
+  void table(const ReportBlock& b) {
+    const QFont body(QString::fromLatin1(kSans), 8);
+    QFont head = body;
+    head.setBold(true);
+    const QFont mono(QString::fromLatin1(kMono), 7);
+    const int cols = static_cast<int>(b.header.size());
+    if (cols == 0) return;
+    const double pad = 4;
+    auto fontFor = [&](int c, bool header) -> const QFont& {
+      if (header) return head;
+      return c < b.wrap_anywhere.size() && b.wrap_anywhere[c] ? mono : body;
+    };
+    // Natural widths, then cap the widest columns so the table fits the page.
+    QVector<double> w(cols, 0.0);
+    for (int c = 0; c < cols; ++c) {
+      w[c] = QFontMetricsF(head).horizontalAdvance(b.header[c]) + 2 * pad;
+      for (const auto& r : b.rows) w[c] = std::max(w[c], QFontMetricsF(fontFor(c, false)).horizontalAdvance(r.value(c)) + 2 * pad);
+    }
+    double sum = 0;
+    for (double x : w) sum += x;
+    if (sum > width()) {
+      double lo = 0, hi = width();
+      for (int it = 0; it < 50; ++it) {
+        const double cap = 0.5 * (lo + hi);
+        double s = 0;
+        for (double x : w) s += std::min(x, cap);
+        (s > width() ? hi : lo) = cap;
+      }
+      for (double& x : w) x = std::min(x, lo);
+    } else {
+      for (double& x : w) x *= width() / sum;
+    }
+    auto rowHeight = [&](const QStringList& cells, bool header) {
+      double h = 0;
+      for (int c = 0; c < cols; ++c) {
+        p_->setFont(fontFor(c, header));
+        const int flags = (c < b.wrap_anywhere.size() && b.wrap_anywhere[c] && !header) ? Qt::TextWrapAnywhere : Qt::TextWordWrap;
+        h = std::max(h, p_->boundingRect(QRectF(0, 0, w[c] - 2 * pad, 1e6), flags, cells.value(c)).height());
+      }
+      return h + 2 * pad - 1;
+    };
+    auto drawRow = [&](const QStringList& cells, bool header, int index) {
+      const double h = rowHeight(cells, header);
+      if (h > remaining() && y_ > page_.top()) {
+        newPage();
+        if (!header) drawRowNoBreak(b.header, true, -1, w, cols, pad, fontFor, rowHeight(b.header, true));
+      }
+      drawRowNoBreak(cells, header, index, w, cols, pad, fontFor, h);
+    };
+    ensure(rowHeight(b.header, true) + (b.rows.isEmpty() ? 0 : rowHeight(b.rows[0], false)));
+    drawRow(b.header, true, -1);
+    for (int i = 0; i < b.rows.size(); ++i) drawRow(b.rows[i], false, i);
+    p_->setPen(QPen(QColor(0, 90, 150), 0.8));
+    p_->drawLine(QPointF(page_.left(), y_), QPointF(page_.left() + width(), y_));
+    y_ += 10;
+  }
+
+  void plot(const AnalysisRecord& rec, int axis, bool residuals) {
+    const double h = residuals ? width() * 0.26 : width() * 0.58;
+    ensure(h);
+    renderPlot(p_, QRectF(page_.left(), y_, width(), h), rec, axis, residuals);
+    y_ += h + 6;
+  }
+
+ private:
+  template <class FontFor>
+  void drawRowNoBreak(const QStringList& cells, bool header, int index, const QVector<double>& w, int cols, double pad,
+                      FontFor fontFor, double h) {
+    double x = page_.left();
+    if (header) p_->fillRect(QRectF(x, y_, width(), h), QColor(226, 236, 245));
+    else if (index % 2 == 1) p_->fillRect(QRectF(x, y_, width(), h), QColor(246, 248, 250));
+    for (int c = 0; c < cols; ++c) {
+      p_->setFont(fontFor(c, header));
+      p_->setPen(QColor(20, 20, 20));
+      const bool anywhere = !header && c < static_cast<int>(wrapAnywhere_.size()) && wrapAnywhere_[c];
+      p_->drawText(QRectF(x + pad, y_ + pad, w[c] - 2 * pad, h), (anywhere ? Qt::TextWrapAnywhere : Qt::TextWordWrap),
+                   cells.value(c));
+      x += w[c];
+    }
+    y_ += h;
+  }
+
+  void drawFooter() {
+    p_->save();
+    p_->setFont(QFont(QString::fromLatin1(kSans), 7));
+    p_->setPen(QColor(110, 110, 110));
+    const QRectF r(page_.left(), page_.bottom() + 8, width(), 14);
+    p_->drawText(r, Qt::AlignLeft | Qt::AlignVCenter, footer_);
+    p_->drawText(r, Qt::AlignRight | Qt::AlignVCenter, ReportWriter::tr("page %1").arg(page_number_));
+    p_->restore();
+  }
+
+ public:
+  QVector<bool> wrapAnywhere_;
+
+ private:
+  QPdfWriter* writer_;
+  QCPPainter* p_;
+  QString footer_;
+  QRectF page_;
+  double y_ = 0;
+  int page_number_ = 1;
+};
+
+Status ioError(const QString& message, const QString& path) {
+  return Error{ErrorCode::Io, message.toStdString(), path.toStdString(), 0, 0};
+}
+
+}  // namespace
+
+QString reportNumber(double value, int digits) {
+  if (!std::isfinite(value)) return QStringLiteral("—");
+  // e-notation for small and large values: what engineers paste into scripts.
+  return QString::fromStdString(formatNumber(value, digits));
+}
+
+QString reportEstimate(const Estimate& e, int digits) {
+  if (!std::isfinite(e.value)) return QStringLiteral("—");
+  if (!std::isfinite(e.lo) || !std::isfinite(e.hi)) return reportNumber(e.value, digits);
+  const double up = e.hi - e.value, down = e.value - e.lo;
+  if (std::abs(up - down) <= 1e-6 * std::max(std::abs(up), std::abs(down)))
+    return QStringLiteral("%1 ± %2").arg(reportNumber(e.value, digits), reportNumber(up, 2));
+  return QStringLiteral("%1 [%2, %3]").arg(reportNumber(e.value, digits), reportNumber(e.lo, digits), reportNumber(e.hi, digits));
+}
+
+QVector<ReportBlock> ReportWriter::blocks(const AnalysisRecord& r, const ReportOptions& options) {
+  using K = ReportBlock::Kind;
+  QVector<ReportBlock> out;
+  auto add = [&](K kind, const QString& text = {}) {
+    ReportBlock b;
+    b.kind = kind;
+    b.text = text;
+    out.push_back(b);
+    return &out.back();
+  };
+  add(K::Title, qs(r.title));
+  add(K::Subtitle, tr("%1 — created %2 — %3")
+                       .arg(r.session.empty() ? tr("session") : qs(r.session), qs(r.created_utc), qs(r.software)));
+
+  // Provenance.
+  add(K::Heading, tr("Data provenance"));
+  if (r.sources.empty()) {
+    add(K::Paragraph, tr("Simulated data (no input files)."));
+  } else {
+    ReportBlock* t = add(K::Table);
+    t->header = {tr("#"), tr("File"), tr("Rows"), tr("Rate (Hz)"), tr("Duration (s)"), tr("Size (bytes)")};
+    t->wrap_anywhere = {false, true, false, false, false, false};
+    QVector<QStringList> warnings;
+    QVector<QStringList> hashes;
+    int n = 0;
+    for (const auto& s : r.sources) {
+      ++n;
+      out.back().rows.push_back({QString::number(n), qs(s.path), QString::number(s.rows), reportNumber(s.rate_hz, 8),
+                                 reportNumber(s.duration_s, 8), QString::number(s.bytes)});
+      hashes.push_back({QString::number(n), s.sha256.empty() ? tr("not recorded") : qs(s.sha256)});
+      for (std::size_t i = 0; i < s.warnings.size() && i < 20; ++i)
+        warnings.push_back({QStringLiteral("%1: %2").arg(QFileInfo(qs(s.path)).fileName(), qs(s.warnings[i]))});
+    }
+    ReportBlock* h = add(K::Table);
+    h->header = {tr("#"), tr("SHA-256 of the file")};
+    h->wrap_anywhere = {false, true};
+    h->rows = hashes;
+    if (!warnings.isEmpty()) {
+      add(K::Subheading, tr("Import warnings"));
+      add(K::Bullets)->rows = warnings;
+    } else {
+      add(K::Paragraph, tr("The importer reported no warnings."));
+    }
+  }
+
+  // Settings.
+  add(K::Heading, tr("Settings"));
+  {
+    ReportBlock* t = add(K::Table);
+    t->header = {tr("Setting"), tr("Value")};
+    QStringList terms;
+    for (const auto& x : r.settings.terms) terms << qs(x);
+    QStringList regions;
+    for (const auto& a : r.axes)
+      for (const auto& tr_ : a.terms)
+        if (tr_.region) {
+          const QString s = QStringLiteral("%1: %2–%3 s")
+                                .arg(qs(std::string(termName(tr_.term))), reportNumber(tr_.region->first),
+                                     reportNumber(tr_.region->second));
+          if (!regions.contains(s)) regions << s;
+        }
+    t->rows = {{tr("Statistic"), statisticLabel(r.settings.stat)},
+               {tr("τ grid"), qs(r.settings.tau_grid)},
+               {tr("Confidence level"), r.settings.ci_level > 0 ? QStringLiteral("%1 %").arg(reportNumber(100 * r.settings.ci_level, 4))
+                                                               : tr("no intervals")},
+               {tr("Fit method"), qs(r.settings.fit_method)},
+               {tr("Fitted terms"), terms.join(QStringLiteral(", "))},
+               {tr("Regions"), regions.isEmpty() ? tr("none (every term fitted to the whole curve)") : regions.join(QStringLiteral("; "))}};
+    for (const auto& [k, v] : r.settings.import) t->rows.push_back({tr("Import: %1").arg(qs(k)), qs(v)});
+  }
+
+  // Table 2: per run × axis noise coefficients.
+  bool any_fit = false;
+  for (const auto& a : r.axes) any_fit = any_fit || a.has_fit;
+  if (any_fit) {
+    add(K::Heading, tr("Noise coefficients (Table 2)"));
+    add(K::Paragraph, tr("Fitted noise-model coefficients in SI units with 1σ uncertainties. A term marked "
+                         "“not resolved” is not determined by the data; its bound is shown instead."));
+    std::vector<Term> used;
+    for (const auto& a : r.axes)
+      for (const auto& t : a.terms)
+        if (std::find(used.begin(), used.end(), t.term) == used.end()) used.push_back(t.term);
+    std::sort(used.begin(), used.end(), [](Term x, Term y) { return termIndex(x) < termIndex(y); });
+    ReportBlock* t = add(K::Table);
+    t->header = {tr("Run · axis")};
+    const std::string unit0 = r.axes.front().unit;
+    for (Term term : used) t->header << QStringLiteral("%1 (%2)").arg(termLabel(term), unitOf(termUnit(term, unit0)));
+    t->header << tr("χ²/dof");
+    for (const auto& a : r.axes) {
+      if (!a.has_fit) continue;
+      QStringList row{QStringLiteral("%1 · %2").arg(qs(a.run), qs(a.axis))};
+      for (Term term : used) row << (findTerm(a, term) ? coefficientCell(*findTerm(a, term)) : QStringLiteral("—"));
+      row << reportNumber(a.fit_chi2, 3);
+      out.back().rows.push_back(row);
+    }
+
+    add(K::Heading, tr("Bias-estimation accuracy"));
+    add(K::Paragraph, tr("τ_opt is the averaging time with the smallest Allan variance of the model; σ²_min is that "
+                         "variance, the best accuracy of a bias estimated by averaging (Rudyk, eq. 10–11). 1σ uncertainties."));
+    ReportBlock* b = add(K::Table);
+    b->header = {tr("Run · axis"), tr("τ_opt (s)"), tr("σ²_min (%1)").arg(squaredUnit(unit0)),
+                 tr("σ_min (%1)").arg(unitOf(unit0)), tr("Note")};
+    for (const auto& a : r.axes) {
+      if (!a.has_fit) continue;
+      out.back().rows.push_back({QStringLiteral("%1 · %2").arg(qs(a.run), qs(a.axis)),
+                                 a.bias.found ? reportEstimate(a.bias.tau_opt) : tr("no minimum"),
+                                 reportEstimate(a.bias.avar_min), reportEstimate(a.bias.sigma_min), qs(a.bias.note)});
+    }
+  }
+
+  for (const auto& t : r.tables) {
+    add(K::Heading, qs(t.title));
+    ReportBlock* b = add(K::Table);
+    b->header = {tr("Quantity"), tr("Unit")};
+    for (const auto& c : t.columns) b->header << qs(c);
+    for (const auto& row : t.rows) {
+      QStringList cells{qs(row.quantity), unitOf(row.unit)};
+      for (const auto& c : row.cells) cells << reportEstimate(c);
+      out.back().rows.push_back(cells);
+    }
+  }
+
+  // Per axis: plot, coefficients, residuals.
+  for (int i = 0; i < static_cast<int>(r.axes.size()); ++i) {
+    const AxisRecord& a = r.axes[static_cast<std::size_t>(i)];
+    add(K::Heading, axisTitle(r, a));
+    add(K::Paragraph, tr("%1 samples of %2, τ₀ = %3 s, %4 points on the curve.")
+                          .arg(a.samples)
+                          .arg(qs(a.kind))
+                          .arg(reportNumber(a.tau0, 6))
+                          .arg(a.curve.size()));
+    add(K::Plot)->axis = i;
+    if (a.has_fit) {
+      ReportBlock* t = add(K::Table);
+      t->header = {tr("Term"), tr("Coefficient ± 1σ"), tr("Unit"), tr("Region (s)")};
+      for (const auto& term : a.terms) {
+        out.back().rows.push_back({termLabel(term.term), coefficientCell(term), unitOf(termUnit(term.term, a.unit)),
+                                   term.region ? QStringLiteral("%1 – %2").arg(reportNumber(term.region->first),
+                                                                               reportNumber(term.region->second))
+                                               : tr("whole curve")});
+      }
+      if (a.gauss_markov)
+        out.back().rows.push_back({tr("Gauss–Markov σ, T"),
+                                   QStringLiteral("%1, %2 s").arg(reportNumber(a.gauss_markov->sigma), reportNumber(a.gauss_markov->correlation)),
+                                   unitOf(a.unit), tr("whole curve")});
+      if (options.residuals) {
+        add(K::Subheading, tr("Fit residuals (σ − model)/model, χ²/dof = %1").arg(reportNumber(a.fit_chi2, 3)));
+        add(K::ResidualPlot)->axis = i;
+      }
+    } else {
+      add(K::Paragraph, tr("No noise model was fitted to this axis."));
+    }
+  }
+
+  if (!r.notes.empty()) {
+    add(K::Heading, tr("Notes"));
+    ReportBlock* b = add(K::Bullets);
+    for (const auto& n : r.notes) b->rows.push_back({qs(n)});
+  }
+  return out;
+}
+
+QString ReportWriter::html(const AnalysisRecord& r, const ReportOptions& options) {
+  using K = ReportBlock::Kind;
+  const auto list = blocks(r, options);
+  QString h;
+  h += QStringLiteral("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n");
+  h += QStringLiteral("<meta name=\"generator\" content=\"%1\">\n").arg(qs(r.software).toHtmlEscaped());
+  h += QStringLiteral("<title>%1</title>\n").arg(qs(r.title).toHtmlEscaped());
+  h += QStringLiteral(
+      "<style>\n"
+      "body{font-family:'DejaVu Sans',Helvetica,Arial,sans-serif;font-size:10pt;color:#141414;max-width:60em;margin:2em auto;padding:0 1em}\n"
+      "h1{font-size:18pt;margin-bottom:0.2em}h2{font-size:13pt;color:#005a96;border-bottom:1.5px solid #005a96;margin-top:1.6em}\n"
+      "h3{font-size:11pt}.subtitle{color:#555}\n"
+      "table{border-collapse:collapse;width:100%;font-size:9pt;margin:0.6em 0 1em}\n"
+      "th{background:#e2ecf5;text-align:left}th,td{padding:3px 6px;vertical-align:top}\n"
+      "tr:nth-child(even) td{background:#f6f8fa}td.mono{font-family:'DejaVu Sans Mono',monospace;font-size:8pt;word-break:break-all}\n"
+      "figure{margin:0.5em 0}svg{width:100%;height:auto}\n"
+      "footer{margin-top:3em;color:#777;font-size:8pt}\n"
+      "</style>\n</head>\n<body>\n");
+  const QSize plot_size(900, 520), res_size(900, 240);
+  for (const auto& b : list) {
+    switch (b.kind) {
+      case K::Title: h += QStringLiteral("<h1>%1</h1>\n").arg(b.text.toHtmlEscaped()); break;
+      case K::Subtitle: h += QStringLiteral("<p class=\"subtitle\">%1</p>\n").arg(b.text.toHtmlEscaped()); break;
+      case K::Heading: h += QStringLiteral("<h2>%1</h2>\n").arg(b.text.toHtmlEscaped()); break;
+      case K::Subheading: h += QStringLiteral("<h3>%1</h3>\n").arg(b.text.toHtmlEscaped()); break;
+      case K::Paragraph: h += QStringLiteral("<p>%1</p>\n").arg(b.text.toHtmlEscaped()); break;
+      case K::Bullets:
+        h += QStringLiteral("<ul>\n");
+        for (const auto& row : b.rows) h += QStringLiteral("<li>%1</li>\n").arg(row.value(0).toHtmlEscaped());
+        h += QStringLiteral("</ul>\n");
+        break;
+      case K::Table:
+        h += QStringLiteral("<table>\n<tr>");
+        for (const auto& c : b.header) h += QStringLiteral("<th>%1</th>").arg(c.toHtmlEscaped());
+        h += QStringLiteral("</tr>\n");
+        for (const auto& row : b.rows) {
+          h += QStringLiteral("<tr>");
+          for (int c = 0; c < row.size(); ++c) {
+            const bool mono = c < b.wrap_anywhere.size() && b.wrap_anywhere[c];
+            h += (mono ? QStringLiteral("<td class=\"mono\">%1</td>") : QStringLiteral("<td>%1</td>")).arg(row[c].toHtmlEscaped());
+          }
+          h += QStringLiteral("</tr>\n");
+        }
+        h += QStringLiteral("</table>\n");
+        break;
+      case K::Plot:
+        h += QStringLiteral("<figure>%1</figure>\n").arg(svgPlot(r, b.axis, false, plot_size));
+        break;
+      case K::ResidualPlot:
+        h += QStringLiteral("<figure>%1</figure>\n").arg(svgPlot(r, b.axis, true, res_size));
+        break;
+    }
+  }
+  h += QStringLiteral("<footer>%1</footer>\n</body>\n</html>\n")
+           .arg(tr("Generated by %1 on %2.").arg(qs(r.software), qs(r.created_utc)).toHtmlEscaped());
+  return h;
+}
+
+Status ReportWriter::writePdf(const AnalysisRecord& r, const QString& path, const ReportOptions& options) {
+  QSaveFile file(path);
+  if (!file.open(QIODevice::WriteOnly)) return ioError(tr("cannot write the report: %1").arg(file.errorString()), path);
+  {
+    QPdfWriter writer(&file);
+    writer.setResolution(kDpi);
+    writer.setPageSize(QPageSize(options.page == ReportPageSize::Letter ? QPageSize::Letter : QPageSize::A4));
+    writer.setPageMargins(QMarginsF(16, 16, 16, 14), QPageLayout::Millimeter);
+    writer.setTitle(qs(r.title));
+    writer.setCreator(qs(r.software));
+    QCPPainter painter;
+    if (!painter.begin(&writer)) {
+      file.cancelWriting();
+      return ioError(tr("cannot start the PDF writer"), path);
+    }
+    painter.setRenderHint(QPainter::Antialiasing);
+    PdfLayout layout(&writer, &painter, QStringLiteral("%1 · %2").arg(qs(r.software), qs(r.title)));
+    const QFont title(QString::fromLatin1(kSans), 18, QFont::Bold);
+    const QFont subtitle(QString::fromLatin1(kSans), 10);
+    const QFont heading(QString::fromLatin1(kSans), 13, QFont::Bold);
+    const QFont subheading(QString::fromLatin1(kSans), 10, QFont::Bold);
+    const QFont body(QString::fromLatin1(kSans), 9);
+    const auto list = blocks(r, options);
+    for (qsizetype i = 0; i < list.size(); ++i) {
+      using K = ReportBlock::Kind;
+      const ReportBlock& b = list[i];
+      // An axis section starts on the page that can hold its heading, caption and plot.
+      if (b.kind == K::Heading && i + 2 < list.size() && list[i + 2].kind == K::Plot) layout.ensure(layout.width() * 0.58 + 90);
+      switch (b.kind) {
+        case K::Title: layout.text(b.text, title, QColor(0, 60, 110), 2); break;
+        case K::Subtitle:
+          layout.text(b.text, subtitle, QColor(90, 90, 90), 4);
+          layout.rule();
+          break;
+        case K::Heading:
+          // Keep a heading with what follows it.
+          layout.ensure(layout.width() * (b.text.isEmpty() ? 0.1 : 0.22));
+          layout.space(6);
+          layout.text(b.text, heading, QColor(0, 90, 150), 2);
+          layout.rule();
+          break;
+        case K::Subheading: layout.text(b.text, subheading, QColor(30, 30, 30), 2); break;
+        case K::Paragraph: layout.text(b.text, body); break;
+        case K::Bullets: layout.bullets(b.rows, QFont(QString::fromLatin1(kSans), 8)); break;
+        case K::Table:
+          layout.wrapAnywhere_ = b.wrap_anywhere;
+          layout.table(b);
+          break;
+        case K::Plot: layout.plot(r, b.axis, false); break;
+        case K::ResidualPlot: layout.plot(r, b.axis, true); break;
+      }
+    }
+    painter.end();
+  }
+  if (!file.commit()) return ioError(tr("cannot write the report: %1").arg(file.errorString()), path);
+  return Ok{};
+}
+
+Status ReportWriter::writeHtml(const AnalysisRecord& r, const QString& path, const ReportOptions& options) {
+  const QByteArray bytes = html(r, options).toUtf8();
+  QSaveFile file(path);
+  if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit())
+    return ioError(tr("cannot write the report: %1").arg(file.errorString()), path);
+  return Ok{};
+}
+
+Status ReportWriter::write(const AnalysisRecord& r, const QString& path, const ReportOptions& options) {
+  const QString suffix = QFileInfo(path).suffix().toLower();
+  if (suffix == QLatin1String("pdf")) return writePdf(r, path, options);
+  if (suffix == QLatin1String("html") || suffix == QLatin1String("htm")) return writeHtml(r, path, options);
+  return Error{ErrorCode::Usage, tr("the report file must end in .pdf or .html: %1").arg(path).toStdString(), {}, 0, 0};
+}
+
+}  // namespace allanite::ui

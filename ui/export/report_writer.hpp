@@ -1,0 +1,57 @@
+// PDF and HTML reports of an AnalysisRecord: provenance, settings, per-axis plots with CIs, fit and
+// components (vector graphics: PDF paths, inline SVG), coefficient, bias-accuracy and run-to-run
+// tables, fit residuals. Both formats are built from the same block list.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QCoreApplication>
+#include <QString>
+#include <QStringList>
+#include <QVector>
+
+#include "allanite/analysis_record.hpp"
+#include "allanite/error.hpp"
+
+namespace allanite::ui {
+
+enum class ReportPageSize { A4, Letter };
+
+struct ReportOptions {
+  ReportPageSize page = ReportPageSize::A4;
+  bool residuals = true;   // include the fit-residual plots
+};
+
+// One piece of a report, in reading order.
+struct ReportBlock {
+  enum class Kind { Title, Subtitle, Heading, Subheading, Paragraph, Table, Plot, ResidualPlot, Bullets };
+  Kind kind = Kind::Paragraph;
+  QString text;
+  QStringList header;               // Table
+  QVector<QStringList> rows;        // Table rows; Bullets: rows[i][0]
+  QVector<bool> wrap_anywhere;      // Table: columns that may break anywhere (paths, hashes)
+  int axis = -1;                    // Plot / ResidualPlot: index into record.axes
+};
+
+class ReportWriter {
+  Q_DECLARE_TR_FUNCTIONS(ReportWriter)
+
+ public:
+  // The blocks of the report (also what the tests inspect).
+  static QVector<ReportBlock> blocks(const AnalysisRecord& record, const ReportOptions& options);
+
+  // A self-contained HTML document (CSS inline, plots as inline SVG).
+  static QString html(const AnalysisRecord& record, const ReportOptions& options);
+
+  // Writes the report atomically (QSaveFile); ErrorCode::Io when the file cannot be written.
+  static Status writePdf(const AnalysisRecord& record, const QString& path, const ReportOptions& options);
+  static Status writeHtml(const AnalysisRecord& record, const QString& path, const ReportOptions& options);
+  // By suffix: .pdf or .html/.htm (ErrorCode::Usage otherwise).
+  static Status write(const AnalysisRecord& record, const QString& path, const ReportOptions& options);
+};
+
+// Number formatting shared by the report tables: 4 significant digits, "—" for NaN.
+QString reportNumber(double value, int digits = 4);
+// "value ± σ" from an Estimate stored as value ∓ σ (or "value [lo, hi]" when asymmetric).
+QString reportEstimate(const Estimate& e, int digits = 4);
+
+}  // namespace allanite::ui
