@@ -43,7 +43,7 @@ echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -
 echo "file: $CSV ($(du -h "$CSV" | cut -f1)), $COUNT taus"
 start=$(date +%s.%N)
 if [ -x /usr/bin/time ]; then
-  /usr/bin/time -f "peak RSS %M KiB" "$CLI" compute --rate 100 --ci none --taus "$TAUS" -o "$DIR/bench_out.csv" "$CSV"
+  /usr/bin/time -f "  (%e s wall, %U s user + %S s system CPU, peak RSS %M KiB)" "$CLI" compute --rate 100 --ci none --taus "$TAUS" -o "$DIR/bench_out.csv" "$CSV"
 else
   "$CLI" compute --rate 100 --ci none --taus "$TAUS" -o "$DIR/bench_out.csv" "$CSV"
 fi

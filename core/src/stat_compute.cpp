@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <utility>
 
 #include "allanite/confidence.hpp"
 #include "allanite/statistics.hpp"
@@ -19,8 +20,10 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Above this many term evaluations an all-tau OADEV goes through the FFT path.
 constexpr double kFftWorkThreshold = 2.0e8;
-// Relative rounding error of a variance above which the FFT path recomputes it directly.
-constexpr double kFftRelTol = 1.0e-10;
+// Relative rounding-error bound of a variance above which the FFT path recomputes it directly:
+// the deviation is then within 2.5e-10 of the direct sum by the bound (observed errors are a
+// further ~40x smaller than the bound).
+constexpr double kFftRelTol = 5.0e-10;
 
 std::string formatTau(double tau) {
   char buf[32];
@@ -59,12 +62,14 @@ Result<std::vector<StatCurve>> computeStatistics(std::span<const double> samples
     for (auto m : factors.back().m) total_work += static_cast<double>(termCount(s, np, m));
   }
 
-  std::vector<double> x;
+  detail::HugeBuffer phase_buffer(static_cast<std::size_t>(np));
+  if (!phase_buffer.ok()) return Error{ErrorCode::Computation, "out of memory for the phase buffer", "", 0, 0};
   {
     ProgressScope phase_scope = root.sub(0.0, 0.02);
-    if (!detail::buildPhase(samples, kind, tau0, x, &phase_scope))
+    if (!detail::buildPhaseInto(samples, kind, tau0, phase_buffer.span(), &phase_scope))
       return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0};
   }
+  const std::span<const double> x = std::as_const(phase_buffer).span();
   const bool want_ci = options.ci_level > 0.0 && options.ci_level < 1.0;
 
   // Numerators, shared between statistics with the same estimator (mdev and tdev).

@@ -3,7 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <thread>
+
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 
 namespace allanite::detail {
 namespace {
@@ -107,21 +112,11 @@ SumKind sumKindOf(Statistic stat) {
   return SumKind::Oadev;
 }
 
-bool buildPhase(std::span<const double> samples, DataKind kind, double tau0, std::vector<double>& x,
-                ProgressScope* progress) {
+bool buildPhaseInto(std::span<const double> samples, DataKind kind, double tau0, std::span<double> x,
+                    ProgressScope* progress) {
   const auto n = static_cast<std::int64_t>(samples.size());
   const std::int64_t np = phasePointCount(kind, n);
-  // First touch of a large fresh buffer costs a page fault per 4 KiB: resize in steps so
-  // that progress (and cancel) keep flowing.
-  const auto target = static_cast<std::size_t>(std::max<std::int64_t>(np, 0));
-  if (x.capacity() < target) x.reserve(target);
-  for (std::size_t done = x.size(); done < target;) {
-    done = std::min(target, done + (std::size_t{1} << 20));
-    x.resize(done);
-    if (progress && !progress->report(0.5 * static_cast<double>(done) / static_cast<double>(target))) return false;
-  }
-  x.resize(target);
-  if (np <= 0) return true;
+  if (np <= 0 || static_cast<std::int64_t>(x.size()) != np) return true;
   const std::int64_t increments = np - 1;
   auto inc = [&](std::int64_t i) -> long double {
     switch (kind) {
@@ -139,11 +134,28 @@ bool buildPhase(std::span<const double> samples, DataKind kind, double tau0, std
   for (std::int64_t i = 0; i < increments; ++i) {
     acc += inc(i) - mean;
     x[i + 1] = static_cast<double>(acc);
-    if (progress && (i & 0xFFFFF) == 0xFFFFF && !progress->report(0.5 + 0.5 * static_cast<double>(i) / increments))
+    if (progress && (i & 0xFFFFF) == 0xFFFFF && !progress->report(static_cast<double>(i) / increments))
       return false;
   }
   return true;
 }
+
+HugeBuffer::HugeBuffer(std::size_t n) : n_(n) {
+  if (n == 0) return;
+  const std::size_t bytes = n * sizeof(double);
+#ifdef __linux__
+  constexpr std::size_t kHuge = std::size_t{2} << 20;
+  if (bytes >= 2 * kHuge) {
+    const std::size_t rounded = (bytes + kHuge - 1) / kHuge * kHuge;
+    p_ = static_cast<double*>(std::aligned_alloc(kHuge, rounded));
+    if (p_) madvise(p_, rounded, MADV_HUGEPAGE);  // a hint: failure is harmless
+    return;
+  }
+#endif
+  p_ = static_cast<double*>(std::malloc(bytes));
+}
+
+HugeBuffer::~HugeBuffer() { std::free(p_); }
 
 std::int64_t sumTerms(SumKind kind, std::int64_t n, std::int64_t m) {
   if (m < 1 || n < 3) return 0;

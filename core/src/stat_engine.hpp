@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -23,12 +24,35 @@ SumKind sumKindOf(Statistic stat);
 // Phase x with x[0] = 0 and the mean increment removed (a linear phase trend does not change
 // any of the seven statistics), integrated in long double so that a large offset (1 g on a
 // 1e-7 noise) costs no precision. Rate y: increments tau0*y; increment: as is; phase: the
-// differences of the given points. `x` is resized to phasePointCount(kind, n).
+// differences of the given points. x.size() must be phasePointCount(kind, n). Returns false
+// when progress (optional, reported every ~1 M samples) cancels.
 class ProgressScope;
+bool buildPhaseInto(std::span<const double> samples, DataKind kind, double tau0, std::span<double> x,
+                    ProgressScope* progress = nullptr);
+// The same into a vector resized to fit.
+inline void buildPhase(std::span<const double> samples, DataKind kind, double tau0, std::vector<double>& x) {
+  x.resize(static_cast<std::size_t>(
+      std::max<std::int64_t>(phasePointCount(kind, static_cast<std::int64_t>(samples.size())), 0)));
+  buildPhaseInto(samples, kind, tau0, x);
+}
 
-// Returns false when progress (optional, reported every ~1 M samples) cancels.
-bool buildPhase(std::span<const double> samples, DataKind kind, double tau0, std::vector<double>& x,
-                ProgressScope* progress = nullptr);
+// An uninitialised double buffer for long series; on Linux, buffers of 4 MiB and more are
+// 2 MiB aligned and advised for transparent huge pages, so that the first touch costs one
+// fault per 2 MiB instead of per 4 KiB (faults dominate a fresh 80 MB buffer on small VMs).
+class HugeBuffer {
+ public:
+  explicit HugeBuffer(std::size_t n);
+  ~HugeBuffer();
+  HugeBuffer(const HugeBuffer&) = delete;
+  HugeBuffer& operator=(const HugeBuffer&) = delete;
+  [[nodiscard]] bool ok() const { return n_ == 0 || p_ != nullptr; }
+  [[nodiscard]] std::span<double> span() { return {p_, n_}; }
+  [[nodiscard]] std::span<const double> span() const { return {p_, n_}; }
+
+ private:
+  double* p_ = nullptr;
+  std::size_t n_ = 0;
+};
 
 // Number of terms (as termCount) for a sum kind.
 std::int64_t sumTerms(SumKind kind, std::int64_t n_phase, std::int64_t m);

@@ -202,7 +202,7 @@ int main(int argc, char** argv) {
     std::vector<long double> sums;
     detail::ProgressScope ps;
     std::int64_t direct = 0;
-    (void)detail::oadevAllSums(x, n / 2, sums, 0, 1e-10, ps, &direct);  // the tolerance computeStatistic uses
+    (void)detail::oadevAllSums(x, n / 2, sums, 0, 5e-10, ps, &direct);  // the tolerance computeStatistic uses
     double worst = 0.0;
     int checked = 0;
     const auto td0 = Clock::now();
