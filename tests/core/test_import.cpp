@@ -20,6 +20,8 @@
 #include "allanite/import.hpp"
 #include "import_text.hpp"
 
+#include <zlib.h>
+
 namespace fs = std::filesystem;
 using namespace allanite;
 
@@ -988,4 +990,73 @@ TEST(ImportNumbers, FastConversionEqualsFromChars) {
     ASSERT_EQ(fast, ref) << s;
     ASSERT_EQ(std::signbit(fast), std::signbit(ref)) << s;
   }
+}
+
+// ---- big inputs through the .gz, UTF-16 and streaming readers -----------------------------------
+
+namespace {
+
+std::string bigText(int n) {
+  std::string text = "# made by the test\ntime,ax,ay\n";
+  for (int k = 0; k < n; ++k)
+    text += shortest(k * 0.005) + "," + shortest(std::sin(k * 0.01)) + "," + std::to_string(k % 13) + "\n";
+  return text;
+}
+
+}  // namespace
+
+TEST(ImportFiles, LargeGzipMatchesThePlainFile) {
+  TempDir dir;
+  const std::string text = bigText(120000);  // ~ 3 MB: beyond the in-memory head
+  auto plain = dir.file("big.csv", text);
+  const fs::path gz = dir.path() / "big.csv.gz";
+  gzFile f = gzopen(gz.c_str(), "wb");
+  ASSERT_NE(f, nullptr);
+  ASSERT_EQ(gzwrite(f, text.data(), static_cast<unsigned>(text.size())), static_cast<int>(text.size()));
+  gzclose(f);
+  auto a = importFile(plain.string(), {});
+  auto b = importFile(gz.string(), {});
+  ASSERT_TRUE(a.ok()) << a.error().toString();
+  ASSERT_TRUE(b.ok()) << b.error().toString();
+  EXPECT_TRUE(b->summary.gzip);
+  EXPECT_EQ(a->runs[0].axes[0].data, b->runs[0].axes[0].data);
+  EXPECT_EQ(a->runs[0].axes[1].data, b->runs[0].axes[1].data);
+  EXPECT_EQ(b->summary.tau0, 0.005);
+  EXPECT_EQ(b->summary.lines, 120002);
+  // an error deep in the compressed stream keeps its line
+  std::string bad = text;
+  bad.insert(bad.find("\n" + shortest(100000 * 0.005) + ",") + 1, "?");
+  const fs::path gzb = dir.path() / "bad.csv.gz";
+  gzFile g = gzopen(gzb.c_str(), "wb");
+  gzwrite(g, bad.data(), static_cast<unsigned>(bad.size()));
+  gzclose(g);
+  auto e = importFile(gzb.string(), {});
+  ASSERT_FALSE(e.ok());
+  EXPECT_EQ(e.error().code, ErrorCode::Number);
+  EXPECT_EQ(e.error().line, 100000 + 3);
+  EXPECT_EQ(e.error().column, 1);
+  // streaming the .gz
+  std::int64_t rows = 0;
+  auto st = streamFile(gz.string(), {}, [&](const StreamChunk& c) {
+    rows += c.rows();
+    return true;
+  });
+  ASSERT_TRUE(st.ok()) << st.error().toString();
+  EXPECT_EQ(rows, 120000);
+}
+
+TEST(ImportEncoding, LargeUtf16File) {
+  TempDir dir;
+  const std::string text = bigText(60000);  // > 1 MiB as UTF-16
+  std::string u16 = "\xFF\xFE";
+  for (char c : text) {
+    u16 += c;
+    u16 += '\0';
+  }
+  auto p = dir.file("wide.csv", u16);
+  auto r = importFile(p.string(), {});
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  EXPECT_EQ(r->summary.encoding, "utf-16le");
+  EXPECT_EQ(r->summary.rows_read, 60000);
+  EXPECT_EQ(r->runs[0].axes[1].data[59999], 59999 % 13);
 }
