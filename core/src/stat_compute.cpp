@@ -122,6 +122,7 @@ Result<std::vector<StatCurve>> computeStatistics(std::span<const double> samples
                                " for this series (tau0 " + formatTau(tau0) + " s, " + std::to_string(n_samples) +
                                " samples); left out");
     const auto& have = sums[detail::sumKindOf(s)];
+    std::optional<int> last_alpha;  // carried to long taus the noise identification cannot resolve
     for (auto m : factors[k].m) {
       DevPoint p;
       p.m = m;
@@ -135,9 +136,11 @@ Result<std::vector<StatCurve>> computeStatistics(std::span<const double> samples
         auto key = std::make_pair(m, dmax);
         auto it = ids.find(key);
         if (it == ids.end()) it = ids.emplace(key, identifyNoise(x, m, dmax, &ws)).first;
-        if (it->second) {
-          p.alpha = it->second->alpha;
-          p.edf = edfFor(s, it->second->alpha, m, np);
+        std::optional<int> alpha = it->second ? std::optional<int>(it->second->alpha) : last_alpha;
+        if (alpha) {
+          last_alpha = alpha;
+          p.alpha = *alpha;
+          p.edf = edfFor(s, *alpha, m, np);
           const DevInterval iv = chiSquareInterval(p.dev, p.edf, options.ci_level);
           p.dev_lo = iv.lo;
           p.dev_hi = iv.hi;

@@ -140,7 +140,8 @@ double b1Theory(double N, int mu) {
 std::optional<NoiseId> noiseIdB1(std::span<const double> x, std::int64_t m, int dmax) {
   const auto n = static_cast<std::int64_t>(x.size());
   const std::int64_t clusters = (n - 1) / m;
-  if (clusters < 2) return std::nullopt;
+  // With 2 or 3 clusters B1 cannot tell the noise types apart (for 2 it is 1 for any noise).
+  if (clusters < 4) return std::nullopt;
   // Cluster means (scaled by m tau0, which cancels in the ratios).
   long double mean = 0.0L;
   for (std::int64_t k = 0; k < clusters; ++k) mean += x[(k + 1) * m] - x[k * m];
@@ -161,9 +162,11 @@ std::optional<NoiseId> noiseIdB1(std::span<const double> x, std::int64_t m, int 
   id.by_b1 = true;
   id.alpha = alphaFromB1(static_cast<double>(var / avar), clusters, dmax);
   if (id.alpha == 2) {
-    // White or flicker PM: R(n) = Mod AVAR / AVAR (1/m for white PM).
+    // White or flicker PM: R(n) = Mod AVAR / AVAR (1/m for white PM). Without the 3m + 1
+    // points R(n) needs, the two cannot be split: unknown (m = 1: both agree, say white).
     id.alpha = 2;
-    if (m > 1 && n >= 3 * m + 1) {
+    if (m > 1 && n < 3 * m + 1) return std::nullopt;
+    if (m > 1) {
       const std::int64_t mterms = n - 3 * m + 1;
       const long double msum = detail::partialSum(detail::SumKind::Mdev, x.data(), n, m, 0, mterms);
       const long double osum = detail::partialSum(detail::SumKind::Oadev, x.data(), n, m, 0, n - 2 * m);

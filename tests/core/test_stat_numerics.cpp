@@ -358,3 +358,25 @@ TEST(StatNumerics, SeveralStatisticsShareOnePass) {
     EXPECT_EQ(td.edf, md.edf);
   }
 }
+
+// The longest octave tau leaves 2 clusters: B1 cannot identify anything there, so the alpha of
+// the previous tau is carried and the EDF stays near the few independent clusters (not n).
+TEST(StatNumerics, LongestTauCarriesAlphaAndSmallEdf) {
+  const auto y = white(20000, 31);
+  auto r = computeStatistic(y, DataKind::Rate, 0.01, opts(Statistic::Oadev, TauGridKind::Octave));
+  ASSERT_TRUE(r.ok());
+  const auto& last = r->back();
+  ASSERT_EQ(last.m, 8192);
+  ASSERT_GE(r->size(), 2u);
+  EXPECT_EQ(last.alpha, (*r)[r->size() - 2].alpha);  // carried from the previous tau
+  EXPECT_GT(last.edf, 0.5);
+  EXPECT_LT(last.edf, 5.0) << "n = " << last.n;
+  for (const auto& p : *r) {
+    if (p.m <= 128) EXPECT_EQ(p.alpha, 0.0) << "m=" << p.m;  // lag-1 method with >= 157 points
+    // FM noise: never more degrees of freedom than ~1.5 T/tau (independent cluster pairs).
+    if (p.alpha <= 0.0) EXPECT_LT(p.edf, 1.5 * 20000.0 / static_cast<double>(p.m) + 2.0) << "m=" << p.m;
+  }
+  std::vector<double> x;
+  detail::buildPhase(y, DataKind::Rate, 1.0, x);
+  EXPECT_FALSE(identifyNoise(x, 8192, 2).has_value());
+}

@@ -30,8 +30,9 @@ struct NoiseIdWorkspace {
 // autocorrelation method (Riley & Greenhall, EFTF 2004) on x decimated by m with a quadratic
 // removed, differenced at most dmax times (2 for Allan-type, 3 for Hadamard statistics);
 // when fewer than 30 decimated points remain, the B1 ratio (Barnes) with R(n) to split white
-// from flicker PM. At most the first 2^14 decimated points are used. nullopt when not even
-// the B1 ratio has the 2 clusters it needs.
+// from flicker PM. At most the first 2^14 decimated points are used. nullopt when the B1
+// ratio has fewer than 4 clusters, or finds PM noise where R(n) cannot split white from
+// flicker (fewer than 3m + 1 points): callers then carry the alpha of a shorter tau.
 std::optional<NoiseId> identifyNoise(std::span<const double> phase, std::int64_t m, int dmax,
                                      NoiseIdWorkspace* workspace = nullptr);
 
