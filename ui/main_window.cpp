@@ -633,7 +633,7 @@ void MainWindow::refreshPlot(bool rescale) {
   AllanPlotContent content = buildPlotContent(*doc_, fits_);
   const RegionMap live = region_editor_->isDragging() ? region_editor_->regions() : doc_->settings().regions;
   content.regions.clear();  // the region editor draws them (interactive)
-  fillAllanPlot(plot_, content, options);
+  plot_items_ = fillAllanPlot(plot_, content, options);
   region_editor_->setTheme(options.theme);
   region_editor_->setRegions(live);
   guides_->rebuild();
@@ -875,6 +875,8 @@ void MainWindow::setThemeChoice(int choice) {
 
 bool MainWindow::setLanguage(const QString& code) {
   const bool ok = language_->setLanguage(code);
+  // The LanguageChange events are posted: deliver them now so every widget is retranslated.
+  QCoreApplication::sendPostedEvents(nullptr, QEvent::LanguageChange);
   for (QAction* a : language_group_->actions())
     if (a->data().toString() == code) a->setChecked(true);
   return ok;

@@ -51,6 +51,7 @@ class MainWindow : public QMainWindow {
   ResultTable* table2(int axis) const;            // nullptr when out of range
   int table2Count() const;
   const FitGrid& fits() const { return fits_; }
+  const AllanPlotItems& plotItems() const { return plot_items_; }  // of the last refresh
   LanguageManager* language() const { return language_; }
   QAction* slopeGuidesAction() const { return act_guides_; }
   QAction* undoAction() const { return act_undo_; }
@@ -106,6 +107,7 @@ class MainWindow : public QMainWindow {
   JobRunner* jobs_;
   LanguageManager* language_;
   FitGrid fits_;
+  AllanPlotItems plot_items_;
   QCustomPlot* plot_ = nullptr;
   SlopeGuides* guides_ = nullptr;
   RegionEditor* region_editor_ = nullptr;

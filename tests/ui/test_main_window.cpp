@@ -1,22 +1,329 @@
+// Drives the real main window: demo session, fixture import, region drag and refit, slope guides,
+// cancel, exports, Ukrainian, fonts.
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <QAction>
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QPushButton>
+#include <QFile>
 #include <QFontDatabase>
 #include <QFontInfo>
+#include <QImage>
+#include <QSignalSpy>
+#include <QTabWidget>
+#include <QTemporaryDir>
+#include <QXmlStreamReader>
 #include <QtTest>
+#include <charconv>
 
 #include <qcustomplot.h>
 
+#include "allanite/simulate.hpp"
+#include "dialogs/import_dialog.hpp"
+#include "jobs/job_runner.hpp"
 #include "main_window.hpp"
+#include "model/analysis_document.hpp"
+#include "plot/region_editor.hpp"
+#include "plot/slope_guides.hpp"
+#include "widgets/bias_panel.hpp"
+#include "widgets/region_panel.hpp"
+#include "widgets/result_table.hpp"
+
+using namespace allanite;
+using namespace allanite::ui;
+
+namespace {
+
+// Waits until the window's job ended (true) or the timeout passed.
+bool waitIdle(MainWindow& w, int timeout_ms = 60000) {
+  if (!w.jobs()->isBusy()) return true;
+  QSignalSpy spy(w.jobs(), &JobRunner::busyChanged);
+  QElapsedTimer t;
+  t.start();
+  while (w.jobs()->isBusy() && t.elapsed() < timeout_ms) spy.wait(200);
+  return !w.jobs()->isBusy();
+}
+
+void appendNumber(std::string& out, double v) {
+  char buf[32];
+  auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
+}
+
+// A 3-axis 100 Hz log with a time column (white + random-walk noise), written with to_chars.
+QString writeFixture(const QTemporaryDir& dir) {
+  SimulationSpec spec;
+  spec.rate_hz = 100.0;
+  spec.duration_s = 600.0;
+  spec.axes = {"ax", "ay", "az"};
+  spec.noise = {AxisNoise{0.0, 1e-3, 1e-4, 2e-5, 0.0, 0.1, std::nullopt}};
+  spec.seed = 7;
+  auto run = simulateRun(spec);
+  if (!run) qFatal("simulateRun failed: %s", run.error().message.c_str());
+  std::string text = "time,ax,ay,az\n";
+  for (std::int64_t i = 0; i < run->axes[0].size(); ++i) {
+    appendNumber(text, static_cast<double>(i) * 0.01);
+    for (const Axis& a : run->axes) {
+      text += ',';
+      appendNumber(text, a.data[static_cast<std::size_t>(i)]);
+    }
+    text += '\n';
+  }
+  const QString path = dir.filePath(QStringLiteral("static_log.csv"));
+  QFile f(path);
+  if (!f.open(QIODevice::WriteOnly)) qFatal("cannot write the fixture");
+  f.write(text.data(), static_cast<qint64>(text.size()));
+  return path;
+}
+
+double coefficientN(const MainWindow& w, int run, int axis) {
+  const auto& f = w.fits()[run][axis].fit;
+  return f ? f->coefficients[termIndex(Term::N)].value : -1.0;
+}
+
+}  // namespace
 
 class TestMainWindow : public QObject {
   Q_OBJECT
 
  private slots:
+  void initTestCase() {
+    QStandardPaths::setTestModeEnabled(true);  // QSettings in a test location
+    QSettings().clear();
+    w_ = new MainWindow;
+    w_->resize(1400, 900);
+    w_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w_));
+    QElapsedTimer t;
+    t.start();
+    w_->loadDemo();
+    QVERIFY(w_->jobs()->isBusy());
+    QVERIFY(waitIdle(*w_));
+    qInfo("demo session loaded (simulated + OADEV of 9 axes) in %lld ms", static_cast<long long>(t.elapsed()));
+  }
+
+  void cleanupTestCase() { delete w_; }
+
   void opensWithLogAxes() {
-    allanite::ui::MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QCOMPARE(w.plot()->xAxis->scaleType(), QCPAxis::stLogarithmic);
-    QCOMPARE(w.plot()->yAxis->scaleType(), QCPAxis::stLogarithmic);
+    QCOMPARE(w_->plot()->xAxis->scaleType(), QCPAxis::stLogarithmic);
+    QCOMPARE(w_->plot()->yAxis->scaleType(), QCPAxis::stLogarithmic);
+    QVERIFY(!w_->plot()->xAxis->ticker().dynamicCast<QCPAxisTickerLog>().isNull());
+    QVERIFY(!w_->plot()->yAxis->ticker().dynamicCast<QCPAxisTickerLog>().isNull());
+    QCOMPARE(w_->plot()->xAxis->numberFormat(), QStringLiteral("eb"));
+  }
+
+  void demoHasThreeRunsOfThreeAxes() {
+    AnalysisDocument* doc = w_->document();
+    QCOMPARE(doc->runCount(), 3);
+    QCOMPARE(doc->axisCount(), 3);
+    QCOMPARE(w_->plotItems().curve_graphs.size(), 9);
+    QCOMPARE(w_->plotItems().fit_graphs.size(), 9);
+    for (QCPGraph* g : w_->plotItems().curve_graphs) QVERIFY(g->dataCount() > 20);
+    // The plot frames the data: τ from τ0 = 0.01 s to over 1000 s; σ between 1e-5 and 1e-1.
+    QVERIFY(w_->plot()->xAxis->range().lower <= 0.01);
+    QVERIFY(w_->plot()->xAxis->range().upper >= 1000.0);
+    QVERIFY(w_->plot()->yAxis->range().lower >= 1e-6);
+    QVERIFY(w_->plot()->yAxis->range().upper <= 1.0);
+    // Every demo curve was fitted; the white-noise level N is near the paper's ~1e-3 m/s/√s.
+    for (int r = 0; r < 3; ++r)
+      for (int a = 0; a < 3; ++a) {
+        const double n = coefficientN(*w_, r, a);
+        QVERIFY2(n > 5e-4 && n < 3e-3, qPrintable(QString::number(n)));
+      }
+    // Table 2: one tab per axis, one row per run.
+    QCOMPARE(w_->table2Count(), 3);
+    QCOMPARE(w_->table2(0)->rowCount(), 3);
+    QVERIFY(w_->table2(0)->cellText(0, 1).contains(QStringLiteral("±")));
+    QCOMPARE(w_->biasPanel()->table()->rowCount(), 9);
+    QVERIFY(w_->lastRefitMs() < 100.0);
+    qInfo("refit of 9 curves: %.2f ms", w_->lastRefitMs());
+  }
+
+  void regionDragRefitsAndUndoRestores() {
+    const double n_before = coefficientN(*w_, 0, 0);
+    const QString cell_before = w_->table2(0)->cellText(0, 1);
+    QCPAxis* x = w_->plot()->xAxis;
+    QCPAxis* y = w_->plot()->yAxis;
+    w_->setRegionTerm(QStringLiteral("N"));
+    const int py = static_cast<int>(y->coordToPixel(std::sqrt(y->range().lower * y->range().upper)));
+    const QPoint from(static_cast<int>(x->coordToPixel(0.05)), py);
+    const QPoint to(static_cast<int>(x->coordToPixel(2.0)), py);
+    QWidget* plot = w_->plot();
+    QTest::mousePress(plot, Qt::LeftButton, Qt::NoModifier, from);
+    for (int i = 1; i <= 5; ++i) QTest::mouseMove(plot, from + (to - from) * i / 5);
+    QTest::mouseRelease(plot, Qt::LeftButton, Qt::NoModifier, to);
+    const RegionMap& regions = w_->document()->settings().regions;
+    QVERIFY(regions.contains(QStringLiteral("N")));
+    const auto band = regions.value(QStringLiteral("N"));
+    QVERIFY2(band.first > 0.03 && band.first < 0.08, qPrintable(QString::number(band.first)));
+    QVERIFY2(band.second > 1.5 && band.second < 2.7, qPrintable(QString::number(band.second)));
+    const double n_after = coefficientN(*w_, 0, 0);
+    QVERIFY2(n_after > 0.0 && n_after != n_before,
+             qPrintable(QStringLiteral("%1 -> %2").arg(n_before).arg(n_after)));
+    QVERIFY(w_->table2(0)->cellText(0, 1) != cell_before);
+    QCOMPARE(w_->regionPanel()->table()->rowCount(), 1);
+    QVERIFY(w_->lastRefitMs() < 100.0);
+
+    QVERIFY(w_->undoAction()->isEnabled());
+    w_->undoAction()->trigger();
+    QVERIFY(w_->document()->settings().regions.isEmpty());
+    QCOMPARE(coefficientN(*w_, 0, 0), n_before);
+    QCOMPARE(w_->table2(0)->cellText(0, 1), cell_before);
+    w_->redoAction()->trigger();
+    QCOMPARE(coefficientN(*w_, 0, 0), n_after);
+    w_->undoAction()->trigger();
+    w_->setRegionTerm(QString());
+  }
+
+  void slopeGuidesToggleAndDrag() {
+    SlopeGuides* g = w_->slopeGuides();
+    QCOMPARE(g->itemCount(), 0);
+    w_->slopeGuidesAction()->trigger();
+    QVERIFY(g->isShown());
+    QCOMPARE(g->itemCount(), SlopeGuides::kCount);
+    // The −½ guide touches the white-noise part: its read-off at τ = 1 s is near the fitted N.
+    const double n_guide = g->readOff(1);
+    const double n_fit = coefficientN(*w_, 0, 0);
+    QVERIFY2(n_guide > 0.5 * n_fit && n_guide < 1.5 * n_fit,
+             qPrintable(QStringLiteral("%1 vs %2").arg(n_guide).arg(n_fit)));
+    // Drag the −½ guide down by 40 px at its read-off point (away from the other guides).
+    const QPointF a = g->readOffPoint(1);
+    QCPAxis* x = w_->plot()->xAxis;
+    QCPAxis* y = w_->plot()->yAxis;
+    const QPoint p(static_cast<int>(x->coordToPixel(a.x())), static_cast<int>(y->coordToPixel(a.y())));
+    QTest::mousePress(w_->plot(), Qt::LeftButton, Qt::NoModifier, p);
+    QVERIFY(g->isDragging());
+    for (int i = 1; i <= 4; ++i) QTest::mouseMove(w_->plot(), p + QPoint(0, 10 * i));
+    QTest::mouseRelease(w_->plot(), Qt::LeftButton, Qt::NoModifier, p + QPoint(0, 40));
+    QVERIFY2(g->readOff(1) < 0.9 * n_guide, qPrintable(QString::number(g->readOff(1))));
+    w_->slopeGuidesAction()->trigger();
+    QCOMPARE(g->itemCount(), 0);
+  }
+
+  void cancellingARecomputeKeepsThePreviousState() {
+    const AnalysisSettings before = w_->document()->settings();
+    const auto curve_before = *w_->document()->curve(1, 2);
+    const double n_before = coefficientN(*w_, 1, 2);
+    QSignalSpy cancelled(w_->jobs(), &JobRunner::cancelled);
+    w_->setTauGrid(TauGridKind::All);  // every m of 9 × 1.08 M samples: seconds of work
+    QVERIFY(w_->jobs()->isBusy());
+    QTest::qWait(100);
+    w_->jobs()->cancel();
+    QVERIFY(waitIdle(*w_, 10000));
+    QCOMPARE(cancelled.count(), 1);
+    QCOMPARE(w_->document()->settings(), before);
+    const auto& curve_after = *w_->document()->curve(1, 2);
+    QCOMPARE(curve_after.size(), curve_before.size());
+    QCOMPARE(curve_after.back().dev, curve_before.back().dev);
+    QCOMPARE(coefficientN(*w_, 1, 2), n_before);
+    QCOMPARE(w_->tauGridBox()->currentData().toInt(), static_cast<int>(before.grid));
+  }
+
+  void changingTheStatisticRecomputes() {
+    w_->setStatistic(Statistic::Adev);
+    QVERIFY(waitIdle(*w_));
+    QCOMPARE(w_->document()->settings().stat, Statistic::Adev);
+    QCOMPARE(w_->statisticBox()->currentData().toInt(), static_cast<int>(Statistic::Adev));
+    QVERIFY(w_->fits()[0][0].fit.has_value());
+    w_->setStatistic(Statistic::Oadev);
+    QVERIFY(waitIdle(*w_));
+  }
+
+  void exportsPngSvgPdf() {
+    QTemporaryDir dir;
+    QString error;
+    const QString png = dir.filePath(QStringLiteral("plot.png"));
+    QVERIFY2(w_->exportPlotTo(png, QSize(800, 500), 2.0, &error), qPrintable(error));
+    QImage image(png);
+    QVERIFY(!image.isNull());
+    QCOMPARE(image.size(), QSize(1600, 1000));
+    // Exports are light: the corner is white even when the screen theme is dark.
+    QCOMPARE(QColor(image.pixel(2, 2)), QColor(Qt::white));
+
+    const QString svg = dir.filePath(QStringLiteral("plot.svg"));
+    QVERIFY2(w_->exportPlotTo(svg, QSize(800, 500), 1.0, &error), qPrintable(error));
+    QFile svg_file(svg);
+    QVERIFY(svg_file.open(QIODevice::ReadOnly));
+    QXmlStreamReader xml(&svg_file);
+    bool root_svg = false;
+    int paths = 0;
+    while (!xml.atEnd()) {
+      if (xml.readNext() == QXmlStreamReader::StartElement) {
+        if (!root_svg && xml.name() == QLatin1String("svg")) root_svg = true;
+        if (xml.name() == QLatin1String("path") || xml.name() == QLatin1String("polyline")) ++paths;
+      }
+    }
+    QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
+    QVERIFY(root_svg);
+    QVERIFY(paths > 20);
+
+    const QString pdf = dir.filePath(QStringLiteral("plot.pdf"));
+    QVERIFY2(w_->exportPlotTo(pdf, QSize(800, 500), 1.0, &error), qPrintable(error));
+    QFile pdf_file(pdf);
+    QVERIFY(pdf_file.open(QIODevice::ReadOnly));
+    const QByteArray bytes = pdf_file.readAll();
+    QVERIFY(bytes.startsWith("%PDF"));
+    QVERIFY(bytes.size() > 2000);
+
+    QVERIFY(!w_->exportPlotTo(dir.filePath(QStringLiteral("plot.bmpx")), {}, 1.0, &error));
+    QVERIFY(!error.isEmpty());
+  }
+
+  void darkThemeAndBack() {
+    w_->setThemeChoice(2);
+    QVERIFY(w_->plot()->axisRect()->backgroundBrush().color().lightness() < 100);
+    w_->setThemeChoice(1);
+    QVERIFY(w_->plot()->axisRect()->backgroundBrush().color().lightness() > 200);
+  }
+
+  void switchesToUkrainian() {
+    auto* tabs = qobject_cast<QTabWidget*>(w_->centralWidget());
+    QVERIFY(tabs);
+    QCOMPARE(tabs->tabText(0), QStringLiteral("Allan deviation"));
+    QVERIFY(w_->setLanguage(QStringLiteral("uk")));
+    QCOMPARE(tabs->tabText(0), QStringLiteral("Девіація Аллана"));
+    QCOMPARE(w_->slopeGuidesAction()->text(), QStringLiteral("Лінії &нахилу"));
+    // Qt's own strings come from qtbase_uk.
+    QDialogButtonBox box(QDialogButtonBox::Cancel);
+    QVERIFY2(box.button(QDialogButtonBox::Cancel)->text() != QStringLiteral("Cancel"),
+             "qtbase_uk.qm not loaded (install qt6-translations-l10n)");
+    QVERIFY(w_->setLanguage(QStringLiteral("en")));
+    QCOMPARE(tabs->tabText(0), QStringLiteral("Allan deviation"));
+  }
+
+  void importDialogPreviewsTheFixture() {
+    QTemporaryDir dir;
+    const QString path = writeFixture(dir);
+    ImportDialog dialog({path});  // never exec'd: the test reads its state
+    QVERIFY2(dialog.previewSummary().has_header, qPrintable(dialog.detectionText()));
+    QCOMPARE(dialog.previewSummary().delimiter, ',');
+    QVERIFY(dialog.previewSummary().time.has_time_column);
+    QCOMPARE(dialog.previewTable()->columnCount(), 4);
+    QVERIFY(dialog.previewTable()->rowCount() >= 10);
+    QCOMPARE(dialog.mappingTable()->rowCount(), 3);
+    QVERIFY(std::abs(dialog.previewSummary().rate_hz - 100.0) < 1e-6);
+    const ImportOptions o = dialog.options();
+    QCOMPARE(o.gaps, GapPolicy::Stop);
+    QVERIFY(o.columns.empty());
+  }
+
+  void opensAFixtureFile() {
+    QTemporaryDir dir;
+    const QString path = writeFixture(dir);
+    w_->openFiles({path});
+    QVERIFY(waitIdle(*w_));
+    AnalysisDocument* doc = w_->document();
+    QCOMPARE(doc->runCount(), 1);
+    QCOMPARE(doc->axisCount(), 3);
+    QCOMPARE(QString::fromStdString(doc->session()->runs[0].axes[0].name), QStringLiteral("ax"));
+    QCOMPARE(w_->plotItems().curve_graphs.size(), 3);
+    QCOMPARE(w_->table2Count(), 3);
+    QCOMPARE(w_->table2(0)->rowCount(), 1);
+    QVERIFY(w_->plot()->xAxis->range().lower <= 0.01);
+    // White noise 1e-3 m/s/√s was simulated: the fit finds it within 20 %.
+    const double n = coefficientN(*w_, 0, 0);
+    QVERIFY2(std::abs(n - 1e-3) < 2e-4, qPrintable(QString::number(n)));
+    QVERIFY(w_->windowTitle().contains(QStringLiteral("static_log.csv")));
   }
 
   void aFontResolves() {
@@ -25,6 +332,9 @@ class TestMainWindow : public QObject {
     QFontInfo info(QFont(QStringLiteral("DejaVu Sans")));
     QVERIFY2(info.family().contains(QStringLiteral("DejaVu")), qPrintable(info.family()));
   }
+
+ private:
+  MainWindow* w_ = nullptr;
 };
 
 QTEST_MAIN(TestMainWindow)

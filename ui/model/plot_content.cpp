@@ -4,10 +4,6 @@
 #include <QCoreApplication>
 
 namespace allanite::ui {
-namespace {
-QString tr(const char* s) { return QCoreApplication::translate("PlotContent", s); }
-}  // namespace
-
 QString statisticShortName(Statistic stat) {
   return QString::fromLatin1(statisticName(stat).data(), static_cast<qsizetype>(statisticName(stat).size()))
       .toUpper();
@@ -16,13 +12,13 @@ QString statisticShortName(Statistic stat) {
 QString statisticAxisLabel(Statistic stat, const QString& unit) {
   QString name;
   switch (stat) {
-    case Statistic::Adev: name = tr("Allan deviation σ(τ)"); break;
-    case Statistic::Oadev: name = tr("Overlapping Allan deviation σ(τ)"); break;
-    case Statistic::Mdev: name = tr("Modified Allan deviation mod σ(τ)"); break;
-    case Statistic::Tdev: name = tr("Time deviation x(τ)"); break;
-    case Statistic::Hdev: name = tr("Hadamard deviation H(τ)"); break;
-    case Statistic::Ohdev: name = tr("Overlapping Hadamard deviation H(τ)"); break;
-    case Statistic::Totdev: name = tr("Total deviation σ_tot(τ)"); break;
+    case Statistic::Adev: name = QCoreApplication::translate("PlotContent", "Allan deviation σ(τ)"); break;
+    case Statistic::Oadev: name = QCoreApplication::translate("PlotContent", "Overlapping Allan deviation σ(τ)"); break;
+    case Statistic::Mdev: name = QCoreApplication::translate("PlotContent", "Modified Allan deviation mod σ(τ)"); break;
+    case Statistic::Tdev: name = QCoreApplication::translate("PlotContent", "Time deviation x(τ)"); break;
+    case Statistic::Hdev: name = QCoreApplication::translate("PlotContent", "Hadamard deviation H(τ)"); break;
+    case Statistic::Ohdev: name = QCoreApplication::translate("PlotContent", "Overlapping Hadamard deviation H(τ)"); break;
+    case Statistic::Totdev: name = QCoreApplication::translate("PlotContent", "Total deviation σ_tot(τ)"); break;
   }
   if (unit.isEmpty()) return name;
   return QStringLiteral("%1 (%2)").arg(name, stat == Statistic::Tdev ? unit + QStringLiteral("·s") : unit);

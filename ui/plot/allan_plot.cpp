@@ -12,8 +12,6 @@ namespace {
 
 constexpr const char* kRegionLayer = "regions";
 
-QString trPlot(const char* text) { return QCoreApplication::translate("AllanPlot", text); }
-
 bool positive(double v) { return std::isfinite(v) && v > 0.0; }
 
 QCPScatterStyle::ScatterShape runShape(int run_index) {
@@ -139,7 +137,7 @@ void addRegionBand(QCustomPlot* plot, const PlotRegion& region, PlotTheme theme,
   label->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
   label->position->setCoords(0.0, 0.01);
   label->setPositionAlignment(Qt::AlignTop | Qt::AlignHCenter);
-  label->setText(trPlot("%1 region").arg(region.term));
+  label->setText(QCoreApplication::translate("AllanPlot", "%1 region").arg(region.term));
   label->setColor(c.darker(theme == PlotTheme::Dark ? 60 : 130));
   label->setFont(QFont(plot->font().family(), 9, QFont::Bold));
   label->setSelectable(false);
@@ -207,8 +205,8 @@ AllanPlotItems fillAllanPlot(QCustomPlot* plot, const AllanPlotContent& content,
   plot->clearPlottables();
   plot->clearItems();
   setupLogAxes(plot);
-  plot->xAxis->setLabel(options.x_label.isEmpty() ? trPlot("Averaging time τ (s)") : options.x_label);
-  plot->yAxis->setLabel(options.y_label.isEmpty() ? trPlot("Allan deviation σ(τ)") : options.y_label);
+  plot->xAxis->setLabel(options.x_label.isEmpty() ? QCoreApplication::translate("AllanPlot", "Averaging time τ (s)") : options.x_label);
+  plot->yAxis->setLabel(options.y_label.isEmpty() ? QCoreApplication::translate("AllanPlot", "Allan deviation σ(τ)") : options.y_label);
 
   // Title row: present only when asked for.
   if (!options.title.isEmpty()) {
@@ -294,7 +292,7 @@ AllanPlotItems fillAllanPlot(QCustomPlot* plot, const AllanPlotContent& content,
       QColor color = axisColor(f.axis_index);
       color = dark ? color.lighter(150) : color.darker(130);
       QCPGraph* g = plot->addGraph();
-      g->setName(f.label.isEmpty() ? trPlot("fitted model") : f.label);
+      g->setName(f.label.isEmpty() ? QCoreApplication::translate("AllanPlot", "fitted model") : f.label);
       g->setPen(QPen(color, 2.2));
       QVector<double> keys, values;
       for (qsizetype i = 0; i < f.tau.size() && i < f.dev.size(); ++i) {
@@ -306,7 +304,7 @@ AllanPlotItems fillAllanPlot(QCustomPlot* plot, const AllanPlotContent& content,
       g->setData(keys, values, true);
       g->setVisible(f.visible);
       if (first_fit) {
-        g->setName(trPlot("fitted model"));
+        g->setName(QCoreApplication::translate("AllanPlot", "fitted model"));
         first_fit = false;
       } else {
         g->removeFromLegend();
@@ -325,7 +323,7 @@ AllanPlotItems fillAllanPlot(QCustomPlot* plot, const AllanPlotContent& content,
             }
           }
           cg->setData(ck, cv, true);
-          cg->setName(trPlot("%1 term").arg(comp.term));
+          cg->setName(QCoreApplication::translate("AllanPlot", "%1 term").arg(comp.term));
           cg->setSelectable(QCP::stNone);
           if (legend_terms.contains(comp.term)) cg->removeFromLegend(); else legend_terms.insert(comp.term);
         }
@@ -336,7 +334,7 @@ AllanPlotItems fillAllanPlot(QCustomPlot* plot, const AllanPlotContent& content,
         m->setLineStyle(QCPGraph::lsNone);
         m->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDiamond, QPen(color, 1.5),
                                            QBrush(dark ? QColor(35, 38, 41) : QColor(Qt::white)), 10));
-        m->setName(trPlot("τ_opt (minimum)"));
+        m->setName(QCoreApplication::translate("AllanPlot", "τ_opt (minimum)"));
         m->setSelectable(QCP::stNone);
         if (first_opt) first_opt = false; else m->removeFromLegend();
         bounds.add(f.tau_opt, f.sigma_min);
