@@ -137,6 +137,10 @@ Result<std::vector<StatCurve>> computeStatistics(std::span<const double> samples
         auto it = ids.find(key);
         if (it == ids.end()) it = ids.emplace(key, identifyNoise(x, m, dmax, &ws)).first;
         std::optional<int> alpha = it->second ? std::optional<int>(it->second->alpha) : last_alpha;
+        // B1 from a handful of clusters is noisy; noise gets redder with tau in sensor data, so
+        // a B1 answer may not go back above the alpha of a shorter tau (a spurious "PM" at
+        // the longest taus would give the EDF of nearly independent terms).
+        if (it->second && it->second->by_b1 && last_alpha && *alpha > *last_alpha) alpha = last_alpha;
         if (alpha) {
           last_alpha = alpha;
           p.alpha = *alpha;
