@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "allanite/confidence.hpp"
+#include "allanite/simulate.hpp"
 #include "allanite/statistics.hpp"
 #include "stat_engine.hpp"
 
@@ -379,4 +380,32 @@ TEST(StatNumerics, LongestTauCarriesAlphaAndSmallEdf) {
   std::vector<double> x;
   detail::buildPhase(y, DataKind::Rate, 1.0, x);
   EXPECT_FALSE(identifyNoise(x, 8192, 2).has_value());
+}
+
+// A 3-hour 100 Hz accelerometer log (the paper's N, B, K magnitudes, simulator of issue 4):
+// FM noise along the whole curve, and no tau with more EDF than independent cluster pairs.
+TEST(StatNumerics, ThreeHourLogHasPlausibleNoiseIdAndEdf) {
+  SimulationSpec spec;
+  spec.rate_hz = 100.0;
+  spec.duration_s = 3 * 3600.0;
+  spec.seed = 3;
+  AxisNoise noise;
+  noise.N = 1.05e-3;
+  noise.B = 4.6e-4;
+  noise.K = 8e-6;
+  noise.offset = 9.80665;
+  spec.noise = {noise};
+  auto run = simulateRun(spec);
+  ASSERT_TRUE(run.ok()) << run.error().message;
+  auto r = computeStatistic(run->axes[0], opts(Statistic::Oadev, TauGridKind::Octave));
+  ASSERT_TRUE(r.ok());
+  const double T = spec.duration_s;
+  for (const auto& p : *r) {
+    EXPECT_LE(p.alpha, 0.0) << "tau " << p.tau;
+    EXPECT_GE(p.alpha, -2.0) << "tau " << p.tau;
+    EXPECT_LT(p.edf, 1.5 * T / p.tau + 2.0) << "tau " << p.tau;
+    EXPECT_LT(p.dev_lo, p.dev);
+    EXPECT_GT(p.dev_hi, p.dev);
+  }
+  EXPECT_EQ(r->front().alpha, 0.0);  // white rate noise at 10 ms
 }
