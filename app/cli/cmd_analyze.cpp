@@ -17,7 +17,7 @@
 #include "allanite/text_format.hpp"
 #include "allanite/units.hpp"
 #include "cli_common.hpp"
-#include "cli_lists.hpp"
+#include "cli_analyze_options.hpp"
 #include "cli_import.hpp"
 
 namespace allanite::cli {
@@ -31,13 +31,6 @@ const char* kHelp =
     "Fits the noise model to each axis of each run (each FILE is one run), derives the optimal\n"
     "averaging time tau_opt and the smallest bias-estimate variance sigma^2_min (Rudyk eq. 11), and\n"
     "prints the run-to-run statistics per axis (the paper's Table 2) with units in every header.\n\n"
-    "  --stat S          adev, oadev (default), mdev, hdev, ohdev, totdev: the curve that is fitted\n"
-    "  --taus GRID       octave, decade, many (default), many:N, all or a comma list of taus in s\n"
-    "  --terms LIST      terms to fit, comma list of Q,N,B,K,R (default N,B,K)\n"
-    "  --gauss-markov    add a first-order Gauss-Markov term\n"
-    "  --method M        weighted (default: edf weights, Ceres, covariance) or paper (Rudyk's IWLS)\n"
-    "  --region T=A:B    fit term T to the taus in [A, B] s only; B may be 'end' (repeatable)\n"
-    "  --alpha A         confidence-interval level 1-A of the run-to-run mean (default 0.05)\n"
     "  --json FILE       write the results as JSON ('-' for stdout) instead of the text table\n"
     "  --demo            analyse the built-in demo session (Gemini CAS211/291-like accelerometer)\n\n"
     "Coefficients are in SI units of the input U: N in U*sqrt(s), B in U, K in U/sqrt(s),\n"
@@ -60,29 +53,6 @@ struct RunResult {
 int usage(const std::string& message) {
   printUsageError(message);
   return kExitUsage;
-}
-
-// "K=200:end", "N=0.01:1", "B=start:100".
-std::optional<std::pair<Term, TauRange>> parseRegion(const std::string& text) {
-  const auto eq = text.find('=');
-  const auto colon = text.find(':', eq == std::string::npos ? 0 : eq);
-  if (eq == std::string::npos || colon == std::string::npos) return std::nullopt;
-  auto term = parseTerm(text.substr(0, eq));
-  if (!term) return std::nullopt;
-  const std::string lo = text.substr(eq + 1, colon - eq - 1), hi = text.substr(colon + 1);
-  TauRange r;
-  if (lo != "start" && !lo.empty()) {
-    auto v = parseDouble(lo);
-    if (!v || *v < 0.0) return std::nullopt;
-    r.tau_min = *v;
-  }
-  if (hi != "end" && hi != "inf" && !hi.empty()) {
-    auto v = parseDouble(hi);
-    if (!v) return std::nullopt;
-    r.tau_max = *v;
-  }
-  if (!(r.tau_max > r.tau_min)) return std::nullopt;
-  return std::make_pair(*term, r);
 }
 
 std::string num(double v, int digits = 5) { return formatNumber(v, digits); }
@@ -308,50 +278,14 @@ std::string jsonReport(const std::string& session, const std::vector<RunResult>&
 
 int runAnalyze(Args& args) {
   if (args.flag("--help") || args.flag("-h")) {
-    std::cout << kHelp << importOptionsHelp();
+    std::cout << kHelp << analyzeOptionsHelp() << importOptionsHelp();
     return kExitOk;
   }
-  StatOptions so;
-  so.stat = Statistic::Oadev;
-  so.grid.kind = TauGridKind::Many;
-  if (auto v = args.value("--stat")) {
-    auto s = parseStatistic(*v);
-    if (!s || *s == Statistic::Tdev) return usage("--stat must be one of adev, oadev, mdev, hdev, ohdev, totdev (got '" + *v + "')");
-    so.stat = *s;
-  }
-  if (auto v = args.value("--taus")) {
-    auto g = parseTauGrid(*v);
-    if (!g) return usage("--taus must be octave, decade, many, many:N, all or a comma list of taus in s (got '" + *v + "')");
-    so.grid = *g;
-  }
-  FitOptions fo;
-  if (auto v = args.value("--terms")) {
-    fo.terms.fill(false);
-    for (const auto& t : splitCommaList(*v)) {
-      auto term = parseTerm(t);
-      if (!term) return usage("--terms takes a comma list of Q, N, B, K, R (got '" + *v + "')");
-      fo.terms[static_cast<std::size_t>(termIndex(*term))] = true;
-    }
-  }
-  fo.gauss_markov = args.flag("--gauss-markov");
-  if (auto v = args.value("--method")) {
-    auto m = parseFitMethod(*v);
-    if (!m) return usage("--method must be paper or weighted (got '" + *v + "')");
-    fo.method = *m;
-  }
-  for (const auto& r : args.values("--region")) {
-    auto reg = parseRegion(r);
-    if (!reg) return usage("--region must be TERM=TAU_MIN:TAU_MAX with 0 <= TAU_MIN < TAU_MAX (got '" + r + "')");
-    if (!fo.terms[static_cast<std::size_t>(termIndex(reg->first))])
-      return usage("--region names term " + std::string(termName(reg->first)) + ", which is not fitted (see --terms)");
-    fo.regions[static_cast<std::size_t>(termIndex(reg->first))] = reg->second;
-  }
-  double alpha = 0.05;
-  if (auto v = args.value("--alpha")) {
-    auto a = parseDouble(*v);
-    if (!a || !(*a > 0.0 && *a < 1.0)) return usage("--alpha must lie in (0, 1) (got '" + *v + "')");
-    alpha = *a;
-  }
+  auto parsed = takeAnalyzeOptions(args);
+  if (!parsed) return usage(parsed.error().message);
+  const StatOptions so = parsed->stat;
+  const FitOptions fo = parsed->fit;
+  const double alpha = parsed->alpha;
   std::optional<std::string> json;
   if (auto v = args.value("--json")) json = *v;
   const bool demo = args.flag("--demo");

@@ -20,10 +20,10 @@ std::string tmp(const std::string& name) {
   return (dir / name).string();
 }
 
-// A 30-minute 50 Hz log with N, B and K all visible.
+// A 3-hour 10 Hz log with N, B and K all visible.
 std::string simulated(const std::string& name, const std::string& seed) {
   const auto path = tmp(name);
-  auto r = runCli({"simulate", "--rate", "50", "--duration", "1800", "--axes", "x,y", "--N", "1e-3", "--B", "1e-4",
+  auto r = runCli({"simulate", "--rate", "10", "--duration", "10800", "--axes", "x,y", "--N", "1e-3", "--B", "1e-4",
                    "--K", "3e-5", "--seed", seed, "-o", path});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return path;
@@ -73,7 +73,7 @@ TEST(CliAnalyze, DemoJsonFollowsTheContract) {
 TEST(CliAnalyze, FilesAreRunsAndCoefficientsAreRecovered) {
   const auto a = simulated("r1.csv", "1"), b = simulated("r2.csv", "2");
   const auto out = tmp("files.json");
-  auto r = runCli({"analyze", "--rate", "50", "--json", out, a, b});
+  auto r = runCli({"analyze", "--rate", "10", "--json", out, a, b});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto j = JsonReader::parse(slurp(out));
   ASSERT_TRUE(j.has_value());
@@ -86,7 +86,7 @@ TEST(CliAnalyze, FilesAreRunsAndCoefficientsAreRecovered) {
   const Json& ax = (*j)["runs"][0]["axes"][0];
   const Json& K = ax["coefficients"]["K"];
   ASSERT_TRUE(K["identified"].b);
-  // One 30-min walk is a noisy realisation: only the order of magnitude is checked here
+  // One walk is a noisy realisation: only the order of magnitude is checked here
   // (recovery statistics are in test_fit_recovery); tau_opt must follow eq. 11 from the fit.
   EXPECT_GT(K["value"].num, 3e-5 / 5);
   EXPECT_LT(K["value"].num, 3e-5 * 5);
@@ -94,7 +94,7 @@ TEST(CliAnalyze, FilesAreRunsAndCoefficientsAreRecovered) {
   EXPECT_NEAR(ax["tau_opt"].num, std::sqrt(3.0) * N / K["value"].num, 1e-6 * ax["tau_opt"].num);
   EXPECT_TRUE(ax["closed_form"].b);
   // Text view, paper method and regions run too.
-  auto t = runCli({"analyze", "--rate", "50", "--unit", "m/s^2", "--method", "paper", "--region", "K=100:end", "--region", "N=0:1",
+  auto t = runCli({"analyze", "--rate", "10", "--unit", "m/s^2", "--method", "paper", "--region", "K=100:end", "--region", "N=0:1",
                    "--terms", "N,B,K,Q", "--alpha", "0.1", a});
   ASSERT_EQ(t.exit_code, 0) << t.err;
   EXPECT_NE(t.out.find("Q [m/s]"), std::string::npos);
