@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "allanite/demo.hpp"
+#include "allanite/export.hpp"
 #include "allanite/sha256.hpp"
 #include "cli_import.hpp"
 
@@ -119,6 +120,20 @@ int analyzeInputs(const std::vector<std::string>& files, bool demo, const Import
   out = std::move(*rec);
   out.settings = makeRecordSettings(pipeline.stat, pipeline.tau_grid_text, pipeline.fit, demo ? nullptr : &import);
   if (demo) out.settings.import.emplace_back("data", "built-in demo session (simulated, fixed seeds)");
+  return kExitOk;
+}
+
+int writeDataExports(const AnalysisRecord& record, const std::string& curves_path, const std::string& coefficients_path) {
+  auto isJson = [](const std::string& p) { return p.size() > 5 && p.compare(p.size() - 5, 5, ".json") == 0; };
+  if (!curves_path.empty()) {
+    const auto curves = curveExports(record);
+    if (!writeOutput(curves_path, isJson(curves_path) ? curvesJson(curves) : curvesCsv(curves))) return kExitInput;
+  }
+  if (!coefficients_path.empty()) {
+    const auto coefs = coefficientExports(record);
+    if (!writeOutput(coefficients_path, isJson(coefficients_path) ? coefficientsJson(coefs) : coefficientsCsv(coefs)))
+      return kExitInput;
+  }
   return kExitOk;
 }
 

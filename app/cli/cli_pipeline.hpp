@@ -25,4 +25,8 @@ const char* pipelineOptionsHelp();
 int analyzeInputs(const std::vector<std::string>& files, bool demo, const ImportOptions& import,
                   const PipelineOptions& pipeline, AnalysisRecord& out);
 
+// Writes the record's curves and/or coefficients (CSV or JSON by the suffix; "-" is stdout as CSV).
+// Empty paths are skipped. Returns the exit code.
+int writeDataExports(const AnalysisRecord& record, const std::string& curves_path, const std::string& coefficients_path);
+
 }  // namespace allanite::cli

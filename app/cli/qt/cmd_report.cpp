@@ -1,0 +1,143 @@
+// allanite-cli report: PDF/HTML report, plot image, results JSON and project file of an analysis.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <QFileInfo>
+#include <iostream>
+
+#include "cli_common.hpp"
+#include "cli_import.hpp"
+#include "cli_pipeline.hpp"
+#include "project/project_file.hpp"
+#include "qt/qt_app.hpp"
+#include "qt/qt_outputs.hpp"
+
+namespace allanite::cli {
+namespace {
+
+void help() {
+  std::cout << "usage: allanite-cli report [import options] [analysis options] [--pdf FILE] [--html FILE]\n"
+               "         [--plot FILE.png|.svg|.pdf] [--json FILE] [--curves FILE] [--coefficients FILE]\n"
+               "         [--project FILE.allanite] [--page a4|letter] [--title TEXT] FILE...|--demo\n\n"
+               "Analyses the logs (statistic, noise fit, bias accuracy) and writes a report with the data\n"
+               "provenance (SHA-256), settings, per-axis plots, Table-2 coefficients, bias accuracy and fit\n"
+               "residuals. --project saves a project that 'allanite-cli run' and the workbench replay.\n\n"
+            << importOptionsHelp() << pipelineOptionsHelp();
+}
+
+// The workbench settings of CLI pipeline options (what a saved project stores).
+Result<ui::AnalysisSettings> workbenchSettings(const PipelineOptions& p) {
+  ui::AnalysisSettings s;
+  s.stat = p.stat.stat;
+  if (p.stat.grid.kind == TauGridKind::Explicit)
+    return Error{ErrorCode::Usage, "--project cannot store an explicit tau list (use octave, decade, many or all)", {}, 0, 0};
+  if (p.fit.gauss_markov) return Error{ErrorCode::Usage, "--project cannot store --gauss-markov yet", {}, 0, 0};
+  s.grid = p.stat.grid.kind;
+  s.ci_level = p.stat.ci_level;
+  for (int i = 0; i < kNumTerms; ++i) s.terms[static_cast<std::size_t>(i)] = p.fit.terms[static_cast<std::size_t>(i)];
+  s.weighted_fit = p.fit.method == FitMethod::Weighted;
+  for (Term t : kAllTerms) {
+    if (const auto& r = p.fit.regions[static_cast<std::size_t>(termIndex(t))])
+      s.regions.insert(QString::fromStdString(std::string(termName(t))), qMakePair(r->tau_min, r->tau_max));
+  }
+  return s;
+}
+
+int run(Args& args) {
+  if (args.flag("--help") || args.flag("-h")) {
+    help();
+    return kExitOk;
+  }
+  auto import = takeImportOptions(args);
+  if (!import) {
+    printUsageError(import.error().message);
+    return kExitUsage;
+  }
+  auto pipeline = takePipelineOptions(args);
+  if (!pipeline) {
+    printUsageError(pipeline.error().message);
+    return kExitUsage;
+  }
+  const std::string pdf = args.value("--pdf").value_or("");
+  const std::string html = args.value("--html").value_or("");
+  const std::string plot = args.value("--plot").value_or("");
+  const std::string json = args.value("--json").value_or("");
+  const std::string curves = args.value("--curves").value_or("");
+  const std::string coefs = args.value("--coefficients").value_or("");
+  const std::string project = args.value("--project").value_or("");
+  const auto title = args.value("--title");
+  ui::ReportOptions ro;
+  if (auto v = args.value("--page")) {
+    if (*v == "a4" || *v == "A4") ro.page = ui::ReportPageSize::A4;
+    else if (*v == "letter" || *v == "Letter") ro.page = ui::ReportPageSize::Letter;
+    else {
+      printUsageError("--page must be a4 or letter (got '" + *v + "')");
+      return kExitUsage;
+    }
+  }
+  const bool demo = args.flag("--demo");
+  if (args.missingValue()) {
+    printUsageError(args.missingValueName() + " needs a value");
+    return kExitUsage;
+  }
+  std::string unknown;
+  auto files = args.positionals(&unknown);
+  if (!files) {
+    printUsageError("unknown option '" + unknown + "'");
+    return kExitUsage;
+  }
+  if (pdf.empty() && html.empty() && plot.empty() && json.empty() && curves.empty() && coefs.empty() && project.empty()) {
+    printUsageError("report needs at least one output: --pdf, --html, --plot, --json, --curves, --coefficients or --project");
+    return kExitUsage;
+  }
+  if (files->empty() == !demo) {
+    printUsageError(demo ? "--demo takes no input files" : "no input files (or --demo)");
+    return kExitUsage;
+  }
+  std::optional<ui::AnalysisSettings> settings;
+  if (!project.empty()) {
+    auto s = workbenchSettings(*pipeline);
+    if (!s) {
+      printUsageError(s.error().message);
+      return kExitUsage;
+    }
+    settings = *s;
+  }
+
+  QtCommandApp app;
+  AnalysisRecord rec;
+  if (int rc = analyzeInputs(*files, demo, *import, *pipeline, rec); rc != kExitOk) return rc;
+  if (title) rec.title = *title;
+  if (demo && rec.session.empty()) rec.session = "demo";
+  int rc = kExitOk;
+  if (!pdf.empty() && rc == kExitOk) rc = writeReportFile(rec, pdf, ro);
+  if (!html.empty() && rc == kExitOk) rc = writeReportFile(rec, html, ro);
+  if (!plot.empty() && rc == kExitOk) rc = writePlotFile(rec, plot);
+  if (!json.empty() && rc == kExitOk) rc = writeResultsJson(rec, json);
+  if (rc == kExitOk) rc = writeDataExports(rec, curves, coefs);
+  if (!project.empty() && rc == kExitOk) {
+    ui::Project p;
+    p.name = QString::fromStdString(rec.session);
+    p.demo = demo;
+    for (const auto& f : *files) {
+      auto ref = ui::makeDataRef(QString::fromStdString(f));
+      if (!ref) {
+        printError(ref.error());
+        return exitCodeFor(ref.error());
+      }
+      p.data.push_back(*ref);
+    }
+    p.import = *import;
+    p.analysis = *settings;
+    p.results = rec;
+    auto st = ui::saveProject(p, QString::fromStdString(project));
+    if (!st) {
+      printError(st.error());
+      rc = exitCodeFor(st.error());
+    }
+  }
+  return rc;
+}
+
+const Command kCommand("report", "PDF/HTML report, plot, results JSON and project of an analysis", run);
+
+}  // namespace
+}  // namespace allanite::cli

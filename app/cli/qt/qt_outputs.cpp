@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "qt/qt_outputs.hpp"
+
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include "cli_common.hpp"
+#include "export/record_plot.hpp"
+#include "plot/plot_exporter.hpp"
+#include "project/record_json.hpp"
+
+namespace allanite::cli {
+
+int writeReportFile(const AnalysisRecord& record, const std::string& path, const ui::ReportOptions& options) {
+  auto st = ui::ReportWriter::write(record, QString::fromStdString(path), options);
+  if (!st) {
+    printError(st.error());
+    return exitCodeFor(st.error());
+  }
+  return kExitOk;
+}
+
+int writePlotFile(const AnalysisRecord& record, const std::string& path) {
+  ui::PlotFormat format;
+  const QString qpath = QString::fromStdString(path);
+  if (!ui::plotFormatFromPath(qpath, &format)) {
+    printUsageError("--plot must end in .png, .svg or .pdf (got '" + path + "')");
+    return kExitUsage;
+  }
+  ui::AllanPlotOptions o;
+  o.ci = ui::CiStyle::Bars;
+  o.title = QString::fromStdString(record.session);
+  o.y_label = ui::deviationLabel(record, record.axes.empty() ? QString() : ui::reportUnit(QString::fromStdString(record.axes.front().unit)));
+  QString error;
+  if (!ui::exportAllanPlot(ui::plotContentForRecord(record), o, qpath, format, QSize(1000, 700), 2.0, &error)) {
+    printError(Error{ErrorCode::Io, error.toStdString(), path, 0, 0});
+    return kExitInput;
+  }
+  return kExitOk;
+}
+
+int writeResultsJson(const AnalysisRecord& record, const std::string& path) {
+  QJsonObject root{{QStringLiteral("format"), QStringLiteral("allanite-results")},
+                   {QStringLiteral("version"), 1},
+                   {QStringLiteral("results"), ui::recordToJson(record)}};
+  const QByteArray json = QJsonDocument(root).toJson(QJsonDocument::Indented);
+  return writeOutput(path, json.toStdString()) ? kExitOk : kExitInput;
+}
+
+}  // namespace allanite::cli

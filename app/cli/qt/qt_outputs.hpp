@@ -1,0 +1,19 @@
+// Outputs shared by the Qt subcommands: reports, plot images and the results JSON.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <string>
+
+#include "allanite/analysis_record.hpp"
+#include "export/report_writer.hpp"
+
+namespace allanite::cli {
+
+// Each writer prints its error in the house format and returns the exit code (0 ok).
+int writeReportFile(const AnalysisRecord& record, const std::string& path, const ui::ReportOptions& options);
+// PNG, SVG or PDF by the suffix (every axis in one plot).
+int writePlotFile(const AnalysisRecord& record, const std::string& path);
+// {"format":"allanite-results","version":1,"results":{...}} (the project's results block).
+int writeResultsJson(const AnalysisRecord& record, const std::string& path);
+
+}  // namespace allanite::cli
