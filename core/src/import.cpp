@@ -1050,10 +1050,13 @@ Result<ImportResult> importFile(const std::string& path, const ImportOptions& op
     st = std::move(st_a);
     if (two && st_b.rows > 0) {
       const std::int64_t r1 = st.rows;
-      for (auto& v : P.axes)
-        std::memmove(v.data() + r1, v.data() + lines_a, static_cast<std::size_t>(st_b.rows) * sizeof(double));
+      if (r1 != lines_a) {  // region A had blank or comment lines: close the hole
+        for (auto& v : P.axes)
+          std::memmove(v.data() + r1, v.data() + lines_a, static_cast<std::size_t>(st_b.rows) * sizeof(double));
+        if (L.time_col >= 0)
+          std::memmove(P.dt.data() + r1, P.dt.data() + lines_a, static_cast<std::size_t>(st_b.rows) * sizeof(float));
+      }
       if (L.time_col >= 0) {
-        std::memmove(P.dt.data() + r1, P.dt.data() + lines_a, static_cast<std::size_t>(st_b.rows) * sizeof(float));
         if (st.have_time) {
           TimeFixed d = st_b.first_time - st.prev_time;
           P.dt[static_cast<std::size_t>(r1)] =

@@ -807,6 +807,7 @@ TEST(ImportParallel, TwoThreadsGiveTheSameResultAndLines) {
   std::string text = "# big file\ntime,ax,ay\n";
   const int n = 700000;  // ~ 16 MB: above the parallel threshold
   for (int k = 0; k < n; ++k) {
+    if (k == 100000) text += "\n";  // a blank line in the first half: region B moves down by one row
     if (k == 600000) text += "\n# a comment in the second half\n";
     text += shortest(k * 0.01) + "," + shortest(std::sin(k * 0.1)) + "," + std::to_string(k % 11) + "\n";
   }
@@ -824,7 +825,7 @@ TEST(ImportParallel, TwoThreadsGiveTheSameResultAndLines) {
   EXPECT_EQ(a->runs[0].axes[1].data, b->runs[0].axes[1].data);
   EXPECT_EQ(a->summary.tau0, b->summary.tau0);
   EXPECT_EQ(a->summary.time.jitter_max, b->summary.time.jitter_max);
-  EXPECT_EQ(b->summary.lines, n + 4);
+  EXPECT_EQ(b->summary.lines, n + 5);
   // an error late in the second half: same line either way
   std::string bad = text;
   const std::string needle = "\n" + shortest(650000 * 0.01) + ",";
@@ -836,7 +837,7 @@ TEST(ImportParallel, TwoThreadsGiveTheSameResultAndLines) {
   auto eb = importFile(q.string(), two);
   ASSERT_FALSE(ea.ok());
   ASSERT_FALSE(eb.ok());
-  EXPECT_EQ(ea.error().line, 650000 + 2 + 2 + 1);
+  EXPECT_EQ(ea.error().line, 650000 + 2 + 2 + 1 + 1);
   EXPECT_EQ(eb.error().line, ea.error().line);
   EXPECT_EQ(eb.error().column, ea.error().column);
   // a gap in the second half, split: same runs
@@ -851,7 +852,7 @@ TEST(ImportParallel, TwoThreadsGiveTheSameResultAndLines) {
   ASSERT_TRUE(sg.ok()) << sg.error().toString();
   ASSERT_EQ(sg->runs.size(), 2u);
   EXPECT_EQ(sg->runs[0].axes[0].size(), 500000);
-  EXPECT_EQ(sg->runs[1].first_line, 500010 + 3 - 10);  // ten rows were removed
+  EXPECT_EQ(sg->runs[1].first_line, 500010 + 3 - 10 + 1);  // ten rows were removed, one blank line added
   EXPECT_NEAR(sg->runs[1].start_time, 500010 * 0.01, 1e-6);
 }
 
