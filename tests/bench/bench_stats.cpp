@@ -194,8 +194,10 @@ int main(int argc, char** argv) {
     o.grid.kind = TauGridKind::All;
     o.ci_level = 0.0;
     const auto t0 = Clock::now();
+    const double c0 = cpuSeconds();
     auto r = computeStatistic(y, DataKind::Rate, 1.0, o);
     const double t = seconds(t0, Clock::now());
+    const double t_cpu = cpuSeconds() - c0;
     if (!r.ok()) return 1;
     std::vector<double> x;
     detail::buildPhase(y, DataKind::Rate, 1.0, x);
@@ -213,9 +215,9 @@ int main(int argc, char** argv) {
       ++checked;
     }
     const double per_tau_direct = seconds(td0, Clock::now()) / checked;
-    std::printf("[2] all-tau OADEV 1e6 %s: %zu taus in %.2f s (target < 10 s), %lld by direct fall-back; "
+    std::printf("[2] all-tau OADEV 1e6 %s: %zu taus in %.2f s (CPU %.2f s; target < 10 s), %lld by direct fall-back; "
                 "worst rel. diff vs direct over %d taus %.2e (target 1e-9); a direct loop over all taus would take ~%.0f s\n",
-                kind == 0 ? "white FM" : "random-walk FM", r->size(), t, static_cast<long long>(direct), checked, worst,
+                kind == 0 ? "white FM" : "random-walk FM", r->size(), t, t_cpu, static_cast<long long>(direct), checked, worst,
                 per_tau_direct * static_cast<double>(r->size()) / 2.0);
   }
 
@@ -227,14 +229,15 @@ int main(int argc, char** argv) {
     StatOptions o;
     o.grid.kind = TauGridKind::Octave;
     const auto t0 = Clock::now();
+    const double c0 = cpuSeconds();
     std::size_t points = 0;
     for (auto& y : axes) {
       auto r = computeStatistics(y, DataKind::Rate, 0.01, kAllStatistics, o);
       if (!r.ok()) return 1;
       for (auto& c : *r) points += c.points.size();
     }
-    std::printf("[3] 7 statistics with CIs, 3 axes x 1.08 M samples, octave: %.3f s (%zu points; target well under 1 s)\n",
-                seconds(t0, Clock::now()), points);
+    std::printf("[3] 7 statistics with CIs, 3 axes x 1.08 M samples, octave: %.3f s, CPU %.3f s (%zu points; target well under 1 s)\n",
+                seconds(t0, Clock::now()), cpuSeconds() - c0, points);
   }
   return 0;
 }
