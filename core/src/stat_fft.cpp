@@ -117,7 +117,10 @@ struct HeadSums {
   long double* out;
   double* err;
   Correlator* corr;
-  const ProgressScope* progress;   // cancel flag only
+  ProgressScope* progress;         // cancel flag; reports only when `reporter`
+  bool reporter = false;
+  double base = 0.0, span = 0.0;   // progress range of this recursion
+  double done = 0.0;               // out indices finished (leaves), of b_limit
   bool cancelled = false;
 
   double norm(std::int64_t from, std::int64_t len) const {
@@ -137,6 +140,9 @@ struct HeadSums {
         for (std::int64_t a = 0; a < b; ++a) acc += static_cast<long double>(x[j0 + a]) * x[j0 + a + L0 + b];
         out[B0 + b] += acc;
       }
+      done += static_cast<double>(s);
+      if (reporter && !progress->report(base + span * std::min(1.0, done / static_cast<double>(b_limit + 1))))
+        cancelled = true;
       return;
     }
     const std::int64_t h = s / 2;
@@ -196,14 +202,15 @@ Status oadevAllSums(std::span<const double> x_in, std::int64_t m_max, std::vecto
   bool alloc_ok = true;
 
   auto headTask = [&](const std::vector<double>& v, const std::vector<long double>& sq, std::vector<long double>& out,
-                      std::vector<double>& err) {
+                      std::vector<double>& err, bool reporter, double base, double span) {
     Correlator corr(s_total);
     if (!corr.ok()) {
       alloc_ok = false;
       return;
     }
-    HeadSums hs{v.data(), &sq, m_max, out.data(), err.data(), &corr, &progress};
+    HeadSums hs{v.data(), &sq, m_max, out.data(), err.data(), &corr, &progress, reporter, base, span};
     hs.run(0, 0, s_total, 0);
+    if (hs.cancelled) progress.cancel();
   };
   auto autoTask = [&]() {
     // Full autocorrelation R(k), k <= 2 m_max, from one FFT of size >= 2n.
@@ -218,17 +225,16 @@ Status oadevAllSums(std::span<const double> x_in, std::int64_t m_max, std::vecto
   };
   const int workers = workerCount(threads, static_cast<double>(n) * 100.0);
   if (workers >= 2) {
-    std::thread t1([&] { headTask(xr, Pr, T, errT); });
+    std::thread t1([&] { headTask(xr, Pr, T, errT, false, 0.0, 0.0); });
     autoTask();
     if (!progress.report(0.2)) progress.cancel();
-    headTask(xc, P, H, errH);
+    headTask(xc, P, H, errH, true, 0.2, 0.3);
     t1.join();
   } else {
     autoTask();
-    if (!progress.report(0.15)) progress.cancel();
-    headTask(xc, P, H, errH);
-    if (!progress.report(0.3)) progress.cancel();
-    headTask(xr, Pr, T, errT);
+    if (!progress.report(0.1)) progress.cancel();
+    headTask(xc, P, H, errH, true, 0.1, 0.2);
+    headTask(xr, Pr, T, errT, true, 0.3, 0.2);
   }
   if (progress.cancelled()) return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0};
   if (!alloc_ok) return Error{ErrorCode::Computation, "out of memory for the FFT work buffers", "", 0, 0};

@@ -2,8 +2,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <thread>
 #include <vector>
 
 #include "allanite/confidence.hpp"
@@ -343,6 +345,22 @@ TEST(StatNumerics, ErrorsAndCancel) {
                        });
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().code, ErrorCode::Cancelled);
+
+  // The FFT all-tau path reports from inside its recursion and stops on cancel.
+  const auto w = white(60000, 4);
+  calls = 0;
+  double last = -1.0;
+  r = computeStatistic(w, DataKind::Rate, 1.0, opts(Statistic::Oadev, TauGridKind::All, 0.0), [&](double f) {
+    EXPECT_GE(f, last);
+    last = f;
+    // Slower than the ~20 ms report throttle, so that every report opportunity calls back.
+    std::this_thread::sleep_for(std::chrono::milliseconds(21));
+    return ++calls < 6;
+  });
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::Cancelled);
+  EXPECT_EQ(calls, 6);
+  EXPECT_LT(last, 0.5);  // stopped inside the FFT stage, not at its end
 }
 
 TEST(StatNumerics, SeveralStatisticsShareOnePass) {
