@@ -252,8 +252,9 @@ std::int64_t countLines(const char* p, const char* end) {
   for (; i + 8 <= n; i += 8) {
     std::uint64_t w;
     std::memcpy(&w, p + i, 8);
-    nl += __builtin_popcountll(zeroBytes(w ^ (kOnes * '\n')));
-    cr += __builtin_popcountll(zeroBytes(w ^ (kOnes * '\r')));
+    // 0x80 per matching byte -> 0x01 per byte -> their sum in the top byte (no popcnt needed)
+    nl += static_cast<std::int64_t>(((zeroBytes(w ^ (kOnes * '\n')) >> 7) * kOnes) >> 56);
+    cr += static_cast<std::int64_t>(((zeroBytes(w ^ (kOnes * '\r')) >> 7) * kOnes) >> 56);
   }
   for (; i < n; ++i) {
     nl += p[i] == '\n';
