@@ -6,6 +6,7 @@
 
 #include "allanite/confidence.hpp"
 #include "allanite/streaming.hpp"
+#include "stat_engine.hpp"
 
 namespace allanite {
 namespace {
@@ -18,15 +19,13 @@ StreamingAllan::StreamingAllan(const StreamingOptions& options) : options_(optio
   levels_.reserve(kMaxLevels);
   if (options_.max_overlap_m > 0) {
     for (std::int64_t m = 1; m <= options_.max_overlap_m && m <= (std::int64_t{1} << 40); m *= 2) overlap_m_.push_back(m);
-    std::size_t cap = 1;
-    while (cap < static_cast<std::size_t>(2 * overlap_m_.back() + 1)) cap *= 2;
-    ring_.assign(cap, 0.0L);
-    mask_ = cap - 1;
+    hist_.reserve(static_cast<std::size_t>(4 * overlap_m_.back() + 65536));
     overlap_sum_.assign(overlap_m_.size(), 0.0L);
   }
 }
 
 void StreamingAllan::push(std::span<const double> samples) {
+  const std::size_t first_new = hist_.size();
   for (double v : samples) {
     ++samples_;
     if (!std::isfinite(v)) {
@@ -41,6 +40,7 @@ void StreamingAllan::push(std::span<const double> samples) {
         if (samples_ == 1) {  // the first phase point is the origin
           last_phase_sample_ = v;
           points_ = 1;
+          if (!overlap_m_.empty()) hist_.push_back(0.0);
           continue;
         }
         u = static_cast<long double>(v) - last_phase_sample_;
@@ -48,6 +48,29 @@ void StreamingAllan::push(std::span<const double> samples) {
         break;
     }
     addIncrement(u);
+  }
+  if (!overlap_m_.empty()) overlapChunk(first_new);
+}
+
+void StreamingAllan::overlapChunk(std::size_t first_new) {
+  const auto size = static_cast<std::int64_t>(hist_.size());
+  for (std::size_t k = 0; k < overlap_m_.size(); ++k) {
+    const std::int64_t m = overlap_m_[k];
+    // New points t (global) with t >= 2m; the window keeps >= 2 max_m points before them.
+    const std::int64_t lo = std::max<std::int64_t>(static_cast<std::int64_t>(first_new), 2 * m - hist_base_);
+    if (lo >= size) continue;
+    overlap_sum_[k] += detail::partialSum(detail::SumKind::Oadev, hist_.data(), size, m, lo - 2 * m, size - 2 * m);
+  }
+  // Drop what no future term needs, re-basing so that the stored phase stays small (a linear
+  // phase drift from the offset estimate would otherwise grow without bound).
+  const auto keep = static_cast<std::size_t>(2 * overlap_m_.back());
+  if (hist_.size() > 2 * keep + 65536) {
+    const std::size_t drop = hist_.size() - keep;
+    const double c = hist_[drop];
+    for (std::size_t i = 0; i < keep; ++i) hist_[i] = hist_[drop + i] - c;
+    hist_.resize(keep);
+    hist_base_ += static_cast<std::int64_t>(drop);
+    phase_ -= c;
   }
 }
 
@@ -57,23 +80,16 @@ void StreamingAllan::addIncrement(long double u) {
     // the first increment keeps the cluster sums at noise size (1 g on 1e-7 noise).
     offset_ = u;
     have_offset_ = true;
-    if (points_ == 0) points_ = 1;  // rate / increment: the origin x_0 = 0
-  }
-  u -= offset_;
-  // Overlapping: phase ring buffer, one second difference per m once 2m points exist.
-  phase_ += u;
-  const std::int64_t t = points_;  // index of the new phase point
-  ++points_;
-  if (!ring_.empty()) {
-    ring_[static_cast<std::size_t>(t) & mask_] = phase_;
-    for (std::size_t k = 0; k < overlap_m_.size(); ++k) {
-      const std::int64_t m = overlap_m_[k];
-      if (t < 2 * m) break;
-      const long double d = phase_ - 2.0L * ring_[static_cast<std::size_t>(t - m) & mask_] +
-                            ring_[static_cast<std::size_t>(t - 2 * m) & mask_];
-      overlap_sum_[k] += d * d;
+    if (points_ == 0) {  // rate / increment: the origin x_0 = 0
+      points_ = 1;
+      if (!overlap_m_.empty()) hist_.push_back(0.0);
     }
   }
+  u -= offset_;
+  // Overlapping: the phase point joins the window, summed per chunk in overlapChunk.
+  phase_ += u;
+  ++points_;
+  if (!overlap_m_.empty()) hist_.push_back(static_cast<double>(phase_));
   // Non-overlapping: the level-0 cluster is the increment itself; complete clusters cascade up.
   long double c = u;
   for (std::size_t k = 0; k < static_cast<std::size_t>(kMaxLevels); ++k) {

@@ -17,14 +17,15 @@ struct StreamingOptions {
   double tau0 = 0.0;                   // s, > 0
   DataKind kind = DataKind::Rate;
   std::int64_t max_overlap_m = 0;      // overlapping AVAR at the octave m <= this (0: none);
-                                       // costs a ring buffer of ~2 * max_overlap_m phase points
+                                       // keeps a window of ~4 * max_overlap_m phase points
   double ci_level = 0.683;             // bounds from B1 noise identification; <= 0: none
 };
 
 // Non-overlapping ADEV at every octave m = 2^k in one pass with O(number of taus) state (the
 // recurrent form of the cluster-mean differences, Rudyk eq. 9: each level's cluster sum is the
 // sum of two clusters of the level below), and overlapping ADEV at the octave m up to
-// max_overlap_m from a bounded ring buffer. Both equal the in-memory adev/oadev of the same data.
+// max_overlap_m from a bounded window of the last ~2 max_overlap_m phase points, summed chunk
+// by chunk. Both equal the in-memory adev/oadev of the same data.
 class StreamingAllan {
  public:
   explicit StreamingAllan(const StreamingOptions& options);
@@ -55,9 +56,12 @@ class StreamingAllan {
   };
   StreamingOptions options_;
   std::vector<Level> levels_;
-  // Overlapping part: phase ring buffer and one numerator per octave m.
-  std::vector<long double> ring_;
-  std::size_t mask_ = 0;
+  void overlapChunk(std::size_t first_new);
+
+  // Overlapping part: the last ~2 max_overlap_m phase points plus the current chunk (re-based
+  // to stay small), and one numerator per octave m.
+  std::vector<double> hist_;
+  std::int64_t hist_base_ = 0;     // global phase index of hist_[0]
   std::vector<std::int64_t> overlap_m_;
   std::vector<long double> overlap_sum_;
   long double phase_ = 0.0L;       // running phase (offset removed)
