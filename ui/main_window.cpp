@@ -23,13 +23,16 @@
 #include <QUndoStack>
 #include <cmath>
 
+#include "allanite/bias.hpp"
 #include "allanite/demo.hpp"
+#include "allanite/multirun.hpp"
 #include "app/language.hpp"
 #include "app/theme.hpp"
 #include "dialogs/import_dialog.hpp"
 #include "jobs/job_runner.hpp"
 #include "model/analysis_document.hpp"
 #include "model/plot_content.hpp"
+#include "model/unit_choice.hpp"
 #include "plot/region_editor.hpp"
 #include "plot/slope_guides.hpp"
 #include "plot/time_series_view.hpp"
@@ -70,14 +73,17 @@ QString coefficientUnit(int term, const QString& unit) {
   }
 }
 
-QString coefficientText(const Coefficient& c) {
-  const QLocale loc;
+QString withSigma(double value, double sigma) {
+  QString t = formatValue(value, 5);
+  if (sigma > 0.0) t += QStringLiteral(" ± ") + formatValue(sigma, 2);
+  return t;
+}
+
+// A coefficient in display units (× per_si); a term the data do not determine shows its bound.
+QString coefficientText(const Coefficient& c, double per_si) {
   if (!c.requested) return {};
-  if (!c.identified)
-    return MainWindow::tr("< %1 (n.i.)").arg(formatValue(c.upper_bound, 3).replace(QLatin1Char('E'), QLatin1Char('e')));
-  QString t = formatValue(c.value, 5);
-  if (c.sigma > 0.0) t += QStringLiteral(" ± ") + formatValue(c.sigma, 2);
-  return t.replace(QLatin1Char('E'), QLatin1Char('e'));
+  if (!c.identified) return MainWindow::tr("< %1 (n.i.)").arg(formatValue(c.upper_bound * per_si, 3));
+  return withSigma(c.value * per_si, c.sigma * per_si);
 }
 
 }  // namespace
@@ -184,27 +190,18 @@ MainWindow::MainWindow(QWidget* parent)
   connect(doc_->undoStack(), &QUndoStack::canRedoChanged, act_redo_, &QAction::setEnabled);
 
   bias_panel_->setCalculator([this](int row, double eps) -> QString {
-    // The smallest τ of the fitted model with σ(τ) <= ε (model sampled on the curve's τ range).
-    int index = 0;
-    for (int r = 0; r < fits_.size(); ++r) {
-      for (int a = 0; a < fits_[r].size(); ++a, ++index) {
-        if (index != row) continue;
-        if (!fits_[r][a].fit) return tr("no fit");
-        const auto* c = doc_->curve(r, a);
-        if (!c || c->empty()) return {};
-        const NoiseModel& m = fits_[r][a].fit->model;
-        const double lo = c->front().tau, hi = c->back().tau;
-        double floor_dev = std::numeric_limits<double>::infinity();
-        for (int i = 0; i <= 400; ++i) {
-          const double t = lo * std::pow(hi / lo, i / 400.0);
-          const double d = m.adev(t);
-          floor_dev = std::min(floor_dev, d);
-          if (d <= eps) return tr("τ ≥ %1 s").arg(formatValue(t, 4));
-        }
-        return tr("unreachable: the floor is σ_min = %1").arg(formatValue(floor_dev, 4));
-      }
-    }
-    return {};
+    // Rows run over runs × axes; ε is in the row's display unit.
+    const int axes = doc_->axisCount();
+    if (axes == 0) return {};
+    const int r = row / axes, a = row % axes;
+    if (r >= fits_.size() || a >= fits_[r].size() || !fits_[r][a].fit) return tr("no fit");
+    const UnitChoice unit = displayUnitFor(doc_->session()->runs[r].axes[a].unit, Quantity::Rate,
+                                           act_units_ && act_units_->isChecked());
+    auto t = averagingTimeFor(fits_[r][a].fit->model, eps / unit.per_si);
+    if (!t) return qs(t.error().message);
+    if (!t->reachable)
+      return tr("unreachable: the floor is σ_min = %1 %2").arg(formatValue(t->floor_sigma * unit.per_si, 4), unit.label);
+    return tr("average for τ ≥ %1 s").arg(formatValue(t->tau, 4));
   });
 
   retranslate();
@@ -263,6 +260,13 @@ void MainWindow::createActions() {
     s.weighted_fit = on;
     doc_->changeSettings(s, on ? tr("Weighted fit") : tr("Paper's fit"));
   });
+  act_units_ = new QAction(this);
+  act_units_->setCheckable(true);
+  act_units_->setShortcut(QKeySequence(Qt::Key_U));
+  connect(act_units_, &QAction::toggled, this, [this](bool on) {
+    QSettings().setValue(QStringLiteral("units"), on ? QStringLiteral("datasheet") : QStringLiteral("si"));
+    refreshTables();
+  });
   act_reset_zoom_ = new QAction(this);
   act_reset_zoom_->setShortcut(QKeySequence(Qt::Key_Home));
   connect(act_reset_zoom_, &QAction::triggered, this, [this]() { refreshPlot(true); });
@@ -318,6 +322,7 @@ void MainWindow::createMenus() {
   view_menu_->addAction(act_components_);
   view_menu_->addAction(act_guides_);
   view_menu_->addAction(act_reset_zoom_);
+  view_menu_->addAction(act_units_);
   view_menu_->addSeparator();
   theme_menu_ = view_menu_->addMenu(QString());
   theme_group_ = new QActionGroup(this);
@@ -439,6 +444,8 @@ void MainWindow::retranslate() {
   act_fit_->setToolTip(tr("Draw the fitted noise model over each curve (F)"));
   act_weighted_->setText(tr("&Weighted fit (Ceres)"));
   act_weighted_->setToolTip(tr("Weights from each point's confidence interval instead of the paper's iterative least squares"));
+  act_units_->setText(tr("&Datasheet units"));
+  act_units_->setToolTip(tr("Show the tables in datasheet units (µg/√Hz, °/√h, ...) instead of SI (U)"));
   act_reset_zoom_->setText(tr("&Reset zoom"));
   act_reset_zoom_->setToolTip(tr("Fit the axes to the data (Home)"));
   act_about_->setText(tr("&About Allanite"));
@@ -644,64 +651,113 @@ void MainWindow::refreshTables() {
   if (!table2_tabs_) return;
   const Session* session = doc_->session();
   const int axes = doc_->axisCount();
-  while (table2_.size() > axes) {
-    delete table2_.takeLast();
-  }
+  while (table2_.size() > axes) delete table2_.takeLast();
   while (table2_.size() < axes) {
     auto* t = new ResultTable(table2_tabs_);
     table2_.push_back(t);
     table2_tabs_->addTab(t, QString());
   }
+  const bool datasheet = act_units_ && act_units_->isChecked();
   const std::array<bool, 5>& terms = doc_->settings().terms;
-  const QLocale loc;
+  const double alpha = 0.05;
   QVector<BiasRow> bias_rows;
+  bias_accuracy_.clear();
+  for (int r = 0; r < doc_->runCount(); ++r) {
+    QVector<std::optional<BiasAccuracy>> row;
+    for (int a = 0; a < axes; ++a) {
+      const AxisFit* f = r < fits_.size() && a < fits_[r].size() ? &fits_[r][a] : nullptr;
+      std::optional<BiasAccuracy> b;
+      if (f && f->fit)
+        if (auto acc = biasAccuracy(*f->fit)) b = acc.value();
+      row.push_back(b);
+    }
+    bias_accuracy_.push_back(row);
+  }
   for (int a = 0; a < axes; ++a) {
-    const QString unit = prettyUnit(qs(session->runs.front().axes[a].unit));
+    const std::string& si_unit = session->runs.front().axes[a].unit;
     table2_tabs_->setTabText(a, qs(session->runs.front().axes[a].name));
+    std::array<UnitChoice, 5> units;
+    for (int t = 0; t < 5; ++t) units[t] = displayUnitFor(si_unit, quantityOf(static_cast<Term>(t)), datasheet);
+    const UnitChoice rate_unit = displayUnitFor(si_unit, Quantity::Rate, datasheet);
     QStringList headers{tr("Run")};
     for (int t = 0; t < 5; ++t)
-      if (terms[t]) headers << QStringLiteral("%1 (%2)").arg(QString::fromLatin1(kTerms[t]), coefficientUnit(t, unit));
-    headers << tr("τ_opt (s)") << tr("σ_min (%1)").arg(unit) << tr("χ²/dof");
+      if (terms[t]) headers << QStringLiteral("%1 (%2)").arg(QString::fromLatin1(kTerms[t]), units[t].label);
+    headers << tr("τ_opt (s)") << tr("σ_min (%1)").arg(rate_unit.label) << tr("χ²/dof");
+    // Per-run values (display units) for the run-to-run statistics; nullopt = not identified.
+    std::array<std::vector<std::optional<double>>, 5> per_term;
+    std::vector<std::optional<double>> per_tau, per_sigma;
     QVector<QStringList> rows;
     for (int r = 0; r < doc_->runCount(); ++r) {
       QStringList row{qs(session->runs[r].name)};
       const AxisFit* f = r < fits_.size() && a < fits_[r].size() ? &fits_[r][a] : nullptr;
+      const std::optional<BiasAccuracy>& b = bias_accuracy_[r][a];
       BiasRow br;
       br.run = qs(session->runs[r].name);
       br.axis = qs(session->runs[r].axes[a].name);
-      br.unit = unit;
+      br.unit = rate_unit.label;
       if (f && f->fit) {
-        for (int t = 0; t < 5; ++t)
-          if (terms[t]) row << coefficientText(f->fit->coefficients[t]);
-        // τ_opt: the minimum of the fitted model over the curve's τ range.
-        const auto* c = doc_->curve(r, a);
-        if (c && !c->empty()) {
-          const double lo = c->front().tau, hi = c->back().tau;
-          double best_t = lo, best = f->fit->model.avar(lo);
-          for (int i = 1; i <= 600; ++i) {
-            const double t = lo * std::pow(hi / lo, i / 600.0);
-            const double v = f->fit->model.avar(t);
-            if (v < best) {
-              best = v;
-              best_t = t;
-            }
-          }
-          br.found = true;
-          br.tau_opt = best_t;
-          br.avar_min = best;
-          br.sigma_min = std::sqrt(best);
-          if (best_t >= hi * 0.999) br.note = tr("minimum at the longest τ: record longer");
+        for (int t = 0; t < 5; ++t) {
+          if (!terms[t]) continue;
+          const Coefficient& c = f->fit->coefficients[t];
+          row << coefficientText(c, units[t].per_si);
+          per_term[t].push_back(c.identified ? std::optional<double>(c.value * units[t].per_si) : std::nullopt);
         }
-        row << (br.found ? formatValue(br.tau_opt, 4) : QString())
-            << (br.found ? formatValue(br.sigma_min, 4) : QString())
+        if (b && b->has_minimum) {
+          br.found = true;
+          br.tau_opt = b->tau_opt;
+          br.tau_opt_sigma = b->tau_opt_sigma;
+          br.avar_min = b->var_min * rate_unit.per_si * rate_unit.per_si;
+          br.avar_min_sigma = b->var_min_sigma * rate_unit.per_si * rate_unit.per_si;
+          br.sigma_min = b->sigma_min * rate_unit.per_si;
+          if (b->closed_form) br.note = tr("eq. 11 (N, B, K)");
+          per_tau.push_back(b->tau_opt);
+          per_sigma.push_back(b->sigma_min * rate_unit.per_si);
+        } else {
+          br.note = b && b->tau_opt_lower_bound > 0.0
+                        ? tr("no minimum: τ_opt ≥ %1 s").arg(formatValue(b->tau_opt_lower_bound, 3))
+                        : tr("no minimum in the model");
+          per_tau.push_back(std::nullopt);
+          per_sigma.push_back(std::nullopt);
+        }
+        row << (br.found ? withSigma(br.tau_opt, br.tau_opt_sigma) : QStringLiteral("—"))
+            << (br.found ? withSigma(br.sigma_min, b->sigma_min_sigma * rate_unit.per_si) : QStringLiteral("—"))
             << formatValue(f->fit->reduced_chi2, 3);
       } else {
-        for (int t = 0; t < 5; ++t)
-          if (terms[t]) row << QStringLiteral("—");
+        for (int t = 0; t < 5; ++t) {
+          if (!terms[t]) continue;
+          row << QStringLiteral("—");
+          per_term[t].push_back(std::nullopt);
+        }
+        per_tau.push_back(std::nullopt);
+        per_sigma.push_back(std::nullopt);
         row << QString() << QString() << (f ? f->error : QString());
       }
       rows.push_back(row);
       bias_rows.push_back(br);
+    }
+    // Table 2 summary: mean, Student-t CI of the mean (n − 1 dof), run-to-run SD.
+    if (doc_->runCount() >= 2) {
+      auto summarise = [&](const std::vector<std::optional<double>>& v) {
+        auto st = runStatistics(std::span<const std::optional<double>>(v), alpha);
+        return st ? std::optional<RunStatistics>(st.value()) : std::nullopt;
+      };
+      std::vector<std::optional<RunStatistics>> columns;
+      for (int t = 0; t < 5; ++t)
+        if (terms[t]) columns.push_back(summarise(per_term[t]));
+      columns.push_back(summarise(per_tau));
+      columns.push_back(summarise(per_sigma));
+      const QStringList labels{tr("mean"), tr("CI low (%1 %)").arg(formatValue(100 * (1 - alpha), 3)),
+                               tr("CI high (%1 %)").arg(formatValue(100 * (1 - alpha), 3)), tr("SD (run to run)")};
+      for (int k = 0; k < 4; ++k) {
+        QStringList row{labels[k]};
+        for (const auto& st : columns) {
+          if (!st) { row << QStringLiteral("—"); continue; }
+          const double v = k == 0 ? st->mean : k == 1 ? st->ci_low : k == 2 ? st->ci_high : st->sd;
+          row << ((k == 1 || k == 2 || k == 3) && !st->has_interval ? QStringLiteral("—") : formatValue(v, 5));
+        }
+        row << QString();
+        rows.push_back(row);
+      }
     }
     table2_[a]->setContent(headers, rows);
   }
@@ -890,6 +946,10 @@ void MainWindow::readSettings() {
   recent_files_ = settings.value(QStringLiteral("recentFiles")).toStringList();
   last_folder_ = settings.value(QStringLiteral("folders/open")).toString();
   rebuildRecentMenu();
+  {
+    const QSignalBlocker block(act_units_);
+    act_units_->setChecked(settings.value(QStringLiteral("units")).toString() == QLatin1String("datasheet"));
+  }
   theme_choice_ = static_cast<int>(parseThemeKey(settings.value(QStringLiteral("theme")).toString()));
   if (QAction* a = theme_group_->actions().value(theme_choice_)) a->setChecked(true);
   const QString lang = settings.value(QStringLiteral("language"), QStringLiteral("system")).toString();

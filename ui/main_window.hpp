@@ -5,6 +5,7 @@
 #include <QMainWindow>
 #include <QStringList>
 
+#include "allanite/bias.hpp"
 #include "allanite/import.hpp"
 #include "model/analysis_steps.hpp"
 #include "plot/plot_exporter.hpp"
@@ -55,6 +56,7 @@ class MainWindow : public QMainWindow {
   LanguageManager* language() const { return language_; }
   QAction* slopeGuidesAction() const { return act_guides_; }
   QAction* undoAction() const { return act_undo_; }
+  QAction* unitsAction() const { return act_units_; }
   QAction* redoAction() const { return act_redo_; }
   QComboBox* statisticBox() const { return stat_box_; }
   QComboBox* tauGridBox() const { return grid_box_; }
@@ -108,6 +110,7 @@ class MainWindow : public QMainWindow {
   LanguageManager* language_;
   FitGrid fits_;
   AllanPlotItems plot_items_;
+  QVector<QVector<std::optional<BiasAccuracy>>> bias_accuracy_;  // [run][axis]
   QCustomPlot* plot_ = nullptr;
   SlopeGuides* guides_ = nullptr;
   RegionEditor* region_editor_ = nullptr;
@@ -149,6 +152,7 @@ class MainWindow : public QMainWindow {
   QAction* act_components_ = nullptr;
   QAction* act_fit_ = nullptr;
   QAction* act_reset_zoom_ = nullptr;
+  QAction* act_units_ = nullptr;
   QAction* act_about_ = nullptr;
   QAction* act_about_qt_ = nullptr;
   QAction* act_weighted_ = nullptr;

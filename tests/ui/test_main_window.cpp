@@ -132,9 +132,30 @@ class TestMainWindow : public QObject {
       }
     // Table 2: one tab per axis, one row per run.
     QCOMPARE(w_->table2Count(), 3);
-    QCOMPARE(w_->table2(0)->rowCount(), 3);
-    QVERIFY(w_->table2(0)->cellText(0, 1).contains(QStringLiteral("±")));
+    // Table 2: three runs, then mean, CI low, CI high, SD of the run-to-run statistics.
+    ResultTable* t2 = w_->table2(0);
+    QCOMPARE(t2->rowCount(), 7);
+    QVERIFY(t2->cellText(0, 1).contains(QStringLiteral("±")));
+    QCOMPARE(t2->cellText(3, 0), QStringLiteral("mean"));
+    const double mean_n = (coefficientN(*w_, 0, 0) + coefficientN(*w_, 1, 0) + coefficientN(*w_, 2, 0)) / 3.0;
+    QCOMPARE(QLocale().toDouble(t2->cellText(3, 1)), QLocale().toDouble(QLocale().toString(mean_n, 'g', 5)));
+    const double ci_lo = QLocale().toDouble(t2->cellText(4, 1)), ci_hi = QLocale().toDouble(t2->cellText(5, 1));
+    QVERIFY(ci_lo < mean_n && mean_n < ci_hi);
+    QVERIFY(QLocale().toDouble(t2->cellText(6, 1)) > 0.0);
+    QVERIFY(t2->toTsv().startsWith(QStringLiteral("Run\tN (")));
+    QVERIFY(t2->toHtml().contains(QStringLiteral("<th>Run</th>")));
+    // Datasheet units: N of an accelerometer in µg/√Hz.
+    w_->unitsAction()->setChecked(true);
+    QVERIFY2(t2->horizontalHeaderItem(1)->text().contains(QStringLiteral("µg/√Hz")),
+             qPrintable(t2->horizontalHeaderItem(1)->text()));
+    w_->unitsAction()->setChecked(false);
+    QVERIFY(t2->horizontalHeaderItem(1)->text().contains(QStringLiteral("m/s")));
+    // The bias panel: τ_opt of every run × axis inside the paper's 40–400 s floor region ± a factor.
     QCOMPARE(w_->biasPanel()->table()->rowCount(), 9);
+    w_->biasPanel()->setTarget(0, 1.0);  // 1 m/s²: reached at once
+    QVERIFY2(w_->biasPanel()->calculatorText().contains(QStringLiteral("τ ≥")), qPrintable(w_->biasPanel()->calculatorText()));
+    w_->biasPanel()->setTarget(0, 1e-5);  // far below the ~3e-4 m/s² floor
+    QVERIFY2(w_->biasPanel()->calculatorText().contains(QStringLiteral("unreachable")), qPrintable(w_->biasPanel()->calculatorText()));
     QVERIFY(w_->lastRefitMs() < 100.0);
     qInfo("refit of 9 curves: %.2f ms", w_->lastRefitMs());
   }
@@ -318,7 +339,7 @@ class TestMainWindow : public QObject {
     QCOMPARE(QString::fromStdString(doc->session()->runs[0].axes[0].name), QStringLiteral("ax"));
     QCOMPARE(w_->plotItems().curve_graphs.size(), 3);
     QCOMPARE(w_->table2Count(), 3);
-    QCOMPARE(w_->table2(0)->rowCount(), 1);
+    QCOMPARE(w_->table2(0)->rowCount(), 1);  // one run: no run-to-run rows
     QVERIFY(w_->plot()->xAxis->range().lower <= 0.01);
     // White noise 1e-3 m/s/√s was simulated: the fit finds it within 20 %.
     const double n = coefficientN(*w_, 0, 0);

@@ -3,6 +3,8 @@
 
 #include <QCoreApplication>
 
+#include "allanite/bias.hpp"
+
 namespace allanite::ui {
 QString statisticShortName(Statistic stat) {
   return QString::fromLatin1(statisticName(stat).data(), static_cast<qsizetype>(statisticName(stat).size()))
@@ -43,15 +45,11 @@ AllanPlotContent buildPlotContent(const AnalysisDocument& doc, const FitGrid& fi
         PlotFit pf = fitFromModel(f.model, points->front().tau, points->back().tau, label, a, r);
         pf.visible = c.visible;
         pf.show_components = all_components || (r == doc.focusRun() && a == doc.focusAxis());
-        // τ_opt: the minimum of the fitted model over the curve's τ (the model is sampled finely).
-        double best = 0.0;
-        for (qsizetype i = 0; i < pf.tau.size(); ++i) {
-          if (best == 0.0 || pf.dev[i] < best) {
-            best = pf.dev[i];
-            pf.tau_opt = pf.tau[i];
-          }
+        // τ_opt marker: the minimum of the fitted model (Rudyk eq. 10–11, core/bias.hpp).
+        if (auto b = biasAccuracy(f); b && b->has_minimum) {
+          pf.tau_opt = b->tau_opt;
+          pf.sigma_min = b->sigma_min;
         }
-        pf.sigma_min = best;
         content.fits.push_back(pf);
       }
     }

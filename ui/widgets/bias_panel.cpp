@@ -22,7 +22,7 @@ BiasPanel::BiasPanel(QWidget* parent) : QWidget(parent) {
   epsilon_label_ = new QLabel(this);
   target_row_ = new QComboBox(this);
   epsilon_ = new QDoubleSpinBox(this);
-  epsilon_->setDecimals(6);
+  epsilon_->setDecimals(9);
   epsilon_->setRange(1e-9, 1e6);
   epsilon_->setValue(1e-4);
   epsilon_->setSingleStep(1e-5);
