@@ -231,7 +231,7 @@ std::vector<double> markovTimeGrid(const FitProblem& prob) {
   const double lo = prob.tau.front() / 3.0;
   const double hi = prob.tau.back() * 3.0;
   std::vector<double> grid;
-  const int count = 48;
+  const int count = 24;  // 3 per decade over a typical curve; refined afterwards
   for (int k = 0; k < count; ++k) grid.push_back(lo * std::pow(hi / lo, static_cast<double>(k) / (count - 1)));
   return grid;
 }

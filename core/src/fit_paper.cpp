@@ -28,7 +28,7 @@ PaperCore paperCore(const FitProblem& prob, const std::vector<int>& params, doub
   for (Eigen::Index i = 0; i < W.rows(); ++i) W.row(i) *= P(i);
   out.theta = solveNonNegative(A, y, W, P);
   out.weights = W;
-  const int max_it = final_run ? prob.options.max_iterations : std::min(prob.options.max_iterations, 30);
+  const int max_it = final_run ? prob.options.max_iterations : std::min(prob.options.max_iterations, 8);
   for (int it = 0; it < max_it; ++it) {
     if (final_run && (it % 8) == 7 && !reportProgress(prob.progress, 0.5)) {
       out.cancelled = true;
@@ -85,7 +85,7 @@ FitSolution solvePaper(const FitProblem& prob, const std::vector<int>& params) {
     auto f = [&](double lt) { return paperCost(prob, params, std::exp(lt), paperCore(prob, params, std::exp(lt), false).theta); };
     double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
     double f1 = f(x1), f2 = f(x2);
-    for (int it = 0; it < 30; ++it) {
+    for (int it = 0; it < 24; ++it) {
       if (f1 < f2) {
         hi = x2; x2 = x1; f2 = f1; x1 = hi - g * (hi - lo); f1 = f(x1);
       } else {

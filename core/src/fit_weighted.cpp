@@ -134,7 +134,7 @@ FitSolution solveWeighted(const FitProblem& prob, const std::vector<int>& params
   if (has_gm) {  // start value of T: grid search on the weighted cost
     double best = std::numeric_limits<double>::infinity();
     for (double t : markovTimeGrid(prob)) {
-      const LinearPass lp = linearPass(prob, params, t, 6);
+      const LinearPass lp = linearPass(prob, params, t, 3);
       const double c = weightedCost(prob, params, t, lp);
       if (c < best) {
         best = c;
