@@ -288,6 +288,16 @@ std::string stemOf(const std::string& path) {
 
 // Exact lower median of the strictly positive floats dt[1..n) (radix select on the bit pattern).
 float medianPositive(const float* dt, std::int64_t n, std::int64_t* count) {
+  if (n <= 65536) {  // small: a copy and nth_element is cheaper than the histograms
+    std::vector<float> pos;
+    for (std::int64_t i = 1; i < n; ++i)
+      if (dt[i] > 0.0f) pos.push_back(dt[i]);
+    *count = static_cast<std::int64_t>(pos.size());
+    if (pos.empty()) return 0.0f;
+    auto mid = pos.begin() + static_cast<std::ptrdiff_t>((pos.size() - 1) / 2);
+    std::nth_element(pos.begin(), mid, pos.end());
+    return *mid;
+  }
   std::vector<std::int64_t> hist(65536, 0);
   std::int64_t k = 0;
   for (std::int64_t i = 1; i < n; ++i) {

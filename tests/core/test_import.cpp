@@ -824,6 +824,8 @@ TEST(ImportParallel, TwoThreadsGiveTheSameResultAndLines) {
   EXPECT_EQ(a->runs[0].axes[0].data, b->runs[0].axes[0].data);
   EXPECT_EQ(a->runs[0].axes[1].data, b->runs[0].axes[1].data);
   EXPECT_EQ(a->summary.tau0, b->summary.tau0);
+  EXPECT_NEAR(a->summary.tau0, 0.01, 1e-12);  // the histogram median of 700k steps
+  EXPECT_EQ(a->summary.time.gaps, 0);
   EXPECT_EQ(a->summary.time.jitter_max, b->summary.time.jitter_max);
   EXPECT_EQ(b->summary.lines, n + 5);
   // an error late in the second half: same line either way
