@@ -135,8 +135,11 @@ struct Workspace {
   detail::KasdinConvolver kasdin;
 };
 
+// `go_on` is asked between the noise components (each well under 100 ms for 10^6 samples);
+// false stops the axis early (the caller then reports Cancelled).
+template <class GoOn>
 void simulateAxis(const AxisNoise& p, double tau0, std::uint64_t seed, std::size_t axis_index,
-                  std::vector<double>& out, Workspace& ws) {
+                  std::vector<double>& out, Workspace& ws, GoOn&& go_on) {
   const std::size_t n = out.size();
   for (std::size_t k = 0; k < n; ++k) out[k] = p.offset + p.R * tau0 * static_cast<double>(k);
   auto& w = ws.noise;
@@ -146,12 +149,14 @@ void simulateAxis(const AxisNoise& p, double tau0, std::uint64_t seed, std::size
     const double s = p.N / std::sqrt(tau0);
     for (std::size_t k = 0; k < n; ++k) out[k] += s * g.next();
   }
+  if (!go_on()) return;
   if (p.Q > 0.0) {  // white phase noise of sd Q: AVAR 3 Q^2 / tau^2
     NormalGenerator g(seed, streamId(axis_index, kQuant));
     g.fill(w);
     const double s = p.Q / tau0;
     for (std::size_t k = 0; k < n; ++k) out[k] += s * (w[k + 1] - w[k]);
   }
+  if (!go_on()) return;
   if (p.K > 0.0) {  // random walk, PSD K^2/(2 pi f)^2
     NormalGenerator g(seed, streamId(axis_index, kWalk));
     const double s = p.K * std::sqrt(tau0);
@@ -161,6 +166,7 @@ void simulateAxis(const AxisNoise& p, double tau0, std::uint64_t seed, std::size
       out[k] += acc;
     }
   }
+  if (!go_on()) return;
   if (p.B > 0.0) {  // flicker, PSD B^2/(2 pi f): Kasdin's filter with alpha = 1 on N(0, B^2)
     NormalGenerator g(seed, streamId(axis_index, kFlicker));
     std::span<double> f(w.data(), n);
@@ -168,6 +174,7 @@ void simulateAxis(const AxisNoise& p, double tau0, std::uint64_t seed, std::size
     ws.kasdin.apply(1.0, f);
     for (std::size_t k = 0; k < n; ++k) out[k] += p.B * f[k];
   }
+  if (!go_on()) return;
   if (p.gauss_markov && p.gauss_markov->sigma > 0.0) {
     NormalGenerator g(seed, streamId(axis_index, kMarkov));
     const double a = std::exp(-tau0 / p.gauss_markov->correlation);
@@ -244,7 +251,12 @@ Result<Session> simulateAll(std::string name, std::span<const SimulationSpec> ru
       const std::size_t a = jobs[j].axis;
       Axis& axis = session.runs[jobs[j].run].axes[a];
       axis.data.resize(sampleCount(spec));
-      simulateAxis(spec.noise.size() == 1 ? spec.noise[0] : spec.noise[a], axis.tau0, spec.seed, a, axis.data, ws);
+      const double base = static_cast<double>(done.load()) / static_cast<double>(jobs.size() + 1);
+      auto go_on = [&] {
+        if (report && !reportProgress(progress, base)) cancelled.store(true);
+        return !cancelled.load();
+      };
+      simulateAxis(spec.noise.size() == 1 ? spec.noise[0] : spec.noise[a], axis.tau0, spec.seed, a, axis.data, ws, go_on);
       const std::size_t d = done.fetch_add(1) + 1;
       if (report && !reportProgress(progress, static_cast<double>(d) / static_cast<double>(jobs.size() + 1)))
         cancelled.store(true);
