@@ -6,82 +6,53 @@
 #include "allanite/demo.hpp"
 #include "allanite/export.hpp"
 #include "allanite/sha256.hpp"
+#include "cli_analyze_options.hpp"
 #include "cli_import.hpp"
+#include "allanite/text_format.hpp"
 
 namespace allanite::cli {
 namespace {
 
 Error usage(std::string message) { return Error{ErrorCode::Usage, std::move(message), "", 0, 0}; }
 
-std::vector<std::string> split(const std::string& text, char sep) {
-  std::vector<std::string> out(1);
-  for (char c : text) {
-    if (c == sep) out.emplace_back();
-    else if (c != ' ') out.back() += c;
-  }
-  return out;
-}
-
 }  // namespace
 
 const char* pipelineOptionsHelp() {
-  return "analysis options:\n"
-         "  --stat NAME             adev, oadev (default), mdev, hdev, ohdev, totdev\n"
-         "  --tau GRID              octave (default), decade, many, all, or a list of taus in s\n"
-         "  --ci LEVEL              confidence level of the intervals (default 0.683; 0: none)\n"
-         "  --fit paper|weighted    fit method (default weighted)\n"
-         "  --terms LIST            fitted terms among Q,N,B,K,R (default N,B,K)\n"
-         "  --region TERM=MIN:MAX   fit TERM only to taus in [MIN, MAX] s (repeatable)\n"
-         "  --gauss-markov          add a first-order Gauss-Markov term\n"
-         "  --no-fit                curves only\n";
+  static const std::string help = std::string(analyzeOptionsHelp()) +
+                                  "  --ci LEVEL              confidence level of the curve intervals (default 0.683; 0: none)\n"
+                                  "  --no-fit                curves only\n";
+  return help.c_str();
+}
+
+std::string tauGridText(const TauGrid& grid) {
+  switch (grid.kind) {
+    case TauGridKind::Octave: return "octave";
+    case TauGridKind::Decade: return "decade";
+    case TauGridKind::Many: return grid.per_decade == TauGrid{}.per_decade ? "many" : "many:" + std::to_string(grid.per_decade);
+    case TauGridKind::All: return "all";
+    case TauGridKind::Explicit: break;
+  }
+  std::string s;
+  for (double t : grid.taus) {
+    if (!s.empty()) s += ',';
+    s += formatNumber(t, 8);
+  }
+  return s;
 }
 
 Result<PipelineOptions> takePipelineOptions(Args& args) {
+  auto analyze = takeAnalyzeOptions(args);
+  if (!analyze) return analyze.error();
   PipelineOptions o;
-  o.stat.grid = *parseTauGrid("octave");
-  if (auto v = args.value("--stat")) {
-    auto s = parseStatistic(*v);
-    if (!s) return usage("--stat must be adev, oadev, mdev, tdev, hdev, ohdev or totdev (got '" + *v + "')");
-    o.stat.stat = *s;
-  }
-  if (auto v = args.value("--tau")) {
-    auto g = parseTauGrid(*v);
-    if (!g) return usage("--tau must be octave, decade, many, all or a comma list of taus in s (got '" + *v + "')");
-    o.stat.grid = *g;
-    o.tau_grid_text = *v;
-  }
+  o.stat = analyze->stat;
+  o.fit = analyze->fit;
+  o.tau_grid_text = tauGridText(o.stat.grid);
   if (auto v = args.value("--ci")) {
     auto c = parseDouble(*v);
-    if (!c || *c < 0.0 || *c >= 1.0) return usage("--ci must be a confidence level in [0, 1) (got '" + *v + "')");
+    if (*v == "none") c = 0.0;
+    if (!c || *c < 0.0 || *c >= 1.0) return usage("--ci must be a confidence level in [0, 1) or none (got '" + *v + "')");
     o.stat.ci_level = *c;
   }
-  if (auto v = args.value("--fit")) {
-    auto m = parseFitMethod(*v);
-    if (!m) return usage("--fit must be paper or weighted (got '" + *v + "')");
-    o.fit.method = *m;
-  }
-  if (auto v = args.value("--terms")) {
-    o.fit.terms.fill(false);
-    for (const auto& t : split(*v, ',')) {
-      auto term = parseTerm(t);
-      if (!term) return usage("--terms takes a list of Q, N, B, K, R (got '" + *v + "')");
-      o.fit.terms[static_cast<std::size_t>(termIndex(*term))] = true;
-    }
-  }
-  for (const auto& r : args.values("--region")) {
-    const auto eq = r.find('=');
-    const auto colon = r.find(':', eq == std::string::npos ? 0 : eq);
-    auto term = eq == std::string::npos ? std::nullopt : parseTerm(r.substr(0, eq));
-    std::optional<double> lo, hi;
-    if (term && colon != std::string::npos) {
-      lo = parseDouble(r.substr(eq + 1, colon - eq - 1));
-      hi = parseDouble(r.substr(colon + 1));
-    }
-    if (!term || !lo || !hi || !(*lo > 0.0) || !(*hi > *lo))
-      return usage("--region must be TERM=TMIN:TMAX with 0 < TMIN < TMAX in s (got '" + r + "')");
-    o.fit.regions[static_cast<std::size_t>(termIndex(*term))] = TauRange{*lo, *hi};
-  }
-  o.fit.gauss_markov = args.flag("--gauss-markov");
   o.do_fit = !args.flag("--no-fit");
   if (args.missingValue()) return usage(args.missingValueName() + " needs a value");
   return o;

@@ -13,12 +13,15 @@
 
 namespace allanite::cli {
 
-// Takes --stat, --tau, --ci, --fit, --terms, --region TERM=TMIN:TMAX (repeatable), --gauss-markov and
-// --no-fit out of args. Bad values: ErrorCode::Usage.
+// Takes the analyze options (takeAnalyzeOptions: --stat, --taus, --terms, --gauss-markov, --method,
+// --region, --alpha) plus --ci LEVEL|none and --no-fit out of args. Bad values: ErrorCode::Usage.
 Result<PipelineOptions> takePipelineOptions(Args& args);
 
 // One line per option, for --help.
 const char* pipelineOptionsHelp();
+
+// The text of a τ grid for display and replay: "octave", ... or the explicit list in s.
+std::string tauGridText(const TauGrid& grid);
 
 // Imports `files` (or simulates the demo session when demo is set), hashes every file (SHA-256) and
 // runs analyzeSession. Prints errors in the house format; returns the exit code (0 on success).

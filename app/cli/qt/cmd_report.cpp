@@ -29,6 +29,8 @@ Result<ui::AnalysisSettings> workbenchSettings(const PipelineOptions& p) {
   s.stat = p.stat.stat;
   if (p.stat.grid.kind == TauGridKind::Explicit)
     return Error{ErrorCode::Usage, "--project cannot store an explicit tau list (use octave, decade, many or all)", {}, 0, 0};
+  if (p.stat.grid.kind == TauGridKind::Many && p.stat.grid.per_decade != TauGrid{}.per_decade)
+    return Error{ErrorCode::Usage, "--project stores the workbench grids only: use --taus many (not many:N)", {}, 0, 0};
   if (p.fit.gauss_markov) return Error{ErrorCode::Usage, "--project cannot store --gauss-markov yet", {}, 0, 0};
   s.grid = p.stat.grid.kind;
   s.ci_level = p.stat.ci_level;

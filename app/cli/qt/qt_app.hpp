@@ -14,8 +14,11 @@ namespace allanite::cli {
 class QtCommandApp {
  public:
   QtCommandApp() {
-    const bool has_display = std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY");
-    if (!has_display && !std::getenv("QT_QPA_PLATFORM")) ::setenv("QT_QPA_PLATFORM", "offscreen", 1);
+    auto set = [](const char* name) {
+      const char* v = std::getenv(name);
+      return v && *v;
+    };
+    if (!set("DISPLAY") && !set("WAYLAND_DISPLAY") && !set("QT_QPA_PLATFORM")) ::setenv("QT_QPA_PLATFORM", "offscreen", 1);
     // Headless runs have no XDG_RUNTIME_DIR; Qt's notice about it is noise on a CLI's stderr.
     qInstallMessageHandler([](QtMsgType type, const QMessageLogContext&, const QString& message) {
       if (message.contains(QLatin1String("XDG_RUNTIME_DIR"))) return;
