@@ -204,6 +204,8 @@ MainWindow::MainWindow(QWidget* parent)
     return tr("average for τ ≥ %1 s").arg(formatValue(t->tau, 4));
   });
 
+  connect(bias_panel_, &BiasPanel::monteCarloRequested, this, &MainWindow::runMonteCarlo);
+
   retranslate();
   readSettings();
 }
@@ -569,6 +571,36 @@ void MainWindow::startRecompute(const AnalysisSettings& settings) {
     return std::function<void()>([this, grid, settings, session]() {
       if (doc_->sharedSession() != session) return;  // another session was loaded meanwhile
       doc_->setCurves(std::move(*grid), settings);
+    });
+  });
+}
+
+void MainWindow::runMonteCarlo(int row) {
+  const int axes = doc_->axisCount();
+  if (axes == 0 || row < 0) return;
+  const int r = row / axes, a = row % axes;
+  if (r >= fits_.size() || a >= fits_[r].size() || !fits_[r][a].fit) return;
+  const NoiseModel model = fits_[r][a].fit->model;
+  const Axis& axis = doc_->session()->runs[r].axes[a];
+  const double tau_max = std::max(10.0 * axis.tau0, axis.duration() / 10.0);
+  MonteCarloOptions options;
+  options.realisations = 200;
+  options.tau0 = std::max(axis.tau0, tau_max / 20000.0);  // bounds the work: at most 20000 samples per realisation
+  for (int i = 0; i < 8; ++i) options.taus.push_back(10.0 * options.tau0 * std::pow(tau_max / (10.0 * options.tau0), i / 7.0));
+  options.seed = 12345;
+  const QString caption = tr("%1 · %2: %3 realisations of the fitted model")
+                              .arg(qs(doc_->session()->runs[r].name), qs(axis.name))
+                              .arg(options.realisations);
+  jobs_->start(tr("Monte Carlo check"), [this, model, options, caption](const ProgressFn& progress) {
+    auto points = takeOrThrow(monteCarloBiasVariance(model, options, progress));
+    if (!points) return std::function<void()>();
+    auto shared = std::make_shared<std::vector<MonteCarloPoint>>(std::move(*points));
+    return std::function<void()>([this, shared, caption]() {
+      QVector<QStringList> rows;
+      for (const MonteCarloPoint& p : *shared)
+        rows.push_back({formatValue(p.tau, 4), withSigma(p.variance, p.variance_sigma), formatValue(p.model_avar, 4),
+                        p.model_avar > 0 ? formatValue(p.variance / p.model_avar, 3) : QString()});
+      bias_panel_->setMonteCarlo(caption, rows);
     });
   });
 }

@@ -71,6 +71,7 @@ class MainWindow : public QMainWindow {
   void setTauGrid(TauGridKind grid);                                // job
   void setCiLevel(double level);                                    // job
   void setRegionTerm(const QString& term);                          // "" = pan/zoom
+  void runMonteCarlo(int bias_row);                                 // job; fills the bias panel
   bool exportPlotTo(const QString& path, QSize size = {}, double scale = 1.0, QString* error = nullptr);
   void setThemeChoice(int choice);                                  // ThemeChoice as int
   bool setLanguage(const QString& code);

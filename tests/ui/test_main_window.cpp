@@ -240,6 +240,16 @@ class TestMainWindow : public QObject {
     QCOMPARE(w_->tauGridBox()->currentData().toInt(), static_cast<int>(before.grid));
   }
 
+  void monteCarloCheckFillsTheBiasPanel() {
+    w_->runMonteCarlo(0);
+    QVERIFY(waitIdle(*w_));
+    ResultTable* mc = w_->biasPanel()->monteCarloTable();
+    QCOMPARE(mc->rowCount(), 8);
+    // White noise + random walk dominate the demo: the averaging variance follows σ²_A within MC noise.
+    const double ratio = QLocale().toDouble(mc->cellText(0, 3));
+    QVERIFY2(ratio > 0.6 && ratio < 1.6, qPrintable(mc->cellText(0, 3)));
+  }
+
   void changingTheStatisticRecomputes() {
     w_->setStatistic(Statistic::Adev);
     QVERIFY(waitIdle(*w_));

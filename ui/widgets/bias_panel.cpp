@@ -8,6 +8,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLocale>
+#include <QPushButton>
 #include <QVBoxLayout>
 
 #include "widgets/result_table.hpp"
@@ -33,6 +34,17 @@ BiasPanel::BiasPanel(QWidget* parent) : QWidget(parent) {
   calc->addWidget(epsilon_);
   calc->addWidget(answer_, 1);
   layout->addLayout(calc);
+  auto* mc_row = new QHBoxLayout;
+  mc_button_ = new QPushButton(this);
+  mc_caption_ = new QLabel(this);
+  mc_caption_->setWordWrap(true);
+  mc_row->addWidget(mc_button_);
+  mc_row->addWidget(mc_caption_, 1);
+  layout->addLayout(mc_row);
+  mc_table_ = new ResultTable(this);
+  mc_table_->setMaximumHeight(170);
+  layout->addWidget(mc_table_);
+  connect(mc_button_, &QPushButton::clicked, this, [this]() { emit monteCarloRequested(target_row_->currentIndex()); });
   retranslate();
   connect(target_row_, &QComboBox::currentIndexChanged, this, &BiasPanel::recalculate);
   connect(epsilon_, &QDoubleSpinBox::valueChanged, this, &BiasPanel::recalculate);
@@ -41,6 +53,9 @@ BiasPanel::BiasPanel(QWidget* parent) : QWidget(parent) {
 void BiasPanel::retranslate() {
   epsilon_label_->setText(tr("Averaging time for a target accuracy ε:"));
   epsilon_->setToolTip(tr("Target 1σ accuracy of the bias estimate, in the unit of the axis"));
+  mc_button_->setText(tr("Monte Carlo check"));
+  mc_button_->setToolTip(tr("Simulate many realisations of the selected fitted model, estimate the bias by averaging over τ, "
+                            "and compare the variance of that estimate with σ²_A(τ) (the paper's claim)"));
   setRows(rows_);
 }
 
@@ -80,6 +95,13 @@ void BiasPanel::setRows(const QVector<BiasRow>& rows) {
 void BiasPanel::setCalculator(std::function<QString(int, double)> calculator) {
   calculator_ = std::move(calculator);
   recalculate();
+}
+
+int BiasPanel::targetRow() const { return target_row_->currentIndex(); }
+
+void BiasPanel::setMonteCarlo(const QString& caption, const QVector<QStringList>& rows) {
+  mc_caption_->setText(caption);
+  mc_table_->setContent({tr("τ (s)"), tr("Var. of the bias estimate"), tr("σ²_A(τ) of the model"), tr("Ratio")}, rows);
 }
 
 QString BiasPanel::calculatorText() const { return answer_->text(); }

@@ -11,6 +11,7 @@
 class QDoubleSpinBox;
 class QLabel;
 class QComboBox;
+class QPushButton;
 
 namespace allanite::ui {
 
@@ -37,6 +38,13 @@ class BiasPanel : public QWidget {
   void setCalculator(std::function<QString(int row, double epsilon)> calculator);
   QString calculatorText() const;
   void setTarget(int row, double epsilon);
+  [[nodiscard]] int targetRow() const;
+  ResultTable* monteCarloTable() const { return mc_table_; }
+  // Shows a Monte Carlo result (rows of cells under the fixed headers).
+  void setMonteCarlo(const QString& caption, const QVector<QStringList>& rows);
+
+ signals:
+  void monteCarloRequested(int row);
 
  protected:
   void changeEvent(QEvent* event) override;
@@ -50,6 +58,9 @@ class BiasPanel : public QWidget {
   QDoubleSpinBox* epsilon_;
   QLabel* epsilon_label_;
   QLabel* answer_;
+  QPushButton* mc_button_;
+  QLabel* mc_caption_;
+  ResultTable* mc_table_;
   QVector<BiasRow> rows_;
   std::function<QString(int, double)> calculator_;
 };
