@@ -226,6 +226,10 @@ inline bool toTimeFixed(const char* p, const char* end, char point, TimeFixed& o
   }
   int shift = exp10 + kTimeFracDigits;  // value * 1e18 = mant * 10^shift
   integral = true;
+  if (mant == 0) {  // "0e99999": no scaling loop
+    out = 0;
+    return true;
+  }
   if (shift < 0) {
     // digits below 1e-18 of the unit: truncated (far below any clock resolution)
     for (; shift < 0 && mant != 0; ++shift) {

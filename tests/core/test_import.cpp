@@ -1063,3 +1063,21 @@ TEST(ImportEncoding, LargeUtf16File) {
   EXPECT_EQ(r->summary.rows_read, 60000);
   EXPECT_EQ(r->runs[0].axes[1].data[59999], 59999 % 13);
 }
+
+TEST(ImportTime, ExponentTimeStampsAreExactAndBounded) {
+  detail::TimeFixed t = 0;
+  bool integral = false;
+  for (std::string s : {"0e99999", "0.0e-99999"}) {
+    ASSERT_TRUE(detail::toTimeFixed(s.data(), s.data() + s.size(), '.', t, integral)) << s;
+    EXPECT_EQ(t, 0) << s;
+  }
+  std::string big = "1e99999";
+  EXPECT_FALSE(detail::toTimeFixed(big.data(), big.data() + big.size(), '.', t, integral));
+  std::string ms = "2.5e-3";
+  ASSERT_TRUE(detail::toTimeFixed(ms.data(), ms.data() + ms.size(), '.', t, integral));
+  EXPECT_EQ(t, static_cast<detail::TimeFixed>(2500000000000000));
+  EXPECT_FALSE(integral);
+  auto r = importBuffer("t,ax\n0e0,1\n1e-2,2\n2e-2,3\n3.0E-2,4\n", "exp.csv", {});
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  EXPECT_EQ(r->summary.tau0, 0.01);
+}
