@@ -1,6 +1,10 @@
 // allanite-cli compute: Allan-family deviations with confidence intervals as CSV or JSON.
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <unistd.h>
+
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -31,7 +35,8 @@ const char* kHelp =
     "  --format csv|json       output format (default csv)\n"
     "  -o FILE                 write to FILE instead of stdout\n"
     "  --streaming             read the file in chunks with bounded memory (adev and oadev on\n"
-    "                          octave taus only; oadev up to m = 65536; CIs from the B1 ratio)\n"
+    "                          octave taus only; oadev up to m = 65536; CIs from the B1 ratio);\n"
+    "                          chosen automatically for such requests when a file is too large for memory\n"
     "  --threads N             worker threads (default: all cores)\n\n"
     "CSV columns: file,axis,stat,tau,m,n,dev,dev_lo,dev_hi,alpha,edf (empty cells: no value).\n\n";
 
@@ -225,11 +230,29 @@ int runCompute(Args& args) {
     if (options.grid.kind != TauGridKind::Octave) return usage("--streaming works on octave taus only");
   }
 
+  // Without --streaming, a file whose samples would not fit in memory is streamed when the
+  // request allows it (adev/oadev on octave taus): text needs >= ~4 bytes per value, memory
+  // 16 bytes (samples + phase), so 4x the file size is a generous estimate.
+  const bool streamable = options.grid.kind == TauGridKind::Octave &&
+                          std::all_of(stats.begin(), stats.end(), [](Statistic s) {
+                            return s == Statistic::Adev || s == Statistic::Oadev;
+                          });
+  const double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+
   std::vector<Series> all;
   int code = kExitOk;
   for (const auto& path : *files) {
-    const int rc = streaming ? computeStreaming(path, import.value(), stats, options, all)
-                             : computeInMemory(path, import.value(), stats, options, all);
+    bool stream = streaming;
+    std::error_code ec;
+    const auto bytes = std::filesystem::file_size(path, ec);
+    const bool gz = path.size() > 3 && path.compare(path.size() - 3, 3, ".gz") == 0;
+    const double need = (gz ? 16.0 : 4.0) * static_cast<double>(bytes);  // gzip text: ~4x smaller
+    if (!stream && streamable && !ec && memory > 0.0 && need > 0.5 * memory) {
+      std::cerr << "allanite: note: " << path << " is large for this machine's memory; reading it in streaming mode\n";
+      stream = true;
+    }
+    const int rc = stream ? computeStreaming(path, import.value(), stats, options, all)
+                          : computeInMemory(path, import.value(), stats, options, all);
     if (rc != kExitOk && (code == kExitOk || rc == kExitCancelled)) code = rc;
   }
   if (all.empty() && code != kExitOk) return code;  // nothing to show: the errors said why
