@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -237,7 +238,10 @@ int runCompute(Args& args) {
                           std::all_of(stats.begin(), stats.end(), [](Statistic s) {
                             return s == Statistic::Adev || s == Statistic::Oadev;
                           });
-  const double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+  double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+  if (const char* v = std::getenv("ALLANITE_MEMORY_BYTES")) {  // override (tests, constrained containers)
+    if (auto b = parseDouble(v); b && *b > 0.0) memory = *b;
+  }
 
   std::vector<Series> all;
   int code = kExitOk;

@@ -172,6 +172,17 @@ TEST(CliCompute, StreamingMatchesInMemory) {
   }
   auto bad = runCli({"compute", "--rate", "1", "--stat", "mdev", "--streaming", file.string()});
   EXPECT_EQ(bad.exit_code, 1);
+  // Automatic streaming when the file is large for the (here: pretended) memory.
+  auto c = runCli({"compute", "--rate", "1", "--stat", "adev,oadev", "--ci", "none", file.string()},
+                  {"ALLANITE_MEMORY_BYTES=10000"});
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  EXPECT_NE(c.err.find("streaming mode"), std::string::npos) << c.err;
+  EXPECT_EQ(rows(c.out).size(), ra.size());
+  // A request streaming cannot serve stays in memory.
+  auto d = runCli({"compute", "--rate", "1", "--stat", "mdev", "--ci", "none", file.string()},
+                  {"ALLANITE_MEMORY_BYTES=10000"});
+  ASSERT_EQ(d.exit_code, 0) << d.err;
+  EXPECT_EQ(d.err.find("streaming mode"), std::string::npos) << d.err;
 }
 
 TEST(CliCompute, ErrorsAndWarnings) {
