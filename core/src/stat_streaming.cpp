@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "allanite/confidence.hpp"
 #include "allanite/streaming.hpp"
@@ -94,22 +95,22 @@ void StreamingAllan::addIncrement(long double u) {
   long double c = u;
   for (std::size_t k = 0; k < static_cast<std::size_t>(kMaxLevels); ++k) {
     if (k == levels_.size()) levels_.emplace_back();
-    Level& L = levels_[k];
+    Level& level = levels_[k];
     if (k > 0) {
-      if (!L.half) {
-        L.partial = c;
-        L.half = true;
+      if (!level.half) {
+        level.partial = c;
+        level.half = true;
         return;
       }
-      c += L.partial;
-      L.half = false;
+      c += level.partial;
+      level.half = false;
     }
-    if (L.has_prev) L.sum_sq_diff += (c - L.prev) * (c - L.prev);
-    L.prev = c;
-    L.has_prev = true;
-    L.sum += c;
-    L.sum_sq += c * c;
-    ++L.clusters;
+    if (level.has_prev) level.sum_sq_diff += (c - level.prev) * (c - level.prev);
+    level.prev = c;
+    level.has_prev = true;
+    level.sum += c;
+    level.sum_sq += c * c;
+    ++level.clusters;
   }
 }
 
@@ -124,10 +125,11 @@ Result<StreamingAllan::Curves> StreamingAllan::finish() const {
   const double t0 = options_.tau0;
   Curves out;
   out.samples = samples_;
-  std::vector<int> alphas;
+  std::vector<std::optional<int>> alphas;
+  std::optional<int> last_alpha;
   for (std::size_t k = 0; k < levels_.size(); ++k) {
-    const Level& L = levels_[k];
-    const std::int64_t terms = L.clusters - 1;
+    const Level& level = levels_[k];
+    const std::int64_t terms = level.clusters - 1;
     if (terms < 1) break;
     const std::int64_t m = std::int64_t{1} << k;
     DevPoint p;
@@ -136,16 +138,22 @@ Result<StreamingAllan::Curves> StreamingAllan::finish() const {
     p.n = terms;
     const long double md = static_cast<long double>(m);
     // S_{j+1} - S_j is the phase second difference x_{(j+2)m} - 2x_{(j+1)m} + x_{jm}.
-    p.dev = std::sqrt(static_cast<double>(L.sum_sq_diff / (2.0L * terms * md * md * t0 * t0)));
+    p.dev = std::sqrt(static_cast<double>(level.sum_sq_diff / (2.0L * terms * md * md * t0 * t0)));
     p.dev_lo = p.dev_hi = p.alpha = p.edf = nan;
-    int alpha = 0;
-    if (ci && L.clusters >= 2) {
-      const long double n = static_cast<long double>(L.clusters);
-      const long double var = (L.sum_sq - L.sum * L.sum / n) / (n - 1.0L);
-      const long double avar = L.sum_sq_diff / (2.0L * terms);
-      alpha = avar > 0.0L ? alphaFromB1(static_cast<double>(var / avar), L.clusters, 2) : 0;
-      p.alpha = alpha;
-      p.edf = edfFor(Statistic::Adev, alpha, m, points_);
+    // B1 per octave (as identifyNoise: not below 4 clusters, where the previous alpha is
+    // carried, and never above the alpha of a shorter tau).
+    std::optional<int> alpha = last_alpha;
+    if (ci && level.clusters >= 4) {
+      const long double n = static_cast<long double>(level.clusters);
+      const long double var = (level.sum_sq - level.sum * level.sum / n) / (n - 1.0L);
+      const long double avar = level.sum_sq_diff / (2.0L * terms);
+      if (avar > 0.0L) alpha = alphaFromB1(static_cast<double>(var / avar), level.clusters, 2);
+      if (alpha && last_alpha && *alpha > *last_alpha) alpha = last_alpha;
+    }
+    if (ci && alpha) {
+      last_alpha = alpha;
+      p.alpha = *alpha;
+      p.edf = edfFor(Statistic::Adev, *alpha, m, points_);
       const DevInterval iv = chiSquareInterval(p.dev, p.edf, options_.ci_level);
       p.dev_lo = iv.lo;
       p.dev_hi = iv.hi;
@@ -164,9 +172,9 @@ Result<StreamingAllan::Curves> StreamingAllan::finish() const {
     const long double md = static_cast<long double>(m);
     p.dev = std::sqrt(static_cast<double>(overlap_sum_[k] / (2.0L * terms * md * md * t0 * t0)));
     p.dev_lo = p.dev_hi = p.alpha = p.edf = nan;
-    if (ci && k < alphas.size()) {
-      p.alpha = alphas[k];
-      p.edf = edfFor(Statistic::Oadev, alphas[k], m, points_);
+    if (ci && k < alphas.size() && alphas[k]) {
+      p.alpha = *alphas[k];
+      p.edf = edfFor(Statistic::Oadev, *alphas[k], m, points_);
       const DevInterval iv = chiSquareInterval(p.dev, p.edf, options_.ci_level);
       p.dev_lo = iv.lo;
       p.dev_hi = iv.hi;
