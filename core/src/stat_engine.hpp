@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <mutex>
 #include <span>
 #include <utility>
 #include <vector>
@@ -95,6 +96,10 @@ int workerCount(int requested, double work);
 // `threads` workers. Cancelled when progress says so.
 Status sumsForFactors(SumKind kind, std::span<const double> x, std::span<const std::int64_t> ms,
                       std::vector<long double>& sums, int threads, ProgressScope& progress);
+
+// The lock every FFTW planner call in allanite_core should hold (fftw_plan_* and
+// fftw_destroy_plan are not thread-safe; fftw_execute on distinct plans is).
+std::mutex& fftwPlannerMutex();
 
 // OADEV numerators for every m = 1..m_max (sums[m]; sums[0] unused) through FFT
 // autocorrelation of x, with the m whose estimated rounding error exceeds rel_tol of the

@@ -28,10 +28,7 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr double kBoundFactor = 4.0;  // safety factor on the normwise FFT bound
 constexpr std::int64_t kDirectBelow = 32;
 
-std::mutex& planMutex() {  // the FFTW planner is not thread-safe
-  static std::mutex m;
-  return m;
-}
+std::mutex& planMutex() { return fftwPlannerMutex(); }
 
 std::int64_t nextPow2(std::int64_t v) {
   std::int64_t p = 1;
@@ -158,6 +155,11 @@ struct HeadSums {
 };
 
 }  // namespace
+
+std::mutex& fftwPlannerMutex() {
+  static std::mutex m;
+  return m;
+}
 
 Status oadevAllSums(std::span<const double> x_in, std::int64_t m_max, std::vector<long double>& sums,
                     int threads, double rel_tol, ProgressScope& progress, std::int64_t* direct_count,
