@@ -400,14 +400,16 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
   int skipped = 0, no_edf = 0;
   for (std::size_t i = 0; i < curve.size(); ++i) {
     const auto& p = curve[i];
-    if (std::isfinite(p.tau) && p.tau > 0.0 && std::isfinite(p.dev) && p.dev > 0.0 && p.dev < 1e150 && p.tau < 1e150)
+    // Beyond these the squares and basis functions (3/tau^2, tau^2/2) leave the double range.
+    if (std::isfinite(p.tau) && p.tau >= 1e-100 && p.tau <= 1e100 && std::isfinite(p.dev) && p.dev > 1e-150 &&
+        p.dev < 1e150)
       order.push_back(i);
     else
       ++skipped;
   }
   std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return curve[a].tau < curve[b].tau; });
   if (skipped > 0)
-    result.warnings.push_back(std::to_string(skipped) + " point(s) with non-finite or non-positive tau or deviation skipped");
+    result.warnings.push_back(std::to_string(skipped) + " point(s) with a non-finite, non-positive or out-of-range tau or deviation skipped");
 
   // The log length the curve implies, T = max (n + 2m) tau0. No estimate at tau can have more
   // than ~1.5 T/tau degrees of freedom (white noise, overlapping estimator); larger edf values
@@ -619,9 +621,10 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
   // Residuals and chi-square against the final model.
   double chi2 = 0.0;
   for (std::size_t k = 0; k < order.size(); ++k) {
-    const double m = std::max(model.avar(prob.tau[k]), 1e-300);
-    const double sd = m * std::sqrt(2.0 / prob.edf[k]);
-    const double r = (prob.y[k] - m) / sd;
+    // Against a model that is 0 there (no term identified) the scale is the data's own.
+    const double m = model.avar(prob.tau[k]);
+    const double sd = std::max(m, 1e-3 * prob.y[k]) * std::sqrt(2.0 / prob.edf[k]);
+    const double r = std::clamp((prob.y[k] - m) / sd, -1e100, 1e100);  // chi2 stays finite
     result.residuals[order[k]] = r;
     result.used[order[k]] = true;
     chi2 += r * r;

@@ -3,9 +3,11 @@
 // degrees of freedom), reweighted until the weights match the model; coefficients c = exp(q)
 // (never negative) solved with Ceres, whose Covariance gives the uncertainties.
 #include <ceres/ceres.h>
+#include <glog/logging.h>
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
 #include "fit_internal.hpp"
 
@@ -127,6 +129,9 @@ double weightedCost(const FitProblem& prob, const std::vector<int>& params, doub
 }  // namespace
 
 FitSolution solveWeighted(const FitProblem& prob, const std::vector<int>& params) {
+  // Ceres reports solver trouble through glog on stderr; a fit reports it in its warnings instead.
+  static std::once_flag quiet;
+  std::call_once(quiet, [] { FLAGS_minloglevel = google::GLOG_FATAL; });
   FitSolution s;
   s.params = params;
   const bool has_gm = std::find(params.begin(), params.end(), 5) != params.end();
