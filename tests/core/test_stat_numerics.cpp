@@ -427,3 +427,22 @@ TEST(StatNumerics, ThreeHourLogHasPlausibleNoiseIdAndEdf) {
   }
   EXPECT_EQ(r->front().alpha, 0.0);  // white rate noise at 10 ms
 }
+
+// Greenhall-Riley switch from the exact basic sum (J <= 100) to the tables (Table 1 modified,
+// Table 2 unmodified): the EDF must run on smoothly across the switch (~ M/m, a few % per step).
+TEST(StatNumerics, EdfContinuousAcrossTableSwitch) {
+  const std::int64_t n = 200000;
+  for (int alpha : {0, -1, -2}) {
+    for (bool modified : {false, true}) {
+      for (int d : {2, 3}) {
+        const std::int64_t last_sum = 100 / (d + 1);  // J = (d+1) m <= 100 uses the basic sum
+        const double a = edfGreenhallRiley(alpha, d, last_sum, n, true, modified);
+        const double b = edfGreenhallRiley(alpha, d, last_sum + 1, n, true, modified);
+        ASSERT_TRUE(std::isfinite(a) && std::isfinite(b)) << alpha << " " << modified << " " << d;
+        const double expected = static_cast<double>(last_sum) / static_cast<double>(last_sum + 1);
+        EXPECT_NEAR((b / a) / expected, 1.0, 0.06) << "alpha " << alpha << (modified ? " mod" : " unmod") << " d " << d
+                                                   << ": " << a << " -> " << b;
+      }
+    }
+  }
+}
