@@ -45,6 +45,7 @@ std::optional<std::pair<Term, TauRange>> parseRegion(const std::string& text) {
 const char* analyzeOptionsHelp() {
   return "  --stat S          adev, oadev (default), mdev, hdev, ohdev, totdev: the curve that is fitted\n"
          "  --taus GRID       octave, decade, many (default), many:N, all or a comma list of taus in s\n"
+         "  --ci LEVEL|none   confidence level of each curve point's interval (default 0.683)\n"
          "  --terms LIST      terms to fit, comma list of Q,N,B,K,R (default N,B,K)\n"
          "  --gauss-markov    add a first-order Gauss-Markov term\n"
          "  --method M        weighted (default: edf weights, Ceres, covariance) or paper (Rudyk's IWLS)\n"
@@ -67,6 +68,15 @@ Result<AnalyzeOptions> takeAnalyzeOptions(Args& args) {
     auto g = parseTauGrid(*v);
     if (!g) return usageError("--taus must be octave, decade, many, many:N, all or a comma list of taus in s (got '" + *v + "')");
     so.grid = *g;
+  }
+  if (auto v = args.value("--ci")) {
+    if (*v == "none") {
+      so.ci_level = 0.0;  // no interval; the fit still uses each point's edf
+    } else {
+      auto c = parseDouble(*v);
+      if (!c || !(*c > 0.0 && *c < 1.0)) return usageError("--ci must be a level in (0,1) or none (got '" + *v + "')");
+      so.ci_level = *c;
+    }
   }
   FitOptions& fo = o.fit;
   if (auto v = args.value("--terms")) {

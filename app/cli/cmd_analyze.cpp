@@ -24,7 +24,8 @@ namespace allanite::cli {
 namespace {
 
 const char* kHelp =
-    "usage: allanite-cli analyze [import options] [--stat oadev] [--taus many] [--terms Q,N,B,K,R]\n"
+    "usage: allanite-cli analyze [import options] [--stat oadev] [--taus many] [--ci LEVEL|none]\n"
+    "                            [--terms Q,N,B,K,R]\n"
     "                            [--gauss-markov] [--method paper|weighted]\n"
     "                            [--region TERM=TAU_MIN:TAU_MAX]... [--alpha 0.05] [--json FILE]\n"
     "                            FILE...|--demo\n"
@@ -283,7 +284,9 @@ int runAnalyze(Args& args) {
   }
   auto parsed = takeAnalyzeOptions(args);
   if (!parsed) return usage(parsed.error().message);
-  const StatOptions so = parsed->stat;
+  StatOptions so = parsed->stat;
+  // The weighted fit needs each point's edf, which the engine computes with the intervals.
+  if (!(so.ci_level > 0.0 && so.ci_level < 1.0)) so.ci_level = 0.683;
   const FitOptions fo = parsed->fit;
   const double alpha = parsed->alpha;
   std::optional<std::string> json;

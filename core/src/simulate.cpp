@@ -11,15 +11,14 @@
 #include <thread>
 
 #include "model_error.hpp"
+#include "stat_engine.hpp"
 #include "simulate_kasdin.hpp"
 
 namespace allanite {
 namespace detail {
 namespace {
-std::mutex& fftwPlannerMutex() {  // the FFTW planner is not thread-safe
-  static std::mutex m;
-  return m;
-}
+// Plans are made and destroyed under the FFTW planner lock shared with the statistics engine
+// (stat_engine.hpp): the planner is not thread-safe, fftw_execute is.
 
 // The smallest 2^a 3^b 5^c 7^d >= n (FFTW is fast on 7-smooth sizes).
 std::size_t smoothSize(std::size_t n) {
