@@ -1,0 +1,121 @@
+// The workbench exports: the File-menu actions, the record of the current analysis, reports, curves,
+// project save/open (missing data answered by an injected choice), Kalibr refusal without gyros.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <QFile>
+#include <QMenu>
+#include <QMenuBar>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "export/export_controller.hpp"
+#include "main_window.hpp"
+#include "model/analysis_document.hpp"
+#include "project/project_file.hpp"
+
+using namespace allanite;
+using namespace allanite::ui;
+
+class TestExportController : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase() {
+    QVERIFY(dir_.isValid());
+    window_ = new MainWindow;
+    QMenu* file = window_->menuBar()->actions().first()->menu();
+    QVERIFY(file);
+    ctl_ = new ExportController(window_, file);
+    ctl_->setErrorSink([this](const QString& m) { errors_ << m; });
+    QVERIFY(!ctl_->reportAction()->isEnabled());  // nothing loaded yet
+    QVERIFY(file->actions().contains(ctl_->reportAction()));
+    QVERIFY(file->actions().contains(ctl_->openProjectAction()));
+    QVERIFY(!ctl_->kalibrAction()->text().isEmpty());
+    window_->loadDemo();
+    QTRY_VERIFY_WITH_TIMEOUT(window_->document()->session() != nullptr, 120000);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->fits().isEmpty() && !window_->fits()[0].isEmpty() && window_->fits()[0][0].fit,
+                             60000);
+    QVERIFY(ctl_->reportAction()->isEnabled());
+  }
+
+  void recordOfTheDemo() {
+    const AnalysisRecord r = ctl_->record();
+    QCOMPARE(r.axes.size(), 9u);  // 3 runs x 3 axes
+    QVERIFY(r.axes[0].has_fit);
+    QVERIFY(!r.axes[0].curve.empty());
+    QCOMPARE(r.tables.size(), 1u);
+    QVERIFY(r.sources.empty());  // simulated
+    QCOMPARE(r.axes[0].unit, std::string("m/s^2"));
+  }
+
+  void exportsWrite() {
+    QVERIFY(ctl_->exportReport(dir_.filePath(QStringLiteral("r.pdf"))).ok());
+    QFile pdf(dir_.filePath(QStringLiteral("r.pdf")));
+    QVERIFY(pdf.open(QIODevice::ReadOnly));
+    QVERIFY(pdf.read(5) == "%PDF-");
+    QVERIFY(ctl_->exportReport(dir_.filePath(QStringLiteral("r.html"))).ok());
+    QVERIFY(ctl_->exportCurves(dir_.filePath(QStringLiteral("c.csv"))).ok());
+    QVERIFY(ctl_->exportCoefficients(dir_.filePath(QStringLiteral("k.json"))).ok());
+    QFile csv(dir_.filePath(QStringLiteral("c.csv")));
+    QVERIFY(csv.open(QIODevice::ReadOnly));
+    QVERIFY(csv.readLine().startsWith("run,axis,statistic"));
+    // The demo is an accelerometer only: Kalibr needs gyros too.
+    auto k = ctl_->exportKalibr(dir_.filePath(QStringLiteral("imu.yaml")));
+    QVERIFY(!k.ok());
+    QVERIFY(QString::fromStdString(k.error().message).contains(QStringLiteral("gyroscope")));
+    QVERIFY(!QFile::exists(dir_.filePath(QStringLiteral("imu.yaml"))));
+    // Through the action with an injected chooser.
+    ctl_->setSaveChooser([this](ExportController::SaveKind, const QString&) { return dir_.filePath(QStringLiteral("via-action.html")); });
+    ctl_->reportAction()->trigger();
+    QVERIFY(QFile::exists(dir_.filePath(QStringLiteral("via-action.html"))));
+  }
+
+  void projectSaveAndOpenWithMissingData() {
+    const QString path = dir_.filePath(QStringLiteral("demo.allanite"));
+    QVERIFY(ctl_->saveProjectTo(path).ok());
+    auto p = loadProject(path);
+    QVERIFY(p.ok());
+    QVERIFY(p->demo);
+    QCOMPARE(p->analysis, window_->document()->settings());
+    QCOMPARE(p->results->axes.size(), 9u);
+    QCOMPARE(p->results->axes[4].curve[3].dev, ctl_->record().axes[4].curve[3].dev);
+
+    // A project whose data file is gone: the injected answer keeps the stored results.
+    Project gone = *p;
+    gone.demo = false;
+    gone.data.push_back(ProjectDataRef{QStringLiteral("nowhere.csv"), dir_.filePath(QStringLiteral("nowhere.csv")),
+                                       QString(64, QLatin1Char('0')), 10});
+    const QString gone_path = dir_.filePath(QStringLiteral("gone.allanite"));
+    QVERIFY(saveProject(gone, gone_path).ok());
+    QString asked;
+    ctl_->setMissingDataAsker([&](const QString& problem) {
+      asked = problem;
+      return ExportController::MissingDataChoice::Cancel;
+    });
+    QVERIFY(!ctl_->openProject(gone_path));
+    QVERIFY(asked.contains(QStringLiteral("nowhere.csv")));
+    ctl_->setMissingDataAsker([](const QString&) { return ExportController::MissingDataChoice::UseStoredResults; });
+    QVERIFY(ctl_->openProject(gone_path));
+    QVERIFY(ctl_->usingStoredResults());
+
+    // A corrupt project: an error through the sink, no crash.
+    QFile bad(dir_.filePath(QStringLiteral("bad.allanite")));
+    QVERIFY(bad.open(QIODevice::WriteOnly));
+    bad.write("{\"format\":");
+    bad.close();
+    errors_.clear();
+    QVERIFY(!ctl_->openProject(bad.fileName()));
+    QCOMPARE(errors_.size(), 1);
+    QVERIFY(errors_[0].contains(QStringLiteral("corrupt or truncated")));
+  }
+
+  void cleanupTestCase() { delete window_; }
+
+ private:
+  QTemporaryDir dir_;
+  MainWindow* window_ = nullptr;
+  ExportController* ctl_ = nullptr;
+  QStringList errors_;
+};
+
+QTEST_MAIN(TestExportController)
+#include "test_export_controller.moc"

@@ -1,0 +1,97 @@
+// The workbench's exports and project files: File → Export report / Export curves / Export
+// coefficients / Export Kalibr / Save project / Open project. Works on a MainWindow through its
+// public state; file choice and questions are injectable so tests never open a modal dialog.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <QStringList>
+#include <functional>
+#include <optional>
+
+#include "allanite/analysis_record.hpp"
+#include "allanite/import.hpp"
+#include "project/project_file.hpp"
+
+class QAction;
+class QMenu;
+
+namespace allanite::ui {
+
+class MainWindow;
+
+class ExportController : public QObject {
+  Q_OBJECT
+
+ public:
+  enum class SaveKind { Report, Curves, Coefficients, Kalibr, Project };
+  enum class MissingDataChoice { Relink, UseStoredResults, Cancel };
+  // Returns the chosen path, or "" when the user cancelled.
+  using SaveChooser = std::function<QString(SaveKind kind, const QString& suggested)>;
+  using OpenChooser = std::function<QString(const QString& caption)>;
+  using MissingDataAsker = std::function<MissingDataChoice(const QString& problem)>;
+  using ErrorSink = std::function<void(const QString& message)>;
+
+  // Adds the actions to `file_menu` (before its last separator, if any). The defaults use
+  // QFileDialog / QMessageBox.
+  ExportController(MainWindow* window, QMenu* file_menu);
+
+  void setSaveChooser(SaveChooser f) { save_chooser_ = std::move(f); }
+  void setOpenChooser(OpenChooser f) { open_chooser_ = std::move(f); }
+  void setMissingDataAsker(MissingDataAsker f) { missing_asker_ = std::move(f); }
+  void setErrorSink(ErrorSink f) { error_sink_ = std::move(f); }
+
+  // The current analysis as a record (curves, fits, bias accuracy, provenance with SHA-256);
+  // the stored results of an opened project whose data was not available, when that was chosen.
+  [[nodiscard]] AnalysisRecord record() const;
+  // The current state as a project (data references, import options, settings, results).
+  [[nodiscard]] Result<Project> project() const;
+
+  // The actions' work without dialogs (the actions call these after asking for a path).
+  Status exportReport(const QString& path) const;                 // .pdf or .html
+  Status exportCurves(const QString& path) const;                 // .csv or .json
+  Status exportCoefficients(const QString& path) const;           // .csv or .json
+  Status exportKalibr(const QString& path) const;                 // gyro = rad/s axes, accel = m/s^2 axes
+  Status saveProjectTo(const QString& path);
+  // Opens a project: checks the data (asking about missing/changed files), re-imports it and applies
+  // the settings. Returns false when cancelled or failed (error reported).
+  bool openProject(const QString& path);
+
+  // What the workbench imported with, when known (kept with the project).
+  void setImportOptions(const ImportOptions& options) { import_ = options; }
+  [[nodiscard]] bool usingStoredResults() const { return stored_.has_value(); }
+
+  QAction* reportAction() const { return act_report_; }
+  QAction* curvesAction() const { return act_curves_; }
+  QAction* coefficientsAction() const { return act_coefficients_; }
+  QAction* kalibrAction() const { return act_kalibr_; }
+  QAction* saveProjectAction() const { return act_save_; }
+  QAction* openProjectAction() const { return act_open_; }
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+ private:
+  void retranslate();
+  void updateEnabled();
+  void run(SaveKind kind);
+  void report(const Status& status) const;
+
+  MainWindow* window_;
+  SaveChooser save_chooser_;
+  OpenChooser open_chooser_;
+  MissingDataAsker missing_asker_;
+  ErrorSink error_sink_;
+  ImportOptions import_;
+  QStringList project_files_;               // data files of the opened project
+  std::optional<AnalysisRecord> stored_;     // stored results in use (data missing)
+  QAction* act_report_;
+  QAction* act_curves_;
+  QAction* act_coefficients_;
+  QAction* act_kalibr_;
+  QAction* act_save_;
+  QAction* act_open_;
+};
+
+}  // namespace allanite::ui
