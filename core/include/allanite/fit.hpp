@@ -107,10 +107,12 @@ struct FitResult {
 };
 
 // Fits the model to a deviation curve (dev in U, tau in s; as from computeStatistic with an
-// Allan-type statistic). Points with non-finite or non-positive tau/dev are skipped (warning);
-// a missing edf is replaced by the point's n (warning). Fails with Usage (no term), TooShort
-// (fewer usable points than parameters + 1), Computation (singular problem), Cancelled.
-// A fit of ~150 points takes about a millisecond.
+// Allan-type statistic and ci_level in (0,1), so that every point has its edf). Points with
+// non-finite, non-positive or out-of-range tau/dev are skipped (warning); a missing edf is
+// replaced by the point's n (warning); every edf is capped at 1.5 T/tau + 2 (T = the log length
+// implied by n and m). Fails with Usage (no term, bad options), TooShort (fewer usable points than
+// parameters + 1) or Cancelled; never crashes or hangs on any input. Synchronous and thread-safe:
+// a fit of ~150 points with N, B, K takes about a millisecond, with the Gauss-Markov term ~10 ms.
 Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOptions& options = {},
                                 const ProgressFn& progress = {});
 
