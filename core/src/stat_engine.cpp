@@ -53,25 +53,49 @@ struct Compensated {
   [[nodiscard]] double value() const { return s + c; }
 };
 
-long double mdevPartial(const double* x, std::int64_t m, std::int64_t begin, std::int64_t end) {
-  auto d2 = [x, m](std::int64_t i) { return x[i + 2 * m] - 2.0 * x[i + m] + x[i]; };
-  // s_j = sum_{i=j}^{j+m-1} d2(i) (SP 1065 eq. for Mod sigma^2), slid one step at a time.
+// MDEV's window sum s_j = sum_{i=j}^{j+m-1} d2(i) (SP 1065, Mod sigma^2) at term index j.
+Compensated mdevWindow(const double* x, std::int64_t m, std::int64_t j) {
   Compensated s;
-  for (std::int64_t i = begin; i < begin + m; ++i) s.add(d2(i));
-  long double total = 0.0L;
-  for (std::int64_t b = begin; b < end; b += kBlock) {
-    const std::int64_t e = std::min(end, b + kBlock);
-    double acc = 0.0;
-    for (std::int64_t j = b; j < e; ++j) {
-      const double v = s.value();
-      acc += v * v;
-      if (j + 1 < end) {
-        s.add(d2(j + m));
-        s.add(-d2(j));
-      }
-    }
-    total += acc;
+  for (std::int64_t i = j; i < j + m; ++i) s.add(x[i + 2 * m] - 2.0 * x[i + m] + x[i]);
+  return s;
+}
+
+// Terms [b, e) of the MDEV numerator. `s` holds the window sum at b and is left at e; it slides
+// only while j + 1 < slide_end (the last term of the series reads no point past it). Within the
+// block the slide runs in plain double from the compensated start (rounding O(block * eps)),
+// which keeps the loop-carried chain to one add.
+long double mdevBlock(const double* x, std::int64_t m, std::int64_t b, std::int64_t e, std::int64_t slide_end,
+                      Compensated& s) {
+  auto d2 = [x, m](std::int64_t i) { return x[i + 2 * m] - 2.0 * x[i + m] + x[i]; };
+  const double base = s.value();
+  double pre = 0.0, a0 = 0.0, a1 = 0.0;
+  const std::int64_t sliding = std::min(e, slide_end - 1);
+  std::int64_t j = b;
+  for (; j + 2 <= sliding; j += 2) {
+    const double v0 = base + pre;
+    pre += d2(j + m) - d2(j);
+    const double v1 = base + pre;
+    pre += d2(j + 1 + m) - d2(j + 1);
+    a0 += v0 * v0;
+    a1 += v1 * v1;
   }
+  for (; j < sliding; ++j) {
+    const double v = base + pre;
+    a0 += v * v;
+    pre += d2(j + m) - d2(j);
+  }
+  for (; j < e; ++j) {  // the last term: no slide
+    const double v = base + pre;
+    a0 += v * v;
+  }
+  s.add(pre);
+  return static_cast<long double>(a0) + a1;
+}
+
+long double mdevPartial(const double* x, std::int64_t m, std::int64_t begin, std::int64_t end) {
+  Compensated s = mdevWindow(x, m, begin);
+  long double total = 0.0L;
+  for (std::int64_t b = begin; b < end; b += kBlock) total += mdevBlock(x, m, b, std::min(end, b + kBlock), end, s);
   return total;
 }
 
@@ -283,13 +307,24 @@ Status blockedOverlapping(SumKind kind, std::span<const double> x, std::span<con
     const double my_work = std::max(workBelow(hi) - workBelow(lo), 1.0);
     double done = 0.0;
     auto& acc = partial[static_cast<std::size_t>(w)];
+    // MDEV carries each tau's window sum from block to block.
+    std::vector<Compensated> window(kind == SumKind::Mdev ? ms.size() : 0);
+    std::vector<char> started(window.size(), 0);
     for (std::int64_t b = lo; b < hi; b += kTermBlock) {
       if (progress.cancelled()) return;
       const std::int64_t e = std::min(hi, b + kTermBlock);
       for (std::size_t k : order) {
         const std::int64_t te = std::min(e, terms[k]);
         if (te <= b) break;
-        acc[k] += partialSum(kind, x.data(), n, ms[k], b, te);
+        if (kind == SumKind::Mdev) {
+          if (!started[k]) {
+            window[k] = mdevWindow(x.data(), ms[k], b);
+            started[k] = 1;
+          }
+          acc[k] += mdevBlock(x.data(), ms[k], b, te, terms[k], window[k]);
+        } else {
+          acc[k] += partialSum(kind, x.data(), n, ms[k], b, te);
+        }
         done += static_cast<double>(te - b);
       }
       if (w == 0 && !progress.report(done / my_work)) return;
@@ -310,7 +345,7 @@ Status blockedOverlapping(SumKind kind, std::span<const double> x, std::span<con
 
 Status sumsForFactors(SumKind kind, std::span<const double> x, std::span<const std::int64_t> ms,
                       std::vector<long double>& sums, int threads, ProgressScope& progress) {
-  if (ms.size() > 1 && (kind == SumKind::Oadev || kind == SumKind::Ohdev))
+  if (ms.size() > 1 && (kind == SumKind::Oadev || kind == SumKind::Ohdev || kind == SumKind::Mdev))
     return blockedOverlapping(kind, x, ms, sums, threads, progress);
   const auto n = static_cast<std::int64_t>(x.size());
   sums.assign(ms.size(), 0.0L);

@@ -446,3 +446,32 @@ TEST(StatNumerics, EdfContinuousAcrossTableSwitch) {
     }
   }
 }
+
+// MDEV's blocked sliding window (double inside a block, compensated between blocks) against a
+// long-double sliding window, on a 1 g offset log and a random walk.
+TEST(StatNumerics, MdevMatchesLongDoubleWindow) {
+  for (int kind = 0; kind < 2; ++kind) {
+    auto y = white(150000, 60 + kind, 1e-7);
+    if (kind == 1) y = randomWalk(y);
+    for (auto& v : y) v += 9.80665;
+    auto r = computeStatistic(y, DataKind::Rate, 0.01, opts(Statistic::Mdev, TauGridKind::Many, 0.0));
+    ASSERT_TRUE(r.ok());
+    std::vector<double> x;
+    detail::buildPhase(y, DataKind::Rate, 0.01, x);
+    const auto n = static_cast<std::int64_t>(x.size());
+    for (const auto& p : *r) {
+      const std::int64_t m = p.m;
+      auto d2 = [&](std::int64_t i) { return static_cast<long double>(x[i + 2 * m]) - 2.0L * x[i + m] + x[i]; };
+      long double w = 0.0L, sum = 0.0L;
+      for (std::int64_t i = 0; i < m; ++i) w += d2(i);
+      const std::int64_t terms = n - 3 * m + 1;
+      for (std::int64_t j = 0; j < terms; ++j) {
+        sum += w * w;
+        if (j + 1 < terms) w += d2(j + m) - d2(j);
+      }
+      ASSERT_EQ(p.n, terms);
+      const double ref = std::sqrt(static_cast<double>(sum / (2.0L * terms * m * m * m * m * 0.01L * 0.01L)));
+      EXPECT_NEAR(p.dev / ref, 1.0, 1e-9) << (kind ? "random walk" : "white") << " m=" << m;
+    }
+  }
+}
