@@ -18,9 +18,7 @@ Error usage(std::string message) { return Error{ErrorCode::Usage, std::move(mess
 }  // namespace
 
 const char* pipelineOptionsHelp() {
-  static const std::string help = std::string(analyzeOptionsHelp()) +
-                                  "  --ci LEVEL              confidence level of the curve intervals (default 0.683; 0: none)\n"
-                                  "  --no-fit                curves only\n";
+  static const std::string help = std::string(analyzeOptionsHelp()) + "  --no-fit          curves only\n";
   return help.c_str();
 }
 
@@ -47,12 +45,6 @@ Result<PipelineOptions> takePipelineOptions(Args& args) {
   o.stat = analyze->stat;
   o.fit = analyze->fit;
   o.tau_grid_text = tauGridText(o.stat.grid);
-  if (auto v = args.value("--ci")) {
-    auto c = parseDouble(*v);
-    if (*v == "none") c = 0.0;
-    if (!c || *c < 0.0 || *c >= 1.0) return usage("--ci must be a confidence level in [0, 1) or none (got '" + *v + "')");
-    o.stat.ci_level = *c;
-  }
   o.do_fit = !args.flag("--no-fit");
   if (args.missingValue()) return usage(args.missingValueName() + " needs a value");
   return o;

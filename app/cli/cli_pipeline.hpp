@@ -13,8 +13,8 @@
 
 namespace allanite::cli {
 
-// Takes the analyze options (takeAnalyzeOptions: --stat, --taus, --terms, --gauss-markov, --method,
-// --region, --alpha) plus --ci LEVEL|none and --no-fit out of args. Bad values: ErrorCode::Usage.
+// Takes the analyze options (takeAnalyzeOptions: --stat, --taus, --ci, --terms, --gauss-markov, --method,
+// --region, --alpha) plus --no-fit out of args. Bad values: ErrorCode::Usage.
 Result<PipelineOptions> takePipelineOptions(Args& args);
 
 // One line per option, for --help.

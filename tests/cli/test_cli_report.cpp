@@ -60,12 +60,21 @@ std::string withoutTimestamps(std::string json) {
   return std::regex_replace(json, std::regex(R"("created_utc": "[^"]*")"), "\"created_utc\": \"\"");
 }
 
+// report/run exist only in builds with the UI (ALLANITE_BUILD_UI=ON).
+class CliReport : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    static const bool has_report = runCli({"--help"}).out.find("  report ") != std::string::npos;
+    if (!has_report) GTEST_SKIP() << "allanite-cli was built without ALLANITE_BUILD_UI: no report/run commands";
+  }
+};
+
 // No display at all: the CLI must pick the offscreen platform itself.
 const std::vector<std::string> kNoDisplay{"DISPLAY=", "WAYLAND_DISPLAY=", "QT_QPA_PLATFORM="};
 
 }  // namespace
 
-TEST(CliReport, LogToPdfHtmlPlotsAndJson) {
+TEST_F(CliReport, LogToPdfHtmlPlotsAndJson) {
   const fs::path pdf = dir() / "r.pdf", html = dir() / "r.html", png = dir() / "r.png", svg = dir() / "r.svg",
                  json = dir() / "r.json", curves = dir() / "c.csv", coefs = dir() / "k.json";
   auto r = runCli({"report", "--unit", "rad/s,rad/s,rad/s,m/s^2,m/s^2,m/s^2", "--taus", "octave", "--pdf", pdf.string(),
@@ -116,7 +125,7 @@ TEST(CliReport, LogToPdfHtmlPlotsAndJson) {
   EXPECT_NE(slurp(coefs).find("\"term\":\"K\""), std::string::npos);
 }
 
-TEST(CliReport, ProjectReplaysWithIdenticalNumbers) {
+TEST_F(CliReport, ProjectReplaysWithIdenticalNumbers) {
   const fs::path data = dir() / "replay.csv";
   fs::copy_file(imuLog(), data, fs::copy_options::overwrite_existing);
   const fs::path proj = dir() / "p.allanite", j1 = dir() / "j1.json", j2 = dir() / "j2.json", rep = dir() / "run.pdf";
@@ -151,7 +160,7 @@ TEST(CliReport, ProjectReplaysWithIdenticalNumbers) {
   EXPECT_EQ(withoutTimestamps(slurp(j1)), withoutTimestamps(slurp(j3)));
 }
 
-TEST(CliReport, DemoProjectRoundTrip) {
+TEST_F(CliReport, DemoProjectRoundTrip) {
   const fs::path proj = dir() / "demo.allanite", pdf = dir() / "demo.pdf";
   auto r = runCli({"report", "--demo", "--taus", "octave", "--pdf", pdf.string(), "--project", proj.string()}, kNoDisplay);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -161,7 +170,7 @@ TEST(CliReport, DemoProjectRoundTrip) {
   EXPECT_NE(run.err.find("identical"), std::string::npos) << run.err;
 }
 
-TEST(CliReport, BadProjectsAreClearErrors) {
+TEST_F(CliReport, BadProjectsAreClearErrors) {
   const fs::path corrupt = dir() / "corrupt.allanite", newer = dir() / "newer.allanite";
   {
     std::ofstream(corrupt) << "{\"format\": \"allanite-project\", \"schema_version\": 1, \"data\": [";
@@ -178,7 +187,7 @@ TEST(CliReport, BadProjectsAreClearErrors) {
   EXPECT_EQ(none.exit_code, 2);
 }
 
-TEST(CliReport, UsageErrors) {
+TEST_F(CliReport, UsageErrors) {
   EXPECT_EQ(runCli({"report", "--demo"}).exit_code, 1);                          // no output
   EXPECT_EQ(runCli({"report", "--demo", "--pdf", "x.pdf", "--page", "a5"}).exit_code, 1);
   EXPECT_EQ(runCli({"report", "--pdf", "x.pdf"}).exit_code, 1);                  // no input
