@@ -32,7 +32,8 @@ struct TauGrid {
   std::vector<double> taus;         // Explicit: averaging times in seconds
 };
 
-// "octave", "decade", "many", "all" or a comma list of taus in seconds.
+// "octave", "decade", "many", "many:N" (N per decade), "all" or a comma list of taus in
+// seconds (positive, finite); nullopt on anything else.
 std::optional<TauGrid> parseTauGrid(std::string_view text);
 
 // One point of a stability curve. dev_lo/dev_hi are NaN when no interval was asked for or
@@ -53,6 +54,7 @@ struct StatOptions {
   Statistic stat = Statistic::Oadev;
   TauGrid grid{};
   double ci_level = 0.683;  // two-sided chi-square confidence; <= 0 or NaN: no intervals
+                            // (and no alpha / edf either: they are NaN then)
   int threads = 0;          // worker threads; 0: all hardware threads (at most 8)
 };
 
@@ -91,8 +93,11 @@ Result<std::vector<StatCurve>> computeStatistics(std::span<const double> samples
                                                  const ProgressFn& progress = {});
 
 // Computes one statistic of a series with sample period tau0 (s). Rate, increment and
-// phase input of the same signal give identical results. Fails on too-short input,
-// tau0 <= 0, non-finite samples, or cancel.
+// phase input of the same signal give identical results. Fails on too-short input
+// (TooShort), tau0 <= 0 or no explicit tau in range (Usage), non-finite samples (Number), or
+// cancel (Cancelled). Uses up to options.threads threads; progress is called from the
+// calling thread only. `all` OADEV on long series goes through an FFT path that matches the
+// direct sums to better than 1e-9 (see stat_fft.cpp).
 Result<std::vector<DevPoint>> computeStatistic(std::span<const double> samples, DataKind kind,
                                                double tau0, const StatOptions& options,
                                                const ProgressFn& progress = {});
