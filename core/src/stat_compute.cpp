@@ -70,6 +70,33 @@ Result<std::vector<StatCurve>> computeStatistics(std::span<const double> samples
       return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0};
   }
   const std::span<const double> x = std::as_const(phase_buffer).span();
+
+  // A constant rate (linear phase) makes every statistic zero; its second differences are
+  // then pure rounding, which no estimator (and no error bound) can resolve, so say so and
+  // return zeros rather than rounding noise (and rather than direct sums over every tau).
+  double max_x = 0.0, max_d2 = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) max_x = std::max(max_x, std::abs(x[i]));
+  for (std::size_t i = 0; i + 2 < x.size(); ++i) max_d2 = std::max(max_d2, std::abs(x[i + 2] - 2.0 * x[i + 1] + x[i]));
+  if (max_d2 <= 16.0 * std::numeric_limits<double>::epsilon() * max_x) {
+    std::vector<StatCurve> curves;
+    for (std::size_t k = 0; k < stats.size(); ++k) {
+      StatCurve curve;
+      curve.stat = stats[k];
+      curve.warnings.push_back("the signal is constant (linear phase) within rounding: every deviation is 0");
+      for (auto m : factors[k].m) {
+        DevPoint p;
+        p.m = m;
+        p.tau = static_cast<double>(m) * tau0;
+        p.n = termCount(stats[k], np, m);
+        p.dev = 0.0;
+        p.dev_lo = p.dev_hi = p.alpha = p.edf = kNaN;
+        curve.points.push_back(p);
+      }
+      curves.push_back(std::move(curve));
+    }
+    if (!root.report(1.0, true)) return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0};
+    return curves;
+  }
   const bool want_ci = options.ci_level > 0.0 && options.ci_level < 1.0;
 
   // Numerators, shared between statistics with the same estimator (mdev and tdev).

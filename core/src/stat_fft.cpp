@@ -252,6 +252,7 @@ Status oadevAllSums(std::span<const double> x_in, std::int64_t m_max, std::vecto
                          64.0 * std::numeric_limits<long double>::epsilon() * static_cast<double>(q);
     sums[m] = s;
     if (error_bounds) (*error_bounds)[static_cast<std::size_t>(m)] = bound;
+    if (bound == 0.0 && s == 0.0L) continue;  // exactly constant (or linear) phase: zero
     if (!(s > 0.0L) || bound > rel_tol * static_cast<double>(s)) direct.push_back(m);
   }
   if (direct_count) *direct_count = static_cast<std::int64_t>(direct.size());

@@ -475,3 +475,27 @@ TEST(StatNumerics, MdevMatchesLongDoubleWindow) {
     }
   }
 }
+
+// A constant rate: every statistic is exactly zero (not rounding noise), with a warning, also on
+// the all-tau path; one changed sample makes it non-zero again.
+TEST(StatNumerics, ConstantSignalGivesZeros) {
+  std::vector<double> y(100000, 9.80665);
+  const Statistic stats[] = {Statistic::Adev, Statistic::Oadev, Statistic::Mdev, Statistic::Totdev};
+  auto r = computeStatistics(y, DataKind::Rate, 0.01, stats, opts(Statistic::Oadev, TauGridKind::Octave));
+  ASSERT_TRUE(r.ok());
+  for (const auto& c : *r) {
+    ASSERT_FALSE(c.points.empty());
+    EXPECT_FALSE(c.warnings.empty());
+    for (const auto& p : c.points) {
+      EXPECT_EQ(p.dev, 0.0);
+      EXPECT_TRUE(std::isnan(p.dev_lo));
+    }
+  }
+  auto all = computeStatistic(y, DataKind::Rate, 0.01, opts(Statistic::Oadev, TauGridKind::All, 0.0));
+  ASSERT_TRUE(all.ok());
+  EXPECT_EQ(all->size(), 50000u);
+  y[500] += 1e-6;
+  auto one = computeStatistic(y, DataKind::Rate, 0.01, opts(Statistic::Oadev, TauGridKind::Octave));
+  ASSERT_TRUE(one.ok());
+  EXPECT_GT(one->front().dev, 0.0);
+}
