@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <new>
 #include <utility>
 
 #include "allanite/confidence.hpp"
@@ -33,9 +34,11 @@ std::string formatTau(double tau) {
 
 }  // namespace
 
-Result<std::vector<StatCurve>> computeStatistics(std::span<const double> samples, DataKind kind,
-                                                 double tau0, std::span<const Statistic> stats,
-                                                 const StatOptions& options, const ProgressFn& progress) {
+namespace {
+
+Result<std::vector<StatCurve>> computeAll(std::span<const double> samples, DataKind kind, double tau0,
+                                          std::span<const Statistic> stats, const StatOptions& options,
+                                          const ProgressFn& progress) {
   if (!(tau0 > 0.0) || !std::isfinite(tau0))
     return Error{ErrorCode::Usage, "the sample period must be positive and finite", "", 0, 0};
   if (stats.empty()) return Error{ErrorCode::Usage, "no statistic requested", "", 0, 0};
@@ -185,6 +188,18 @@ Result<std::vector<StatCurve>> computeStatistics(std::span<const double> samples
   }
   if (!root.report(1.0, true)) return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0};
   return curves;
+}
+
+}  // namespace
+
+Result<std::vector<StatCurve>> computeStatistics(std::span<const double> samples, DataKind kind,
+                                                 double tau0, std::span<const Statistic> stats,
+                                                 const StatOptions& options, const ProgressFn& progress) {
+  try {
+    return computeAll(samples, kind, tau0, stats, options, progress);
+  } catch (const std::bad_alloc&) {
+    return Error{ErrorCode::Computation, "out of memory for " + std::to_string(samples.size()) + " samples", "", 0, 0};
+  }
 }
 
 Result<std::vector<DevPoint>> computeStatistic(std::span<const double> samples, DataKind kind, double tau0,
