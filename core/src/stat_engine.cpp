@@ -262,6 +262,20 @@ int workerCount(int requested, double work) {
 
 namespace {
 
+// A worker body that cannot throw out of its thread (which would terminate the process): a
+// failure sets `failed` and stops the other workers through the cancel flag.
+template <class Fn>
+auto guarded(Fn& fn, std::atomic<bool>& failed, ProgressScope& progress) {
+  return [&fn, &failed, &progress](int w) {
+    try {
+      fn(w);
+    } catch (...) {
+      failed = true;
+      progress.cancel();
+    }
+  };
+}
+
 // Overlapping estimators over several taus: the term range is walked in blocks and every tau
 // is summed over a block before the next, so the phase windows x[i + k m] of neighbouring
 // taus are shared in cache instead of each tau streaming the whole array from memory. The
@@ -331,9 +345,11 @@ Status blockedOverlapping(SumKind kind, std::span<const double> x, std::span<con
     }
   };
   std::vector<std::thread> pool;
-  for (int w = 1; w < workers; ++w) pool.emplace_back(work, w);
-  work(0);
+  std::atomic<bool> failed{false};
+  for (int w = 1; w < workers; ++w) pool.emplace_back(guarded(work, failed, progress), w);
+  guarded(work, failed, progress)(0);  // a throw here must not skip the joins below
   for (auto& t : pool) t.join();
+  if (failed) return Error{ErrorCode::Computation, "out of memory in a worker thread", "", 0, 0};
   if (progress.cancelled()) return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0};
   sums.assign(ms.size(), 0.0L);
   for (std::size_t k = 0; k < ms.size(); ++k)
@@ -375,9 +391,11 @@ Status sumsForFactors(SumKind kind, std::span<const double> x, std::span<const s
     }
   };
   std::vector<std::thread> pool;
-  for (int w = 1; w < workers; ++w) pool.emplace_back(work, w);
-  work(0);
+  std::atomic<bool> failed{false};
+  for (int w = 1; w < workers; ++w) pool.emplace_back(guarded(work, failed, progress), w);
+  guarded(work, failed, progress)(0);  // a throw here must not skip the joins below
   for (auto& t : pool) t.join();
+  if (failed) return Error{ErrorCode::Computation, "out of memory in a worker thread", "", 0, 0};
   if (progress.cancelled()) return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0};
   for (std::size_t k = 0; k < ms.size(); ++k)
     for (int w = 0; w < workers; ++w) sums[k] += partial[static_cast<std::size_t>(w)][k];

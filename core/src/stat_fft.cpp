@@ -201,7 +201,7 @@ Status oadevAllSums(std::span<const double> x_in, std::int64_t m_max, std::vecto
   std::vector<double> errH(static_cast<std::size_t>(s_total), 0.0), errT(static_cast<std::size_t>(s_total), 0.0);
   std::vector<long double> R(static_cast<std::size_t>(2 * m_max + 1), 0.0L);
   double errR = 0.0;
-  bool alloc_ok = true;
+  std::atomic<bool> alloc_ok{true};
 
   auto headTask = [&](const std::vector<double>& v, const std::vector<long double>& sq, std::vector<long double>& out,
                       std::vector<double>& err, bool reporter, double base, double span) {
@@ -227,10 +227,22 @@ Status oadevAllSums(std::span<const double> x_in, std::int64_t m_max, std::vecto
   };
   const int workers = workerCount(threads, static_cast<double>(n) * 100.0);
   if (workers >= 2) {
-    std::thread t1([&] { headTask(xr, Pr, T, errT, false, 0.0, 0.0); });
-    autoTask();
-    if (!progress.report(0.2)) progress.cancel();
-    headTask(xc, P, H, errH, true, 0.2, 0.3);
+    std::thread t1([&] {
+      try {
+        headTask(xr, Pr, T, errT, false, 0.0, 0.0);
+      } catch (...) {  // never let an exception leave the thread
+        alloc_ok = false;
+        progress.cancel();
+      }
+    });
+    try {
+      autoTask();
+      if (!progress.report(0.2)) progress.cancel();
+      headTask(xc, P, H, errH, true, 0.2, 0.3);
+    } catch (...) {  // join first, whatever happened
+      alloc_ok = false;
+      progress.cancel();
+    }
     t1.join();
   } else {
     autoTask();
@@ -238,8 +250,8 @@ Status oadevAllSums(std::span<const double> x_in, std::int64_t m_max, std::vecto
     headTask(xc, P, H, errH, true, 0.1, 0.2);
     headTask(xr, Pr, T, errT, true, 0.3, 0.2);
   }
-  if (progress.cancelled()) return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0};
   if (!alloc_ok) return Error{ErrorCode::Computation, "out of memory for the FFT work buffers", "", 0, 0};
+  if (progress.cancelled()) return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0};
   if (!progress.report(0.5)) return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0};
 
   std::vector<std::int64_t> direct;
