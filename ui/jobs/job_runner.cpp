@@ -17,15 +17,26 @@ JobRunner::~JobRunner() {
   if (watcher_) {
     watcher_->disconnect(this);
     watcher_->cancel();
-    watcher_->waitForFinished();
+    waitForWorker();
   }
+}
+
+void JobRunner::waitForWorker() {
+  if (!worker_) return;
+  std::unique_lock lock(worker_->mutex);
+  // A job cancelled before a pool thread picked it up is never called: abandon it instead.
+  if (!worker_->running) {
+    worker_->abandoned = true;
+    return;
+  }
+  worker_->cv.wait(lock, [this]() { return worker_->done; });
 }
 
 void JobRunner::start(const QString& title, JobWork work) {
   if (watcher_) {
     watcher_->disconnect(this);
     watcher_->cancel();
-    watcher_->waitForFinished();  // the old job polls cancel every few ms
+    waitForWorker();  // the old job polls cancel every few ms
     watcher_->deleteLater();
     watcher_ = nullptr;
     if (busy_) emit cancelled(title_);
@@ -34,10 +45,26 @@ void JobRunner::start(const QString& title, JobWork work) {
   busy_ = true;
   ++generation_;
   watcher_ = new QFutureWatcher<std::function<void()>>(this);
+  worker_ = std::make_shared<WorkerState>();
   connect(watcher_, &QFutureWatcherBase::progressValueChanged, this,
           [this](int v) { emit progressChanged(static_cast<double>(v) / kProgressSteps); });
   connect(watcher_, &QFutureWatcherBase::finished, this, &JobRunner::onFinished);
-  auto future = QtConcurrent::run([work = std::move(work)](QPromise<std::function<void()>>& promise) {
+  auto future = QtConcurrent::run([work = std::move(work), state = worker_](QPromise<std::function<void()>>& promise) {
+    struct Done {  // marks the worker finished however it leaves
+      std::shared_ptr<WorkerState> s;
+      ~Done() {
+        {
+          const std::lock_guard lock(s->mutex);
+          s->done = true;
+        }
+        s->cv.notify_all();
+      }
+    } done{state};
+    {
+      const std::lock_guard lock(state->mutex);
+      if (state->abandoned) return;
+      state->running = true;
+    }
     promise.setProgressRange(0, kProgressSteps);
     const ProgressFn progress = [&promise](double fraction) {
       const double f = fraction < 0.0 ? 0.0 : (fraction > 1.0 ? 1.0 : fraction);
@@ -64,12 +91,17 @@ void JobRunner::cancel() {
 
 void JobRunner::waitForFinished() {
   if (watcher_) watcher_->waitForFinished();
+  waitForWorker();
   QCoreApplication::sendPostedEvents(this);
   QCoreApplication::sendPostedEvents(watcher_);
 }
 
 void JobRunner::onFinished() {
   auto* w = watcher_;
+  // After cancel() the watcher reports "finished" before the worker returned (Qt 6 does not wait
+  // for a canceled future); the worker polls its progress callback every few ms, so this wait is
+  // short, and afterwards the job is truly over.
+  if (w->isCanceled()) waitForWorker();
   busy_ = false;
   emit busyChanged(false);
   const QString title = title_;

@@ -6,7 +6,10 @@
 #include <QFutureWatcher>
 #include <QObject>
 #include <QString>
+#include <condition_variable>
 #include <functional>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 
@@ -55,8 +58,17 @@ class JobRunner : public QObject {
   void busyChanged(bool busy);
 
  private:
+  struct WorkerState {
+    std::mutex mutex;
+    std::condition_variable cv;
+    bool running = false;    // the worker started
+    bool abandoned = false;  // cancelled before it started: it must not run
+    bool done = false;
+  };
   void onFinished();
+  void waitForWorker();
 
+  std::shared_ptr<WorkerState> worker_;
   QFutureWatcher<std::function<void()>>* watcher_ = nullptr;
   QString title_;
   bool busy_ = false;
