@@ -458,60 +458,80 @@ std::optional<Error> timeProblem(TimeChecker::Kind kind, double dt, double tau0,
   return std::nullopt;
 }
 
+// Running per-axis statistics for the signal warnings; fed in blocks (whole file or stream chunks).
+// One pass: min, max, sums shifted by the first sample, and the longest runs at the running min and
+// max (a new extreme restarts its run count: earlier runs were at another value).
+struct SignalStats {
+  std::int64_t n = 0;
+  double mn = 0, mx = 0, shift = 0, s1 = 0, s2 = 0;
+  std::int64_t run_min = 0, run_max = 0, cur_min = 0, cur_max = 0;
+
+  void add(const double* x, std::int64_t count) {
+    if (count <= 0) return;
+    if (n == 0) mn = mx = shift = x[0];
+    double lo = mn, hi = mx, a1 = 0, a2 = 0;
+    const double c = shift;
+    for (std::int64_t i = 0; i < count; ++i) {
+      const double v = x[i];
+      if (v < lo) {
+        lo = v;
+        run_min = cur_min = 0;
+      }
+      if (v > hi) {
+        hi = v;
+        run_max = cur_max = 0;
+      }
+      cur_min = v == lo ? cur_min + 1 : 0;
+      cur_max = v == hi ? cur_max + 1 : 0;
+      run_min = std::max(run_min, cur_min);
+      run_max = std::max(run_max, cur_max);
+      a1 += v - c;
+      a2 += (v - c) * (v - c);
+    }
+    mn = lo;
+    mx = hi;
+    s1 += a1;
+    s2 += a2;
+    n += count;
+  }
+
+  void warn(const std::string& name, double factor, int frac_digits, bool exponent, ImportSummary& s) const {
+    if (n == 0) return;
+    const double nn = static_cast<double>(n);
+    const double sd = n > 1 ? std::sqrt(std::max(0.0, s2 - s1 * s1 / nn) / (nn - 1.0)) : 0.0;
+    if (mn == mx) {
+      if (n > 1)
+        addWarning(s, {"constant-signal", "axis '" + name + "' is constant (" + fmt(mn) +
+                                              "): zero variance, no noise to analyse" +
+                                              (exponent ? "" : " (or the printed resolution, " +
+                                                                   std::to_string(frac_digits) + " decimals, hides it)"),
+                       0, 0});
+      return;
+    }
+    constexpr std::int64_t kClipRun = 20;
+    if (run_max >= kClipRun || run_min >= kClipRun) {
+      bool hi = run_max >= kClipRun;
+      addWarning(s, {"clipped", "axis '" + name + "' looks clipped/saturated: " +
+                                    std::to_string(hi ? run_max : run_min) + " consecutive samples at its " +
+                                    (hi ? "maximum " + fmt(mx) : "minimum " + fmt(mn)), 0, 0});
+    }
+    if (!exponent) {
+      // printed resolution: a step of 10^-digits (in the file's unit) -> quantization SD step/sqrt(12)
+      double step = std::pow(10.0, -frac_digits) * std::abs(factor);
+      double q = step / std::sqrt(12.0);
+      if (q > 0.3 * sd)
+        addWarning(s, {"quantization", "axis '" + name + "': the printed resolution (" + std::to_string(frac_digits) +
+                                           " decimals, step " + fmt(step) + ") gives a quantization noise " + fmt(q) +
+                                           " near the sample SD " + fmt(sd) + "; the short-tau results show it", 0, 0});
+    }
+  }
+};
+
 void signalWarnings(const Layout& L, const std::vector<double>& x, std::size_t k, int frac_digits, bool exponent,
                     ImportSummary& s) {
-  const auto n = x.size();
-  if (n == 0) return;
-  const std::string& name = L.names[static_cast<std::size_t>(L.axis_cols[k])];
-  // one pass: min, max, sums shifted by the first sample, and the longest runs at the running
-  // min and max (a new extreme restarts its run count: earlier runs were at another value)
-  double mn = x[0], mx = x[0], s1 = 0, s2 = 0;
-  const double c = x[0];
-  std::int64_t run_min = 0, run_max = 0, cur_min = 0, cur_max = 0;
-  for (double v : x) {
-    if (v < mn) {
-      mn = v;
-      run_min = cur_min = 0;
-    }
-    if (v > mx) {
-      mx = v;
-      run_max = cur_max = 0;
-    }
-    cur_min = v == mn ? cur_min + 1 : 0;
-    cur_max = v == mx ? cur_max + 1 : 0;
-    run_min = std::max(run_min, cur_min);
-    run_max = std::max(run_max, cur_max);
-    s1 += v - c;
-    s2 += (v - c) * (v - c);
-  }
-  const double nn = static_cast<double>(n);
-  const double ss = std::max(0.0, s2 - s1 * s1 / nn);
-  const double sd = n > 1 ? std::sqrt(ss / static_cast<double>(n - 1)) : 0.0;
-  if (mn == mx) {
-    if (n > 1)
-      addWarning(s, {"constant-signal", "axis '" + name + "' is constant (" + fmt(mn) +
-                                            "): zero variance, no noise to analyse" +
-                                            (exponent ? "" : " (or the printed resolution, " +
-                                                                 std::to_string(frac_digits) + " decimals, hides it)"),
-                     0, 0});
-    return;
-  }
-  constexpr std::int64_t kClipRun = 20;
-  if (run_max >= kClipRun || run_min >= kClipRun) {
-    bool hi = run_max >= kClipRun;
-    addWarning(s, {"clipped", "axis '" + name + "' looks clipped/saturated: " +
-                                  std::to_string(hi ? run_max : run_min) + " consecutive samples at its " +
-                                  (hi ? "maximum " + fmt(mx) : "minimum " + fmt(mn)), 0, 0});
-  }
-  if (!exponent) {
-    // printed resolution: a step of 10^-digits (in the file's unit) -> quantization SD step/sqrt(12)
-    double step = std::pow(10.0, -frac_digits) * std::abs(L.factors[k]);
-    double q = step / std::sqrt(12.0);
-    if (q > 0.3 * sd)
-      addWarning(s, {"quantization", "axis '" + name + "': the printed resolution (" + std::to_string(frac_digits) +
-                                         " decimals, step " + fmt(step) + ") gives a quantization noise " + fmt(q) +
-                                         " near the sample SD " + fmt(sd) + "; the short-tau results show it", 0, 0});
-  }
+  SignalStats st;
+  st.add(x.data(), static_cast<std::int64_t>(x.size()));
+  st.warn(L.names[static_cast<std::size_t>(L.axis_cols[k])], L.factors[k], frac_digits, exponent, s);
 }
 
 // The layout part of a summary: delimiter, header, columns, axes, layout warnings.
@@ -1209,7 +1229,7 @@ Status streamFile(const std::string& path, const ImportOptions& opt, const std::
     TimeFixed last_time = 0;
     bool have_last = false;
     // running signal stats per axis
-    std::vector<double> mn(na, INFINITY), mx(na, -INFINITY), shift(na, 0.0), sum1(na, 0.0), sum2(na, 0.0);
+    std::vector<SignalStats> sig(na);
     s.time.has_time_column = L.time_col >= 0;
     if (L.time_col >= 0) {
       s.time.column = L.names[static_cast<std::size_t>(L.time_col)];
@@ -1234,24 +1254,7 @@ Status streamFile(const std::string& path, const ImportOptions& opt, const std::
     auto flush = [&]() -> std::optional<Error> {
       const std::int64_t n = st.rows;
       if (n == 0) return std::nullopt;
-      // running min, max and shifted sums (shift = the first sample) per axis
-      for (std::size_t k = 0; k < na; ++k) {
-        const double* x = cols[k].data();
-        if (total_rows == 0) shift[k] = x[0];
-        double lo = mn[k], hi = mx[k], s1 = 0, s2 = 0;
-        const double c = shift[k];
-        for (std::int64_t i = 0; i < n; ++i) {
-          const double v = x[i];
-          lo = std::min(lo, v);
-          hi = std::max(hi, v);
-          s1 += v - c;
-          s2 += (v - c) * (v - c);
-        }
-        mn[k] = lo;
-        mx[k] = hi;
-        sum1[k] += s1;
-        sum2[k] += s2;
-      }
+      for (std::size_t k = 0; k < na; ++k) sig[k].add(cols[k].data(), n);
       std::int64_t seg_begin = 0;
       if (L.time_col >= 0) {
         // the step into this chunk
@@ -1324,18 +1327,8 @@ Status streamFile(const std::string& path, const ImportOptions& opt, const std::
     // summary
     s.rows_read = total_rows;
     describeLayout(L, opt, s);
-    for (std::size_t k = 0; k < na; ++k) {
-      if (mn[k] == mx[k] && total_rows > 1)
-        addWarning(s, {"constant-signal", "axis '" + s.axis_names[k] + "' is constant", 0, 0});
-      else if (!st.exponent[k] && total_rows > 1) {
-        const double nn = static_cast<double>(total_rows);
-        double sd = std::sqrt(std::max(0.0, (sum2[k] - sum1[k] * sum1[k] / nn) / (nn - 1.0)));
-        double step = std::pow(10.0, -st.frac_digits[k]) * std::abs(L.factors[k]);
-        if (step / std::sqrt(12.0) > 0.3 * sd)
-          addWarning(s, {"quantization", "axis '" + s.axis_names[k] + "': the printed resolution (step " + fmt(step) +
-                                             ") gives quantization noise near the sample SD " + fmt(sd), 0, 0});
-      }
-    }
+    for (std::size_t k = 0; k < na; ++k)
+      sig[k].warn(s.axis_names[k], L.factors[k], st.frac_digits[k], st.exponent[k] != 0, s);
     describeSkipped(L, st, s);
     s.tau0 = tau0;
     s.rate_hz = tau0 > 0 ? 1.0 / tau0 : 0.0;

@@ -1081,3 +1081,17 @@ TEST(ImportTime, ExponentTimeStampsAreExactAndBounded) {
   ASSERT_TRUE(r.ok()) << r.error().toString();
   EXPECT_EQ(r->summary.tau0, 0.01);
 }
+
+TEST(ImportStream, SignalWarningsMatchTheWholeImport) {
+  for (const char* name : {"clipped.csv", "constant_signal.csv", "quantized_6dp.csv", "integer_counts.csv", "jitter.csv"}) {
+    auto whole = load(name);
+    ASSERT_TRUE(whole.ok()) << name;
+    ImportSummary s;
+    auto st = streamFile(fixture(name), {}, [](const StreamChunk&) { return true; }, &s);
+    ASSERT_TRUE(st.ok()) << name << ": " << st.error().toString();
+    for (const char* code : {"clipped", "constant-signal", "quantization"})
+      EXPECT_EQ(hasWarning(s, code), hasWarning(whole->summary, code)) << name << " " << code;
+    EXPECT_EQ(s.rows_read, whole->summary.rows_read) << name;
+    EXPECT_EQ(s.tau0, whole->summary.tau0) << name;
+  }
+}
