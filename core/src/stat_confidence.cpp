@@ -305,13 +305,19 @@ double edfGreenhallRiley(int alpha, int d, std::int64_t m_int, std::int64_t n_ph
 
 double edfTotdev(int alpha, std::int64_t m, std::int64_t n_phase) {
   if (m < 1 || n_phase < 3) return kNaN;
+  // At m = 1 TOTVAR is the overlapping AVAR (no reflected term is used), so it has its EDF;
+  // elsewhere it has at least that many degrees of freedom.
+  const double oadev_edf = edfGreenhallRiley(std::clamp(alpha, -2, 2), 2, m, n_phase, true, false);
+  if (m == 1) return oadev_edf;
   const double t_over_tau = static_cast<double>(n_phase - 1) / static_cast<double>(m);
+  double table = kNaN;
   switch (alpha) {
-    case 0: return 1.50 * t_over_tau;
-    case -1: return 1.17 * t_over_tau - 0.22;
-    case -2: return 0.93 * t_over_tau - 0.36;
-    default: return edfGreenhallRiley(std::clamp(alpha, -2, 2), 2, m, n_phase, true, false);
+    case 0: table = 1.50 * t_over_tau; break;
+    case -1: table = 1.17 * t_over_tau - 0.22; break;
+    case -2: table = 0.93 * t_over_tau - 0.36; break;
+    default: return oadev_edf;
   }
+  return std::isfinite(oadev_edf) ? std::max(table, oadev_edf) : table;
 }
 
 double edfFor(Statistic stat, int alpha, std::int64_t m, std::int64_t n) {

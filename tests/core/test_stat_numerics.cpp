@@ -282,6 +282,9 @@ TEST(StatNumerics, EdfGreenhallRileyKnownValues) {
   EXPECT_GT(edfFor(Statistic::Mdev, 0, 4, 5000), edfFor(Statistic::Mdev, 0, 64, 5000));
   EXPECT_TRUE(std::isnan(edfGreenhallRiley(-3, 2, 4, 1000, true, false)));  // alpha + 2d must exceed 1
   EXPECT_NEAR(edfTotdev(0, 10, 1001), 150.0, 1e-9);
+  // At m = 1 TOTVAR is OAVAR: the same EDF (the table alone would claim 1.5 (N-1)).
+  EXPECT_DOUBLE_EQ(edfTotdev(0, 1, 1001), edfFor(Statistic::Oadev, 0, 1, 1001));
+  EXPECT_GE(edfTotdev(-2, 64, 1001), edfFor(Statistic::Oadev, -2, 64, 1001));
   // Chi-square interval: wider at 95 % than at 68.3 %, brackets the deviation.
   const auto a = chiSquareInterval(1.0, 50.0, 0.683), b = chiSquareInterval(1.0, 50.0, 0.95);
   EXPECT_LT(b.lo, a.lo);

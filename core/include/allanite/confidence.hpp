@@ -49,8 +49,9 @@ int alphaFromB1(double b1, std::int64_t clusters, int dmax);
 double edfGreenhallRiley(int alpha, int d, std::int64_t m, std::int64_t n_phase, bool overlapping,
                          bool modified);
 
-// EDF of TOTVAR, NIST SP 1065 Table 7: b * T/tau - c for white, flicker and random-walk FM;
-// for PM noise the overlapping Allan EDF (a lower bound).
+// EDF of TOTVAR, NIST SP 1065 Table 7: b * T/tau - c (T/tau = (n_phase - 1)/m) for white,
+// flicker and random-walk FM, but never below the overlapping Allan EDF, and equal to it at
+// m = 1 where the two estimators coincide; for PM noise the overlapping Allan EDF (a lower bound).
 double edfTotdev(int alpha, std::int64_t m, std::int64_t n_phase);
 
 // EDF of `stat` at m (dispatches to the two above; tdev uses mdev's).
