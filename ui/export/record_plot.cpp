@@ -9,7 +9,10 @@
 namespace allanite::ui {
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("RecordPlot", text); }
+// Translation context of the plot texts.
+struct RecordPlot {
+  Q_DECLARE_TR_FUNCTIONS(RecordPlot)
+};
 
 // Stable colour index per axis name within the record.
 int axisIndexOf(const AnalysisRecord& r, const std::string& axis) {
@@ -83,13 +86,13 @@ QString reportUnit(const QString& unit) {
 QString deviationLabel(const AnalysisRecord& record, const QString& unit) {
   QString name;
   switch (record.settings.stat) {
-    case Statistic::Adev: name = tr("Allan deviation"); break;
-    case Statistic::Oadev: name = tr("Overlapping Allan deviation"); break;
-    case Statistic::Mdev: name = tr("Modified Allan deviation"); break;
-    case Statistic::Tdev: name = tr("Time deviation"); break;
-    case Statistic::Hdev: name = tr("Hadamard deviation"); break;
-    case Statistic::Ohdev: name = tr("Overlapping Hadamard deviation"); break;
-    case Statistic::Totdev: name = tr("Total deviation"); break;
+    case Statistic::Adev: name = RecordPlot::tr("Allan deviation"); break;
+    case Statistic::Oadev: name = RecordPlot::tr("Overlapping Allan deviation"); break;
+    case Statistic::Mdev: name = RecordPlot::tr("Modified Allan deviation"); break;
+    case Statistic::Tdev: name = RecordPlot::tr("Time deviation"); break;
+    case Statistic::Hdev: name = RecordPlot::tr("Hadamard deviation"); break;
+    case Statistic::Ohdev: name = RecordPlot::tr("Overlapping Hadamard deviation"); break;
+    case Statistic::Totdev: name = RecordPlot::tr("Total deviation"); break;
   }
   return unit.isEmpty() ? name : QStringLiteral("%1 (%2)").arg(name, reportUnit(unit));
 }
@@ -100,7 +103,7 @@ AllanPlotContent plotContentForAxis(const AnalysisRecord& record, int axis_index
   const AxisRecord& a = record.axes[static_cast<std::size_t>(axis_index)];
   const QString label = axisLabel(record, a);
   c.curves.push_back(curveFromPoints(a.curve, label, axisIndexOf(record, a.axis), runIndexOf(record, a.run)));
-  if (a.has_fit) c.fits.push_back(fitFor(record, a, tr("%1 model").arg(label)));
+  if (a.has_fit) c.fits.push_back(fitFor(record, a, RecordPlot::tr("%1 model").arg(label)));
   for (const auto& t : a.terms) {
     if (t.region)
       c.regions.push_back(PlotRegion{QString::fromStdString(std::string(termName(t.term))), t.region->first, t.region->second});
@@ -114,7 +117,7 @@ AllanPlotContent plotContentForRecord(const AnalysisRecord& record) {
     const QString label = axisLabel(record, a);
     c.curves.push_back(curveFromPoints(a.curve, label, axisIndexOf(record, a.axis), runIndexOf(record, a.run)));
     if (a.has_fit) {
-      PlotFit f = fitFor(record, a, tr("%1 model").arg(label));
+      PlotFit f = fitFor(record, a, RecordPlot::tr("%1 model").arg(label));
       f.show_components = record.axes.size() == 1;
       c.fits.push_back(f);
     }
@@ -141,8 +144,8 @@ void fillResidualPlot(QCustomPlot* plot, const AnalysisRecord& record, int axis_
   plot->xAxis->setTicker(ticker);
   plot->xAxis->setNumberFormat(QStringLiteral("eb"));
   plot->xAxis->setNumberPrecision(0);
-  plot->xAxis->setLabel(tr("Averaging time τ (s)"));
-  plot->yAxis->setLabel(tr("Residual (%)"));
+  plot->xAxis->setLabel(RecordPlot::tr("Averaging time τ (s)"));
+  plot->yAxis->setLabel(RecordPlot::tr("Residual (%)"));
   QCPGraph* g = plot->addGraph();
   g->setData(x, y);
   g->setLineStyle(QCPGraph::lsImpulse);
