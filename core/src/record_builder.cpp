@@ -232,7 +232,12 @@ Result<AnalysisRecord> analyzeSession(const Session& session, const PipelineOpti
     for (const auto& axis : run.axes) {
       const double base = static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(1, total));
       const double span = 1.0 / static_cast<double>(std::max<std::size_t>(1, total));
-      auto curve = computeStatistic(axis, o.stat, [&](double f) { return reportProgress(progress, base + 0.9 * span * f); });
+      // The weighted fit needs each point's edf, which the engine computes only with intervals:
+      // without intervals asked for, compute them anyway (as `analyze` does) and blank them after.
+      StatOptions stat = o.stat;
+      const bool no_intervals = !(stat.ci_level > 0.0 && stat.ci_level < 1.0);
+      if (no_intervals && o.do_fit) stat.ci_level = 0.683;
+      auto curve = computeStatistic(axis, stat, [&](double f) { return reportProgress(progress, base + 0.9 * span * f); });
       if (!curve) {
         Error e = curve.error();
         if (e.path.empty()) e.path = run.source_path;
@@ -253,6 +258,9 @@ Result<AnalysisRecord> analyzeSession(const Session& session, const PipelineOpti
         } else {
           rec.notes.push_back(run.name + " / " + axis.name + ": fit failed: " + f.error().message);
         }
+      }
+      if (no_intervals) {
+        for (auto& p : *curve) p.dev_lo = p.dev_hi = kNaN;
       }
       rec.axes.push_back(makeAxisRecord(run, axis, std::move(*curve), fit ? &*fit : nullptr, bias ? &*bias : nullptr, o.fit));
       ++done;

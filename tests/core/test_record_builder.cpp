@@ -119,3 +119,16 @@ TEST(RecordBuilder, TooShortDataFailsNamingTheAxis) {
   EXPECT_NE(rec.error().message.find("gx"), std::string::npos) << rec.error().message;
   EXPECT_EQ(rec.error().path, "tiny.csv");
 }
+
+TEST(RecordBuilder, NoIntervalsStillFitsWithEdfWeights) {
+  const Session s = simulatedSession(1);
+  auto with = analyzeSession(s, pipeline(), {});
+  auto o = pipeline();
+  o.stat.ci_level = 0.0;
+  auto without = analyzeSession(s, o, {});
+  ASSERT_TRUE(with.ok() && without.ok());
+  EXPECT_TRUE(std::isnan(without->axes[0].curve[2].dev_lo));
+  EXPECT_EQ(without->axes[0].curve[2].dev, with->axes[0].curve[2].dev);
+  // Same weights, same fit.
+  EXPECT_EQ(without->axes[0].terms[0].coefficient.value, with->axes[0].terms[0].coefficient.value);
+}
