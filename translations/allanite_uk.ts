@@ -46,37 +46,37 @@
 <context>
     <name>PlotContent</name>
     <message>
-        <location filename="../ui/model/plot_content.cpp" line="15" />
+        <location filename="../ui/model/plot_content.cpp" line="17" />
         <source>Allan deviation σ(τ)</source>
         <translation>Девіація Аллана σ(τ)</translation>
     </message>
     <message>
-        <location filename="../ui/model/plot_content.cpp" line="16" />
+        <location filename="../ui/model/plot_content.cpp" line="18" />
         <source>Overlapping Allan deviation σ(τ)</source>
         <translation>Девіація Аллана з перекриттям σ(τ)</translation>
     </message>
     <message>
-        <location filename="../ui/model/plot_content.cpp" line="17" />
+        <location filename="../ui/model/plot_content.cpp" line="19" />
         <source>Modified Allan deviation mod σ(τ)</source>
         <translation>Модифікована девіація Аллана mod σ(τ)</translation>
     </message>
     <message>
-        <location filename="../ui/model/plot_content.cpp" line="18" />
+        <location filename="../ui/model/plot_content.cpp" line="20" />
         <source>Time deviation x(τ)</source>
         <translation>Часова девіація x(τ)</translation>
     </message>
     <message>
-        <location filename="../ui/model/plot_content.cpp" line="19" />
+        <location filename="../ui/model/plot_content.cpp" line="21" />
         <source>Hadamard deviation H(τ)</source>
         <translation>Девіація Адамара H(τ)</translation>
     </message>
     <message>
-        <location filename="../ui/model/plot_content.cpp" line="20" />
+        <location filename="../ui/model/plot_content.cpp" line="22" />
         <source>Overlapping Hadamard deviation H(τ)</source>
         <translation>Девіація Адамара з перекриттям H(τ)</translation>
     </message>
     <message>
-        <location filename="../ui/model/plot_content.cpp" line="21" />
+        <location filename="../ui/model/plot_content.cpp" line="23" />
         <source>Total deviation σ_tot(τ)</source>
         <translation>Повна девіація σ_tot(τ)</translation>
     </message>
@@ -316,6 +316,60 @@
         <location filename="../ui/project/record_json.cpp" line="337" />
         <source>%1 cells for %2 columns</source>
         <translation>%1 клітинок для %2 стовпців</translation>
+    </message>
+</context>
+<context>
+    <name>RecordPlot</name>
+    <message>
+        <location filename="../ui/export/record_plot.cpp" line="89" />
+        <source>Allan deviation</source>
+        <translation>Девіація Аллана</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/record_plot.cpp" line="90" />
+        <source>Overlapping Allan deviation</source>
+        <translation>Девіація Аллана з перекриттям</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/record_plot.cpp" line="91" />
+        <source>Modified Allan deviation</source>
+        <translation>Модифікована девіація Аллана</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/record_plot.cpp" line="92" />
+        <source>Time deviation</source>
+        <translation>Часова девіація</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/record_plot.cpp" line="93" />
+        <source>Hadamard deviation</source>
+        <translation>Девіація Адамара</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/record_plot.cpp" line="94" />
+        <source>Overlapping Hadamard deviation</source>
+        <translation>Девіація Адамара з перекриттям</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/record_plot.cpp" line="95" />
+        <source>Total deviation</source>
+        <translation>Повна девіація</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/record_plot.cpp" line="106" />
+        <location filename="../ui/export/record_plot.cpp" line="120" />
+        <source>%1 model</source>
+        <translation>модель %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/record_plot.cpp" line="147" />
+        <source>Averaging time τ (s)</source>
+        <translation>Час усереднення τ (с)</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/record_plot.cpp" line="148" />
+        <source>Residual (%)</source>
+        <translation>Залишок (%)</translation>
     </message>
 </context>
 <context>
@@ -675,98 +729,117 @@
 <context>
     <name>allanite::ui</name>
     <message>
-        <location filename="../ui/export/record_plot.cpp" line="86" />
         <source>Allan deviation</source>
-        <translation>Девіація Аллана</translation>
+        <translation type="vanished">Девіація Аллана</translation>
     </message>
     <message>
-        <location filename="../ui/export/record_plot.cpp" line="87" />
         <source>Overlapping Allan deviation</source>
-        <translation>Девіація Аллана з перекриттям</translation>
+        <translation type="vanished">Девіація Аллана з перекриттям</translation>
     </message>
     <message>
-        <location filename="../ui/export/record_plot.cpp" line="88" />
         <source>Modified Allan deviation</source>
-        <translation>Модифікована девіація Аллана</translation>
+        <translation type="vanished">Модифікована девіація Аллана</translation>
     </message>
     <message>
-        <location filename="../ui/export/record_plot.cpp" line="89" />
         <source>Time deviation</source>
-        <translation>Часова девіація</translation>
+        <translation type="vanished">Часова девіація</translation>
     </message>
     <message>
-        <location filename="../ui/export/record_plot.cpp" line="90" />
         <source>Hadamard deviation</source>
-        <translation>Девіація Адамара</translation>
+        <translation type="vanished">Девіація Адамара</translation>
     </message>
     <message>
-        <location filename="../ui/export/record_plot.cpp" line="91" />
         <source>Overlapping Hadamard deviation</source>
-        <translation>Девіація Адамара з перекриттям</translation>
+        <translation type="vanished">Девіація Адамара з перекриттям</translation>
     </message>
     <message>
-        <location filename="../ui/export/record_plot.cpp" line="92" />
         <source>Total deviation</source>
-        <translation>Повна девіація</translation>
+        <translation type="vanished">Повна девіація</translation>
     </message>
     <message>
-        <location filename="../ui/export/record_plot.cpp" line="103" />
-        <location filename="../ui/export/record_plot.cpp" line="117" />
         <source>%1 model</source>
-        <translation>модель %1</translation>
+        <translation type="vanished">модель %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/record_plot.cpp" line="144" />
         <source>Averaging time τ (s)</source>
-        <translation>Час усереднення τ (с)</translation>
+        <translation type="vanished">Час усереднення τ (с)</translation>
     </message>
     <message>
-        <location filename="../ui/export/record_plot.cpp" line="145" />
         <source>Residual (%)</source>
-        <translation>Залишок (%)</translation>
+        <translation type="vanished">Залишок (%)</translation>
     </message>
 </context>
 <context>
     <name>allanite::ui::BiasPanel</name>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="42" />
+        <location filename="../ui/widgets/bias_panel.cpp" line="54" />
         <source>Averaging time for a target accuracy ε:</source>
         <translation>Час усереднення для заданої точності ε:</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="43" />
+        <location filename="../ui/widgets/bias_panel.cpp" line="55" />
         <source>Target 1σ accuracy of the bias estimate, in the unit of the axis</source>
         <translation>Потрібна точність (1σ) оцінки зміщення, в одиницях осі</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="67" />
+        <location filename="../ui/widgets/bias_panel.cpp" line="56" />
+        <source>Monte Carlo check</source>
+        <translation>Перевірка Монте-Карло</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/bias_panel.cpp" line="57" />
+        <source>Simulate many realisations of the selected fitted model, estimate the bias by averaging over τ, and compare the variance of that estimate with σ²_A(τ) (the paper's claim)</source>
+        <translation>Змоделювати багато реалізацій вибраної підібраної моделі, оцінити зміщення усередненням за τ і порівняти дисперсію цієї оцінки з σ²_A(τ) (твердження статті)</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/bias_panel.cpp" line="82" />
         <source>Run</source>
         <translation>Запис</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="67" />
+        <location filename="../ui/widgets/bias_panel.cpp" line="82" />
         <source>Axis</source>
         <translation>Вісь</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="67" />
+        <location filename="../ui/widgets/bias_panel.cpp" line="82" />
         <source>τ_opt (s)</source>
         <translation>τ_opt (с)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="67" />
+        <location filename="../ui/widgets/bias_panel.cpp" line="82" />
         <source>σ²_min ((%1)²)</source>
         <translation>σ²_min ((%1)²)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="68" />
+        <location filename="../ui/widgets/bias_panel.cpp" line="83" />
         <source>σ_min (%1)</source>
         <translation>σ_min (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="68" />
+        <location filename="../ui/widgets/bias_panel.cpp" line="83" />
         <source>Note</source>
         <translation>Примітка</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/bias_panel.cpp" line="104" />
+        <source>τ (s)</source>
+        <translation>τ (с)</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/bias_panel.cpp" line="104" />
+        <source>Var. of the bias estimate</source>
+        <translation>Дисп. оцінки зміщення</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/bias_panel.cpp" line="104" />
+        <source>σ²_A(τ) of the model</source>
+        <translation>σ²_A(τ) моделі</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/bias_panel.cpp" line="104" />
+        <source>Ratio</source>
+        <translation>Відношення</translation>
     </message>
 </context>
 <context>
@@ -790,6 +863,129 @@
         <location filename="../ui/widgets/data_panel.cpp" line="68" />
         <source>Tick runs and axes to show them on the plots; select a run to draw its fit components</source>
         <translation>Позначте записи й осі, щоб показати їх на графіках; виберіть запис, щоб побачити складові його моделі</translation>
+    </message>
+</context>
+<context>
+    <name>allanite::ui::ExportController</name>
+    <message>
+        <location filename="../ui/export/export_controller.cpp" line="34" />
+        <source>cannot write the file: %1</source>
+        <translation>не вдалося записати файл: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/export_controller.cpp" line="53" />
+        <source>PDF report (*.pdf);;HTML report (*.html)</source>
+        <translation>Звіт PDF (*.pdf);;Звіт HTML (*.html)</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/export_controller.cpp" line="55" />
+        <source>CSV (*.csv);;JSON (*.json)</source>
+        <translation>CSV (*.csv);;JSON (*.json)</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/export_controller.cpp" line="56" />
+        <source>Kalibr IMU file (*.yaml)</source>
+        <translation>Файл IMU для Kalibr (*.yaml)</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/export_controller.cpp" line="57" />
+        <source>Allanite project (*.allanite)</source>
+        <translation>Проєкт Allanite (*.allanite)</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/export_controller.cpp" line="59" />
+        <source>Export</source>
+        <translation>Експорт</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/export_controller.cpp" line="63" />
+        <source>Project data</source>
+        <translation>Дані проєкту</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/export_controller.cpp" line="64" />
+        <source>Relink…</source>
+        <translation>Перепривʼязати…</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/export_controller.cpp" line="65" />
+        <source>Use the stored results</source>
+        <translation>Використати збережені результати</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/export_controller.cpp" line="72" />
+        <source>Allanite</source>
+        <translation>Allanite</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/export_controller.cpp" line="80" />
+        <source>Open project</source>
+        <translation>Відкрити проєкт</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/export_controller.cpp" line="116" />
+        <source>Export &amp;report…</source>
+        <translation>Експортувати з&amp;віт…</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/export_controller.cpp" line="117" />
+        <source>PDF or HTML report: provenance, settings, plots, coefficients, bias accuracy</source>
+        <translation>Звіт PDF або HTML: походження даних, налаштування, графіки, коефіцієнти, точність зміщення</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/export_controller.cpp" line="118" />
+        <source>Export c&amp;urves…</source>
+        <translation>Експортувати &amp;криві…</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/export_controller.cpp" line="119" />
+        <source>Every curve point with its interval, α and edf, as CSV or JSON</source>
+        <translation>Кожна точка кривої з інтервалом, α та edf, як CSV або JSON</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/export_controller.cpp" line="120" />
+        <source>Export coe&amp;fficients…</source>
+        <translation>Експортувати ко&amp;ефіцієнти…</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/export_controller.cpp" line="121" />
+        <source>Export &amp;Kalibr imu.yaml…</source>
+        <translation>Експортувати imu.yaml для &amp;Kalibr…</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/export_controller.cpp" line="122" />
+        <source>&amp;Save project…</source>
+        <translation>&amp;Зберегти проєкт…</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/export_controller.cpp" line="123" />
+        <source>Open &amp;project…</source>
+        <translation>Відкрити &amp;проєкт…</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/export_controller.cpp" line="241" />
+        <source>Kalibr needs gyroscope axes in rad/s and accelerometer axes in m/s² (import with SI units)</source>
+        <translation>Kalibr потребує осей гіроскопа в рад/с і осей акселерометра в м/с² (імпортуйте з одиницями SI)</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/export_controller.cpp" line="275" />
+        <source>The data file %1 of the project was not found.</source>
+        <translation>Файл даних %1 проєкту не знайдено.</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/export_controller.cpp" line="276" />
+        <source>The data file %1 changed since the project was saved (its SHA-256 differs).</source>
+        <translation>Файл даних %1 змінився після збереження проєкту (його SHA-256 інший).</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/export_controller.cpp" line="281" />
+        <source>the project has no stored results</source>
+        <translation>у проєкті немає збережених результатів</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/export_controller.cpp" line="289" />
+        <source>Locate %1</source>
+        <translation>Знайти %1</translation>
     </message>
 </context>
 <context>
@@ -986,524 +1182,585 @@
 <context>
     <name>allanite::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="50" />
+        <location filename="../ui/main_window.cpp" line="54" />
         <source>Q — quantization noise: σ falls with slope −1 (σ² = 3Q²/τ²)</source>
         <translation>Q — шум квантування: σ спадає з нахилом −1 (σ² = 3Q²/τ²)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="51" />
+        <location filename="../ui/main_window.cpp" line="55" />
         <source>N — velocity/angle random walk (white rate noise): slope −½ (σ² = N²/τ); read at τ = 1 s</source>
         <translation>N — випадкове блукання швидкості/кута (білий шум): нахил −½ (σ² = N²/τ); зчитується при τ = 1 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="52" />
+        <location filename="../ui/main_window.cpp" line="56" />
         <source>B — bias instability (flicker noise): flat part, slope 0 (σ² = (2 ln2/π)·B²)</source>
         <translation>B — нестабільність зміщення (фліккер-шум): пласка ділянка, нахил 0 (σ² = (2 ln2/π)·B²)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="53" />
+        <location filename="../ui/main_window.cpp" line="57" />
         <source>K — acceleration/rate random walk: slope +½ (σ² = K²τ/3); read at τ = 3 s</source>
         <translation>K — випадкове блукання прискорення/кутової швидкості: нахил +½ (σ² = K²τ/3); зчитується при τ = 3 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="54" />
+        <location filename="../ui/main_window.cpp" line="58" />
         <source>R — rate ramp (drift): slope +1 (σ² = R²τ²/2)</source>
         <translation>R — лінійний дрейф: нахил +1 (σ² = R²τ²/2)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="77" />
+        <location filename="../ui/main_window.cpp" line="86" />
         <source>&lt; %1 (n.i.)</source>
         <translation>&lt; %1 (не визн.)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="140" />
-        <location filename="../ui/main_window.cpp" line="421" />
+        <location filename="../ui/main_window.cpp" line="147" />
+        <location filename="../ui/main_window.cpp" line="432" />
         <source>%1 — Allanite</source>
         <translation>%1 — Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="157" />
+        <location filename="../ui/main_window.cpp" line="164" />
         <source>Set %1 region</source>
         <translation>Задати область %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="171" />
+        <location filename="../ui/main_window.cpp" line="178" />
         <source>%1 failed: %2</source>
         <translation>%1: помилка: %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="176" />
+        <location filename="../ui/main_window.cpp" line="183" />
         <source>%1 cancelled; the previous results are kept</source>
         <translation>%1: скасовано; попередні результати збережено</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="192" />
+        <location filename="../ui/main_window.cpp" line="198" />
         <source>no fit</source>
         <translation>немає підгонки</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="202" />
         <source>τ ≥ %1 s</source>
-        <translation>τ ≥ %1 с</translation>
+        <translation type="vanished">τ ≥ %1 с</translation>
+    </message>
+    <message>
+        <source>unreachable: the floor is σ_min = %1</source>
+        <translation type="vanished">недосяжно: нижня межа σ_min = %1</translation>
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="204" />
-        <source>unreachable: the floor is σ_min = %1</source>
-        <translation>недосяжно: нижня межа σ_min = %1</translation>
+        <source>unreachable: the floor is σ_min = %1 %2</source>
+        <translation>недосяжно: нижня межа σ_min = %1 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="264" />
+        <location filename="../ui/main_window.cpp" line="205" />
+        <source>average for τ ≥ %1 s</source>
+        <translation>усереднюйте τ ≥ %1 с</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="266" />
         <source>Weighted fit</source>
         <translation>Зважена підгонка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="264" />
+        <location filename="../ui/main_window.cpp" line="266" />
         <source>Paper's fit</source>
         <translation>Підгонка за статтею</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="293" />
+        <location filename="../ui/main_window.cpp" line="302" />
         <source>Fit %1</source>
         <translation>Підбирати %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="294" />
+        <location filename="../ui/main_window.cpp" line="303" />
         <source>Do not fit %1</source>
         <translation>Не підбирати %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="422" />
+        <location filename="../ui/main_window.cpp" line="433" />
         <source>Allanite</source>
         <translation>Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="423" />
+        <location filename="../ui/main_window.cpp" line="434" />
         <source>Allan deviation</source>
         <translation>Девіація Аллана</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="424" />
+        <location filename="../ui/main_window.cpp" line="435" />
         <source>Time series</source>
         <translation>Часовий ряд</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="425" />
+        <location filename="../ui/main_window.cpp" line="436" />
         <source>&amp;Open logs…</source>
         <translation>&amp;Відкрити журнали…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="426" />
+        <location filename="../ui/main_window.cpp" line="437" />
         <source>Open one or more sensor logs; each file becomes a run (Ctrl+O)</source>
         <translation>Відкрити один або кілька журналів датчика; кожен файл стає записом (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="427" />
+        <location filename="../ui/main_window.cpp" line="438" />
         <source>Open &amp;demo session</source>
         <translation>Відкрити &amp;демонстраційний сеанс</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="428" />
+        <location filename="../ui/main_window.cpp" line="439" />
         <source>Three simulated 3-hour runs of a 3-axis MEMS accelerometer (Ctrl+D)</source>
         <translation>Три змодельовані 3-годинні записи 3-осьового МЕМС-акселерометра (Ctrl+D)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="429" />
+        <location filename="../ui/main_window.cpp" line="440" />
         <source>&amp;Export plot…</source>
         <translation>&amp;Експортувати графік…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="430" />
+        <location filename="../ui/main_window.cpp" line="441" />
         <source>Save the Allan plot as PNG, SVG or PDF (Ctrl+E)</source>
         <translation>Зберегти графік Аллана як PNG, SVG або PDF (Ctrl+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="431" />
+        <location filename="../ui/main_window.cpp" line="442" />
         <source>&amp;Quit</source>
         <translation>Ви&amp;йти</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="432" />
+        <location filename="../ui/main_window.cpp" line="443" />
         <source>&amp;Copy table</source>
         <translation>&amp;Копіювати таблицю</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="433" />
+        <location filename="../ui/main_window.cpp" line="444" />
         <source>Copy the visible results table as TSV and HTML (Ctrl+Shift+C)</source>
         <translation>Копіювати видиму таблицю результатів як TSV і HTML (Ctrl+Shift+C)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="434" />
+        <location filename="../ui/main_window.cpp" line="445" />
         <source>Slope &amp;guides</source>
         <translation>Лінії &amp;нахилу</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="435" />
+        <location filename="../ui/main_window.cpp" line="446" />
         <source>Show the −1, −½, 0, +½, +1 slope lines with their IEEE read-offs; drag a line to move it (G)</source>
         <translation>Показати лінії нахилу −1, −½, 0, +½, +1 зі зчитуванням за IEEE; перетягніть лінію, щоб її пересунути (G)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="436" />
+        <location filename="../ui/main_window.cpp" line="447" />
         <source>Model &amp;components</source>
         <translation>&amp;Складові моделі</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="437" />
+        <location filename="../ui/main_window.cpp" line="448" />
         <source>Draw each noise term of the selected run's fit as a dashed line (C)</source>
         <translation>Показати кожну складову шуму моделі вибраного запису штриховою лінією (C)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="438" />
+        <location filename="../ui/main_window.cpp" line="449" />
         <source>&amp;Fitted model</source>
         <translation>&amp;Підібрана модель</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="439" />
+        <location filename="../ui/main_window.cpp" line="450" />
         <source>Draw the fitted noise model over each curve (F)</source>
         <translation>Показати підібрану модель шуму над кожною кривою (F)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="440" />
+        <location filename="../ui/main_window.cpp" line="451" />
         <source>&amp;Weighted fit (Ceres)</source>
         <translation>&amp;Зважена підгонка (Ceres)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="441" />
+        <location filename="../ui/main_window.cpp" line="452" />
         <source>Weights from each point's confidence interval instead of the paper's iterative least squares</source>
         <translation>Ваги з довірчого інтервалу кожної точки замість ітеративних найменших квадратів зі статті</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="442" />
+        <location filename="../ui/main_window.cpp" line="453" />
+        <source>&amp;Datasheet units</source>
+        <translation>Одиниці &amp;довідника</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="454" />
+        <source>Show the tables in datasheet units (µg/√Hz, °/√h, ...) instead of SI (U)</source>
+        <translation>Показувати таблиці в одиницях довідкових даних (µg/√Гц, °/√год, ...) замість SI (U)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="455" />
         <source>&amp;Reset zoom</source>
         <translation>&amp;Скинути масштаб</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="443" />
+        <location filename="../ui/main_window.cpp" line="456" />
         <source>Fit the axes to the data (Home)</source>
         <translation>Підлаштувати осі під дані (Home)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="444" />
+        <location filename="../ui/main_window.cpp" line="457" />
         <source>&amp;About Allanite</source>
         <translation>&amp;Про Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="445" />
+        <location filename="../ui/main_window.cpp" line="458" />
         <source>About &amp;Qt</source>
         <translation>Про &amp;Qt</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="446" />
+        <location filename="../ui/main_window.cpp" line="459" />
         <source>&amp;Undo</source>
         <translation>&amp;Скасувати</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="447" />
+        <location filename="../ui/main_window.cpp" line="460" />
         <source>&amp;Redo</source>
         <translation>&amp;Повторити</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="448" />
+        <location filename="../ui/main_window.cpp" line="461" />
         <source>&amp;File</source>
         <translation>&amp;Файл</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="449" />
+        <location filename="../ui/main_window.cpp" line="462" />
         <source>Open &amp;recent</source>
         <translation>&amp;Недавні</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="450" />
+        <location filename="../ui/main_window.cpp" line="463" />
         <source>&amp;Edit</source>
         <translation>&amp;Редагування</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="451" />
+        <location filename="../ui/main_window.cpp" line="464" />
         <source>&amp;View</source>
         <translation>&amp;Вигляд</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="452" />
+        <location filename="../ui/main_window.cpp" line="465" />
         <source>&amp;Theme</source>
         <translation>&amp;Тема</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="453" />
+        <location filename="../ui/main_window.cpp" line="466" />
         <source>&amp;Language</source>
         <translation>&amp;Мова</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="454" />
+        <location filename="../ui/main_window.cpp" line="467" />
         <source>&amp;Analysis</source>
         <translation>&amp;Аналіз</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="455" />
+        <location filename="../ui/main_window.cpp" line="468" />
         <source>&amp;Help</source>
         <translation>&amp;Довідка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="456" />
+        <location filename="../ui/main_window.cpp" line="469" />
         <source>System</source>
         <translation>Системна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="456" />
+        <location filename="../ui/main_window.cpp" line="469" />
         <source>Light</source>
         <translation>Світла</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="456" />
+        <location filename="../ui/main_window.cpp" line="469" />
         <source>Dark</source>
         <translation>Темна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="458" />
+        <location filename="../ui/main_window.cpp" line="471" />
         <source>System language</source>
         <translation>Мова системи</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="460" />
+        <location filename="../ui/main_window.cpp" line="473" />
         <source>Main toolbar</source>
         <translation>Головна панель інструментів</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="461" />
+        <location filename="../ui/main_window.cpp" line="474" />
         <source>Data</source>
         <translation>Дані</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="462" />
+        <location filename="../ui/main_window.cpp" line="475" />
         <source>Results</source>
         <translation>Результати</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="463" />
+        <location filename="../ui/main_window.cpp" line="476" />
         <source>Table 2 (run to run)</source>
         <translation>Таблиця 2 (між записами)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="464" />
+        <location filename="../ui/main_window.cpp" line="477" />
         <source>Bias accuracy</source>
         <translation>Точність зміщення</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="465" />
+        <location filename="../ui/main_window.cpp" line="478" />
         <source>Regions</source>
         <translation>Області</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="466" />
+        <location filename="../ui/main_window.cpp" line="479" />
         <source>Statistic: ADEV non-overlapping, OADEV overlapping Allan, MDEV modified, TDEV time, HDEV/OHDEV Hadamard, TOTDEV total</source>
         <translation>Статистика: ADEV без перекриття, OADEV Аллана з перекриттям, MDEV модифікована, TDEV часова, HDEV/OHDEV Адамара, TOTDEV повна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="467" />
+        <location filename="../ui/main_window.cpp" line="480" />
         <source>Octave τ</source>
         <translation>τ за октавами</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="467" />
+        <location filename="../ui/main_window.cpp" line="480" />
         <source>Decade τ (1-2-5)</source>
         <translation>τ за декадами (1-2-5)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="467" />
+        <location filename="../ui/main_window.cpp" line="480" />
         <source>Many τ (~20/decade)</source>
         <translation>Багато τ (~20 на декаду)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="467" />
+        <location filename="../ui/main_window.cpp" line="480" />
         <source>All τ</source>
         <translation>Усі τ</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="469" />
+        <location filename="../ui/main_window.cpp" line="482" />
         <source>Which averaging times τ = m·τ0 to evaluate</source>
         <translation>Для яких часів усереднення τ = m·τ0 обчислювати</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="470" />
         <source>No CI</source>
-        <translation>Без ДІ</translation>
+        <translation type="vanished">Без ДІ</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="470" />
+        <location filename="../ui/main_window.cpp" line="483" />
         <source>CI 68.3 %</source>
         <translation>ДІ 68,3 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="470" />
+        <location filename="../ui/main_window.cpp" line="483" />
         <source>CI 90 %</source>
         <translation>ДІ 90 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="470" />
+        <location filename="../ui/main_window.cpp" line="483" />
         <source>CI 95 %</source>
         <translation>ДІ 95 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="470" />
+        <location filename="../ui/main_window.cpp" line="483" />
         <source>CI 99 %</source>
         <translation>ДІ 99 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="472" />
+        <location filename="../ui/main_window.cpp" line="485" />
         <source>Two-sided χ² confidence level of each point (EDF after Greenhall &amp; Riley)</source>
         <translation>Двобічний довірчий рівень χ² кожної точки (EDF за Greenhall і Riley)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="473" />
+        <location filename="../ui/main_window.cpp" line="486" />
         <source>Hide CIs</source>
         <translation>Сховати ДІ</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="473" />
+        <location filename="../ui/main_window.cpp" line="486" />
         <source>Error bars</source>
         <translation>Планки похибок</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="473" />
+        <location filename="../ui/main_window.cpp" line="486" />
         <source>Band</source>
         <translation>Смуга</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="475" />
+        <location filename="../ui/main_window.cpp" line="488" />
         <source>How the confidence intervals are drawn</source>
         <translation>Як показувати довірчі інтервали</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="476" />
+        <location filename="../ui/main_window.cpp" line="489" />
         <source> Region: </source>
         <translation> Область: </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="477" />
+        <location filename="../ui/main_window.cpp" line="490" />
         <source>Pan</source>
         <translation>Зсув</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="478" />
+        <location filename="../ui/main_window.cpp" line="491" />
         <source>Drag to pan, wheel to zoom (Alt+0)</source>
         <translation>Перетягуйте для зсуву, коліщатко — масштаб (Alt+0)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="482" />
+        <location filename="../ui/main_window.cpp" line="495" />
         <source>Drag across the plot to set the τ band fitted by this term (Alt+%1). %2</source>
         <translation>Протягніть по графіку, щоб задати смугу τ для цієї складової (Alt+%1). %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="485" />
+        <location filename="../ui/main_window.cpp" line="498" />
         <source>Fit term %1</source>
         <translation>Підбирати складову %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="504" />
+        <location filename="../ui/main_window.cpp" line="517" />
         <source>Simulating the demo session</source>
         <translation>Моделювання демонстраційного сеансу</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="515" />
+        <location filename="../ui/main_window.cpp" line="530" />
         <source>Demo session ready in %1 s</source>
         <translation>Демонстраційний сеанс готовий за %1 с</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="528" />
+        <location filename="../ui/main_window.cpp" line="543" />
         <source>%n files</source>
         <translation><numerusform>%n файл</numerusform><numerusform>%n файли</numerusform><numerusform>%n файлів</numerusform></translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="530" />
+        <location filename="../ui/main_window.cpp" line="545" />
         <source>Importing %1</source>
         <translation>Імпорт %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="545" />
+        <location filename="../ui/main_window.cpp" line="563" />
         <source>Loaded %1 (%n import warning(s))</source>
         <translation><numerusform>Завантажено %1 (%n попередження імпорту)</numerusform><numerusform>Завантажено %1 (%n попередження імпорту)</numerusform><numerusform>Завантажено %1 (%n попереджень імпорту)</numerusform></translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="558" />
+        <location filename="../ui/main_window.cpp" line="576" />
         <source>Computing %1</source>
         <translation>Обчислення %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="601" />
+        <location filename="../ui/main_window.cpp" line="600" />
+        <source>%1 · %2: %3 realisations of the fitted model</source>
+        <translation>%1 · %2: %3 реалізацій підібраної моделі</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="603" />
+        <source>Monte Carlo check</source>
+        <translation>Перевірка Монте-Карло</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="649" />
         <source>%1 of %2 curves fitted in %3 ms</source>
         <translation>Підібрано %1 з %2 кривих за %3 мс</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="661" />
+        <location filename="../ui/main_window.cpp" line="723" />
         <source>Run</source>
         <translation>Запис</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="664" />
+        <location filename="../ui/main_window.cpp" line="726" />
         <source>τ_opt (s)</source>
         <translation>τ_opt (с)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="664" />
+        <location filename="../ui/main_window.cpp" line="726" />
         <source>σ_min (%1)</source>
         <translation>σ_min (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="664" />
+        <location filename="../ui/main_window.cpp" line="726" />
         <source>χ²/dof</source>
         <translation>χ²/ст. св.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="693" />
-        <source>minimum at the longest τ: record longer</source>
-        <translation>мінімум на найбільшому τ: потрібен довший запис</translation>
+        <location filename="../ui/main_window.cpp" line="753" />
+        <source>eq. 11 (N, B, K)</source>
+        <translation>рівн. 11 (N, B, K)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="740" />
+        <location filename="../ui/main_window.cpp" line="758" />
+        <source>no minimum: τ_opt ≥ %1 s</source>
+        <translation>мінімуму немає: τ_opt ≥ %1 с</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="759" />
+        <source>no minimum in the model</source>
+        <translation>у моделі немає мінімуму</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="790" />
+        <source>mean</source>
+        <translation>середнє</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="790" />
+        <source>CI low (%1 %)</source>
+        <translation>ДІ нижня (%1 %)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="791" />
+        <source>CI high (%1 %)</source>
+        <translation>ДІ верхня (%1 %)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="791" />
+        <source>SD (run to run)</source>
+        <translation>СКВ (між записами)</translation>
+    </message>
+    <message>
+        <source>minimum at the longest τ: record longer</source>
+        <translation type="vanished">мінімум на найбільшому τ: потрібен довший запис</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="837" />
         <source>τ = %1 s   σ = %2</source>
         <translation>τ = %1 с   σ = %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="756" />
+        <location filename="../ui/main_window.cpp" line="853" />
         <source>   %1 · %2: σ(%3 s) = %4, local slope %5</source>
         <translation>   %1 · %2: σ(%3 с) = %4, локальний нахил %5</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="771" />
+        <location filename="../ui/main_window.cpp" line="868" />
         <source>Unknown image type: use .png, .svg or .pdf</source>
         <translation>Невідомий тип зображення: використовуйте .png, .svg або .pdf</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="798" />
-        <location filename="../ui/main_window.cpp" line="804" />
+        <location filename="../ui/main_window.cpp" line="895" />
+        <location filename="../ui/main_window.cpp" line="901" />
         <source>Export plot</source>
         <translation>Експорт графіка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="799" />
+        <location filename="../ui/main_window.cpp" line="896" />
         <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
         <translation>Зображення PNG (*.png);;Рисунок SVG (*.svg);;Документ PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="805" />
+        <location filename="../ui/main_window.cpp" line="902" />
         <source>Saved %1</source>
         <translation>Збережено %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="810" />
+        <location filename="../ui/main_window.cpp" line="907" />
         <source>Open sensor logs</source>
         <translation>Відкрити журнали датчиків</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="811" />
+        <location filename="../ui/main_window.cpp" line="908" />
         <source>Logs (*.csv *.txt *.tsv *.dat *.log *.gz);;All files (*)</source>
         <translation>Журнали (*.csv *.txt *.tsv *.dat *.log *.gz);;Усі файли (*)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="858" />
+        <location filename="../ui/main_window.cpp" line="955" />
         <source>About Allanite</source>
         <translation>Про Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="859" />
+        <location filename="../ui/main_window.cpp" line="956" />
         <source>&lt;h3&gt;Allanite %1&lt;/h3&gt;&lt;p&gt;An Allan-variance workbench for inertial sensors: Allan-family statistics with confidence intervals, the five-term IEEE noise model, and the optimal bias-averaging time after A. V. Rudyk.&lt;/p&gt;&lt;p&gt;Licence: GNU General Public License, version 3 or later.&lt;/p&gt;&lt;p&gt;Built with Qt %2, QCustomPlot, Eigen, Ceres Solver, Boost.Math and FFTW.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Allanite %1&lt;/h3&gt;&lt;p&gt;Робоче місце аналізу варіації Аллана для інерціальних датчиків: статистики сімейства Аллана з довірчими інтервалами, п’ятискладова модель шуму IEEE та оптимальний час усереднення зміщення за О. В. Рудиком.&lt;/p&gt;&lt;p&gt;Ліцензія: GNU General Public License, версія 3 або новіша.&lt;/p&gt;&lt;p&gt;Зібрано з Qt %2, QCustomPlot, Eigen, Ceres Solver, Boost.Math і FFTW.&lt;/p&gt;</translation>
     </message>

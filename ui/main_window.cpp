@@ -29,6 +29,7 @@
 #include "app/language.hpp"
 #include "app/theme.hpp"
 #include "dialogs/import_dialog.hpp"
+#include "export/export_controller.hpp"
 #include "jobs/job_runner.hpp"
 #include "model/analysis_document.hpp"
 #include "model/plot_content.hpp"
@@ -205,6 +206,8 @@ MainWindow::MainWindow(QWidget* parent)
   });
 
   connect(bias_panel_, &BiasPanel::monteCarloRequested, this, &MainWindow::runMonteCarlo);
+  // Reports, data exports and projects (ui/export) hang off the File menu.
+  export_controller_ = new ExportController(this, file_menu_);
 
   retranslate();
   readSettings();
@@ -372,7 +375,8 @@ void MainWindow::createToolBar() {
   grid_box_ = new QComboBox(toolbar_);
   for (int i = 0; i < 4; ++i) grid_box_->addItem(QString(), i);  // TauGridKind order
   ci_box_ = new QComboBox(toolbar_);
-  for (double level : {0.0, 0.683, 0.90, 0.95, 0.99}) ci_box_->addItem(QString(), level);
+  // Always some level: the weighted fit needs each point's edf ("Hide CIs" only hides them).
+  for (double level : {0.683, 0.90, 0.95, 0.99}) ci_box_->addItem(QString(), level);
   ci_style_box_ = new QComboBox(toolbar_);
   for (int i = 0; i < 3; ++i) ci_style_box_->addItem(QString(), i);
   ci_style_box_->setCurrentIndex(1);
@@ -476,8 +480,8 @@ void MainWindow::retranslate() {
   const QStringList grids{tr("Octave τ"), tr("Decade τ (1-2-5)"), tr("Many τ (~20/decade)"), tr("All τ")};
   for (int i = 0; i < 4; ++i) grid_box_->setItemText(i, grids[i]);
   grid_box_->setToolTip(tr("Which averaging times τ = m·τ0 to evaluate"));
-  const QStringList cis{tr("No CI"), tr("CI 68.3 %"), tr("CI 90 %"), tr("CI 95 %"), tr("CI 99 %")};
-  for (int i = 0; i < 5; ++i) ci_box_->setItemText(i, cis[i]);
+  const QStringList cis{tr("CI 68.3 %"), tr("CI 90 %"), tr("CI 95 %"), tr("CI 99 %")};
+  for (int i = 0; i < 4; ++i) ci_box_->setItemText(i, cis[i]);
   ci_box_->setToolTip(tr("Two-sided χ² confidence level of each point (EDF after Greenhall & Riley)"));
   const QStringList styles{tr("Hide CIs"), tr("Error bars"), tr("Band")};
   for (int i = 0; i < 3; ++i) ci_style_box_->setItemText(i, styles[i]);
@@ -519,6 +523,8 @@ void MainWindow::loadDemo() {
     if (!curves) return std::function<void()>();
     auto grid = std::make_shared<CurveGrid>(std::move(*curves));
     return std::function<void()>([this, shared, grid, settings, timer]() {
+      last_import_options_ = {};
+      import_summaries_.clear();
       doc_->setSession(shared, std::move(*grid), settings, QString::fromLatin1(kDemoSessionName.data()));
       last_load_ms_ = static_cast<double>(timer->nsecsElapsed()) / 1e6;
       statusBar()->showMessage(tr("Demo session ready in %1 s").arg(QLocale().toString(last_load_ms_ / 1000.0, 'f', 2)), 8000);
@@ -548,7 +554,10 @@ void MainWindow::openFiles(const QStringList& paths, const ImportOptions& option
     auto grid = std::make_shared<CurveGrid>(std::move(*curves));
     int warnings = 0;
     for (const ImportSummary& s : summaries) warnings += static_cast<int>(s.warnings.size());
-    return std::function<void()>([this, shared, grid, settings, timer, source, warnings]() {
+    auto kept = std::make_shared<std::vector<ImportSummary>>(std::move(summaries));
+    return std::function<void()>([this, shared, grid, settings, timer, source, warnings, kept, options]() {
+      last_import_options_ = options;
+      import_summaries_ = std::move(*kept);
       doc_->setSession(shared, std::move(*grid), settings, source);
       last_load_ms_ = static_cast<double>(timer->nsecsElapsed()) / 1e6;
       statusBar()->showMessage(tr("Loaded %1 (%n import warning(s))", nullptr, warnings).arg(source), 8000);

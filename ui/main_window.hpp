@@ -23,6 +23,7 @@ namespace allanite::ui {
 class AnalysisDocument;
 class BiasPanel;
 class DataPanel;
+class ExportController;
 class JobRunner;
 class JobStatusWidget;
 class LanguageManager;
@@ -62,6 +63,10 @@ class MainWindow : public QMainWindow {
   QComboBox* tauGridBox() const { return grid_box_; }
   QComboBox* ciBox() const { return ci_box_; }
   double lastRefitMs() const { return last_refit_ms_; }
+  // The options and importer summaries (warnings) of the last openFiles; empty for the demo.
+  const ImportOptions& lastImportOptions() const { return last_import_options_; }
+  const std::vector<ImportSummary>& importSummaries() const { return import_summaries_; }
+  ExportController* exportController() const { return export_controller_; }
   double lastLoadMs() const { return last_load_ms_; }
 
   // --- actions without dialogs (the menus call these after asking) ---
@@ -165,6 +170,9 @@ class MainWindow : public QMainWindow {
   int theme_choice_ = 0;
   double last_refit_ms_ = 0.0;
   double last_load_ms_ = 0.0;
+  ImportOptions last_import_options_;
+  std::vector<ImportSummary> import_summaries_;
+  ExportController* export_controller_ = nullptr;
   QStringList recent_files_;
   QString last_folder_;
   bool live_pending_ = false;
