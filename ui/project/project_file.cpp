@@ -152,7 +152,7 @@ AnalysisSettings analysisFromJson(JsonReader& r, const QJsonObject& j, const QSt
     }
     a.terms[static_cast<std::size_t>(termIndex(*term))] = true;
   }
-  a.weighted_fit = r.boolean(j, QStringLiteral("weighted_fit"), p, true);
+  a.weighted_fit = r.boolean(j, QStringLiteral("weighted_fit"), p, true, AnalysisSettings{}.weighted_fit);
   const QJsonObject regions = r.object(j, QStringLiteral("regions"), p, true);
   for (auto it = regions.begin(); it != regions.end(); ++it) {
     const QJsonArray v = it.value().toArray();
