@@ -11,6 +11,7 @@
 #include "main_window.hpp"
 #include "model/analysis_document.hpp"
 #include "project/project_file.hpp"
+#include "project/project_replay.hpp"
 
 using namespace allanite;
 using namespace allanite::ui;
@@ -78,6 +79,11 @@ class TestExportController : public QObject {
     QCOMPARE(p->analysis, window_->document()->settings());
     QCOMPARE(p->results->axes.size(), 9u);
     QCOMPARE(p->results->axes[4].curve[3].dev, ctl_->record().axes[4].curve[3].dev);
+    // Headless replay (what `allanite-cli run` does) gives the workbench's numbers exactly.
+    auto fresh = replayProject(*p, path);
+    QVERIFY2(fresh.ok(), fresh.ok() ? "" : fresh.error().toString().c_str());
+    const QStringList diffs = compareRecords(*p->results, *fresh);
+    QVERIFY2(diffs.isEmpty(), qPrintable(diffs.join(QLatin1Char('\n'))));
 
     // A project whose data file is gone: the injected answer keeps the stored results.
     Project gone = *p;
