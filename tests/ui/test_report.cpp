@@ -151,6 +151,26 @@ class TestReport : public QObject {
     QCOMPARE(bad.error().code, ErrorCode::Usage);
   }
 
+  void longTablesBreakAcrossPagesWithTheirHeader() {
+    AnalysisRecord r = test::makeRecordFixture();
+    const auto base = r.axes;
+    for (int k = 0; k < 20; ++k)
+      for (auto a : base) {
+        a.run = "run " + std::to_string(k + 2);
+        r.axes.push_back(a);
+      }
+    r.sources.front().path = std::string(300, 'x') + ".csv";  // long paths wrap instead of overflowing
+    const QString path = dir_.filePath(QStringLiteral("long.pdf"));
+    QVERIFY(ReportWriter::write(r, path, {}).ok());
+    const int pages = infoField(runTool(QStringLiteral("pdfinfo"), {path}), QStringLiteral("Pages")).toInt();
+    QVERIFY2(pages >= 63, qPrintable(QString::number(pages)));  // 63 axis sections of about a page each
+    const QString text = runTool(QStringLiteral("pdftotext"), {QStringLiteral("-f"), QStringLiteral("1"), QStringLiteral("-l"),
+                                                               QStringLiteral("4"), path, QStringLiteral("-")});
+    // Table 2 has 63 rows: it continues on the next page under a repeated header.
+    QVERIFY2(text.count(QStringLiteral("χ²/dof")) >= 2, qPrintable(text.left(2000)));
+    QVERIFY(text.contains(QStringLiteral("run 21 · az")));
+  }
+
   void emptyRecordStillRenders() {
     AnalysisRecord r;
     const QString path = dir_.filePath(QStringLiteral("empty.pdf"));
