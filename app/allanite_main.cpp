@@ -14,6 +14,8 @@
 
 int main(int argc, char** argv) {
   try {
+    // The icons live in allanite_ui's .qrc; a static library's resources must be registered.
+    Q_INIT_RESOURCE(allanite);
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("Allanite"));
     QApplication::setOrganizationName(QStringLiteral("Allanite"));

@@ -18,7 +18,7 @@ struct AnalysisSettings {
   TauGridKind grid = TauGridKind::Many;
   double ci_level = 0.683;                                   // <= 0: no intervals
   std::array<bool, 5> terms{false, true, true, true, false};  // Q, N, B, K, R fitted
-  bool weighted_fit = false;                                 // false: the paper's method
+  bool weighted_fit = true;                                  // false: the paper's IWLS (the CLI default is weighted too)
   RegionMap regions;
 
   [[nodiscard]] StatOptions statOptions() const {

@@ -8,7 +8,9 @@
 namespace allanite::ui {
 
 inline QString formatValue(double value, int digits = 4) {
-  return QLocale().toString(value, 'g', digits).replace(QLatin1Char('E'), QLatin1Char('e'));
+  const QLocale loc;
+  // Some locales (uk) use their own exponent symbol; tables read better with a plain "e".
+  return loc.toString(value, 'g', digits).replace(loc.exponential(), QStringLiteral("e"), Qt::CaseInsensitive);
 }
 
 }  // namespace allanite::ui
