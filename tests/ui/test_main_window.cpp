@@ -3,6 +3,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <QAction>
 #include <QComboBox>
+#include <QLabel>
+#include <QStatusBar>
 #include <QDialogButtonBox>
 #include <QPushButton>
 #include <QFile>
@@ -25,6 +27,7 @@
 #include "model/analysis_document.hpp"
 #include "plot/region_editor.hpp"
 #include "plot/slope_guides.hpp"
+#include "plot/time_series_view.hpp"
 #include "widgets/bias_panel.hpp"
 #include "widgets/region_panel.hpp"
 #include "widgets/result_table.hpp"
@@ -219,6 +222,48 @@ class TestMainWindow : public QObject {
     QVERIFY2(g->readOff(1) < 0.9 * n_guide, qPrintable(QString::number(g->readOff(1))));
     w_->slopeGuidesAction()->trigger();
     QCOMPARE(g->itemCount(), 0);
+  }
+
+  void regionBoundsEditNumerically() {
+    w_->regionEditor()->setActiveTerm(QString());
+    AnalysisSettings s = w_->document()->settings();
+    s.regions[QStringLiteral("K")] = {100.0, 3000.0};
+    w_->document()->changeSettings(s, QStringLiteral("test"));
+    QTableWidget* t = w_->regionPanel()->table();
+    QCOMPARE(t->rowCount(), 1);
+    t->item(0, 1)->setText(QLocale().toString(200.0));  // as if typed
+    QCOMPARE(w_->document()->settings().regions.value(QStringLiteral("K")).first, 200.0);
+    t->item(0, 2)->setText(QStringLiteral("not a number"));  // refused, the bound stays
+    QCOMPARE(w_->document()->settings().regions.value(QStringLiteral("K")).second, 3000.0);
+    w_->undoAction()->trigger();
+    w_->undoAction()->trigger();
+    QVERIFY(w_->document()->settings().regions.isEmpty());
+  }
+
+  void timeSeriesViewIsDecimated() {
+    QCustomPlot* ts = w_->timeSeriesView()->plot();
+    QCOMPARE(ts->graphCount(), 3);
+    // 1.08 M samples per axis shown as a min/max envelope: two points per pixel column at most.
+    const int columns = std::max(100, ts->axisRect()->width());
+    for (int i = 0; i < 3; ++i) {
+      QVERIFY(ts->graph(i)->dataCount() > 50);
+      QVERIFY(ts->graph(i)->dataCount() <= 2 * columns);
+    }
+    // Zooming in re-decimates the visible part.
+    ts->xAxis->setRange(100.0, 101.0);
+    QCOMPARE(ts->graph(0)->dataCount(), 101);  // 1 s at 100 Hz: every sample (plus the edge one)
+  }
+
+  void crosshairReadsOffTauSigmaAndSlope() {
+    QCPAxis* x = w_->plot()->xAxis;
+    const auto& c = *w_->document()->curve(0, 0);
+    const QPoint p(static_cast<int>(x->coordToPixel(c[5].tau)), static_cast<int>(w_->plot()->yAxis->coordToPixel(c[5].dev)));
+    QTest::mouseMove(w_->plot(), p);
+    QLabel* readout = nullptr;
+    for (QLabel* l : w_->statusBar()->findChildren<QLabel*>())
+      if (l->text().startsWith(QStringLiteral("τ = "))) readout = l;
+    QVERIFY(readout);
+    QVERIFY2(readout->text().contains(QStringLiteral("local slope -0.5")), qPrintable(readout->text()));
   }
 
   void cancellingARecomputeKeepsThePreviousState() {
