@@ -86,6 +86,40 @@ int analyzeInputs(const std::vector<std::string>& files, bool demo, const Import
   return kExitOk;
 }
 
+bool takeAnalysisOptions(Args& args, ImportOptions& import, PipelineOptions& pipeline) {
+  auto i = takeImportOptions(args);
+  if (!i) {
+    printUsageError(i.error().message);
+    return false;
+  }
+  auto p = takePipelineOptions(args);
+  if (!p) {
+    printUsageError(p.error().message);
+    return false;
+  }
+  import = std::move(*i);
+  pipeline = std::move(*p);
+  return true;
+}
+
+std::optional<std::vector<std::string>> takeInputFiles(Args& args, bool demo) {
+  if (args.missingValue()) {
+    printUsageError(args.missingValueName() + " needs a value");
+    return std::nullopt;
+  }
+  std::string unknown;
+  auto files = args.positionals(&unknown);
+  if (!files) {
+    printUsageError("unknown option '" + unknown + "'");
+    return std::nullopt;
+  }
+  if (files->empty() == !demo) {
+    printUsageError(demo ? "--demo takes no input files" : "no input files (or --demo)");
+    return std::nullopt;
+  }
+  return files;
+}
+
 int writeDataExports(const AnalysisRecord& record, const std::string& curves_path, const std::string& coefficients_path) {
   auto isJson = [](const std::string& p) { return p.size() > 5 && p.compare(p.size() - 5, 5, ".json") == 0; };
   if (!curves_path.empty()) {

@@ -28,6 +28,14 @@ std::string tauGridText(const TauGrid& grid);
 int analyzeInputs(const std::vector<std::string>& files, bool demo, const ImportOptions& import,
                   const PipelineOptions& pipeline, AnalysisRecord& out);
 
+// Takes the import and analysis options; on a bad value prints the usage error and returns false.
+bool takeAnalysisOptions(Args& args, ImportOptions& import, PipelineOptions& pipeline);
+
+// After every option was taken: the positional files, exactly one of them present or --demo.
+// Prints the usage error (missing value, unknown option, no input, files with --demo) and
+// returns nullopt on a problem.
+std::optional<std::vector<std::string>> takeInputFiles(Args& args, bool demo);
+
 // Writes the record's curves and/or coefficients (CSV or JSON by the suffix; "-" is stdout as CSV).
 // Empty paths are skipped. Returns the exit code.
 int writeDataExports(const AnalysisRecord& record, const std::string& curves_path, const std::string& coefficients_path);

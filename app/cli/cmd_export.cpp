@@ -23,39 +23,20 @@ int run(Args& args) {
     help();
     return kExitOk;
   }
-  auto import = takeImportOptions(args);
-  if (!import) {
-    printUsageError(import.error().message);
-    return kExitUsage;
-  }
-  auto pipeline = takePipelineOptions(args);
-  if (!pipeline) {
-    printUsageError(pipeline.error().message);
-    return kExitUsage;
-  }
+  ImportOptions import;
+  PipelineOptions pipeline;
+  if (!takeAnalysisOptions(args, import, pipeline)) return kExitUsage;
   const std::string curves = args.value("--curves").value_or("");
   const std::string coefs = args.value("--coefficients").value_or("");
   const bool demo = args.flag("--demo");
-  if (args.missingValue()) {
-    printUsageError(args.missingValueName() + " needs a value");
-    return kExitUsage;
-  }
-  std::string unknown;
-  auto files = args.positionals(&unknown);
-  if (!files) {
-    printUsageError("unknown option '" + unknown + "'");
-    return kExitUsage;
-  }
+  auto files = takeInputFiles(args, demo);
+  if (!files) return kExitUsage;
   if (curves.empty() && coefs.empty()) {
     printUsageError("export needs --curves FILE and/or --coefficients FILE");
     return kExitUsage;
   }
-  if (files->empty() == !demo) {
-    printUsageError(demo ? "--demo takes no input files" : "no input files (or --demo)");
-    return kExitUsage;
-  }
   AnalysisRecord rec;
-  if (int rc = analyzeInputs(*files, demo, *import, *pipeline, rec); rc != kExitOk) return rc;
+  if (int rc = analyzeInputs(*files, demo, import, pipeline, rec); rc != kExitOk) return rc;
   return writeDataExports(rec, curves, coefs);
 }
 

@@ -43,16 +43,9 @@ int run(Args& args) {
     help();
     return kExitOk;
   }
-  auto import = takeImportOptions(args);
-  if (!import) {
-    printUsageError(import.error().message);
-    return kExitUsage;
-  }
-  auto pipeline = takePipelineOptions(args);
-  if (!pipeline) {
-    printUsageError(pipeline.error().message);
-    return kExitUsage;
-  }
+  ImportOptions import;
+  PipelineOptions pipeline;
+  if (!takeAnalysisOptions(args, import, pipeline)) return kExitUsage;
   const auto gyro_list = args.value("--gyro-columns");
   const auto accel_list = args.value("--accel-columns");
   KalibrOptions ko;
@@ -85,16 +78,8 @@ int run(Args& args) {
   auto output = args.value("--output");
   if (auto o = args.value("-o")) output = o;
   const bool demo = args.flag("--demo");
-  if (args.missingValue()) {
-    printUsageError(args.missingValueName() + " needs a value");
-    return kExitUsage;
-  }
-  std::string unknown;
-  auto files = args.positionals(&unknown);
-  if (!files) {
-    printUsageError("unknown option '" + unknown + "'");
-    return kExitUsage;
-  }
+  auto files = takeInputFiles(args, demo);
+  if (!files) return kExitUsage;
   if (!gyro_list || !accel_list) {
     printUsageError("export-kalibr needs --gyro-columns and --accel-columns (Kalibr wants both sensors)");
     return kExitUsage;
@@ -103,27 +88,23 @@ int run(Args& args) {
     printUsageError("export-kalibr needs -o FILE");
     return kExitUsage;
   }
-  if (files->empty() == !demo) {
-    printUsageError(demo ? "--demo takes no input files" : "no input files (or --demo)");
-    return kExitUsage;
-  }
-  if (!pipeline->do_fit) {
+  if (!pipeline.do_fit) {
     printUsageError("export-kalibr needs the noise fit (--no-fit is not allowed)");
     return kExitUsage;
   }
   // N and K are what Kalibr needs; make sure both are fitted.
-  pipeline->fit.terms[termIndex(Term::N)] = true;
-  pipeline->fit.terms[termIndex(Term::K)] = true;
+  pipeline.fit.terms[termIndex(Term::N)] = true;
+  pipeline.fit.terms[termIndex(Term::K)] = true;
   // Only the listed axes are imported when columns were not given explicitly.
   auto gyro_axes = splitList(*gyro_list);
   auto accel_axes = splitList(*accel_list);
-  if (import->columns.empty() && !demo) {
-    import->columns = gyro_axes;
-    import->columns.insert(import->columns.end(), accel_axes.begin(), accel_axes.end());
+  if (import.columns.empty() && !demo) {
+    import.columns = gyro_axes;
+    import.columns.insert(import.columns.end(), accel_axes.begin(), accel_axes.end());
   }
 
   AnalysisRecord rec;
-  if (int rc = analyzeInputs(*files, demo, *import, *pipeline, rec); rc != kExitOk) return rc;
+  if (int rc = analyzeInputs(*files, demo, import, pipeline, rec); rc != kExitOk) return rc;
   auto gyro = kalibrNoise(rec, gyro_axes);
   if (!gyro) {
     printError(gyro.error());

@@ -18,11 +18,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path dir() {
-  static const fs::path d = [] {
-    fs::path p = fs::temp_directory_path() / ("allanite-kalibr-test-" + std::to_string(::getpid()));
-    fs::create_directories(p);
-    return p;
-  }();
+  static const fs::path d = allanite::test::scratchDir("allanite-kalibr-test");
   return d;
 }
 

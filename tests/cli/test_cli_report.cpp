@@ -19,11 +19,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path dir() {
-  static const fs::path d = [] {
-    fs::path p = fs::temp_directory_path() / ("allanite-report-test-" + std::to_string(::getpid()));
-    fs::create_directories(p);
-    return p;
-  }();
+  static const fs::path d = allanite::test::scratchDir("allanite-report-test");
   return d;
 }
 

@@ -48,16 +48,9 @@ int run(Args& args) {
     help();
     return kExitOk;
   }
-  auto import = takeImportOptions(args);
-  if (!import) {
-    printUsageError(import.error().message);
-    return kExitUsage;
-  }
-  auto pipeline = takePipelineOptions(args);
-  if (!pipeline) {
-    printUsageError(pipeline.error().message);
-    return kExitUsage;
-  }
+  ImportOptions import;
+  PipelineOptions pipeline;
+  if (!takeAnalysisOptions(args, import, pipeline)) return kExitUsage;
   const std::string pdf = args.value("--pdf").value_or("");
   const std::string html = args.value("--html").value_or("");
   const std::string plot = args.value("--plot").value_or("");
@@ -67,36 +60,17 @@ int run(Args& args) {
   const std::string project = args.value("--project").value_or("");
   const auto title = args.value("--title");
   ui::ReportOptions ro;
-  if (auto v = args.value("--page")) {
-    if (*v == "a4" || *v == "A4") ro.page = ui::ReportPageSize::A4;
-    else if (*v == "letter" || *v == "Letter") ro.page = ui::ReportPageSize::Letter;
-    else {
-      printUsageError("--page must be a4 or letter (got '" + *v + "')");
-      return kExitUsage;
-    }
-  }
+  if (!takePageOption(args, ro)) return kExitUsage;
   const bool demo = args.flag("--demo");
-  if (args.missingValue()) {
-    printUsageError(args.missingValueName() + " needs a value");
-    return kExitUsage;
-  }
-  std::string unknown;
-  auto files = args.positionals(&unknown);
-  if (!files) {
-    printUsageError("unknown option '" + unknown + "'");
-    return kExitUsage;
-  }
+  auto files = takeInputFiles(args, demo);
+  if (!files) return kExitUsage;
   if (pdf.empty() && html.empty() && plot.empty() && json.empty() && curves.empty() && coefs.empty() && project.empty()) {
     printUsageError("report needs at least one output: --pdf, --html, --plot, --json, --curves, --coefficients or --project");
     return kExitUsage;
   }
-  if (files->empty() == !demo) {
-    printUsageError(demo ? "--demo takes no input files" : "no input files (or --demo)");
-    return kExitUsage;
-  }
   std::optional<ui::AnalysisSettings> settings;
   if (!project.empty()) {
-    auto s = workbenchSettings(*pipeline);
+    auto s = workbenchSettings(pipeline);
     if (!s) {
       printUsageError(s.error().message);
       return kExitUsage;
@@ -106,7 +80,7 @@ int run(Args& args) {
 
   QtCommandApp app;
   AnalysisRecord rec;
-  if (int rc = analyzeInputs(*files, demo, *import, *pipeline, rec); rc != kExitOk) return rc;
+  if (int rc = analyzeInputs(*files, demo, import, pipeline, rec); rc != kExitOk) return rc;
   if (title) rec.title = *title;
   if (demo && rec.session.empty()) rec.session = "demo";
   int rc = kExitOk;
@@ -127,7 +101,7 @@ int run(Args& args) {
       }
       p.data.push_back(*ref);
     }
-    p.import = *import;
+    p.import = import;
     p.analysis = *settings;
     p.results = rec;
     auto st = ui::saveProject(p, QString::fromStdString(project));

@@ -36,14 +36,7 @@ int run(Args& args) {
   const std::string coefs = args.value("--coefficients").value_or("");
   const bool stored = args.flag("--stored");
   ui::ReportOptions ro;
-  if (auto v = args.value("--page")) {
-    if (*v == "a4" || *v == "A4") ro.page = ui::ReportPageSize::A4;
-    else if (*v == "letter" || *v == "Letter") ro.page = ui::ReportPageSize::Letter;
-    else {
-      printUsageError("--page must be a4 or letter (got '" + *v + "')");
-      return kExitUsage;
-    }
-  }
+  if (!takePageOption(args, ro)) return kExitUsage;
   if (args.missingValue()) {
     printUsageError(args.missingValueName() + " needs a value");
     return kExitUsage;

@@ -11,6 +11,18 @@
 
 namespace allanite::cli {
 
+bool takePageOption(Args& args, ui::ReportOptions& options) {
+  if (auto v = args.value("--page")) {
+    if (*v == "a4" || *v == "A4") options.page = ui::ReportPageSize::A4;
+    else if (*v == "letter" || *v == "Letter") options.page = ui::ReportPageSize::Letter;
+    else {
+      printUsageError("--page must be a4 or letter (got '" + *v + "')");
+      return false;
+    }
+  }
+  return true;
+}
+
 int writeReportFile(const AnalysisRecord& record, const std::string& path, const ui::ReportOptions& options) {
   auto st = ui::ReportWriter::write(record, QString::fromStdString(path), options);
   if (!st) {

@@ -5,9 +5,13 @@
 #include <string>
 
 #include "allanite/analysis_record.hpp"
+#include "cli_common.hpp"
 #include "export/report_writer.hpp"
 
 namespace allanite::cli {
+
+// Takes --page a4|letter into options; prints the usage error and returns false on a bad value.
+bool takePageOption(Args& args, ui::ReportOptions& options);
 
 // Each writer prints its error in the house format and returns the exit code (0 ok).
 int writeReportFile(const AnalysisRecord& record, const std::string& path, const ui::ReportOptions& options);
