@@ -727,49 +727,6 @@
     </message>
 </context>
 <context>
-    <name>allanite::ui</name>
-    <message>
-        <source>Allan deviation</source>
-        <translation type="vanished">Девіація Аллана</translation>
-    </message>
-    <message>
-        <source>Overlapping Allan deviation</source>
-        <translation type="vanished">Девіація Аллана з перекриттям</translation>
-    </message>
-    <message>
-        <source>Modified Allan deviation</source>
-        <translation type="vanished">Модифікована девіація Аллана</translation>
-    </message>
-    <message>
-        <source>Time deviation</source>
-        <translation type="vanished">Часова девіація</translation>
-    </message>
-    <message>
-        <source>Hadamard deviation</source>
-        <translation type="vanished">Девіація Адамара</translation>
-    </message>
-    <message>
-        <source>Overlapping Hadamard deviation</source>
-        <translation type="vanished">Девіація Адамара з перекриттям</translation>
-    </message>
-    <message>
-        <source>Total deviation</source>
-        <translation type="vanished">Повна девіація</translation>
-    </message>
-    <message>
-        <source>%1 model</source>
-        <translation type="vanished">модель %1</translation>
-    </message>
-    <message>
-        <source>Averaging time τ (s)</source>
-        <translation type="vanished">Час усереднення τ (с)</translation>
-    </message>
-    <message>
-        <source>Residual (%)</source>
-        <translation type="vanished">Залишок (%)</translation>
-    </message>
-</context>
-<context>
     <name>allanite::ui::BiasPanel</name>
     <message>
         <location filename="../ui/widgets/bias_panel.cpp" line="54" />
@@ -1182,585 +1139,574 @@
 <context>
     <name>allanite::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="54" />
+        <location filename="../ui/main_window.cpp" line="55" />
         <source>Q — quantization noise: σ falls with slope −1 (σ² = 3Q²/τ²)</source>
         <translation>Q — шум квантування: σ спадає з нахилом −1 (σ² = 3Q²/τ²)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="55" />
+        <location filename="../ui/main_window.cpp" line="56" />
         <source>N — velocity/angle random walk (white rate noise): slope −½ (σ² = N²/τ); read at τ = 1 s</source>
         <translation>N — випадкове блукання швидкості/кута (білий шум): нахил −½ (σ² = N²/τ); зчитується при τ = 1 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="56" />
+        <location filename="../ui/main_window.cpp" line="57" />
         <source>B — bias instability (flicker noise): flat part, slope 0 (σ² = (2 ln2/π)·B²)</source>
         <translation>B — нестабільність зміщення (фліккер-шум): пласка ділянка, нахил 0 (σ² = (2 ln2/π)·B²)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="57" />
+        <location filename="../ui/main_window.cpp" line="58" />
         <source>K — acceleration/rate random walk: slope +½ (σ² = K²τ/3); read at τ = 3 s</source>
         <translation>K — випадкове блукання прискорення/кутової швидкості: нахил +½ (σ² = K²τ/3); зчитується при τ = 3 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="58" />
+        <location filename="../ui/main_window.cpp" line="59" />
         <source>R — rate ramp (drift): slope +1 (σ² = R²τ²/2)</source>
         <translation>R — лінійний дрейф: нахил +1 (σ² = R²τ²/2)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="86" />
+        <location filename="../ui/main_window.cpp" line="87" />
         <source>&lt; %1 (n.i.)</source>
         <translation>&lt; %1 (не визн.)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="147" />
-        <location filename="../ui/main_window.cpp" line="432" />
+        <location filename="../ui/main_window.cpp" line="148" />
+        <location filename="../ui/main_window.cpp" line="442" />
         <source>%1 — Allanite</source>
         <translation>%1 — Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="164" />
+        <location filename="../ui/main_window.cpp" line="165" />
         <source>Set %1 region</source>
         <translation>Задати область %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="178" />
+        <location filename="../ui/main_window.cpp" line="179" />
         <source>%1 failed: %2</source>
         <translation>%1: помилка: %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="183" />
+        <location filename="../ui/main_window.cpp" line="184" />
         <source>%1 cancelled; the previous results are kept</source>
         <translation>%1: скасовано; попередні результати збережено</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="198" />
+        <location filename="../ui/main_window.cpp" line="199" />
         <source>no fit</source>
         <translation>немає підгонки</translation>
     </message>
     <message>
-        <source>τ ≥ %1 s</source>
-        <translation type="vanished">τ ≥ %1 с</translation>
-    </message>
-    <message>
-        <source>unreachable: the floor is σ_min = %1</source>
-        <translation type="vanished">недосяжно: нижня межа σ_min = %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="204" />
+        <location filename="../ui/main_window.cpp" line="205" />
         <source>unreachable: the floor is σ_min = %1 %2</source>
         <translation>недосяжно: нижня межа σ_min = %1 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="205" />
+        <location filename="../ui/main_window.cpp" line="206" />
         <source>average for τ ≥ %1 s</source>
         <translation>усереднюйте τ ≥ %1 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="266" />
+        <location filename="../ui/main_window.cpp" line="267" />
         <source>Weighted fit</source>
         <translation>Зважена підгонка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="266" />
+        <location filename="../ui/main_window.cpp" line="267" />
         <source>Paper's fit</source>
         <translation>Підгонка за статтею</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="302" />
+        <location filename="../ui/main_window.cpp" line="310" />
         <source>Fit %1</source>
         <translation>Підбирати %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="303" />
+        <location filename="../ui/main_window.cpp" line="311" />
         <source>Do not fit %1</source>
         <translation>Не підбирати %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="433" />
+        <location filename="../ui/main_window.cpp" line="443" />
         <source>Allanite</source>
         <translation>Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="434" />
+        <location filename="../ui/main_window.cpp" line="444" />
         <source>Allan deviation</source>
         <translation>Девіація Аллана</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="435" />
+        <location filename="../ui/main_window.cpp" line="445" />
         <source>Time series</source>
         <translation>Часовий ряд</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="436" />
+        <location filename="../ui/main_window.cpp" line="446" />
         <source>&amp;Open logs…</source>
         <translation>&amp;Відкрити журнали…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="437" />
+        <location filename="../ui/main_window.cpp" line="447" />
         <source>Open one or more sensor logs; each file becomes a run (Ctrl+O)</source>
         <translation>Відкрити один або кілька журналів датчика; кожен файл стає записом (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="438" />
+        <location filename="../ui/main_window.cpp" line="448" />
         <source>Open &amp;demo session</source>
         <translation>Відкрити &amp;демонстраційний сеанс</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="439" />
+        <location filename="../ui/main_window.cpp" line="449" />
         <source>Three simulated 3-hour runs of a 3-axis MEMS accelerometer (Ctrl+D)</source>
         <translation>Три змодельовані 3-годинні записи 3-осьового МЕМС-акселерометра (Ctrl+D)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="440" />
+        <location filename="../ui/main_window.cpp" line="450" />
         <source>&amp;Export plot…</source>
         <translation>&amp;Експортувати графік…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="441" />
+        <location filename="../ui/main_window.cpp" line="451" />
         <source>Save the Allan plot as PNG, SVG or PDF (Ctrl+E)</source>
         <translation>Зберегти графік Аллана як PNG, SVG або PDF (Ctrl+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="442" />
+        <location filename="../ui/main_window.cpp" line="452" />
         <source>&amp;Quit</source>
         <translation>Ви&amp;йти</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="443" />
+        <location filename="../ui/main_window.cpp" line="453" />
         <source>&amp;Copy table</source>
         <translation>&amp;Копіювати таблицю</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="444" />
+        <location filename="../ui/main_window.cpp" line="454" />
         <source>Copy the visible results table as TSV and HTML (Ctrl+Shift+C)</source>
         <translation>Копіювати видиму таблицю результатів як TSV і HTML (Ctrl+Shift+C)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="445" />
+        <location filename="../ui/main_window.cpp" line="455" />
         <source>Slope &amp;guides</source>
         <translation>Лінії &amp;нахилу</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="446" />
+        <location filename="../ui/main_window.cpp" line="456" />
         <source>Show the −1, −½, 0, +½, +1 slope lines with their IEEE read-offs; drag a line to move it (G)</source>
         <translation>Показати лінії нахилу −1, −½, 0, +½, +1 зі зчитуванням за IEEE; перетягніть лінію, щоб її пересунути (G)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="447" />
+        <location filename="../ui/main_window.cpp" line="457" />
         <source>Model &amp;components</source>
         <translation>&amp;Складові моделі</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="448" />
+        <location filename="../ui/main_window.cpp" line="458" />
         <source>Draw each noise term of the selected run's fit as a dashed line (C)</source>
         <translation>Показати кожну складову шуму моделі вибраного запису штриховою лінією (C)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="449" />
+        <location filename="../ui/main_window.cpp" line="459" />
         <source>&amp;Fitted model</source>
         <translation>&amp;Підібрана модель</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="450" />
+        <location filename="../ui/main_window.cpp" line="460" />
         <source>Draw the fitted noise model over each curve (F)</source>
         <translation>Показати підібрану модель шуму над кожною кривою (F)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="451" />
+        <location filename="../ui/main_window.cpp" line="461" />
         <source>&amp;Weighted fit (Ceres)</source>
         <translation>&amp;Зважена підгонка (Ceres)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="452" />
+        <location filename="../ui/main_window.cpp" line="462" />
         <source>Weights from each point's confidence interval instead of the paper's iterative least squares</source>
         <translation>Ваги з довірчого інтервалу кожної точки замість ітеративних найменших квадратів зі статті</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="453" />
+        <location filename="../ui/main_window.cpp" line="463" />
         <source>&amp;Datasheet units</source>
         <translation>Одиниці &amp;довідника</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="454" />
+        <location filename="../ui/main_window.cpp" line="464" />
         <source>Show the tables in datasheet units (µg/√Hz, °/√h, ...) instead of SI (U)</source>
         <translation>Показувати таблиці в одиницях довідкових даних (µg/√Гц, °/√год, ...) замість SI (U)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="455" />
+        <location filename="../ui/main_window.cpp" line="465" />
         <source>&amp;Reset zoom</source>
         <translation>&amp;Скинути масштаб</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="456" />
+        <location filename="../ui/main_window.cpp" line="466" />
         <source>Fit the axes to the data (Home)</source>
         <translation>Підлаштувати осі під дані (Home)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="457" />
+        <location filename="../ui/main_window.cpp" line="467" />
         <source>&amp;About Allanite</source>
         <translation>&amp;Про Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="458" />
+        <location filename="../ui/main_window.cpp" line="468" />
+        <source>&amp;Preferences…</source>
+        <translation>&amp;Параметри…</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="469" />
         <source>About &amp;Qt</source>
         <translation>Про &amp;Qt</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="459" />
+        <location filename="../ui/main_window.cpp" line="470" />
         <source>&amp;Undo</source>
         <translation>&amp;Скасувати</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="460" />
+        <location filename="../ui/main_window.cpp" line="471" />
         <source>&amp;Redo</source>
         <translation>&amp;Повторити</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="461" />
+        <location filename="../ui/main_window.cpp" line="472" />
         <source>&amp;File</source>
         <translation>&amp;Файл</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="462" />
+        <location filename="../ui/main_window.cpp" line="473" />
         <source>Open &amp;recent</source>
         <translation>&amp;Недавні</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="463" />
+        <location filename="../ui/main_window.cpp" line="474" />
         <source>&amp;Edit</source>
         <translation>&amp;Редагування</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="464" />
+        <location filename="../ui/main_window.cpp" line="475" />
         <source>&amp;View</source>
         <translation>&amp;Вигляд</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="465" />
+        <location filename="../ui/main_window.cpp" line="476" />
         <source>&amp;Theme</source>
         <translation>&amp;Тема</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="466" />
+        <location filename="../ui/main_window.cpp" line="477" />
         <source>&amp;Language</source>
         <translation>&amp;Мова</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="467" />
+        <location filename="../ui/main_window.cpp" line="478" />
         <source>&amp;Analysis</source>
         <translation>&amp;Аналіз</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="468" />
+        <location filename="../ui/main_window.cpp" line="479" />
         <source>&amp;Help</source>
         <translation>&amp;Довідка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="469" />
+        <location filename="../ui/main_window.cpp" line="480" />
         <source>System</source>
         <translation>Системна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="469" />
+        <location filename="../ui/main_window.cpp" line="480" />
         <source>Light</source>
         <translation>Світла</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="469" />
+        <location filename="../ui/main_window.cpp" line="480" />
         <source>Dark</source>
         <translation>Темна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="471" />
+        <location filename="../ui/main_window.cpp" line="482" />
         <source>System language</source>
         <translation>Мова системи</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="473" />
+        <location filename="../ui/main_window.cpp" line="484" />
         <source>Main toolbar</source>
         <translation>Головна панель інструментів</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="474" />
+        <location filename="../ui/main_window.cpp" line="485" />
         <source>Data</source>
         <translation>Дані</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="475" />
+        <location filename="../ui/main_window.cpp" line="486" />
         <source>Results</source>
         <translation>Результати</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="476" />
+        <location filename="../ui/main_window.cpp" line="487" />
         <source>Table 2 (run to run)</source>
         <translation>Таблиця 2 (між записами)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="477" />
+        <location filename="../ui/main_window.cpp" line="488" />
         <source>Bias accuracy</source>
         <translation>Точність зміщення</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="478" />
+        <location filename="../ui/main_window.cpp" line="489" />
         <source>Regions</source>
         <translation>Області</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="479" />
+        <location filename="../ui/main_window.cpp" line="490" />
         <source>Statistic: ADEV non-overlapping, OADEV overlapping Allan, MDEV modified, TDEV time, HDEV/OHDEV Hadamard, TOTDEV total</source>
         <translation>Статистика: ADEV без перекриття, OADEV Аллана з перекриттям, MDEV модифікована, TDEV часова, HDEV/OHDEV Адамара, TOTDEV повна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="480" />
+        <location filename="../ui/main_window.cpp" line="491" />
         <source>Octave τ</source>
         <translation>τ за октавами</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="480" />
+        <location filename="../ui/main_window.cpp" line="491" />
         <source>Decade τ (1-2-5)</source>
         <translation>τ за декадами (1-2-5)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="480" />
+        <location filename="../ui/main_window.cpp" line="491" />
         <source>Many τ (~20/decade)</source>
         <translation>Багато τ (~20 на декаду)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="480" />
+        <location filename="../ui/main_window.cpp" line="491" />
         <source>All τ</source>
         <translation>Усі τ</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="482" />
+        <location filename="../ui/main_window.cpp" line="493" />
         <source>Which averaging times τ = m·τ0 to evaluate</source>
         <translation>Для яких часів усереднення τ = m·τ0 обчислювати</translation>
     </message>
     <message>
-        <source>No CI</source>
-        <translation type="vanished">Без ДІ</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="483" />
+        <location filename="../ui/main_window.cpp" line="494" />
         <source>CI 68.3 %</source>
         <translation>ДІ 68,3 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="483" />
+        <location filename="../ui/main_window.cpp" line="494" />
         <source>CI 90 %</source>
         <translation>ДІ 90 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="483" />
+        <location filename="../ui/main_window.cpp" line="494" />
         <source>CI 95 %</source>
         <translation>ДІ 95 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="483" />
+        <location filename="../ui/main_window.cpp" line="494" />
         <source>CI 99 %</source>
         <translation>ДІ 99 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="485" />
+        <location filename="../ui/main_window.cpp" line="496" />
         <source>Two-sided χ² confidence level of each point (EDF after Greenhall &amp; Riley)</source>
         <translation>Двобічний довірчий рівень χ² кожної точки (EDF за Greenhall і Riley)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="486" />
+        <location filename="../ui/main_window.cpp" line="497" />
         <source>Hide CIs</source>
         <translation>Сховати ДІ</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="486" />
+        <location filename="../ui/main_window.cpp" line="497" />
         <source>Error bars</source>
         <translation>Планки похибок</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="486" />
+        <location filename="../ui/main_window.cpp" line="497" />
         <source>Band</source>
         <translation>Смуга</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="488" />
+        <location filename="../ui/main_window.cpp" line="499" />
         <source>How the confidence intervals are drawn</source>
         <translation>Як показувати довірчі інтервали</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="489" />
+        <location filename="../ui/main_window.cpp" line="500" />
         <source> Region: </source>
         <translation> Область: </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="490" />
+        <location filename="../ui/main_window.cpp" line="501" />
         <source>Pan</source>
         <translation>Зсув</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="491" />
+        <location filename="../ui/main_window.cpp" line="502" />
         <source>Drag to pan, wheel to zoom (Alt+0)</source>
         <translation>Перетягуйте для зсуву, коліщатко — масштаб (Alt+0)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="495" />
+        <location filename="../ui/main_window.cpp" line="506" />
         <source>Drag across the plot to set the τ band fitted by this term (Alt+%1). %2</source>
         <translation>Протягніть по графіку, щоб задати смугу τ для цієї складової (Alt+%1). %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="498" />
+        <location filename="../ui/main_window.cpp" line="509" />
         <source>Fit term %1</source>
         <translation>Підбирати складову %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="517" />
+        <location filename="../ui/main_window.cpp" line="528" />
         <source>Simulating the demo session</source>
         <translation>Моделювання демонстраційного сеансу</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="530" />
+        <location filename="../ui/main_window.cpp" line="541" />
         <source>Demo session ready in %1 s</source>
         <translation>Демонстраційний сеанс готовий за %1 с</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="543" />
+        <location filename="../ui/main_window.cpp" line="554" />
         <source>%n files</source>
         <translation><numerusform>%n файл</numerusform><numerusform>%n файли</numerusform><numerusform>%n файлів</numerusform></translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="545" />
+        <location filename="../ui/main_window.cpp" line="556" />
         <source>Importing %1</source>
         <translation>Імпорт %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="563" />
+        <location filename="../ui/main_window.cpp" line="574" />
         <source>Loaded %1 (%n import warning(s))</source>
         <translation><numerusform>Завантажено %1 (%n попередження імпорту)</numerusform><numerusform>Завантажено %1 (%n попередження імпорту)</numerusform><numerusform>Завантажено %1 (%n попереджень імпорту)</numerusform></translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="576" />
+        <location filename="../ui/main_window.cpp" line="587" />
         <source>Computing %1</source>
         <translation>Обчислення %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="600" />
+        <location filename="../ui/main_window.cpp" line="611" />
         <source>%1 · %2: %3 realisations of the fitted model</source>
         <translation>%1 · %2: %3 реалізацій підібраної моделі</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="603" />
+        <location filename="../ui/main_window.cpp" line="614" />
         <source>Monte Carlo check</source>
         <translation>Перевірка Монте-Карло</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="649" />
+        <location filename="../ui/main_window.cpp" line="660" />
         <source>%1 of %2 curves fitted in %3 ms</source>
         <translation>Підібрано %1 з %2 кривих за %3 мс</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="723" />
+        <location filename="../ui/main_window.cpp" line="734" />
         <source>Run</source>
         <translation>Запис</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="726" />
+        <location filename="../ui/main_window.cpp" line="737" />
         <source>τ_opt (s)</source>
         <translation>τ_opt (с)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="726" />
+        <location filename="../ui/main_window.cpp" line="737" />
         <source>σ_min (%1)</source>
         <translation>σ_min (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="726" />
+        <location filename="../ui/main_window.cpp" line="737" />
         <source>χ²/dof</source>
         <translation>χ²/ст. св.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="753" />
+        <location filename="../ui/main_window.cpp" line="764" />
         <source>eq. 11 (N, B, K)</source>
         <translation>рівн. 11 (N, B, K)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="758" />
+        <location filename="../ui/main_window.cpp" line="769" />
         <source>no minimum: τ_opt ≥ %1 s</source>
         <translation>мінімуму немає: τ_opt ≥ %1 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="759" />
+        <location filename="../ui/main_window.cpp" line="770" />
         <source>no minimum in the model</source>
         <translation>у моделі немає мінімуму</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="790" />
+        <location filename="../ui/main_window.cpp" line="801" />
         <source>mean</source>
         <translation>середнє</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="790" />
+        <location filename="../ui/main_window.cpp" line="801" />
         <source>CI low (%1 %)</source>
         <translation>ДІ нижня (%1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="791" />
+        <location filename="../ui/main_window.cpp" line="802" />
         <source>CI high (%1 %)</source>
         <translation>ДІ верхня (%1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="791" />
+        <location filename="../ui/main_window.cpp" line="802" />
         <source>SD (run to run)</source>
         <translation>СКВ (між записами)</translation>
     </message>
     <message>
-        <source>minimum at the longest τ: record longer</source>
-        <translation type="vanished">мінімум на найбільшому τ: потрібен довший запис</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="837" />
+        <location filename="../ui/main_window.cpp" line="848" />
         <source>τ = %1 s   σ = %2</source>
         <translation>τ = %1 с   σ = %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="853" />
+        <location filename="../ui/main_window.cpp" line="864" />
         <source>   %1 · %2: σ(%3 s) = %4, local slope %5</source>
         <translation>   %1 · %2: σ(%3 с) = %4, локальний нахил %5</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="868" />
+        <location filename="../ui/main_window.cpp" line="879" />
         <source>Unknown image type: use .png, .svg or .pdf</source>
         <translation>Невідомий тип зображення: використовуйте .png, .svg або .pdf</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="895" />
-        <location filename="../ui/main_window.cpp" line="901" />
+        <location filename="../ui/main_window.cpp" line="906" />
+        <location filename="../ui/main_window.cpp" line="912" />
         <source>Export plot</source>
         <translation>Експорт графіка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="896" />
+        <location filename="../ui/main_window.cpp" line="907" />
         <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
         <translation>Зображення PNG (*.png);;Рисунок SVG (*.svg);;Документ PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="902" />
+        <location filename="../ui/main_window.cpp" line="913" />
         <source>Saved %1</source>
         <translation>Збережено %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="907" />
+        <location filename="../ui/main_window.cpp" line="918" />
         <source>Open sensor logs</source>
         <translation>Відкрити журнали датчиків</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="908" />
+        <location filename="../ui/main_window.cpp" line="919" />
         <source>Logs (*.csv *.txt *.tsv *.dat *.log *.gz);;All files (*)</source>
         <translation>Журнали (*.csv *.txt *.tsv *.dat *.log *.gz);;Усі файли (*)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="955" />
+        <location filename="../ui/main_window.cpp" line="966" />
         <source>About Allanite</source>
         <translation>Про Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="956" />
+        <location filename="../ui/main_window.cpp" line="967" />
         <source>&lt;h3&gt;Allanite %1&lt;/h3&gt;&lt;p&gt;An Allan-variance workbench for inertial sensors: Allan-family statistics with confidence intervals, the five-term IEEE noise model, and the optimal bias-averaging time after A. V. Rudyk.&lt;/p&gt;&lt;p&gt;Licence: GNU General Public License, version 3 or later.&lt;/p&gt;&lt;p&gt;Built with Qt %2, QCustomPlot, Eigen, Ceres Solver, Boost.Math and FFTW.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Allanite %1&lt;/h3&gt;&lt;p&gt;Робоче місце аналізу варіації Аллана для інерціальних датчиків: статистики сімейства Аллана з довірчими інтервалами, п’ятискладова модель шуму IEEE та оптимальний час усереднення зміщення за О. В. Рудиком.&lt;/p&gt;&lt;p&gt;Ліцензія: GNU General Public License, версія 3 або новіша.&lt;/p&gt;&lt;p&gt;Зібрано з Qt %2, QCustomPlot, Eigen, Ceres Solver, Boost.Math і FFTW.&lt;/p&gt;</translation>
     </message>
@@ -1829,6 +1775,69 @@
         <location filename="../ui/widgets/result_table.cpp" line="20" />
         <source>Copy table (TSV and HTML)</source>
         <translation>Копіювати таблицю (TSV і HTML)</translation>
+    </message>
+</context>
+<context>
+    <name>allanite::ui::SettingsDialog</name>
+    <message>
+        <location filename="../ui/dialogs/settings_dialog.cpp" line="15" />
+        <source>Preferences</source>
+        <translation>Параметри</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/settings_dialog.cpp" line="18" />
+        <source>System</source>
+        <translation>Системна</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/settings_dialog.cpp" line="18" />
+        <source>Light</source>
+        <translation>Світла</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/settings_dialog.cpp" line="18" />
+        <source>Dark</source>
+        <translation>Темна</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/settings_dialog.cpp" line="19" />
+        <source>Theme:</source>
+        <translation>Тема:</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/settings_dialog.cpp" line="21" />
+        <source>System language</source>
+        <translation>Мова системи</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/settings_dialog.cpp" line="24" />
+        <source>Language:</source>
+        <translation>Мова:</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/settings_dialog.cpp" line="26" />
+        <source>SI (m/s², rad/s, …)</source>
+        <translation>SI (м/с², рад/с, …)</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/settings_dialog.cpp" line="26" />
+        <source>Datasheet (µg/√Hz, °/√h, …)</source>
+        <translation>Довідкові (µg/√Гц, °/√год, …)</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/settings_dialog.cpp" line="27" />
+        <source>Table units:</source>
+        <translation>Одиниці в таблицях:</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/settings_dialog.cpp" line="32" />
+        <source>PNG exports are drawn at this multiple of the 1200 × 800 plot size</source>
+        <translation>PNG експортується з цим множником розміру графіка 1200 × 800</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/settings_dialog.cpp" line="33" />
+        <source>PNG export scale:</source>
+        <translation>Масштаб експорту PNG:</translation>
     </message>
 </context>
 <context>

@@ -29,6 +29,7 @@
 #include "app/language.hpp"
 #include "app/theme.hpp"
 #include "dialogs/import_dialog.hpp"
+#include "dialogs/settings_dialog.hpp"
 #include "export/export_controller.hpp"
 #include "jobs/job_runner.hpp"
 #include "model/analysis_document.hpp"
@@ -277,6 +278,13 @@ void MainWindow::createActions() {
   connect(act_reset_zoom_, &QAction::triggered, this, [this]() { refreshPlot(true); });
   act_about_ = new QAction(this);
   connect(act_about_, &QAction::triggered, this, &MainWindow::showAbout);
+  act_settings_ = new QAction(this);
+  act_settings_->setShortcut(QKeySequence::Preferences);
+  act_settings_->setMenuRole(QAction::PreferencesRole);
+  connect(act_settings_, &QAction::triggered, this, [this]() {
+    SettingsDialog dialog(SettingsDialog::load(), this);
+    if (dialog.exec() == QDialog::Accepted) applyPreferences(dialog.values());
+  });
   act_about_qt_ = new QAction(this);
   connect(act_about_qt_, &QAction::triggered, qApp, &QApplication::aboutQt);
 
@@ -321,6 +329,8 @@ void MainWindow::createMenus() {
   edit_menu_->addAction(act_redo_);
   edit_menu_->addSeparator();
   edit_menu_->addAction(act_copy_);
+  edit_menu_->addSeparator();
+  edit_menu_->addAction(act_settings_);
 
   view_menu_ = menuBar()->addMenu(QString());
   view_menu_->addAction(act_fit_);
@@ -455,6 +465,7 @@ void MainWindow::retranslate() {
   act_reset_zoom_->setText(tr("&Reset zoom"));
   act_reset_zoom_->setToolTip(tr("Fit the axes to the data (Home)"));
   act_about_->setText(tr("&About Allanite"));
+  act_settings_->setText(tr("&Preferences…"));
   act_about_qt_->setText(tr("About &Qt"));
   act_undo_->setText(tr("&Undo"));
   act_redo_->setText(tr("&Redo"));
@@ -968,6 +979,13 @@ void MainWindow::setThemeChoice(int choice) {
   QSettings().setValue(QStringLiteral("theme"), themeKey(static_cast<ThemeChoice>(choice)));
   ts_view_->setTheme(currentPlotTheme());
   refreshPlot(false);
+}
+
+void MainWindow::applyPreferences(const SettingsDialog::Values& v) {
+  SettingsDialog::store(v);
+  setThemeChoice(v.theme);
+  setLanguage(v.language);
+  act_units_->setChecked(v.datasheet_units);
 }
 
 bool MainWindow::setLanguage(const QString& code) {

@@ -7,6 +7,7 @@
 
 #include "allanite/bias.hpp"
 #include "allanite/import.hpp"
+#include "dialogs/settings_dialog.hpp"
 #include "model/analysis_steps.hpp"
 #include "plot/plot_exporter.hpp"
 
@@ -80,6 +81,7 @@ class MainWindow : public QMainWindow {
   bool exportPlotTo(const QString& path, QSize size = {}, double scale = 1.0, QString* error = nullptr);
   void setThemeChoice(int choice);                                  // ThemeChoice as int
   bool setLanguage(const QString& code);
+  void applyPreferences(const SettingsDialog::Values& values);     // stores and applies them
 
  signals:
   void analysisUpdated();  // after every refit and table refresh
@@ -160,6 +162,7 @@ class MainWindow : public QMainWindow {
   QAction* act_reset_zoom_ = nullptr;
   QAction* act_units_ = nullptr;
   QAction* act_about_ = nullptr;
+  QAction* act_settings_ = nullptr;
   QAction* act_about_qt_ = nullptr;
   QAction* act_weighted_ = nullptr;
   QActionGroup* region_group_ = nullptr;

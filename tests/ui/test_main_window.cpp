@@ -352,6 +352,21 @@ class TestMainWindow : public QObject {
     QVERIFY(w_->plot()->axisRect()->backgroundBrush().color().lightness() > 200);
   }
 
+  void preferencesPersistAndApply() {
+    SettingsDialog::Values v = SettingsDialog::load();
+    v.datasheet_units = true;
+    v.export_scale = 3.0;
+    SettingsDialog dialog(v);  // never exec'd
+    QCOMPARE(dialog.values().export_scale, 3.0);
+    w_->applyPreferences(dialog.values());
+    QVERIFY(w_->unitsAction()->isChecked());
+    QCOMPARE(SettingsDialog::load().export_scale, 3.0);
+    QCOMPARE(QSettings().value(QStringLiteral("units")).toString(), QStringLiteral("datasheet"));
+    v.datasheet_units = false;
+    w_->applyPreferences(v);
+    QVERIFY(!w_->unitsAction()->isChecked());
+  }
+
   void switchesToUkrainian() {
     auto* tabs = qobject_cast<QTabWidget*>(w_->centralWidget());
     QVERIFY(tabs);
