@@ -226,9 +226,9 @@ class PdfLayout {
       const double h = rowHeight(cells, header);
       if (h > remaining() && y_ > page_.top()) {
         newPage();
-        if (!header) drawRowNoBreak(b.header, true, -1, w, cols, pad, fontFor, rowHeight(b.header, true));
+        if (!header) drawRowNoBreak(b.header, true, -1, w, b.wrap_anywhere, pad, fontFor, rowHeight(b.header, true));
       }
-      drawRowNoBreak(cells, header, index, w, cols, pad, fontFor, h);
+      drawRowNoBreak(cells, header, index, w, b.wrap_anywhere, pad, fontFor, h);
     };
     ensure(rowHeight(b.header, true) + (b.rows.isEmpty() ? 0 : rowHeight(b.rows[0], false)));
     drawRow(b.header, true, -1);
@@ -247,15 +247,16 @@ class PdfLayout {
 
  private:
   template <class FontFor>
-  void drawRowNoBreak(const QStringList& cells, bool header, int index, const QVector<double>& w, int cols, double pad,
-                      FontFor fontFor, double h) {
+  void drawRowNoBreak(const QStringList& cells, bool header, int index, const QVector<double>& w,
+                      const QVector<bool>& wrap_anywhere, double pad, FontFor fontFor, double h) {
+    const int cols = static_cast<int>(w.size());
     double x = page_.left();
     if (header) p_->fillRect(QRectF(x, y_, width(), h), QColor(226, 236, 245));
     else if (index % 2 == 1) p_->fillRect(QRectF(x, y_, width(), h), QColor(246, 248, 250));
     for (int c = 0; c < cols; ++c) {
       p_->setFont(fontFor(c, header));
       p_->setPen(QColor(20, 20, 20));
-      const bool anywhere = !header && c < static_cast<int>(wrapAnywhere_.size()) && wrapAnywhere_[c];
+      const bool anywhere = !header && c < static_cast<int>(wrap_anywhere.size()) && wrap_anywhere[c];
       p_->drawText(QRectF(x + pad, y_ + pad, w[c] - 2 * pad, h), (anywhere ? Qt::TextWrapAnywhere : Qt::TextWordWrap),
                    cells.value(c));
       x += w[c];
@@ -272,9 +273,6 @@ class PdfLayout {
     p_->drawText(r, Qt::AlignRight | Qt::AlignVCenter, ReportWriter::tr("page %1").arg(page_number_));
     p_->restore();
   }
-
- public:
-  QVector<bool> wrapAnywhere_;
 
  private:
   QPdfWriter* writer_;
@@ -570,10 +568,7 @@ Status ReportWriter::writePdf(const AnalysisRecord& r, const QString& path, cons
         case K::Subheading: layout.text(b.text, subheading, QColor(30, 30, 30), 2); break;
         case K::Paragraph: layout.text(b.text, body); break;
         case K::Bullets: layout.bullets(b.rows, QFont(QString::fromLatin1(kSans), 8)); break;
-        case K::Table:
-          layout.wrapAnywhere_ = b.wrap_anywhere;
-          layout.table(b);
-          break;
+        case K::Table: layout.table(b); break;
         case K::Plot: layout.plot(r, b.axis, false); break;
         case K::ResidualPlot: layout.plot(r, b.axis, true); break;
       }
