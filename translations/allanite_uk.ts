@@ -455,273 +455,273 @@
         <translation>Девіація Аллана</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="272" />
+        <location filename="../ui/export/report_writer.cpp" line="273" />
         <source>page %1</source>
         <translation>сторінка %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="320" />
+        <location filename="../ui/export/report_writer.cpp" line="318" />
         <source>%1 — created %2 — %3</source>
         <translation>%1 — створено %2 — %3</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="321" />
+        <location filename="../ui/export/report_writer.cpp" line="319" />
         <source>session</source>
         <translation>сеанс</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="324" />
+        <location filename="../ui/export/report_writer.cpp" line="322" />
         <source>Data provenance</source>
         <translation>Походження даних</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="326" />
+        <location filename="../ui/export/report_writer.cpp" line="324" />
         <source>Simulated data (no input files).</source>
         <translation>Змодельовані дані (без вхідних файлів).</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="329" />
-        <location filename="../ui/export/report_writer.cpp" line="343" />
+        <location filename="../ui/export/report_writer.cpp" line="327" />
+        <location filename="../ui/export/report_writer.cpp" line="341" />
         <source>#</source>
         <translation>№</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="329" />
+        <location filename="../ui/export/report_writer.cpp" line="327" />
         <source>File</source>
         <translation>Файл</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="329" />
+        <location filename="../ui/export/report_writer.cpp" line="327" />
         <source>Rows</source>
         <translation>Рядки</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="329" />
+        <location filename="../ui/export/report_writer.cpp" line="327" />
         <source>Rate (Hz)</source>
         <translation>Частота (Гц)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="329" />
+        <location filename="../ui/export/report_writer.cpp" line="327" />
         <source>Duration (s)</source>
         <translation>Тривалість (с)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="329" />
+        <location filename="../ui/export/report_writer.cpp" line="327" />
         <source>Size (bytes)</source>
         <translation>Розмір (байт)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="338" />
+        <location filename="../ui/export/report_writer.cpp" line="336" />
         <source>not recorded</source>
         <translation>не записано</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="343" />
+        <location filename="../ui/export/report_writer.cpp" line="341" />
         <source>SHA-256 of the file</source>
         <translation>SHA-256 файлу</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="347" />
+        <location filename="../ui/export/report_writer.cpp" line="345" />
         <source>Import warnings</source>
         <translation>Попередження імпорту</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="350" />
+        <location filename="../ui/export/report_writer.cpp" line="348" />
         <source>The importer reported no warnings.</source>
         <translation>Імпортер не повідомив про попередження.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="355" />
+        <location filename="../ui/export/report_writer.cpp" line="353" />
         <source>Settings</source>
         <translation>Налаштування</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="358" />
+        <location filename="../ui/export/report_writer.cpp" line="356" />
         <source>Setting</source>
         <translation>Параметр</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="358" />
+        <location filename="../ui/export/report_writer.cpp" line="356" />
         <source>Value</source>
         <translation>Значення</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="370" />
+        <location filename="../ui/export/report_writer.cpp" line="368" />
         <source>Statistic</source>
         <translation>Статистика</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="371" />
+        <location filename="../ui/export/report_writer.cpp" line="369" />
         <source>τ grid</source>
         <translation>Сітка τ</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="372" />
+        <location filename="../ui/export/report_writer.cpp" line="370" />
         <source>Confidence level</source>
         <translation>Довірчий рівень</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="373" />
+        <location filename="../ui/export/report_writer.cpp" line="371" />
         <source>no intervals</source>
         <translation>без інтервалів</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="374" />
+        <location filename="../ui/export/report_writer.cpp" line="372" />
         <source>Fit method</source>
         <translation>Метод підгонки</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="375" />
+        <location filename="../ui/export/report_writer.cpp" line="373" />
         <source>Fitted terms</source>
         <translation>Складові моделі</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="376" />
+        <location filename="../ui/export/report_writer.cpp" line="374" />
         <source>Regions</source>
         <translation>Області</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="376" />
+        <location filename="../ui/export/report_writer.cpp" line="374" />
         <source>none (every term fitted to the whole curve)</source>
         <translation>немає (кожну складову підібрано по всій кривій)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="377" />
+        <location filename="../ui/export/report_writer.cpp" line="375" />
         <source>Import: %1</source>
         <translation>Імпорт: %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="384" />
+        <location filename="../ui/export/report_writer.cpp" line="382" />
         <source>Noise coefficients (Table 2)</source>
         <translation>Коефіцієнти шуму (таблиця 2)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="385" />
+        <location filename="../ui/export/report_writer.cpp" line="383" />
         <source>Fitted noise-model coefficients in SI units with 1σ uncertainties. A term marked “not resolved” is not determined by the data; its bound is shown instead.</source>
         <translation>Підібрані коефіцієнти моделі шуму в одиницях SI з похибками 1σ. Складова з позначкою «не визначено» не визначається даними; замість неї показано її межу.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="393" />
-        <location filename="../ui/export/report_writer.cpp" line="409" />
+        <location filename="../ui/export/report_writer.cpp" line="391" />
+        <location filename="../ui/export/report_writer.cpp" line="407" />
         <source>Run · axis</source>
         <translation>Запис · вісь</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="396" />
+        <location filename="../ui/export/report_writer.cpp" line="394" />
         <source>χ²/dof</source>
         <translation>χ²/ст. св.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="405" />
+        <location filename="../ui/export/report_writer.cpp" line="403" />
         <source>Bias-estimation accuracy</source>
         <translation>Точність оцінювання зміщення</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="406" />
+        <location filename="../ui/export/report_writer.cpp" line="404" />
         <source>τ_opt is the averaging time with the smallest Allan variance of the model; σ²_min is that variance, the best accuracy of a bias estimated by averaging (Rudyk, eq. 10–11). 1σ uncertainties.</source>
         <translation>τ_opt — час усереднення з найменшою варіацією Аллана моделі; σ²_min — ця варіація, найкраща точність зміщення, оціненого усередненням (Рудик, рівн. 10–11). Похибки 1σ.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="409" />
+        <location filename="../ui/export/report_writer.cpp" line="407" />
         <source>τ_opt (s)</source>
         <translation>τ_opt (с)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="409" />
+        <location filename="../ui/export/report_writer.cpp" line="407" />
         <source>σ²_min (%1)</source>
         <translation>σ²_min (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="410" />
+        <location filename="../ui/export/report_writer.cpp" line="408" />
         <source>σ_min (%1)</source>
         <translation>σ_min (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="410" />
+        <location filename="../ui/export/report_writer.cpp" line="408" />
         <source>Note</source>
         <translation>Примітка</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="414" />
+        <location filename="../ui/export/report_writer.cpp" line="412" />
         <source>no minimum</source>
         <translation>мінімуму немає</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="422" />
+        <location filename="../ui/export/report_writer.cpp" line="420" />
         <source>Quantity</source>
         <translation>Величина</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="422" />
-        <location filename="../ui/export/report_writer.cpp" line="443" />
+        <location filename="../ui/export/report_writer.cpp" line="420" />
+        <location filename="../ui/export/report_writer.cpp" line="441" />
         <source>Unit</source>
         <translation>Одиниця</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="435" />
+        <location filename="../ui/export/report_writer.cpp" line="433" />
         <source>%1 samples of %2, τ₀ = %3 s, %4 points on the curve.</source>
         <translation>%1 відліків %2, τ₀ = %3 с, %4 точок на кривій.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="443" />
+        <location filename="../ui/export/report_writer.cpp" line="441" />
         <source>Term</source>
         <translation>Складова</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="443" />
+        <location filename="../ui/export/report_writer.cpp" line="441" />
         <source>Coefficient ± 1σ</source>
         <translation>Коефіцієнт ± 1σ</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="443" />
+        <location filename="../ui/export/report_writer.cpp" line="441" />
         <source>Region (s)</source>
         <translation>Область (с)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="448" />
-        <location filename="../ui/export/report_writer.cpp" line="453" />
+        <location filename="../ui/export/report_writer.cpp" line="446" />
+        <location filename="../ui/export/report_writer.cpp" line="451" />
         <source>whole curve</source>
         <translation>уся крива</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="451" />
+        <location filename="../ui/export/report_writer.cpp" line="449" />
         <source>Gauss–Markov σ, T</source>
         <translation>Гаусса–Маркова σ, T</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="455" />
+        <location filename="../ui/export/report_writer.cpp" line="453" />
         <source>Fit residuals (σ − model)/model, χ²/dof = %1</source>
         <translation>Залишки підгонки (σ − модель)/модель, χ²/ст. св. = %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="459" />
+        <location filename="../ui/export/report_writer.cpp" line="457" />
         <source>No noise model was fitted to this axis.</source>
         <translation>Для цієї осі модель шуму не підбиралася.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="464" />
+        <location filename="../ui/export/report_writer.cpp" line="462" />
         <source>Notes</source>
         <translation>Примітки</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="525" />
+        <location filename="../ui/export/report_writer.cpp" line="523" />
         <source>Generated by %1 on %2.</source>
         <translation>Створено %1 %2.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="531" />
-        <location filename="../ui/export/report_writer.cpp" line="583" />
-        <location filename="../ui/export/report_writer.cpp" line="591" />
+        <location filename="../ui/export/report_writer.cpp" line="529" />
+        <location filename="../ui/export/report_writer.cpp" line="578" />
+        <location filename="../ui/export/report_writer.cpp" line="586" />
         <source>cannot write the report: %1</source>
         <translation>не вдалося записати звіт: %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="542" />
+        <location filename="../ui/export/report_writer.cpp" line="540" />
         <source>cannot start the PDF writer</source>
         <translation>не вдалося запустити запис PDF</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="599" />
+        <location filename="../ui/export/report_writer.cpp" line="594" />
         <source>the report file must end in .pdf or .html: %1</source>
         <translation>файл звіту має закінчуватися на .pdf або .html: %1</translation>
     </message>
@@ -1139,574 +1139,599 @@
 <context>
     <name>allanite::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="55" />
+        <location filename="../ui/main_window.cpp" line="56" />
         <source>Q — quantization noise: σ falls with slope −1 (σ² = 3Q²/τ²)</source>
         <translation>Q — шум квантування: σ спадає з нахилом −1 (σ² = 3Q²/τ²)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="56" />
+        <location filename="../ui/main_window.cpp" line="57" />
         <source>N — velocity/angle random walk (white rate noise): slope −½ (σ² = N²/τ); read at τ = 1 s</source>
         <translation>N — випадкове блукання швидкості/кута (білий шум): нахил −½ (σ² = N²/τ); зчитується при τ = 1 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="57" />
+        <location filename="../ui/main_window.cpp" line="58" />
         <source>B — bias instability (flicker noise): flat part, slope 0 (σ² = (2 ln2/π)·B²)</source>
         <translation>B — нестабільність зміщення (фліккер-шум): пласка ділянка, нахил 0 (σ² = (2 ln2/π)·B²)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="58" />
+        <location filename="../ui/main_window.cpp" line="59" />
         <source>K — acceleration/rate random walk: slope +½ (σ² = K²τ/3); read at τ = 3 s</source>
         <translation>K — випадкове блукання прискорення/кутової швидкості: нахил +½ (σ² = K²τ/3); зчитується при τ = 3 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="59" />
+        <location filename="../ui/main_window.cpp" line="60" />
         <source>R — rate ramp (drift): slope +1 (σ² = R²τ²/2)</source>
         <translation>R — лінійний дрейф: нахил +1 (σ² = R²τ²/2)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="87" />
+        <location filename="../ui/main_window.cpp" line="88" />
         <source>&lt; %1 (n.i.)</source>
         <translation>&lt; %1 (не визн.)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="148" />
-        <location filename="../ui/main_window.cpp" line="442" />
+        <location filename="../ui/main_window.cpp" line="149" />
+        <location filename="../ui/main_window.cpp" line="446" />
         <source>%1 — Allanite</source>
         <translation>%1 — Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="165" />
+        <location filename="../ui/main_window.cpp" line="166" />
         <source>Set %1 region</source>
         <translation>Задати область %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="179" />
+        <location filename="../ui/main_window.cpp" line="180" />
         <source>%1 failed: %2</source>
         <translation>%1: помилка: %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="184" />
+        <location filename="../ui/main_window.cpp" line="185" />
         <source>%1 cancelled; the previous results are kept</source>
         <translation>%1: скасовано; попередні результати збережено</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="199" />
+        <location filename="../ui/main_window.cpp" line="200" />
         <source>no fit</source>
         <translation>немає підгонки</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="205" />
+        <location filename="../ui/main_window.cpp" line="206" />
         <source>unreachable: the floor is σ_min = %1 %2</source>
         <translation>недосяжно: нижня межа σ_min = %1 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="206" />
+        <location filename="../ui/main_window.cpp" line="207" />
         <source>average for τ ≥ %1 s</source>
         <translation>усереднюйте τ ≥ %1 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="267" />
+        <location filename="../ui/main_window.cpp" line="268" />
         <source>Weighted fit</source>
         <translation>Зважена підгонка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="267" />
+        <location filename="../ui/main_window.cpp" line="268" />
         <source>Paper's fit</source>
         <translation>Підгонка за статтею</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="310" />
+        <location filename="../ui/main_window.cpp" line="311" />
         <source>Fit %1</source>
         <translation>Підбирати %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="311" />
+        <location filename="../ui/main_window.cpp" line="312" />
         <source>Do not fit %1</source>
         <translation>Не підбирати %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="443" />
+        <location filename="../ui/main_window.cpp" line="447" />
         <source>Allanite</source>
         <translation>Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="444" />
+        <location filename="../ui/main_window.cpp" line="448" />
         <source>Allan deviation</source>
         <translation>Девіація Аллана</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="445" />
+        <location filename="../ui/main_window.cpp" line="449" />
         <source>Time series</source>
         <translation>Часовий ряд</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="446" />
+        <location filename="../ui/main_window.cpp" line="450" />
         <source>&amp;Open logs…</source>
         <translation>&amp;Відкрити журнали…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="447" />
+        <location filename="../ui/main_window.cpp" line="451" />
         <source>Open one or more sensor logs; each file becomes a run (Ctrl+O)</source>
         <translation>Відкрити один або кілька журналів датчика; кожен файл стає записом (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="448" />
+        <location filename="../ui/main_window.cpp" line="452" />
         <source>Open &amp;demo session</source>
         <translation>Відкрити &amp;демонстраційний сеанс</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="449" />
+        <location filename="../ui/main_window.cpp" line="453" />
         <source>Three simulated 3-hour runs of a 3-axis MEMS accelerometer (Ctrl+D)</source>
         <translation>Три змодельовані 3-годинні записи 3-осьового МЕМС-акселерометра (Ctrl+D)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="450" />
+        <location filename="../ui/main_window.cpp" line="454" />
         <source>&amp;Export plot…</source>
         <translation>&amp;Експортувати графік…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="451" />
+        <location filename="../ui/main_window.cpp" line="455" />
         <source>Save the Allan plot as PNG, SVG or PDF (Ctrl+E)</source>
         <translation>Зберегти графік Аллана як PNG, SVG або PDF (Ctrl+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="452" />
+        <location filename="../ui/main_window.cpp" line="456" />
         <source>&amp;Quit</source>
         <translation>Ви&amp;йти</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="453" />
+        <location filename="../ui/main_window.cpp" line="457" />
         <source>&amp;Copy table</source>
         <translation>&amp;Копіювати таблицю</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="454" />
+        <location filename="../ui/main_window.cpp" line="458" />
         <source>Copy the visible results table as TSV and HTML (Ctrl+Shift+C)</source>
         <translation>Копіювати видиму таблицю результатів як TSV і HTML (Ctrl+Shift+C)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="455" />
+        <location filename="../ui/main_window.cpp" line="459" />
         <source>Slope &amp;guides</source>
         <translation>Лінії &amp;нахилу</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="456" />
+        <location filename="../ui/main_window.cpp" line="460" />
         <source>Show the −1, −½, 0, +½, +1 slope lines with their IEEE read-offs; drag a line to move it (G)</source>
         <translation>Показати лінії нахилу −1, −½, 0, +½, +1 зі зчитуванням за IEEE; перетягніть лінію, щоб її пересунути (G)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="457" />
+        <location filename="../ui/main_window.cpp" line="461" />
         <source>Model &amp;components</source>
         <translation>&amp;Складові моделі</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="458" />
+        <location filename="../ui/main_window.cpp" line="462" />
         <source>Draw each noise term of the selected run's fit as a dashed line (C)</source>
         <translation>Показати кожну складову шуму моделі вибраного запису штриховою лінією (C)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="459" />
+        <location filename="../ui/main_window.cpp" line="463" />
         <source>&amp;Fitted model</source>
         <translation>&amp;Підібрана модель</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="460" />
+        <location filename="../ui/main_window.cpp" line="464" />
         <source>Draw the fitted noise model over each curve (F)</source>
         <translation>Показати підібрану модель шуму над кожною кривою (F)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="461" />
+        <location filename="../ui/main_window.cpp" line="465" />
         <source>&amp;Weighted fit (Ceres)</source>
         <translation>&amp;Зважена підгонка (Ceres)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="462" />
+        <location filename="../ui/main_window.cpp" line="466" />
         <source>Weights from each point's confidence interval instead of the paper's iterative least squares</source>
         <translation>Ваги з довірчого інтервалу кожної точки замість ітеративних найменших квадратів зі статті</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="463" />
+        <location filename="../ui/main_window.cpp" line="467" />
         <source>&amp;Datasheet units</source>
         <translation>Одиниці &amp;довідника</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="464" />
+        <location filename="../ui/main_window.cpp" line="468" />
         <source>Show the tables in datasheet units (µg/√Hz, °/√h, ...) instead of SI (U)</source>
         <translation>Показувати таблиці в одиницях довідкових даних (µg/√Гц, °/√год, ...) замість SI (U)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="465" />
+        <location filename="../ui/main_window.cpp" line="469" />
         <source>&amp;Reset zoom</source>
         <translation>&amp;Скинути масштаб</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="466" />
+        <location filename="../ui/main_window.cpp" line="470" />
         <source>Fit the axes to the data (Home)</source>
         <translation>Підлаштувати осі під дані (Home)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="467" />
+        <location filename="../ui/main_window.cpp" line="471" />
         <source>&amp;About Allanite</source>
         <translation>&amp;Про Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="468" />
+        <location filename="../ui/main_window.cpp" line="472" />
         <source>&amp;Preferences…</source>
         <translation>&amp;Параметри…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="469" />
+        <location filename="../ui/main_window.cpp" line="473" />
         <source>About &amp;Qt</source>
         <translation>Про &amp;Qt</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="470" />
+        <location filename="../ui/main_window.cpp" line="474" />
         <source>&amp;Undo</source>
         <translation>&amp;Скасувати</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="471" />
+        <location filename="../ui/main_window.cpp" line="475" />
         <source>&amp;Redo</source>
         <translation>&amp;Повторити</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="472" />
+        <location filename="../ui/main_window.cpp" line="476" />
         <source>&amp;File</source>
         <translation>&amp;Файл</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="473" />
+        <location filename="../ui/main_window.cpp" line="477" />
         <source>Open &amp;recent</source>
         <translation>&amp;Недавні</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="474" />
+        <location filename="../ui/main_window.cpp" line="478" />
         <source>&amp;Edit</source>
         <translation>&amp;Редагування</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="475" />
+        <location filename="../ui/main_window.cpp" line="479" />
         <source>&amp;View</source>
         <translation>&amp;Вигляд</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="476" />
+        <location filename="../ui/main_window.cpp" line="480" />
         <source>&amp;Theme</source>
         <translation>&amp;Тема</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="477" />
+        <location filename="../ui/main_window.cpp" line="481" />
         <source>&amp;Language</source>
         <translation>&amp;Мова</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="478" />
+        <location filename="../ui/main_window.cpp" line="482" />
         <source>&amp;Analysis</source>
         <translation>&amp;Аналіз</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="479" />
+        <location filename="../ui/main_window.cpp" line="483" />
         <source>&amp;Help</source>
         <translation>&amp;Довідка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="480" />
+        <location filename="../ui/main_window.cpp" line="484" />
         <source>System</source>
         <translation>Системна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="480" />
+        <location filename="../ui/main_window.cpp" line="484" />
         <source>Light</source>
         <translation>Світла</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="480" />
+        <location filename="../ui/main_window.cpp" line="484" />
         <source>Dark</source>
         <translation>Темна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="482" />
+        <location filename="../ui/main_window.cpp" line="486" />
         <source>System language</source>
         <translation>Мова системи</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="484" />
+        <location filename="../ui/main_window.cpp" line="488" />
         <source>Main toolbar</source>
         <translation>Головна панель інструментів</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="485" />
+        <location filename="../ui/main_window.cpp" line="489" />
         <source>Data</source>
         <translation>Дані</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="486" />
+        <location filename="../ui/main_window.cpp" line="490" />
         <source>Results</source>
         <translation>Результати</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="487" />
+        <location filename="../ui/main_window.cpp" line="491" />
         <source>Table 2 (run to run)</source>
         <translation>Таблиця 2 (між записами)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="488" />
+        <location filename="../ui/main_window.cpp" line="492" />
         <source>Bias accuracy</source>
         <translation>Точність зміщення</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="489" />
+        <location filename="../ui/main_window.cpp" line="493" />
         <source>Regions</source>
         <translation>Області</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="490" />
+        <location filename="../ui/main_window.cpp" line="494" />
+        <source>Import log</source>
+        <translation>Журнал імпорту</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="495" />
+        <source>What the importer reported about the opened files appears here</source>
+        <translation>Тут з’являється те, що імпортер повідомив про відкриті файли</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="496" />
         <source>Statistic: ADEV non-overlapping, OADEV overlapping Allan, MDEV modified, TDEV time, HDEV/OHDEV Hadamard, TOTDEV total</source>
         <translation>Статистика: ADEV без перекриття, OADEV Аллана з перекриттям, MDEV модифікована, TDEV часова, HDEV/OHDEV Адамара, TOTDEV повна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="491" />
+        <location filename="../ui/main_window.cpp" line="497" />
         <source>Octave τ</source>
         <translation>τ за октавами</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="491" />
+        <location filename="../ui/main_window.cpp" line="497" />
         <source>Decade τ (1-2-5)</source>
         <translation>τ за декадами (1-2-5)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="491" />
+        <location filename="../ui/main_window.cpp" line="497" />
         <source>Many τ (~20/decade)</source>
         <translation>Багато τ (~20 на декаду)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="491" />
+        <location filename="../ui/main_window.cpp" line="497" />
         <source>All τ</source>
         <translation>Усі τ</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="493" />
+        <location filename="../ui/main_window.cpp" line="499" />
         <source>Which averaging times τ = m·τ0 to evaluate</source>
         <translation>Для яких часів усереднення τ = m·τ0 обчислювати</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="494" />
+        <location filename="../ui/main_window.cpp" line="500" />
         <source>CI 68.3 %</source>
         <translation>ДІ 68,3 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="494" />
+        <location filename="../ui/main_window.cpp" line="500" />
         <source>CI 90 %</source>
         <translation>ДІ 90 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="494" />
+        <location filename="../ui/main_window.cpp" line="500" />
         <source>CI 95 %</source>
         <translation>ДІ 95 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="494" />
+        <location filename="../ui/main_window.cpp" line="500" />
         <source>CI 99 %</source>
         <translation>ДІ 99 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="496" />
+        <location filename="../ui/main_window.cpp" line="502" />
         <source>Two-sided χ² confidence level of each point (EDF after Greenhall &amp; Riley)</source>
         <translation>Двобічний довірчий рівень χ² кожної точки (EDF за Greenhall і Riley)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="497" />
+        <location filename="../ui/main_window.cpp" line="503" />
         <source>Hide CIs</source>
         <translation>Сховати ДІ</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="497" />
+        <location filename="../ui/main_window.cpp" line="503" />
         <source>Error bars</source>
         <translation>Планки похибок</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="497" />
+        <location filename="../ui/main_window.cpp" line="503" />
         <source>Band</source>
         <translation>Смуга</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="499" />
+        <location filename="../ui/main_window.cpp" line="505" />
         <source>How the confidence intervals are drawn</source>
         <translation>Як показувати довірчі інтервали</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="500" />
+        <location filename="../ui/main_window.cpp" line="506" />
         <source> Region: </source>
         <translation> Область: </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="501" />
+        <location filename="../ui/main_window.cpp" line="507" />
         <source>Pan</source>
         <translation>Зсув</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="502" />
+        <location filename="../ui/main_window.cpp" line="508" />
         <source>Drag to pan, wheel to zoom (Alt+0)</source>
         <translation>Перетягуйте для зсуву, коліщатко — масштаб (Alt+0)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="506" />
+        <location filename="../ui/main_window.cpp" line="512" />
         <source>Drag across the plot to set the τ band fitted by this term (Alt+%1). %2</source>
         <translation>Протягніть по графіку, щоб задати смугу τ для цієї складової (Alt+%1). %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="509" />
+        <location filename="../ui/main_window.cpp" line="515" />
         <source>Fit term %1</source>
         <translation>Підбирати складову %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="528" />
+        <location filename="../ui/main_window.cpp" line="534" />
         <source>Simulating the demo session</source>
         <translation>Моделювання демонстраційного сеансу</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="541" />
+        <location filename="../ui/main_window.cpp" line="548" />
         <source>Demo session ready in %1 s</source>
         <translation>Демонстраційний сеанс готовий за %1 с</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="554" />
+        <location filename="../ui/main_window.cpp" line="561" />
         <source>%n files</source>
         <translation><numerusform>%n файл</numerusform><numerusform>%n файли</numerusform><numerusform>%n файлів</numerusform></translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="556" />
+        <location filename="../ui/main_window.cpp" line="563" />
         <source>Importing %1</source>
         <translation>Імпорт %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="574" />
+        <location filename="../ui/main_window.cpp" line="582" />
         <source>Loaded %1 (%n import warning(s))</source>
         <translation><numerusform>Завантажено %1 (%n попередження імпорту)</numerusform><numerusform>Завантажено %1 (%n попередження імпорту)</numerusform><numerusform>Завантажено %1 (%n попереджень імпорту)</numerusform></translation>
     </message>
+    <message numerus="yes">
+        <location filename="../ui/main_window.cpp" line="590" />
+        <source>%1: %2 rows, %3 Hz, %4 delimiter, %n warning(s)</source>
+        <translation><numerusform>%1: %2 рядків, %3 Гц, роздільник %4, %n попередження</numerusform><numerusform>%1: %2 рядків, %3 Гц, роздільник %4, %n попередження</numerusform><numerusform>%1: %2 рядків, %3 Гц, роздільник %4, %n попереджень</numerusform></translation>
+    </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="587" />
+        <location filename="../ui/main_window.cpp" line="595" />
+        <source>  line %1: %2</source>
+        <translation>  рядок %1: %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="596" />
+        <source>  … and %1 more</source>
+        <translation>  … і ще %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="612" />
         <source>Computing %1</source>
         <translation>Обчислення %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="611" />
+        <location filename="../ui/main_window.cpp" line="636" />
         <source>%1 · %2: %3 realisations of the fitted model</source>
         <translation>%1 · %2: %3 реалізацій підібраної моделі</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="614" />
+        <location filename="../ui/main_window.cpp" line="639" />
         <source>Monte Carlo check</source>
         <translation>Перевірка Монте-Карло</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="660" />
+        <location filename="../ui/main_window.cpp" line="685" />
         <source>%1 of %2 curves fitted in %3 ms</source>
         <translation>Підібрано %1 з %2 кривих за %3 мс</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="734" />
+        <location filename="../ui/main_window.cpp" line="759" />
         <source>Run</source>
         <translation>Запис</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="737" />
+        <location filename="../ui/main_window.cpp" line="762" />
         <source>τ_opt (s)</source>
         <translation>τ_opt (с)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="737" />
+        <location filename="../ui/main_window.cpp" line="762" />
         <source>σ_min (%1)</source>
         <translation>σ_min (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="737" />
+        <location filename="../ui/main_window.cpp" line="762" />
         <source>χ²/dof</source>
         <translation>χ²/ст. св.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="764" />
+        <location filename="../ui/main_window.cpp" line="789" />
         <source>eq. 11 (N, B, K)</source>
         <translation>рівн. 11 (N, B, K)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="769" />
+        <location filename="../ui/main_window.cpp" line="794" />
         <source>no minimum: τ_opt ≥ %1 s</source>
         <translation>мінімуму немає: τ_opt ≥ %1 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="770" />
+        <location filename="../ui/main_window.cpp" line="795" />
         <source>no minimum in the model</source>
         <translation>у моделі немає мінімуму</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="801" />
+        <location filename="../ui/main_window.cpp" line="826" />
         <source>mean</source>
         <translation>середнє</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="801" />
+        <location filename="../ui/main_window.cpp" line="826" />
         <source>CI low (%1 %)</source>
         <translation>ДІ нижня (%1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="802" />
+        <location filename="../ui/main_window.cpp" line="827" />
         <source>CI high (%1 %)</source>
         <translation>ДІ верхня (%1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="802" />
+        <location filename="../ui/main_window.cpp" line="827" />
         <source>SD (run to run)</source>
         <translation>СКВ (між записами)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="848" />
+        <location filename="../ui/main_window.cpp" line="873" />
         <source>τ = %1 s   σ = %2</source>
         <translation>τ = %1 с   σ = %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="864" />
+        <location filename="../ui/main_window.cpp" line="889" />
         <source>   %1 · %2: σ(%3 s) = %4, local slope %5</source>
         <translation>   %1 · %2: σ(%3 с) = %4, локальний нахил %5</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="879" />
+        <location filename="../ui/main_window.cpp" line="904" />
         <source>Unknown image type: use .png, .svg or .pdf</source>
         <translation>Невідомий тип зображення: використовуйте .png, .svg або .pdf</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="906" />
-        <location filename="../ui/main_window.cpp" line="912" />
+        <location filename="../ui/main_window.cpp" line="931" />
+        <location filename="../ui/main_window.cpp" line="937" />
         <source>Export plot</source>
         <translation>Експорт графіка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="907" />
+        <location filename="../ui/main_window.cpp" line="932" />
         <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
         <translation>Зображення PNG (*.png);;Рисунок SVG (*.svg);;Документ PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="913" />
+        <location filename="../ui/main_window.cpp" line="938" />
         <source>Saved %1</source>
         <translation>Збережено %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="918" />
+        <location filename="../ui/main_window.cpp" line="943" />
         <source>Open sensor logs</source>
         <translation>Відкрити журнали датчиків</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="919" />
+        <location filename="../ui/main_window.cpp" line="944" />
         <source>Logs (*.csv *.txt *.tsv *.dat *.log *.gz);;All files (*)</source>
         <translation>Журнали (*.csv *.txt *.tsv *.dat *.log *.gz);;Усі файли (*)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="966" />
+        <location filename="../ui/main_window.cpp" line="991" />
         <source>About Allanite</source>
         <translation>Про Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="967" />
+        <location filename="../ui/main_window.cpp" line="992" />
         <source>&lt;h3&gt;Allanite %1&lt;/h3&gt;&lt;p&gt;An Allan-variance workbench for inertial sensors: Allan-family statistics with confidence intervals, the five-term IEEE noise model, and the optimal bias-averaging time after A. V. Rudyk.&lt;/p&gt;&lt;p&gt;Licence: GNU General Public License, version 3 or later.&lt;/p&gt;&lt;p&gt;Built with Qt %2, QCustomPlot, Eigen, Ceres Solver, Boost.Math and FFTW.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Allanite %1&lt;/h3&gt;&lt;p&gt;Робоче місце аналізу варіації Аллана для інерціальних датчиків: статистики сімейства Аллана з довірчими інтервалами, п’ятискладова модель шуму IEEE та оптимальний час усереднення зміщення за О. В. Рудиком.&lt;/p&gt;&lt;p&gt;Ліцензія: GNU General Public License, версія 3 або новіша.&lt;/p&gt;&lt;p&gt;Зібрано з Qt %2, QCustomPlot, Eigen, Ceres Solver, Boost.Math і FFTW.&lt;/p&gt;</translation>
     </message>

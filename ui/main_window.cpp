@@ -16,6 +16,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QPlainTextEdit>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -427,6 +428,9 @@ void MainWindow::createDocks() {
   results_tabs_->addTab(table2_tabs_, QString());
   results_tabs_->addTab(bias_panel_, QString());
   results_tabs_->addTab(region_panel_, QString());
+  import_log_ = new QPlainTextEdit(results_tabs_);
+  import_log_->setReadOnly(true);
+  results_tabs_->addTab(import_log_, QString());
   results_dock_ = new QDockWidget(this);
   results_dock_->setObjectName(QStringLiteral("resultsDock"));
   results_dock_->setWidget(results_tabs_);
@@ -487,6 +491,8 @@ void MainWindow::retranslate() {
   results_tabs_->setTabText(0, tr("Table 2 (run to run)"));
   results_tabs_->setTabText(1, tr("Bias accuracy"));
   results_tabs_->setTabText(2, tr("Regions"));
+  results_tabs_->setTabText(3, tr("Import log"));
+  import_log_->setPlaceholderText(tr("What the importer reported about the opened files appears here"));
   stat_box_->setToolTip(tr("Statistic: ADEV non-overlapping, OADEV overlapping Allan, MDEV modified, TDEV time, HDEV/OHDEV Hadamard, TOTDEV total"));
   const QStringList grids{tr("Octave τ"), tr("Decade τ (1-2-5)"), tr("Many τ (~20/decade)"), tr("All τ")};
   for (int i = 0; i < 4; ++i) grid_box_->setItemText(i, grids[i]);
@@ -536,6 +542,7 @@ void MainWindow::loadDemo() {
     return std::function<void()>([this, shared, grid, settings, timer]() {
       last_import_options_ = {};
       import_summaries_.clear();
+      showImportLog();
       doc_->setSession(shared, std::move(*grid), settings, QString::fromLatin1(kDemoSessionName.data()));
       last_load_ms_ = static_cast<double>(timer->nsecsElapsed()) / 1e6;
       statusBar()->showMessage(tr("Demo session ready in %1 s").arg(QLocale().toString(last_load_ms_ / 1000.0, 'f', 2)), 8000);
@@ -569,11 +576,29 @@ void MainWindow::openFiles(const QStringList& paths, const ImportOptions& option
     return std::function<void()>([this, shared, grid, settings, timer, source, warnings, kept, options]() {
       last_import_options_ = options;
       import_summaries_ = std::move(*kept);
+      showImportLog();
       doc_->setSession(shared, std::move(*grid), settings, source);
       last_load_ms_ = static_cast<double>(timer->nsecsElapsed()) / 1e6;
       statusBar()->showMessage(tr("Loaded %1 (%n import warning(s))", nullptr, warnings).arg(source), 8000);
     });
   });
+}
+
+void MainWindow::showImportLog() {
+  QStringList lines;
+  for (const ImportSummary& s : import_summaries_) {
+    lines << tr("%1: %2 rows, %3 Hz, %4 delimiter, %n warning(s)", nullptr, static_cast<int>(s.warnings.size()))
+                 .arg(qs(s.path))
+                 .arg(s.rows_read)
+                 .arg(formatValue(s.rate_hz, 6), qs(s.delimiter_name));
+    for (const ImportWarning& w : s.warnings)
+      lines << (w.line > 0 ? tr("  line %1: %2").arg(w.line).arg(qs(w.message)) : QStringLiteral("  ") + qs(w.message));
+    if (s.warnings_dropped > 0) lines << tr("  … and %1 more").arg(s.warnings_dropped);
+  }
+  import_log_->setPlainText(lines.join(QLatin1Char('\n')));
+  int warnings = 0;
+  for (const ImportSummary& s : import_summaries_) warnings += static_cast<int>(s.warnings.size());
+  if (warnings > 0) results_tabs_->setCurrentWidget(import_log_);  // shown, not hidden
 }
 
 void MainWindow::startRecompute(const AnalysisSettings& settings) {

@@ -17,6 +17,7 @@ class QComboBox;
 class QCustomPlot;
 class QLabel;
 class QMenu;
+class QPlainTextEdit;
 class QTabWidget;
 
 namespace allanite::ui {
@@ -68,6 +69,7 @@ class MainWindow : public QMainWindow {
   const ImportOptions& lastImportOptions() const { return last_import_options_; }
   const std::vector<ImportSummary>& importSummaries() const { return import_summaries_; }
   ExportController* exportController() const { return export_controller_; }
+  QPlainTextEdit* importLog() const { return import_log_; }
   double lastLoadMs() const { return last_load_ms_; }
 
   // --- actions without dialogs (the menus call these after asking) ---
@@ -99,6 +101,7 @@ class MainWindow : public QMainWindow {
   void createDocks();
   void retranslate();
   void startRecompute(const AnalysisSettings& settings);
+  void showImportLog();
   void refit();
   void refitLive(const QString& term, double tau_min, double tau_max);
   void refreshPlot(bool rescale);
@@ -149,6 +152,7 @@ class MainWindow : public QMainWindow {
   QDockWidget* data_dock_ = nullptr;
   QDockWidget* results_dock_ = nullptr;
   QTabWidget* results_tabs_ = nullptr;
+  QPlainTextEdit* import_log_ = nullptr;
   QAction* act_open_ = nullptr;
   QAction* act_demo_ = nullptr;
   QAction* act_export_ = nullptr;

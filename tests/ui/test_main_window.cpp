@@ -3,6 +3,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <QAction>
 #include <QComboBox>
+#include <QPlainTextEdit>
 #include <QLabel>
 #include <QStatusBar>
 #include <QDialogButtonBox>
@@ -415,6 +416,9 @@ class TestMainWindow : public QObject {
     const double n = coefficientN(*w_, 0, 0);
     QVERIFY2(std::abs(n - 1e-3) < 2e-4, qPrintable(QString::number(n)));
     QVERIFY(w_->windowTitle().contains(QStringLiteral("static_log.csv")));
+    QVERIFY2(w_->importLog()->toPlainText().contains(QStringLiteral("static_log.csv: 60000 rows")),
+             qPrintable(w_->importLog()->toPlainText()));
+    QCOMPARE(w_->importSummaries().size(), std::size_t{1});
   }
 
   void aFontResolves() {
