@@ -30,6 +30,7 @@
 #include "plot/slope_guides.hpp"
 #include "plot/time_series_view.hpp"
 #include "widgets/bias_panel.hpp"
+#include "widgets/job_status_widget.hpp"
 #include "widgets/region_panel.hpp"
 #include "widgets/result_table.hpp"
 
@@ -275,7 +276,10 @@ class TestMainWindow : public QObject {
     w_->setTauGrid(TauGridKind::All);  // every m of 9 × 1.08 M samples: seconds of work
     QVERIFY(w_->jobs()->isBusy());
     QTest::qWait(100);
-    w_->jobs()->cancel();
+    // The status bar shows the job with a progress bar and Cancel; the window stays responsive.
+    auto* status = w_->findChild<JobStatusWidget*>();
+    QVERIFY(status && status->isVisible());
+    QTest::mouseClick(status->cancelButton(), Qt::LeftButton);
     QVERIFY(waitIdle(*w_, 10000));
     QCOMPARE(cancelled.count(), 1);
     QCOMPARE(w_->document()->settings(), before);
