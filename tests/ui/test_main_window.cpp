@@ -176,7 +176,13 @@ class TestMainWindow : public QObject {
     const QPoint to(static_cast<int>(x->coordToPixel(2.0)), py);
     QWidget* plot = w_->plot();
     QTest::mousePress(plot, Qt::LeftButton, Qt::NoModifier, from);
+    QElapsedTimer live;
+    live.start();
     for (int i = 1; i <= 5; ++i) QTest::mouseMove(plot, from + (to - from) * i / 5);
+    // Each move refits 9 curves, refreshes both tables and replots: the live update budget is 100 ms.
+    const double per_move_ms = static_cast<double>(live.nsecsElapsed()) / 5e6;
+    qInfo("live region update (fit + tables + replot): %.1f ms per mouse move", per_move_ms);
+    QVERIFY(per_move_ms < 100.0);
     QTest::mouseRelease(plot, Qt::LeftButton, Qt::NoModifier, to);
     const RegionMap& regions = w_->document()->settings().regions;
     QVERIFY(regions.contains(QStringLiteral("N")));
