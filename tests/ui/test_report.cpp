@@ -101,7 +101,9 @@ class TestReport : public QObject {
     for (const char* s : {"Allan-variance analysis", "Allanite " ALLANITE_VERSION, "Data provenance",
                           "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad", "1080000", "(m/s²)²", "Settings", "overlapping Allan deviation", "68.3 %",
                           "Noise coefficients (Table 2)", "N (white noise)", "Bias-estimation accuracy", "τ_opt",
-                          "not resolved", "Run-to-run statistics", "Fit residuals", "gap of 0.03 s", "page 2"})
+                          "not resolved", "Run-to-run statistics",
+                          // N = 1e-4 m/s/√s of axis ax is 1e-4 * 1e6 / 9.80665 = 10.20 µg/√Hz.
+                          "10.2 ± 0.2 µg/√Hz", "Datasheet units", "Fit residuals", "gap of 0.03 s", "page 2"})
       QVERIFY2(text.contains(QString::fromUtf8(s)), s);
     // The plot's tick labels are real text (vector output), e.g. the τ axis title.
     QVERIFY(text.contains(QStringLiteral("Averaging time")));

@@ -18,6 +18,7 @@
 #include <cmath>
 
 #include "allanite/text_format.hpp"
+#include "allanite/units.hpp"
 #include "export/record_plot.hpp"
 #include "plot/allan_plot.hpp"
 
@@ -74,6 +75,33 @@ QString squaredUnit(const std::string& unit) {
   const QString u = unitOf(unit);
   if (u.isEmpty()) return QStringLiteral("U²");
   return u.contains(QLatin1Char('/')) || u.contains(QStringLiteral("·")) ? QStringLiteral("(%1)²").arg(u) : u + QStringLiteral("²");
+}
+
+// The customary datasheet unit of a term (IEEE 952 / vendor practice): gyro °/√h, °/h, °/h/√h;
+// accelerometer µg/√Hz, µg, µg/√h. Nothing for other sensors and terms.
+std::optional<DisplayUnit> datasheetUnit(const std::string& unit, Term t) {
+  const SensorKind kind = sensorKindForUnit(unit);
+  const char* label = nullptr;
+  if (kind == SensorKind::Gyro) {
+    label = t == Term::N ? "°/√h" : t == Term::B ? "°/h" : t == Term::K ? "°/h/√h" : t == Term::R ? "°/h²" : "µrad";
+  } else if (kind == SensorKind::Accelerometer) {
+    label = t == Term::N ? "µg/√Hz" : t == Term::B ? "µg" : t == Term::K ? "µg/√h" : t == Term::R ? "µg/h" : "µg·s";
+  }
+  if (!label) return std::nullopt;
+  return findDisplayUnit(kind, quantityOf(t), label);
+}
+
+QString datasheetCell(const TermRecord& t, const std::string& unit) {
+  const auto du = datasheetUnit(unit, t.term);
+  if (!du) return QStringLiteral("—");
+  const QString label = QString::fromUtf8(du->label.data(), static_cast<qsizetype>(du->label.size()));
+  if (!t.determined) {
+    return std::isfinite(t.coefficient.hi)
+               ? ReportWriter::tr("< %1 %2 (not resolved)").arg(reportNumber(toDisplay(t.coefficient.hi, *du)), label)
+               : ReportWriter::tr("not resolved");
+  }
+  const Estimate e{toDisplay(t.coefficient.value, *du), toDisplay(t.coefficient.lo, *du), toDisplay(t.coefficient.hi, *du)};
+  return QStringLiteral("%1 %2").arg(reportEstimate(e), label);
 }
 
 const TermRecord* findTerm(const AxisRecord& a, Term t) {
@@ -438,9 +466,10 @@ QVector<ReportBlock> ReportWriter::blocks(const AnalysisRecord& r, const ReportO
     add(K::Plot)->axis = i;
     if (a.has_fit) {
       ReportBlock* t = add(K::Table);
-      t->header = {tr("Term"), tr("Coefficient ± 1σ"), tr("Unit"), tr("Region (s)")};
+      t->header = {tr("Term"), tr("Coefficient ± 1σ"), tr("Unit"), tr("Datasheet units"), tr("Region (s)")};
       for (const auto& term : a.terms) {
         out.back().rows.push_back({termLabel(term.term), coefficientCell(term), unitOf(termUnit(term.term, a.unit)),
+                                   datasheetCell(term, a.unit),
                                    term.region ? QStringLiteral("%1 – %2").arg(reportNumber(term.region->first),
                                                                                reportNumber(term.region->second))
                                                : tr("whole curve")});
@@ -448,7 +477,7 @@ QVector<ReportBlock> ReportWriter::blocks(const AnalysisRecord& r, const ReportO
       if (a.gauss_markov)
         out.back().rows.push_back({tr("Gauss–Markov σ, T"),
                                    QStringLiteral("%1, %2 s").arg(reportNumber(a.gauss_markov->sigma), reportNumber(a.gauss_markov->correlation)),
-                                   unitOf(a.unit), tr("whole curve")});
+                                   unitOf(a.unit), QString(), tr("whole curve")});
       if (options.residuals) {
         add(K::Subheading, tr("Fit residuals (σ − model)/model, χ²/dof = %1").arg(reportNumber(a.fit_chi2, 3)));
         add(K::ResidualPlot)->axis = i;
