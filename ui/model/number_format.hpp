@@ -10,7 +10,10 @@ namespace allanite::ui {
 inline QString formatValue(double value, int digits = 4) {
   const QLocale loc;
   // Some locales (uk) use their own exponent symbol; tables read better with a plain "e".
-  return loc.toString(value, 'g', digits).replace(loc.exponential(), QStringLiteral("e"), Qt::CaseInsensitive);
+  QString text = loc.toString(value, 'g', digits);
+  text.replace(loc.exponential(), QStringLiteral("e"));
+  text.replace(QLatin1Char('E'), QLatin1Char('e'));
+  return text;
 }
 
 }  // namespace allanite::ui
