@@ -139,6 +139,7 @@ MainWindow::MainWindow(QWidget* parent)
           d.push_back(p.dev);
         }
         guides_->anchorToCurve(t, d);
+        guides_->setSnapCurve(t, d);
       }
     }
     syncToolbar();

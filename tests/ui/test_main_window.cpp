@@ -223,11 +223,24 @@ class TestMainWindow : public QObject {
     QCPAxis* x = w_->plot()->xAxis;
     QCPAxis* y = w_->plot()->yAxis;
     const QPoint p(static_cast<int>(x->coordToPixel(a.x())), static_cast<int>(y->coordToPixel(a.y())));
-    QTest::mousePress(w_->plot(), Qt::LeftButton, Qt::NoModifier, p);
+    // Shift: a free drag.
+    QTest::mousePress(w_->plot(), Qt::LeftButton, Qt::ShiftModifier, p);
     QVERIFY(g->isDragging());
     for (int i = 1; i <= 4; ++i) QTest::mouseMove(w_->plot(), p + QPoint(0, 10 * i));
-    QTest::mouseRelease(w_->plot(), Qt::LeftButton, Qt::NoModifier, p + QPoint(0, 40));
+    QTest::mouseRelease(w_->plot(), Qt::LeftButton, Qt::ShiftModifier, p + QPoint(0, 40));
     QVERIFY2(g->readOff(1) < 0.9 * n_guide, qPrintable(QString::number(g->readOff(1))));
+    // Without Shift the anchor snaps onto the curve at the mouse τ (here 10 s).
+    const QPointF b = g->readOffPoint(1);
+    const QPoint q(static_cast<int>(x->coordToPixel(b.x())), static_cast<int>(y->coordToPixel(b.y())));
+    const QPoint target(static_cast<int>(x->coordToPixel(10.0)), q.y() - 60);
+    QTest::mousePress(w_->plot(), Qt::LeftButton, Qt::NoModifier, q);
+    QVERIFY(g->isDragging());
+    QTest::mouseMove(w_->plot(), (q + target) / 2);
+    QTest::mouseMove(w_->plot(), target);
+    QTest::mouseRelease(w_->plot(), Qt::LeftButton, Qt::NoModifier, target);
+    const QPointF anchored = g->anchor(1);
+    QVERIFY2(std::abs(std::log10(anchored.x()) - 1.0) < 0.02, qPrintable(QString::number(anchored.x())));
+    QVERIFY2(std::abs(anchored.y() / g->snapValue(anchored.x()) - 1.0) < 1e-9, qPrintable(QString::number(anchored.y())));
     w_->slopeGuidesAction()->trigger();
     QCOMPARE(g->itemCount(), 0);
   }

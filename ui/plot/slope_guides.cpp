@@ -5,6 +5,7 @@
 #include <qcustomplot.h>
 
 #include <QMouseEvent>
+#include <algorithm>
 #include <cmath>
 
 namespace allanite::ui {
@@ -84,6 +85,25 @@ void SlopeGuides::setAnchor(int index, QPointF tau_sigma) {
                                      formatValue(readOff(index), 3)));
   }
   emit changed();
+}
+
+void SlopeGuides::setSnapCurve(const QVector<double>& tau, const QVector<double>& dev) {
+  snap_tau_.clear();
+  snap_dev_.clear();
+  for (qsizetype i = 0; i < tau.size() && i < dev.size(); ++i) {
+    if (tau[i] > 0.0 && dev[i] > 0.0 && (snap_tau_.isEmpty() || tau[i] > snap_tau_.back())) {
+      snap_tau_.push_back(tau[i]);
+      snap_dev_.push_back(dev[i]);
+    }
+  }
+}
+
+double SlopeGuides::snapValue(double tau) const {
+  if (snap_tau_.size() < 2 || !(tau >= snap_tau_.front()) || !(tau <= snap_tau_.back())) return 0.0;
+  const auto it = std::lower_bound(snap_tau_.begin(), snap_tau_.end(), tau);
+  const qsizetype j = std::max<qsizetype>(1, it - snap_tau_.begin());
+  const double t = std::log(tau / snap_tau_[j - 1]) / std::log(snap_tau_[j] / snap_tau_[j - 1]);
+  return std::exp(std::log(snap_dev_[j - 1]) + t * std::log(snap_dev_[j] / snap_dev_[j - 1]));
 }
 
 void SlopeGuides::rebuild() {
@@ -169,13 +189,17 @@ bool SlopeGuides::eventFilter(QObject* watched, QEvent* event) {
       const int hit = hitGuide(me->position());
       if (hit < 0) return false;
       drag_index_ = hit;
+      free_drag_ = me->modifiers() & Qt::ShiftModifier;
       return true;  // keep QCustomPlot from starting a range drag
     }
     case QEvent::MouseMove: {
       if (drag_index_ < 0) return false;
       auto* me = static_cast<QMouseEvent*>(event);
       const double tau = plot_->xAxis->pixelToCoord(me->position().x());
-      const double sigma = plot_->yAxis->pixelToCoord(me->position().y());
+      double sigma = plot_->yAxis->pixelToCoord(me->position().y());
+      // Anchored on the curve unless Shift was held when grabbing (or the mouse is beyond the curve).
+      if (!free_drag_ && !(me->modifiers() & Qt::ShiftModifier))
+        if (const double on_curve = snapValue(tau); on_curve > 0.0) sigma = on_curve;
       setAnchor(drag_index_, QPointF(tau, sigma));
       plot_->replot(QCustomPlot::rpQueuedReplot);
       return true;

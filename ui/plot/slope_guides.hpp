@@ -39,6 +39,11 @@ class SlopeGuides : public QObject {
   // Anchors each guide tangent to the curve from below (minimum of log σ − s·log τ).
   void anchorToCurve(const QVector<double>& tau, const QVector<double>& dev);
   void setAnchor(int index, QPointF tau_sigma);
+  // The curve a dragged guide snaps to: its anchor follows the curve at the mouse τ (log-log
+  // interpolation); Shift when grabbing drags freely. Empty: always free.
+  void setSnapCurve(const QVector<double>& tau, const QVector<double>& dev);
+  // σ of the snap curve at τ (log-log interpolation); 0 outside it or without one.
+  [[nodiscard]] double snapValue(double tau) const;
 
   // Re-creates the items (call after the plot's items were cleared). Does not replot.
   void rebuild();
@@ -66,6 +71,8 @@ class SlopeGuides : public QObject {
   std::array<QCPItemText*, kCount> labels_{};
   std::array<QCPItemTracer*, kCount> tracers_{};
   int drag_index_ = -1;
+  bool free_drag_ = false;
+  QVector<double> snap_tau_, snap_dev_;
 };
 
 }  // namespace allanite::ui
