@@ -154,7 +154,18 @@ MainWindow::MainWindow(QWidget* parent)
     refreshPlot(false);
     syncToolbar();
   });
-  connect(doc_, &AnalysisDocument::visibilityChanged, this, [this]() { refreshPlot(false); });
+  connect(doc_, &AnalysisDocument::visibilityChanged, this, [this]() {
+    // Guides snap to the focus run × axis (the one whose components are drawn).
+    if (const auto* c = doc_->curve(doc_->focusRun(), doc_->focusAxis())) {
+      QVector<double> t, d;
+      for (const DevPoint& p : *c) {
+        t.push_back(p.tau);
+        d.push_back(p.dev);
+      }
+      guides_->setSnapCurve(t, d);
+    }
+    refreshPlot(false);
+  });
   connect(data_panel_, &DataPanel::runActivated, this, [this](int run) {
     const Session* s = doc_->session();
     if (s && run >= 0 && run < static_cast<int>(s->runs.size())) ts_view_->setRun(&s->runs[run], run);
