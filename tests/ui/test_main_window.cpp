@@ -56,13 +56,14 @@ void appendNumber(std::string& out, double v) {
 }
 
 // A 3-axis 100 Hz log with a time column (white + random-walk noise), written with to_chars.
-QString writeFixture(const QTemporaryDir& dir) {
+QString writeFixture(const QTemporaryDir& dir, const QString& name = QStringLiteral("static_log.csv"),
+                     std::uint64_t seed = 7) {
   SimulationSpec spec;
   spec.rate_hz = 100.0;
   spec.duration_s = 600.0;
   spec.axes = {"ax", "ay", "az"};
   spec.noise = {AxisNoise{0.0, 1e-3, 1e-4, 2e-5, 0.0, 0.1, std::nullopt}};
-  spec.seed = 7;
+  spec.seed = seed;
   auto run = simulateRun(spec);
   if (!run) qFatal("simulateRun failed: %s", run.error().message.c_str());
   std::string text = "time,ax,ay,az\n";
@@ -74,7 +75,7 @@ QString writeFixture(const QTemporaryDir& dir) {
     }
     text += '\n';
   }
-  const QString path = dir.filePath(QStringLiteral("static_log.csv"));
+  const QString path = dir.filePath(name);
   QFile f(path);
   if (!f.open(QIODevice::WriteOnly)) qFatal("cannot write the fixture");
   f.write(text.data(), static_cast<qint64>(text.size()));
@@ -442,6 +443,18 @@ class TestMainWindow : public QObject {
     QVERIFY2(w_->importLog()->toPlainText().contains(QStringLiteral("static_log.csv: 60000 rows")),
              qPrintable(w_->importLog()->toPlainText()));
     QCOMPARE(w_->importSummaries().size(), std::size_t{1});
+  }
+
+  void severalFilesBecomeSeveralRuns() {
+    QTemporaryDir dir;
+    const QString a = writeFixture(dir, QStringLiteral("day1.csv"), 11);
+    const QString b = writeFixture(dir, QStringLiteral("day2.csv"), 12);
+    w_->openFiles({a, b});
+    QVERIFY(waitIdle(*w_));
+    QCOMPARE(w_->document()->runCount(), 2);
+    QCOMPARE(w_->plotItems().curve_graphs.size(), 6);
+    QCOMPARE(w_->table2(0)->rowCount(), 2 + 4);  // two runs, mean, CI low, CI high, SD
+    QCOMPARE(w_->importSummaries().size(), std::size_t{2});
   }
 
   void aFontResolves() {
