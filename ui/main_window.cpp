@@ -20,6 +20,7 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QTableWidgetItem>
 #include <QToolBar>
 #include <QUndoStack>
 #include <cmath>
@@ -849,6 +850,10 @@ void MainWindow::refreshTables() {
       }
     }
     table2_[a]->setContent(headers, rows);
+    int column = 1;
+    for (int t = 0; t < 5; ++t)
+      if (terms[t])
+        if (QTableWidgetItem* h = table2_[a]->horizontalHeaderItem(column++)) h->setToolTip(termTooltip(t));
   }
   bias_panel_->setRows(bias_rows);
 }
