@@ -132,8 +132,11 @@ std::string textReport(const std::string& title, const std::vector<RunResult>& r
       cols[c].cells.push_back(b.has_minimum ? num(b.tau_opt, 4) + " ± " + num(b.tau_opt_sigma, 2)
                                             : (b.tau_opt_lower_bound > 0 ? "> " + num(b.tau_opt_lower_bound, 3) : "none"));
       ++c;
-      cols[c].per_run.push_back(b.sigma_min);
-      cols[c].cells.push_back(num(b.sigma_min) + " ± " + num(b.sigma_min_sigma, 2));
+      // Without a minimum, the model's floor is only a lower bound of sigma_min (the terms the
+      // data could not determine can only add to it): never shown as a value.
+      cols[c].per_run.push_back(b.has_minimum ? std::optional<double>(b.sigma_min) : std::nullopt);
+      cols[c].cells.push_back(b.has_minimum ? num(b.sigma_min) + " ± " + num(b.sigma_min_sigma, 2)
+                                            : (b.sigma_min > 0 ? "≥ " + num(b.sigma_min, 3) : "none"));
     }
     if (run_names.empty()) continue;
     // Headers with units.
@@ -225,8 +228,11 @@ std::string jsonReport(const std::string& session, const std::vector<RunResult>&
       out += "},\"tau_opt\":" + (b.has_minimum ? jnum(b.tau_opt) : "null") +
              ",\"tau_opt_sigma\":" + (b.has_minimum ? jnum(b.tau_opt_sigma) : "null") +
              ",\"tau_opt_lower_bound\":" + (b.has_minimum || !(b.tau_opt_lower_bound > 0) ? "null" : jnum(b.tau_opt_lower_bound)) +
-             ",\"bias_var_min\":" + jnum(b.var_min) + ",\"bias_var_min_sigma\":" + jnum(b.var_min_sigma) +
-             ",\"bias_sigma_min\":" + jnum(b.sigma_min) + ",\"bias_sigma_min_sigma\":" + jnum(b.sigma_min_sigma) +
+             ",\"bias_var_min\":" + (b.has_minimum ? jnum(b.var_min) : "null") +
+             ",\"bias_var_min_sigma\":" + (b.has_minimum ? jnum(b.var_min_sigma) : "null") +
+             ",\"bias_sigma_min\":" + (b.has_minimum ? jnum(b.sigma_min) : "null") +
+             ",\"bias_sigma_min_sigma\":" + (b.has_minimum ? jnum(b.sigma_min_sigma) : "null") +
+             ",\"bias_sigma_min_lower_bound\":" + (b.has_minimum || !(b.sigma_min > 0) ? "null" : jnum(b.sigma_min)) +
              ",\"closed_form\":" + (b.closed_form ? "true" : "false") + ",\"reduced_chi2\":" + jnum(ax.fit.reduced_chi2) +
              ",\"points\":" + std::to_string(ax.fit.points_used) + ",\"ieee952\":{";
       for (int j = 0; j < kNumTerms; ++j) {
@@ -258,8 +264,8 @@ std::string jsonReport(const std::string& session, const std::vector<RunResult>&
         coef[kNumTerms].push_back(ax.fit.markov_sigma.identified ? std::optional<double>(ax.fit.markov_sigma.value) : std::nullopt);
         coef[kNumTerms + 1].push_back(ax.fit.markov_time.identified ? std::optional<double>(ax.fit.markov_time.value) : std::nullopt);
         tau.push_back(ax.bias.has_minimum ? std::optional<double>(ax.bias.tau_opt) : std::nullopt);
-        smin.push_back(ax.bias.sigma_min);
-        vmin.push_back(ax.bias.var_min);
+        smin.push_back(ax.bias.has_minimum ? std::optional<double>(ax.bias.sigma_min) : std::nullopt);
+        vmin.push_back(ax.bias.has_minimum ? std::optional<double>(ax.bias.var_min) : std::nullopt);
       }
     out += (a ? ",\n" : "\n");
     out += "{\"axis\":" + jsonString(name);

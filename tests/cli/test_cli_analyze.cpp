@@ -54,8 +54,26 @@ TEST(CliAnalyze, DemoJsonFollowsTheContract) {
   EXPECT_TRUE(N["identified"].b);
   EXPECT_NEAR(N["value"].num / 1.07204e-3, 1.0, 0.01);  // the paper's run-1 X value
   EXPECT_GT(N["sigma"].num, 0.0);
-  EXPECT_GT(ax["bias_sigma_min"].num, 0.0);
-  EXPECT_NEAR(ax["bias_var_min"].num, ax["bias_sigma_min"].num * ax["bias_sigma_min"].num, 1e-15);
+  // An axis with a minimum reports sigma_min; one without (K not identified) only a lower bound,
+  // never a value: the floor of the fitted terms is not the minimum of the sensor.
+  int with_minimum = 0, without_minimum = 0;
+  for (const Json& run : runs.arr) {
+    for (const Json& a : run["axes"].arr) {
+      if (a["tau_opt"].isNull()) {
+        ++without_minimum;
+        EXPECT_TRUE(a["bias_sigma_min"].isNull());
+        EXPECT_TRUE(a["bias_var_min"].isNull());
+        EXPECT_GT(a["bias_sigma_min_lower_bound"].num, 0.0);
+      } else {
+        ++with_minimum;
+        EXPECT_GT(a["bias_sigma_min"].num, 0.0);
+        EXPECT_NEAR(a["bias_var_min"].num, a["bias_sigma_min"].num * a["bias_sigma_min"].num, 1e-15);
+        EXPECT_TRUE(a["bias_sigma_min_lower_bound"].isNull());
+      }
+    }
+  }
+  EXPECT_GT(with_minimum, 0);
+  EXPECT_EQ(with_minimum + without_minimum, 9);
   EXPECT_FALSE(runs[0]["file"].str.empty());
   const Json& summary = (*j)["summary"];
   ASSERT_EQ(summary.arr.size(), 3u);
@@ -67,7 +85,7 @@ TEST(CliAnalyze, DemoJsonFollowsTheContract) {
   EXPECT_GT(sN["sd"].num, 0.0);
   EXPECT_NEAR(sN["mean"].num / 1.05398e-3, 1.0, 0.02);  // Table 2 mean, X
   EXPECT_FALSE(summary[0]["tau_opt"].obj.empty());
-  EXPECT_FALSE(summary[0]["bias_sigma_min"]["mean"].isNull());
+  EXPECT_FALSE(summary[0]["bias_sigma_min"].obj.empty());
 }
 
 TEST(CliAnalyze, FilesAreRunsAndCoefficientsAreRecovered) {

@@ -431,6 +431,11 @@ QVector<ReportBlock> ReportWriter::blocks(const AnalysisRecord& r, const ReportO
     add(K::Heading, tr("Bias-estimation accuracy"));
     add(K::Paragraph, tr("τ_opt is the averaging time with the smallest Allan variance of the model; σ²_min is that "
                          "variance, the best accuracy of a bias estimated by averaging (Rudyk, eq. 10–11). 1σ uncertainties."));
+    // Without a minimum the model's floor is only a lower bound of sigma_min: never shown as a value.
+    const auto floorOrEstimate = [](bool found, const auto& e) {
+      if (found) return reportEstimate(e);
+      return e.value > 0 ? QStringLiteral("≥ %1").arg(reportEstimate(e)) : QStringLiteral("—");
+    };
     ReportBlock* b = add(K::Table);
     b->header = {tr("Run · axis"), tr("τ_opt (s)"), tr("σ²_min (%1)").arg(squaredUnit(unit0)),
                  tr("σ_min (%1)").arg(unitOf(unit0)), tr("Note")};
@@ -438,7 +443,8 @@ QVector<ReportBlock> ReportWriter::blocks(const AnalysisRecord& r, const ReportO
       if (!a.has_fit) continue;
       out.back().rows.push_back({QStringLiteral("%1 · %2").arg(qs(a.run), qs(a.axis)),
                                  a.bias.found ? reportEstimate(a.bias.tau_opt) : tr("no minimum"),
-                                 reportEstimate(a.bias.avar_min), reportEstimate(a.bias.sigma_min), qs(a.bias.note)});
+                                 floorOrEstimate(a.bias.found, a.bias.avar_min),
+                                 floorOrEstimate(a.bias.found, a.bias.sigma_min), qs(a.bias.note)});
     }
   }
 
