@@ -502,11 +502,19 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
     }
     std::size_t worst = 0;
     double worst_ratio = std::numeric_limits<double>::infinity();
+    const Eigen::MatrixXd A_kept = detail::basisMatrix(prob, sol.params, sol.gm_time);
     for (std::size_t j = 0; j < sol.params.size(); ++j) {
-      const double sd = std::sqrt(std::max(0.0, (*cov)(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(j))));
+      const auto jj = static_cast<Eigen::Index>(j);
+      const double sd = std::sqrt(std::max(0.0, (*cov)(jj, jj)));
+      // A term whose largest share of the data is negligible was driven to the boundary of the
+      // parametrisation (its variance underflows to 0): it is not identified, whatever sd says.
+      double share = 0.0;
+      for (Eigen::Index i = 0; i < A_kept.rows(); ++i)
+        share = std::max(share, A_kept(i, jj) * sol.theta(jj) / prob.y[static_cast<std::size_t>(i)]);
       // c / sigma_c = 2 theta / sigma_theta (sigma_c = sigma_theta / (2 c)).
-      const double ratio =
-          sd > 0.0 ? 2.0 * sol.theta(static_cast<Eigen::Index>(j)) / sd : std::numeric_limits<double>::infinity();
+      const double ratio = !(share > 1e-9) ? 0.0
+                           : sd > 0.0     ? 2.0 * sol.theta(jj) / sd
+                                          : std::numeric_limits<double>::infinity();
       if (ratio < worst_ratio) {
         worst_ratio = ratio;
         worst = j;

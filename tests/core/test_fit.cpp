@@ -10,6 +10,8 @@
 
 #include "allanite/bias.hpp"
 #include "allanite/fit.hpp"
+#include "allanite/simulate.hpp"
+#include "allanite/statistics.hpp"
 
 using namespace allanite;
 
@@ -305,4 +307,38 @@ TEST(Fit, RandomCurvesNeverCrashOrProduceNaN) {
     ASSERT_TRUE(std::isfinite(b->var_min) && !std::isnan(b->tau_opt)) << trial;
   }
   EXPECT_GT(ok, 300);
+}
+
+// Regression: a short log (300 s, 100 Hz) where the weighted fit drove K to the boundary of its
+// parametrisation (K = 5e-131 with sigma 0) and called it identified, giving tau_opt = 3e127 s.
+// A term with a negligible share of the curve must come back not identified, with a bound.
+TEST(Fit, NegligibleTermIsNeverIdentified) {
+  SimulationSpec spec;
+  spec.rate_hz = 100.0;
+  spec.duration_s = 300.0;
+  spec.axes = {"x", "y", "z"};
+  spec.noise = {AxisNoise{.N = 1e-3, .B = 1e-4, .K = 2e-5}};
+  spec.seed = 3;
+  auto run = simulateRun(spec);
+  ASSERT_TRUE(run.ok()) << run.error().message;
+  StatOptions so;
+  so.grid.kind = TauGridKind::Many;
+  for (const Axis& axis : run->axes) {
+    auto curve = computeStatistic(axis, so);
+    ASSERT_TRUE(curve.ok());
+    for (FitMethod method : {FitMethod::Weighted, FitMethod::Paper}) {
+      FitOptions fo;
+      fo.method = method;
+      auto fit = fitNoiseModel(*curve, fo);
+      ASSERT_TRUE(fit.ok()) << fit.error().message;
+      for (const Coefficient& c : fit->coefficients) {
+        if (!c.identified) continue;
+        EXPECT_GT(c.sigma, 0.0) << axis.name;
+        EXPECT_GT(c.value, 1e-12) << axis.name;
+      }
+      auto bias = biasAccuracy(*fit);
+      ASSERT_TRUE(bias.ok());
+      if (bias->has_minimum) EXPECT_LT(bias->tau_opt, 1e7) << axis.name;
+    }
+  }
 }
