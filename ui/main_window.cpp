@@ -555,6 +555,7 @@ void MainWindow::loadDemo() {
     return std::function<void()>([this, shared, grid, settings, timer]() {
       last_import_options_ = {};
       import_summaries_.clear();
+      if (export_controller_) export_controller_->setImportOptions({});
       showImportLog();
       doc_->setSession(shared, std::move(*grid), settings, QString::fromLatin1(kDemoSessionName.data()));
       last_load_ms_ = static_cast<double>(timer->nsecsElapsed()) / 1e6;
@@ -589,6 +590,8 @@ void MainWindow::openFiles(const QStringList& paths, const ImportOptions& option
     return std::function<void()>([this, shared, grid, settings, timer, source, warnings, kept, options]() {
       last_import_options_ = options;
       import_summaries_ = std::move(*kept);
+      // Projects and reports saved from now on replay this import exactly.
+      if (export_controller_) export_controller_->setImportOptions(options);
       showImportLog();
       doc_->setSession(shared, std::move(*grid), settings, source);
       last_load_ms_ = static_cast<double>(timer->nsecsElapsed()) / 1e6;

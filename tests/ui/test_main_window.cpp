@@ -24,6 +24,7 @@
 #include "allanite/simulate.hpp"
 #include "dialogs/import_dialog.hpp"
 #include "jobs/job_runner.hpp"
+#include "export/export_controller.hpp"
 #include "main_window.hpp"
 #include "model/analysis_document.hpp"
 #include "plot/region_editor.hpp"
@@ -443,6 +444,19 @@ class TestMainWindow : public QObject {
     QVERIFY2(w_->importLog()->toPlainText().contains(QStringLiteral("static_log.csv: 60000 rows")),
              qPrintable(w_->importLog()->toPlainText()));
     QCOMPARE(w_->importSummaries().size(), std::size_t{1});
+  }
+
+  void aSavedProjectKeepsTheImportOptions() {
+    // A project saved after a GUI import must replay that import, not the defaults.
+    QTemporaryDir dir;
+    const QString path = writeFixture(dir);
+    ImportOptions options;
+    options.gaps = GapPolicy::Split;
+    w_->openFiles({path}, options);
+    QVERIFY(waitIdle(*w_));
+    auto project = w_->exportController()->project();
+    QVERIFY(project.ok());
+    QCOMPARE(project->import.gaps, GapPolicy::Split);
   }
 
   void severalFilesBecomeSeveralRuns() {
