@@ -286,7 +286,9 @@ class TestMainWindow : public QObject {
     for (QLabel* l : w_->statusBar()->findChildren<QLabel*>())
       if (l->text().startsWith(QStringLiteral("τ = "))) readout = l;
     QVERIFY(readout);
-    QVERIFY2(readout->text().contains(QStringLiteral("local slope -0.5")), qPrintable(readout->text()));
+    // The readout follows the display locale (the suite also runs under de_DE: "-0,50").
+    const QString slope = QStringLiteral("local slope %1").arg(QLocale().toString(-0.5, 'f', 1));
+    QVERIFY2(readout->text().contains(slope), qPrintable(readout->text()));
   }
 
   void cancellingARecomputeKeepsThePreviousState() {
