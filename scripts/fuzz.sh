@@ -3,7 +3,9 @@
 # usage: scripts/fuzz.sh [SECONDS]   (default 600). The corpus lives in build-fuzz/corpus, seeded
 # from tests/data; crashes are written to build-fuzz/artifacts/.
 set -euo pipefail
-ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+install_missing clang libclang-rt-14-dev
+ROOT="$ALLANITE_ROOT"
 SECONDS_TO_RUN="${1:-600}"
 BUILD="${ALLANITE_FUZZ_BUILD:-$ROOT/build-fuzz}"
 if [ ! -f "$BUILD/CMakeCache.txt" ]; then
