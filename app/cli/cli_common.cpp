@@ -87,6 +87,14 @@ std::optional<std::vector<std::string>> Args::positionals(std::string* unknown) 
   return out;
 }
 
+Result<std::vector<std::string>> Args::operands() const {
+  if (missingValue()) return Error{ErrorCode::Usage, "option " + missing_ + " needs a value", "", 0, 0};
+  std::string unknown;
+  auto files = positionals(&unknown);
+  if (!files) return Error{ErrorCode::Usage, "unknown option '" + unknown + "'", "", 0, 0};
+  return std::move(*files);
+}
+
 void printError(const Error& error) {
   std::cerr << "allanite: error: " << error.toString() << '\n';
 }

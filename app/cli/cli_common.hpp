@@ -26,6 +26,9 @@ class Args {
   // After every option was taken: the positionals, or nullopt with `unknown` set to the
   // first leftover "--x" (a lone "-" is a positional; "--" ends options).
   std::optional<std::vector<std::string>> positionals(std::string* unknown) const;
+  // After every option was taken: the positionals, or a Usage error naming the option that
+  // lacked its value or the first unknown option.
+  [[nodiscard]] Result<std::vector<std::string>> operands() const;
   [[nodiscard]] bool missingValue() const { return !missing_.empty(); }
   [[nodiscard]] const std::string& missingValueName() const { return missing_; }
 

@@ -103,21 +103,16 @@ bool takeAnalysisOptions(Args& args, ImportOptions& import, PipelineOptions& pip
 }
 
 std::optional<std::vector<std::string>> takeInputFiles(Args& args, bool demo) {
-  if (args.missingValue()) {
-    printUsageError(args.missingValueName() + " needs a value");
-    return std::nullopt;
-  }
-  std::string unknown;
-  auto files = args.positionals(&unknown);
+  auto files = args.operands();
   if (!files) {
-    printUsageError("unknown option '" + unknown + "'");
+    printUsageError(files.error().message);
     return std::nullopt;
   }
   if (files->empty() == !demo) {
     printUsageError(demo ? "--demo takes no input files" : "no input files (or --demo)");
     return std::nullopt;
   }
-  return files;
+  return std::move(files).value();
 }
 
 int writeDataExports(const AnalysisRecord& record, const std::string& curves_path, const std::string& coefficients_path) {

@@ -300,10 +300,8 @@ int runAnalyze(Args& args) {
   const bool demo = args.flag("--demo");
   auto import = takeImportOptions(args);
   if (!import) return usage(import.error().message);
-  if (args.missingValue()) return usage("option " + args.missingValueName() + " needs a value");
-  std::string unknown;
-  auto files = args.positionals(&unknown);
-  if (!files) return usage("unknown option '" + unknown + "'");
+  auto files = args.operands();
+  if (!files) return usage(files.error().message);
   if (demo && !files->empty()) return usage("give FILE... or --demo, not both");
   if (!demo && files->empty()) return usage("analyze needs at least one FILE (or --demo)");
 

@@ -219,10 +219,8 @@ int runCompute(Args& args) {
   const bool streaming = args.flag("--streaming");
   auto import = takeImportOptions(args);
   if (!import) return usage(import.error().message);
-  if (args.missingValue()) return usage("option " + args.missingValueName() + " needs a value");
-  std::string unknown;
-  auto files = args.positionals(&unknown);
-  if (!files) return usage("unknown option '" + unknown + "'");
+  auto files = args.operands();
+  if (!files) return usage(files.error().message);
   if (files->empty()) return usage("compute needs at least one FILE");
   if (streaming) {
     for (Statistic s : stats)

@@ -170,10 +170,9 @@ int runInfo(Args& args) {
     printUsageError(options.error().message);
     return kExitUsage;
   }
-  std::string unknown;
-  auto files = args.positionals(&unknown);
+  auto files = args.operands();
   if (!files) {
-    printUsageError("unknown option '" + unknown + "'");
+    printUsageError(files.error().message);
     return kExitUsage;
   }
   if (files->empty()) {

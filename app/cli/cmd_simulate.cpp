@@ -101,10 +101,8 @@ int runSimulate(Args& args) {
   std::string output;
   if (auto v = args.value("-o")) output = *v;
   if (auto v = args.value("--output")) output = *v;
-  if (args.missingValue()) return usage("option " + args.missingValueName() + " needs a value");
-  std::string unknown;
-  auto rest = args.positionals(&unknown);
-  if (!rest) return usage("unknown option '" + unknown + "'");
+  auto rest = args.operands();
+  if (!rest) return usage(rest.error().message);
   if (!rest->empty()) return usage("simulate takes no FILE argument (use -o FILE)");
   if (output.empty()) return usage("simulate needs -o FILE (or -o - for stdout)");
 

@@ -37,14 +37,9 @@ int run(Args& args) {
   const bool stored = args.flag("--stored");
   ui::ReportOptions ro;
   if (!takePageOption(args, ro)) return kExitUsage;
-  if (args.missingValue()) {
-    printUsageError(args.missingValueName() + " needs a value");
-    return kExitUsage;
-  }
-  std::string unknown;
-  auto files = args.positionals(&unknown);
+  auto files = args.operands();
   if (!files) {
-    printUsageError("unknown option '" + unknown + "'");
+    printUsageError(files.error().message);
     return kExitUsage;
   }
   if (files->size() != 1) {
