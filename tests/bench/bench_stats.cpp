@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "direct_sums.hpp"
 #include "allanite/confidence.hpp"
 #include "allanite/statistics.hpp"
 #include "stat_engine.hpp"
@@ -98,15 +99,7 @@ double bandwidthBound(const std::vector<double>& x, const std::vector<std::int64
   return seconds(t0, t1);
 }
 
-long double directOadevSum(const std::vector<double>& x, std::int64_t m) {
-  long double s = 0.0L;
-  const auto n = static_cast<std::int64_t>(x.size());
-  for (std::int64_t i = 0; i + 2 * m < n; ++i) {
-    const long double d = static_cast<long double>(x[i + 2 * m]) - 2.0L * x[i + m] + x[i];
-    s += d * d;
-  }
-  return s;
-}
+using allanite::test::directOadevSum;
 
 int memoryMode() {
   const std::int64_t n = 1080000;

@@ -73,4 +73,14 @@ inline bool writeImuLog(const std::filesystem::path& path, const ImuTruth& t, st
   return static_cast<bool>(out);
 }
 
+// The default IMU log (ImuTruth{}) in scratchDir(prefix), written once per test process.
+inline const std::filesystem::path& defaultImuLog(const std::string& prefix) {
+  static const std::filesystem::path p = [&] {
+    std::filesystem::path f = scratchDir(prefix) / "imu.csv";
+    if (!writeImuLog(f, {})) f.clear();
+    return f;
+  }();
+  return p;
+}
+
 }  // namespace allanite::test

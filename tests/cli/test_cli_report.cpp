@@ -24,11 +24,8 @@ fs::path dir() {
 }
 
 const fs::path& imuLog() {
-  static const fs::path p = [] {
-    fs::path f = dir() / "imu.csv";
-    EXPECT_TRUE(allanite::test::writeImuLog(f, {}));
-    return f;
-  }();
+  const fs::path& p = allanite::test::defaultImuLog("allanite-report-test");
+  EXPECT_FALSE(p.empty()) << "the IMU fixture log could not be written";
   return p;
 }
 

@@ -8,6 +8,7 @@
 #include <thread>
 #include <vector>
 
+#include "direct_sums.hpp"
 #include "allanite/confidence.hpp"
 #include "allanite/simulate.hpp"
 #include "allanite/statistics.hpp"
@@ -82,16 +83,7 @@ std::vector<double> randomWalk(const std::vector<double>& w) {
   return out;
 }
 
-// Direct OADEV from a phase array in long double (the O(N)-per-tau definition).
-long double directOadevSum(const std::vector<double>& x, std::int64_t m) {
-  long double s = 0.0L;
-  const auto n = static_cast<std::int64_t>(x.size());
-  for (std::int64_t i = 0; i + 2 * m < n; ++i) {
-    const long double d = static_cast<long double>(x[i + 2 * m]) - 2.0L * x[i + m] + x[i];
-    s += d * d;
-  }
-  return s;
-}
+using allanite::test::directOadevSum;
 
 double slope(const std::vector<DevPoint>& p, double tau_lo, double tau_hi) {
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
