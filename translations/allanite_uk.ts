@@ -1,36 +1,36 @@
-<?xml version='1.0' encoding='utf-8'?>
+<?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
 <TS version="2.1" language="uk_UA" sourcelanguage="en">
 <context>
     <name>AllanPlot</name>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="140" />
+        <location filename="../ui/plot/allan_plot.cpp" line="140"/>
         <source>%1 region</source>
         <translation>Область %1</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="208" />
+        <location filename="../ui/plot/allan_plot.cpp" line="208"/>
         <source>Averaging time τ (s)</source>
         <translation>Час усереднення τ (с)</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="209" />
+        <location filename="../ui/plot/allan_plot.cpp" line="209"/>
         <source>Allan deviation σ(τ)</source>
         <translation>Девіація Аллана σ(τ)</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="295" />
-        <location filename="../ui/plot/allan_plot.cpp" line="307" />
+        <location filename="../ui/plot/allan_plot.cpp" line="295"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="307"/>
         <source>fitted model</source>
         <translation>підібрана модель</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="326" />
+        <location filename="../ui/plot/allan_plot.cpp" line="326"/>
         <source>%1 term</source>
         <translation>складова %1</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="337" />
+        <location filename="../ui/plot/allan_plot.cpp" line="337"/>
         <source>τ_opt (minimum)</source>
         <translation>τ_opt (мінімум)</translation>
     </message>
@@ -38,7 +38,7 @@
 <context>
     <name>AnalysisSteps</name>
     <message>
-        <location filename="../ui/model/analysis_steps.cpp" line="61" />
+        <location filename="../ui/model/analysis_steps.cpp" line="61"/>
         <source>the noise model needs ADEV, OADEV or TOTDEV</source>
         <translation>модель шуму потребує ADEV, OADEV або TOTDEV</translation>
     </message>
@@ -46,37 +46,37 @@
 <context>
     <name>PlotContent</name>
     <message>
-        <location filename="../ui/model/plot_content.cpp" line="17" />
+        <location filename="../ui/model/plot_content.cpp" line="17"/>
         <source>Allan deviation σ(τ)</source>
         <translation>Девіація Аллана σ(τ)</translation>
     </message>
     <message>
-        <location filename="../ui/model/plot_content.cpp" line="18" />
+        <location filename="../ui/model/plot_content.cpp" line="18"/>
         <source>Overlapping Allan deviation σ(τ)</source>
         <translation>Девіація Аллана з перекриттям σ(τ)</translation>
     </message>
     <message>
-        <location filename="../ui/model/plot_content.cpp" line="19" />
+        <location filename="../ui/model/plot_content.cpp" line="19"/>
         <source>Modified Allan deviation mod σ(τ)</source>
         <translation>Модифікована девіація Аллана mod σ(τ)</translation>
     </message>
     <message>
-        <location filename="../ui/model/plot_content.cpp" line="20" />
+        <location filename="../ui/model/plot_content.cpp" line="20"/>
         <source>Time deviation x(τ)</source>
         <translation>Часова девіація x(τ)</translation>
     </message>
     <message>
-        <location filename="../ui/model/plot_content.cpp" line="21" />
+        <location filename="../ui/model/plot_content.cpp" line="21"/>
         <source>Hadamard deviation H(τ)</source>
         <translation>Девіація Адамара H(τ)</translation>
     </message>
     <message>
-        <location filename="../ui/model/plot_content.cpp" line="22" />
+        <location filename="../ui/model/plot_content.cpp" line="22"/>
         <source>Overlapping Hadamard deviation H(τ)</source>
         <translation>Девіація Адамара з перекриттям H(τ)</translation>
     </message>
     <message>
-        <location filename="../ui/model/plot_content.cpp" line="23" />
+        <location filename="../ui/model/plot_content.cpp" line="23"/>
         <source>Total deviation σ_tot(τ)</source>
         <translation>Повна девіація σ_tot(τ)</translation>
     </message>
@@ -84,13 +84,13 @@
 <context>
     <name>PlotExporter</name>
     <message>
-        <location filename="../ui/plot/plot_exporter.cpp" line="32" />
-        <location filename="../ui/plot/plot_exporter.cpp" line="40" />
+        <location filename="../ui/plot/plot_exporter.cpp" line="32"/>
+        <location filename="../ui/plot/plot_exporter.cpp" line="40"/>
         <source>Allan deviation</source>
         <translation>Девіація Аллана</translation>
     </message>
     <message>
-        <location filename="../ui/plot/plot_exporter.cpp" line="53" />
+        <location filename="../ui/plot/plot_exporter.cpp" line="53"/>
         <source>Could not write %1</source>
         <translation>Не вдалося записати %1</translation>
     </message>
@@ -98,222 +98,222 @@
 <context>
     <name>ProjectFile</name>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="76" />
+        <location filename="../ui/project/project_file.cpp" line="76"/>
         <source>expected one ASCII character</source>
         <translation>очікувався один символ ASCII</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="86" />
-        <source>unknown time unit '%1'</source>
+        <location filename="../ui/project/project_file.cpp" line="86"/>
+        <source>unknown time unit &apos;%1&apos;</source>
         <translation>невідома одиниця часу «%1»</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="93" />
+        <location filename="../ui/project/project_file.cpp" line="93"/>
         <source>expected numbers</source>
         <translation>очікувалися числа</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="102" />
-        <source>unknown data kind '%1'</source>
+        <location filename="../ui/project/project_file.cpp" line="102"/>
+        <source>unknown data kind &apos;%1&apos;</source>
         <translation>невідомий тип даних «%1»</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="108" />
-        <source>unknown gap policy '%1'</source>
+        <location filename="../ui/project/project_file.cpp" line="108"/>
+        <source>unknown gap policy &apos;%1&apos;</source>
         <translation>невідоме правило для пропусків «%1»</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="136" />
-        <location filename="../ui/project/record_json.cpp" line="231" />
-        <source>unknown statistic '%1'</source>
+        <location filename="../ui/project/project_file.cpp" line="136"/>
+        <location filename="../ui/project/record_json.cpp" line="231"/>
+        <source>unknown statistic &apos;%1&apos;</source>
         <translation>невідома статистика «%1»</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="142" />
-        <source>unknown τ grid '%1'</source>
+        <location filename="../ui/project/project_file.cpp" line="142"/>
+        <source>unknown τ grid &apos;%1&apos;</source>
         <translation>невідома сітка τ «%1»</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="150" />
-        <location filename="../ui/project/record_json.cpp" line="288" />
-        <source>unknown term '%1'</source>
+        <location filename="../ui/project/project_file.cpp" line="150"/>
+        <location filename="../ui/project/record_json.cpp" line="288"/>
+        <source>unknown term &apos;%1&apos;</source>
         <translation>невідома складова «%1»</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="161" />
+        <location filename="../ui/project/project_file.cpp" line="161"/>
         <source>expected a term with [tau_min, tau_max], 0 &lt; tau_min &lt; tau_max</source>
         <translation>очікувалася складова з [tau_min, tau_max], 0 &lt; tau_min &lt; tau_max</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="215" />
+        <location filename="../ui/project/project_file.cpp" line="215"/>
         <source>not a valid project file (corrupt or truncated JSON: %1)</source>
         <translation>недійсний файл проєкту (пошкоджений або обрізаний JSON: %1)</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="219" />
+        <location filename="../ui/project/project_file.cpp" line="219"/>
         <source>not a project file (the JSON is not an object)</source>
         <translation>це не файл проєкту (JSON не є об’єктом)</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="222" />
-        <source>not an Allanite project ("format" is not "%1")</source>
+        <location filename="../ui/project/project_file.cpp" line="222"/>
+        <source>not an Allanite project (&quot;format&quot; is not &quot;%1&quot;)</source>
         <translation>це не проєкт Allanite («format» не «%1»)</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="225" />
+        <location filename="../ui/project/project_file.cpp" line="225"/>
         <source>the project has no valid schema_version</source>
         <translation>у проєкті немає дійсного schema_version</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="228" />
+        <location filename="../ui/project/project_file.cpp" line="228"/>
         <source>the project was written by a newer Allanite (%1, schema %2); this version reads schema %3 and older</source>
         <translation>проєкт записано новішою версією Allanite (%1, схема %2); ця версія читає схему %3 і старші</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="243" />
-        <location filename="../ui/project/record_json.cpp" line="84" />
-        <location filename="../ui/project/record_json.cpp" line="253" />
+        <location filename="../ui/project/project_file.cpp" line="243"/>
+        <location filename="../ui/project/record_json.cpp" line="84"/>
+        <location filename="../ui/project/record_json.cpp" line="253"/>
         <source>expected an object</source>
         <translation>очікувався об’єкт</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="252" />
+        <location filename="../ui/project/project_file.cpp" line="252"/>
         <source>expected 64 hex digits</source>
         <translation>очікувалося 64 шістнадцяткові цифри</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="260" />
-        <location filename="../ui/project/record_json.cpp" line="68" />
-        <location filename="../ui/project/record_json.cpp" line="101" />
+        <location filename="../ui/project/project_file.cpp" line="260"/>
+        <location filename="../ui/project/record_json.cpp" line="68"/>
+        <location filename="../ui/project/record_json.cpp" line="101"/>
         <source>expected a string</source>
         <translation>очікувався рядок</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="265" />
-        <location filename="../ui/project/project_file.cpp" line="268" />
-        <location filename="../ui/project/project_file.cpp" line="270" />
+        <location filename="../ui/project/project_file.cpp" line="265"/>
+        <location filename="../ui/project/project_file.cpp" line="268"/>
+        <location filename="../ui/project/project_file.cpp" line="270"/>
         <source>invalid project file: %1</source>
         <translation>недійсний файл проєкту: %1</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="268" />
+        <location filename="../ui/project/project_file.cpp" line="268"/>
         <source>project.results: expected an object</source>
         <translation>project.results: очікувався об’єкт</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="280" />
-        <location filename="../ui/project/project_file.cpp" line="284" />
-        <location filename="../ui/project/project_file.cpp" line="287" />
+        <location filename="../ui/project/project_file.cpp" line="280"/>
+        <location filename="../ui/project/project_file.cpp" line="284"/>
+        <location filename="../ui/project/project_file.cpp" line="287"/>
         <source>cannot save the project: %1</source>
         <translation>не вдалося зберегти проєкт: %1</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="294" />
+        <location filename="../ui/project/project_file.cpp" line="294"/>
         <source>the project file does not exist</source>
         <translation>файл проєкту не існує</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="295" />
+        <location filename="../ui/project/project_file.cpp" line="295"/>
         <source>is a directory, not a project file</source>
         <translation>це каталог, а не файл проєкту</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="298" />
+        <location filename="../ui/project/project_file.cpp" line="298"/>
         <source>cannot read the project: %1</source>
         <translation>не вдалося прочитати проєкт: %1</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="300" />
+        <location filename="../ui/project/project_file.cpp" line="300"/>
         <source>the file is too large to be a project</source>
         <translation>файл завеликий для проєкту</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="328" />
+        <location filename="../ui/project/project_file.cpp" line="328"/>
         <source>data file %1 of the project is missing (looked for %2 and %3)</source>
         <translation>файл даних %1 проєкту відсутній (шукали %2 і %3)</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="336" />
+        <location filename="../ui/project/project_file.cpp" line="336"/>
         <source>data file %1 changed since the project was saved (SHA-256 %2, expected %3)</source>
         <translation>файл даних %1 змінився після збереження проєкту (SHA-256 %2, очікувалося %3)</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="346" />
+        <location filename="../ui/project/project_file.cpp" line="346"/>
         <source>no such file</source>
         <translation>файл не існує</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="359" />
+        <location filename="../ui/project/project_file.cpp" line="359"/>
         <source>no data file %1 in the project</source>
         <translation>у проєкті немає файлу даних %1</translation>
     </message>
     <message>
-        <location filename="../ui/project/record_json.cpp" line="49" />
+        <location filename="../ui/project/record_json.cpp" line="49"/>
         <source>missing number</source>
         <translation>бракує числа</translation>
     </message>
     <message>
-        <location filename="../ui/project/record_json.cpp" line="49" />
+        <location filename="../ui/project/record_json.cpp" line="49"/>
         <source>expected a number</source>
         <translation>очікувалося число</translation>
     </message>
     <message>
-        <location filename="../ui/project/record_json.cpp" line="60" />
+        <location filename="../ui/project/record_json.cpp" line="60"/>
         <source>missing integer</source>
         <translation>бракує цілого числа</translation>
     </message>
     <message>
-        <location filename="../ui/project/record_json.cpp" line="60" />
+        <location filename="../ui/project/record_json.cpp" line="60"/>
         <source>expected an integer</source>
         <translation>очікувалося ціле число</translation>
     </message>
     <message>
-        <location filename="../ui/project/record_json.cpp" line="68" />
+        <location filename="../ui/project/record_json.cpp" line="68"/>
         <source>missing string</source>
         <translation>бракує рядка</translation>
     </message>
     <message>
-        <location filename="../ui/project/record_json.cpp" line="76" />
+        <location filename="../ui/project/record_json.cpp" line="76"/>
         <source>missing true/false</source>
         <translation>бракує true/false</translation>
     </message>
     <message>
-        <location filename="../ui/project/record_json.cpp" line="76" />
+        <location filename="../ui/project/record_json.cpp" line="76"/>
         <source>expected true or false</source>
         <translation>очікувалося true або false</translation>
     </message>
     <message>
-        <location filename="../ui/project/record_json.cpp" line="84" />
+        <location filename="../ui/project/record_json.cpp" line="84"/>
         <source>missing object</source>
         <translation>бракує об’єкта</translation>
     </message>
     <message>
-        <location filename="../ui/project/record_json.cpp" line="92" />
+        <location filename="../ui/project/record_json.cpp" line="92"/>
         <source>missing array</source>
         <translation>бракує масиву</translation>
     </message>
     <message>
-        <location filename="../ui/project/record_json.cpp" line="92" />
+        <location filename="../ui/project/record_json.cpp" line="92"/>
         <source>expected an array</source>
         <translation>очікувався масив</translation>
     </message>
     <message>
-        <location filename="../ui/project/record_json.cpp" line="243" />
+        <location filename="../ui/project/record_json.cpp" line="243"/>
         <source>expected [name, value]</source>
         <translation>очікувалося [назва, значення]</translation>
     </message>
     <message>
-        <location filename="../ui/project/record_json.cpp" line="271" />
+        <location filename="../ui/project/record_json.cpp" line="271"/>
         <source>expected [tau, m, n, dev, dev_lo, dev_hi, alpha, edf]</source>
         <translation>очікувалося [tau, m, n, dev, dev_lo, dev_hi, alpha, edf]</translation>
     </message>
     <message>
-        <location filename="../ui/project/record_json.cpp" line="295" />
+        <location filename="../ui/project/record_json.cpp" line="295"/>
         <source>expected [tau_min, tau_max]</source>
         <translation>очікувалося [tau_min, tau_max]</translation>
     </message>
     <message>
-        <location filename="../ui/project/record_json.cpp" line="337" />
+        <location filename="../ui/project/record_json.cpp" line="337"/>
         <source>%1 cells for %2 columns</source>
         <translation>%1 клітинок для %2 стовпців</translation>
     </message>
@@ -321,53 +321,53 @@
 <context>
     <name>RecordPlot</name>
     <message>
-        <location filename="../ui/export/record_plot.cpp" line="89" />
+        <location filename="../ui/export/record_plot.cpp" line="89"/>
         <source>Allan deviation</source>
         <translation>Девіація Аллана</translation>
     </message>
     <message>
-        <location filename="../ui/export/record_plot.cpp" line="90" />
+        <location filename="../ui/export/record_plot.cpp" line="90"/>
         <source>Overlapping Allan deviation</source>
         <translation>Девіація Аллана з перекриттям</translation>
     </message>
     <message>
-        <location filename="../ui/export/record_plot.cpp" line="91" />
+        <location filename="../ui/export/record_plot.cpp" line="91"/>
         <source>Modified Allan deviation</source>
         <translation>Модифікована девіація Аллана</translation>
     </message>
     <message>
-        <location filename="../ui/export/record_plot.cpp" line="92" />
+        <location filename="../ui/export/record_plot.cpp" line="92"/>
         <source>Time deviation</source>
         <translation>Часова девіація</translation>
     </message>
     <message>
-        <location filename="../ui/export/record_plot.cpp" line="93" />
+        <location filename="../ui/export/record_plot.cpp" line="93"/>
         <source>Hadamard deviation</source>
         <translation>Девіація Адамара</translation>
     </message>
     <message>
-        <location filename="../ui/export/record_plot.cpp" line="94" />
+        <location filename="../ui/export/record_plot.cpp" line="94"/>
         <source>Overlapping Hadamard deviation</source>
         <translation>Девіація Адамара з перекриттям</translation>
     </message>
     <message>
-        <location filename="../ui/export/record_plot.cpp" line="95" />
+        <location filename="../ui/export/record_plot.cpp" line="95"/>
         <source>Total deviation</source>
         <translation>Повна девіація</translation>
     </message>
     <message>
-        <location filename="../ui/export/record_plot.cpp" line="106" />
-        <location filename="../ui/export/record_plot.cpp" line="120" />
+        <location filename="../ui/export/record_plot.cpp" line="106"/>
+        <location filename="../ui/export/record_plot.cpp" line="120"/>
         <source>%1 model</source>
         <translation>модель %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/record_plot.cpp" line="147" />
+        <location filename="../ui/export/record_plot.cpp" line="147"/>
         <source>Averaging time τ (s)</source>
         <translation>Час усереднення τ (с)</translation>
     </message>
     <message>
-        <location filename="../ui/export/record_plot.cpp" line="148" />
+        <location filename="../ui/export/record_plot.cpp" line="148"/>
         <source>Residual (%)</source>
         <translation>Залишок (%)</translation>
     </message>
@@ -375,364 +375,364 @@
 <context>
     <name>ReportWriter</name>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="37" />
+        <location filename="../ui/export/report_writer.cpp" line="37"/>
         <source>Q (quantisation)</source>
         <translation>Q (квантування)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="38" />
+        <location filename="../ui/export/report_writer.cpp" line="38"/>
         <source>N (white noise)</source>
         <translation>N (білий шум)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="39" />
+        <location filename="../ui/export/report_writer.cpp" line="39"/>
         <source>B (bias instability)</source>
         <translation>B (нестабільність зміщення)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="40" />
+        <location filename="../ui/export/report_writer.cpp" line="40"/>
         <source>K (rate random walk)</source>
         <translation>K (випадкове блукання швидкості)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="41" />
+        <location filename="../ui/export/report_writer.cpp" line="41"/>
         <source>R (rate ramp)</source>
         <translation>R (лінійний дрейф)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="48" />
+        <location filename="../ui/export/report_writer.cpp" line="48"/>
         <source>Allan deviation (ADEV)</source>
         <translation>девіація Аллана (ADEV)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="49" />
+        <location filename="../ui/export/report_writer.cpp" line="49"/>
         <source>overlapping Allan deviation (OADEV)</source>
         <translation>девіація Аллана з перекриттям (OADEV)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="50" />
+        <location filename="../ui/export/report_writer.cpp" line="50"/>
         <source>modified Allan deviation (MDEV)</source>
         <translation>модифікована девіація Аллана (MDEV)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="51" />
+        <location filename="../ui/export/report_writer.cpp" line="51"/>
         <source>time deviation (TDEV)</source>
         <translation>часова девіація (TDEV)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="52" />
+        <location filename="../ui/export/report_writer.cpp" line="52"/>
         <source>Hadamard deviation (HDEV)</source>
         <translation>девіація Адамара (HDEV)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="53" />
+        <location filename="../ui/export/report_writer.cpp" line="53"/>
         <source>overlapping Hadamard deviation (OHDEV)</source>
         <translation>девіація Адамара з перекриттям (OHDEV)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="54" />
+        <location filename="../ui/export/report_writer.cpp" line="54"/>
         <source>total deviation (TOTDEV)</source>
         <translation>повна девіація (TOTDEV)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="69" />
+        <location filename="../ui/export/report_writer.cpp" line="69"/>
         <source>&lt; %1 (not resolved)</source>
         <translation>&lt; %1 (не визначено)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="70" />
-        <location filename="../ui/export/report_writer.cpp" line="101" />
+        <location filename="../ui/export/report_writer.cpp" line="70"/>
+        <location filename="../ui/export/report_writer.cpp" line="101"/>
         <source>not resolved</source>
         <translation>не визначено</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="100" />
+        <location filename="../ui/export/report_writer.cpp" line="100"/>
         <source>&lt; %1 %2 (not resolved)</source>
         <translation>&lt; %1 %2 (не визначено)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="156" />
+        <location filename="../ui/export/report_writer.cpp" line="156"/>
         <source>Fit residuals</source>
         <translation>Залишки підгонки</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="156" />
+        <location filename="../ui/export/report_writer.cpp" line="156"/>
         <source>Allan deviation</source>
         <translation>Девіація Аллана</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="301" />
+        <location filename="../ui/export/report_writer.cpp" line="301"/>
         <source>page %1</source>
         <translation>сторінка %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="346" />
+        <location filename="../ui/export/report_writer.cpp" line="346"/>
         <source>%1 — created %2 — %3</source>
         <translation>%1 — створено %2 — %3</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="347" />
+        <location filename="../ui/export/report_writer.cpp" line="347"/>
         <source>session</source>
         <translation>сеанс</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="350" />
+        <location filename="../ui/export/report_writer.cpp" line="350"/>
         <source>Data provenance</source>
         <translation>Походження даних</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="352" />
+        <location filename="../ui/export/report_writer.cpp" line="352"/>
         <source>Simulated data (no input files).</source>
         <translation>Змодельовані дані (без вхідних файлів).</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="355" />
-        <location filename="../ui/export/report_writer.cpp" line="369" />
+        <location filename="../ui/export/report_writer.cpp" line="355"/>
+        <location filename="../ui/export/report_writer.cpp" line="369"/>
         <source>#</source>
         <translation>№</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="355" />
+        <location filename="../ui/export/report_writer.cpp" line="355"/>
         <source>File</source>
         <translation>Файл</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="355" />
+        <location filename="../ui/export/report_writer.cpp" line="355"/>
         <source>Rows</source>
         <translation>Рядки</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="355" />
+        <location filename="../ui/export/report_writer.cpp" line="355"/>
         <source>Rate (Hz)</source>
         <translation>Частота (Гц)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="355" />
+        <location filename="../ui/export/report_writer.cpp" line="355"/>
         <source>Duration (s)</source>
         <translation>Тривалість (с)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="355" />
+        <location filename="../ui/export/report_writer.cpp" line="355"/>
         <source>Size (bytes)</source>
         <translation>Розмір (байт)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="364" />
+        <location filename="../ui/export/report_writer.cpp" line="364"/>
         <source>not recorded</source>
         <translation>не записано</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="369" />
+        <location filename="../ui/export/report_writer.cpp" line="369"/>
         <source>SHA-256 of the file</source>
         <translation>SHA-256 файлу</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="373" />
+        <location filename="../ui/export/report_writer.cpp" line="373"/>
         <source>Import warnings</source>
         <translation>Попередження імпорту</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="376" />
+        <location filename="../ui/export/report_writer.cpp" line="376"/>
         <source>The importer reported no warnings.</source>
         <translation>Імпортер не повідомив про попередження.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="381" />
+        <location filename="../ui/export/report_writer.cpp" line="381"/>
         <source>Settings</source>
         <translation>Налаштування</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="384" />
+        <location filename="../ui/export/report_writer.cpp" line="384"/>
         <source>Setting</source>
         <translation>Параметр</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="384" />
+        <location filename="../ui/export/report_writer.cpp" line="384"/>
         <source>Value</source>
         <translation>Значення</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="396" />
+        <location filename="../ui/export/report_writer.cpp" line="396"/>
         <source>Statistic</source>
         <translation>Статистика</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="397" />
+        <location filename="../ui/export/report_writer.cpp" line="397"/>
         <source>τ grid</source>
         <translation>Сітка τ</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="398" />
+        <location filename="../ui/export/report_writer.cpp" line="398"/>
         <source>Confidence level</source>
         <translation>Довірчий рівень</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="399" />
+        <location filename="../ui/export/report_writer.cpp" line="399"/>
         <source>no intervals</source>
         <translation>без інтервалів</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="400" />
+        <location filename="../ui/export/report_writer.cpp" line="400"/>
         <source>Fit method</source>
         <translation>Метод підгонки</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="401" />
+        <location filename="../ui/export/report_writer.cpp" line="401"/>
         <source>Fitted terms</source>
         <translation>Складові моделі</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="402" />
+        <location filename="../ui/export/report_writer.cpp" line="402"/>
         <source>Regions</source>
         <translation>Області</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="402" />
+        <location filename="../ui/export/report_writer.cpp" line="402"/>
         <source>none (every term fitted to the whole curve)</source>
         <translation>немає (кожну складову підібрано по всій кривій)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="403" />
+        <location filename="../ui/export/report_writer.cpp" line="403"/>
         <source>Import: %1</source>
         <translation>Імпорт: %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="410" />
+        <location filename="../ui/export/report_writer.cpp" line="410"/>
         <source>Noise coefficients (Table 2)</source>
         <translation>Коефіцієнти шуму (таблиця 2)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="411" />
+        <location filename="../ui/export/report_writer.cpp" line="411"/>
         <source>Fitted noise-model coefficients in SI units with 1σ uncertainties. A term marked “not resolved” is not determined by the data; its bound is shown instead.</source>
         <translation>Підібрані коефіцієнти моделі шуму в одиницях SI з похибками 1σ. Складова з позначкою «не визначено» не визначається даними; замість неї показано її межу.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="419" />
-        <location filename="../ui/export/report_writer.cpp" line="435" />
+        <location filename="../ui/export/report_writer.cpp" line="419"/>
+        <location filename="../ui/export/report_writer.cpp" line="440"/>
         <source>Run · axis</source>
         <translation>Запис · вісь</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="422" />
+        <location filename="../ui/export/report_writer.cpp" line="422"/>
         <source>χ²/dof</source>
         <translation>χ²/ст. св.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="431" />
+        <location filename="../ui/export/report_writer.cpp" line="431"/>
         <source>Bias-estimation accuracy</source>
         <translation>Точність оцінювання зміщення</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="432" />
+        <location filename="../ui/export/report_writer.cpp" line="432"/>
         <source>τ_opt is the averaging time with the smallest Allan variance of the model; σ²_min is that variance, the best accuracy of a bias estimated by averaging (Rudyk, eq. 10–11). 1σ uncertainties.</source>
         <translation>τ_opt — час усереднення з найменшою варіацією Аллана моделі; σ²_min — ця варіація, найкраща точність зміщення, оціненого усередненням (Рудик, рівн. 10–11). Похибки 1σ.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="435" />
+        <location filename="../ui/export/report_writer.cpp" line="440"/>
         <source>τ_opt (s)</source>
         <translation>τ_opt (с)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="435" />
+        <location filename="../ui/export/report_writer.cpp" line="440"/>
         <source>σ²_min (%1)</source>
         <translation>σ²_min (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="436" />
+        <location filename="../ui/export/report_writer.cpp" line="441"/>
         <source>σ_min (%1)</source>
         <translation>σ_min (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="436" />
+        <location filename="../ui/export/report_writer.cpp" line="441"/>
         <source>Note</source>
         <translation>Примітка</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="440" />
+        <location filename="../ui/export/report_writer.cpp" line="445"/>
         <source>no minimum</source>
         <translation>мінімуму немає</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="448" />
+        <location filename="../ui/export/report_writer.cpp" line="454"/>
         <source>Quantity</source>
         <translation>Величина</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="448" />
-        <location filename="../ui/export/report_writer.cpp" line="469" />
+        <location filename="../ui/export/report_writer.cpp" line="454"/>
+        <location filename="../ui/export/report_writer.cpp" line="475"/>
         <source>Unit</source>
         <translation>Одиниця</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="461" />
+        <location filename="../ui/export/report_writer.cpp" line="467"/>
         <source>%1 samples of %2, τ₀ = %3 s, %4 points on the curve.</source>
         <translation>%1 відліків %2, τ₀ = %3 с, %4 точок на кривій.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="469" />
+        <location filename="../ui/export/report_writer.cpp" line="475"/>
         <source>Term</source>
         <translation>Складова</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="469" />
+        <location filename="../ui/export/report_writer.cpp" line="475"/>
         <source>Coefficient ± 1σ</source>
         <translation>Коефіцієнт ± 1σ</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="469" />
+        <location filename="../ui/export/report_writer.cpp" line="475"/>
         <source>Region (s)</source>
         <translation>Область (с)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="469" />
+        <location filename="../ui/export/report_writer.cpp" line="475"/>
         <source>Datasheet units</source>
         <translation>Одиниці довідкових даних</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="475" />
-        <location filename="../ui/export/report_writer.cpp" line="480" />
+        <location filename="../ui/export/report_writer.cpp" line="481"/>
+        <location filename="../ui/export/report_writer.cpp" line="486"/>
         <source>whole curve</source>
         <translation>уся крива</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="478" />
+        <location filename="../ui/export/report_writer.cpp" line="484"/>
         <source>Gauss–Markov σ, T</source>
         <translation>Гаусса–Маркова σ, T</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="482" />
+        <location filename="../ui/export/report_writer.cpp" line="488"/>
         <source>Fit residuals (σ − model)/model, χ²/dof = %1</source>
         <translation>Залишки підгонки (σ − модель)/модель, χ²/ст. св. = %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="486" />
+        <location filename="../ui/export/report_writer.cpp" line="492"/>
         <source>No noise model was fitted to this axis.</source>
         <translation>Для цієї осі модель шуму не підбиралася.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="491" />
+        <location filename="../ui/export/report_writer.cpp" line="497"/>
         <source>Notes</source>
         <translation>Примітки</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="552" />
+        <location filename="../ui/export/report_writer.cpp" line="558"/>
         <source>Generated by %1 on %2.</source>
         <translation>Створено %1 %2.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="558" />
-        <location filename="../ui/export/report_writer.cpp" line="607" />
-        <location filename="../ui/export/report_writer.cpp" line="615" />
+        <location filename="../ui/export/report_writer.cpp" line="564"/>
+        <location filename="../ui/export/report_writer.cpp" line="613"/>
+        <location filename="../ui/export/report_writer.cpp" line="621"/>
         <source>cannot write the report: %1</source>
         <translation>не вдалося записати звіт: %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="569" />
+        <location filename="../ui/export/report_writer.cpp" line="575"/>
         <source>cannot start the PDF writer</source>
         <translation>не вдалося запустити запис PDF</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="623" />
+        <location filename="../ui/export/report_writer.cpp" line="629"/>
         <source>the report file must end in .pdf or .html: %1</source>
         <translation>файл звіту має закінчуватися на .pdf або .html: %1</translation>
     </message>
@@ -740,72 +740,72 @@
 <context>
     <name>allanite::ui::BiasPanel</name>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="54" />
+        <location filename="../ui/widgets/bias_panel.cpp" line="54"/>
         <source>Averaging time for a target accuracy ε:</source>
         <translation>Час усереднення для заданої точності ε:</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="55" />
+        <location filename="../ui/widgets/bias_panel.cpp" line="55"/>
         <source>Target 1σ accuracy of the bias estimate, in the unit of the axis</source>
         <translation>Потрібна точність (1σ) оцінки зміщення, в одиницях осі</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="56" />
+        <location filename="../ui/widgets/bias_panel.cpp" line="56"/>
         <source>Monte Carlo check</source>
         <translation>Перевірка Монте-Карло</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="57" />
-        <source>Simulate many realisations of the selected fitted model, estimate the bias by averaging over τ, and compare the variance of that estimate with σ²_A(τ) (the paper's claim)</source>
+        <location filename="../ui/widgets/bias_panel.cpp" line="57"/>
+        <source>Simulate many realisations of the selected fitted model, estimate the bias by averaging over τ, and compare the variance of that estimate with σ²_A(τ) (the paper&apos;s claim)</source>
         <translation>Змоделювати багато реалізацій вибраної підібраної моделі, оцінити зміщення усередненням за τ і порівняти дисперсію цієї оцінки з σ²_A(τ) (твердження статті)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="82" />
+        <location filename="../ui/widgets/bias_panel.cpp" line="82"/>
         <source>Run</source>
         <translation>Запис</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="82" />
+        <location filename="../ui/widgets/bias_panel.cpp" line="82"/>
         <source>Axis</source>
         <translation>Вісь</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="82" />
+        <location filename="../ui/widgets/bias_panel.cpp" line="82"/>
         <source>τ_opt (s)</source>
         <translation>τ_opt (с)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="82" />
+        <location filename="../ui/widgets/bias_panel.cpp" line="82"/>
         <source>σ²_min ((%1)²)</source>
         <translation>σ²_min ((%1)²)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="83" />
+        <location filename="../ui/widgets/bias_panel.cpp" line="83"/>
         <source>σ_min (%1)</source>
         <translation>σ_min (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="83" />
+        <location filename="../ui/widgets/bias_panel.cpp" line="83"/>
         <source>Note</source>
         <translation>Примітка</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="104" />
+        <location filename="../ui/widgets/bias_panel.cpp" line="104"/>
         <source>τ (s)</source>
         <translation>τ (с)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="104" />
+        <location filename="../ui/widgets/bias_panel.cpp" line="104"/>
         <source>Var. of the bias estimate</source>
         <translation>Дисп. оцінки зміщення</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="104" />
+        <location filename="../ui/widgets/bias_panel.cpp" line="104"/>
         <source>σ²_A(τ) of the model</source>
         <translation>σ²_A(τ) моделі</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="104" />
+        <location filename="../ui/widgets/bias_panel.cpp" line="104"/>
         <source>Ratio</source>
         <translation>Відношення</translation>
     </message>
@@ -813,22 +813,22 @@
 <context>
     <name>allanite::ui::DataPanel</name>
     <message>
-        <location filename="../ui/widgets/data_panel.cpp" line="67" />
+        <location filename="../ui/widgets/data_panel.cpp" line="67"/>
         <source>Run / axis</source>
         <translation>Запис / вісь</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/data_panel.cpp" line="67" />
+        <location filename="../ui/widgets/data_panel.cpp" line="67"/>
         <source>Samples</source>
         <translation>Відліки</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/data_panel.cpp" line="67" />
+        <location filename="../ui/widgets/data_panel.cpp" line="67"/>
         <source>Rate · duration</source>
         <translation>Частота · тривалість</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/data_panel.cpp" line="68" />
+        <location filename="../ui/widgets/data_panel.cpp" line="68"/>
         <source>Tick runs and axes to show them on the plots; select a run to draw its fit components</source>
         <translation>Позначте записи й осі, щоб показати їх на графіках; виберіть запис, щоб побачити складові його моделі</translation>
     </message>
@@ -836,122 +836,122 @@
 <context>
     <name>allanite::ui::ExportController</name>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="34" />
+        <location filename="../ui/export/export_controller.cpp" line="34"/>
         <source>cannot write the file: %1</source>
         <translation>не вдалося записати файл: %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="53" />
+        <location filename="../ui/export/export_controller.cpp" line="53"/>
         <source>PDF report (*.pdf);;HTML report (*.html)</source>
         <translation>Звіт PDF (*.pdf);;Звіт HTML (*.html)</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="55" />
+        <location filename="../ui/export/export_controller.cpp" line="55"/>
         <source>CSV (*.csv);;JSON (*.json)</source>
         <translation>CSV (*.csv);;JSON (*.json)</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="56" />
+        <location filename="../ui/export/export_controller.cpp" line="56"/>
         <source>Kalibr IMU file (*.yaml)</source>
         <translation>Файл IMU для Kalibr (*.yaml)</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="57" />
+        <location filename="../ui/export/export_controller.cpp" line="57"/>
         <source>Allanite project (*.allanite)</source>
         <translation>Проєкт Allanite (*.allanite)</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="59" />
+        <location filename="../ui/export/export_controller.cpp" line="59"/>
         <source>Export</source>
         <translation>Експорт</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="63" />
+        <location filename="../ui/export/export_controller.cpp" line="63"/>
         <source>Project data</source>
         <translation>Дані проєкту</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="64" />
+        <location filename="../ui/export/export_controller.cpp" line="64"/>
         <source>Relink…</source>
         <translation>Перепривʼязати…</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="65" />
+        <location filename="../ui/export/export_controller.cpp" line="65"/>
         <source>Use the stored results</source>
         <translation>Використати збережені результати</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="72" />
+        <location filename="../ui/export/export_controller.cpp" line="72"/>
         <source>Allanite</source>
         <translation>Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="80" />
+        <location filename="../ui/export/export_controller.cpp" line="80"/>
         <source>Open project</source>
         <translation>Відкрити проєкт</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="116" />
+        <location filename="../ui/export/export_controller.cpp" line="116"/>
         <source>Export &amp;report…</source>
         <translation>Експортувати з&amp;віт…</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="117" />
+        <location filename="../ui/export/export_controller.cpp" line="117"/>
         <source>PDF or HTML report: provenance, settings, plots, coefficients, bias accuracy</source>
         <translation>Звіт PDF або HTML: походження даних, налаштування, графіки, коефіцієнти, точність зміщення</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="118" />
+        <location filename="../ui/export/export_controller.cpp" line="118"/>
         <source>Export c&amp;urves…</source>
         <translation>Експортувати &amp;криві…</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="119" />
+        <location filename="../ui/export/export_controller.cpp" line="119"/>
         <source>Every curve point with its interval, α and edf, as CSV or JSON</source>
         <translation>Кожна точка кривої з інтервалом, α та edf, як CSV або JSON</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="120" />
+        <location filename="../ui/export/export_controller.cpp" line="120"/>
         <source>Export coe&amp;fficients…</source>
         <translation>Експортувати ко&amp;ефіцієнти…</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="121" />
+        <location filename="../ui/export/export_controller.cpp" line="121"/>
         <source>Export &amp;Kalibr imu.yaml…</source>
         <translation>Експортувати imu.yaml для &amp;Kalibr…</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="122" />
+        <location filename="../ui/export/export_controller.cpp" line="122"/>
         <source>&amp;Save project…</source>
         <translation>&amp;Зберегти проєкт…</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="123" />
+        <location filename="../ui/export/export_controller.cpp" line="123"/>
         <source>Open &amp;project…</source>
         <translation>Відкрити &amp;проєкт…</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="241" />
+        <location filename="../ui/export/export_controller.cpp" line="241"/>
         <source>Kalibr needs gyroscope axes in rad/s and accelerometer axes in m/s² (import with SI units)</source>
         <translation>Kalibr потребує осей гіроскопа в рад/с і осей акселерометра в м/с² (імпортуйте з одиницями SI)</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="275" />
+        <location filename="../ui/export/export_controller.cpp" line="275"/>
         <source>The data file %1 of the project was not found.</source>
         <translation>Файл даних %1 проєкту не знайдено.</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="276" />
+        <location filename="../ui/export/export_controller.cpp" line="276"/>
         <source>The data file %1 changed since the project was saved (its SHA-256 differs).</source>
         <translation>Файл даних %1 змінився після збереження проєкту (його SHA-256 інший).</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="281" />
+        <location filename="../ui/export/export_controller.cpp" line="281"/>
         <source>the project has no stored results</source>
         <translation>у проєкті немає збережених результатів</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="289" />
+        <location filename="../ui/export/export_controller.cpp" line="289"/>
         <source>Locate %1</source>
         <translation>Знайти %1</translation>
     </message>
@@ -959,177 +959,185 @@
 <context>
     <name>allanite::ui::ImportDialog</name>
     <message numerus="yes">
-        <location filename="../ui/dialogs/import_dialog.cpp" line="56" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="56"/>
         <source>Import %n log(s)</source>
-        <translation><numerusform>Імпорт %n журналу</numerusform><numerusform>Імпорт %n журналів</numerusform><numerusform>Імпорт %n журналів</numerusform></translation>
+        <translation>
+            <numerusform>Імпорт %n журналу</numerusform>
+            <numerusform>Імпорт %n журналів</numerusform>
+            <numerusform>Імпорт %n журналів</numerusform>
+        </translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="62" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="62"/>
         <source>Each file becomes a run: %1</source>
         <translation>Кожен файл стає окремим записом: %1</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="74" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="74"/>
         <source>Reading</source>
         <translation>Читання</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="77" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="77"/>
         <source>Auto-detect</source>
         <translation>Автовизначення</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="78" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="78"/>
         <source>Comma</source>
         <translation>Кома</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="79" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="79"/>
         <source>Semicolon</source>
         <translation>Крапка з комою</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="80" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="80"/>
         <source>Tab</source>
         <translation>Табуляція</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="81" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="81"/>
         <source>Whitespace</source>
         <translation>Пробіли</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="82" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="82"/>
         <source>Delimiter:</source>
         <translation>Роздільник:</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="83" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="83"/>
         <source>Decimal comma (1,5 = 1.5)</source>
         <translation>Десяткова кома (1,5 = 1.5)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="86" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="86"/>
         <source>Rate (sensor output, e.g. m/s² or °/s)</source>
         <translation>Швидкість (вихід датчика, напр. м/с² або °/с)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="87" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="87"/>
         <source>Increment (Δv, Δθ per sample)</source>
         <translation>Приріст (Δv, Δθ за відлік)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="88" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="88"/>
         <source>Phase (integrated: velocity, angle)</source>
         <translation>Фаза (інтегрована: швидкість, кут)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="89" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="89"/>
         <source>Data kind:</source>
         <translation>Тип даних:</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="91" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="91"/>
         <source>Nominal rate</source>
         <translation>Номінальна частота</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="92" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="92"/>
         <source>Use a nominal sample rate instead of the time column</source>
         <translation>Використати номінальну частоту дискретизації замість стовпця часу</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="100" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="100"/>
         <source>Rate:</source>
         <translation>Частота:</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="102" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="102"/>
         <source>Stop at the first gap</source>
         <translation>Зупинитися на першому пропуску</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="103" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="103"/>
         <source>Split into gap-free runs</source>
         <translation>Розбити на записи без пропусків</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="104" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="104"/>
         <source>Ignore gaps (treat as equally spaced)</source>
         <translation>Ігнорувати пропуски (вважати рівномірними)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="105" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="105"/>
         <source>Gaps are time steps longer than 1.5 τ0; Allanite never interpolates</source>
         <translation>Пропуски — це кроки часу, довші за 1,5 τ0; Allanite ніколи не інтерполює</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="106" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="106"/>
         <source>Gaps:</source>
         <translation>Пропуски:</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="109" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="109"/>
         <source>Axes</source>
         <translation>Осі</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="113" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="113"/>
         <source>Column (import?)</source>
         <translation>Стовпець (імпортувати?)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="113" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="113"/>
         <source>Input unit</source>
         <translation>Вхідна одиниця</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="113" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="113"/>
         <source>Scale</source>
         <translation>Масштаб</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="115" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="115"/>
         <source>Tick the columns to import as axes; SI value = raw × scale × unit factor (e.g. g → 9.80665 m/s²)</source>
         <translation>Позначте стовпці, які імпортувати як осі; значення SI = сире × масштаб × множник одиниці (напр. g → 9,80665 м/с²)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="122" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="122"/>
         <source>No import warnings in the preview</source>
         <translation>У попередньому перегляді немає попереджень імпорту</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="190" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="190"/>
         <source>&lt;b&gt;The importer cannot read the preview:&lt;/b&gt; %1</source>
         <translation>&lt;b&gt;Імпортер не може прочитати попередній перегляд:&lt;/b&gt; %1</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="197" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="197"/>
         <source>time column “%1” (%2)</source>
         <translation>стовпець часу «%1» (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="199" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="199"/>
         <source>no time column</source>
         <translation>без стовпця часу</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/dialogs/import_dialog.cpp" line="200" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="200"/>
         <source>Detected: &lt;b&gt;%1&lt;/b&gt; delimiter, %2, %3, rate %4 Hz (from the first %n line(s))</source>
-        <translation><numerusform>Визначено: роздільник &lt;b&gt;%1&lt;/b&gt;, %2, %3, частота %4 Гц (за першим %n рядком)</numerusform><numerusform>Визначено: роздільник &lt;b&gt;%1&lt;/b&gt;, %2, %3, частота %4 Гц (за першими %n рядками)</numerusform><numerusform>Визначено: роздільник &lt;b&gt;%1&lt;/b&gt;, %2, %3, частота %4 Гц (за першими %n рядками)</numerusform></translation>
+        <translation>
+            <numerusform>Визначено: роздільник &lt;b&gt;%1&lt;/b&gt;, %2, %3, частота %4 Гц (за першим %n рядком)</numerusform>
+            <numerusform>Визначено: роздільник &lt;b&gt;%1&lt;/b&gt;, %2, %3, частота %4 Гц (за першими %n рядками)</numerusform>
+            <numerusform>Визначено: роздільник &lt;b&gt;%1&lt;/b&gt;, %2, %3, частота %4 Гц (за першими %n рядками)</numerusform>
+        </translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="203" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="203"/>
         <source>header on line %1</source>
         <translation>заголовок у рядку %1</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="203" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="203"/>
         <source>no header</source>
         <translation>без заголовка</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="211" />
+        <location filename="../ui/dialogs/import_dialog.cpp" line="211"/>
         <source>line %1: %2</source>
         <translation>рядок %1: %2</translation>
     </message>
@@ -1137,12 +1145,12 @@
 <context>
     <name>allanite::ui::JobStatusWidget</name>
     <message>
-        <location filename="../ui/widgets/job_status_widget.cpp" line="23" />
+        <location filename="../ui/widgets/job_status_widget.cpp" line="23"/>
         <source>Cancel</source>
         <translation>Скасувати</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/job_status_widget.cpp" line="24" />
+        <location filename="../ui/widgets/job_status_widget.cpp" line="24"/>
         <source>Cancel the running job; the previous results stay</source>
         <translation>Скасувати поточне завдання; попередні результати збережуться</translation>
     </message>
@@ -1150,599 +1158,611 @@
 <context>
     <name>allanite::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="57" />
+        <location filename="../ui/main_window.cpp" line="57"/>
         <source>Q — quantization noise: σ falls with slope −1 (σ² = 3Q²/τ²)</source>
         <translation>Q — шум квантування: σ спадає з нахилом −1 (σ² = 3Q²/τ²)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="58" />
+        <location filename="../ui/main_window.cpp" line="58"/>
         <source>N — velocity/angle random walk (white rate noise): slope −½ (σ² = N²/τ); read at τ = 1 s</source>
         <translation>N — випадкове блукання швидкості/кута (білий шум): нахил −½ (σ² = N²/τ); зчитується при τ = 1 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="59" />
+        <location filename="../ui/main_window.cpp" line="59"/>
         <source>B — bias instability (flicker noise): flat part, slope 0 (σ² = (2 ln2/π)·B²)</source>
         <translation>B — нестабільність зміщення (фліккер-шум): пласка ділянка, нахил 0 (σ² = (2 ln2/π)·B²)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="60" />
+        <location filename="../ui/main_window.cpp" line="60"/>
         <source>K — acceleration/rate random walk: slope +½ (σ² = K²τ/3); read at τ = 3 s</source>
         <translation>K — випадкове блукання прискорення/кутової швидкості: нахил +½ (σ² = K²τ/3); зчитується при τ = 3 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="61" />
+        <location filename="../ui/main_window.cpp" line="61"/>
         <source>R — rate ramp (drift): slope +1 (σ² = R²τ²/2)</source>
         <translation>R — лінійний дрейф: нахил +1 (σ² = R²τ²/2)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="89" />
+        <location filename="../ui/main_window.cpp" line="89"/>
         <source>&lt; %1 (n.i.)</source>
         <translation>&lt; %1 (не визн.)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="151" />
-        <location filename="../ui/main_window.cpp" line="459" />
+        <location filename="../ui/main_window.cpp" line="151"/>
+        <location filename="../ui/main_window.cpp" line="459"/>
         <source>%1 — Allanite</source>
         <translation>%1 — Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="179" />
+        <location filename="../ui/main_window.cpp" line="179"/>
         <source>Set %1 region</source>
         <translation>Задати область %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="193" />
+        <location filename="../ui/main_window.cpp" line="193"/>
         <source>%1 failed: %2</source>
         <translation>%1: помилка: %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="198" />
+        <location filename="../ui/main_window.cpp" line="198"/>
         <source>%1 cancelled; the previous results are kept</source>
         <translation>%1: скасовано; попередні результати збережено</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="213" />
+        <location filename="../ui/main_window.cpp" line="213"/>
         <source>no fit</source>
         <translation>немає підгонки</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="219" />
+        <location filename="../ui/main_window.cpp" line="219"/>
         <source>unreachable: the floor is σ_min = %1 %2</source>
         <translation>недосяжно: нижня межа σ_min = %1 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="220" />
+        <location filename="../ui/main_window.cpp" line="220"/>
         <source>average for τ ≥ %1 s</source>
         <translation>усереднюйте τ ≥ %1 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="281" />
+        <location filename="../ui/main_window.cpp" line="281"/>
         <source>Weighted fit</source>
         <translation>Зважена підгонка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="281" />
-        <source>Paper's fit</source>
+        <location filename="../ui/main_window.cpp" line="281"/>
+        <source>Paper&apos;s fit</source>
         <translation>Підгонка за статтею</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="324" />
+        <location filename="../ui/main_window.cpp" line="324"/>
         <source>Fit %1</source>
         <translation>Підбирати %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="325" />
+        <location filename="../ui/main_window.cpp" line="325"/>
         <source>Do not fit %1</source>
         <translation>Не підбирати %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="460" />
+        <location filename="../ui/main_window.cpp" line="460"/>
         <source>Allanite</source>
         <translation>Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="461" />
+        <location filename="../ui/main_window.cpp" line="461"/>
         <source>Allan deviation</source>
         <translation>Девіація Аллана</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="462" />
+        <location filename="../ui/main_window.cpp" line="462"/>
         <source>Time series</source>
         <translation>Часовий ряд</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="463" />
+        <location filename="../ui/main_window.cpp" line="463"/>
         <source>&amp;Open logs…</source>
         <translation>&amp;Відкрити журнали…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="464" />
+        <location filename="../ui/main_window.cpp" line="464"/>
         <source>Open one or more sensor logs; each file becomes a run (Ctrl+O)</source>
         <translation>Відкрити один або кілька журналів датчика; кожен файл стає записом (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="465" />
+        <location filename="../ui/main_window.cpp" line="465"/>
         <source>Open &amp;demo session</source>
         <translation>Відкрити &amp;демонстраційний сеанс</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="466" />
+        <location filename="../ui/main_window.cpp" line="466"/>
         <source>Three simulated 3-hour runs of a 3-axis MEMS accelerometer (Ctrl+D)</source>
         <translation>Три змодельовані 3-годинні записи 3-осьового МЕМС-акселерометра (Ctrl+D)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="467" />
+        <location filename="../ui/main_window.cpp" line="467"/>
         <source>&amp;Export plot…</source>
         <translation>&amp;Експортувати графік…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="468" />
+        <location filename="../ui/main_window.cpp" line="468"/>
         <source>Save the Allan plot as PNG, SVG or PDF (Ctrl+E)</source>
         <translation>Зберегти графік Аллана як PNG, SVG або PDF (Ctrl+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="469" />
+        <location filename="../ui/main_window.cpp" line="469"/>
         <source>&amp;Quit</source>
         <translation>Ви&amp;йти</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="470" />
+        <location filename="../ui/main_window.cpp" line="470"/>
         <source>&amp;Copy table</source>
         <translation>&amp;Копіювати таблицю</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="471" />
+        <location filename="../ui/main_window.cpp" line="471"/>
         <source>Copy the visible results table as TSV and HTML (Ctrl+Shift+C)</source>
         <translation>Копіювати видиму таблицю результатів як TSV і HTML (Ctrl+Shift+C)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="472" />
+        <location filename="../ui/main_window.cpp" line="472"/>
         <source>Slope &amp;guides</source>
         <translation>Лінії &amp;нахилу</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="473" />
+        <location filename="../ui/main_window.cpp" line="473"/>
         <source>Show the −1, −½, 0, +½, +1 slope lines with their IEEE read-offs; drag a line to move it (G)</source>
         <translation>Показати лінії нахилу −1, −½, 0, +½, +1 зі зчитуванням за IEEE; перетягніть лінію, щоб її пересунути (G)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="474" />
+        <location filename="../ui/main_window.cpp" line="474"/>
         <source>Model &amp;components</source>
         <translation>&amp;Складові моделі</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="475" />
-        <source>Draw each noise term of the selected run's fit as a dashed line (C)</source>
+        <location filename="../ui/main_window.cpp" line="475"/>
+        <source>Draw each noise term of the selected run&apos;s fit as a dashed line (C)</source>
         <translation>Показати кожну складову шуму моделі вибраного запису штриховою лінією (C)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="476" />
+        <location filename="../ui/main_window.cpp" line="476"/>
         <source>&amp;Fitted model</source>
         <translation>&amp;Підібрана модель</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="477" />
+        <location filename="../ui/main_window.cpp" line="477"/>
         <source>Draw the fitted noise model over each curve (F)</source>
         <translation>Показати підібрану модель шуму над кожною кривою (F)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="478" />
+        <location filename="../ui/main_window.cpp" line="478"/>
         <source>&amp;Weighted fit (Ceres)</source>
         <translation>&amp;Зважена підгонка (Ceres)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="479" />
-        <source>Weights from each point's confidence interval instead of the paper's iterative least squares</source>
+        <location filename="../ui/main_window.cpp" line="479"/>
+        <source>Weights from each point&apos;s confidence interval instead of the paper&apos;s iterative least squares</source>
         <translation>Ваги з довірчого інтервалу кожної точки замість ітеративних найменших квадратів зі статті</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="480" />
+        <location filename="../ui/main_window.cpp" line="480"/>
         <source>&amp;Datasheet units</source>
         <translation>Одиниці &amp;довідника</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="481" />
+        <location filename="../ui/main_window.cpp" line="481"/>
         <source>Show the tables in datasheet units (µg/√Hz, °/√h, ...) instead of SI (U)</source>
         <translation>Показувати таблиці в одиницях довідкових даних (µg/√Гц, °/√год, ...) замість SI (U)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="482" />
+        <location filename="../ui/main_window.cpp" line="482"/>
         <source>&amp;Reset zoom</source>
         <translation>&amp;Скинути масштаб</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="483" />
+        <location filename="../ui/main_window.cpp" line="483"/>
         <source>Fit the axes to the data (Home)</source>
         <translation>Підлаштувати осі під дані (Home)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="484" />
+        <location filename="../ui/main_window.cpp" line="484"/>
         <source>&amp;About Allanite</source>
         <translation>&amp;Про Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="485" />
+        <location filename="../ui/main_window.cpp" line="485"/>
         <source>&amp;Preferences…</source>
         <translation>&amp;Параметри…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="486" />
+        <location filename="../ui/main_window.cpp" line="486"/>
         <source>About &amp;Qt</source>
         <translation>Про &amp;Qt</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="487" />
+        <location filename="../ui/main_window.cpp" line="487"/>
         <source>&amp;Undo</source>
         <translation>&amp;Скасувати</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="488" />
+        <location filename="../ui/main_window.cpp" line="488"/>
         <source>&amp;Redo</source>
         <translation>&amp;Повторити</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="489" />
+        <location filename="../ui/main_window.cpp" line="489"/>
         <source>&amp;File</source>
         <translation>&amp;Файл</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="490" />
+        <location filename="../ui/main_window.cpp" line="490"/>
         <source>Open &amp;recent</source>
         <translation>&amp;Недавні</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="491" />
+        <location filename="../ui/main_window.cpp" line="491"/>
         <source>&amp;Edit</source>
         <translation>&amp;Редагування</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="492" />
+        <location filename="../ui/main_window.cpp" line="492"/>
         <source>&amp;View</source>
         <translation>&amp;Вигляд</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="493" />
+        <location filename="../ui/main_window.cpp" line="493"/>
         <source>&amp;Theme</source>
         <translation>&amp;Тема</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="494" />
+        <location filename="../ui/main_window.cpp" line="494"/>
         <source>&amp;Language</source>
         <translation>&amp;Мова</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="495" />
+        <location filename="../ui/main_window.cpp" line="495"/>
         <source>&amp;Analysis</source>
         <translation>&amp;Аналіз</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="496" />
+        <location filename="../ui/main_window.cpp" line="496"/>
         <source>&amp;Help</source>
         <translation>&amp;Довідка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="497" />
+        <location filename="../ui/main_window.cpp" line="497"/>
         <source>System</source>
         <translation>Системна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="497" />
+        <location filename="../ui/main_window.cpp" line="497"/>
         <source>Light</source>
         <translation>Світла</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="497" />
+        <location filename="../ui/main_window.cpp" line="497"/>
         <source>Dark</source>
         <translation>Темна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="499" />
+        <location filename="../ui/main_window.cpp" line="499"/>
         <source>System language</source>
         <translation>Мова системи</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="501" />
+        <location filename="../ui/main_window.cpp" line="501"/>
         <source>Main toolbar</source>
         <translation>Головна панель інструментів</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="502" />
+        <location filename="../ui/main_window.cpp" line="502"/>
         <source>Data</source>
         <translation>Дані</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="503" />
+        <location filename="../ui/main_window.cpp" line="503"/>
         <source>Results</source>
         <translation>Результати</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="504" />
+        <location filename="../ui/main_window.cpp" line="504"/>
         <source>Table 2 (run to run)</source>
         <translation>Таблиця 2 (між записами)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="505" />
+        <location filename="../ui/main_window.cpp" line="505"/>
         <source>Bias accuracy</source>
         <translation>Точність зміщення</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="506" />
+        <location filename="../ui/main_window.cpp" line="506"/>
         <source>Regions</source>
         <translation>Області</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="507" />
+        <location filename="../ui/main_window.cpp" line="507"/>
         <source>Import log</source>
         <translation>Журнал імпорту</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="508" />
+        <location filename="../ui/main_window.cpp" line="508"/>
         <source>What the importer reported about the opened files appears here</source>
         <translation>Тут з’являється те, що імпортер повідомив про відкриті файли</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="509" />
+        <location filename="../ui/main_window.cpp" line="509"/>
         <source>Statistic: ADEV non-overlapping, OADEV overlapping Allan, MDEV modified, TDEV time, HDEV/OHDEV Hadamard, TOTDEV total</source>
         <translation>Статистика: ADEV без перекриття, OADEV Аллана з перекриттям, MDEV модифікована, TDEV часова, HDEV/OHDEV Адамара, TOTDEV повна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="510" />
+        <location filename="../ui/main_window.cpp" line="510"/>
         <source>Octave τ</source>
         <translation>τ за октавами</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="510" />
+        <location filename="../ui/main_window.cpp" line="510"/>
         <source>Decade τ (1-2-5)</source>
         <translation>τ за декадами (1-2-5)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="510" />
+        <location filename="../ui/main_window.cpp" line="510"/>
         <source>Many τ (~20/decade)</source>
         <translation>Багато τ (~20 на декаду)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="510" />
+        <location filename="../ui/main_window.cpp" line="510"/>
         <source>All τ</source>
         <translation>Усі τ</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="512" />
+        <location filename="../ui/main_window.cpp" line="512"/>
         <source>Which averaging times τ = m·τ0 to evaluate</source>
         <translation>Для яких часів усереднення τ = m·τ0 обчислювати</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="513" />
+        <location filename="../ui/main_window.cpp" line="513"/>
         <source>CI 68.3 %</source>
         <translation>ДІ 68,3 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="513" />
+        <location filename="../ui/main_window.cpp" line="513"/>
         <source>CI 90 %</source>
         <translation>ДІ 90 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="513" />
+        <location filename="../ui/main_window.cpp" line="513"/>
         <source>CI 95 %</source>
         <translation>ДІ 95 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="513" />
+        <location filename="../ui/main_window.cpp" line="513"/>
         <source>CI 99 %</source>
         <translation>ДІ 99 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="515" />
+        <location filename="../ui/main_window.cpp" line="515"/>
         <source>Two-sided χ² confidence level of each point (EDF after Greenhall &amp; Riley)</source>
         <translation>Двобічний довірчий рівень χ² кожної точки (EDF за Greenhall і Riley)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="516" />
+        <location filename="../ui/main_window.cpp" line="516"/>
         <source>Hide CIs</source>
         <translation>Сховати ДІ</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="516" />
+        <location filename="../ui/main_window.cpp" line="516"/>
         <source>Error bars</source>
         <translation>Планки похибок</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="516" />
+        <location filename="../ui/main_window.cpp" line="516"/>
         <source>Band</source>
         <translation>Смуга</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="518" />
+        <location filename="../ui/main_window.cpp" line="518"/>
         <source>How the confidence intervals are drawn</source>
         <translation>Як показувати довірчі інтервали</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="519" />
+        <location filename="../ui/main_window.cpp" line="519"/>
         <source> Region: </source>
         <translation> Область: </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="520" />
+        <location filename="../ui/main_window.cpp" line="520"/>
         <source>Pan</source>
         <translation>Зсув</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="521" />
+        <location filename="../ui/main_window.cpp" line="521"/>
         <source>Drag to pan, wheel to zoom (Alt+0)</source>
         <translation>Перетягуйте для зсуву, коліщатко — масштаб (Alt+0)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="525" />
+        <location filename="../ui/main_window.cpp" line="525"/>
         <source>Drag across the plot to set the τ band fitted by this term (Alt+%1). %2</source>
         <translation>Протягніть по графіку, щоб задати смугу τ для цієї складової (Alt+%1). %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="528" />
+        <location filename="../ui/main_window.cpp" line="528"/>
         <source>Fit term %1</source>
         <translation>Підбирати складову %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="547" />
+        <location filename="../ui/main_window.cpp" line="547"/>
         <source>Simulating the demo session</source>
         <translation>Моделювання демонстраційного сеансу</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="561" />
+        <location filename="../ui/main_window.cpp" line="562"/>
         <source>Demo session ready in %1 s</source>
         <translation>Демонстраційний сеанс готовий за %1 с</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="574" />
+        <location filename="../ui/main_window.cpp" line="575"/>
         <source>%n files</source>
-        <translation><numerusform>%n файл</numerusform><numerusform>%n файли</numerusform><numerusform>%n файлів</numerusform></translation>
+        <translation>
+            <numerusform>%n файл</numerusform>
+            <numerusform>%n файли</numerusform>
+            <numerusform>%n файлів</numerusform>
+        </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="576" />
+        <location filename="../ui/main_window.cpp" line="577"/>
         <source>Importing %1</source>
         <translation>Імпорт %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="595" />
+        <location filename="../ui/main_window.cpp" line="598"/>
         <source>Loaded %1 (%n import warning(s))</source>
-        <translation><numerusform>Завантажено %1 (%n попередження імпорту)</numerusform><numerusform>Завантажено %1 (%n попередження імпорту)</numerusform><numerusform>Завантажено %1 (%n попереджень імпорту)</numerusform></translation>
+        <translation>
+            <numerusform>Завантажено %1 (%n попередження імпорту)</numerusform>
+            <numerusform>Завантажено %1 (%n попередження імпорту)</numerusform>
+            <numerusform>Завантажено %1 (%n попереджень імпорту)</numerusform>
+        </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="603" />
+        <location filename="../ui/main_window.cpp" line="606"/>
         <source>%1: %2 rows, %3 Hz, %4 delimiter, %n warning(s)</source>
-        <translation><numerusform>%1: %2 рядків, %3 Гц, роздільник %4, %n попередження</numerusform><numerusform>%1: %2 рядків, %3 Гц, роздільник %4, %n попередження</numerusform><numerusform>%1: %2 рядків, %3 Гц, роздільник %4, %n попереджень</numerusform></translation>
+        <translation>
+            <numerusform>%1: %2 рядків, %3 Гц, роздільник %4, %n попередження</numerusform>
+            <numerusform>%1: %2 рядків, %3 Гц, роздільник %4, %n попередження</numerusform>
+            <numerusform>%1: %2 рядків, %3 Гц, роздільник %4, %n попереджень</numerusform>
+        </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="608" />
+        <location filename="../ui/main_window.cpp" line="611"/>
         <source>  line %1: %2</source>
         <translation>  рядок %1: %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="609" />
+        <location filename="../ui/main_window.cpp" line="612"/>
         <source>  … and %1 more</source>
         <translation>  … і ще %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="625" />
+        <location filename="../ui/main_window.cpp" line="628"/>
         <source>Computing %1</source>
         <translation>Обчислення %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="649" />
+        <location filename="../ui/main_window.cpp" line="652"/>
         <source>%1 · %2: %3 realisations of the fitted model</source>
         <translation>%1 · %2: %3 реалізацій підібраної моделі</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="652" />
+        <location filename="../ui/main_window.cpp" line="655"/>
         <source>Monte Carlo check</source>
         <translation>Перевірка Монте-Карло</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="698" />
+        <location filename="../ui/main_window.cpp" line="701"/>
         <source>%1 of %2 curves fitted in %3 ms</source>
         <translation>Підібрано %1 з %2 кривих за %3 мс</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="772" />
+        <location filename="../ui/main_window.cpp" line="775"/>
         <source>Run</source>
         <translation>Запис</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="775" />
+        <location filename="../ui/main_window.cpp" line="778"/>
         <source>τ_opt (s)</source>
         <translation>τ_opt (с)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="775" />
+        <location filename="../ui/main_window.cpp" line="778"/>
         <source>σ_min (%1)</source>
         <translation>σ_min (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="775" />
+        <location filename="../ui/main_window.cpp" line="778"/>
         <source>χ²/dof</source>
         <translation>χ²/ст. св.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="802" />
+        <location filename="../ui/main_window.cpp" line="805"/>
         <source>eq. 11 (N, B, K)</source>
         <translation>рівн. 11 (N, B, K)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="807" />
+        <location filename="../ui/main_window.cpp" line="810"/>
         <source>no minimum: τ_opt ≥ %1 s</source>
         <translation>мінімуму немає: τ_opt ≥ %1 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="808" />
+        <location filename="../ui/main_window.cpp" line="811"/>
         <source>no minimum in the model</source>
         <translation>у моделі немає мінімуму</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="839" />
+        <location filename="../ui/main_window.cpp" line="842"/>
         <source>mean</source>
         <translation>середнє</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="839" />
+        <location filename="../ui/main_window.cpp" line="842"/>
         <source>CI low (%1 %)</source>
         <translation>ДІ нижня (%1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="840" />
+        <location filename="../ui/main_window.cpp" line="843"/>
         <source>CI high (%1 %)</source>
         <translation>ДІ верхня (%1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="840" />
+        <location filename="../ui/main_window.cpp" line="843"/>
         <source>SD (run to run)</source>
         <translation>СКВ (між записами)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="890" />
+        <location filename="../ui/main_window.cpp" line="893"/>
         <source>τ = %1 s   σ = %2</source>
         <translation>τ = %1 с   σ = %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="906" />
+        <location filename="../ui/main_window.cpp" line="909"/>
         <source>   %1 · %2: σ(%3 s) = %4, local slope %5</source>
         <translation>   %1 · %2: σ(%3 с) = %4, локальний нахил %5</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="921" />
+        <location filename="../ui/main_window.cpp" line="924"/>
         <source>Unknown image type: use .png, .svg or .pdf</source>
         <translation>Невідомий тип зображення: використовуйте .png, .svg або .pdf</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="948" />
-        <location filename="../ui/main_window.cpp" line="954" />
+        <location filename="../ui/main_window.cpp" line="951"/>
+        <location filename="../ui/main_window.cpp" line="957"/>
         <source>Export plot</source>
         <translation>Експорт графіка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="949" />
+        <location filename="../ui/main_window.cpp" line="952"/>
         <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
         <translation>Зображення PNG (*.png);;Рисунок SVG (*.svg);;Документ PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="955" />
+        <location filename="../ui/main_window.cpp" line="958"/>
         <source>Saved %1</source>
         <translation>Збережено %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="960" />
+        <location filename="../ui/main_window.cpp" line="963"/>
         <source>Open sensor logs</source>
         <translation>Відкрити журнали датчиків</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="961" />
+        <location filename="../ui/main_window.cpp" line="964"/>
         <source>Logs (*.csv *.txt *.tsv *.dat *.log *.gz);;All files (*)</source>
         <translation>Журнали (*.csv *.txt *.tsv *.dat *.log *.gz);;Усі файли (*)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1008" />
+        <location filename="../ui/main_window.cpp" line="1011"/>
         <source>About Allanite</source>
         <translation>Про Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1009" />
+        <location filename="../ui/main_window.cpp" line="1012"/>
         <source>&lt;h3&gt;Allanite %1&lt;/h3&gt;&lt;p&gt;An Allan-variance workbench for inertial sensors: Allan-family statistics with confidence intervals, the five-term IEEE noise model, and the optimal bias-averaging time after A. V. Rudyk.&lt;/p&gt;&lt;p&gt;Licence: GNU General Public License, version 3 or later.&lt;/p&gt;&lt;p&gt;Built with Qt %2, QCustomPlot, Eigen, Ceres Solver, Boost.Math and FFTW.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Allanite %1&lt;/h3&gt;&lt;p&gt;Робоче місце аналізу варіації Аллана для інерціальних датчиків: статистики сімейства Аллана з довірчими інтервалами, п’ятискладова модель шуму IEEE та оптимальний час усереднення зміщення за О. В. Рудиком.&lt;/p&gt;&lt;p&gt;Ліцензія: GNU General Public License, версія 3 або новіша.&lt;/p&gt;&lt;p&gt;Зібрано з Qt %2, QCustomPlot, Eigen, Ceres Solver, Boost.Math і FFTW.&lt;/p&gt;</translation>
     </message>
@@ -1750,57 +1770,57 @@
 <context>
     <name>allanite::ui::RegionPanel</name>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="44" />
+        <location filename="../ui/widgets/region_panel.cpp" line="44"/>
         <source>Remove %1 region</source>
         <translation>Вилучити область %1</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="49" />
+        <location filename="../ui/widgets/region_panel.cpp" line="49"/>
         <source>Remove all regions</source>
         <translation>Вилучити всі області</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="54" />
+        <location filename="../ui/widgets/region_panel.cpp" line="54"/>
         <source>Term</source>
         <translation>Складова</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="54" />
+        <location filename="../ui/widgets/region_panel.cpp" line="54"/>
         <source>τ min (s)</source>
         <translation>τ мін (с)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="54" />
+        <location filename="../ui/widgets/region_panel.cpp" line="54"/>
         <source>τ max (s)</source>
         <translation>τ макс (с)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="55" />
+        <location filename="../ui/widgets/region_panel.cpp" line="55"/>
         <source>Remove</source>
         <translation>Вилучити</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="56" />
+        <location filename="../ui/widgets/region_panel.cpp" line="56"/>
         <source>Remove the selected region: its term is fitted outside all regions again</source>
         <translation>Вилучити вибрану область: її складову знову підбиратимуть поза всіма областями</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="57" />
+        <location filename="../ui/widgets/region_panel.cpp" line="57"/>
         <source>Remove all</source>
         <translation>Вилучити всі</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="58" />
+        <location filename="../ui/widgets/region_panel.cpp" line="58"/>
         <source>Double-click a bound to edit it; drag on the plot with a term selected to draw a region</source>
         <translation>Двічі клацніть межу, щоб її змінити; протягніть по графіку з вибраною складовою, щоб намалювати область</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="73" />
+        <location filename="../ui/widgets/region_panel.cpp" line="73"/>
         <source>%1 region</source>
         <translation>Область %1</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="97" />
+        <location filename="../ui/widgets/region_panel.cpp" line="97"/>
         <source>Edit %1 region</source>
         <translation>Змінити область %1</translation>
     </message>
@@ -1808,7 +1828,7 @@
 <context>
     <name>allanite::ui::ResultTable</name>
     <message>
-        <location filename="../ui/widgets/result_table.cpp" line="20" />
+        <location filename="../ui/widgets/result_table.cpp" line="20"/>
         <source>Copy table (TSV and HTML)</source>
         <translation>Копіювати таблицю (TSV і HTML)</translation>
     </message>
@@ -1816,62 +1836,62 @@
 <context>
     <name>allanite::ui::SettingsDialog</name>
     <message>
-        <location filename="../ui/dialogs/settings_dialog.cpp" line="15" />
+        <location filename="../ui/dialogs/settings_dialog.cpp" line="15"/>
         <source>Preferences</source>
         <translation>Параметри</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/settings_dialog.cpp" line="18" />
+        <location filename="../ui/dialogs/settings_dialog.cpp" line="18"/>
         <source>System</source>
         <translation>Системна</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/settings_dialog.cpp" line="18" />
+        <location filename="../ui/dialogs/settings_dialog.cpp" line="18"/>
         <source>Light</source>
         <translation>Світла</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/settings_dialog.cpp" line="18" />
+        <location filename="../ui/dialogs/settings_dialog.cpp" line="18"/>
         <source>Dark</source>
         <translation>Темна</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/settings_dialog.cpp" line="19" />
+        <location filename="../ui/dialogs/settings_dialog.cpp" line="19"/>
         <source>Theme:</source>
         <translation>Тема:</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/settings_dialog.cpp" line="21" />
+        <location filename="../ui/dialogs/settings_dialog.cpp" line="21"/>
         <source>System language</source>
         <translation>Мова системи</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/settings_dialog.cpp" line="24" />
+        <location filename="../ui/dialogs/settings_dialog.cpp" line="24"/>
         <source>Language:</source>
         <translation>Мова:</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/settings_dialog.cpp" line="26" />
+        <location filename="../ui/dialogs/settings_dialog.cpp" line="26"/>
         <source>SI (m/s², rad/s, …)</source>
         <translation>SI (м/с², рад/с, …)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/settings_dialog.cpp" line="26" />
+        <location filename="../ui/dialogs/settings_dialog.cpp" line="26"/>
         <source>Datasheet (µg/√Hz, °/√h, …)</source>
         <translation>Довідкові (µg/√Гц, °/√год, …)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/settings_dialog.cpp" line="27" />
+        <location filename="../ui/dialogs/settings_dialog.cpp" line="27"/>
         <source>Table units:</source>
         <translation>Одиниці в таблицях:</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/settings_dialog.cpp" line="32" />
+        <location filename="../ui/dialogs/settings_dialog.cpp" line="32"/>
         <source>PNG exports are drawn at this multiple of the 1200 × 800 plot size</source>
         <translation>PNG експортується з цим множником розміру графіка 1200 × 800</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/settings_dialog.cpp" line="33" />
+        <location filename="../ui/dialogs/settings_dialog.cpp" line="33"/>
         <source>PNG export scale:</source>
         <translation>Масштаб експорту PNG:</translation>
     </message>
@@ -1879,17 +1899,17 @@
 <context>
     <name>allanite::ui::TimeSeriesView</name>
     <message>
-        <location filename="../ui/plot/time_series_view.cpp" line="53" />
+        <location filename="../ui/plot/time_series_view.cpp" line="53"/>
         <source>Time (s)</source>
         <translation>Час (с)</translation>
     </message>
     <message>
-        <location filename="../ui/plot/time_series_view.cpp" line="54" />
+        <location filename="../ui/plot/time_series_view.cpp" line="54"/>
         <source>Sample (SI)</source>
         <translation>Відлік (SI)</translation>
     </message>
     <message>
-        <location filename="../ui/plot/time_series_view.cpp" line="81" />
+        <location filename="../ui/plot/time_series_view.cpp" line="81"/>
         <source>Sample (%1)</source>
         <translation>Відлік (%1)</translation>
     </message>
