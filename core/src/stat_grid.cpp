@@ -30,6 +30,17 @@ std::optional<Statistic> parseStatistic(std::string_view name) {
   return std::nullopt;
 }
 
+std::string_view tauGridKindName(TauGridKind kind) {
+  switch (kind) {
+    case TauGridKind::Octave: return "octave";
+    case TauGridKind::Decade: return "decade";
+    case TauGridKind::Many: return "many";
+    case TauGridKind::All: return "all";
+    case TauGridKind::Explicit: return "explicit";
+  }
+  return "octave";
+}
+
 std::optional<TauGrid> parseTauGrid(std::string_view text) {
   text = trim(text);
   TauGrid grid;

@@ -494,3 +494,13 @@ TEST(StatNumerics, ConstantSignalGivesZeros) {
   ASSERT_TRUE(one.ok());
   EXPECT_GT(one->front().dev, 0.0);
 }
+
+// Grid kind names are what parseTauGrid reads back (projects store them).
+TEST(StatNumerics, TauGridKindNamesRoundTrip) {
+  for (TauGridKind k : {TauGridKind::Octave, TauGridKind::Decade, TauGridKind::Many, TauGridKind::All}) {
+    auto g = parseTauGrid(tauGridKindName(k));
+    ASSERT_TRUE(g.has_value()) << tauGridKindName(k);
+    EXPECT_EQ(g->kind, k);
+  }
+  EXPECT_EQ(tauGridKindName(TauGridKind::Explicit), "explicit");
+}

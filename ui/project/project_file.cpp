@@ -23,20 +23,9 @@ Error formatError(const QString& message, const QString& path) {
   return Error{ErrorCode::Format, ss(message), ss(path), 0, 0};
 }
 
-const char* gridName(TauGridKind k) {
-  switch (k) {
-    case TauGridKind::Octave: return "octave";
-    case TauGridKind::Decade: return "decade";
-    case TauGridKind::Many: return "many";
-    case TauGridKind::All: return "all";
-    case TauGridKind::Explicit: return "explicit";
-  }
-  return "octave";
-}
-
 std::optional<TauGridKind> parseGridName(const QString& s) {
   for (TauGridKind k : {TauGridKind::Octave, TauGridKind::Decade, TauGridKind::Many, TauGridKind::All, TauGridKind::Explicit})
-    if (s == QLatin1String(gridName(k))) return k;
+    if (s == QLatin1String(tauGridKindName(k).data())) return k;
   return std::nullopt;
 }
 
@@ -114,7 +103,7 @@ ImportOptions importFromJson(JsonReader& r, const QJsonObject& j, const QString&
 QJsonObject analysisJson(const AnalysisSettings& a) {
   QJsonObject j;
   j[QStringLiteral("statistic")] = qs(std::string(statisticName(a.stat)));
-  j[QStringLiteral("tau_grid")] = QLatin1String(gridName(a.grid));
+  j[QStringLiteral("tau_grid")] = QLatin1String(tauGridKindName(a.grid).data());
   j[QStringLiteral("ci_level")] = a.ci_level;
   QJsonArray terms;
   for (int i = 0; i < 5; ++i)

@@ -13,17 +13,6 @@
 namespace allanite::ui {
 namespace {
 
-const char* gridText(TauGridKind k) {
-  switch (k) {
-    case TauGridKind::Octave: return "octave";
-    case TauGridKind::Decade: return "decade";
-    case TauGridKind::Many: return "many";
-    case TauGridKind::All: return "all";
-    case TauGridKind::Explicit: return "explicit";
-  }
-  return "octave";
-}
-
 bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
 
 }  // namespace
@@ -31,7 +20,7 @@ bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == 
 PipelineOptions pipelineOptions(const AnalysisSettings& settings) {
   PipelineOptions o;
   o.stat = settings.statOptions();
-  o.tau_grid_text = gridText(settings.grid);
+  o.tau_grid_text = std::string(tauGridKindName(settings.grid));
   o.fit = fitOptions(settings);
   o.do_fit = statisticIsFittable(settings.stat);
   return o;

@@ -24,6 +24,8 @@ inline constexpr Statistic kAllStatistics[] = {Statistic::Adev,  Statistic::Oade
                                                Statistic::Totdev};
 
 enum class TauGridKind { Octave, Decade, Many, All, Explicit };
+// "octave", "decade", "many", "all", "explicit" (string literals: data() is NUL-terminated).
+std::string_view tauGridKindName(TauGridKind kind);
 
 // Which averaging factors m (tau = m * tau0) to evaluate.
 struct TauGrid {
