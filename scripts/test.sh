@@ -12,7 +12,7 @@ if [ $# -gt 0 ]; then
   exec ctest --output-on-failure --parallel "$(nproc)" "$@"
 fi
 ctest --output-on-failure --parallel "$(nproc)" -LE 'bench|soak|fuzz'
-# Results must not depend on the process locale (bad-inputs.md, item 14): the whole suite again
+# Results must not depend on the process locale (docs/input-cases.md, item 14): the whole suite again
 # under a decimal-comma locale.
 echo "allanite: the suite again under LANG=de_DE.UTF-8"
 LANG=de_DE.UTF-8 LC_ALL=de_DE.UTF-8 ctest --output-on-failure --parallel "$(nproc)" -LE 'bench|soak|fuzz'

@@ -8,7 +8,7 @@ target_link_libraries(allanite_ui PUBLIC allanite_core Qt6::Widgets Qt6::Concurr
 target_compile_definitions(allanite_ui PUBLIC QCUSTOMPLOT_USE_LIBRARY)
 set_target_properties(allanite_ui PROPERTIES AUTOMOC ON AUTORCC ON)
 
-# Qt 6.4 has only this form; the .ts files are committed (see STYLE.md and the README).
+# Qt 6.4 has only this form; the .ts files are committed (see the README).
 qt_add_translations(allanite_ui
   TS_FILES ${PROJECT_SOURCE_DIR}/translations/allanite_uk.ts
   RESOURCE_PREFIX /i18n)

@@ -1,4 +1,4 @@
-// Importer tests: one per case of bad-inputs.md items 1-22 that concerns the importer, on the
+// Importer tests: one per case of docs/input-cases.md items 1-22 that concerns the importer, on the
 // fixtures of tests/data (made by tests/data/make_fixtures.py) or on files made here at run time.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <gtest/gtest.h>

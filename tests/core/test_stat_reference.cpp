@@ -1,4 +1,4 @@
-// The statistics engine against NIST SP 1065 / Riley reference values (shared/reference/nbs14.md).
+// The statistics engine against NIST SP 1065 (Riley 2008, Tables 30-31) / Riley reference values.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <gtest/gtest.h>
 
