@@ -88,10 +88,10 @@ std::optional<std::vector<std::string>> Args::positionals(std::string* unknown) 
 }
 
 Result<std::vector<std::string>> Args::operands() const {
-  if (missingValue()) return Error{ErrorCode::Usage, "option " + missing_ + " needs a value", "", 0, 0};
+  if (missingValue()) return Error::usage("option " + missing_ + " needs a value");
   std::string unknown;
   auto files = positionals(&unknown);
-  if (!files) return Error{ErrorCode::Usage, "unknown option '" + unknown + "'", "", 0, 0};
+  if (!files) return Error::usage("unknown option '" + unknown + "'");
   return std::move(*files);
 }
 
@@ -136,7 +136,7 @@ bool writeOutput(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (out) out << text;
   if (!out) {
-    printError(Error{ErrorCode::Io, "cannot write the output file", path, 0, 0});
+    printError(Error::io("cannot write the output file", path));
     return false;
   }
   return true;

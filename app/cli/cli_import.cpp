@@ -6,7 +6,7 @@
 namespace allanite::cli {
 namespace {
 
-Error usage(std::string message) { return Error{ErrorCode::Usage, std::move(message), "", 0, 0}; }
+Error usage(std::string message) { return Error::usage(std::move(message)); }
 
 std::vector<std::string> splitList(const std::string& text) {
   std::vector<std::string> out;

@@ -1,59 +1,21 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "cli_pipeline.hpp"
 
-#include <cmath>
-
 #include "allanite/demo.hpp"
 #include "allanite/export.hpp"
+#include "allanite/pipeline.hpp"
+#include "allanite/record_builder.hpp"
+#include "allanite/record_json.hpp"
 #include "allanite/sha256.hpp"
 #include "cli_analyze_options.hpp"
 #include "cli_import.hpp"
-#include "allanite/text_format.hpp"
 
 namespace allanite::cli {
-namespace {
-
-Error usage(std::string message) { return Error{ErrorCode::Usage, std::move(message), "", 0, 0}; }
-
-}  // namespace
-
-const char* pipelineOptionsHelp() {
-  static const std::string help = std::string(analyzeOptionsHelp()) + "  --no-fit          curves only\n";
-  return help.c_str();
-}
-
-std::string tauGridText(const TauGrid& grid) {
-  switch (grid.kind) {
-    case TauGridKind::Octave: return "octave";
-    case TauGridKind::Decade: return "decade";
-    case TauGridKind::Many: return grid.per_decade == TauGrid{}.per_decade ? "many" : "many:" + std::to_string(grid.per_decade);
-    case TauGridKind::All: return "all";
-    case TauGridKind::Explicit: break;
-  }
-  std::string s;
-  for (double t : grid.taus) {
-    if (!s.empty()) s += ',';
-    s += formatNumber(t, 8);
-  }
-  return s;
-}
-
-Result<PipelineOptions> takePipelineOptions(Args& args) {
-  auto analyze = takeAnalyzeOptions(args);
-  if (!analyze) return analyze.error();
-  PipelineOptions o;
-  o.stat = analyze->stat;
-  o.fit = analyze->fit;
-  o.tau_grid_text = tauGridText(o.stat.grid);
-  o.do_fit = !args.flag("--no-fit");
-  if (args.missingValue()) return usage(args.missingValueName() + " needs a value");
-  return o;
-}
 
 int analyzeInputs(const std::vector<std::string>& files, bool demo, const ImportOptions& import,
-                  const PipelineOptions& pipeline, AnalysisRecord& out) {
+                  const AnalysisSettings& settings, AnalysisRecord& out) {
   Session session;
-  std::vector<SourceRecord> sources;
+  AnalysisProvenance provenance;
   if (demo) {
     auto s = makeDemoSession();
     if (!s) {
@@ -72,33 +34,32 @@ int analyzeInputs(const std::vector<std::string>& files, bool demo, const Import
         return exitCodeFor(h.error());
       }
       src.sha256 = *h;
-      sources.push_back(std::move(src));
+      provenance.sources.push_back(std::move(src));
     }
+    provenance.import = import;
   }
-  auto rec = analyzeSession(session, pipeline, std::move(sources));
+  auto rec = analyze(session, settings, std::move(provenance));
   if (!rec) {
     printError(rec.error());
     return exitCodeFor(rec.error());
   }
   out = std::move(*rec);
-  out.settings = makeRecordSettings(pipeline.stat, pipeline.tau_grid_text, pipeline.fit, demo ? nullptr : &import);
-  if (demo) out.settings.import.emplace_back("data", "built-in demo session (simulated, fixed seeds)");
   return kExitOk;
 }
 
-bool takeAnalysisOptions(Args& args, ImportOptions& import, PipelineOptions& pipeline) {
+bool takeAnalysisOptions(Args& args, ImportOptions& import, AnalysisSettings& settings, bool allow_no_fit) {
   auto i = takeImportOptions(args);
   if (!i) {
     printUsageError(i.error().message);
     return false;
   }
-  auto p = takePipelineOptions(args);
-  if (!p) {
-    printUsageError(p.error().message);
+  auto s = takeAnalysisSettings(args, allow_no_fit);
+  if (!s) {
+    printUsageError(s.error().message);
     return false;
   }
   import = std::move(*i);
-  pipeline = std::move(*p);
+  settings = std::move(*s);
   return true;
 }
 
@@ -127,6 +88,10 @@ int writeDataExports(const AnalysisRecord& record, const std::string& curves_pat
       return kExitInput;
   }
   return kExitOk;
+}
+
+int writeResultsJson(const AnalysisRecord& record, const std::string& path) {
+  return writeOutput(path, resultsJson(record)) ? kExitOk : kExitInput;
 }
 
 }  // namespace allanite::cli

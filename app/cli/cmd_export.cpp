@@ -4,6 +4,7 @@
 
 #include "cli_common.hpp"
 #include "cli_import.hpp"
+#include "cli_analyze_options.hpp"
 #include "cli_pipeline.hpp"
 
 namespace allanite::cli {
@@ -15,7 +16,7 @@ void help() {
                "Writes the stability curves (run, axis, tau, m, n, dev, CI, alpha, edf) and the fitted noise\n"
                "coefficients with their 1-sigma intervals. The format follows the suffix: .json, else CSV;\n"
                "'-' writes CSV to stdout. Numbers are exact (shortest round trip), NaN is empty / null.\n\n"
-            << importOptionsHelp() << pipelineOptionsHelp();
+            << importOptionsHelp() << analyzeOptionsHelp(true);
 }
 
 int run(Args& args) {
@@ -24,8 +25,8 @@ int run(Args& args) {
     return kExitOk;
   }
   ImportOptions import;
-  PipelineOptions pipeline;
-  if (!takeAnalysisOptions(args, import, pipeline)) return kExitUsage;
+  AnalysisSettings settings;
+  if (!takeAnalysisOptions(args, import, settings)) return kExitUsage;
   const std::string curves = args.value("--curves").value_or("");
   const std::string coefs = args.value("--coefficients").value_or("");
   const bool demo = args.flag("--demo");
@@ -36,7 +37,7 @@ int run(Args& args) {
     return kExitUsage;
   }
   AnalysisRecord rec;
-  if (int rc = analyzeInputs(*files, demo, import, pipeline, rec); rc != kExitOk) return rc;
+  if (int rc = analyzeInputs(*files, demo, import, settings, rec); rc != kExitOk) return rc;
   return writeDataExports(rec, curves, coefs);
 }
 

@@ -4,8 +4,10 @@
 #include <iostream>
 
 #include "allanite/kalibr.hpp"
+#include "allanite/record_builder.hpp"
 #include "cli_common.hpp"
 #include "cli_import.hpp"
+#include "cli_analyze_options.hpp"
 #include "cli_pipeline.hpp"
 
 namespace allanite::cli {
@@ -35,7 +37,7 @@ void help() {
                "  --update-rate HZ        default: the data's sample rate\n"
                "  -o, --output FILE       the YAML file ('-': stdout)\n"
                "  --demo                  use the built-in demo session\n\n"
-            << importOptionsHelp() << pipelineOptionsHelp();
+            << importOptionsHelp() << analyzeOptionsHelp(true);
 }
 
 int run(Args& args) {
@@ -44,8 +46,8 @@ int run(Args& args) {
     return kExitOk;
   }
   ImportOptions import;
-  PipelineOptions pipeline;
-  if (!takeAnalysisOptions(args, import, pipeline)) return kExitUsage;
+  AnalysisSettings settings;
+  if (!takeAnalysisOptions(args, import, settings)) return kExitUsage;
   const auto gyro_list = args.value("--gyro-columns");
   const auto accel_list = args.value("--accel-columns");
   KalibrOptions ko;
@@ -88,13 +90,13 @@ int run(Args& args) {
     printUsageError("export-kalibr needs -o FILE");
     return kExitUsage;
   }
-  if (!pipeline.do_fit) {
+  if (!settings.do_fit) {
     printUsageError("export-kalibr needs the noise fit (--no-fit is not allowed)");
     return kExitUsage;
   }
   // N and K are what Kalibr needs; make sure both are fitted.
-  pipeline.fit.terms[termIndex(Term::N)] = true;
-  pipeline.fit.terms[termIndex(Term::K)] = true;
+  settings.fit.terms[termIndex(Term::N)] = true;
+  settings.fit.terms[termIndex(Term::K)] = true;
   // Only the listed axes are imported when columns were not given explicitly.
   auto gyro_axes = splitList(*gyro_list);
   auto accel_axes = splitList(*accel_list);
@@ -104,7 +106,7 @@ int run(Args& args) {
   }
 
   AnalysisRecord rec;
-  if (int rc = analyzeInputs(*files, demo, import, pipeline, rec); rc != kExitOk) return rc;
+  if (int rc = analyzeInputs(*files, demo, import, settings, rec); rc != kExitOk) return rc;
   auto gyro = kalibrNoise(rec, gyro_axes);
   if (!gyro) {
     printError(gyro.error());
@@ -123,8 +125,8 @@ int run(Args& args) {
     ko.comments.push_back("data: " + s.path + " (sha256 " + s.sha256 + ", " + std::to_string(s.rows) + " rows, " +
                           formatNumber(s.rate_hz, 8) + " Hz, " + formatNumber(s.duration_s, 8) + " s)");
   if (demo) ko.comments.push_back("data: built-in demo session (simulated)");
-  ko.comments.push_back("analysis: " + std::string(statisticName(rec.settings.stat)) + ", tau grid " +
-                        rec.settings.tau_grid + ", fit " + rec.settings.fit_method);
+  ko.comments.push_back("analysis: " + std::string(statisticName(rec.settings.curves.stat)) + ", tau grid " +
+                        formatTauGrid(rec.settings.curves.grid) + ", fit " + std::string(fitMethodName(rec.settings.fit.method)));
   auto yaml = writeKalibrYaml(*gyro, *accel, ko);
   if (!yaml) {
     printError(yaml.error());

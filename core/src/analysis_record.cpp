@@ -5,6 +5,8 @@
 #include <cmath>
 #include <ctime>
 
+#include "allanite/text_format.hpp"
+
 namespace allanite {
 
 NoiseModel AxisRecord::model() const {
@@ -48,9 +50,9 @@ std::vector<CurveExport> curveExports(const AnalysisRecord& record) {
     CurveExport c;
     c.run = a.run;
     c.axis = a.axis;
-    c.unit = record.settings.stat == Statistic::Tdev ? a.unit + "*s" : a.unit;
-    c.stat = record.settings.stat;
-    c.ci_level = record.settings.ci_level;
+    c.unit = record.settings.curves.stat == Statistic::Tdev ? a.unit + "*s" : a.unit;
+    c.stat = record.settings.curves.stat;
+    c.ci_level = record.settings.curves.ci_level;
     c.points = a.curve;
     out.push_back(std::move(c));
   }
@@ -70,6 +72,46 @@ std::vector<CoefficientExport> coefficientExports(const AnalysisRecord& record) 
       out.push_back({a.run, a.axis, "GM_T", a.gauss_markov->correlation, kNaN, kNaN, "s", true});
     }
   }
+  return out;
+}
+
+const RunToRunStat* AxisSummary::find(std::string_view quantity) const {
+  for (const auto& s : stats)
+    if (s.quantity == quantity) return &s;
+  return nullptr;
+}
+
+std::vector<std::pair<std::string, std::string>> describeImport(const std::optional<ImportOptions>& import) {
+  std::vector<std::pair<std::string, std::string>> out;
+  if (!import) {
+    out.emplace_back("data", "built-in demo session (simulated, fixed seeds)");
+    return out;
+  }
+  const ImportOptions& o = *import;
+  auto join = [](const std::vector<std::string>& v) {
+    std::string r;
+    for (const auto& x : v) {
+      if (!r.empty()) r += ',';
+      r += x;
+    }
+    return r;
+  };
+  if (o.rate_hz) out.emplace_back("rate", formatNumber(*o.rate_hz, 10) + " Hz");
+  if (o.time_column) out.emplace_back("time column", *o.time_column);
+  if (o.time_unit) out.emplace_back("time unit", std::string(timeUnitName(*o.time_unit)));
+  if (!o.columns.empty()) out.emplace_back("columns", join(o.columns));
+  if (!o.units.empty()) out.emplace_back("units", join(o.units));
+  if (!o.scales.empty()) {
+    std::string sc;
+    for (double x : o.scales) {
+      if (!sc.empty()) sc += ',';
+      sc += formatNumber(x, 10);
+    }
+    out.emplace_back("scales", sc);
+  }
+  out.emplace_back("input", std::string(dataKindName(o.kind)));
+  out.emplace_back("gaps", std::string(gapPolicyName(o.gaps)));
+  if (o.decimal_comma) out.emplace_back("decimal comma", "yes");
   return out;
 }
 

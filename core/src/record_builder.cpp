@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "allanite/multirun.hpp"
 #include "allanite/text_format.hpp"
 
 namespace allanite {
@@ -14,116 +15,103 @@ Estimate plusMinus(double value, double sigma) {
   return Estimate{value, value - sigma, value + sigma};
 }
 
-struct MeanSd {
-  double mean = kNaN;
-  double sd = kNaN;
-};
-
-MeanSd meanSd(const std::vector<double>& v) {
-  MeanSd r;
-  if (v.empty()) return r;
-  double s = 0;
-  for (double x : v) s += x;
-  r.mean = s / static_cast<double>(v.size());
-  if (v.size() < 2) return r;
-  double q = 0;
-  for (double x : v) q += (x - r.mean) * (x - r.mean);
-  r.sd = std::sqrt(q / static_cast<double>(v.size() - 1));
-  return r;
+ParamRecord paramRecord(std::string name, const Coefficient& c) {
+  ParamRecord p;
+  p.name = std::move(name);
+  p.determined = c.identified;
+  if (c.identified) {
+    p.value = plusMinus(c.value, c.sigma);
+    p.sigma = c.sigma;
+  } else {
+    p.upper_bound = c.upper_bound > 0.0 ? c.upper_bound : kNaN;
+    p.value = Estimate{kNaN, 0.0, p.upper_bound};
+  }
+  return p;
 }
 
 }  // namespace
 
-AxisRecord makeAxisRecord(const Run& run, const Axis& axis, std::vector<DevPoint> curve, const FitResult* fit,
-                          const BiasAccuracy* bias, const FitOptions& fit_options) {
+AxisRecord makeAxisRecord(const Run& run, const Axis& axis, std::vector<DevPoint> curve) {
   AxisRecord a;
   a.run = run.name;
+  a.file = run.source_path.empty() ? "demo:" + run.name : run.source_path;
   a.axis = axis.name;
   a.unit = axis.unit;
   a.kind = std::string(dataKindName(axis.kind));
   a.tau0 = axis.tau0;
   a.samples = axis.size();
   a.curve = std::move(curve);
-  if (fit) {
-    a.has_fit = true;
-    a.fit_method = std::string(fitMethodName(fit->method));
-    a.fit_chi2 = fit->dof > 0 ? fit->reduced_chi2 : kNaN;
-    for (Term t : kAllTerms) {
-      const Coefficient& c = fit->coefficient(t);
-      if (!c.requested) continue;
-      TermRecord tr;
-      tr.term = t;
-      tr.determined = c.identified && c.value > 0.0;
-      if (tr.determined) {
-        tr.coefficient = plusMinus(c.value, c.sigma);
-      } else {
-        tr.coefficient = Estimate{kNaN, 0.0, c.upper_bound > 0.0 ? c.upper_bound : kNaN};
-      }
-      if (const auto& reg = fit_options.regions[static_cast<std::size_t>(termIndex(t))]; reg)
-        tr.region = std::make_pair(reg->tau_min, reg->tau_max);
-      a.terms.push_back(tr);
-    }
-    if (fit->model.gauss_markov && fit->markov_sigma.identified) a.gauss_markov = fit->model.gauss_markov;
-  }
-  if (bias) {
-    a.bias.found = bias->has_minimum && std::isfinite(bias->tau_opt);
-    if (a.bias.found) {
-      a.bias.tau_opt = plusMinus(bias->tau_opt, bias->tau_opt_sigma);
-      a.bias.avar_min = plusMinus(bias->var_min, bias->var_min_sigma);
-      a.bias.sigma_min = plusMinus(bias->sigma_min, bias->sigma_min_sigma);
-      if (!a.curve.empty() && bias->tau_opt > a.curve.back().tau)
-        a.bias.note = "tau_opt lies beyond the longest measured tau (" + formatNumber(a.curve.back().tau, 4) +
-                      " s): extrapolated from the model";
-    } else {
-      a.bias.sigma_min = Estimate{bias->sigma_min, kNaN, kNaN};
-      a.bias.avar_min = Estimate{bias->var_min, kNaN, kNaN};
-      a.bias.note = bias->tau_opt_lower_bound > 0.0
-                        ? "no minimum: the rate random walk is not resolved; tau_opt >= " +
-                              formatNumber(bias->tau_opt_lower_bound, 4) + " s"
-                        : "no minimum: the model keeps falling over the measured range";
-    }
-  }
   return a;
 }
 
-RecordSettings makeRecordSettings(const StatOptions& stat, const std::string& tau_grid_text, const FitOptions& fit,
-                                  const ImportOptions* o) {
-  RecordSettings s;
-  s.stat = stat.stat;
-  s.tau_grid = tau_grid_text;
-  s.ci_level = stat.ci_level;
-  s.fit_method = std::string(fitMethodName(fit.method));
-  s.terms.clear();
-  for (Term t : kAllTerms)
-    if (fit.terms[static_cast<std::size_t>(termIndex(t))]) s.terms.emplace_back(termName(t));
-  if (fit.gauss_markov) s.terms.emplace_back("GM");
-  if (o) {
-    auto join = [](const std::vector<std::string>& v) {
-      std::string r;
-      for (const auto& x : v) {
-        if (!r.empty()) r += ',';
-        r += x;
-      }
-      return r;
-    };
-    if (o->rate_hz) s.import.emplace_back("rate", formatNumber(*o->rate_hz, 10) + " Hz");
-    if (o->time_column) s.import.emplace_back("time column", *o->time_column);
-    if (o->time_unit) s.import.emplace_back("time unit", std::string(timeUnitName(*o->time_unit)));
-    if (!o->columns.empty()) s.import.emplace_back("columns", join(o->columns));
-    if (!o->units.empty()) s.import.emplace_back("units", join(o->units));
-    if (!o->scales.empty()) {
-      std::string sc;
-      for (double x : o->scales) {
-        if (!sc.empty()) sc += ',';
-        sc += formatNumber(x, 10);
-      }
-      s.import.emplace_back("scales", sc);
+void clearAxisFit(AxisRecord& a) {
+  a.has_fit = false;
+  a.fit_method.clear();
+  a.fit_error.clear();
+  a.terms.clear();
+  a.gauss_markov.reset();
+  a.params.clear();
+  a.fit_chi2 = kNaN;
+  a.fit_points = 0;
+  a.ieee952 = SlopeReadoffs{};
+  a.fit_warnings.clear();
+  a.bias = BiasAccuracyRecord{};
+}
+
+void setAxisFit(AxisRecord& a, const FitResult& fit, const BiasAccuracy* bias, const FitOptions& fit_options) {
+  clearAxisFit(a);
+  a.has_fit = true;
+  a.fit_method = std::string(fitMethodName(fit.method));
+  a.fit_chi2 = fit.dof > 0 ? fit.reduced_chi2 : kNaN;
+  a.fit_points = fit.points_used;
+  a.ieee952 = fit.ieee952;
+  a.fit_warnings = fit.warnings;
+  for (Term t : kAllTerms) {
+    const Coefficient& c = fit.coefficient(t);
+    if (!c.requested) continue;
+    TermRecord tr;
+    tr.term = t;
+    tr.determined = c.identified && c.value > 0.0;
+    if (tr.determined) {
+      tr.coefficient = plusMinus(c.value, c.sigma);
+      tr.sigma = c.sigma;
+    } else {
+      tr.upper_bound = c.upper_bound > 0.0 ? c.upper_bound : kNaN;
+      tr.coefficient = Estimate{kNaN, 0.0, tr.upper_bound};
     }
-    s.import.emplace_back("input", std::string(dataKindName(o->kind)));
-    s.import.emplace_back("gaps", std::string(gapPolicyName(o->gaps)));
-    if (o->decimal_comma) s.import.emplace_back("decimal comma", "yes");
+    if (const auto& reg = fit_options.regions[static_cast<std::size_t>(termIndex(t))]; reg)
+      tr.region = std::make_pair(reg->tau_min, reg->tau_max);
+    a.terms.push_back(tr);
   }
-  return s;
+  if (fit_options.gauss_markov) {
+    a.params.push_back(paramRecord("GM_sigma", fit.markov_sigma));
+    a.params.push_back(paramRecord("GM_T", fit.markov_time));
+  }
+  if (fit.model.gauss_markov && fit.markov_sigma.identified) a.gauss_markov = fit.model.gauss_markov;
+  if (!bias) return;
+  a.bias.closed_form = bias->closed_form;
+  a.bias.found = bias->has_minimum && std::isfinite(bias->tau_opt);
+  if (a.bias.found) {
+    a.bias.tau_opt = plusMinus(bias->tau_opt, bias->tau_opt_sigma);
+    a.bias.avar_min = plusMinus(bias->var_min, bias->var_min_sigma);
+    a.bias.sigma_min = plusMinus(bias->sigma_min, bias->sigma_min_sigma);
+    a.bias.tau_opt_sigma = bias->tau_opt_sigma;
+    a.bias.avar_min_sigma = bias->var_min_sigma;
+    a.bias.sigma_min_sigma = bias->sigma_min_sigma;
+    if (!a.curve.empty() && bias->tau_opt > a.curve.back().tau)
+      a.bias.note = "tau_opt lies beyond the longest measured tau (" + formatNumber(a.curve.back().tau, 4) +
+                    " s): extrapolated from the model";
+  } else {
+    // Without a minimum the model's floor is only a lower bound of sigma_min (the terms the data
+    // could not determine can only add to it): kept as the value, never shown as one.
+    a.bias.sigma_min = Estimate{bias->sigma_min, kNaN, kNaN};
+    a.bias.avar_min = Estimate{bias->var_min, kNaN, kNaN};
+    if (bias->tau_opt_lower_bound > 0.0) a.bias.tau_opt_lower_bound = bias->tau_opt_lower_bound;
+    a.bias.note = bias->tau_opt_lower_bound > 0.0
+                      ? "no minimum: the rate random walk is not resolved; tau_opt >= " +
+                            formatNumber(bias->tau_opt_lower_bound, 4) + " s"
+                      : "no minimum: the model keeps falling over the measured range";
+  }
 }
 
 SourceRecord makeSourceRecord(const ImportSummary& summary) {
@@ -139,50 +127,84 @@ SourceRecord makeSourceRecord(const ImportSummary& summary) {
   return s;
 }
 
-StatsTable runToRunTable(const std::vector<AxisRecord>& axes) {
-  StatsTable t;
+std::vector<AxisSummary> runToRunSummary(const std::vector<AxisRecord>& axes, const FitOptions& fit, double alpha) {
+  std::vector<std::string> quantities = enabledTermNames(fit);
+  if (fit.gauss_markov) {
+    quantities.pop_back();  // "GM" is two parameters
+    quantities.emplace_back("GM_sigma");
+    quantities.emplace_back("GM_T");
+  }
+  for (const char* q : {"tau_opt", "bias_var_min", "bias_sigma_min"}) quantities.emplace_back(q);
+
+  auto valueOf = [](const AxisRecord& a, const std::string& q) -> std::optional<double> {
+    if (q == "tau_opt") return a.bias.found ? std::optional<double>(a.bias.tau_opt.value) : std::nullopt;
+    if (q == "bias_var_min") return a.bias.found ? std::optional<double>(a.bias.avar_min.value) : std::nullopt;
+    if (q == "bias_sigma_min") return a.bias.found ? std::optional<double>(a.bias.sigma_min.value) : std::nullopt;
+    for (const auto& p : a.params)
+      if (p.name == q) return p.determined ? std::optional<double>(p.value.value) : std::nullopt;
+    for (const auto& t : a.terms)
+      if (termName(t.term) == q) return t.determined ? std::optional<double>(t.coefficient.value) : std::nullopt;
+    return std::nullopt;
+  };
+
+  std::vector<AxisSummary> out;
+  for (const auto& a : axes) {
+    if (!a.has_fit) continue;
+    bool seen = false;
+    for (const auto& s : out) seen = seen || s.axis == a.axis;
+    if (!seen) out.push_back(AxisSummary{a.axis, a.unit, {}});
+  }
+  for (auto& s : out) {
+    for (const auto& q : quantities) {
+      RunToRunStat st;
+      st.quantity = q;
+      for (const auto& a : axes)
+        if (a.has_fit && a.axis == s.axis) st.values.push_back(valueOf(a, q));
+      auto r = runStatistics(std::span<const std::optional<double>>(st.values), alpha);
+      if (r) {
+        st.n = r->n;
+        st.mean = r->mean;
+        if (r->has_interval) {
+          st.ci_low = r->ci_low;
+          st.ci_high = r->ci_high;
+        }
+        if (r->n >= 2) st.sd = r->sd;
+      }
+      s.stats.push_back(std::move(st));
+    }
+  }
+  return out;
+}
+
+StatsTable runToRunTable(const std::vector<AxisRecord>& axes, const std::vector<AxisSummary>& summary) {
   std::vector<std::string> runs;
   for (const auto& a : axes) {
-    bool seen_axis = false, seen_run = false;
-    for (const auto& c : t.columns) seen_axis = seen_axis || c == a.axis;
-    for (const auto& r : runs) seen_run = seen_run || r == a.run;
-    if (!seen_axis) t.columns.push_back(a.axis);
-    if (!seen_run) runs.push_back(a.run);
+    bool seen = false;
+    for (const auto& r : runs) seen = seen || r == a.run;
+    if (!seen) runs.push_back(a.run);
   }
-  if (runs.size() < 2) return StatsTable{};
+  if (runs.size() < 2 || summary.empty()) return StatsTable{};
+  StatsTable t;
   t.title = "Run-to-run statistics over " + std::to_string(runs.size()) + " runs (mean ± SD)";
-  const std::string unit = axes.empty() ? std::string() : axes.front().unit;
-  auto term = [](const AxisRecord& a, Term which) {
-    for (const auto& tr : a.terms)
-      if (tr.term == which && tr.determined) return tr.coefficient.value;
-    return kNaN;
-  };
-  const std::vector<std::pair<std::string, std::string>> qs = {{"N (white noise)", termUnit(Term::N, unit)},
-                                                                {"B (bias instability)", termUnit(Term::B, unit)},
-                                                                {"K (rate random walk)", termUnit(Term::K, unit)},
-                                                                {"tau_opt", "s"},
-                                                                {"sigma_min", unit}};
-  for (std::size_t qi = 0; qi < qs.size(); ++qi) {
+  for (const auto& s : summary) t.columns.push_back(s.axis);
+  const std::string unit = summary.front().unit;
+  const std::vector<std::array<std::string, 3>> rows = {{"N", "N (white noise)", termUnit(Term::N, unit)},
+                                                        {"B", "B (bias instability)", termUnit(Term::B, unit)},
+                                                        {"K", "K (rate random walk)", termUnit(Term::K, unit)},
+                                                        {"tau_opt", "tau_opt", "s"},
+                                                        {"bias_sigma_min", "sigma_min", unit}};
+  for (const auto& [key, label, row_unit] : rows) {
     StatsTableRow row;
-    row.quantity = qs[qi].first;
-    row.unit = qs[qi].second;
-    for (const auto& col : t.columns) {
-      std::vector<double> v;
-      for (const auto& a : axes) {
-        if (a.axis != col) continue;
-        double x = kNaN;
-        switch (qi) {
-          case 0: x = term(a, Term::N); break;
-          case 1: x = term(a, Term::B); break;
-          case 2: x = term(a, Term::K); break;
-          case 3: x = a.bias.found ? a.bias.tau_opt.value : kNaN; break;
-          case 4: x = a.bias.found ? a.bias.sigma_min.value : kNaN; break;
-        }
-        if (std::isfinite(x)) v.push_back(x);
+    row.quantity = label;
+    row.unit = row_unit;
+    for (const auto& s : summary) {
+      const RunToRunStat* st = s.find(key);
+      if (!st || st->n == 0) {
+        row.cells.push_back(Estimate{});
+        continue;
       }
-      const MeanSd m = meanSd(v);
-      row.cells.push_back(Estimate{m.mean, std::isfinite(m.sd) ? m.mean - m.sd : kNaN,
-                                   std::isfinite(m.sd) ? m.mean + m.sd : kNaN});
+      const bool sd = std::isfinite(st->sd);
+      row.cells.push_back(Estimate{st->mean, sd ? st->mean - st->sd : kNaN, sd ? st->mean + st->sd : kNaN});
     }
     t.rows.push_back(std::move(row));
   }
@@ -212,64 +234,70 @@ Result<std::vector<KalibrAxisNoise>> kalibrNoise(const AnalysisRecord& record, c
       for (const auto& a : record.axes) {
         if (have.find(a.axis) == std::string::npos) have += (have.empty() ? "" : ", ") + a.axis;
       }
-      return Error{ErrorCode::Usage, "no axis '" + name + "' in the data (have: " + have + ")", {}, 0, 0};
+      return Error::usage("no axis '" + name + "' in the data (have: " + have + ")");
     }
   }
   return out;
 }
 
-Result<AnalysisRecord> analyzeSession(const Session& session, const PipelineOptions& o,
-                                      std::vector<SourceRecord> sources, const ProgressFn& progress) {
-  AnalysisRecord rec;
-  rec.session = session.name;
-  rec.created_utc = utcNowIso8601();
-  rec.sources = std::move(sources);
-  rec.settings = makeRecordSettings(o.stat, o.tau_grid_text, o.fit, nullptr);
-  std::size_t total = 0;
-  for (const auto& r : session.runs) total += r.axes.size();
-  std::size_t done = 0;
-  for (const auto& run : session.runs) {
-    for (const auto& axis : run.axes) {
-      const double base = static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(1, total));
-      const double span = 1.0 / static_cast<double>(std::max<std::size_t>(1, total));
-      // The weighted fit needs each point's edf, which the engine computes only with intervals:
-      // without intervals asked for, compute them anyway (as `analyze` does) and blank them after.
-      StatOptions stat = o.stat;
-      const bool no_intervals = !(stat.ci_level > 0.0 && stat.ci_level < 1.0);
-      if (no_intervals && o.do_fit) stat.ci_level = 0.683;
-      auto curve = computeStatistic(axis, stat, [&](double f) { return reportProgress(progress, base + 0.9 * span * f); });
-      if (!curve) {
-        Error e = curve.error();
-        if (e.path.empty()) e.path = run.source_path;
-        e.message = run.name + " / " + axis.name + ": " + e.message;
-        return e;
-      }
-      std::optional<FitResult> fit;
-      std::optional<BiasAccuracy> bias;
-      if (o.do_fit) {
-        auto f = fitNoiseModel(*curve, o.fit);
-        if (!f && f.error().code == ErrorCode::Cancelled) return f.error();
-        if (f) {
-          fit = std::move(*f);
-          auto b = biasAccuracy(*fit);
-          if (b) bias = *b;
-          else rec.notes.push_back(run.name + " / " + axis.name + ": bias accuracy: " + b.error().message);
-          for (const auto& w : fit->warnings) rec.notes.push_back(run.name + " / " + axis.name + ": " + w);
-        } else {
-          rec.notes.push_back(run.name + " / " + axis.name + ": fit failed: " + f.error().message);
-        }
-      }
-      if (no_intervals) {
-        for (auto& p : *curve) p.dev_lo = p.dev_hi = kNaN;
-      }
-      rec.axes.push_back(makeAxisRecord(run, axis, std::move(*curve), fit ? &*fit : nullptr, bias ? &*bias : nullptr, o.fit));
-      ++done;
-      if (!reportProgress(progress, static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(1, total))))
-        return Error{ErrorCode::Cancelled, "cancelled", {}, 0, 0};
-    }
+std::vector<std::string> compareRecords(const AnalysisRecord& a, const AnalysisRecord& b, int limit) {
+  std::vector<std::string> out;
+  auto diff = [&](std::string what) {
+    if (static_cast<int>(out.size()) < limit) out.push_back(std::move(what));
+  };
+  auto same = [](double x, double y) { return (std::isnan(x) && std::isnan(y)) || x == y; };
+  if (a.axes.size() != b.axes.size()) {
+    diff(std::to_string(a.axes.size()) + " axis records stored, " + std::to_string(b.axes.size()) + " computed");
+    return out;
   }
-  if (auto t = runToRunTable(rec.axes); !t.rows.empty()) rec.tables.push_back(std::move(t));
-  return rec;
+  for (std::size_t i = 0; i < a.axes.size(); ++i) {
+    const AxisRecord& x = a.axes[i];
+    const AxisRecord& y = b.axes[i];
+    const std::string name = x.run + "/" + x.axis;
+    if (x.axis != y.axis || x.run != y.run) diff(name + ": axis order differs");
+    if (x.curve.size() != y.curve.size()) {
+      diff(name + ": " + std::to_string(x.curve.size()) + " curve points stored, " + std::to_string(y.curve.size()) + " computed");
+      continue;
+    }
+    for (std::size_t k = 0; k < x.curve.size(); ++k) {
+      const auto& p = x.curve[k];
+      const auto& q = y.curve[k];
+      if (!same(p.tau, q.tau) || !same(p.dev, q.dev) || !same(p.dev_lo, q.dev_lo) || !same(p.dev_hi, q.dev_hi) ||
+          !same(p.edf, q.edf) || !same(p.alpha, q.alpha))
+        diff(name + ": curve point " + std::to_string(k) + " (tau " + formatNumber(p.tau, 6) + " s) differs");
+    }
+    if (x.terms.size() != y.terms.size() || x.params.size() != y.params.size()) {
+      diff(name + ": fitted terms differ");
+      continue;
+    }
+    for (std::size_t k = 0; k < x.terms.size(); ++k) {
+      const auto& s = x.terms[k];
+      const auto& t = y.terms[k];
+      if (s.term != t.term || s.determined != t.determined || !same(s.coefficient.value, t.coefficient.value) ||
+          !same(s.coefficient.lo, t.coefficient.lo) || !same(s.coefficient.hi, t.coefficient.hi))
+        diff(name + ": coefficient " + std::string(termName(s.term)) + " differs");
+    }
+    for (std::size_t k = 0; k < x.params.size(); ++k)
+      if (x.params[k].name != y.params[k].name || !same(x.params[k].value.value, y.params[k].value.value))
+        diff(name + ": " + x.params[k].name + " differs");
+    if (x.bias.found != y.bias.found || !same(x.bias.tau_opt.value, y.bias.tau_opt.value) ||
+        !same(x.bias.avar_min.value, y.bias.avar_min.value))
+      diff(name + ": bias accuracy differs");
+  }
+  if (a.summary.size() != b.summary.size()) {
+    diff("the run-to-run summaries differ");
+    return out;
+  }
+  for (std::size_t i = 0; i < a.summary.size(); ++i) {
+    const auto& x = a.summary[i];
+    const auto& y = b.summary[i];
+    bool equal = x.axis == y.axis && x.stats.size() == y.stats.size();
+    for (std::size_t k = 0; equal && k < x.stats.size(); ++k)
+      equal = x.stats[k].quantity == y.stats[k].quantity && x.stats[k].n == y.stats[k].n && same(x.stats[k].mean, y.stats[k].mean) &&
+              same(x.stats[k].sd, y.stats[k].sd) && same(x.stats[k].ci_low, y.stats[k].ci_low);
+    if (!equal) diff(x.axis + ": run-to-run summary differs");
+  }
+  return out;
 }
 
 }  // namespace allanite

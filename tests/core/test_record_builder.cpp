@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "allanite/pipeline.hpp"
 #include "allanite/record_builder.hpp"
 #include "allanite/simulate.hpp"
 
@@ -33,10 +34,10 @@ Session simulatedSession(int runs) {
   return *session;
 }
 
-PipelineOptions pipeline() {
-  PipelineOptions o;
-  o.stat.stat = Statistic::Oadev;
-  o.stat.grid = *parseTauGrid("octave");
+AnalysisSettings pipeline() {
+  AnalysisSettings o;
+  o.curves.stat = Statistic::Oadev;
+  o.curves.grid = *parseTauGrid("octave");
   o.fit.terms = {false, true, false, true, false};  // N and K only
   return o;
 }
@@ -45,7 +46,7 @@ PipelineOptions pipeline() {
 
 TEST(RecordBuilder, RecoversSimulatedNoiseAndBiasOptimum) {
   const Session s = simulatedSession(1);
-  auto rec = analyzeSession(s, pipeline(), {});
+  auto rec = analyze(s, pipeline(), {});
   ASSERT_TRUE(rec.ok()) << rec.error().toString();
   ASSERT_EQ(rec->axes.size(), 2u);
   for (const auto& a : rec->axes) {
@@ -71,14 +72,14 @@ TEST(RecordBuilder, RecoversSimulatedNoiseAndBiasOptimum) {
   }
   EXPECT_TRUE(rec->tables.empty());  // one run: no run-to-run table
   // Same inputs, same numbers (what `run PROJECT` relies on).
-  auto again = analyzeSession(s, pipeline(), {});
+  auto again = analyze(s, pipeline(), {});
   ASSERT_TRUE(again.ok());
   EXPECT_EQ(again->axes[1].terms[1].coefficient.value, rec->axes[1].terms[1].coefficient.value);
   EXPECT_EQ(again->axes[0].curve[5].dev, rec->axes[0].curve[5].dev);
 }
 
 TEST(RecordBuilder, RunToRunTableAndKalibrInputs) {
-  auto rec = analyzeSession(simulatedSession(3), pipeline(), {});
+  auto rec = analyze(simulatedSession(3), pipeline(), {});
   ASSERT_TRUE(rec.ok()) << rec.error().toString();
   ASSERT_EQ(rec->axes.size(), 6u);
   ASSERT_EQ(rec->tables.size(), 1u);
@@ -114,7 +115,7 @@ TEST(RecordBuilder, TooShortDataFailsNamingTheAxis) {
   r.source_path = "tiny.csv";
   r.axes.push_back(Axis{"gx", "rad/s", 0.01, DataKind::Rate, {1.0}});
   s.runs.push_back(r);
-  auto rec = analyzeSession(s, pipeline(), {});
+  auto rec = analyze(s, pipeline(), {});
   ASSERT_FALSE(rec.ok());
   EXPECT_NE(rec.error().message.find("gx"), std::string::npos) << rec.error().message;
   EXPECT_EQ(rec.error().path, "tiny.csv");
@@ -122,10 +123,10 @@ TEST(RecordBuilder, TooShortDataFailsNamingTheAxis) {
 
 TEST(RecordBuilder, NoIntervalsStillFitsWithEdfWeights) {
   const Session s = simulatedSession(1);
-  auto with = analyzeSession(s, pipeline(), {});
+  auto with = analyze(s, pipeline(), {});
   auto o = pipeline();
-  o.stat.ci_level = 0.0;
-  auto without = analyzeSession(s, o, {});
+  o.curves.ci_level = 0.0;
+  auto without = analyze(s, o, {});
   ASSERT_TRUE(with.ok() && without.ok());
   EXPECT_TRUE(std::isnan(without->axes[0].curve[2].dev_lo));
   EXPECT_EQ(without->axes[0].curve[2].dev, with->axes[0].curve[2].dev);

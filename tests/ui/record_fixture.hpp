@@ -25,12 +25,16 @@ inline AnalysisRecord makeRecordFixture() {
   src.duration_s = 10800.0;
   src.warnings = {"line 5123: gap of 0.03 s", "constant-signal: none"};
   r.sources.push_back(src);
-  r.settings.stat = Statistic::Oadev;
-  r.settings.tau_grid = "octave";
-  r.settings.ci_level = 0.683;
-  r.settings.fit_method = "wls";
-  r.settings.terms = {"N", "B", "K"};
-  r.settings.import = {{"rate", "100 Hz"}, {"columns", "ax,ay,az"}, {"unit", "m/s^2"}};
+  r.settings.curves.stat = Statistic::Oadev;
+  r.settings.curves.grid = *parseTauGrid("octave");
+  r.settings.curves.ci_level = 0.683;
+  r.settings.fit.method = FitMethod::Weighted;
+  r.settings.fit.terms = {false, true, true, true, false};
+  ImportOptions import;
+  import.rate_hz = 100.0;
+  import.columns = {"ax", "ay", "az"};
+  import.units = {"m/s^2"};
+  r.import = import;
   const char* names[3] = {"ax", "ay", "az"};
   for (int i = 0; i < 3; ++i) {
     AxisRecord a;

@@ -76,7 +76,7 @@ class TestExportController : public QObject {
     auto p = loadProject(path);
     QVERIFY(p.ok());
     QVERIFY(p->demo);
-    QCOMPARE(p->analysis, window_->document()->settings());
+    QVERIFY(p->analysis == coreSettings(window_->document()->settings()));
     QCOMPARE(p->results->axes.size(), 9u);
     QCOMPARE(p->results->axes[4].curve[3].dev, ctl_->record().axes[4].curve[3].dev);
     // Headless replay (what `allanite-cli run` does) gives the workbench's numbers exactly.

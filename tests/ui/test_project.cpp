@@ -12,7 +12,6 @@
 #include <cstring>
 
 #include "project/project_file.hpp"
-#include "project/record_json.hpp"
 #include "record_fixture.hpp"
 
 using namespace allanite;
@@ -49,15 +48,15 @@ Project sampleProject(const QString& data_path) {
   p.import.time_unit = TimeUnit::Milliseconds;
   p.import.gaps = GapPolicy::Split;
   p.import.kind = DataKind::Increment;
-  p.analysis.stat = Statistic::Mdev;
-  p.analysis.grid = TauGridKind::Decade;
-  p.analysis.ci_level = 0.95;
-  p.analysis.terms = {true, true, false, true, true};
-  p.analysis.weighted_fit = true;
-  p.analysis.regions.insert(QStringLiteral("N"), qMakePair(0.01, 1.0));
-  p.analysis.regions.insert(QStringLiteral("K"), qMakePair(100.0, 3000.0));
-  p.display_units.insert(QStringLiteral("accel"), QStringLiteral("mg"));
-  p.display_units.insert(QStringLiteral("gyro"), QStringLiteral("deg/h"));
+  p.analysis.curves.stat = Statistic::Mdev;
+  p.analysis.curves.grid.kind = TauGridKind::Decade;
+  p.analysis.curves.ci_level = 0.95;
+  p.analysis.fit.terms = {true, true, false, true, true};
+  p.analysis.fit.method = FitMethod::Weighted;
+  p.analysis.fit.regions[termIndex(Term::N)] = TauRange{0.01, 1.0};
+  p.analysis.fit.regions[termIndex(Term::K)] = TauRange{100.0, 3000.0};
+  p.analysis.display_units["accel"] = "mg";
+  p.analysis.display_units["gyro"] = "deg/h";
   p.results = test::makeRecordFixture();
   return p;
 }
@@ -100,7 +99,7 @@ class TestProject : public QObject {
     QVERIFY(q.import.gaps == GapPolicy::Split);
     QVERIFY(q.import.kind == DataKind::Increment);
     QVERIFY(q.analysis == p.analysis);
-    QCOMPARE(q.display_units, p.display_units);
+    QVERIFY(q.analysis.display_units == p.analysis.display_units);
     QVERIFY(q.results.has_value());
 
     // Results: every number identical (NaN stays NaN).
@@ -262,17 +261,21 @@ class TestProject : public QObject {
     // Ill-typed fields name their JSON path.
     QJsonObject root = QJsonDocument::fromJson(good).object();
     QJsonObject results = root[QStringLiteral("results")].toObject();
-    QJsonArray axes = results[QStringLiteral("axes")].toArray();
+    QJsonArray runs = results[QStringLiteral("runs")].toArray();
+    QJsonObject run0 = runs[0].toObject();
+    QJsonArray axes = run0[QStringLiteral("axes")].toArray();
     QJsonObject ax1 = axes[1].toObject();
     QJsonArray curve = ax1[QStringLiteral("curve")].toArray();
     curve[3] = QStringLiteral("oops");
     ax1[QStringLiteral("curve")] = curve;
     axes[1] = ax1;
-    results[QStringLiteral("axes")] = axes;
+    run0[QStringLiteral("axes")] = axes;
+    runs[0] = run0;
+    results[QStringLiteral("runs")] = runs;
     root[QStringLiteral("results")] = results;
     auto typed = projectFromJson(QJsonDocument(root).toJson(), QStringLiteral("x"));
     QVERIFY(!typed.ok());
-    QVERIFY2(QString::fromStdString(typed.error().message).contains(QStringLiteral("project.results.axes[1].curve[3]")),
+    QVERIFY2(QString::fromStdString(typed.error().message).contains(QStringLiteral("project.results.runs[0].axes[1].curve[3]")),
              typed.error().message.c_str());
 
     QJsonObject bad_region = QJsonDocument::fromJson(good).object();

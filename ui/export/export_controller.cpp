@@ -14,6 +14,7 @@
 #include "allanite/bias.hpp"
 #include "allanite/export.hpp"
 #include "allanite/kalibr.hpp"
+#include "allanite/pipeline.hpp"
 #include "allanite/record_builder.hpp"
 #include "allanite/sha256.hpp"
 #include "export/report_writer.hpp"
@@ -149,11 +150,13 @@ AnalysisRecord ExportController::record() const {
   const AnalysisDocument* doc = window_->document();
   const Session* session = doc->session();
   if (!session && stored_) return *stored_;
+  // The record of the document's curves, fitted by the core pipeline (fitRecord): the same steps
+  // and numbers as `allanite-cli analyze` / `run`. (ui's part of issue 9 moves this into the document.)
+  const allanite::AnalysisSettings settings = coreSettings(doc->settings());
   AnalysisRecord rec;
   rec.created_utc = utcNowIso8601();
-  const AnalysisSettings& settings = doc->settings();
-  const PipelineOptions options = pipelineOptions(settings);
-  rec.settings = makeRecordSettings(options.stat, options.tau_grid_text, options.fit, &import_);
+  rec.settings = settings;
+  rec.import = import_;
   if (!session) return rec;
   rec.session = session->name.empty() ? doc->sourceName().toStdString() : session->name;
   // Provenance: one record per source file, hashed now.
@@ -172,25 +175,16 @@ AnalysisRecord ExportController::record() const {
     }
     rec.sources.push_back(std::move(s));
   }
+  if (seen.empty()) rec.import.reset();  // the demo session
   const CurveGrid& curves = doc->curves();
-  const FitGrid& fits = window_->fits();
   for (int r = 0; r < static_cast<int>(session->runs.size()); ++r) {
     const Run& run = session->runs[static_cast<std::size_t>(r)];
     for (int a = 0; a < static_cast<int>(run.axes.size()); ++a) {
       if (r >= curves.size() || a >= curves[r].size()) continue;
-      const FitResult* fit = r < fits.size() && a < fits[r].size() && fits[r][a].fit ? &*fits[r][a].fit : nullptr;
-      std::optional<BiasAccuracy> bias;
-      if (fit) {
-        if (auto b = biasAccuracy(*fit)) bias = *b;
-      } else if (r < fits.size() && a < fits[r].size() && !fits[r][a].error.isEmpty()) {
-        rec.notes.push_back(run.name + " / " + run.axes[static_cast<std::size_t>(a)].name + ": " +
-                            fits[r][a].error.toStdString());
-      }
-      rec.axes.push_back(makeAxisRecord(run, run.axes[static_cast<std::size_t>(a)], curves[r][a], fit,
-                                        bias ? &*bias : nullptr, options.fit));
+      rec.axes.push_back(makeAxisRecord(run, run.axes[static_cast<std::size_t>(a)], curves[r][a]));
     }
   }
-  if (auto t = runToRunTable(rec.axes); !t.rows.empty()) rec.tables.push_back(std::move(t));
+  if (auto st = fitRecord(rec, settings); !st) rec.notes.push_back(st.error().message);
   return rec;
 }
 
@@ -199,7 +193,7 @@ Result<Project> ExportController::project() const {
   const AnalysisDocument* doc = window_->document();
   p.name = doc->sourceName();
   p.import = import_;
-  p.analysis = doc->settings();
+  p.analysis = coreSettings(doc->settings());
   p.results = record();
   if (const Session* s = doc->session()) {
     std::set<std::string> seen;
@@ -282,7 +276,7 @@ bool ExportController::openProject(const QString& path) {
             return false;
           }
           stored_ = p.results;
-          window_->document()->applySettings(p.analysis);
+          window_->document()->applySettings(workbenchSettings(p.analysis));
           updateEnabled();
           return true;
         }
@@ -299,7 +293,7 @@ bool ExportController::openProject(const QString& path) {
     for (const auto& c : checks) project_files_ << c.resolved_path;
   }
   // The settings first: loading computes the curves with the document's settings.
-  window_->document()->applySettings(p.analysis);
+  window_->document()->applySettings(workbenchSettings(p.analysis));
   import_ = p.import;
   stored_.reset();
   if (p.demo) window_->loadDemo();

@@ -85,7 +85,7 @@ QString reportUnit(const QString& unit) {
 
 QString deviationLabel(const AnalysisRecord& record, const QString& unit) {
   QString name;
-  switch (record.settings.stat) {
+  switch (record.settings.curves.stat) {
     case Statistic::Adev: name = RecordPlot::tr("Allan deviation"); break;
     case Statistic::Oadev: name = RecordPlot::tr("Overlapping Allan deviation"); break;
     case Statistic::Mdev: name = RecordPlot::tr("Modified Allan deviation"); break;

@@ -383,7 +383,7 @@ QVector<ReportBlock> ReportWriter::blocks(const AnalysisRecord& r, const ReportO
     ReportBlock* t = add(K::Table);
     t->header = {tr("Setting"), tr("Value")};
     QStringList terms;
-    for (const auto& x : r.settings.terms) terms << qs(x);
+    for (const auto& x : enabledTermNames(r.settings.fit)) terms << qs(x);
     QStringList regions;
     for (const auto& a : r.axes)
       for (const auto& tr_ : a.terms)
@@ -393,14 +393,14 @@ QVector<ReportBlock> ReportWriter::blocks(const AnalysisRecord& r, const ReportO
                                      reportNumber(tr_.region->second));
           if (!regions.contains(s)) regions << s;
         }
-    t->rows = {{tr("Statistic"), statisticLabel(r.settings.stat)},
-               {tr("τ grid"), qs(r.settings.tau_grid)},
-               {tr("Confidence level"), r.settings.ci_level > 0 ? QStringLiteral("%1 %").arg(reportNumber(100 * r.settings.ci_level, 4))
-                                                               : tr("no intervals")},
-               {tr("Fit method"), qs(r.settings.fit_method)},
+    const double ci = r.settings.curves.ci_level;
+    t->rows = {{tr("Statistic"), statisticLabel(r.settings.curves.stat)},
+               {tr("τ grid"), qs(formatTauGrid(r.settings.curves.grid))},
+               {tr("Confidence level"), ci > 0 ? QStringLiteral("%1 %").arg(reportNumber(100 * ci, 4)) : tr("no intervals")},
+               {tr("Fit method"), qs(std::string(fitMethodName(r.settings.fit.method)))},
                {tr("Fitted terms"), terms.join(QStringLiteral(", "))},
                {tr("Regions"), regions.isEmpty() ? tr("none (every term fitted to the whole curve)") : regions.join(QStringLiteral("; "))}};
-    for (const auto& [k, v] : r.settings.import) t->rows.push_back({tr("Import: %1").arg(qs(k)), qs(v)});
+    for (const auto& [k, v] : describeImport(r.import)) t->rows.push_back({tr("Import: %1").arg(qs(k)), qs(v)});
   }
 
   // Table 2: per run × axis noise coefficients.

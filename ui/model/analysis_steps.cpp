@@ -34,10 +34,6 @@ Result<CurveGrid> computeCurves(const Session& session, const AnalysisSettings& 
   return grid;
 }
 
-bool statisticIsFittable(Statistic stat) {
-  return stat == Statistic::Adev || stat == Statistic::Oadev || stat == Statistic::Totdev;
-}
-
 FitOptions fitOptions(const AnalysisSettings& settings) {
   FitOptions o;
   o.method = settings.weighted_fit ? FitMethod::Weighted : FitMethod::Paper;

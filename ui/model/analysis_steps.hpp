@@ -7,6 +7,7 @@
 #include <QVector>
 #include <optional>
 
+#include "allanite/analysis_settings.hpp"
 #include "allanite/fit.hpp"
 #include "allanite/series.hpp"
 #include "model/analysis_document.hpp"
@@ -24,8 +25,8 @@ using FitGrid = QVector<QVector<AxisFit>>;  // [run][axis]
 Result<CurveGrid> computeCurves(const Session& session, const AnalysisSettings& settings,
                                 const ProgressFn& progress = {});
 
-// Whether the noise model applies to the statistic (Allan-type variances only).
-bool statisticIsFittable(Statistic stat);
+// Whether the noise model applies to the statistic: core's (analysis_settings.hpp).
+using allanite::statisticIsFittable;
 
 FitOptions fitOptions(const AnalysisSettings& settings);
 

@@ -1,23 +1,32 @@
-// `.allanite` project files: data references, import and analysis settings, regions, display
-// units and the results, as versioned JSON. Saved atomically; loading never crashes on bad files.
+// `.allanite` project files: data references, import and analysis settings (regions and display
+// units included) and the results, as versioned JSON written and read by core's serializer
+// (json.hpp, record_json.hpp). Saved atomically; loading never crashes on bad files.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
 #include <QByteArray>
-#include <QMap>
+#include <QCoreApplication>
 #include <QString>
 #include <QVector>
 #include <optional>
 
 #include "allanite/analysis_record.hpp"
+#include "allanite/analysis_settings.hpp"
 #include "allanite/error.hpp"
 #include "allanite/import.hpp"
-#include "model/analysis_settings.hpp"
 
 namespace allanite::ui {
 
+// Translation context of the project-file messages.
+struct ProjectFile {
+  Q_DECLARE_TR_FUNCTIONS(ProjectFile)
+};
+
 // The schema this build writes and the newest it reads. Bump on incompatible changes.
-inline constexpr int kProjectSchemaVersion = 1;
+// 1: workbench settings only, results in the first shape (still read: settings and data; the
+//    results are recomputed). 2: every analysis setting (allanite::AnalysisSettings) and the
+//    results document of record_json.hpp (written and read by core).
+inline constexpr int kProjectSchemaVersion = 2;
 inline constexpr char kProjectFormat[] = "allanite-project";
 
 // One input file: both paths are stored; on load the relative one (against the project's folder)
@@ -34,8 +43,7 @@ struct Project {
   bool demo = false;                       // data is the built-in demo session (no files)
   QVector<ProjectDataRef> data;
   ImportOptions import;
-  AnalysisSettings analysis;               // the workbench settings, regions per term included
-  QMap<QString, QString> display_units;    // e.g. "accel" -> "mg", "gyro" -> "deg/h"
+  allanite::AnalysisSettings analysis;     // every analysis setting, display units included
   std::optional<AnalysisRecord> results;   // the stored results (shown when data is missing)
 };
 

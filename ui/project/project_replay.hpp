@@ -1,27 +1,32 @@
-// Replaying a project headless: the same import, statistic and fit options the workbench uses
-// (AnalysisSettings::statOptions, fitOptions), so `allanite-cli run` gives the GUI's numbers.
+// Replaying a project headless: the project's import options and its stored settings through
+// the core pipeline (pipeline.hpp), so `allanite-cli run` gives the numbers that were saved.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
 #include <QString>
 #include <QStringList>
 
-#include "allanite/record_builder.hpp"
+#include "allanite/analysis_settings.hpp"
+#include "allanite/progress.hpp"
 #include "model/analysis_settings.hpp"
 #include "project/project_file.hpp"
 
 namespace allanite::ui {
 
-// The pipeline options of the workbench settings (no fit for statistics the model does not apply to).
-PipelineOptions pipelineOptions(const AnalysisSettings& settings);
+// Bridge between the workbench's settings and the core settings type, until the workbench holds
+// allanite::AnalysisSettings itself (ui's part of issue 9). workbenchSettings keeps what the
+// workbench can show: an explicit or many:N grid falls back to its kind, Gauss-Markov, alpha and
+// the fit options are dropped.
+allanite::AnalysisSettings coreSettings(const AnalysisSettings& workbench);
+AnalysisSettings workbenchSettings(const allanite::AnalysisSettings& settings);
 
 // Re-imports the project's data (after verifyProjectData) or re-simulates the demo session, and
-// recomputes every result. Fails like verifyProjectData, the importer or analyzeSession.
+// recomputes every result with allanite::analyze. Fails like verifyProjectData, the importer or
+// the pipeline.
 Result<AnalysisRecord> replayProject(const Project& project, const QString& project_path,
                                      const ProgressFn& progress = {});
 
-// Differences between two records' numbers (curves, coefficients, bias accuracy), one line each
-// (at most `limit`); empty when every number is identical.
+// Differences between two records' numbers (core's compareRecords, as QStrings).
 QStringList compareRecords(const AnalysisRecord& stored, const AnalysisRecord& fresh, int limit = 10);
 
 }  // namespace allanite::ui

@@ -1,10 +1,10 @@
 // allanite-cli report: PDF/HTML report, plot image, results JSON and project file of an analysis.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include <QFileInfo>
 #include <iostream>
 
 #include "cli_common.hpp"
 #include "cli_import.hpp"
+#include "cli_analyze_options.hpp"
 #include "cli_pipeline.hpp"
 #include "project/project_file.hpp"
 #include "qt/qt_app.hpp"
@@ -20,27 +20,7 @@ void help() {
                "Analyses the logs (statistic, noise fit, bias accuracy) and writes a report with the data\n"
                "provenance (SHA-256), settings, per-axis plots, Table-2 coefficients, bias accuracy and fit\n"
                "residuals. --project saves a project that 'allanite-cli run' and the workbench replay.\n\n"
-            << importOptionsHelp() << pipelineOptionsHelp();
-}
-
-// The workbench settings of CLI pipeline options (what a saved project stores).
-Result<ui::AnalysisSettings> workbenchSettings(const PipelineOptions& p) {
-  ui::AnalysisSettings s;
-  s.stat = p.stat.stat;
-  if (p.stat.grid.kind == TauGridKind::Explicit)
-    return Error{ErrorCode::Usage, "--project cannot store an explicit tau list (use octave, decade, many or all)", {}, 0, 0};
-  if (p.stat.grid.kind == TauGridKind::Many && p.stat.grid.per_decade != TauGrid{}.per_decade)
-    return Error{ErrorCode::Usage, "--project stores the workbench grids only: use --taus many (not many:N)", {}, 0, 0};
-  if (p.fit.gauss_markov) return Error{ErrorCode::Usage, "--project cannot store --gauss-markov yet", {}, 0, 0};
-  s.grid = p.stat.grid.kind;
-  s.ci_level = p.stat.ci_level;
-  for (int i = 0; i < kNumTerms; ++i) s.terms[static_cast<std::size_t>(i)] = p.fit.terms[static_cast<std::size_t>(i)];
-  s.weighted_fit = p.fit.method == FitMethod::Weighted;
-  for (Term t : kAllTerms) {
-    if (const auto& r = p.fit.regions[static_cast<std::size_t>(termIndex(t))])
-      s.regions.insert(QString::fromStdString(std::string(termName(t))), qMakePair(r->tau_min, r->tau_max));
-  }
-  return s;
+            << importOptionsHelp() << analyzeOptionsHelp(true);
 }
 
 int run(Args& args) {
@@ -49,8 +29,8 @@ int run(Args& args) {
     return kExitOk;
   }
   ImportOptions import;
-  PipelineOptions pipeline;
-  if (!takeAnalysisOptions(args, import, pipeline)) return kExitUsage;
+  AnalysisSettings settings;
+  if (!takeAnalysisOptions(args, import, settings)) return kExitUsage;
   const std::string pdf = args.value("--pdf").value_or("");
   const std::string html = args.value("--html").value_or("");
   const std::string plot = args.value("--plot").value_or("");
@@ -68,19 +48,9 @@ int run(Args& args) {
     printUsageError("report needs at least one output: --pdf, --html, --plot, --json, --curves, --coefficients or --project");
     return kExitUsage;
   }
-  std::optional<ui::AnalysisSettings> settings;
-  if (!project.empty()) {
-    auto s = workbenchSettings(pipeline);
-    if (!s) {
-      printUsageError(s.error().message);
-      return kExitUsage;
-    }
-    settings = *s;
-  }
-
   QtCommandApp app;
   AnalysisRecord rec;
-  if (int rc = analyzeInputs(*files, demo, import, pipeline, rec); rc != kExitOk) return rc;
+  if (int rc = analyzeInputs(*files, demo, import, settings, rec); rc != kExitOk) return rc;
   if (title) rec.title = *title;
   if (demo && rec.session.empty()) rec.session = "demo";
   int rc = kExitOk;
@@ -102,7 +72,7 @@ int run(Args& args) {
       p.data.push_back(*ref);
     }
     p.import = import;
-    p.analysis = *settings;
+    p.analysis = settings;  // every setting: a project replays exactly what was computed
     p.results = rec;
     auto st = ui::saveProject(p, QString::fromStdString(project));
     if (!st) {

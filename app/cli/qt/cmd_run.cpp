@@ -1,6 +1,5 @@
 // allanite-cli run: replays a project headless (same numbers as the workbench) and writes outputs.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include <QFileInfo>
 #include <iostream>
 
 #include "cli_common.hpp"
@@ -57,7 +56,7 @@ int run(Args& args) {
   AnalysisRecord rec;
   if (stored) {
     if (!project->results) {
-      printError(Error{ErrorCode::Format, "the project has no stored results", files->front(), 0, 0});
+      printError(Error::format("the project has no stored results", files->front()));
       return kExitInput;
     }
     rec = *project->results;

@@ -1,13 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "qt/qt_outputs.hpp"
 
-#include <QJsonDocument>
-#include <QJsonObject>
 
 #include "cli_common.hpp"
 #include "export/record_plot.hpp"
 #include "plot/plot_exporter.hpp"
-#include "project/record_json.hpp"
 
 namespace allanite::cli {
 
@@ -45,18 +42,10 @@ int writePlotFile(const AnalysisRecord& record, const std::string& path) {
   o.y_label = ui::deviationLabel(record, record.axes.empty() ? QString() : ui::reportUnit(QString::fromStdString(record.axes.front().unit)));
   QString error;
   if (!ui::exportAllanPlot(ui::plotContentForRecord(record), o, qpath, format, QSize(1000, 700), 2.0, &error)) {
-    printError(Error{ErrorCode::Io, error.toStdString(), path, 0, 0});
+    printError(Error::io(error.toStdString(), path));
     return kExitInput;
   }
   return kExitOk;
-}
-
-int writeResultsJson(const AnalysisRecord& record, const std::string& path) {
-  QJsonObject root{{QStringLiteral("format"), QStringLiteral("allanite-results")},
-                   {QStringLiteral("version"), 1},
-                   {QStringLiteral("results"), ui::recordToJson(record)}};
-  const QByteArray json = QJsonDocument(root).toJson(QJsonDocument::Indented);
-  return writeOutput(path, json.toStdString()) ? kExitOk : kExitInput;
 }
 
 }  // namespace allanite::cli

@@ -1,4 +1,5 @@
-// Outputs shared by the Qt subcommands: reports, plot images and the results JSON.
+// Outputs shared by the Qt subcommands: reports and plot images (the results JSON is
+// cli_pipeline.hpp's writeResultsJson, the core serializer).
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
@@ -17,7 +18,5 @@ bool takePageOption(Args& args, ui::ReportOptions& options);
 int writeReportFile(const AnalysisRecord& record, const std::string& path, const ui::ReportOptions& options);
 // PNG, SVG or PDF by the suffix (every axis in one plot).
 int writePlotFile(const AnalysisRecord& record, const std::string& path);
-// {"format":"allanite-results","version":1,"results":{...}} (the project's results block).
-int writeResultsJson(const AnalysisRecord& record, const std::string& path);
 
 }  // namespace allanite::cli

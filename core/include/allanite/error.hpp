@@ -30,6 +30,35 @@ struct Error {
   std::int64_t line = 0;
   std::int64_t column = 0;
 
+  // Factories, one per code, so that call sites name what went wrong instead of building
+  // Error{...} literals (path, line and column: empty / 0 when unknown).
+  static Error make(ErrorCode code, std::string message, std::string path = {}, std::int64_t line = 0,
+                    std::int64_t column = 0) {
+    return Error{code, std::move(message), std::move(path), line, column};
+  }
+  static Error io(std::string message, std::string path = {}) { return make(ErrorCode::Io, std::move(message), std::move(path)); }
+  static Error encoding(std::string message, std::string path = {}, std::int64_t line = 0, std::int64_t column = 0) {
+    return make(ErrorCode::Encoding, std::move(message), std::move(path), line, column);
+  }
+  static Error layout(std::string message, std::string path = {}, std::int64_t line = 0, std::int64_t column = 0) {
+    return make(ErrorCode::Layout, std::move(message), std::move(path), line, column);
+  }
+  static Error number(std::string message, std::string path = {}, std::int64_t line = 0, std::int64_t column = 0) {
+    return make(ErrorCode::Number, std::move(message), std::move(path), line, column);
+  }
+  static Error time(std::string message, std::string path = {}, std::int64_t line = 0, std::int64_t column = 0) {
+    return make(ErrorCode::Time, std::move(message), std::move(path), line, column);
+  }
+  static Error usage(std::string message) { return make(ErrorCode::Usage, std::move(message)); }
+  static Error tooShort(std::string message, std::string path = {}) {
+    return make(ErrorCode::TooShort, std::move(message), std::move(path));
+  }
+  static Error computation(std::string message) { return make(ErrorCode::Computation, std::move(message)); }
+  static Error cancelled() { return make(ErrorCode::Cancelled, "cancelled"); }
+  static Error format(std::string message, std::string path = {}, std::int64_t line = 0, std::int64_t column = 0) {
+    return make(ErrorCode::Format, std::move(message), std::move(path), line, column);
+  }
+
   // "path:line:column: message" with the empty parts left out.
   [[nodiscard]] std::string toString() const {
     std::string s;

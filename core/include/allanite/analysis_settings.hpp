@@ -1,0 +1,63 @@
+// The one settings type of an analysis: everything the CLI options, the workbench and a project
+// file can express (statistic, tau grid, CI level, fitted terms and model options, fit method,
+// regions, run-to-run alpha, display units). Validated in one place (validate()), like Ceres'
+// Solver::Options::IsValid, before any step runs.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "allanite/error.hpp"
+#include "allanite/fit.hpp"
+#include "allanite/noise_model.hpp"
+#include "allanite/statistics.hpp"
+
+namespace allanite {
+
+struct AnalysisSettings {
+  // The curves: statistic, tau grid, CI level (<= 0: no intervals; the fit still gets each point's edf).
+  StatOptions curves{Statistic::Oadev, TauGrid{TauGridKind::Many, 20, {}}, 0.683, 0};
+  // The noise-model fit: terms, Gauss-Markov, method, regions (tau_min 0 = start, tau_max inf = end)
+  // and the identification / iteration options.
+  FitOptions fit{};
+  bool do_fit = true;       // false: curves only (no fit, bias accuracy or run-to-run table)
+  double alpha = 0.05;      // run-to-run Student-t CI level 1 - alpha
+  // Display units by quantity ("accel" -> "mg", "gyro" -> "deg/h"); empty: SI.
+  std::map<std::string, std::string> display_units;
+
+  // Ok, or Usage naming the first bad setting (unknown statistic for a fit, bad grid, CI level
+  // outside [0, 1), no term to fit, a region for a term that is not fitted or with
+  // tau_min >= tau_max, alpha outside (0, 1), non-positive fit tolerances).
+  [[nodiscard]] Status validate() const;
+  // Whether the noise model is fitted: do_fit and an Allan-type statistic (statisticIsFittable).
+  [[nodiscard]] bool fits() const;
+  // The statistic options the pipeline computes with: with a fit, intervals (and so each point's
+  // edf) are always computed; pipeline blanks them again when ci_level asked for none.
+  [[nodiscard]] StatOptions statOptionsForFit() const;
+  [[nodiscard]] bool showsIntervals() const { return curves.ci_level > 0.0 && curves.ci_level < 1.0; }
+
+  // Every field but curves.threads (how, not what, is computed).
+  bool operator==(const AnalysisSettings& other) const;
+};
+
+// The noise model is an Allan-variance model: it is fitted to ADEV, OADEV and TOTDEV curves only.
+bool statisticIsFittable(Statistic stat);
+
+// The text parseTauGrid reads back to the same grid: "octave", "decade", "many", "many:N", "all"
+// or the explicit list in s (exact round-trip numbers, comma separated).
+std::string formatTauGrid(const TauGrid& grid);
+
+// "K=200:end", "N=0.01:1", "B=start:100" (a missing bound is start / end); nullopt on anything
+// else (unknown term, bad number, tau_min < 0, tau_min >= tau_max).
+std::optional<std::pair<Term, TauRange>> parseRegionSpec(std::string_view text);
+// The text parseRegionSpec reads back: "K=200:end".
+std::string formatRegionSpec(Term term, const TauRange& range);
+
+// The enabled terms as names in Q, N, B, K, R order, then "GM" with the Gauss-Markov term.
+std::vector<std::string> enabledTermNames(const FitOptions& fit);
+
+}  // namespace allanite

@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "allanite/pipeline.hpp"
+
+#include <algorithm>
+
+#include "allanite/bias.hpp"
+#include "allanite/fit.hpp"
+#include "allanite/record_builder.hpp"
+
+namespace allanite {
+
+Result<AnalysisRecord> computeCurves(const Session& session, const AnalysisSettings& settings,
+                                     AnalysisProvenance provenance, const ProgressFn& progress) {
+  if (auto ok = settings.validate(); !ok) return ok.error();
+  AnalysisRecord rec;
+  rec.session = session.name;
+  rec.created_utc = utcNowIso8601();
+  rec.sources = std::move(provenance.sources);
+  rec.import = std::move(provenance.import);
+  rec.settings = settings;
+  const StatOptions stat = settings.statOptionsForFit();
+  const bool blank_intervals = !settings.showsIntervals();
+  std::size_t total = 0;
+  for (const auto& r : session.runs) total += r.axes.size();
+  const double span = 1.0 / static_cast<double>(std::max<std::size_t>(1, total));
+  std::size_t done = 0;
+  for (const auto& run : session.runs) {
+    for (const auto& axis : run.axes) {
+      const double base = static_cast<double>(done) * span;
+      auto curve = computeStatistic(axis, stat, [&](double f) { return reportProgress(progress, base + span * f); });
+      if (!curve) {
+        Error e = curve.error();
+        if (e.path.empty()) e.path = run.source_path;
+        if (e.message.find(axis.name) == std::string::npos) e.message = run.name + " / " + axis.name + ": " + e.message;
+        return e;
+      }
+      if (blank_intervals)
+        for (auto& p : *curve) p.dev_lo = p.dev_hi = kNaN;
+      rec.axes.push_back(makeAxisRecord(run, axis, std::move(*curve)));
+      ++done;
+      if (!reportProgress(progress, static_cast<double>(done) * span)) return Error::cancelled();
+    }
+  }
+  return rec;
+}
+
+Status fitRecord(AnalysisRecord& rec, const AnalysisSettings& settings, const ProgressFn& progress) {
+  AnalysisSettings s = settings;
+  s.curves = rec.settings.curves;  // the curves were computed with these
+  if (auto ok = s.validate(); !ok) return ok;
+  rec.settings = s;
+  rec.notes.clear();
+  rec.summary.clear();
+  rec.tables.clear();
+  const std::size_t total = std::max<std::size_t>(1, rec.axes.size());
+  for (std::size_t i = 0; i < rec.axes.size(); ++i) {
+    AxisRecord& a = rec.axes[i];
+    clearAxisFit(a);
+    if (!s.fits()) {
+      if (s.do_fit) a.fit_error = "the noise model needs ADEV, OADEV or TOTDEV";
+      continue;
+    }
+    const std::string who = a.run + " / " + a.axis + ": ";
+    auto fit = fitNoiseModel(a.curve, s.fit);
+    if (!fit) {
+      if (fit.error().code == ErrorCode::Cancelled) return fit.error();
+      a.fit_error = fit.error().message;
+      rec.notes.push_back(who + "fit failed: " + fit.error().message);
+      continue;
+    }
+    auto bias = biasAccuracy(*fit);
+    if (!bias) rec.notes.push_back(who + "bias accuracy: " + bias.error().message);
+    setAxisFit(a, *fit, bias ? &*bias : nullptr, s.fit);
+    for (const auto& w : fit->warnings) rec.notes.push_back(who + w);
+    if (!reportProgress(progress, static_cast<double>(i + 1) / static_cast<double>(total))) return Error::cancelled();
+  }
+  if (!s.fits()) {
+    if (s.do_fit) rec.notes.push_back("no noise-model fit: the noise model needs ADEV, OADEV or TOTDEV");
+    return Ok{};
+  }
+  rec.summary = runToRunSummary(rec.axes, s.fit, s.alpha);
+  if (auto t = runToRunTable(rec.axes, rec.summary); !t.rows.empty()) rec.tables.push_back(std::move(t));
+  return Ok{};
+}
+
+Result<AnalysisRecord> analyze(const Session& session, const AnalysisSettings& settings, AnalysisProvenance provenance,
+                               const ProgressFn& progress) {
+  // Curves take nearly all the time; the fits the last few percent.
+  auto rec = computeCurves(session, settings, std::move(provenance),
+                           [&](double f) { return reportProgress(progress, 0.95 * f); });
+  if (!rec) return rec;
+  if (auto st = fitRecord(*rec, settings, [&](double f) { return reportProgress(progress, 0.95 + 0.05 * f); }); !st)
+    return st.error();
+  return rec;
+}
+
+}  // namespace allanite
