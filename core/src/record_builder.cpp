@@ -104,8 +104,9 @@ void setAxisFit(AxisRecord& a, const FitResult& fit, const BiasAccuracy* bias, c
   } else {
     // Without a minimum the model's floor is only a lower bound of sigma_min (the terms the data
     // could not determine can only add to it): kept as the value, never shown as one.
-    a.bias.sigma_min = Estimate{bias->sigma_min, kNaN, kNaN};
-    a.bias.avar_min = Estimate{bias->var_min, kNaN, kNaN};
+    // A floor of 0 bounds nothing: unknown (NaN), as the results JSON writes it (null).
+    a.bias.sigma_min = Estimate{bias->sigma_min > 0.0 ? bias->sigma_min : kNaN, kNaN, kNaN};
+    a.bias.avar_min = Estimate{bias->var_min > 0.0 ? bias->var_min : kNaN, kNaN, kNaN};
     if (bias->tau_opt_lower_bound > 0.0) a.bias.tau_opt_lower_bound = bias->tau_opt_lower_bound;
     a.bias.note = bias->tau_opt_lower_bound > 0.0
                       ? "no minimum: the rate random walk is not resolved; tau_opt >= " +
@@ -282,7 +283,9 @@ std::vector<std::string> compareRecords(const AnalysisRecord& a, const AnalysisR
         diff(name + ": " + x.params[k].name + " differs");
     if (x.bias.found != y.bias.found || !same(x.bias.tau_opt.value, y.bias.tau_opt.value) ||
         !same(x.bias.avar_min.value, y.bias.avar_min.value))
-      diff(name + ": bias accuracy differs");
+      diff(name + ": bias accuracy differs (found " + std::to_string(x.bias.found) + "/" + std::to_string(y.bias.found) +
+           ", tau_opt " + formatExact(x.bias.tau_opt.value) + "/" + formatExact(y.bias.tau_opt.value) + ", avar_min " +
+           formatExact(x.bias.avar_min.value) + "/" + formatExact(y.bias.avar_min.value) + ")");
   }
   if (a.summary.size() != b.summary.size()) {
     diff("the run-to-run summaries differ");

@@ -131,7 +131,7 @@ TEST(RecordJson, AnalysedRecordRoundTripsExactly) {
   const std::string text = resultsJson(*rec);
   auto back = parseResultsJson(text, "r.json");
   ASSERT_TRUE(back.ok()) << back.error().toString();
-  EXPECT_TRUE(compareRecords(*rec, *back, 100).empty());
+  for (const auto& d : compareRecords(*rec, *back, 100)) ADD_FAILURE() << d;
   EXPECT_TRUE(back->settings == rec->settings);
   ASSERT_TRUE(back->import.has_value());
   EXPECT_EQ(back->import->delimiter, ';');

@@ -249,7 +249,7 @@ class TestMainWindow : public QObject {
 
   void regionBoundsEditNumerically() {
     w_->regionEditor()->setActiveTerm(QString());
-    AnalysisSettings s = w_->document()->settings();
+    ui::AnalysisSettings s = w_->document()->settings();
     s.regions[QStringLiteral("K")] = {100.0, 3000.0};
     w_->document()->changeSettings(s, QStringLiteral("test"));
     QTableWidget* t = w_->regionPanel()->table();
@@ -292,7 +292,7 @@ class TestMainWindow : public QObject {
   }
 
   void cancellingARecomputeKeepsThePreviousState() {
-    const AnalysisSettings before = w_->document()->settings();
+    const ui::AnalysisSettings before = w_->document()->settings();
     const auto curve_before = *w_->document()->curve(1, 2);
     const double n_before = coefficientN(*w_, 1, 2);
     QSignalSpy cancelled(w_->jobs(), &JobRunner::cancelled);
