@@ -7,8 +7,9 @@
 #include <exception>
 #include <iostream>
 
-#include "app/language.hpp"
-#include "app/theme.hpp"
+#include "appearance/language.hpp"
+#include "appearance/theme.hpp"
+#include "model/settings_keys.hpp"
 #include "jobs/job_runner.hpp"
 #include "main_window.hpp"
 
@@ -44,12 +45,12 @@ int main(int argc, char** argv) {
 
     QSettings settings;
     const QString theme_key =
-        parser.isSet(theme) ? parser.value(theme) : settings.value(QStringLiteral("theme"), QStringLiteral("system")).toString();
+        parser.isSet(theme) ? parser.value(theme) : settings.value(allanite::ui::settings_key::kTheme, QStringLiteral("system")).toString();
     allanite::ui::applyTheme(allanite::ui::parseThemeKey(theme_key));
 
     allanite::ui::MainWindow window;
     const QString lang_code =
-        parser.isSet(lang) ? parser.value(lang) : settings.value(QStringLiteral("language"), QStringLiteral("system")).toString();
+        parser.isSet(lang) ? parser.value(lang) : settings.value(allanite::ui::settings_key::kLanguage, QStringLiteral("system")).toString();
     window.setLanguage(lang_code);
     window.setThemeChoice(static_cast<int>(allanite::ui::parseThemeKey(theme_key)));
     if (parser.isSet(shot)) {

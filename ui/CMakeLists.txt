@@ -6,6 +6,7 @@ target_include_directories(allanite_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(allanite_ui PUBLIC allanite_core Qt6::Widgets Qt6::Concurrent Qt6::PrintSupport Qt6::Svg
                       QCustomPlotQt6::QCustomPlotQt6)
 target_compile_definitions(allanite_ui PUBLIC QCUSTOMPLOT_USE_LIBRARY)
+target_compile_options(allanite_ui PRIVATE -Wall -Wextra)
 set_target_properties(allanite_ui PROPERTIES AUTOMOC ON AUTORCC ON)
 
 # Qt 6.4 has only this form; the .ts files are committed (see STYLE.md and the README).

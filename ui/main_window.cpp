@@ -28,14 +28,15 @@
 #include "allanite/bias.hpp"
 #include "allanite/demo.hpp"
 #include "allanite/multirun.hpp"
-#include "app/language.hpp"
-#include "app/theme.hpp"
+#include "appearance/language.hpp"
+#include "appearance/theme.hpp"
 #include "dialogs/import_dialog.hpp"
 #include "dialogs/settings_dialog.hpp"
 #include "export/export_controller.hpp"
 #include "jobs/job_runner.hpp"
 #include "model/analysis_document.hpp"
 #include "model/plot_content.hpp"
+#include "model/settings_keys.hpp"
 #include "model/unit_choice.hpp"
 #include "plot/region_editor.hpp"
 #include "plot/slope_guides.hpp"
@@ -64,18 +65,6 @@ QString termTooltip(int term) {
 }
 
 QString qs(const std::string& s) { return QString::fromStdString(s); }
-
-// Unit of a coefficient for data in `unit` (Q: U·s, N: U·√s, B: U, K: U/√s, R: U/s).
-QString coefficientUnit(int term, const QString& unit) {
-  switch (term) {
-    case 0: return unit + QStringLiteral("·s");
-    case 1: return unit + QStringLiteral("·√s");
-    case 2: return unit;
-    case 3: return unit + QStringLiteral("/√s");
-    case 4: return unit + QStringLiteral("/s");
-    default: return unit;
-  }
-}
 
 QString withSigma(double value, double sigma) {
   QString t = formatValue(value, 5);
@@ -119,6 +108,7 @@ MainWindow::MainWindow(QWidget* parent)
   createToolBar();
   createDocks();
 
+  error_prompt_ = [this](const QString& title, const QString& text) { QMessageBox::warning(this, title, text); };
   job_status_ = new JobStatusWidget(jobs_, this);
   readout_ = new QLabel(this);
   readout_->setMinimumWidth(360);
@@ -127,8 +117,12 @@ MainWindow::MainWindow(QWidget* parent)
   statusBar()->addWidget(fit_status_, 1);
   statusBar()->addPermanentWidget(job_status_);
 
+  connect(doc_, &AnalysisDocument::resultsChanged, this, [this](bool live) {
+    showFitStatus();
+    refreshTables();
+    if (live) refreshPlot(false);
+  });
   connect(doc_, &AnalysisDocument::curvesChanged, this, [this]() {
-    refit();
     refreshPlot(true);
     if (const Session* s = doc_->session(); s && !s->runs.empty()) {
       guides_->anchorToCurve(QVector<double>(), QVector<double>());
@@ -151,7 +145,6 @@ MainWindow::MainWindow(QWidget* parent)
     setWindowTitle(tr("%1 — Allanite").arg(doc_->sourceName()));
   });
   connect(doc_, &AnalysisDocument::settingsChanged, this, [this](const AnalysisSettings&) {
-    refit();
     refreshPlot(false);
     syncToolbar();
   });
@@ -171,13 +164,14 @@ MainWindow::MainWindow(QWidget* parent)
     const Session* s = doc_->session();
     if (s && run >= 0 && run < static_cast<int>(s->runs.size())) ts_view_->setRun(&s->runs[run], run);
   });
-  connect(region_editor_, &RegionEditor::regionEdited, this, &MainWindow::refitLive);
+  connect(region_editor_, &RegionEditor::regionEdited, doc_, &AnalysisDocument::refitLive);
   connect(region_editor_, &RegionEditor::regionCommitted, this,
           [this](const QString& term, double lo, double hi, double, double) {
             AnalysisSettings s = doc_->settings();
             s.regions[term] = {lo, hi};
             doc_->changeSettings(s, tr("Set %1 region").arg(term));
-            if (doc_->settings().regions.value(term) != qMakePair(lo, hi)) refit();
+            // The live fits used [lo, hi]; when the document did not take it, refit to its settings.
+            if (doc_->settings().regions.value(term) != qMakePair(lo, hi)) doc_->applySettings(doc_->settings());
           });
   connect(plot_, &QCustomPlot::mouseMove, this, &MainWindow::updateReadout);
   connect(plot_, &QCustomPlot::legendClick, this,
@@ -189,10 +183,13 @@ MainWindow::MainWindow(QWidget* parent)
             pli->setTextColor(p->visible() ? plot_->legend->textColor() : QColor(150, 150, 150));
             plot_->replot();
           });
-  connect(jobs_, &JobRunner::failed, this, [this](const QString& title, const QString& message) {
-    statusBar()->showMessage(tr("%1 failed: %2").arg(title, message), 10000);
-    if (isVisible() && !qEnvironmentVariableIsSet("ALLANITE_NO_DIALOGS"))
-      QMessageBox::warning(this, title, message);
+  connect(jobs_, &JobRunner::failed, this, [this](const QString& title, const Error& error) {
+    // Error::toString() keeps the file and line ("path:line:column: message"); the code says what kind.
+    const QString message = qs(error.toString());
+    last_error_ = error;
+    statusBar()->showMessage(tr("%1 failed (%2): %3").arg(title, errorCodeLabel(error.code), message), 10000);
+    if (isVisible() && !qEnvironmentVariableIsSet("ALLANITE_NO_DIALOGS") && error_prompt_)
+      error_prompt_(title, tr("%1\n\n(error: %2)").arg(message, errorCodeLabel(error.code)));
   });
   connect(jobs_, &JobRunner::cancelled, this, [this](const QString& title) {
     statusBar()->showMessage(tr("%1 cancelled; the previous results are kept").arg(title), 6000);
@@ -210,10 +207,11 @@ MainWindow::MainWindow(QWidget* parent)
     const int axes = doc_->axisCount();
     if (axes == 0) return {};
     const int r = row / axes, a = row % axes;
-    if (r >= fits_.size() || a >= fits_[r].size() || !fits_[r][a].fit) return tr("no fit");
+    const AxisFit* f = doc_->fit(r, a);
+    if (!f || !f->fit) return tr("no fit");
     const UnitChoice unit = displayUnitFor(doc_->session()->runs[r].axes[a].unit, Quantity::Rate,
                                            act_units_ && act_units_->isChecked());
-    auto t = averagingTimeFor(fits_[r][a].fit->model, eps / unit.per_si);
+    auto t = averagingTimeFor(f->fit->model, eps / unit.per_si);
     if (!t) return qs(t.error().message);
     if (!t->reachable)
       return tr("unreachable: the floor is σ_min = %1 %2").arg(formatValue(t->floor_sigma * unit.per_si, 4), unit.label);
@@ -222,7 +220,11 @@ MainWindow::MainWindow(QWidget* parent)
 
   connect(bias_panel_, &BiasPanel::monteCarloRequested, this, &MainWindow::runMonteCarlo);
   // Reports, data exports and projects (ui/export) hang off the File menu.
-  export_controller_ = new ExportController(this, file_menu_);
+  export_controller_ = new ExportController(doc_, file_menu_, this);
+  export_controller_->setLoader({[this]() { loadDemo(); },
+                                 [this](const QStringList& paths, const ImportOptions& options) {
+                                   openFiles(paths, options, /*keep_regions=*/true);
+                                 }});
 
   retranslate();
   readSettings();
@@ -284,7 +286,7 @@ void MainWindow::createActions() {
   act_units_->setCheckable(true);
   act_units_->setShortcut(QKeySequence(Qt::Key_U));
   connect(act_units_, &QAction::toggled, this, [this](bool on) {
-    QSettings().setValue(QStringLiteral("units"), on ? QStringLiteral("datasheet") : QStringLiteral("si"));
+    QSettings().setValue(settings_key::kUnits, on ? settings_key::kUnitsDatasheet : settings_key::kUnitsSi);
     refreshTables();
   });
   act_reset_zoom_ = new QAction(this);
@@ -371,7 +373,7 @@ void MainWindow::createMenus() {
     language_group_->addAction(a);
     connect(a, &QAction::triggered, this, [this, code]() {
       setLanguage(code);
-      QSettings().setValue(QStringLiteral("language"), code);
+      QSettings().setValue(settings_key::kLanguage, code);
     });
   }
 
@@ -544,29 +546,24 @@ void MainWindow::loadDemo() {
   const AnalysisSettings settings = doc_->settings();
   auto timer = std::make_shared<QElapsedTimer>();
   timer->start();
-  jobs_->start(tr("Simulating the demo session"), [this, settings, timer](const ProgressFn& progress) {
-    auto session = takeOrThrow(makeDemoSession([&](double f) { return reportProgress(progress, 0.6 * f); }));
-    if (!session) return std::function<void()>();
-    auto shared = std::make_shared<const Session>(std::move(*session));
-    auto curves = takeOrThrow(
-        computeCurves(*shared, settings, [&](double f) { return reportProgress(progress, 0.6 + 0.4 * f); }));
-    if (!curves) return std::function<void()>();
-    auto grid = std::make_shared<CurveGrid>(std::move(*curves));
-    return std::function<void()>([this, shared, grid, settings, timer]() {
-      last_import_options_ = {};
-      import_summaries_.clear();
-      if (export_controller_) export_controller_->setImportOptions({});
+  const QString source = QString::fromLatin1(kDemoSessionName.data());
+  jobs_->start(tr("Simulating the demo session"), [this, settings, timer, source](const ProgressFn& progress) -> Result<JobApply> {
+    auto loaded = ui::loadDemo(settings, source, progress);
+    if (!loaded) return loaded.error();
+    auto kept = std::make_shared<LoadedSession>(std::move(*loaded));
+    return JobApply([this, kept, timer]() {
+      doc_->setSession(std::move(*kept));
       showImportLog();
-      doc_->setSession(shared, std::move(*grid), settings, QString::fromLatin1(kDemoSessionName.data()));
       last_load_ms_ = static_cast<double>(timer->nsecsElapsed()) / 1e6;
-      statusBar()->showMessage(tr("Demo session ready in %1 s").arg(QLocale().toString(last_load_ms_ / 1000.0, 'f', 2)), 8000);
+      statusBar()->showMessage(tr("Demo session ready in %1 s").arg(formatFixed(last_load_ms_ / 1000.0, 2)), 8000);
     });
   });
 }
 
-void MainWindow::openFiles(const QStringList& paths, const ImportOptions& options) {
+void MainWindow::openFiles(const QStringList& paths, const ImportOptions& options, bool keep_regions) {
   if (paths.isEmpty()) return;
-  const AnalysisSettings settings = doc_->settings();
+  AnalysisSettings settings = doc_->settings();
+  if (!keep_regions) settings.regions.clear();  // regions belong to the data they were drawn on
   std::vector<std::string> files;
   for (const QString& p : paths) files.push_back(QFile::encodeName(p).toStdString());
   auto timer = std::make_shared<QElapsedTimer>();
@@ -574,26 +571,16 @@ void MainWindow::openFiles(const QStringList& paths, const ImportOptions& option
   const QString source = paths.size() == 1 ? QFileInfo(paths.front()).fileName()
                                            : tr("%n files", nullptr, static_cast<int>(paths.size()));
   addRecentFile(paths);
-  jobs_->start(tr("Importing %1").arg(source), [this, files, options, settings, timer, source](const ProgressFn& progress) {
-    std::vector<ImportSummary> summaries;
-    auto session = takeOrThrow(
-        importFiles(files, options, &summaries, [&](double f) { return reportProgress(progress, 0.5 * f); }));
-    if (!session) return std::function<void()>();
-    auto shared = std::make_shared<const Session>(std::move(*session));
-    auto curves = takeOrThrow(
-        computeCurves(*shared, settings, [&](double f) { return reportProgress(progress, 0.5 + 0.5 * f); }));
-    if (!curves) return std::function<void()>();
-    auto grid = std::make_shared<CurveGrid>(std::move(*curves));
+  jobs_->start(tr("Importing %1").arg(source), [this, files, options, settings, timer, source](const ProgressFn& progress) -> Result<JobApply> {
+    auto loaded = loadFiles(files, options, settings, source, progress);
+    if (!loaded) return loaded.error();
     int warnings = 0;
-    for (const ImportSummary& s : summaries) warnings += static_cast<int>(s.warnings.size());
-    auto kept = std::make_shared<std::vector<ImportSummary>>(std::move(summaries));
-    return std::function<void()>([this, shared, grid, settings, timer, source, warnings, kept, options]() {
-      last_import_options_ = options;
-      import_summaries_ = std::move(*kept);
-      // Projects and reports saved from now on replay this import exactly.
-      if (export_controller_) export_controller_->setImportOptions(options);
+    for (const ImportSummary& s : loaded->provenance.summaries) warnings += static_cast<int>(s.warnings.size());
+    auto kept = std::make_shared<LoadedSession>(std::move(*loaded));
+    return JobApply([this, timer, source, warnings, kept]() {
+      // Projects and reports saved from now on replay this import exactly (the document keeps it).
+      doc_->setSession(std::move(*kept));
       showImportLog();
-      doc_->setSession(shared, std::move(*grid), settings, source);
       last_load_ms_ = static_cast<double>(timer->nsecsElapsed()) / 1e6;
       statusBar()->showMessage(tr("Loaded %1 (%n import warning(s))", nullptr, warnings).arg(source), 8000);
     });
@@ -602,7 +589,7 @@ void MainWindow::openFiles(const QStringList& paths, const ImportOptions& option
 
 void MainWindow::showImportLog() {
   QStringList lines;
-  for (const ImportSummary& s : import_summaries_) {
+  for (const ImportSummary& s : doc_->provenance().summaries) {
     lines << tr("%1: %2 rows, %3 Hz, %4 delimiter, %n warning(s)", nullptr, static_cast<int>(s.warnings.size()))
                  .arg(qs(s.path))
                  .arg(s.rows_read)
@@ -613,7 +600,7 @@ void MainWindow::showImportLog() {
   }
   import_log_->setPlainText(lines.join(QLatin1Char('\n')));
   int warnings = 0;
-  for (const ImportSummary& s : import_summaries_) warnings += static_cast<int>(s.warnings.size());
+  for (const ImportSummary& s : doc_->provenance().summaries) warnings += static_cast<int>(s.warnings.size());
   if (warnings > 0) results_tabs_->setCurrentWidget(import_log_);  // shown, not hidden
 }
 
@@ -625,11 +612,11 @@ void MainWindow::startRecompute(const AnalysisSettings& settings) {
     syncToolbar();
     return;
   }
-  jobs_->start(tr("Computing %1").arg(statisticShortName(settings.stat)), [this, session, settings](const ProgressFn& progress) {
-    auto curves = takeOrThrow(computeCurves(*session, settings, progress));
-    if (!curves) return std::function<void()>();
+  jobs_->start(tr("Computing %1").arg(statisticShortName(settings.stat)), [this, session, settings](const ProgressFn& progress) -> Result<JobApply> {
+    auto curves = computeCurves(*session, settings, progress);
+    if (!curves) return curves.error();
     auto grid = std::make_shared<CurveGrid>(std::move(*curves));
-    return std::function<void()>([this, grid, settings, session]() {
+    return JobApply([this, grid, settings, session]() {
       if (doc_->sharedSession() != session) return;  // another session was loaded meanwhile
       doc_->setCurves(std::move(*grid), settings);
     });
@@ -640,8 +627,9 @@ void MainWindow::runMonteCarlo(int row) {
   const int axes = doc_->axisCount();
   if (axes == 0 || row < 0) return;
   const int r = row / axes, a = row % axes;
-  if (r >= fits_.size() || a >= fits_[r].size() || !fits_[r][a].fit) return;
-  const NoiseModel model = fits_[r][a].fit->model;
+  const AxisFit* fit = doc_->fit(r, a);
+  if (!fit || !fit->fit) return;
+  const NoiseModel model = fit->fit->model;
   const Axis& axis = doc_->session()->runs[r].axes[a];
   const double tau_max = std::max(10.0 * axis.tau0, axis.duration() / 10.0);
   MonteCarloOptions options;
@@ -652,11 +640,11 @@ void MainWindow::runMonteCarlo(int row) {
   const QString caption = tr("%1 · %2: %3 realisations of the fitted model")
                               .arg(qs(doc_->session()->runs[r].name), qs(axis.name))
                               .arg(options.realisations);
-  jobs_->start(tr("Monte Carlo check"), [this, model, options, caption](const ProgressFn& progress) {
-    auto points = takeOrThrow(monteCarloBiasVariance(model, options, progress));
-    if (!points) return std::function<void()>();
+  jobs_->start(tr("Monte Carlo check"), [this, model, options, caption](const ProgressFn& progress) -> Result<JobApply> {
+    auto points = monteCarloBiasVariance(model, options, progress);
+    if (!points) return points.error();
     auto shared = std::make_shared<std::vector<MonteCarloPoint>>(std::move(*points));
-    return std::function<void()>([this, shared, caption]() {
+    return JobApply([this, shared, caption]() {
       QVector<QStringList> rows;
       for (const MonteCarloPoint& p : *shared)
         rows.push_back({formatValue(p.tau, 4), withSigma(p.variance, p.variance_sigma), formatValue(p.model_avar, 4),
@@ -686,13 +674,9 @@ void MainWindow::setCiLevel(double level) {
 
 // ---------------------------------------------------------------- analysis and display
 
-void MainWindow::refit() {
-  QElapsedTimer timer;
-  timer.start();
-  fits_ = fitCurves(doc_->curves(), doc_->settings());
-  last_refit_ms_ = static_cast<double>(timer.nsecsElapsed()) / 1e6;
+void MainWindow::showFitStatus() {
   int ok = 0, total = 0;
-  for (const auto& run : fits_)
+  for (const auto& run : doc_->fits())
     for (const AxisFit& f : run) {
       ++total;
       ok += f.fit.has_value();
@@ -701,23 +685,10 @@ void MainWindow::refit() {
     fit_status_->setText(tr("%1 of %2 curves fitted in %3 ms")
                              .arg(ok)
                              .arg(total)
-                             .arg(QLocale().toString(last_refit_ms_, 'f', 1)));
+                             .arg(formatFixed(doc_->lastRefitMs(), 1)));
   } else {
     fit_status_->clear();
   }
-  refreshTables();
-  emit analysisUpdated();
-}
-
-void MainWindow::refitLive(const QString& term, double tau_min, double tau_max) {
-  AnalysisSettings s = doc_->settings();
-  s.regions[term] = {tau_min, tau_max};
-  QElapsedTimer timer;
-  timer.start();
-  fits_ = fitCurves(doc_->curves(), s);
-  last_refit_ms_ = static_cast<double>(timer.nsecsElapsed()) / 1e6;
-  refreshTables();
-  refreshPlot(false);
 }
 
 void MainWindow::refreshPlot(bool rescale) {
@@ -730,7 +701,7 @@ void MainWindow::refreshPlot(bool rescale) {
   options.rescale = rescale;
   const QString unit = doc_->axisCount() > 0 ? prettyUnit(qs(doc_->session()->runs.front().axes.front().unit)) : QString();
   options.y_label = statisticAxisLabel(doc_->settings().stat, unit);
-  AllanPlotContent content = buildPlotContent(*doc_, fits_);
+  AllanPlotContent content = buildPlotContent(*doc_);
   const RegionMap live = region_editor_->isDragging() ? region_editor_->regions() : doc_->settings().regions;
   content.regions.clear();  // the region editor draws them (interactive)
   plot_items_ = fillAllanPlot(plot_, content, options);
@@ -752,20 +723,8 @@ void MainWindow::refreshTables() {
   }
   const bool datasheet = act_units_ && act_units_->isChecked();
   const std::array<bool, 5>& terms = doc_->settings().terms;
-  const double alpha = 0.05;
+  const double alpha = doc_->runToRunAlpha();
   QVector<BiasRow> bias_rows;
-  bias_accuracy_.clear();
-  for (int r = 0; r < doc_->runCount(); ++r) {
-    QVector<std::optional<BiasAccuracy>> row;
-    for (int a = 0; a < axes; ++a) {
-      const AxisFit* f = r < fits_.size() && a < fits_[r].size() ? &fits_[r][a] : nullptr;
-      std::optional<BiasAccuracy> b;
-      if (f && f->fit)
-        if (auto acc = biasAccuracy(*f->fit)) b = acc.value();
-      row.push_back(b);
-    }
-    bias_accuracy_.push_back(row);
-  }
   for (int a = 0; a < axes; ++a) {
     const std::string& si_unit = session->runs.front().axes[a].unit;
     table2_tabs_->setTabText(a, qs(session->runs.front().axes[a].name));
@@ -776,14 +735,14 @@ void MainWindow::refreshTables() {
     for (int t = 0; t < 5; ++t)
       if (terms[t]) headers << QStringLiteral("%1 (%2)").arg(QString::fromLatin1(kTerms[t]), units[t].label);
     headers << tr("τ_opt (s)") << tr("σ_min (%1)").arg(rate_unit.label) << tr("χ²/dof");
-    // Per-run values (display units) for the run-to-run statistics; nullopt = not identified.
-    std::array<std::vector<std::optional<double>>, 5> per_term;
-    std::vector<std::optional<double>> per_tau, per_sigma;
     QVector<QStringList> rows;
     for (int r = 0; r < doc_->runCount(); ++r) {
       QStringList row{qs(session->runs[r].name)};
-      const AxisFit* f = r < fits_.size() && a < fits_[r].size() ? &fits_[r][a] : nullptr;
-      const std::optional<BiasAccuracy>& b = bias_accuracy_[r][a];
+      const AxisFit* f = doc_->fit(r, a);
+      static const std::optional<BiasAccuracy> kNone;
+      const std::optional<BiasAccuracy>& b = r < doc_->biasAccuracy().size() && a < doc_->biasAccuracy()[r].size()
+                                                 ? doc_->biasAccuracy()[r][a]
+                                                 : kNone;
       BiasRow br;
       br.run = qs(session->runs[r].name);
       br.axis = qs(session->runs[r].axes[a].name);
@@ -793,7 +752,6 @@ void MainWindow::refreshTables() {
           if (!terms[t]) continue;
           const Coefficient& c = f->fit->coefficients[t];
           row << coefficientText(c, units[t].per_si);
-          per_term[t].push_back(c.identified ? std::optional<double>(c.value * units[t].per_si) : std::nullopt);
         }
         if (b && b->has_minimum) {
           br.found = true;
@@ -803,50 +761,39 @@ void MainWindow::refreshTables() {
           br.avar_min_sigma = b->var_min_sigma * rate_unit.per_si * rate_unit.per_si;
           br.sigma_min = b->sigma_min * rate_unit.per_si;
           if (b->closed_form) br.note = tr("eq. 11 (N, B, K)");
-          per_tau.push_back(b->tau_opt);
-          per_sigma.push_back(b->sigma_min * rate_unit.per_si);
         } else {
           br.note = b && b->tau_opt_lower_bound > 0.0
                         ? tr("no minimum: τ_opt ≥ %1 s").arg(formatValue(b->tau_opt_lower_bound, 3))
                         : tr("no minimum in the model");
-          per_tau.push_back(std::nullopt);
-          per_sigma.push_back(std::nullopt);
         }
         row << (br.found ? withSigma(br.tau_opt, br.tau_opt_sigma) : QStringLiteral("—"))
             << (br.found ? withSigma(br.sigma_min, b->sigma_min_sigma * rate_unit.per_si) : QStringLiteral("—"))
             << formatValue(f->fit->reduced_chi2, 3);
       } else {
-        for (int t = 0; t < 5; ++t) {
-          if (!terms[t]) continue;
-          row << QStringLiteral("—");
-          per_term[t].push_back(std::nullopt);
-        }
-        per_tau.push_back(std::nullopt);
-        per_sigma.push_back(std::nullopt);
+        for (int t = 0; t < 5; ++t)
+          if (terms[t]) row << QStringLiteral("—");
         row << QString() << QString() << (f ? f->error : QString());
       }
       rows.push_back(row);
       bias_rows.push_back(br);
     }
     // Table 2 summary: mean, Student-t CI of the mean (n − 1 dof), run-to-run SD.
-    if (doc_->runCount() >= 2) {
-      auto summarise = [&](const std::vector<std::optional<double>>& v) {
-        auto st = runStatistics(std::span<const std::optional<double>>(v), alpha);
-        return st ? std::optional<RunStatistics>(st.value()) : std::nullopt;
-      };
-      std::vector<std::optional<RunStatistics>> columns;
+    // (computed by the document in SI; every statistic scales linearly with the display unit)
+    if (a < doc_->runToRun().size()) {
+      const RunToRun& rr = doc_->runToRun()[a];
+      std::vector<std::pair<std::optional<RunStatistics>, double>> columns;  // statistics, display factor
       for (int t = 0; t < 5; ++t)
-        if (terms[t]) columns.push_back(summarise(per_term[t]));
-      columns.push_back(summarise(per_tau));
-      columns.push_back(summarise(per_sigma));
+        if (terms[t]) columns.emplace_back(rr.terms[t], units[t].per_si);
+      columns.emplace_back(rr.tau_opt, 1.0);
+      columns.emplace_back(rr.sigma_min, rate_unit.per_si);
       const QStringList labels{tr("mean"), tr("CI low (%1 %)").arg(formatValue(100 * (1 - alpha), 3)),
                                tr("CI high (%1 %)").arg(formatValue(100 * (1 - alpha), 3)), tr("SD (run to run)")};
       for (int k = 0; k < 4; ++k) {
         QStringList row{labels[k]};
-        for (const auto& st : columns) {
+        for (const auto& [st, per_si] : columns) {
           if (!st) { row << QStringLiteral("—"); continue; }
           const double v = k == 0 ? st->mean : k == 1 ? st->ci_low : k == 2 ? st->ci_high : st->sd;
-          row << ((k == 1 || k == 2 || k == 3) && !st->has_interval ? QStringLiteral("—") : formatValue(v, 5));
+          row << ((k == 1 || k == 2 || k == 3) && !st->has_interval ? QStringLiteral("—") : formatValue(v * per_si, 5));
         }
         row << QString();
         rows.push_back(row);
@@ -889,7 +836,6 @@ void MainWindow::setRegionTerm(const QString& term) {
 void MainWindow::updateReadout(QMouseEvent* event) {
   const double tau = plot_->xAxis->pixelToCoord(event->position().x());
   const double sigma = plot_->yAxis->pixelToCoord(event->position().y());
-  const QLocale loc;
   QString text = tr("τ = %1 s   σ = %2").arg(formatValue(tau, 4), formatValue(sigma, 4));
   // The local slope of the nearest visible curve, from the neighbouring points.
   double best_d = 20.0;
@@ -909,7 +855,7 @@ void MainWindow::updateReadout(QMouseEvent* event) {
         slope = tr("   %1 · %2: σ(%3 s) = %4, local slope %5")
                     .arg(qs(doc_->session()->runs[r].name), qs(doc_->session()->runs[r].axes[a].name),
                          formatValue((*c)[i].tau, 4), formatValue((*c)[i].dev, 4),
-                         loc.toString(s, 'f', 2));
+                         formatFixed(s, 2));
       }
     }
   }
@@ -934,7 +880,7 @@ bool MainWindow::exportPlotTo(const QString& path, QSize size, double scale, QSt
   options.rescale = false;
   QCustomPlot offscreen;
   offscreen.resize(size.isEmpty() ? QSize(1200, 800) : size);
-  fillAllanPlot(&offscreen, buildPlotContent(*doc_, fits_), options);
+  fillAllanPlot(&offscreen, buildPlotContent(*doc_), options);
   offscreen.xAxis->setRange(plot_->xAxis->range());
   offscreen.yAxis->setRange(plot_->yAxis->range());
   RegionEditor regions(&offscreen);
@@ -945,15 +891,15 @@ bool MainWindow::exportPlotTo(const QString& path, QSize size, double scale, QSt
 
 void MainWindow::exportDialog() {
   QSettings settings;
-  const QString folder = settings.value(QStringLiteral("folders/export"), last_folder_).toString();
+  const QString folder = settings.value(settings_key::kExportFolder, last_folder_).toString();
   QString selected;
   const QString path = QFileDialog::getSaveFileName(
       this, tr("Export plot"), QDir(folder).filePath(QStringLiteral("allan.png")),
       tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)"), &selected);
   if (path.isEmpty()) return;
-  settings.setValue(QStringLiteral("folders/export"), QFileInfo(path).absolutePath());
+  settings.setValue(settings_key::kExportFolder, QFileInfo(path).absolutePath());
   QString error;
-  const double scale = settings.value(QStringLiteral("export/scale"), 2.0).toDouble();
+  const double scale = settings.value(settings_key::kExportScale, 2.0).toDouble();
   if (!exportPlotTo(path, QSize(1200, 800), scale, &error)) QMessageBox::warning(this, tr("Export plot"), error);
   else statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)), 6000);
 }
@@ -976,7 +922,7 @@ void MainWindow::addRecentFile(const QStringList& paths) {
     recent_files_.prepend(abs);
   }
   while (recent_files_.size() > kMaxRecent) recent_files_.removeLast();
-  QSettings().setValue(QStringLiteral("recentFiles"), recent_files_);
+  QSettings().setValue(settings_key::kRecentFiles, recent_files_);
   rebuildRecentMenu();
 }
 
@@ -1021,7 +967,7 @@ void MainWindow::setThemeChoice(int choice) {
   theme_choice_ = choice;
   applyTheme(static_cast<ThemeChoice>(choice));
   if (QAction* a = theme_group_->actions().value(choice)) a->setChecked(true);
-  QSettings().setValue(QStringLiteral("theme"), themeKey(static_cast<ThemeChoice>(choice)));
+  QSettings().setValue(settings_key::kTheme, themeKey(static_cast<ThemeChoice>(choice)));
   ts_view_->setTheme(currentPlotTheme());
   refreshPlot(false);
 }
@@ -1044,28 +990,28 @@ bool MainWindow::setLanguage(const QString& code) {
 
 void MainWindow::readSettings() {
   QSettings settings;
-  restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
-  restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
-  if (!settings.contains(QStringLiteral("window/geometry"))) resize(1400, 900);
-  recent_files_ = settings.value(QStringLiteral("recentFiles")).toStringList();
-  last_folder_ = settings.value(QStringLiteral("folders/open")).toString();
+  restoreGeometry(settings.value(settings_key::kWindowGeometry).toByteArray());
+  restoreState(settings.value(settings_key::kWindowState).toByteArray());
+  if (!settings.contains(settings_key::kWindowGeometry)) resize(1400, 900);
+  recent_files_ = settings.value(settings_key::kRecentFiles).toStringList();
+  last_folder_ = settings.value(settings_key::kOpenFolder).toString();
   rebuildRecentMenu();
   {
     const QSignalBlocker block(act_units_);
-    act_units_->setChecked(settings.value(QStringLiteral("units")).toString() == QLatin1String("datasheet"));
+    act_units_->setChecked(settings.value(settings_key::kUnits).toString() == settings_key::kUnitsDatasheet);
   }
-  theme_choice_ = static_cast<int>(parseThemeKey(settings.value(QStringLiteral("theme")).toString()));
+  theme_choice_ = static_cast<int>(parseThemeKey(settings.value(settings_key::kTheme).toString()));
   if (QAction* a = theme_group_->actions().value(theme_choice_)) a->setChecked(true);
-  const QString lang = settings.value(QStringLiteral("language"), QStringLiteral("system")).toString();
+  const QString lang = settings.value(settings_key::kLanguage, QStringLiteral("system")).toString();
   for (QAction* a : language_group_->actions())
     if (a->data().toString() == lang) a->setChecked(true);
 }
 
 void MainWindow::writeSettings() const {
   QSettings settings;
-  settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
-  settings.setValue(QStringLiteral("window/state"), saveState());
-  settings.setValue(QStringLiteral("folders/open"), last_folder_);
+  settings.setValue(settings_key::kWindowGeometry, saveGeometry());
+  settings.setValue(settings_key::kWindowState, saveState());
+  settings.setValue(settings_key::kOpenFolder, last_folder_);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

@@ -4,6 +4,8 @@
 
 #include <QMainWindow>
 #include <QStringList>
+#include <functional>
+#include <optional>
 
 #include "allanite/bias.hpp"
 #include "allanite/import.hpp"
@@ -54,7 +56,6 @@ class MainWindow : public QMainWindow {
   BiasPanel* biasPanel() const { return bias_panel_; }
   ResultTable* table2(int axis) const;            // nullptr when out of range
   int table2Count() const;
-  const FitGrid& fits() const { return fits_; }
   const AllanPlotItems& plotItems() const { return plot_items_; }  // of the last refresh
   LanguageManager* language() const { return language_; }
   QAction* slopeGuidesAction() const { return act_guides_; }
@@ -64,17 +65,20 @@ class MainWindow : public QMainWindow {
   QComboBox* statisticBox() const { return stat_box_; }
   QComboBox* tauGridBox() const { return grid_box_; }
   QComboBox* ciBox() const { return ci_box_; }
-  double lastRefitMs() const { return last_refit_ms_; }
-  // The options and importer summaries (warnings) of the last openFiles; empty for the demo.
-  const ImportOptions& lastImportOptions() const { return last_import_options_; }
-  const std::vector<ImportSummary>& importSummaries() const { return import_summaries_; }
+  // The last job failure (code, file, line), as the status bar and the dialog showed it.
+  const std::optional<Error>& lastError() const { return last_error_; }
   ExportController* exportController() const { return export_controller_; }
   QPlainTextEdit* importLog() const { return import_log_; }
   double lastLoadMs() const { return last_load_ms_; }
 
+  // How a failed job is shown besides the status bar (default: a QMessageBox; tests inject one).
+  using ErrorPrompt = std::function<void(const QString& title, const QString& text)>;
+  void setErrorPrompt(ErrorPrompt prompt) { error_prompt_ = std::move(prompt); }
+
   // --- actions without dialogs (the menus call these after asking) ---
   void loadDemo();                                                  // job
-  void openFiles(const QStringList& paths, const ImportOptions& options = {});  // job
+  // Opens the files as a new session; `keep_regions` keeps the document's regions (project loading).
+  void openFiles(const QStringList& paths, const ImportOptions& options = {}, bool keep_regions = false);  // job
   void setStatistic(Statistic stat);                                // job (recompute)
   void setTauGrid(TauGridKind grid);                                // job
   void setCiLevel(double level);                                    // job
@@ -84,9 +88,6 @@ class MainWindow : public QMainWindow {
   void setThemeChoice(int choice);                                  // ThemeChoice as int
   bool setLanguage(const QString& code);
   void applyPreferences(const SettingsDialog::Values& values);     // stores and applies them
-
- signals:
-  void analysisUpdated();  // after every refit and table refresh
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -102,8 +103,7 @@ class MainWindow : public QMainWindow {
   void retranslate();
   void startRecompute(const AnalysisSettings& settings);
   void showImportLog();
-  void refit();
-  void refitLive(const QString& term, double tau_min, double tau_max);
+  void showFitStatus();
   void refreshPlot(bool rescale);
   void refreshTables();
   void syncToolbar();
@@ -119,9 +119,7 @@ class MainWindow : public QMainWindow {
   AnalysisDocument* doc_;
   JobRunner* jobs_;
   LanguageManager* language_;
-  FitGrid fits_;
   AllanPlotItems plot_items_;
-  QVector<QVector<std::optional<BiasAccuracy>>> bias_accuracy_;  // [run][axis]
   QCustomPlot* plot_ = nullptr;
   SlopeGuides* guides_ = nullptr;
   RegionEditor* region_editor_ = nullptr;
@@ -175,10 +173,9 @@ class MainWindow : public QMainWindow {
   QActionGroup* language_group_ = nullptr;
   QVector<QAction*> term_actions_;    // fitted terms Q..R
   int theme_choice_ = 0;
-  double last_refit_ms_ = 0.0;
   double last_load_ms_ = 0.0;
-  ImportOptions last_import_options_;
-  std::vector<ImportSummary> import_summaries_;
+  std::optional<Error> last_error_;
+  ErrorPrompt error_prompt_;
   ExportController* export_controller_ = nullptr;
   QStringList recent_files_;
   QString last_folder_;

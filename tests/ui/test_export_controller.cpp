@@ -7,6 +7,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "ui_test_main.hpp"
+
 #include "export/export_controller.hpp"
 #include "main_window.hpp"
 #include "model/analysis_document.hpp"
@@ -25,7 +27,9 @@ class TestExportController : public QObject {
     window_ = new MainWindow;
     QMenu* file = window_->menuBar()->actions().first()->menu();
     QVERIFY(file);
-    ctl_ = new ExportController(window_, file);
+    ctl_ = new ExportController(window_->document(), file, window_);
+    ctl_->setLoader({[this]() { window_->loadDemo(); },
+                     [this](const QStringList& p, const ImportOptions& o) { window_->openFiles(p, o, true); }});
     ctl_->setErrorSink([this](const QString& m) { errors_ << m; });
     QVERIFY(!ctl_->reportAction()->isEnabled());  // nothing loaded yet
     QVERIFY(file->actions().contains(ctl_->reportAction()));
@@ -33,7 +37,7 @@ class TestExportController : public QObject {
     QVERIFY(!ctl_->kalibrAction()->text().isEmpty());
     window_->loadDemo();
     QTRY_VERIFY_WITH_TIMEOUT(window_->document()->session() != nullptr, 120000);
-    QTRY_VERIFY_WITH_TIMEOUT(!window_->fits().isEmpty() && !window_->fits()[0].isEmpty() && window_->fits()[0][0].fit,
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->document()->fits().isEmpty() && !window_->document()->fits()[0].isEmpty() && window_->document()->fits()[0][0].fit,
                              60000);
     QVERIFY(ctl_->reportAction()->isEnabled());
   }
@@ -123,5 +127,5 @@ class TestExportController : public QObject {
   QStringList errors_;
 };
 
-QTEST_MAIN(TestExportController)
+ALLANITE_UI_TEST_MAIN(TestExportController)
 #include "test_export_controller.moc"

@@ -17,6 +17,8 @@
 #include <QTemporaryDir>
 #include <QXmlStreamReader>
 #include <QtTest>
+
+#include "ui_test_main.hpp"
 #include <charconv>
 
 #include <qcustomplot.h>
@@ -84,7 +86,7 @@ QString writeFixture(const QTemporaryDir& dir, const QString& name = QStringLite
 }
 
 double coefficientN(const MainWindow& w, int run, int axis) {
-  const auto& f = w.fits()[run][axis].fit;
+  const auto& f = w.document()->fits()[run][axis].fit;
   return f ? f->coefficients[termIndex(Term::N)].value : -1.0;
 }
 
@@ -95,9 +97,9 @@ class TestMainWindow : public QObject {
 
  private slots:
   void initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);  // QSettings in a test location
-    QSettings().clear();
+    QVERIFY(QStandardPaths::isTestModeEnabled());  // ALLANITE_UI_TEST_MAIN: QSettings in a test location
     w_ = new MainWindow;
+    w_->setErrorPrompt([this](const QString&, const QString& text) { prompts_ << text; });
     w_->resize(1400, 900);
     w_->show();
     QVERIFY(QTest::qWaitForWindowExposed(w_));
@@ -163,8 +165,8 @@ class TestMainWindow : public QObject {
     QVERIFY2(w_->biasPanel()->calculatorText().contains(QStringLiteral("τ ≥")), qPrintable(w_->biasPanel()->calculatorText()));
     w_->biasPanel()->setTarget(0, 1e-5);  // far below the ~3e-4 m/s² floor
     QVERIFY2(w_->biasPanel()->calculatorText().contains(QStringLiteral("unreachable")), qPrintable(w_->biasPanel()->calculatorText()));
-    QVERIFY(w_->lastRefitMs() < 100.0);
-    qInfo("refit of 9 curves: %.2f ms", w_->lastRefitMs());
+    QVERIFY(w_->document()->lastRefitMs() < 100.0);
+    qInfo("refit of 9 curves: %.2f ms", w_->document()->lastRefitMs());
   }
 
   void regionDragRefitsAndUndoRestores() {
@@ -196,7 +198,7 @@ class TestMainWindow : public QObject {
              qPrintable(QStringLiteral("%1 -> %2").arg(n_before).arg(n_after)));
     QVERIFY(w_->table2(0)->cellText(0, 1) != cell_before);
     QCOMPARE(w_->regionPanel()->table()->rowCount(), 1);
-    QVERIFY(w_->lastRefitMs() < 100.0);
+    QVERIFY(w_->document()->lastRefitMs() < 100.0);
 
     QVERIFY(w_->undoAction()->isEnabled());
     w_->undoAction()->trigger();
@@ -328,7 +330,7 @@ class TestMainWindow : public QObject {
     QVERIFY(waitIdle(*w_));
     QCOMPARE(w_->document()->settings().stat, Statistic::Adev);
     QCOMPARE(w_->statisticBox()->currentData().toInt(), static_cast<int>(Statistic::Adev));
-    QVERIFY(w_->fits()[0][0].fit.has_value());
+    QVERIFY(w_->document()->fits()[0][0].fit.has_value());
     w_->setStatistic(Statistic::Oadev);
     QVERIFY(waitIdle(*w_));
   }
@@ -445,7 +447,7 @@ class TestMainWindow : public QObject {
     QVERIFY(w_->windowTitle().contains(QStringLiteral("static_log.csv")));
     QVERIFY2(w_->importLog()->toPlainText().contains(QStringLiteral("static_log.csv: 60000 rows")),
              qPrintable(w_->importLog()->toPlainText()));
-    QCOMPARE(w_->importSummaries().size(), std::size_t{1});
+    QCOMPARE(w_->document()->provenance().summaries.size(), std::size_t{1});
   }
 
   void aSavedProjectKeepsTheImportOptions() {
@@ -470,7 +472,30 @@ class TestMainWindow : public QObject {
     QCOMPARE(w_->document()->runCount(), 2);
     QCOMPARE(w_->plotItems().curve_graphs.size(), 6);
     QCOMPARE(w_->table2(0)->rowCount(), 2 + 4);  // two runs, mean, CI low, CI high, SD
-    QCOMPARE(w_->importSummaries().size(), std::size_t{2});
+    QCOMPARE(w_->document()->provenance().summaries.size(), std::size_t{2});
+  }
+
+  void aBadFileReportsItsLineInTheStatusBar() {
+    // The importer's Error (code, file, line) reaches the status bar whole, not as a bare message.
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("bad.csv"));
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("t,ax\n");
+    for (int i = 0; i < 50; ++i) f.write(QByteArray::number(i * 0.01) + "," + QByteArray::number(i % 3) + "\n");
+    f.write("0.50,1.5abc\n");
+    for (int i = 51; i < 100; ++i) f.write(QByteArray::number(i * 0.01) + "," + QByteArray::number(i % 3) + "\n");
+    f.close();
+    QSignalSpy failed(w_->jobs(), &JobRunner::failed);
+    w_->openFiles({path});
+    QVERIFY(waitIdle(*w_));
+    QCOMPARE(failed.count(), 1);
+    QVERIFY(w_->lastError().has_value());
+    QCOMPARE(w_->lastError()->line, std::int64_t{52});
+    const QString shown = w_->statusBar()->currentMessage();
+    QVERIFY2(shown.contains(QStringLiteral("bad.csv:52")) && shown.contains(QStringLiteral("Number")), qPrintable(shown));
+    QVERIFY(!prompts_.isEmpty());
+    QVERIFY2(prompts_.back().contains(QStringLiteral("bad.csv:52")), qPrintable(prompts_.back()));
   }
 
   void aFontResolves() {
@@ -482,7 +507,8 @@ class TestMainWindow : public QObject {
 
  private:
   MainWindow* w_ = nullptr;
+  QStringList prompts_;  // what the injected error prompt was asked to show
 };
 
-QTEST_MAIN(TestMainWindow)
+ALLANITE_UI_TEST_MAIN(TestMainWindow)
 #include "test_main_window.moc"

@@ -5,6 +5,8 @@
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
+
+#include "ui_test_main.hpp"
 #include <atomic>
 #include <cmath>
 #include <thread>
@@ -174,7 +176,7 @@ class TestPlotWidgets : public QObject {
         std::this_thread::sleep_for(std::chrono::milliseconds(2));
       }
       stopped = true;
-      return std::function<void()>([&]() { applied = true; });
+      return Result<JobApply>(JobApply([&]() { applied = true; }));
     });
     QVERIFY(runner.isBusy());
     QTRY_VERIFY(progress.count() > 1);  // the worker runs
@@ -185,16 +187,30 @@ class TestPlotWidgets : public QObject {
     QVERIFY(!runner.isBusy());
     runner.start(QStringLiteral("quick"), [&](const ProgressFn& p) {
       p(0.5);
-      return std::function<void()>([&]() { applied = true; });
+      return Result<JobApply>(JobApply([&]() { applied = true; }));
     });
     QTRY_COMPARE(finished.count(), 1);
     QVERIFY(applied);
     QSignalSpy failed(&runner, &JobRunner::failed);
-    runner.start(QStringLiteral("bad"), [](const ProgressFn&) -> std::function<void()> {
-      throw std::runtime_error("boom");
+    // A failing job hands its Error over whole: code, file and line survive.
+    runner.start(QStringLiteral("bad"), [](const ProgressFn&) -> Result<JobApply> {
+      return Error{ErrorCode::Number, "not a number", "log.csv", 17, 3};
     });
     QTRY_COMPARE(failed.count(), 1);
-    QCOMPARE(failed.at(0).at(1).toString(), QStringLiteral("boom"));
+    const auto error = failed.at(0).at(1).value<Error>();
+    QCOMPARE(error.code, ErrorCode::Number);
+    QCOMPARE(error.path, std::string("log.csv"));
+    QCOMPARE(error.line, std::int64_t{17});
+    // A Cancelled error is a cancellation, not a failure.
+    runner.start(QStringLiteral("stop"), [](const ProgressFn&) -> Result<JobApply> {
+      return Error{ErrorCode::Cancelled, "cancelled", {}, 0, 0};
+    });
+    QTRY_COMPARE(cancelled.count(), 2);
+    QCOMPARE(failed.count(), 1);
+    // The one catch-all still turns an exception into a failure.
+    runner.start(QStringLiteral("throws"), [](const ProgressFn&) -> Result<JobApply> { throw std::runtime_error("boom"); });
+    QTRY_COMPARE(failed.count(), 2);
+    QCOMPARE(failed.at(1).at(1).value<Error>().message, std::string("boom"));
   }
 
   void tablesCopyAsTsvAndHtml() {
@@ -207,5 +223,5 @@ class TestPlotWidgets : public QObject {
   }
 };
 
-QTEST_MAIN(TestPlotWidgets)
+ALLANITE_UI_TEST_MAIN(TestPlotWidgets)
 #include "test_plot_widgets.moc"

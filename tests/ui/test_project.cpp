@@ -8,6 +8,8 @@
 #include <QJsonObject>
 #include <QTemporaryDir>
 #include <QtTest>
+
+#include "ui_test_main.hpp"
 #include <csignal>
 #include <cstring>
 
@@ -291,5 +293,5 @@ class TestProject : public QObject {
   QString data_;
 };
 
-QTEST_GUILESS_MAIN(TestProject)
+ALLANITE_UI_TEST_GUILESS_MAIN(TestProject)
 #include "test_project.moc"

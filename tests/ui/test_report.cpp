@@ -9,6 +9,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "ui_test_main.hpp"
+
 #include "export/report_writer.hpp"
 #include "record_fixture.hpp"
 
@@ -184,5 +186,5 @@ class TestReport : public QObject {
   QTemporaryDir dir_;
 };
 
-QTEST_MAIN(TestReport)
+ALLANITE_UI_TEST_MAIN(TestReport)
 #include "test_report.moc"

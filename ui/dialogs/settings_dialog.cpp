@@ -7,7 +7,8 @@
 #include <QFormLayout>
 #include <QSettings>
 
-#include "app/theme.hpp"
+#include "appearance/theme.hpp"
+#include "model/settings_keys.hpp"
 
 namespace allanite::ui {
 
@@ -58,19 +59,19 @@ void SettingsDialog::setValues(const Values& v) {
 SettingsDialog::Values SettingsDialog::load() {
   QSettings s;
   Values v;
-  v.theme = static_cast<int>(parseThemeKey(s.value(QStringLiteral("theme")).toString()));
-  v.language = s.value(QStringLiteral("language"), QStringLiteral("system")).toString();
-  v.datasheet_units = s.value(QStringLiteral("units")).toString() == QLatin1String("datasheet");
-  v.export_scale = s.value(QStringLiteral("export/scale"), 2.0).toDouble();
+  v.theme = static_cast<int>(parseThemeKey(s.value(settings_key::kTheme).toString()));
+  v.language = s.value(settings_key::kLanguage, QStringLiteral("system")).toString();
+  v.datasheet_units = s.value(settings_key::kUnits).toString() == settings_key::kUnitsDatasheet;
+  v.export_scale = s.value(settings_key::kExportScale, 2.0).toDouble();
   return v;
 }
 
 void SettingsDialog::store(const Values& v) {
   QSettings s;
-  s.setValue(QStringLiteral("theme"), themeKey(static_cast<ThemeChoice>(v.theme)));
-  s.setValue(QStringLiteral("language"), v.language);
-  s.setValue(QStringLiteral("units"), v.datasheet_units ? QStringLiteral("datasheet") : QStringLiteral("si"));
-  s.setValue(QStringLiteral("export/scale"), v.export_scale);
+  s.setValue(settings_key::kTheme, themeKey(static_cast<ThemeChoice>(v.theme)));
+  s.setValue(settings_key::kLanguage, v.language);
+  s.setValue(settings_key::kUnits, v.datasheet_units ? settings_key::kUnitsDatasheet : settings_key::kUnitsSi);
+  s.setValue(settings_key::kExportScale, v.export_scale);
 }
 
 }  // namespace allanite::ui

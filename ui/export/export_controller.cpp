@@ -15,9 +15,7 @@
 #include "allanite/export.hpp"
 #include "allanite/kalibr.hpp"
 #include "allanite/record_builder.hpp"
-#include "allanite/sha256.hpp"
 #include "export/report_writer.hpp"
-#include "main_window.hpp"
 #include "model/analysis_document.hpp"
 #include "model/analysis_steps.hpp"
 #include "project/project_replay.hpp"
@@ -38,9 +36,10 @@ Status writeText(const QString& path, const std::string& text) {
 
 }  // namespace
 
-ExportController::ExportController(MainWindow* window, QMenu* file_menu)
-    : QObject(window),
-      window_(window),
+ExportController::ExportController(AnalysisDocument* doc, QMenu* file_menu, QWidget* dialog_parent)
+    : QObject(doc),
+      doc_(doc),
+      dialog_parent_(dialog_parent),
       act_report_(new QAction(this)),
       act_curves_(new QAction(this)),
       act_coefficients_(new QAction(this)),
@@ -56,11 +55,11 @@ ExportController::ExportController(MainWindow* window, QMenu* file_menu)
       case SaveKind::Kalibr: filter = tr("Kalibr IMU file (*.yaml)"); break;
       case SaveKind::Project: filter = tr("Allanite project (*.allanite)"); break;
     }
-    return QFileDialog::getSaveFileName(window_, tr("Export"), suggested, filter);
+    return QFileDialog::getSaveFileName(dialog_parent_, tr("Export"), suggested, filter);
   };
-  open_chooser_ = [this](const QString& caption) { return QFileDialog::getOpenFileName(window_, caption); };
+  open_chooser_ = [this](const QString& caption) { return QFileDialog::getOpenFileName(dialog_parent_, caption); };
   missing_asker_ = [this](const QString& problem) {
-    QMessageBox box(QMessageBox::Warning, tr("Project data"), problem, QMessageBox::NoButton, window_);
+    QMessageBox box(QMessageBox::Warning, tr("Project data"), problem, QMessageBox::NoButton, dialog_parent_);
     QPushButton* relink = box.addButton(tr("Relink…"), QMessageBox::AcceptRole);
     QPushButton* stored = box.addButton(tr("Use the stored results"), QMessageBox::ActionRole);
     box.addButton(QMessageBox::Cancel);
@@ -69,7 +68,7 @@ ExportController::ExportController(MainWindow* window, QMenu* file_menu)
     if (box.clickedButton() == stored) return MissingDataChoice::UseStoredResults;
     return MissingDataChoice::Cancel;
   };
-  error_sink_ = [this](const QString& message) { QMessageBox::warning(window_, tr("Allanite"), message); };
+  error_sink_ = [this](const QString& message) { QMessageBox::warning(dialog_parent_, tr("Allanite"), message); };
 
   connect(act_report_, &QAction::triggered, this, [this] { run(SaveKind::Report); });
   connect(act_curves_, &QAction::triggered, this, [this] { run(SaveKind::Curves); });
@@ -98,17 +97,17 @@ ExportController::ExportController(MainWindow* window, QMenu* file_menu)
       else file_menu->insertSeparator(before);
     }
   }
-  connect(window_->document(), &AnalysisDocument::sessionChanged, this, [this] {
+  connect(doc_, &AnalysisDocument::sessionChanged, this, [this] {
     stored_.reset();
     updateEnabled();
   });
-  window_->installEventFilter(this);
+  if (dialog_parent_) dialog_parent_->installEventFilter(this);
   retranslate();
   updateEnabled();
 }
 
 bool ExportController::eventFilter(QObject* watched, QEvent* event) {
-  if (watched == window_ && event->type() == QEvent::LanguageChange) retranslate();
+  if (watched == dialog_parent_ && event->type() == QEvent::LanguageChange) retranslate();
   return QObject::eventFilter(watched, event);
 }
 
@@ -124,7 +123,7 @@ void ExportController::retranslate() {
 }
 
 void ExportController::updateEnabled() {
-  const bool has = window_->document()->session() != nullptr || stored_.has_value();
+  const bool has = doc_->session() != nullptr || stored_.has_value();
   for (QAction* a : {act_report_, act_curves_, act_coefficients_, act_kalibr_, act_save_}) a->setEnabled(has);
 }
 
@@ -146,23 +145,23 @@ void ExportController::run(SaveKind kind) {
 }
 
 AnalysisRecord ExportController::record() const {
-  const AnalysisDocument* doc = window_->document();
+  const AnalysisDocument* doc = doc_;
   const Session* session = doc->session();
   if (!session && stored_) return *stored_;
   AnalysisRecord rec;
   rec.created_utc = utcNowIso8601();
   const AnalysisSettings& settings = doc->settings();
   const PipelineOptions options = pipelineOptions(settings);
-  rec.settings = makeRecordSettings(options.stat, options.tau_grid_text, options.fit, &import_);
+  rec.settings = makeRecordSettings(options.stat, options.tau_grid_text, options.fit, &doc->provenance().options);
   if (!session) return rec;
   rec.session = session->name.empty() ? doc->sourceName().toStdString() : session->name;
-  // Provenance: one record per source file, hashed now.
+  // Provenance: one record per source file, with the hash taken when it was loaded.
   std::set<std::string> seen;
   for (const auto& run : session->runs) {
     if (run.source_path.empty() || !seen.insert(run.source_path).second) continue;
     SourceRecord s;
     s.path = QFileInfo(QString::fromStdString(run.source_path)).absoluteFilePath().toStdString();
-    if (auto h = sha256File(run.source_path)) s.sha256 = *h;
+    s.sha256 = doc->provenance().sha256.value(QString::fromStdString(s.path)).toStdString();
     s.bytes = QFileInfo(QString::fromStdString(run.source_path)).size();
     for (const auto& r : session->runs) {
       if (r.source_path != run.source_path || r.axes.empty()) continue;
@@ -173,7 +172,8 @@ AnalysisRecord ExportController::record() const {
     rec.sources.push_back(std::move(s));
   }
   const CurveGrid& curves = doc->curves();
-  const FitGrid& fits = window_->fits();
+  const FitGrid& fits = doc->fits();
+  const BiasGrid& bias_grid = doc->biasAccuracy();
   for (int r = 0; r < static_cast<int>(session->runs.size()); ++r) {
     const Run& run = session->runs[static_cast<std::size_t>(r)];
     for (int a = 0; a < static_cast<int>(run.axes.size()); ++a) {
@@ -181,7 +181,7 @@ AnalysisRecord ExportController::record() const {
       const FitResult* fit = r < fits.size() && a < fits[r].size() && fits[r][a].fit ? &*fits[r][a].fit : nullptr;
       std::optional<BiasAccuracy> bias;
       if (fit) {
-        if (auto b = biasAccuracy(*fit)) bias = *b;
+        if (r < bias_grid.size() && a < bias_grid[r].size()) bias = bias_grid[r][a];
       } else if (r < fits.size() && a < fits[r].size() && !fits[r][a].error.isEmpty()) {
         rec.notes.push_back(run.name + " / " + run.axes[static_cast<std::size_t>(a)].name + ": " +
                             fits[r][a].error.toStdString());
@@ -196,18 +196,25 @@ AnalysisRecord ExportController::record() const {
 
 Result<Project> ExportController::project() const {
   Project p;
-  const AnalysisDocument* doc = window_->document();
+  const AnalysisDocument* doc = doc_;
   p.name = doc->sourceName();
-  p.import = import_;
+  p.import = doc->provenance().options;
   p.analysis = doc->settings();
   p.results = record();
   if (const Session* s = doc->session()) {
     std::set<std::string> seen;
     for (const auto& run : s->runs) {
       if (run.source_path.empty() || !seen.insert(run.source_path).second) continue;
-      auto ref = makeDataRef(QString::fromStdString(run.source_path));
-      if (!ref) return ref.error();
-      p.data.push_back(*ref);
+      // The hash of the data as loaded (taken in the loading job, not here on the GUI thread).
+      const QFileInfo info(QString::fromStdString(run.source_path));
+      ProjectDataRef ref;
+      ref.absolute_path = info.absoluteFilePath();
+      ref.relative_path = info.fileName();
+      ref.sha256 = doc->provenance().sha256.value(ref.absolute_path);
+      ref.bytes = info.size();
+      if (ref.sha256.isEmpty())
+        return Error{ErrorCode::Io, tr("no hash of the loaded file").toStdString(), run.source_path, 0, 0};
+      p.data.push_back(ref);
     }
     p.demo = seen.empty();
   }
@@ -282,7 +289,7 @@ bool ExportController::openProject(const QString& path) {
             return false;
           }
           stored_ = p.results;
-          window_->document()->applySettings(p.analysis);
+          doc_->applySettings(p.analysis);
           updateEnabled();
           return true;
         }
@@ -298,12 +305,14 @@ bool ExportController::openProject(const QString& path) {
     project_files_.clear();
     for (const auto& c : checks) project_files_ << c.resolved_path;
   }
-  // The settings first: loading computes the curves with the document's settings.
-  window_->document()->applySettings(p.analysis);
-  import_ = p.import;
+  // The settings first: loading computes the curves with the document's settings and keeps its regions.
+  doc_->applySettings(p.analysis);
   stored_.reset();
-  if (p.demo) window_->loadDemo();
-  else window_->openFiles(project_files_, p.import);
+  if (p.demo) {
+    if (loader_.demo) loader_.demo();
+  } else if (loader_.files) {
+    loader_.files(project_files_, p.import);
+  }
   return true;
 }
 

@@ -1,6 +1,7 @@
 // The workbench's exports and project files: File → Export report / Export curves / Export
-// coefficients / Export Kalibr / Save project / Open project. Works on a MainWindow through its
-// public state; file choice and questions are injectable so tests never open a modal dialog.
+// coefficients / Export Kalibr / Save project / Open project. Works on the AnalysisDocument only
+// (never on the window); loading a project's data goes through an injected Loader. File choice and
+// questions are injectable so tests never open a modal dialog.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
@@ -16,10 +17,11 @@
 
 class QAction;
 class QMenu;
+class QWidget;
 
 namespace allanite::ui {
 
-class MainWindow;
+class AnalysisDocument;
 
 class ExportController : public QObject {
   Q_OBJECT
@@ -32,17 +34,25 @@ class ExportController : public QObject {
   using OpenChooser = std::function<QString(const QString& caption)>;
   using MissingDataAsker = std::function<MissingDataChoice(const QString& problem)>;
   using ErrorSink = std::function<void(const QString& message)>;
+  // How a project's data is loaded into the document (the window runs these as jobs); the
+  // document's settings (regions included) are already the project's when they are called.
+  struct Loader {
+    std::function<void()> demo;
+    std::function<void(const QStringList& paths, const ImportOptions& options)> files;
+  };
 
   // Adds the actions to `file_menu` (before its last separator, if any). The defaults use
-  // QFileDialog / QMessageBox.
-  ExportController(MainWindow* window, QMenu* file_menu);
+  // QFileDialog / QMessageBox with `dialog_parent` (whose LanguageChange retranslates the actions).
+  ExportController(AnalysisDocument* doc, QMenu* file_menu, QWidget* dialog_parent);
+  void setLoader(Loader loader) { loader_ = std::move(loader); }
 
   void setSaveChooser(SaveChooser f) { save_chooser_ = std::move(f); }
   void setOpenChooser(OpenChooser f) { open_chooser_ = std::move(f); }
   void setMissingDataAsker(MissingDataAsker f) { missing_asker_ = std::move(f); }
   void setErrorSink(ErrorSink f) { error_sink_ = std::move(f); }
 
-  // The current analysis as a record (curves, fits, bias accuracy, provenance with SHA-256);
+  // The current analysis as a record (curves, fits, bias accuracy, provenance with the SHA-256
+  // computed when the data was loaded);
   // the stored results of an opened project whose data was not available, when that was chosen.
   [[nodiscard]] AnalysisRecord record() const;
   // The current state as a project (data references, import options, settings, results).
@@ -58,8 +68,6 @@ class ExportController : public QObject {
   // the settings. Returns false when cancelled or failed (error reported).
   bool openProject(const QString& path);
 
-  // What the workbench imported with, when known (kept with the project).
-  void setImportOptions(const ImportOptions& options) { import_ = options; }
   [[nodiscard]] bool usingStoredResults() const { return stored_.has_value(); }
 
   QAction* reportAction() const { return act_report_; }
@@ -78,12 +86,13 @@ class ExportController : public QObject {
   void run(SaveKind kind);
   void report(const Status& status) const;
 
-  MainWindow* window_;
+  AnalysisDocument* doc_;
+  QWidget* dialog_parent_;
+  Loader loader_;
   SaveChooser save_chooser_;
   OpenChooser open_chooser_;
   MissingDataAsker missing_asker_;
   ErrorSink error_sink_;
-  ImportOptions import_;
   QStringList project_files_;               // data files of the opened project
   std::optional<AnalysisRecord> stored_;     // stored results in use (data missing)
   QAction* act_report_;

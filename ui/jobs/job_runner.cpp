@@ -11,6 +11,22 @@ namespace {
 constexpr int kProgressSteps = 1000;
 }
 
+QString errorCodeLabel(ErrorCode code) {
+  switch (code) {
+    case ErrorCode::Io: return QStringLiteral("Io");
+    case ErrorCode::Encoding: return QStringLiteral("Encoding");
+    case ErrorCode::Layout: return QStringLiteral("Layout");
+    case ErrorCode::Number: return QStringLiteral("Number");
+    case ErrorCode::Time: return QStringLiteral("Time");
+    case ErrorCode::Usage: return QStringLiteral("Usage");
+    case ErrorCode::TooShort: return QStringLiteral("TooShort");
+    case ErrorCode::Computation: return QStringLiteral("Computation");
+    case ErrorCode::Cancelled: return QStringLiteral("Cancelled");
+    case ErrorCode::Format: return QStringLiteral("Format");
+  }
+  return {};
+}
+
 JobRunner::JobRunner(QObject* parent) : QObject(parent) {}
 
 JobRunner::~JobRunner() {
@@ -44,12 +60,12 @@ void JobRunner::start(const QString& title, JobWork work) {
   title_ = title;
   busy_ = true;
   ++generation_;
-  watcher_ = new QFutureWatcher<std::function<void()>>(this);
+  watcher_ = new QFutureWatcher<Result<JobApply>>(this);
   worker_ = std::make_shared<WorkerState>();
   connect(watcher_, &QFutureWatcherBase::progressValueChanged, this,
           [this](int v) { emit progressChanged(static_cast<double>(v) / kProgressSteps); });
   connect(watcher_, &QFutureWatcherBase::finished, this, &JobRunner::onFinished);
-  auto future = QtConcurrent::run([work = std::move(work), state = worker_](QPromise<std::function<void()>>& promise) {
+  auto future = QtConcurrent::run([work = std::move(work), state = worker_](QPromise<Result<JobApply>>& promise) {
     struct Done {  // marks the worker finished however it leaves
       std::shared_ptr<WorkerState> s;
       ~Done() {
@@ -71,13 +87,13 @@ void JobRunner::start(const QString& title, JobWork work) {
       promise.setProgressValue(static_cast<int>(f * kProgressSteps));
       return !promise.isCanceled();
     };
+    // The one catch-all of a job: core reports failures as Results, this only guards bad_alloc & co.
     try {
       promise.addResult(work(progress));
     } catch (const std::exception& e) {
-      const std::string msg = e.what();
-      promise.addResult([msg]() { throw std::runtime_error(msg); });
+      promise.addResult(Result<JobApply>(Error{ErrorCode::Computation, e.what(), {}, 0, 0}));
     } catch (...) {
-      promise.addResult([]() { throw std::runtime_error("unknown error"); });
+      promise.addResult(Result<JobApply>(Error{ErrorCode::Computation, "unknown error", {}, 0, 0}));
     }
   });
   watcher_->setFuture(future);
@@ -109,17 +125,14 @@ void JobRunner::onFinished() {
     emit cancelled(title);
     return;
   }
-  const std::function<void()> apply = w->result();
-  if (!apply) {
-    emit finished(title);
+  const Result<JobApply> result = w->result();
+  if (!result) {
+    if (result.error().code == ErrorCode::Cancelled) emit cancelled(title);
+    else emit failed(title, result.error());
     return;
   }
-  try {
-    apply();
-    emit finished(title);
-  } catch (const std::exception& e) {
-    emit failed(title, QString::fromStdString(e.what()));
-  }
+  if (*result) (*result)();
+  emit finished(title);
 }
 
 }  // namespace allanite::ui

@@ -10,26 +10,20 @@
 #include <functional>
 #include <memory>
 #include <mutex>
-#include <optional>
-#include <stdexcept>
 
 #include "allanite/error.hpp"
 #include "allanite/progress.hpp"
 
 namespace allanite::ui {
 
-// The work: runs on a worker thread, polls `progress` (false = cancelled) and returns a closure
-// that the runner calls on the GUI thread to apply the result (may be empty).
-using JobWork = std::function<std::function<void()>(const ProgressFn& progress)>;
+// What a job hands back to the GUI thread: a closure that applies its result (may be empty).
+using JobApply = std::function<void()>;
+// The work: runs on a worker thread, polls `progress` (false = cancelled) and returns the closure,
+// or the Error that stopped it (code, file and line reach failed(); Cancelled reaches cancelled()).
+using JobWork = std::function<Result<JobApply>(const ProgressFn& progress)>;
 
-// In a job: the value of r; nullopt when r was cancelled (the job then returns an empty closure);
-// otherwise throws the error's text, which the runner reports through failed().
-template <class T>
-std::optional<T> takeOrThrow(Result<T>&& r) {
-  if (r) return std::move(r).value();
-  if (r.error().code == ErrorCode::Cancelled) return std::nullopt;
-  throw std::runtime_error(r.error().toString());
-}
+// "Io", "Number", ... for messages.
+QString errorCodeLabel(ErrorCode code);
 
 class JobRunner : public QObject {
   Q_OBJECT
@@ -54,7 +48,7 @@ class JobRunner : public QObject {
   void progressChanged(double fraction);
   void finished(const QString& title);   // applied
   void cancelled(const QString& title);  // dropped, the previous state stays
-  void failed(const QString& title, const QString& message);
+  void failed(const QString& title, const allanite::Error& error);
   void busyChanged(bool busy);
 
  private:
@@ -69,7 +63,7 @@ class JobRunner : public QObject {
   void waitForWorker();
 
   std::shared_ptr<WorkerState> worker_;
-  QFutureWatcher<std::function<void()>>* watcher_ = nullptr;
+  QFutureWatcher<Result<JobApply>>* watcher_ = nullptr;
   QString title_;
   bool busy_ = false;
   quint64 generation_ = 0;

@@ -1,11 +1,65 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "model/analysis_document.hpp"
 
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QFileInfo>
 #include <QUndoStack>
+#include <set>
 
+#include "allanite/demo.hpp"
+#include "allanite/sha256.hpp"
+#include "model/analysis_steps.hpp"
 #include "model/settings_command.hpp"
 
 namespace allanite::ui {
+namespace {
+
+// Hashes every distinct source file of the session (provenance for reports and projects).
+Status hashSources(const Session& session, QMap<QString, QString>* out, const ProgressFn& progress) {
+  std::set<std::string> seen;
+  for (const Run& run : session.runs) {
+    if (run.source_path.empty() || !seen.insert(run.source_path).second) continue;
+    auto h = sha256File(run.source_path, progress);
+    if (!h) return h.error();
+    out->insert(QFileInfo(QString::fromStdString(run.source_path)).absoluteFilePath(), QString::fromStdString(*h));
+  }
+  return Ok{};
+}
+
+Result<LoadedSession> finishLoad(Session session, const AnalysisSettings& settings, const QString& source,
+                                 ImportProvenance provenance, const ProgressFn& progress, double from) {
+  LoadedSession out;
+  auto shared = std::make_shared<const Session>(std::move(session));
+  if (auto st = hashSources(*shared, &provenance.sha256, {}); !st) return st.error();
+  auto curves = computeCurves(*shared, settings, [&](double f) { return reportProgress(progress, from + (1.0 - from) * f); });
+  if (!curves) return curves.error();
+  out.session = std::move(shared);
+  out.curves = std::move(*curves);
+  out.computed_with = settings;
+  out.source = source;
+  out.provenance = std::move(provenance);
+  return out;
+}
+
+}  // namespace
+
+Result<LoadedSession> loadFiles(const std::vector<std::string>& files, const ImportOptions& options,
+                                const AnalysisSettings& settings, const QString& source, const ProgressFn& progress) {
+  ImportProvenance provenance;
+  provenance.options = options;
+  auto session = importFiles(files, options, &provenance.summaries, [&](double f) { return reportProgress(progress, 0.5 * f); });
+  if (!session) return session.error();
+  return finishLoad(std::move(*session), settings, source, std::move(provenance), progress, 0.5);
+}
+
+Result<LoadedSession> loadDemo(const AnalysisSettings& settings, const QString& source, const ProgressFn& progress) {
+  ImportProvenance provenance;
+  provenance.demo = true;
+  auto session = makeDemoSession([&](double f) { return reportProgress(progress, 0.6 * f); });
+  if (!session) return session.error();
+  return finishLoad(std::move(*session), settings, source, std::move(provenance), progress, 0.6);
+}
 
 AnalysisDocument::AnalysisDocument(QObject* parent) : QObject(parent), undo_(new QUndoStack(this)) {}
 
@@ -15,14 +69,15 @@ int AnalysisDocument::axisCount() const {
   return runCount() > 0 ? static_cast<int>(session_->runs.front().axes.size()) : 0;
 }
 
-void AnalysisDocument::setSession(std::shared_ptr<const Session> session, CurveGrid curves,
-                                  const AnalysisSettings& computed_with, const QString& source) {
-  settings_.stat = computed_with.stat;
-  settings_.grid = computed_with.grid;
-  settings_.ci_level = computed_with.ci_level;
-  session_ = std::move(session);
-  source_ = source;
-  curves_ = std::move(curves);
+void AnalysisDocument::setSession(LoadedSession loaded) {
+  settings_.stat = loaded.computed_with.stat;
+  settings_.grid = loaded.computed_with.grid;
+  settings_.ci_level = loaded.computed_with.ci_level;
+  session_ = std::move(loaded.session);
+  source_ = loaded.source;
+  groups_ = session_ ? curveGroups(*session_) : QVector<CurveGroup>{};
+  provenance_ = std::move(loaded.provenance);
+  curves_ = std::move(loaded.curves);
   shown_.clear();
   for (int r = 0; r < runCount(); ++r)
     shown_.push_back(QVector<bool>(static_cast<int>(session_->runs[r].axes.size()), true));
@@ -31,8 +86,15 @@ void AnalysisDocument::setSession(std::shared_ptr<const Session> session, CurveG
   // Regions belong to the data they were drawn on.
   settings_.regions.clear();
   undo_->clear();
+  refit(settings_, false);
   emit sessionChanged();
   emit curvesChanged();
+}
+
+int AnalysisDocument::groupOfAxis(int axis) const {
+  for (int g = 0; g < groups_.size(); ++g)
+    if (groups_[g].axes.contains(axis)) return g;
+  return -1;
 }
 
 const std::vector<DevPoint>* AnalysisDocument::curve(int run, int axis) const {
@@ -40,11 +102,17 @@ const std::vector<DevPoint>* AnalysisDocument::curve(int run, int axis) const {
   return &curves_[run][axis];
 }
 
+const AxisFit* AnalysisDocument::fit(int run, int axis) const {
+  if (run < 0 || run >= fits_.size() || axis < 0 || axis >= fits_[run].size()) return nullptr;
+  return &fits_[run][axis];
+}
+
 void AnalysisDocument::setCurves(CurveGrid curves, const AnalysisSettings& computed_with) {
   curves_ = std::move(curves);
   settings_.stat = computed_with.stat;
   settings_.grid = computed_with.grid;
   settings_.ci_level = computed_with.ci_level;
+  refit(settings_, false);
   emit curvesChanged();
 }
 
@@ -63,7 +131,62 @@ void AnalysisDocument::applySettings(const AnalysisSettings& settings) {
   settings_.terms = settings.terms;
   settings_.weighted_fit = settings.weighted_fit;
   settings_.regions = settings.regions;
+  refit(settings_, false);
   emit settingsChanged(previous);
+}
+
+void AnalysisDocument::refitLive(const QString& term, double tau_min, double tau_max) {
+  AnalysisSettings s = settings_;
+  s.regions[term] = {tau_min, tau_max};
+  refit(s, true);
+}
+
+void AnalysisDocument::refit(const AnalysisSettings& settings, bool live) {
+  QElapsedTimer timer;
+  timer.start();
+  fits_ = fitCurves(curves_, settings);
+  bias_.clear();
+  for (const auto& run : std::as_const(fits_)) {
+    QVector<std::optional<BiasAccuracy>> row;
+    for (const AxisFit& f : run) {
+      std::optional<BiasAccuracy> b;
+      if (f.fit)
+        if (auto acc = allanite::biasAccuracy(*f.fit)) b = acc.value();
+      row.push_back(b);
+    }
+    bias_.push_back(std::move(row));
+  }
+  // Table 2 summary: mean, Student-t CI of the mean (n − 1 dof), run-to-run SD, per axis.
+  run_to_run_.clear();
+  if (runCount() >= 2) {
+    for (int a = 0; a < axisCount(); ++a) {
+      std::array<std::vector<std::optional<double>>, 5> per_term;
+      std::vector<std::optional<double>> per_tau, per_sigma;
+      for (int r = 0; r < fits_.size(); ++r) {
+        const AxisFit* f = fit(r, a);
+        const std::optional<BiasAccuracy>& b = bias_[r][a];
+        for (int t = 0; t < 5; ++t) {
+          const Coefficient* c = f && f->fit ? &f->fit->coefficients[t] : nullptr;
+          per_term[t].push_back(c && c->identified ? std::optional<double>(c->value) : std::nullopt);
+        }
+        const bool found = b && b->has_minimum;
+        per_tau.push_back(found ? std::optional<double>(b->tau_opt) : std::nullopt);
+        per_sigma.push_back(found ? std::optional<double>(b->sigma_min) : std::nullopt);
+      }
+      auto summarise = [&](const std::vector<std::optional<double>>& v) {
+        auto st = runStatistics(std::span<const std::optional<double>>(v), runToRunAlpha());
+        return st ? std::optional<RunStatistics>(st.value()) : std::nullopt;
+      };
+      RunToRun row;
+      for (int t = 0; t < 5; ++t)
+        if (settings.terms[t]) row.terms[t] = summarise(per_term[t]);
+      row.tau_opt = summarise(per_tau);
+      row.sigma_min = summarise(per_sigma);
+      run_to_run_.push_back(row);
+    }
+  }
+  last_refit_ms_ = static_cast<double>(timer.nsecsElapsed()) / 1e6;
+  emit resultsChanged(live);
 }
 
 bool AnalysisDocument::isShown(int run, int axis) const {

@@ -1,23 +1,72 @@
-// The workbench document: the loaded session, its stability curves, the analysis settings
-// (with undo/redo) and which runs × axes are shown. No widgets; the main window observes it.
+// The workbench document: the loaded session, its stability curves, the analysis settings (with
+// undo/redo), the results (fits, bias accuracy, run-to-run statistics), the import provenance and
+// which runs × axes are shown. No widgets: the main window wires views to it, and exports, reports
+// and projects read it.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <QMap>
 #include <QObject>
 #include <QString>
 #include <QVector>
+#include <array>
 #include <memory>
+#include <optional>
 #include <vector>
 
+#include "allanite/bias.hpp"
+#include "allanite/fit.hpp"
+#include "allanite/import.hpp"
+#include "allanite/multirun.hpp"
 #include "allanite/series.hpp"
 #include "allanite/statistics.hpp"
 #include "model/analysis_settings.hpp"
+#include "model/curve_groups.hpp"
 
 class QUndoStack;
 
 namespace allanite::ui {
 
 using CurveGrid = QVector<QVector<std::vector<DevPoint>>>;  // [run][axis]
+
+// A fit of one curve, or why there is none.
+struct AxisFit {
+  std::optional<FitResult> fit;
+  QString error;
+};
+using FitGrid = QVector<QVector<AxisFit>>;                               // [run][axis]
+using BiasGrid = QVector<QVector<std::optional<BiasAccuracy>>>;          // [run][axis]
+
+// Run-to-run statistics of one axis over the runs (Table 2 summary rows), in SI units; nullopt
+// where fewer than one run has a value. Empty (runs < 2) for a single run.
+struct RunToRun {
+  std::array<std::optional<RunStatistics>, 5> terms;  // Q, N, B, K, R (only fitted terms filled)
+  std::optional<RunStatistics> tau_opt;               // s
+  std::optional<RunStatistics> sigma_min;             // U
+};
+
+// Where the data came from: how it was imported, what the importer said, and the SHA-256 of every
+// source file (computed in the loading job, never on the GUI thread).
+struct ImportProvenance {
+  bool demo = false;
+  ImportOptions options;                    // stored once, here
+  std::vector<ImportSummary> summaries;     // one per file
+  QMap<QString, QString> sha256;            // absolute path -> hex digest
+};
+
+// Everything a loading job produces; applied on the GUI thread with AnalysisDocument::setSession.
+struct LoadedSession {
+  std::shared_ptr<const Session> session;
+  CurveGrid curves;
+  AnalysisSettings computed_with;
+  QString source;
+  ImportProvenance provenance;
+};
+
+// The loading steps, run in jobs (thread-safe): import (or simulate) -> hash -> curves.
+Result<LoadedSession> loadFiles(const std::vector<std::string>& files, const ImportOptions& options,
+                                const AnalysisSettings& settings, const QString& source, const ProgressFn& progress);
+Result<LoadedSession> loadDemo(const AnalysisSettings& settings, const QString& source, const ProgressFn& progress);
 
 class AnalysisDocument : public QObject {
   Q_OBJECT
@@ -30,23 +79,36 @@ class AnalysisDocument : public QObject {
   [[nodiscard]] QString sourceName() const { return source_; }
   [[nodiscard]] int runCount() const;
   [[nodiscard]] int axisCount() const;  // of the first run (all runs share their axes)
+  // The axes grouped by quantity (one plot pane, legend and Table 2 per group).
+  [[nodiscard]] const QVector<CurveGroup>& groups() const { return groups_; }
+  [[nodiscard]] int groupOfAxis(int axis) const;  // -1 when out of range
 
-  // Replaces the session and its curves (computed with `computed_with`'s statistic, grid, level).
-  // Clears the regions and the undo history.
-  void setSession(std::shared_ptr<const Session> session, CurveGrid curves,
-                  const AnalysisSettings& computed_with, const QString& source);
+  // Replaces the session, its curves and provenance; clears the regions and the undo history and
+  // refits.
+  void setSession(LoadedSession loaded);
+  [[nodiscard]] const ImportProvenance& provenance() const { return provenance_; }
   [[nodiscard]] const CurveGrid& curves() const { return curves_; }
   [[nodiscard]] const std::vector<DevPoint>* curve(int run, int axis) const;
-  // Replaces the curves after a recomputation; takes over their statistic, grid and level.
+  // Replaces the curves after a recomputation; takes over their statistic, grid and level; refits.
   void setCurves(CurveGrid curves, const AnalysisSettings& computed_with);
 
   [[nodiscard]] const AnalysisSettings& settings() const { return settings_; }
   // Records an undoable change of the fit settings: terms, method, regions (a no-op when nothing
   // changed). Statistic, τ grid and CI level change only with new curves (setCurves).
   void changeSettings(const AnalysisSettings& settings, const QString& description);
-  // Applies settings without an undo entry (used by the undo commands).
+  // Applies settings without an undo entry (used by the undo commands and project loading).
   void applySettings(const AnalysisSettings& settings);
   [[nodiscard]] QUndoStack* undoStack() const { return undo_; }
+
+  // --- results (recomputed on every settings or curve change) ---
+  [[nodiscard]] const FitGrid& fits() const { return fits_; }
+  [[nodiscard]] const AxisFit* fit(int run, int axis) const;
+  [[nodiscard]] const BiasGrid& biasAccuracy() const { return bias_; }
+  [[nodiscard]] const QVector<RunToRun>& runToRun() const { return run_to_run_; }  // [axis]
+  [[nodiscard]] double runToRunAlpha() const { return 0.05; }
+  [[nodiscard]] double lastRefitMs() const { return last_refit_ms_; }
+  // Refits with one region changed but without an undo entry (while a band is dragged).
+  void refitLive(const QString& term, double tau_min, double tau_max);
 
   [[nodiscard]] bool isShown(int run, int axis) const;
   void setShown(int run, int axis, bool shown);
@@ -60,13 +122,24 @@ class AnalysisDocument : public QObject {
   void curvesChanged();
   // `previous` lets observers decide between a recomputation (statistic, grid, CI) and a refit.
   void settingsChanged(const allanite::ui::AnalysisSettings& previous);
+  // After every refit (fits, bias accuracy and run-to-run statistics are new). `live`: a dragged
+  // region, the settings are unchanged.
+  void resultsChanged(bool live);
   void visibilityChanged();
 
  private:
+  void refit(const AnalysisSettings& settings, bool live);
+
   std::shared_ptr<const Session> session_;
   QString source_;
+  QVector<CurveGroup> groups_;
+  ImportProvenance provenance_;
   CurveGrid curves_;
   AnalysisSettings settings_;
+  FitGrid fits_;
+  BiasGrid bias_;
+  QVector<RunToRun> run_to_run_;
+  double last_refit_ms_ = 0.0;
   QVector<QVector<bool>> shown_;
   int focus_run_ = 0;
   int focus_axis_ = 0;

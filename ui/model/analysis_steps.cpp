@@ -30,7 +30,7 @@ Result<CurveGrid> computeCurves(const Session& session, const AnalysisSettings& 
     }
     grid.push_back(std::move(row));
   }
-  if (!reportProgress(progress, 1.0)) return Error{ErrorCode::Cancelled, "cancelled"};
+  if (!reportProgress(progress, 1.0)) return Error{ErrorCode::Cancelled, "cancelled", {}, 0, 0};
   return grid;
 }
 

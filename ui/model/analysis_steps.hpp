@@ -13,13 +13,6 @@
 
 namespace allanite::ui {
 
-// A fit of one curve, or why there is none.
-struct AxisFit {
-  std::optional<FitResult> fit;
-  QString error;
-};
-using FitGrid = QVector<QVector<AxisFit>>;  // [run][axis]
-
 // The statistic of every axis of every run. Fails on the first error (TooShort, Cancelled, ...).
 Result<CurveGrid> computeCurves(const Session& session, const AnalysisSettings& settings,
                                 const ProgressFn& progress = {});

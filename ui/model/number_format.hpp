@@ -1,4 +1,6 @@
-// Number formatting for tables and labels: the display locale, 'g' style, lower-case exponent.
+// Number formatting for tables, labels and the status bar: one format throughout the display locale
+// (its decimal separator, no digit grouping so "2933.1" and "51.175" read alike, a plain "e"
+// exponent).
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
@@ -7,13 +9,24 @@
 
 namespace allanite::ui {
 
+// The display locale without digit grouping.
+inline QLocale displayLocale() {
+  QLocale loc;
+  loc.setNumberOptions(loc.numberOptions() | QLocale::OmitGroupSeparator);
+  return loc;
+}
+
+// `digits` significant digits ('g').
 inline QString formatValue(double value, int digits = 4) {
-  const QLocale loc;
+  const QLocale loc = displayLocale();
   // Some locales (uk) use their own exponent symbol; tables read better with a plain "e".
   QString text = loc.toString(value, 'g', digits);
   text.replace(loc.exponential(), QStringLiteral("e"));
   text.replace(QLatin1Char('E'), QLatin1Char('e'));
   return text;
 }
+
+// `decimals` digits after the separator ('f').
+inline QString formatFixed(double value, int decimals) { return displayLocale().toString(value, 'f', decimals); }
 
 }  // namespace allanite::ui

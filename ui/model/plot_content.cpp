@@ -26,7 +26,8 @@ QString statisticAxisLabel(Statistic stat, const QString& unit) {
   return QStringLiteral("%1 (%2)").arg(name, stat == Statistic::Tdev ? unit + QStringLiteral("·s") : unit);
 }
 
-AllanPlotContent buildPlotContent(const AnalysisDocument& doc, const FitGrid& fits, bool all_components) {
+AllanPlotContent buildPlotContent(const AnalysisDocument& doc, bool all_components) {
+  const FitGrid& fits = doc.fits();
   AllanPlotContent content;
   const Session* session = doc.session();
   if (!session) return content;
@@ -46,7 +47,8 @@ AllanPlotContent buildPlotContent(const AnalysisDocument& doc, const FitGrid& fi
         pf.visible = c.visible;
         pf.show_components = all_components || (r == doc.focusRun() && a == doc.focusAxis());
         // τ_opt marker: the minimum of the fitted model (Rudyk eq. 10–11, core/bias.hpp).
-        if (auto b = biasAccuracy(f); b && b->has_minimum) {
+        const auto& b = doc.biasAccuracy()[r][a];
+        if (b && b->has_minimum) {
           pf.tau_opt = b->tau_opt;
           pf.sigma_min = b->sigma_min;
         }

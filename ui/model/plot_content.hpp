@@ -1,4 +1,4 @@
-// Turns the document (curves, fits, regions, visibility) into AllanPlotContent.
+// Turns the document (curves, its fits, regions, visibility) into AllanPlotContent.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
@@ -11,7 +11,7 @@ namespace allanite::ui {
 
 // Components are drawn for the focus run × axis only (all runs at once would hide the data); pass
 // all_components = true for a report plot of a single run or to draw every run's components.
-AllanPlotContent buildPlotContent(const AnalysisDocument& doc, const FitGrid& fits, bool all_components = false);
+AllanPlotContent buildPlotContent(const AnalysisDocument& doc, bool all_components = false);
 
 // The y-axis label of a statistic with the unit of the data, e.g. "Allan deviation σ(τ) (m/s^2)".
 QString statisticAxisLabel(Statistic stat, const QString& unit);

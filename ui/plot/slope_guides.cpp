@@ -114,7 +114,6 @@ void SlopeGuides::rebuild() {
   }
   if (!shown_) return;
   for (int i = 0; i < kCount; ++i) {
-    if (!guide_shown_[i]) continue;
     auto* line = new QCPItemStraightLine(plot_);
     line->setPen(QPen(QColor(110, 110, 110), 1.2, Qt::DashDotLine));
     line->setSelectedPen(QPen(QColor(0, 0, 0), 2.0, Qt::DashDotLine));
@@ -156,14 +155,6 @@ void SlopeGuides::setShown(bool shown) {
   }
   plot_->replot();
   emit changed();
-}
-
-void SlopeGuides::setGuideShown(int index, bool shown) {
-  guide_shown_.at(index) = shown;
-  if (shown_) {
-    setShown(false);
-    setShown(true);
-  }
 }
 
 int SlopeGuides::hitGuide(QPointF pixel) const {

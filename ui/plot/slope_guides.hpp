@@ -26,7 +26,6 @@ class SlopeGuides : public QObject {
   explicit SlopeGuides(QCustomPlot* plot, QObject* parent = nullptr);
 
   [[nodiscard]] bool isShown() const { return shown_; }
-  [[nodiscard]] bool isGuideShown(int index) const { return guide_shown_.at(index); }
   [[nodiscard]] QPointF anchor(int index) const { return anchors_.at(index); }  // (τ, σ)
   [[nodiscard]] int itemCount() const;  // guide lines currently on the plot
 
@@ -52,7 +51,6 @@ class SlopeGuides : public QObject {
 
  public slots:
   void setShown(bool shown);
-  void setGuideShown(int index, bool shown);
 
  signals:
   void changed();
@@ -65,7 +63,6 @@ class SlopeGuides : public QObject {
 
   QCustomPlot* plot_;
   bool shown_ = false;
-  std::array<bool, kCount> guide_shown_{true, true, true, true, true};
   std::array<QPointF, kCount> anchors_{};
   std::array<QCPItemStraightLine*, kCount> lines_{};
   std::array<QCPItemText*, kCount> labels_{};

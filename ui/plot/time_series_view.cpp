@@ -87,13 +87,6 @@ void TimeSeriesView::setRun(const Run* run, int run_index) {
   plot_->replot();
 }
 
-void TimeSeriesView::setAxisVisible(int axis_index, bool visible) {
-  if (axis_index < 0 || axis_index >= visible_.size()) return;
-  visible_[axis_index] = visible;
-  plot_->graph(axis_index)->setVisible(visible);
-  plot_->replot();
-}
-
 void TimeSeriesView::setTheme(PlotTheme theme) {
   theme_ = theme;
   applyPlotTheme(plot_, theme);

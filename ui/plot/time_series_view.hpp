@@ -28,7 +28,6 @@ class TimeSeriesView : public QWidget {
   QCustomPlot* plot() const { return plot_; }
   // Shows run `run_index` of the session (axes in colour order); the session must outlive the view's use.
   void setRun(const Run* run, int run_index);
-  void setAxisVisible(int axis_index, bool visible);
   void setTheme(PlotTheme theme);
 
  private:

@@ -97,7 +97,6 @@ void BiasPanel::setCalculator(std::function<QString(int, double)> calculator) {
   recalculate();
 }
 
-int BiasPanel::targetRow() const { return target_row_->currentIndex(); }
 
 void BiasPanel::setMonteCarlo(const QString& caption, const QVector<QStringList>& rows) {
   mc_caption_->setText(caption);

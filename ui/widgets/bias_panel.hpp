@@ -38,7 +38,6 @@ class BiasPanel : public QWidget {
   void setCalculator(std::function<QString(int row, double epsilon)> calculator);
   QString calculatorText() const;
   void setTarget(int row, double epsilon);
-  [[nodiscard]] int targetRow() const;
   ResultTable* monteCarloTable() const { return mc_table_; }
   // Shows a Monte Carlo result (rows of cells under the fixed headers).
   void setMonteCarlo(const QString& caption, const QVector<QStringList>& rows);

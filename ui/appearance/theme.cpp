@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "app/theme.hpp"
+#include "appearance/theme.hpp"
 
 #include <QApplication>
 #include <QPalette>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "app/language.hpp"
+#include "appearance/language.hpp"
 
 #include <QCoreApplication>
 #include <QLibraryInfo>
