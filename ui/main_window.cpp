@@ -17,6 +17,8 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QPlainTextEdit>
+#include <QPushButton>
+#include <QSplitter>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -35,6 +37,7 @@
 #include "export/export_controller.hpp"
 #include "jobs/job_runner.hpp"
 #include "model/analysis_document.hpp"
+#include "model/curve_groups.hpp"
 #include "model/plot_content.hpp"
 #include "model/settings_keys.hpp"
 #include "model/unit_choice.hpp"
@@ -90,25 +93,36 @@ MainWindow::MainWindow(QWidget* parent)
   setAcceptDrops(true);
 
   central_tabs_ = new QTabWidget(this);
-  plot_ = new QCustomPlot(central_tabs_);
-  plot_->setObjectName(QStringLiteral("allanPlot"));
-  plot_->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom | QCP::iSelectLegend);
-  setupLogAxes(plot_);
-  plot_->xAxis->setRange(1e-2, 1e4);
-  plot_->yAxis->setRange(1e-5, 1e-2);
-  guides_ = new SlopeGuides(plot_, this);
-  region_editor_ = new RegionEditor(plot_, this);
+  // One pane per quantity (angular rate, acceleration, ...): curves of different units never share an axis.
+  pane_area_ = new QSplitter(Qt::Horizontal, central_tabs_);
+  pane_area_->setObjectName(QStringLiteral("allanPanes"));
+  pane_area_->setChildrenCollapsible(false);
   ts_view_ = new TimeSeriesView(central_tabs_);
-  central_tabs_->addTab(plot_, QString());
+  central_tabs_->addTab(pane_area_, QString());
   central_tabs_->addTab(ts_view_, QString());
   setCentralWidget(central_tabs_);
 
   createActions();
+  setPaneCount(1);
   createMenus();
   createToolBar();
   createDocks();
 
   error_prompt_ = [this](const QString& title, const QString& text) { QMessageBox::warning(this, title, text); };
+  open_prompt_ = [this](const QStringList& paths) {
+    QMessageBox box(QMessageBox::Question, tr("Open logs"),
+                    tr("A session with %n run(s) is open. Add the %1 file(s) as runs, or replace the session?", nullptr,
+                       doc_->runCount())
+                        .arg(paths.size()),
+                    QMessageBox::NoButton, this);
+    QPushButton* add = box.addButton(tr("Add as runs"), QMessageBox::AcceptRole);
+    QPushButton* replace = box.addButton(tr("Replace"), QMessageBox::DestructiveRole);
+    box.addButton(QMessageBox::Cancel);
+    box.exec();
+    if (box.clickedButton() == add) return OpenChoice::AddRuns;
+    if (box.clickedButton() == replace) return OpenChoice::Replace;
+    return OpenChoice::Cancel;
+  };
   job_status_ = new JobStatusWidget(jobs_, this);
   readout_ = new QLabel(this);
   readout_->setMinimumWidth(360);
@@ -124,22 +138,23 @@ MainWindow::MainWindow(QWidget* parent)
   });
   connect(doc_, &AnalysisDocument::curvesChanged, this, [this]() {
     refreshPlot(true);
-    if (const Session* s = doc_->session(); s && !s->runs.empty()) {
-      guides_->anchorToCurve(QVector<double>(), QVector<double>());
-      const auto* c = doc_->curve(0, 0);
-      if (c) {
-        QVector<double> t, d;
+    // Each pane's guides anchor on its group's first curve of the first run (new data: new anchors).
+    for (int i = 0; i < panes_.size(); ++i) {
+      const QVector<int> axes = paneAxes(i);
+      const auto* c = axes.isEmpty() ? nullptr : doc_->curve(0, axes.front());
+      QVector<double> t, d;
+      if (c)
         for (const DevPoint& p : *c) {
           t.push_back(p.tau);
           d.push_back(p.dev);
         }
-        guides_->anchorToCurve(t, d);
-        guides_->setSnapCurve(t, d);
-      }
+      panes_[i].guides->anchorToCurve(t, d);
+      panes_[i].guides->setSnapCurve(t, d);
     }
     syncToolbar();
   });
   connect(doc_, &AnalysisDocument::sessionChanged, this, [this]() {
+    setPaneCount(std::max<int>(1, static_cast<int>(doc_->groups().size())));
     const Session* s = doc_->session();
     ts_view_->setRun(s && !s->runs.empty() ? &s->runs.front() : nullptr, 0);
     setWindowTitle(tr("%1 — Allanite").arg(doc_->sourceName()));
@@ -149,14 +164,15 @@ MainWindow::MainWindow(QWidget* parent)
     syncToolbar();
   });
   connect(doc_, &AnalysisDocument::visibilityChanged, this, [this]() {
-    // Guides snap to the focus run × axis (the one whose components are drawn).
-    if (const auto* c = doc_->curve(doc_->focusRun(), doc_->focusAxis())) {
+    // Guides snap to the focus run × axis (the one whose components are drawn) in its own pane.
+    const int pane = doc_->groupOfAxis(doc_->focusAxis());
+    if (const auto* c = doc_->curve(doc_->focusRun(), doc_->focusAxis()); c && pane >= 0 && pane < panes_.size()) {
       QVector<double> t, d;
       for (const DevPoint& p : *c) {
         t.push_back(p.tau);
         d.push_back(p.dev);
       }
-      guides_->setSnapCurve(t, d);
+      panes_[pane].guides->setSnapCurve(t, d);
     }
     refreshPlot(false);
   });
@@ -164,25 +180,6 @@ MainWindow::MainWindow(QWidget* parent)
     const Session* s = doc_->session();
     if (s && run >= 0 && run < static_cast<int>(s->runs.size())) ts_view_->setRun(&s->runs[run], run);
   });
-  connect(region_editor_, &RegionEditor::regionEdited, doc_, &AnalysisDocument::refitLive);
-  connect(region_editor_, &RegionEditor::regionCommitted, this,
-          [this](const QString& term, double lo, double hi, double, double) {
-            AnalysisSettings s = doc_->settings();
-            s.regions[term] = {lo, hi};
-            doc_->changeSettings(s, tr("Set %1 region").arg(term));
-            // The live fits used [lo, hi]; when the document did not take it, refit to its settings.
-            if (doc_->settings().regions.value(term) != qMakePair(lo, hi)) doc_->applySettings(doc_->settings());
-          });
-  connect(plot_, &QCustomPlot::mouseMove, this, &MainWindow::updateReadout);
-  connect(plot_, &QCustomPlot::legendClick, this,
-          [this](QCPLegend*, QCPAbstractLegendItem* item, QMouseEvent*) {
-            auto* pli = qobject_cast<QCPPlottableLegendItem*>(item);
-            if (!pli) return;
-            QCPAbstractPlottable* p = pli->plottable();
-            p->setVisible(!p->visible());
-            pli->setTextColor(p->visible() ? plot_->legend->textColor() : QColor(150, 150, 150));
-            plot_->replot();
-          });
   connect(jobs_, &JobRunner::failed, this, [this](const QString& title, const Error& error) {
     // Error::toString() keeps the file and line ("path:line:column: message"); the code says what kind.
     const QString message = qs(error.toString());
@@ -238,6 +235,65 @@ ResultTable* MainWindow::table2(int axis) const {
 
 int MainWindow::table2Count() const { return static_cast<int>(table2_.size()); }
 
+QVector<int> MainWindow::paneAxes(int pane) const {
+  const auto& groups = doc_->groups();
+  return pane >= 0 && pane < groups.size() ? groups[pane].axes : QVector<int>{};
+}
+
+void MainWindow::setPaneCount(int count) {
+  while (panes_.size() > count) {
+    Pane p = panes_.takeLast();
+    delete p.guides;
+    delete p.regions;
+    delete p.plot;
+  }
+  while (panes_.size() < count) addPane();
+}
+
+void MainWindow::addPane() {
+  Pane p;
+  const int index = static_cast<int>(panes_.size());
+  p.plot = new QCustomPlot(pane_area_);
+  p.plot->setObjectName(index == 0 ? QStringLiteral("allanPlot") : QStringLiteral("allanPlot%1").arg(index + 1));
+  p.plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom | QCP::iSelectLegend);
+  setupLogAxes(p.plot);
+  p.plot->xAxis->setRange(1e-2, 1e4);
+  p.plot->yAxis->setRange(1e-5, 1e-2);
+  p.guides = new SlopeGuides(p.plot, this);
+  p.guides->setShown(act_guides_ && act_guides_->isChecked());
+  p.regions = new RegionEditor(p.plot, this);
+  p.regions->setActiveTerm(region_term_);
+  p.plot->setInteraction(QCP::iRangeDrag, region_term_.isEmpty());
+  connect(p.regions, &RegionEditor::regionEdited, doc_, &AnalysisDocument::refitLive);
+  connect(p.regions, &RegionEditor::regionCommitted, this,
+          [this](const QString& term, double lo, double hi, double, double) {
+            AnalysisSettings s = doc_->settings();
+            s.regions[term] = {lo, hi};
+            doc_->changeSettings(s, tr("Set %1 region").arg(term));
+            // The live fits used [lo, hi]; when the document did not take it, refit to its settings.
+            if (doc_->settings().regions.value(term) != qMakePair(lo, hi)) doc_->applySettings(doc_->settings());
+          });
+  QCustomPlot* plot = p.plot;
+  connect(plot, &QCustomPlot::mouseMove, this, [this, plot](QMouseEvent* e) { updateReadout(plot, e); });
+  // A legend click hides (or shows) the run × axis: its curve, CIs, fit, components and τ_opt marker.
+  connect(plot, &QCustomPlot::legendClick, this, [this, plot](QCPLegend*, QCPAbstractLegendItem* item, QMouseEvent*) {
+    auto* pli = qobject_cast<QCPPlottableLegendItem*>(item);
+    if (!pli) return;
+    for (const Pane& pane : std::as_const(panes_)) {
+      if (pane.plot != plot) continue;
+      const int k = static_cast<int>(pane.items.curve_graphs.indexOf(qobject_cast<QCPGraph*>(pli->plottable())));
+      if (k < 0 || k >= pane.curve_keys.size()) return;
+      const auto [run, axis] = pane.curve_keys[k];
+      // Queued: the refresh deletes the legend item QCustomPlot is still handling.
+      QMetaObject::invokeMethod(this, [this, run, axis]() { doc_->setShown(run, axis, !doc_->isShown(run, axis)); },
+                                Qt::QueuedConnection);
+      return;
+    }
+  });
+  pane_area_->addWidget(p.plot);
+  panes_.push_back(p);
+}
+
 void MainWindow::createActions() {
   act_open_ = new QAction(this);
   act_open_->setShortcut(QKeySequence::Open);
@@ -264,7 +320,9 @@ void MainWindow::createActions() {
   act_guides_ = new QAction(this);
   act_guides_->setCheckable(true);
   act_guides_->setShortcut(QKeySequence(Qt::Key_G));
-  connect(act_guides_, &QAction::toggled, guides_, &SlopeGuides::setShown);
+  connect(act_guides_, &QAction::toggled, this, [this](bool on) {
+    for (const Pane& p : std::as_const(panes_)) p.guides->setShown(on);
+  });
   act_components_ = new QAction(this);
   act_components_->setCheckable(true);
   act_components_->setChecked(true);
@@ -564,6 +622,13 @@ void MainWindow::openFiles(const QStringList& paths, const ImportOptions& option
   if (paths.isEmpty()) return;
   AnalysisSettings settings = doc_->settings();
   if (!keep_regions) settings.regions.clear();  // regions belong to the data they were drawn on
+  // With a session loaded, ask: add the files as runs (regions stay) or replace it.
+  bool add = false;
+  if (doc_->session() && !doc_->provenance().demo && !keep_regions && open_prompt_) {
+    const OpenChoice choice = open_prompt_(paths);
+    if (choice == OpenChoice::Cancel) return;
+    add = choice == OpenChoice::AddRuns;
+  }
   std::vector<std::string> files;
   for (const QString& p : paths) files.push_back(QFile::encodeName(p).toStdString());
   auto timer = std::make_shared<QElapsedTimer>();
@@ -571,15 +636,24 @@ void MainWindow::openFiles(const QStringList& paths, const ImportOptions& option
   const QString source = paths.size() == 1 ? QFileInfo(paths.front()).fileName()
                                            : tr("%n files", nullptr, static_cast<int>(paths.size()));
   addRecentFile(paths);
-  jobs_->start(tr("Importing %1").arg(source), [this, files, options, settings, timer, source](const ProgressFn& progress) -> Result<JobApply> {
+  jobs_->start(tr("Importing %1").arg(source), [this, files, options, settings, timer, source, add](const ProgressFn& progress) -> Result<JobApply> {
     auto loaded = loadFiles(files, options, settings, source, progress);
     if (!loaded) return loaded.error();
     int warnings = 0;
     for (const ImportSummary& s : loaded->provenance.summaries) warnings += static_cast<int>(s.warnings.size());
     auto kept = std::make_shared<LoadedSession>(std::move(*loaded));
-    return JobApply([this, timer, source, warnings, kept]() {
+    return JobApply([this, timer, source, warnings, kept, add]() {
       // Projects and reports saved from now on replay this import exactly (the document keeps it).
-      doc_->setSession(std::move(*kept));
+      if (add) {
+        if (auto st = doc_->addRuns(std::move(*kept)); !st) {
+          last_error_ = st.error();
+          statusBar()->showMessage(tr("Not added: %1").arg(qs(st.error().toString())), 10000);
+          if (error_prompt_) error_prompt_(tr("Open logs"), qs(st.error().toString()));
+          return;
+        }
+      } else {
+        doc_->setSession(std::move(*kept));
+      }
       showImportLog();
       last_load_ms_ = static_cast<double>(timer->nsecsElapsed()) / 1e6;
       statusBar()->showMessage(tr("Loaded %1 (%n import warning(s))", nullptr, warnings).arg(source), 8000);
@@ -691,24 +765,38 @@ void MainWindow::showFitStatus() {
   }
 }
 
-void MainWindow::refreshPlot(bool rescale) {
-  if (!plot_ || !ci_style_box_) return;
+AllanPlotOptions MainWindow::plotOptions(int pane, PlotTheme theme, bool rescale) const {
   AllanPlotOptions options;
-  options.theme = currentPlotTheme();
+  options.theme = theme;
   options.ci = static_cast<CiStyle>(ci_style_box_->currentData().toInt());
   options.show_fits = act_fit_->isChecked();
   options.show_components = act_components_->isChecked();
   options.rescale = rescale;
-  const QString unit = doc_->axisCount() > 0 ? prettyUnit(qs(doc_->session()->runs.front().axes.front().unit)) : QString();
+  const auto& groups = doc_->groups();
+  const QString unit = pane < groups.size() ? prettyUnit(groups[pane].unit) : QString();
   options.y_label = statisticAxisLabel(doc_->settings().stat, unit);
-  AllanPlotContent content = buildPlotContent(*doc_);
-  const RegionMap live = region_editor_->isDragging() ? region_editor_->regions() : doc_->settings().regions;
-  content.regions.clear();  // the region editor draws them (interactive)
-  plot_items_ = fillAllanPlot(plot_, content, options);
-  region_editor_->setTheme(options.theme);
-  region_editor_->setRegions(live);
-  guides_->rebuild();
-  plot_->replot();
+  if (groups.size() > 1) options.title = groupTitle(groups[pane]);
+  return options;
+}
+
+void MainWindow::refreshPlot(bool rescale) {
+  if (panes_.isEmpty() || !ci_style_box_) return;
+  RegionMap live = doc_->settings().regions;
+  for (const Pane& p : std::as_const(panes_))
+    if (p.regions->isDragging()) live = p.regions->regions();
+  for (int i = 0; i < panes_.size(); ++i) {
+    Pane& p = panes_[i];
+    const AllanPlotOptions options = plotOptions(i, currentPlotTheme(), rescale);
+    AllanPlotContent content = buildPlotContent(*doc_, paneAxes(i));
+    content.regions.clear();  // the region editor draws them (interactive)
+    p.curve_keys.clear();
+    for (const PlotCurve& c : content.curves) p.curve_keys.push_back({c.run_index, c.axis_index});
+    p.items = fillAllanPlot(p.plot, content, options);
+    p.regions->setTheme(options.theme);
+    p.regions->setRegions(live);
+    p.guides->rebuild();
+    p.plot->replot();
+  }
 }
 
 void MainWindow::refreshTables() {
@@ -826,27 +914,33 @@ void MainWindow::syncToolbar() {
 }
 
 void MainWindow::setRegionTerm(const QString& term) {
-  region_editor_->setActiveTerm(term);
-  // While drawing regions the left button belongs to the editor; the wheel still zooms.
-  plot_->setInteraction(QCP::iRangeDrag, term.isEmpty());
+  region_term_ = term;
+  for (const Pane& p : std::as_const(panes_)) {
+    p.regions->setActiveTerm(term);
+    // While drawing regions the left button belongs to the editor; the wheel still zooms.
+    p.plot->setInteraction(QCP::iRangeDrag, term.isEmpty());
+  }
   const int index = term.isEmpty() ? 0 : QStringLiteral("QNBKR").indexOf(term) + 1;
   if (index >= 0 && index < region_actions_.size()) region_actions_[index]->setChecked(true);
 }
 
-void MainWindow::updateReadout(QMouseEvent* event) {
-  const double tau = plot_->xAxis->pixelToCoord(event->position().x());
-  const double sigma = plot_->yAxis->pixelToCoord(event->position().y());
+void MainWindow::updateReadout(QCustomPlot* plot, QMouseEvent* event) {
+  int pane = 0;
+  while (pane < panes_.size() && panes_[pane].plot != plot) ++pane;
+  const QVector<int> axes = paneAxes(pane);
+  const double tau = plot->xAxis->pixelToCoord(event->position().x());
+  const double sigma = plot->yAxis->pixelToCoord(event->position().y());
   QString text = tr("τ = %1 s   σ = %2").arg(formatValue(tau, 4), formatValue(sigma, 4));
   // The local slope of the nearest visible curve, from the neighbouring points.
   double best_d = 20.0;
   QString slope;
   for (int r = 0; r < doc_->runCount(); ++r) {
-    for (int a = 0; a < doc_->axisCount(); ++a) {
+    for (int a : axes) {
       const auto* c = doc_->curve(r, a);
       if (!c || !doc_->isShown(r, a) || c->size() < 2) continue;
       for (std::size_t i = 0; i < c->size(); ++i) {
-        const double dx = plot_->xAxis->coordToPixel((*c)[i].tau) - event->position().x();
-        const double dy = plot_->yAxis->coordToPixel((*c)[i].dev) - event->position().y();
+        const double dx = plot->xAxis->coordToPixel((*c)[i].tau) - event->position().x();
+        const double dy = plot->yAxis->coordToPixel((*c)[i].dev) - event->position().y();
         const double d = std::hypot(dx, dy);
         if (d >= best_d) continue;
         best_d = d;
@@ -870,23 +964,24 @@ bool MainWindow::exportPlotTo(const QString& path, QSize size, double scale, QSt
     if (error) *error = tr("Unknown image type: use .png, .svg or .pdf");
     return false;
   }
-  AllanPlotOptions options;  // exports default to the light theme
-  options.theme = PlotTheme::Light;
-  options.ci = static_cast<CiStyle>(ci_style_box_->currentData().toInt());
-  options.show_fits = act_fit_->isChecked();
-  options.show_components = act_components_->isChecked();
-  const QString unit = doc_->axisCount() > 0 ? prettyUnit(qs(doc_->session()->runs.front().axes.front().unit)) : QString();
-  options.y_label = statisticAxisLabel(doc_->settings().stat, unit);
-  options.rescale = false;
-  QCustomPlot offscreen;
-  offscreen.resize(size.isEmpty() ? QSize(1200, 800) : size);
-  fillAllanPlot(&offscreen, buildPlotContent(*doc_), options);
-  offscreen.xAxis->setRange(plot_->xAxis->range());
-  offscreen.yAxis->setRange(plot_->yAxis->range());
-  RegionEditor regions(&offscreen);
-  regions.setRegions(doc_->settings().regions);
-  offscreen.replot();
-  return exportPlot(&offscreen, path, format, offscreen.size(), scale, error);
+  // One offscreen plot per pane, side by side, with the panes' ranges; light theme for exports.
+  const QSize total = size.isEmpty() ? QSize(1200 * static_cast<int>(panes_.size()), 800) : size;
+  std::vector<std::unique_ptr<QCustomPlot>> plots;
+  QVector<QCustomPlot*> raw;
+  for (int i = 0; i < panes_.size(); ++i) {
+    auto offscreen = std::make_unique<QCustomPlot>();
+    offscreen->resize(total.width() / static_cast<int>(panes_.size()), total.height());
+    AllanPlotOptions options = plotOptions(i, PlotTheme::Light, false);
+    fillAllanPlot(offscreen.get(), buildPlotContent(*doc_, paneAxes(i)), options);
+    offscreen->xAxis->setRange(panes_[i].plot->xAxis->range());
+    offscreen->yAxis->setRange(panes_[i].plot->yAxis->range());
+    RegionEditor regions(offscreen.get());
+    regions.setRegions(doc_->settings().regions);
+    offscreen->replot();
+    raw.push_back(offscreen.get());
+    plots.push_back(std::move(offscreen));
+  }
+  return exportPlots(raw, path, format, total, scale, error);
 }
 
 void MainWindow::exportDialog() {
@@ -916,27 +1011,37 @@ void MainWindow::openDialog() {
 }
 
 void MainWindow::addRecentFile(const QStringList& paths) {
-  for (const QString& p : paths) {
-    const QString abs = QFileInfo(p).absoluteFilePath();
-    recent_files_.removeAll(abs);
-    recent_files_.prepend(abs);
-  }
-  while (recent_files_.size() > kMaxRecent) recent_files_.removeLast();
-  QSettings().setValue(settings_key::kRecentFiles, recent_files_);
+  // One entry per file set opened together, so a 3-file session reopens as one.
+  QStringList set;
+  for (const QString& p : paths) set << QFileInfo(p).absoluteFilePath();
+  recent_sets_.removeAll(set);
+  recent_sets_.prepend(set);
+  while (recent_sets_.size() > kMaxRecent) recent_sets_.removeLast();
+  QStringList stored;
+  for (const QStringList& s : std::as_const(recent_sets_)) stored << s.join(QLatin1Char('\n'));
+  QSettings().setValue(settings_key::kRecentFiles, stored);
   rebuildRecentMenu();
+}
+
+void MainWindow::openRecent(int index) {
+  if (index < 0 || index >= recent_sets_.size()) return;
+  const QStringList set = recent_sets_[index];
+  ImportDialog dialog(set, this);
+  if (dialog.exec() == QDialog::Accepted) openFiles(set, dialog.options());
 }
 
 void MainWindow::rebuildRecentMenu() {
   recent_menu_->clear();
-  for (const QString& p : std::as_const(recent_files_)) {
-    QAction* a = recent_menu_->addAction(QFileInfo(p).fileName());
-    a->setToolTip(p);
-    connect(a, &QAction::triggered, this, [this, p]() {
-      ImportDialog dialog({p}, this);
-      if (dialog.exec() == QDialog::Accepted) openFiles({p}, dialog.options());
-    });
+  for (int i = 0; i < recent_sets_.size(); ++i) {
+    const QStringList& set = recent_sets_[i];
+    const QString first = QFileInfo(set.front()).fileName();
+    QAction* a = recent_menu_->addAction(set.size() == 1 ? first
+                                                         : tr("%1 + %n more", nullptr, static_cast<int>(set.size() - 1)).arg(first));
+    a->setToolTip(set.join(QLatin1Char('\n')));
+    a->setData(set);
+    connect(a, &QAction::triggered, this, [this, i]() { openRecent(i); });
   }
-  recent_menu_->setEnabled(!recent_files_.isEmpty());
+  recent_menu_->setEnabled(!recent_sets_.isEmpty());
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
@@ -993,7 +1098,9 @@ void MainWindow::readSettings() {
   restoreGeometry(settings.value(settings_key::kWindowGeometry).toByteArray());
   restoreState(settings.value(settings_key::kWindowState).toByteArray());
   if (!settings.contains(settings_key::kWindowGeometry)) resize(1400, 900);
-  recent_files_ = settings.value(settings_key::kRecentFiles).toStringList();
+  recent_sets_.clear();
+  for (const QString& entry : settings.value(settings_key::kRecentFiles).toStringList())
+    if (!entry.isEmpty()) recent_sets_ << entry.split(QLatin1Char('\n'), Qt::SkipEmptyParts);
   last_folder_ = settings.value(settings_key::kOpenFolder).toString();
   rebuildRecentMenu();
   {

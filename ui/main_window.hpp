@@ -20,6 +20,7 @@ class QCustomPlot;
 class QLabel;
 class QMenu;
 class QPlainTextEdit;
+class QSplitter;
 class QTabWidget;
 
 namespace allanite::ui {
@@ -45,18 +46,24 @@ class MainWindow : public QMainWindow {
   ~MainWindow() override;
 
   // --- state, for tests and for the reports/project code ---
-  QCustomPlot* plot() const { return plot_; }
+  // The Allan panes, one per quantity (curve group) of the session; pane 0 always exists.
+  int paneCount() const { return static_cast<int>(panes_.size()); }
+  QCustomPlot* panePlot(int pane) const { return panes_.value(pane).plot; }
+  SlopeGuides* paneGuides(int pane) const { return panes_.value(pane).guides; }
+  RegionEditor* paneRegions(int pane) const { return panes_.value(pane).regions; }
+  const AllanPlotItems& paneItems(int pane) const { return panes_.at(pane).items; }  // of the last refresh
+  QCustomPlot* plot() const { return panePlot(0); }
   AnalysisDocument* document() const { return doc_; }
   JobRunner* jobs() const { return jobs_; }
-  SlopeGuides* slopeGuides() const { return guides_; }
-  RegionEditor* regionEditor() const { return region_editor_; }
+  SlopeGuides* slopeGuides() const { return paneGuides(0); }
+  RegionEditor* regionEditor() const { return paneRegions(0); }
   TimeSeriesView* timeSeriesView() const { return ts_view_; }
   DataPanel* dataPanel() const { return data_panel_; }
   RegionPanel* regionPanel() const { return region_panel_; }
   BiasPanel* biasPanel() const { return bias_panel_; }
   ResultTable* table2(int axis) const;            // nullptr when out of range
   int table2Count() const;
-  const AllanPlotItems& plotItems() const { return plot_items_; }  // of the last refresh
+  const AllanPlotItems& plotItems() const { return paneItems(0); }
   LanguageManager* language() const { return language_; }
   QAction* slopeGuidesAction() const { return act_guides_; }
   QAction* undoAction() const { return act_undo_; }
@@ -70,6 +77,16 @@ class MainWindow : public QMainWindow {
   ExportController* exportController() const { return export_controller_; }
   QPlainTextEdit* importLog() const { return import_log_; }
   double lastLoadMs() const { return last_load_ms_; }
+
+  // Asked when files are opened while a session is loaded: add them as runs or replace the session.
+  enum class OpenChoice { AddRuns, Replace, Cancel };
+  using OpenPrompt = std::function<OpenChoice(const QStringList& paths)>;
+  void setOpenPrompt(OpenPrompt prompt) { open_prompt_ = std::move(prompt); }
+  // The Open recent entries, newest first: each is the file set opened together.
+  const QList<QStringList>& recentSets() const { return recent_sets_; }
+  QMenu* recentMenu() const { return recent_menu_; }
+  // Opens a recent set again (through the import dialog unless `options` are given).
+  void openRecent(int index);
 
   // How a failed job is shown besides the status bar (default: a QMessageBox; tests inject one).
   using ErrorPrompt = std::function<void(const QString& title, const QString& text)>;
@@ -105,9 +122,13 @@ class MainWindow : public QMainWindow {
   void showImportLog();
   void showFitStatus();
   void refreshPlot(bool rescale);
+  AllanPlotOptions plotOptions(int pane, PlotTheme theme, bool rescale) const;
+  void setPaneCount(int count);
+  void addPane();
+  QVector<int> paneAxes(int pane) const;  // the axes pane `pane` shows
   void refreshTables();
   void syncToolbar();
-  void updateReadout(QMouseEvent* event);
+  void updateReadout(QCustomPlot* plot, QMouseEvent* event);
   void addRecentFile(const QStringList& paths);
   void rebuildRecentMenu();
   void openDialog();
@@ -119,10 +140,16 @@ class MainWindow : public QMainWindow {
   AnalysisDocument* doc_;
   JobRunner* jobs_;
   LanguageManager* language_;
-  AllanPlotItems plot_items_;
-  QCustomPlot* plot_ = nullptr;
-  SlopeGuides* guides_ = nullptr;
-  RegionEditor* region_editor_ = nullptr;
+  struct Pane {
+    QCustomPlot* plot = nullptr;
+    SlopeGuides* guides = nullptr;
+    RegionEditor* regions = nullptr;
+    AllanPlotItems items;
+    QVector<QPair<int, int>> curve_keys;  // (run, axis) of items.curve_graphs
+  };
+  QVector<Pane> panes_;
+  QSplitter* pane_area_ = nullptr;
+  QString region_term_;
   TimeSeriesView* ts_view_ = nullptr;
   QTabWidget* central_tabs_ = nullptr;
   DataPanel* data_panel_ = nullptr;
@@ -176,8 +203,9 @@ class MainWindow : public QMainWindow {
   double last_load_ms_ = 0.0;
   std::optional<Error> last_error_;
   ErrorPrompt error_prompt_;
+  OpenPrompt open_prompt_;
+  QList<QStringList> recent_sets_;
   ExportController* export_controller_ = nullptr;
-  QStringList recent_files_;
   QString last_folder_;
   bool live_pending_ = false;
 };

@@ -190,7 +190,19 @@ AnalysisRecord ExportController::record() const {
                                         bias ? &*bias : nullptr, options.fit));
     }
   }
-  if (auto t = runToRunTable(rec.axes); !t.rows.empty()) rec.tables.push_back(std::move(t));
+  // Run-to-run statistics per quantity: gyro and accel axes never share a unit row.
+  std::vector<std::string> units;
+  for (const auto& ax : rec.axes)
+    if (std::find(units.begin(), units.end(), ax.unit) == units.end()) units.push_back(ax.unit);
+  for (const std::string& unit : units) {
+    std::vector<AxisRecord> same;
+    for (const auto& ax : rec.axes)
+      if (ax.unit == unit) same.push_back(ax);
+    auto t = runToRunTable(same);
+    if (t.rows.empty()) continue;
+    if (units.size() > 1) t.title += " — " + unit;
+    rec.tables.push_back(std::move(t));
+  }
   return rec;
 }
 

@@ -406,31 +406,52 @@ QVector<ReportBlock> ReportWriter::blocks(const AnalysisRecord& r, const ReportO
   // Table 2: per run × axis noise coefficients.
   bool any_fit = false;
   for (const auto& a : r.axes) any_fit = any_fit || a.has_fit;
+  // One Table 2 and one bias table per quantity (unit): gyro and accel rows never share a unit column.
+  std::vector<std::string> units;
+  for (const auto& a : r.axes)
+    if (std::find(units.begin(), units.end(), a.unit) == units.end()) units.push_back(a.unit);
+  const auto quantityTitle = [&](const std::string& unit) {
+    switch (sensorKindForUnit(unit)) {
+      case SensorKind::Gyro: return tr("angular rate (%1)").arg(unitOf(unit));
+      case SensorKind::Accelerometer: return tr("acceleration (%1)").arg(unitOf(unit));
+      case SensorKind::Generic: break;
+    }
+    return unitOf(unit);
+  };
   if (any_fit) {
     add(K::Heading, tr("Noise coefficients (Table 2)"));
     add(K::Paragraph, tr("Fitted noise-model coefficients in SI units with 1σ uncertainties. A term marked "
                          "“not resolved” is not determined by the data; its bound is shown instead."));
+  }
+  for (const std::string& unit0 : units) {
+    if (!any_fit) break;
+    if (units.size() > 1) add(K::Subheading, tr("Table 2: %1").arg(quantityTitle(unit0)));
     std::vector<Term> used;
     for (const auto& a : r.axes)
-      for (const auto& t : a.terms)
-        if (std::find(used.begin(), used.end(), t.term) == used.end()) used.push_back(t.term);
+      if (a.unit == unit0)
+        for (const auto& t : a.terms)
+          if (std::find(used.begin(), used.end(), t.term) == used.end()) used.push_back(t.term);
     std::sort(used.begin(), used.end(), [](Term x, Term y) { return termIndex(x) < termIndex(y); });
     ReportBlock* t = add(K::Table);
     t->header = {tr("Run · axis")};
-    const std::string unit0 = r.axes.front().unit;
     for (Term term : used) t->header << QStringLiteral("%1 (%2)").arg(termLabel(term), unitOf(termUnit(term, unit0)));
     t->header << tr("χ²/dof");
     for (const auto& a : r.axes) {
-      if (!a.has_fit) continue;
+      if (!a.has_fit || a.unit != unit0) continue;
       QStringList row{QStringLiteral("%1 · %2").arg(qs(a.run), qs(a.axis))};
       for (Term term : used) row << (findTerm(a, term) ? coefficientCell(*findTerm(a, term)) : QStringLiteral("—"));
       row << reportNumber(a.fit_chi2, 3);
       out.back().rows.push_back(row);
     }
-
+  }
+  if (any_fit) {
     add(K::Heading, tr("Bias-estimation accuracy"));
     add(K::Paragraph, tr("τ_opt is the averaging time with the smallest Allan variance of the model; σ²_min is that "
                          "variance, the best accuracy of a bias estimated by averaging (Rudyk, eq. 10–11). 1σ uncertainties."));
+  }
+  for (const std::string& unit0 : units) {
+    if (!any_fit) break;
+    if (units.size() > 1) add(K::Subheading, tr("Bias accuracy: %1").arg(quantityTitle(unit0)));
     // Without a minimum the model's floor is only a lower bound of sigma_min: never shown as a value.
     const auto floorOrEstimate = [](bool found, const auto& e) {
       if (found) return reportEstimate(e);
@@ -440,7 +461,7 @@ QVector<ReportBlock> ReportWriter::blocks(const AnalysisRecord& r, const ReportO
     b->header = {tr("Run · axis"), tr("τ_opt (s)"), tr("σ²_min (%1)").arg(squaredUnit(unit0)),
                  tr("σ_min (%1)").arg(unitOf(unit0)), tr("Note")};
     for (const auto& a : r.axes) {
-      if (!a.has_fit) continue;
+      if (!a.has_fit || a.unit != unit0) continue;
       out.back().rows.push_back({QStringLiteral("%1 · %2").arg(qs(a.run), qs(a.axis)),
                                  a.bias.found ? reportEstimate(a.bias.tau_opt) : tr("no minimum"),
                                  floorOrEstimate(a.bias.found, a.bias.avar_min),

@@ -91,6 +91,54 @@ void AnalysisDocument::setSession(LoadedSession loaded) {
   emit curvesChanged();
 }
 
+Status AnalysisDocument::addRuns(LoadedSession loaded) {
+  if (!session_ || provenance_.demo) {
+    setSession(std::move(loaded));
+    return Ok{};
+  }
+  const Session& added = *loaded.session;
+  const Run& ours = session_->runs.front();
+  auto describe = [](const Run& run) {
+    std::string s;
+    for (const Axis& a : run.axes) s += (s.empty() ? "" : ", ") + a.name + " [" + a.unit + "]";
+    return s;
+  };
+  for (const Run& run : added.runs) {
+    bool same = run.axes.size() == ours.axes.size();
+    for (std::size_t a = 0; same && a < run.axes.size(); ++a)
+      same = run.axes[a].name == ours.axes[a].name && run.axes[a].unit == ours.axes[a].unit;
+    if (!same)
+      return Error{ErrorCode::Layout,
+                   QCoreApplication::translate("AnalysisDocument", "the added runs' axes (%1) differ from the session's (%2)")
+                       .arg(QString::fromStdString(describe(run)), QString::fromStdString(describe(ours)))
+                       .toStdString(),
+                   run.source_path, 0, 0};
+  }
+  const ImportOptions& o = provenance_.options;
+  const ImportOptions& n = loaded.provenance.options;
+  if (o.delimiter != n.delimiter || o.decimal_comma != n.decimal_comma || o.rate_hz != n.rate_hz ||
+      o.time_column != n.time_column || o.no_time_column != n.no_time_column || o.time_unit != n.time_unit ||
+      o.columns != n.columns || o.scales != n.scales || o.units != n.units || o.kind != n.kind || o.gaps != n.gaps)
+    return Error{ErrorCode::Usage,
+                 QCoreApplication::translate("AnalysisDocument",
+                                             "added runs must be imported with the session's import options")
+                     .toStdString(),
+                 {}, 0, 0};
+  auto merged = std::make_shared<Session>(*session_);
+  for (const Run& run : added.runs) merged->runs.push_back(run);
+  session_ = std::move(merged);
+  for (auto& row : loaded.curves) curves_.push_back(std::move(row));
+  for (const Run& run : added.runs) shown_.push_back(QVector<bool>(static_cast<int>(run.axes.size()), true));
+  for (auto& s : loaded.provenance.summaries) provenance_.summaries.push_back(std::move(s));
+  for (auto it = loaded.provenance.sha256.cbegin(); it != loaded.provenance.sha256.cend(); ++it)
+    provenance_.sha256.insert(it.key(), it.value());
+  source_ = QCoreApplication::translate("AnalysisDocument", "%n run(s)", nullptr, runCount());
+  refit(settings_, false);
+  emit sessionChanged();
+  emit curvesChanged();
+  return Ok{};
+}
+
 int AnalysisDocument::groupOfAxis(int axis) const {
   for (int g = 0; g < groups_.size(); ++g)
     if (groups_[g].axes.contains(axis)) return g;

@@ -86,6 +86,10 @@ class AnalysisDocument : public QObject {
   // Replaces the session, its curves and provenance; clears the regions and the undo history and
   // refits.
   void setSession(LoadedSession loaded);
+  // Appends the runs of `loaded` to the session (File → Open, "Add as runs"): the regions, settings
+  // and undo history stay. Fails (Layout) when its axes (names, units) differ from the session's, or
+  // (Usage) when it was imported with other options (a project replays one import for every file).
+  Status addRuns(LoadedSession loaded);
   [[nodiscard]] const ImportProvenance& provenance() const { return provenance_; }
   [[nodiscard]] const CurveGrid& curves() const { return curves_; }
   [[nodiscard]] const std::vector<DevPoint>* curve(int run, int axis) const;

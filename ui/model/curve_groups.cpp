@@ -8,9 +8,11 @@
 namespace allanite::ui {
 
 QVector<CurveGroup> curveGroups(const Session& session) {
+  return session.runs.empty() ? QVector<CurveGroup>{} : curveGroups(session.runs.front());
+}
+
+QVector<CurveGroup> curveGroups(const Run& run) {
   QVector<CurveGroup> groups;
-  if (session.runs.empty()) return groups;
-  const Run& run = session.runs.front();
   for (int a = 0; a < static_cast<int>(run.axes.size()); ++a) {
     const std::string& unit = run.axes[static_cast<std::size_t>(a)].unit;
     const SensorKind kind = sensorKindForUnit(unit);

@@ -20,6 +20,7 @@ struct CurveGroup {
 
 // The groups of the session's axes (from the first run's units), in order of first appearance.
 QVector<CurveGroup> curveGroups(const Session& session);
+QVector<CurveGroup> curveGroups(const Run& run);
 // "Angular rate (rad/s)", "Acceleration (m/s²)", or the unit for other data.
 QString groupTitle(const CurveGroup& group);
 

@@ -26,7 +26,7 @@ QString statisticAxisLabel(Statistic stat, const QString& unit) {
   return QStringLiteral("%1 (%2)").arg(name, stat == Statistic::Tdev ? unit + QStringLiteral("·s") : unit);
 }
 
-AllanPlotContent buildPlotContent(const AnalysisDocument& doc, bool all_components) {
+AllanPlotContent buildPlotContent(const AnalysisDocument& doc, const QVector<int>& axes, bool all_components) {
   const FitGrid& fits = doc.fits();
   AllanPlotContent content;
   const Session* session = doc.session();
@@ -34,6 +34,7 @@ AllanPlotContent buildPlotContent(const AnalysisDocument& doc, bool all_componen
   for (int r = 0; r < static_cast<int>(session->runs.size()); ++r) {
     const Run& run = session->runs[r];
     for (int a = 0; a < static_cast<int>(run.axes.size()); ++a) {
+      if (!axes.isEmpty() && !axes.contains(a)) continue;
       const auto* points = doc.curve(r, a);
       if (!points) continue;
       const QString label = QStringLiteral("%1 · %2").arg(QString::fromStdString(run.name),

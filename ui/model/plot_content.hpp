@@ -11,7 +11,9 @@ namespace allanite::ui {
 
 // Components are drawn for the focus run × axis only (all runs at once would hide the data); pass
 // all_components = true for a report plot of a single run or to draw every run's components.
-AllanPlotContent buildPlotContent(const AnalysisDocument& doc, bool all_components = false);
+// `axes`: only these axes (one curve group's pane); empty = every axis.
+AllanPlotContent buildPlotContent(const AnalysisDocument& doc, const QVector<int>& axes = {},
+                                  bool all_components = false);
 
 // The y-axis label of a statistic with the unit of the data, e.g. "Allan deviation σ(τ) (m/s^2)".
 QString statisticAxisLabel(Statistic stat, const QString& unit);

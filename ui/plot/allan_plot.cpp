@@ -40,6 +40,28 @@ struct Bounds {
   [[nodiscard]] bool valid() const { return x_hi > 0.0 && y_hi > 0.0; }
 };
 
+enum class LegendPlace { Inset, Outside };
+constexpr int kInsetLegendMax = 8;
+
+void placeLegend(QCustomPlot* plot, LegendPlace place, Qt::Alignment inset_alignment) {
+  QCPLegend* legend = plot->legend;
+  QCPLayoutInset* inset = plot->axisRect()->insetLayout();
+  QCPLayoutGrid* grid = plot->plotLayout();
+  const bool outside = legend->layout() == grid;
+  if (place == LegendPlace::Outside && !outside) {
+    inset->take(legend);
+    const int row = grid->rowCount() - 1;  // the axis rect's row (a title row may sit above)
+    grid->addElement(row, 1, legend);
+    grid->setColumnStretchFactor(1, 0.001);  // as narrow as its entries
+    legend->setMargins(QMargins(4, 4, 4, 4));
+  } else if (place == LegendPlace::Inset && outside) {
+    grid->take(legend);
+    grid->simplify();
+    inset->addElement(legend, inset_alignment);
+  }
+  if (place == LegendPlace::Inset) inset->setInsetAlignment(0, inset_alignment);
+}
+
 }  // namespace
 
 QString prettyUnit(const QString& unit) {
@@ -92,8 +114,17 @@ void applyPlotTheme(QCustomPlot* plot, PlotTheme theme) {
   const QColor grid = dark ? QColor(80, 84, 88) : QColor(200, 200, 200);
   const QColor sub_grid = dark ? QColor(55, 58, 62) : QColor(232, 232, 232);
   plot->setBackground(bg);
-  plot->axisRect()->setBackground(bg);
-  for (QCPAxis* axis : {plot->xAxis, plot->yAxis, plot->xAxis2, plot->yAxis2}) {
+  // Every axis rect (stacked panes too) and every legend.
+  QList<QCPAxis*> axes;
+  QList<QCPLegend*> legends;
+  for (QCPAxisRect* rect : plot->axisRects()) {
+    rect->setBackground(bg);
+    axes << rect->axes();
+    for (int i = 0; i < rect->insetLayout()->elementCount(); ++i)
+      if (auto* l = qobject_cast<QCPLegend*>(rect->insetLayout()->elementAt(i))) legends << l;
+  }
+  if (plot->legend && !legends.contains(plot->legend)) legends << plot->legend;
+  for (QCPAxis* axis : axes) {
     axis->setBasePen(QPen(fg, 1));
     axis->setTickPen(QPen(fg, 1));
     axis->setSubTickPen(QPen(fg, 1));
@@ -103,9 +134,11 @@ void applyPlotTheme(QCustomPlot* plot, PlotTheme theme) {
     axis->grid()->setSubGridPen(QPen(sub_grid, 1, Qt::DotLine));
     axis->grid()->setZeroLinePen(Qt::NoPen);
   }
-  plot->legend->setBrush(QBrush(dark ? QColor(45, 48, 52, 230) : QColor(255, 255, 255, 230)));
-  plot->legend->setBorderPen(QPen(grid));
-  plot->legend->setTextColor(fg);
+  for (QCPLegend* legend : legends) {
+    legend->setBrush(QBrush(dark ? QColor(45, 48, 52, 230) : QColor(255, 255, 255, 230)));
+    legend->setBorderPen(QPen(grid));
+    legend->setTextColor(fg);
+  }
   if (plot->plotLayout()->rowCount() > 1) {
     if (auto* title = qobject_cast<QCPTextElement*>(plot->plotLayout()->element(0, 0))) title->setTextColor(fg);
   }
@@ -253,6 +286,7 @@ AllanPlotItems fillAllanPlot(QCustomPlot* plot, const AllanPlotContent& content,
     }
     g->setData(keys, values, true);
     g->setVisible(c.visible);
+    if (!c.visible) g->removeFromLegend();  // the legend lists what is drawn (screen and exports)
     items.curve_graphs.push_back(g);
     if (options.ci == CiStyle::Bars && !keys.isEmpty()) {
       auto* bars = new QCPErrorBars(plot->xAxis, plot->yAxis);
@@ -303,7 +337,7 @@ AllanPlotItems fillAllanPlot(QCustomPlot* plot, const AllanPlotContent& content,
       }
       g->setData(keys, values, true);
       g->setVisible(f.visible);
-      if (first_fit) {
+      if (first_fit && f.visible) {
         g->setName(QCoreApplication::translate("AllanPlot", "fitted model"));
         first_fit = false;
       } else {
@@ -326,6 +360,7 @@ AllanPlotItems fillAllanPlot(QCustomPlot* plot, const AllanPlotContent& content,
           cg->setName(QCoreApplication::translate("AllanPlot", "%1 term").arg(comp.term));
           cg->setSelectable(QCP::stNone);
           if (legend_terms.contains(comp.term)) cg->removeFromLegend(); else legend_terms.insert(comp.term);
+          items.component_graphs.push_back(cg);
         }
       }
       if (options.show_tau_opt && positive(f.tau_opt) && positive(f.sigma_min) && f.visible) {
@@ -343,7 +378,10 @@ AllanPlotItems fillAllanPlot(QCustomPlot* plot, const AllanPlotContent& content,
   }
 
   plot->legend->setVisible(options.show_legend && plot->legend->itemCount() > 0);
-  plot->axisRect()->insetLayout()->setInsetAlignment(0, options.legend_alignment);
+  // Many entries (e.g. 3 runs × 3 axes plus the model) would cover the data: the legend then sits
+  // in its own column right of the plot; a few stay inside, in a corner the curves leave free.
+  placeLegend(plot, plot->legend->itemCount() > kInsetLegendMax ? LegendPlace::Outside : LegendPlace::Inset,
+              options.legend_alignment);
   plot->legend->setFont(QFont(plot->font().family(), 8));
   plot->legend->setRowSpacing(-2);
   applyPlotTheme(plot, options.theme);

@@ -81,6 +81,7 @@ struct AllanPlotOptions {
 struct AllanPlotItems {
   QVector<QCPGraph*> curve_graphs;               // parallel to content.curves
   QVector<QCPGraph*> fit_graphs;                 // parallel to content.fits
+  QVector<QCPGraph*> component_graphs;           // dashed per-term lines of the drawn fits
   QHash<QString, QCPItemRect*> region_rects;     // by term
   QHash<QString, QCPItemText*> region_labels;    // by term
 };

@@ -4,6 +4,7 @@
 
 #include <QSize>
 #include <QString>
+#include <QVector>
 
 #include "plot/allan_plot.hpp"
 
@@ -20,6 +21,11 @@ bool plotFormatFromPath(const QString& path, PlotFormat* format);
 // Returns false and sets *error when the file cannot be written.
 bool exportPlot(QCustomPlot* plot, const QString& path, PlotFormat format, QSize size, double scale = 1.0,
                 QString* error = nullptr);
+
+// Writes several plots side by side (one pane per quantity) into one file of `size`; each plot
+// gets an equal share of the width. One plot: exportPlot.
+bool exportPlots(const QVector<QCustomPlot*>& plots, const QString& path, PlotFormat format, QSize size,
+                 double scale = 1.0, QString* error = nullptr);
 
 // Renders `content` into a fresh off-screen plot (light theme unless options say otherwise) and
 // writes it; works headless (reports, CLI). x/y ranges are kept from options when rescale is off.

@@ -52,6 +52,9 @@ bool RegionEditor::eventFilter(QObject* watched, QEvent* event) {
   if (!me) return false;
   if (event->type() == QEvent::MouseButtonPress && me->button() == Qt::LeftButton) {
     if (!plot_->axisRect()->rect().contains(me->position().toPoint())) return false;
+    // The legend stays clickable (hide a curve) while a region tool is active.
+    if (plot_->legend && plot_->legend->visible() && plot_->legend->outerRect().contains(me->position().toPoint()))
+      return false;
     const double x = me->position().x();
     mode_ = Mode::Create;
     drag_term_ = active_term_;

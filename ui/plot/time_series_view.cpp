@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "model/curve_groups.hpp"
+
 namespace allanite::ui {
 
 void decimateMinMax(std::span<const double> samples, double tau0, double t0, std::int64_t first,
@@ -53,37 +55,81 @@ TimeSeriesView::TimeSeriesView(QWidget* parent) : QWidget(parent) {
   plot_->xAxis->setLabel(tr("Time (s)"));
   plot_->yAxis->setLabel(tr("Sample (SI)"));
   plot_->legend->setVisible(true);
+  legends_ = {plot_->legend};
   layout->addWidget(plot_);
-  connect(plot_->xAxis, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this, [this]() {
+  connect(plot_->xAxis, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this, [this](const QCPRange& r) {
+    // The panes share the time axis.
+    for (int i = 1; i < paneCount(); ++i) {
+      const QSignalBlocker block(pane(i)->axis(QCPAxis::atBottom));
+      pane(i)->axis(QCPAxis::atBottom)->setRange(r);
+    }
     if (!updating_) redecimate();
   });
   applyPlotTheme(plot_, theme_);
+}
+
+int TimeSeriesView::paneCount() const { return plot_->axisRectCount(); }
+
+QCPAxisRect* TimeSeriesView::pane(int index) const { return plot_->axisRect(index); }
+
+void TimeSeriesView::setPaneCount(int count) {
+  count = std::max(count, 1);
+  while (plot_->axisRectCount() > count) {
+    QCPAxisRect* rect = plot_->axisRect(plot_->axisRectCount() - 1);
+    plot_->plotLayout()->remove(rect);  // deletes its axes and legend
+    legends_.removeLast();
+  }
+  plot_->plotLayout()->simplify();
+  while (plot_->axisRectCount() < count) {
+    auto* rect = new QCPAxisRect(plot_);
+    plot_->plotLayout()->addElement(plot_->plotLayout()->rowCount(), 0, rect);
+    rect->setRangeDrag(Qt::Horizontal);
+    rect->setRangeZoom(Qt::Horizontal);
+    rect->axis(QCPAxis::atBottom)->setLabel(tr("Time (s)"));
+    auto* legend = new QCPLegend;
+    rect->insetLayout()->addElement(legend, Qt::AlignRight | Qt::AlignTop);
+    legend->setLayer(QStringLiteral("legend"));
+    legends_.push_back(legend);
+    QCPAxis* x = rect->axis(QCPAxis::atBottom);
+    connect(x, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this, [this](const QCPRange& r) {
+      plot_->xAxis->setRange(r);  // pane 0 propagates to the others and redecimates
+    });
+  }
 }
 
 void TimeSeriesView::setRun(const Run* run, int run_index) {
   Q_UNUSED(run_index);
   run_ = run;
   plot_->clearGraphs();
-  visible_.clear();
+  graphs_.clear();
   if (!run_ || run_->axes.empty()) {
+    setPaneCount(1);
     plot_->replot();
     return;
   }
-  for (std::size_t a = 0; a < run_->axes.size(); ++a) {
-    QCPGraph* g = plot_->addGraph();
-    g->setName(QString::fromStdString(run_->axes[a].name));
-    QColor c = axisColor(static_cast<int>(a));
-    g->setPen(QPen(c, 1));
-    g->setAdaptiveSampling(false);  // already decimated
-    visible_.push_back(true);
+  const QVector<CurveGroup> groups = curveGroups(*run_);
+  setPaneCount(static_cast<int>(groups.size()));
+  graphs_.resize(static_cast<int>(run_->axes.size()));
+  for (int g = 0; g < groups.size(); ++g) {
+    QCPAxisRect* rect = pane(g);
+    rect->axis(QCPAxis::atLeft)->setLabel(tr("Sample (%1)").arg(prettyUnit(groups[g].unit)));
+    for (int a : groups[g].axes) {
+      QCPGraph* graph = plot_->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
+      graph->setName(QString::fromStdString(run_->axes[static_cast<std::size_t>(a)].name));
+      graph->setPen(QPen(axisColor(a), 1));
+      graph->setAdaptiveSampling(false);  // already decimated
+      graph->removeFromLegend();
+      graph->addToLegend(legends_.value(g));
+      graphs_[a] = graph;
+    }
   }
   const Axis& first = run_->axes.front();
-  plot_->yAxis->setLabel(tr("Sample (%1)").arg(QString::fromStdString(first.unit)));
   updating_ = true;
   plot_->xAxis->setRange(run_->start_time, run_->start_time + first.duration());
   updating_ = false;
   redecimate();
-  plot_->yAxis->rescale();
+  for (int g = 0; g < paneCount(); ++g) pane(g)->axis(QCPAxis::atLeft)->rescale();
+  applyPlotTheme(plot_, theme_);
   plot_->replot();
 }
 
@@ -98,13 +144,13 @@ void TimeSeriesView::redecimate() {
   const QCPRange r = plot_->xAxis->range();
   const int columns = std::max(100, plot_->axisRect()->width());
   QVector<double> keys, values;
-  for (std::size_t a = 0; a < run_->axes.size() && static_cast<int>(a) < plot_->graphCount(); ++a) {
+  for (std::size_t a = 0; a < run_->axes.size() && static_cast<int>(a) < graphs_.size(); ++a) {
     const Axis& axis = run_->axes[a];
-    if (!(axis.tau0 > 0.0)) continue;
+    if (!(axis.tau0 > 0.0) || !graphs_[static_cast<int>(a)]) continue;
     const auto first = static_cast<std::int64_t>(std::floor((r.lower - run_->start_time) / axis.tau0));
     const auto last = static_cast<std::int64_t>(std::ceil((r.upper - run_->start_time) / axis.tau0)) + 1;
     decimateMinMax(axis.data, axis.tau0, run_->start_time, first, last, columns, &keys, &values);
-    plot_->graph(static_cast<int>(a))->setData(keys, values, true);
+    graphs_[static_cast<int>(a)]->setData(keys, values, true);
   }
   plot_->replot(QCustomPlot::rpQueuedReplot);
 }

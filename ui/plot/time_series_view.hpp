@@ -1,5 +1,6 @@
-// The raw time-series view: each visible axis decimated to a min/max envelope per pixel column,
-// so 10⁸ samples draw as fast as a few thousand.
+// The raw time-series view: each axis decimated to a min/max envelope per pixel column, so 10⁸
+// samples draw as fast as a few thousand. One stacked pane (axis rect) per quantity, with its own
+// unit and legend, sharing the time axis: gyro and accel traces never share a y axis.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
@@ -11,6 +12,9 @@
 #include "plot/allan_plot.hpp"
 
 class QCustomPlot;
+class QCPAxisRect;
+class QCPGraph;
+class QCPLegend;
 
 namespace allanite::ui {
 
@@ -29,13 +33,18 @@ class TimeSeriesView : public QWidget {
   // Shows run `run_index` of the session (axes in colour order); the session must outlive the view's use.
   void setRun(const Run* run, int run_index);
   void setTheme(PlotTheme theme);
+  // The panes (axis rects) of the current run, one per quantity.
+  [[nodiscard]] int paneCount() const;
+  [[nodiscard]] QCPAxisRect* pane(int index) const;
 
  private:
   void redecimate();
+  void setPaneCount(int count);
 
   QCustomPlot* plot_;
   const Run* run_ = nullptr;
-  QVector<bool> visible_;
+  QVector<QCPGraph*> graphs_;    // one per axis of the run
+  QVector<QCPLegend*> legends_;  // one per pane (pane 0: the plot's own legend)
   PlotTheme theme_ = PlotTheme::Light;
   bool updating_ = false;
 };

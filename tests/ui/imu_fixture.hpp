@@ -1,0 +1,61 @@
+// A real-shaped 6-axis IMU log for UI tests and screenshots: gyro gx, gy, gz in deg/s and accel
+// ax, ay, az in g (simulated, fixed seed), with a time column, written with to_chars.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QFile>
+#include <QString>
+#include <QtGlobal>
+#include <charconv>
+#include <string>
+
+#include "allanite/import.hpp"
+#include "allanite/simulate.hpp"
+
+namespace allanite::test {
+
+// Writes `path`; `duration_s` at `rate_hz`. Gyro: N = 3e-3 °/s·√s, B = 4e-4 °/s, K = 2e-5 °/s/√s;
+// accel: N = 1e-4 g·√s, B = 2e-5 g, K = 1e-6 g/√s (az carries 1 g).
+inline void writeImuLog(const QString& path, std::uint64_t seed, double rate_hz = 50.0, double duration_s = 400.0) {
+  SimulationSpec gyro;
+  gyro.rate_hz = rate_hz;
+  gyro.duration_s = duration_s;
+  gyro.axes = {"gx", "gy", "gz"};
+  gyro.noise = {AxisNoise{0.0, 3e-3, 4e-4, 2e-5, 0.0, 0.05, std::nullopt}};
+  gyro.seed = seed;
+  gyro.unit = "deg/s";
+  SimulationSpec accel = gyro;
+  accel.axes = {"ax", "ay", "az"};
+  accel.noise = {AxisNoise{0.0, 1e-4, 2e-5, 1e-6, 0.0, 0.0, std::nullopt},
+                 AxisNoise{0.0, 1e-4, 2e-5, 1e-6, 0.0, 0.0, std::nullopt},
+                 AxisNoise{0.0, 1e-4, 2e-5, 1e-6, 0.0, 1.0, std::nullopt}};
+  accel.seed = seed + 1000;
+  accel.unit = "g";
+  auto g = simulateRun(gyro);
+  auto a = simulateRun(accel);
+  if (!g || !a) qFatal("simulateRun failed");
+  std::string text = "time,gx,gy,gz,ax,ay,az\n";
+  char buf[32];
+  auto put = [&](double v) { text.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr); };
+  for (std::int64_t i = 0; i < g->axes[0].size(); ++i) {
+    put(static_cast<double>(i) / rate_hz);
+    for (const Axis* axes : {g->axes.data(), a->axes.data()})
+      for (int k = 0; k < 3; ++k) {
+        text += ',';
+        put(axes[k].data[static_cast<std::size_t>(i)]);
+      }
+    text += '\n';
+  }
+  QFile f(path);
+  if (!f.open(QIODevice::WriteOnly)) qFatal("cannot write the IMU fixture");
+  f.write(text.data(), static_cast<qint64>(text.size()));
+}
+
+// The import options of writeImuLog's columns: deg/s and g, converted to rad/s and m/s².
+inline ImportOptions imuImportOptions() {
+  ImportOptions o;
+  o.units = {"deg/s", "deg/s", "deg/s", "g", "g", "g"};
+  return o;
+}
+
+}  // namespace allanite::test

@@ -1,0 +1,170 @@
+// Opening files into a loaded session (issue 13.7): an injected prompt chooses "add as runs" or
+// "replace" (regions kept when adding), Open recent keeps file sets, slope guides re-anchor to new
+// data. Toolbar (13.9): in Ukrainian "Reset zoom" stays reachable (on the toolbar or behind its
+// overflow chevron); one number format throughout the locale.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <QTemporaryDir>
+#include <QToolBar>
+#include <QToolButton>
+#include <QtTest>
+
+#include "ui_test_main.hpp"
+
+#include <qcustomplot.h>
+
+#include "imu_fixture.hpp"
+#include "jobs/job_runner.hpp"
+#include "main_window.hpp"
+#include "model/analysis_document.hpp"
+#include "model/number_format.hpp"
+#include "plot/slope_guides.hpp"
+
+using namespace allanite;
+using namespace allanite::ui;
+
+namespace {
+
+bool waitIdle(MainWindow& w, int timeout_ms = 120000) {
+  QElapsedTimer t;
+  t.start();
+  while (w.jobs()->isBusy() && t.elapsed() < timeout_ms) QTest::qWait(50);
+  return !w.jobs()->isBusy();
+}
+
+}  // namespace
+
+class TestSessionUi : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase() {
+    QVERIFY(dir_.isValid());
+    for (int i = 1; i <= 3; ++i) {
+      paths_ << dir_.filePath(QStringLiteral("day%1.csv").arg(i));
+      test::writeImuLog(paths_.back(), 70 + static_cast<std::uint64_t>(i), 20.0, 200.0);
+    }
+    w_ = new MainWindow;
+    w_->setErrorPrompt([this](const QString&, const QString& text) { errors_ << text; });
+    w_->setOpenPrompt([this](const QStringList&) {
+      ++asked_;
+      return answer_;
+    });
+    w_->resize(1400, 900);
+    w_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w_));
+  }
+
+  void openingIntoASessionAsksAndCanAddRuns() {
+    w_->openFiles({paths_[0], paths_[1]}, test::imuImportOptions());
+    QVERIFY(waitIdle(*w_));
+    QCOMPARE(asked_, 0);  // nothing loaded yet: no question
+    QCOMPARE(w_->document()->runCount(), 2);
+    AnalysisSettings s = w_->document()->settings();
+    s.regions[QStringLiteral("N")] = {0.1, 2.0};
+    w_->document()->changeSettings(s, QStringLiteral("region"));
+    // Today the session was replaced without a word. Now: asked; "add as runs" keeps runs and regions.
+    answer_ = MainWindow::OpenChoice::AddRuns;
+    w_->openFiles({paths_[2]}, test::imuImportOptions());
+    QVERIFY(waitIdle(*w_));
+    QCOMPARE(asked_, 1);
+    QCOMPARE(w_->document()->runCount(), 3);
+    QVERIFY(w_->document()->settings().regions.contains(QStringLiteral("N")));
+    QCOMPARE(w_->document()->fits().size(), 3);
+    QCOMPARE(w_->document()->provenance().summaries.size(), std::size_t{3});
+    QCOMPARE(w_->document()->provenance().sha256.size(), 3);
+    // Other options than the session's: refused with a message, nothing changes.
+    ImportOptions other = test::imuImportOptions();
+    other.units.clear();
+    w_->openFiles({paths_[0]}, other);
+    QVERIFY(waitIdle(*w_));
+    QCOMPARE(w_->document()->runCount(), 3);
+    QVERIFY(!errors_.isEmpty());
+    // Cancel leaves everything as it is.
+    answer_ = MainWindow::OpenChoice::Cancel;
+    w_->openFiles({paths_[0]}, test::imuImportOptions());
+    QVERIFY(!w_->jobs()->isBusy());
+    QCOMPARE(w_->document()->runCount(), 3);
+  }
+
+  void replacingResetsRegionsAndReanchorsTheGuides() {
+    const QPointF before = w_->slopeGuides()->anchor(1);
+    answer_ = MainWindow::OpenChoice::Replace;
+    // Different data (one 1-axis-group file with other noise): the anchors follow it.
+    const QString other = dir_.filePath(QStringLiteral("quiet.csv"));
+    test::writeImuLog(other, 99, 20.0, 200.0);
+    QFile f(other);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QByteArray text = f.readAll();
+    f.close();
+    w_->openFiles({other}, test::imuImportOptions());
+    QVERIFY(waitIdle(*w_));
+    QCOMPARE(w_->document()->runCount(), 1);
+    QVERIFY(w_->document()->settings().regions.isEmpty());
+    const QPointF after = w_->slopeGuides()->anchor(1);
+    QVERIFY2(after != before, "the slope guides kept the old data's anchors");
+    // The N guide (slope −½) touches the new first curve from below.
+    const auto* c = w_->document()->curve(0, 0);
+    QVERIFY(c && !c->empty());
+    double best = 1e300;
+    for (const DevPoint& p : *c) best = std::min(best, std::log(p.dev) + 0.5 * std::log(p.tau));
+    QVERIFY(std::abs(std::log(after.y()) + 0.5 * std::log(after.x()) - best) < 1e-6);
+  }
+
+  void openRecentKeepsFileSets() {
+    // The 2-file set opened first is one entry, not two single files.
+    const auto& sets = w_->recentSets();
+    bool found = false;
+    for (const QStringList& s : sets) found = found || (s.size() == 2 && s[0].endsWith(QStringLiteral("day1.csv")));
+    QVERIFY(found);
+    QVERIFY(w_->recentMenu()->actions().size() == sets.size());
+    bool labelled = false;
+    for (QAction* a : w_->recentMenu()->actions()) labelled = labelled || a->text().contains(QStringLiteral("+ 1"));
+    QVERIFY(labelled);
+    // Stored as sets, so the next start offers them again.
+    const QStringList stored = QSettings().value(QStringLiteral("recentFiles")).toStringList();
+    bool stored_set = false;
+    for (const QString& e : stored) stored_set = stored_set || e.split(QLatin1Char('\n')).size() == 2;
+    QVERIFY(stored_set);
+  }
+
+  void ukrainianToolbarKeepsResetZoomReachable() {
+    QVERIFY(w_->setLanguage(QStringLiteral("uk")));
+    w_->resize(1280, 900);
+    QApplication::processEvents();
+    QToolBar* bar = w_->findChild<QToolBar*>(QStringLiteral("mainToolBar"));
+    QAction* reset = nullptr;
+    for (QAction* a : bar->actions())
+      if (a->shortcut() == QKeySequence(Qt::Key_Home)) reset = a;
+    QVERIFY(reset);
+    QWidget* button = bar->widgetForAction(reset);
+    QVERIFY(button);
+    const bool on_bar = button->isVisible() && bar->rect().contains(button->geometry());
+    // Otherwise the toolbar's overflow chevron must be there to reach it.
+    QToolButton* chevron = bar->findChild<QToolButton*>(QStringLiteral("qt_toolbar_ext_button"));
+    const bool behind_chevron = chevron && chevron->isVisible();
+    QVERIFY2(on_bar || behind_chevron, "Reset zoom is neither on the toolbar nor behind its overflow menu");
+    QVERIFY(w_->setLanguage(QStringLiteral("en")));
+  }
+
+  void oneNumberFormatThroughoutTheLocale() {
+    // "51,175" next to "2 933,1": digit grouping in some cells, not in others. Now: never grouped.
+    QLocale::setDefault(QLocale(QLocale::Ukrainian));
+    QCOMPARE(formatValue(2933.1, 5), QStringLiteral("2933,1"));
+    QCOMPARE(formatFixed(2933.14, 1), QStringLiteral("2933,1"));
+    QCOMPARE(formatValue(51.175, 5), QStringLiteral("51,175"));
+    QLocale::setDefault(QLocale::c());
+  }
+
+  void cleanupTestCase() { delete w_; }
+
+ private:
+  QTemporaryDir dir_;
+  QStringList paths_;
+  MainWindow* w_ = nullptr;
+  MainWindow::OpenChoice answer_ = MainWindow::OpenChoice::Replace;
+  int asked_ = 0;
+  QStringList errors_;
+};
+
+ALLANITE_UI_TEST_MAIN(TestSessionUi)
+#include "test_session_ui.moc"
