@@ -12,6 +12,8 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
+
+#include "ui_test_main.hpp"
 #include <cmath>
 
 #include "allanite/import.hpp"
@@ -203,5 +205,5 @@ class TestImportDialog : public QObject {
   }
 };
 
-QTEST_MAIN(TestImportDialog)
+ALLANITE_UI_TEST_MAIN(TestImportDialog)
 #include "test_import_dialog.moc"
