@@ -89,7 +89,19 @@ Status fitRecord(AnalysisRecord& rec, const AnalysisSettings& settings, const Pr
     return Ok{};
   }
   rec.summary = runToRunSummary(rec.axes, s.fit, s.alpha);
-  if (auto t = runToRunTable(rec.axes, rec.summary); !t.rows.empty()) rec.tables.push_back(std::move(t));
+  // One run-to-run table per quantity: gyro and accel axes never share a row's unit.
+  std::vector<std::string> units;
+  for (const auto& sm : rec.summary)
+    if (std::find(units.begin(), units.end(), sm.unit) == units.end()) units.push_back(sm.unit);
+  for (const std::string& unit : units) {
+    std::vector<AxisSummary> part;
+    for (const auto& sm : rec.summary)
+      if (sm.unit == unit) part.push_back(sm);
+    StatsTable t = runToRunTable(rec.axes, part);
+    if (t.rows.empty()) continue;
+    if (units.size() > 1) t.title += " — " + unit;
+    rec.tables.push_back(std::move(t));
+  }
   return Ok{};
 }
 

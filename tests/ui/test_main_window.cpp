@@ -17,7 +17,10 @@
 #include <QTemporaryDir>
 #include <QXmlStreamReader>
 #include <QtTest>
+
+#include "ui_test_main.hpp"
 #include <charconv>
+#include <ctime>
 
 #include <qcustomplot.h>
 
@@ -48,6 +51,13 @@ bool waitIdle(MainWindow& w, int timeout_ms = 60000) {
   t.start();
   while (w.jobs()->isBusy() && t.elapsed() < timeout_ms) spy.wait(200);
   return !w.jobs()->isBusy();
+}
+
+// CPU time of the calling thread, ms.
+double threadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) / 1e6;
 }
 
 void appendNumber(std::string& out, double v) {
@@ -84,7 +94,7 @@ QString writeFixture(const QTemporaryDir& dir, const QString& name = QStringLite
 }
 
 double coefficientN(const MainWindow& w, int run, int axis) {
-  const auto& f = w.fits()[run][axis].fit;
+  const auto& f = w.document()->fits()[run][axis].fit;
   return f ? f->coefficients[termIndex(Term::N)].value : -1.0;
 }
 
@@ -95,9 +105,9 @@ class TestMainWindow : public QObject {
 
  private slots:
   void initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);  // QSettings in a test location
-    QSettings().clear();
+    QVERIFY(QStandardPaths::isTestModeEnabled());  // ALLANITE_UI_TEST_MAIN: QSettings in a test location
     w_ = new MainWindow;
+    w_->setErrorPrompt([this](const QString&, const QString& text) { prompts_ << text; });
     w_->resize(1400, 900);
     w_->show();
     QVERIFY(QTest::qWaitForWindowExposed(w_));
@@ -163,8 +173,8 @@ class TestMainWindow : public QObject {
     QVERIFY2(w_->biasPanel()->calculatorText().contains(QStringLiteral("τ ≥")), qPrintable(w_->biasPanel()->calculatorText()));
     w_->biasPanel()->setTarget(0, 1e-5);  // far below the ~3e-4 m/s² floor
     QVERIFY2(w_->biasPanel()->calculatorText().contains(QStringLiteral("unreachable")), qPrintable(w_->biasPanel()->calculatorText()));
-    QVERIFY(w_->lastRefitMs() < 100.0);
-    qInfo("refit of 9 curves: %.2f ms", w_->lastRefitMs());
+    QVERIFY(w_->document()->lastRefitMs() < 100.0);
+    qInfo("refit of 9 curves: %.2f ms", w_->document()->lastRefitMs());
   }
 
   void regionDragRefitsAndUndoRestores() {
@@ -180,10 +190,14 @@ class TestMainWindow : public QObject {
     QTest::mousePress(plot, Qt::LeftButton, Qt::NoModifier, from);
     QElapsedTimer live;
     live.start();
+    const double cpu0 = threadCpuMs();
     for (int i = 1; i <= 5; ++i) QTest::mouseMove(plot, from + (to - from) * i / 5);
-    // Each move refits 9 curves, refreshes both tables and replots: the live update budget is 100 ms.
-    const double per_move_ms = static_cast<double>(live.nsecsElapsed()) / 5e6;
-    qInfo("live region update (fit + tables + replot): %.1f ms per mouse move", per_move_ms);
+    // Each move refits 9 curves, refreshes both tables and replots: the live update budget is 100 ms
+    // of GUI-thread work. Measured as this thread's CPU time: on a shared machine the wall time also
+    // counts the time other processes held the cores (it is printed too).
+    const double per_move_ms = (threadCpuMs() - cpu0) / 5.0;
+    qInfo("live region update (fit + tables + replot): %.1f ms CPU per mouse move (%.1f ms wall)", per_move_ms,
+          static_cast<double>(live.nsecsElapsed()) / 5e6);
     QVERIFY(per_move_ms < 100.0);
     QTest::mouseRelease(plot, Qt::LeftButton, Qt::NoModifier, to);
     const RegionMap& regions = w_->document()->settings().regions;
@@ -196,7 +210,7 @@ class TestMainWindow : public QObject {
              qPrintable(QStringLiteral("%1 -> %2").arg(n_before).arg(n_after)));
     QVERIFY(w_->table2(0)->cellText(0, 1) != cell_before);
     QCOMPARE(w_->regionPanel()->table()->rowCount(), 1);
-    QVERIFY(w_->lastRefitMs() < 100.0);
+    QVERIFY(w_->document()->lastRefitMs() < 100.0);
 
     QVERIFY(w_->undoAction()->isEnabled());
     w_->undoAction()->trigger();
@@ -210,6 +224,7 @@ class TestMainWindow : public QObject {
   }
 
   void slopeGuidesToggleAndDrag() {
+    w_->setRegionTerm(QString());  // pan mode, whatever an earlier test left
     SlopeGuides* g = w_->slopeGuides();
     QCOMPARE(g->itemCount(), 0);
     w_->slopeGuidesAction()->trigger();
@@ -278,6 +293,7 @@ class TestMainWindow : public QObject {
   }
 
   void crosshairReadsOffTauSigmaAndSlope() {
+    w_->setRegionTerm(QString());
     QCPAxis* x = w_->plot()->xAxis;
     const auto& c = *w_->document()->curve(0, 0);
     const QPoint p(static_cast<int>(x->coordToPixel(c[5].tau)), static_cast<int>(w_->plot()->yAxis->coordToPixel(c[5].dev)));
@@ -328,7 +344,7 @@ class TestMainWindow : public QObject {
     QVERIFY(waitIdle(*w_));
     QCOMPARE(w_->document()->settings().stat, Statistic::Adev);
     QCOMPARE(w_->statisticBox()->currentData().toInt(), static_cast<int>(Statistic::Adev));
-    QVERIFY(w_->fits()[0][0].fit.has_value());
+    QVERIFY(w_->document()->fits()[0][0].fit.has_value());
     w_->setStatistic(Statistic::Oadev);
     QVERIFY(waitIdle(*w_));
   }
@@ -445,7 +461,7 @@ class TestMainWindow : public QObject {
     QVERIFY(w_->windowTitle().contains(QStringLiteral("static_log.csv")));
     QVERIFY2(w_->importLog()->toPlainText().contains(QStringLiteral("static_log.csv: 60000 rows")),
              qPrintable(w_->importLog()->toPlainText()));
-    QCOMPARE(w_->importSummaries().size(), std::size_t{1});
+    QCOMPARE(w_->document()->provenance().summaries.size(), std::size_t{1});
   }
 
   void aSavedProjectKeepsTheImportOptions() {
@@ -470,7 +486,30 @@ class TestMainWindow : public QObject {
     QCOMPARE(w_->document()->runCount(), 2);
     QCOMPARE(w_->plotItems().curve_graphs.size(), 6);
     QCOMPARE(w_->table2(0)->rowCount(), 2 + 4);  // two runs, mean, CI low, CI high, SD
-    QCOMPARE(w_->importSummaries().size(), std::size_t{2});
+    QCOMPARE(w_->document()->provenance().summaries.size(), std::size_t{2});
+  }
+
+  void aBadFileReportsItsLineInTheStatusBar() {
+    // The importer's Error (code, file, line) reaches the status bar whole, not as a bare message.
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("bad.csv"));
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("t,ax\n");
+    for (int i = 0; i < 50; ++i) f.write(QByteArray::number(i * 0.01) + "," + QByteArray::number(i % 3) + "\n");
+    f.write("0.50,1.5abc\n");
+    for (int i = 51; i < 100; ++i) f.write(QByteArray::number(i * 0.01) + "," + QByteArray::number(i % 3) + "\n");
+    f.close();
+    QSignalSpy failed(w_->jobs(), &JobRunner::failed);
+    w_->openFiles({path});
+    QVERIFY(waitIdle(*w_));
+    QCOMPARE(failed.count(), 1);
+    QVERIFY(w_->lastError().has_value());
+    QCOMPARE(w_->lastError()->line, std::int64_t{52});
+    const QString shown = w_->statusBar()->currentMessage();
+    QVERIFY2(shown.contains(QStringLiteral("bad.csv:52")) && shown.contains(QStringLiteral("Number")), qPrintable(shown));
+    QVERIFY(!prompts_.isEmpty());
+    QVERIFY2(prompts_.back().contains(QStringLiteral("bad.csv:52")), qPrintable(prompts_.back()));
   }
 
   void aFontResolves() {
@@ -482,7 +521,8 @@ class TestMainWindow : public QObject {
 
  private:
   MainWindow* w_ = nullptr;
+  QStringList prompts_;  // what the injected error prompt was asked to show
 };
 
-QTEST_MAIN(TestMainWindow)
+ALLANITE_UI_TEST_MAIN(TestMainWindow)
 #include "test_main_window.moc"

@@ -26,13 +26,15 @@ QString statisticAxisLabel(Statistic stat, const QString& unit) {
   return QStringLiteral("%1 (%2)").arg(name, stat == Statistic::Tdev ? unit + QStringLiteral("·s") : unit);
 }
 
-AllanPlotContent buildPlotContent(const AnalysisDocument& doc, const FitGrid& fits, bool all_components) {
+AllanPlotContent buildPlotContent(const AnalysisDocument& doc, const QVector<int>& axes, bool all_components) {
+  const FitGrid& fits = doc.fits();
   AllanPlotContent content;
   const Session* session = doc.session();
   if (!session) return content;
   for (int r = 0; r < static_cast<int>(session->runs.size()); ++r) {
     const Run& run = session->runs[r];
     for (int a = 0; a < static_cast<int>(run.axes.size()); ++a) {
+      if (!axes.isEmpty() && !axes.contains(a)) continue;
       const auto* points = doc.curve(r, a);
       if (!points) continue;
       const QString label = QStringLiteral("%1 · %2").arg(QString::fromStdString(run.name),
@@ -46,7 +48,8 @@ AllanPlotContent buildPlotContent(const AnalysisDocument& doc, const FitGrid& fi
         pf.visible = c.visible;
         pf.show_components = all_components || (r == doc.focusRun() && a == doc.focusAxis());
         // τ_opt marker: the minimum of the fitted model (Rudyk eq. 10–11, core/bias.hpp).
-        if (auto b = biasAccuracy(f); b && b->has_minimum) {
+        const auto& b = doc.biasAccuracy()[r][a];
+        if (b && b->has_minimum) {
           pf.tau_opt = b->tau_opt;
           pf.sigma_min = b->sigma_min;
         }
