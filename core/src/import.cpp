@@ -985,96 +985,173 @@ Result<ImportResult> parseStream(OpenedText& O, const ImportOptions& opt, const 
   return finishParsed(O, opt);
 }
 
-// A plain file, in two regions on two threads when large.
+// One piece of a region's rows: in its slice of the shared columns, or (after the slice filled
+// up) in columns of its own that grow.
+struct Piece {
+  RegionState st;
+  std::int64_t base = 0;                   // shared: first row's index in the shared columns
+  bool own = false;
+  std::vector<std::vector<double>> axes;   // own storage
+  std::vector<float> dt;
+};
+
+// Parses a region [from, to) of the file into pieces: first the shared columns at `base` with
+// `capacity` rows, then own growing columns if that is not enough. Line numbers start at
+// `first_line` (1 for a region whose first line is not known yet: shifted after).
+template <class Tick>
+std::optional<Error> parsePieces(const Layout& L, int fd, std::int64_t from, std::int64_t to, const std::string& path,
+                                 Parsed& P, std::int64_t base, std::int64_t capacity, std::int64_t first_line,
+                                 std::vector<Piece>& pieces, Tick&& tick) {
+  const std::size_t na = static_cast<std::size_t>(L.axes());
+  const bool has_time = L.time_col >= 0;
+  pieces.clear();
+  pieces.emplace_back();
+  pieces.back().base = base;
+  RegionState st;
+  st.reset(L, first_line);
+  std::vector<double*> ptrs(na);
+  std::int64_t cap = capacity;
+  auto make_out = [&] {
+    Piece& pc = pieces.back();
+    for (std::size_t k = 0; k < na; ++k) ptrs[k] = pc.own ? pc.axes[k].data() : P.axes[k].data() + pc.base;
+    float* dt = !has_time ? nullptr : pc.own ? pc.dt.data() : P.dt.data() + pc.base;
+    return RowOutput{ptrs.data(), dt, cap};
+  };
+  auto on_full = [&]() -> std::optional<Error> {
+    Piece& pc = pieces.back();
+    if (pc.own) {  // grow
+      cap = std::max<std::int64_t>(cap * 3 / 2, cap + 65536);
+      for (auto& v : pc.axes) v.resize(static_cast<std::size_t>(cap));
+      if (has_time) pc.dt.resize(static_cast<std::size_t>(cap));
+      return std::nullopt;
+    }
+    // the slice is full: close this piece, go on in own columns
+    const std::int64_t line = st.line;
+    pc.st = std::move(st);
+    st.reset(L, line);
+    pieces.emplace_back();
+    Piece& next = pieces.back();
+    next.own = true;
+    cap = std::max<std::int64_t>(65536, capacity / 8);
+    next.axes.assign(na, std::vector<double>(static_cast<std::size_t>(cap)));
+    if (has_time) next.dt.assign(static_cast<std::size_t>(cap), 0.0f);
+    return std::nullopt;
+  };
+  FileRange src(fd, from, to);
+  WindowReader reader(src, kWindow);
+  auto err = parseWindows(L, reader, path, st, make_out, on_full, tick);
+  pieces.back().st = std::move(st);
+  return err;
+}
+
+// Adds d to every line number of a region state (a region parsed before its first line was known).
+void shiftLines(RegionState& st, std::int64_t d) {
+  st.line += d;
+  if (st.blank) st.blank_first += d;
+  if (st.comment) st.comment_first += d;
+  if (st.truncated) st.truncated_line += d;
+  for (auto& j : st.jumps) j.line += d;
+  if (st.next_expected_line >= 0) st.next_expected_line += d;
+  if (st.error) st.error->line += d;
+}
+
+// Appends region state b (rows already moved to start at st.rows) to st; dt holds the joined steps.
+void appendState(const Layout& L, RegionState& st, const RegionState& b, float* dt) {
+  const std::int64_t r1 = st.rows;
+  if (b.rows > 0) {
+    if (L.time_col >= 0) {
+      if (st.have_time) {
+        TimeFixed d = b.first_time - st.prev_time;
+        dt[r1] = static_cast<float>(detail::timeFixedToDouble(d) * timeUnitSeconds(L.time_unit));
+        if (d <= 0) st.events.push_back({r1, d});
+      } else {
+        st.first_time = b.first_time;
+        st.have_time = true;
+      }
+      st.prev_time = b.prev_time;
+      st.time_integral = st.time_integral && b.time_integral;
+    }
+    for (const auto& e : b.events) st.events.push_back({e.row + r1, e.dt});
+    for (const auto& j : b.jumps) st.jumps.push_back({j.row + r1, j.line});
+    for (const auto& c : b.checkpoints) st.checkpoints.push_back({c.row + r1, c.t});
+    for (std::size_t k = 0; k < st.frac_digits.size(); ++k) {
+      st.frac_digits[k] = std::max(st.frac_digits[k], b.frac_digits[k]);
+      st.exponent[k] = static_cast<char>(st.exponent[k] | b.exponent[k]);
+    }
+    st.rows = r1 + b.rows;
+  }
+  if (b.blank) {
+    if (!st.blank) st.blank_first = b.blank_first;
+    st.blank += b.blank;
+  }
+  if (b.comment) {
+    if (!st.comment) st.comment_first = b.comment_first;
+    st.comment += b.comment;
+  }
+  if (b.truncated) {
+    st.truncated = true;
+    st.truncated_line = b.truncated_line;
+    st.truncated_reason = b.truncated_reason;
+  }
+  st.line = b.line;
+}
+
+// Rows per byte of data, from the complete lines of the head (at least 1 per 1 MiB).
+double rowsPerByte(std::string_view data_head) {
+  while (!data_head.empty() && data_head.back() != '\n' && data_head.back() != '\r') data_head.remove_suffix(1);
+  if (data_head.empty()) return 1.0 / static_cast<double>(kMaxLineLength);
+  return static_cast<double>(detail::countLines(data_head.data(), data_head.data() + data_head.size())) /
+         static_cast<double>(data_head.size());
+}
+
+// A plain file, read once: in two regions on two threads when large, each into its slice of
+// columns sized from the head's line length (a region that outgrows its slice goes on in
+// columns of its own); the second region's line numbers are shifted once the first is done.
 Result<ImportResult> parseFile(OpenedText& O, const ImportOptions& opt, const ProgressFn& progress) {
   const Layout& L = O.layout;
   Parsed& P = O.parsed;
   const std::string& path = O.summary.path;
-  ImportSummary& s = O.summary;
-  const Fd& fd = O.fd;
+  const int fd = O.fd.fd;
   const std::int64_t size = O.size;
   const std::int64_t data_begin = O.data_begin;
   const std::int64_t data_bytes = size - data_begin;
-  int threads = opt.threads > 0 ? std::min(opt.threads, 2)
-                                : static_cast<int>(std::min(2u, std::max(1u, std::thread::hardware_concurrency())));
+  const int threads = opt.threads > 0 ? std::min(opt.threads, 2)
+                                      : static_cast<int>(std::min(2u, std::max(1u, std::thread::hardware_concurrency())));
   // region split at a line start near the middle
   std::int64_t split = size;
   if (threads >= 2 && data_bytes >= kParallelMin) {
     std::int64_t mid = data_begin + data_bytes / 2;
     std::string probe;
-    FileRange src(fd.fd, mid, size);
+    FileRange src(fd, mid, size);
     if (!readUpTo(src, static_cast<std::size_t>(std::min<std::int64_t>(size - mid, kMaxLineLength + 2)), probe))
       return ioError(path, "read error");
-    const std::size_t got = probe.size();
     const char* pb = probe.data();
-    const char* pe = pb + got;
+    const char* pe = pb + probe.size();
     const char* q = pb;
     while (q < pe && *q != '\n' && *q != '\r') ++q;
-    if (q + 1 < pe) {  // a terminator with a known next byte
-      split = mid + (detail::nextLineStart(q, pe) - pb);
-    }
+    if (q + 1 < pe) split = mid + (detail::nextLineStart(q, pe) - pb);  // a terminator with a known next byte
   }
   const bool two = split < size;
+  const double per_byte = rowsPerByte(std::string_view(O.head).substr(static_cast<std::size_t>(data_begin)));
+  auto estimate = [&](std::int64_t bytes) {
+    return static_cast<std::int64_t>(static_cast<double>(bytes) * per_byte * 1.04) + 4096;
+  };
+  const std::int64_t cap_a = estimate(split - data_begin);
+  const std::int64_t cap_b = two ? estimate(size - split) : 0;
+  P.axes.assign(static_cast<std::size_t>(L.axes()), std::vector<double>());
+  for (auto& v : P.axes) allocateColumn(v, static_cast<std::size_t>(cap_a + cap_b));
+  if (L.time_col >= 0) allocateColumn(P.dt, static_cast<std::size_t>(cap_a + cap_b));
+
   const double total = static_cast<double>(std::max<std::int64_t>(1, data_bytes));
   std::atomic<std::int64_t> done_b{0};
   std::atomic<bool> cancel{false};
-
-  // pass 1: count lines per region (for the exact capacity and the second region's first line)
-  std::int64_t lines_a = 0, lines_b = 0;
+  std::vector<Piece> pieces_a, pieces_b;
   std::optional<Error> err_a, err_b;
-  auto countRegion = [&](std::int64_t from, std::int64_t to, std::int64_t& lines, std::optional<Error>& err,
-                         bool report) {
-    FileRange src(fd.fd, from, to);
-    WindowReader reader(src, kWindow);
-    RegionState dummy;
-    for (;;) {
-      const char* b = nullptr;
-      const char* e = nullptr;
-      bool eof = false;
-      int r = reader.next(&b, &e, &eof);
-      if (r == 0) break;
-      if (r < 0) {
-        dummy.line = L.data_line + lines;
-        err = regionError(dummy, r, path);
-        return;
-      }
-      lines += detail::countLines(b, e);
-      if (eof && e > b && e[-1] != '\n' && e[-1] != '\r') ++lines;
-      if (cancel.load()) return;
-      if (report && !reportProgress(progress, 0.1 * static_cast<double>(reader.consumed()) / total)) {
-        cancel = true;
-        return;
-      }
-    }
-  };
-  if (two) {
-    std::thread tb([&] { countRegion(split, size, lines_b, err_b, false); });
-    countRegion(data_begin, split, lines_a, err_a, true);
-    tb.join();
-  } else {
-    countRegion(data_begin, size, lines_a, err_a, true);
-  }
-  if (cancel) return Error{ErrorCode::Cancelled, "cancelled", path, 0, 0};
-  if (err_a) return *err_a;
-  if (err_b) {
-    err_b->line += lines_a;
-    return *err_b;
-  }
-  const std::int64_t cap = lines_a + lines_b + 1;
-  P.axes.assign(static_cast<std::size_t>(L.axes()), std::vector<double>());
-  for (auto& v : P.axes) allocateColumn(v, static_cast<std::size_t>(cap));
-  if (L.time_col >= 0) allocateColumn(P.dt, static_cast<std::size_t>(cap));
-
-  // pass 2: parse
-  RegionState st_a, st_b;
-  st_a.reset(L, L.data_line);
-  st_b.reset(L, L.data_line + lines_a);
   std::int64_t done_a = 0;
   auto tick_a = [&](std::int64_t bytes) {
     done_a = bytes;
     if (cancel.load()) return false;
-    double frac = 0.1 + 0.85 * static_cast<double>(done_a + done_b.load()) / total;
-    if (!reportProgress(progress, frac)) {
+    if (!reportProgress(progress, 0.95 * static_cast<double>(done_a + done_b.load()) / total)) {
       cancel = true;
       return false;
     }
@@ -1088,81 +1165,75 @@ Result<ImportResult> parseFile(OpenedText& O, const ImportOptions& opt, const Pr
   std::thread tb;
   if (two) {
     tb = std::thread([&] {
-      FileRange src(fd.fd, split, size);
-      WindowReader reader(src, kWindow);
-      err_b = parseRegion(L, reader, path, st_b, P, lines_a, lines_b + 1, false, tick_b);
+      try {
+        err_b = parsePieces(L, fd, split, size, path, P, cap_a, cap_b, 1, pieces_b, tick_b);
+      } catch (const std::bad_alloc&) {
+        err_b = Error{ErrorCode::Io, "out of memory while importing", path, 0, 0};
+      }
       b_finished = true;
     });
   }
-  {
-    FileRange src(fd.fd, data_begin, split);
-    WindowReader reader(src, kWindow);
-    err_a = parseRegion(L, reader, path, st_a, P, 0, lines_a + (two ? 0 : 1), false, tick_a);
-    if (err_a) cancel = true;  // region B's result no longer matters
+  try {
+    err_a = parsePieces(L, fd, data_begin, split, path, P, 0, cap_a, L.data_line, pieces_a, tick_a);
+  } catch (const std::bad_alloc&) {
+    err_a = Error{ErrorCode::Io, "out of memory while importing", path, 0, 0};
   }
+  if (err_a) cancel = true;  // region B's result no longer matters
   if (two) {
     while (!b_finished.load()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
-      double frac = 0.1 + 0.85 * static_cast<double>(done_a + done_b.load()) / total;
+      const double frac = 0.95 * static_cast<double>(done_a + done_b.load()) / total;
       if (!cancel.load() && !reportProgress(progress, frac)) cancel = true;
     }
     tb.join();
   }
   if (err_a) return *err_a;
-  if (err_b) return *err_b;
+  const std::int64_t shift = pieces_a.back().st.line - 1;  // region B's first line is A's next line
+  if (err_b) {
+    if (err_b->code != ErrorCode::Cancelled && err_b->line > 0) err_b->line += shift;
+    return *err_b;
+  }
   if (cancel) return Error{ErrorCode::Cancelled, "cancelled", path, 0, 0};
+  for (auto& pc : pieces_b) shiftLines(pc.st, shift);
 
-  // stitch region B after region A
-  RegionState& st = P.st;
-  st = std::move(st_a);
-  if (two && st_b.rows > 0) {
-    const std::int64_t r1 = st.rows;
-    if (r1 != lines_a) {  // region A had blank or comment lines: close the hole
-      for (auto& v : P.axes)
-        std::memmove(v.data() + r1, v.data() + lines_a, static_cast<std::size_t>(st_b.rows) * sizeof(double));
-      if (L.time_col >= 0)
-        std::memmove(P.dt.data() + r1, P.dt.data() + lines_a, static_cast<std::size_t>(st_b.rows) * sizeof(float));
-    }
-    if (L.time_col >= 0) {
-      if (st.have_time) {
-        TimeFixed d = st_b.first_time - st.prev_time;
-        P.dt[static_cast<std::size_t>(r1)] =
-            static_cast<float>(detail::timeFixedToDouble(d) * timeUnitSeconds(L.time_unit));
-        if (d <= 0) st.events.push_back({r1, d});
-      } else {
-        st.first_time = st_b.first_time;
-        st.have_time = true;
-      }
-      st.prev_time = st_b.prev_time;
-      st.time_integral = st.time_integral && st_b.time_integral;
-    }
-    for (const auto& e : st_b.events) st.events.push_back({e.row + r1, e.dt});
-    for (const auto& j : st_b.jumps) st.jumps.push_back({j.row + r1, j.line});
-    for (const auto& c : st_b.checkpoints) st.checkpoints.push_back({c.row + r1, c.t});
-    for (std::size_t k = 0; k < st.frac_digits.size(); ++k) {
-      st.frac_digits[k] = std::max(st.frac_digits[k], st_b.frac_digits[k]);
-      st.exponent[k] = static_cast<char>(st.exponent[k] | st_b.exponent[k]);
-    }
-    st.rows = r1 + st_b.rows;
+  // join the pieces: A's, then B's
+  std::vector<Piece*> all;
+  for (auto& pc : pieces_a) all.push_back(&pc);
+  for (auto& pc : pieces_b) all.push_back(&pc);
+  std::int64_t rows = 0;
+  bool any_own = false;
+  for (const Piece* pc : all) {
+    rows += pc->st.rows;
+    any_own = any_own || pc->own;
   }
-  if (two) {
-    if (st_b.blank) {
-      if (!st.blank) st.blank_first = st_b.blank_first;
-      st.blank += st_b.blank;
+  const std::size_t na = static_cast<std::size_t>(L.axes());
+  const bool has_time = L.time_col >= 0;
+  if (!any_own) {
+    if (two && pieces_b[0].st.rows > 0 && pieces_a[0].st.rows != cap_a) {  // close the hole after A
+      const auto r1 = static_cast<std::size_t>(pieces_a[0].st.rows);
+      const auto rb = static_cast<std::size_t>(pieces_b[0].st.rows);
+      for (auto& v : P.axes) std::memmove(v.data() + r1, v.data() + cap_a, rb * sizeof(double));
+      if (has_time) std::memmove(P.dt.data() + r1, P.dt.data() + cap_a, rb * sizeof(float));
     }
-    if (st_b.comment) {
-      if (!st.comment) st.comment_first = st_b.comment_first;
-      st.comment += st_b.comment;
+  } else {  // an estimate was short: gather every piece into new columns
+    std::vector<std::vector<double>> axes(na);
+    for (auto& v : axes) allocateColumn(v, static_cast<std::size_t>(rows));
+    std::vector<float> dt;
+    if (has_time) allocateColumn(dt, static_cast<std::size_t>(rows));
+    std::size_t at = 0;
+    for (const Piece* pc : all) {
+      const auto n = static_cast<std::size_t>(pc->st.rows);
+      for (std::size_t k = 0; k < na; ++k)
+        std::memcpy(axes[k].data() + at, (pc->own ? pc->axes[k].data() : P.axes[k].data() + pc->base), n * sizeof(double));
+      if (has_time) std::memcpy(dt.data() + at, pc->own ? pc->dt.data() : P.dt.data() + pc->base, n * sizeof(float));
+      at += n;
     }
-    st.truncated = st_b.truncated;
-    st.truncated_line = st_b.truncated_line;
-    st.truncated_reason = st_b.truncated_reason;
-    st.line = st_b.line;
+    P.axes = std::move(axes);
+    P.dt = std::move(dt);
   }
-  for (auto& v : P.axes) v.resize(static_cast<std::size_t>(st.rows));
-  if (!P.dt.empty()) P.dt.resize(static_cast<std::size_t>(st.rows));
-  s.lines = st.line - 1;
-  auto res = finish(L, P, opt, std::move(s));
+  P.st = std::move(all[0]->st);
+  for (std::size_t i = 1; i < all.size(); ++i) appendState(L, P.st, all[i]->st, P.dt.data());
+  auto res = finishParsed(O, opt);
   if (res) reportProgress(progress, 1.0);
   return res;
 }

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <bit>
 #include <charconv>
 #include <cstdint>
 #include <cstring>
@@ -28,7 +29,7 @@ struct NumScan {
 
 inline bool isDigit(char c) { return static_cast<unsigned char>(c - '0') < 10; }
 
-inline NumScan scanNumber(const char* p, const char* end, char point) {
+inline NumScan scanNumberBytes(const char* p, const char* end, char point) {
   NumScan s;
   const char* q = p;
   if (q < end && (*q == '+' || *q == '-')) {
@@ -97,6 +98,94 @@ inline NumScan scanNumber(const char* p, const char* end, char point) {
   s.mant = m;
   s.sig_digits = sig;
   s.exp10 = e10 + dropped - frac_taken;
+  return s;
+}
+
+// The leading decimal digits of the 8 bytes at p (0..8 of them) and their value: SWAR, a byte
+// is a digit when (c ^ '0') < 10, and the digits are combined pairwise in three multiplies
+// (as in Lemire, "Fast number parsing", 2021).
+inline int eightDigits(const char* p, std::uint64_t& value) {
+  std::uint64_t v;
+  std::memcpy(&v, p, 8);
+  const std::uint64_t x = v ^ 0x3030303030303030ull;
+  const std::uint64_t non_digit = (((x & 0x7F7F7F7F7F7F7F7Full) + 0x7676767676767676ull) | x) & 0x8080808080808080ull;
+  const int k = non_digit ? std::countr_zero(non_digit) >> 3 : 8;
+  if (k == 0) {
+    value = 0;
+    return 0;
+  }
+  std::uint64_t d = x << (8 * (8 - k));  // the k digits, left-padded with zeros
+  d = (d * 10 + (d >> 8)) & 0x00FF00FF00FF00FFull;
+  d = (d * 100 + (d >> 16)) & 0x0000FFFF0000FFFFull;
+  d = (d * 10000 + (d >> 32)) & 0xFFFFFFFFull;
+  value = d;
+  return k;
+}
+
+// scanNumberBytes with the digits read eight at a time: the same result (the mantissa may keep
+// leading zeros, which do not change its value). Needs 40 readable bytes from p; numbers of
+// more than 19 digits and the last bytes of a buffer take the byte-wise scan.
+inline NumScan scanNumber(const char* p, const char* end, char point) {
+  if (end - p < 40) return scanNumberBytes(p, end, point);
+  static constexpr std::uint64_t kScale[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000};
+  NumScan s;
+  const char* q = p;
+  if (*q == '+' || *q == '-') {
+    s.negative = *q == '-';
+    ++q;
+  }
+  std::uint64_t m = 0, v = 0;
+  int k = 0, total = 0;
+  const char* int_begin = q;
+  do {
+    k = eightDigits(q, v);
+    m = m * kScale[k] + v;
+    q += k;
+    total += k;
+  } while (k == 8 && total <= 19);
+  const bool have_int = q != int_begin;
+  int frac = 0;
+  if (*q == point) {
+    ++q;
+    do {
+      k = eightDigits(q, v);
+      m = m * kScale[k] + v;
+      q += k;
+      total += k;
+      frac += k;
+    } while (k == 8 && total <= 19);
+  }
+  if (total > 19) return scanNumberBytes(p, end, point);
+  if (!have_int && frac == 0) {
+    s.end = p;
+    return s;
+  }
+  s.frac_digits = frac;
+  int e10 = 0;
+  if (*q == 'e' || *q == 'E') {
+    const char* e = q + 1;
+    bool eneg = false;
+    if (e < end && (*e == '+' || *e == '-')) {
+      eneg = *e == '-';
+      ++e;
+    }
+    const char* eb = e;
+    for (; e < end && isDigit(*e); ++e)
+      if (e10 < 100000) e10 = e10 * 10 + (*e - '0');
+    if (e == eb) {  // "1e": not a number
+      s.end = q;
+      s.ok = false;
+      return s;
+    }
+    if (eneg) e10 = -e10;
+    q = e;
+    s.exponent = true;
+  }
+  s.end = q;
+  s.ok = true;
+  s.mant = m;
+  s.sig_digits = total;
+  s.exp10 = e10 - frac;
   return s;
 }
 

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <clocale>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -993,6 +994,96 @@ TEST(ImportNumbers, FastConversionEqualsFromChars) {
     ASSERT_EQ(fast, ref) << s;
     ASSERT_EQ(std::signbit(fast), std::signbit(ref)) << s;
   }
+}
+
+// The eight-digits-at-a-time scan equals the byte-wise one on every shape a logger prints (and
+// on broken ones): the same end, flags and fraction digits, and the same double.
+TEST(ImportNumbers, WordScanEqualsByteScan) {
+  std::mt19937_64 rng(5);
+  const std::string alphabet = "0123456789.eE+-,x ";
+  std::uniform_int_distribution<int> len(0, 30), pick(0, static_cast<int>(alphabet.size()) - 1), kind(0, 4);
+  std::uniform_real_distribution<double> mag(-12.0, 12.0);
+  for (int i = 0; i < 300000; ++i) {
+    std::string s;
+    switch (kind(rng)) {
+      case 0:  // random bytes of number characters
+        for (int n = len(rng); n > 0; --n) s += alphabet[static_cast<std::size_t>(pick(rng))];
+        break;
+      default: {  // a printed double: %.9g, %.17g, fixed with 0..12 decimals
+        char buf[64];
+        const double v = (rng() & 1 ? -1.0 : 1.0) * std::pow(10.0, mag(rng)) * (1.0 + static_cast<double>(rng() % 1000) / 1000.0);
+        const int f = static_cast<int>(rng() % 3);
+        if (f == 0) std::snprintf(buf, sizeof buf, "%.9g", v);
+        else if (f == 1) std::snprintf(buf, sizeof buf, "%.17g", v);
+        else std::snprintf(buf, sizeof buf, "%.*f", static_cast<int>(rng() % 13), v);
+        s = buf;
+        if (rng() % 4 == 0) s += alphabet[static_cast<std::size_t>(pick(rng))];
+      }
+    }
+    const std::string padded = s + std::string(48, rng() & 1 ? ',' : '\n');
+    for (char point : {'.', ','}) {
+      const char* b = padded.data();
+      const char* e = padded.data() + padded.size();
+      const auto fast = detail::scanNumber(b, e, point);
+      const auto ref = detail::scanNumberBytes(b, e, point);
+      ASSERT_EQ(fast.end, ref.end) << s;
+      ASSERT_EQ(fast.ok, ref.ok) << s;
+      if (!ref.ok) continue;
+      ASSERT_EQ(fast.frac_digits, ref.frac_digits) << s;
+      ASSERT_EQ(fast.exponent, ref.exponent) << s;
+      ASSERT_EQ(fast.negative, ref.negative) << s;
+      double a = 0, c = 0;
+      const auto sa = detail::convertNumber(fast, b, fast.end, point == ',', a);
+      const auto sc = detail::convertNumber(ref, b, ref.end, point == ',', c);
+      ASSERT_EQ(sa, sc) << s;
+      if (sa == detail::NumStatus::Ok) ASSERT_EQ(std::memcmp(&a, &c, sizeof a), 0) << s;
+    }
+  }
+}
+
+// The column size comes from the head's line length (one read of the file, no line count): a
+// head of long lines and a body of short ones outgrows it in both regions; the rows that do not
+// fit go on in columns of their own and the result is that of the exact in-memory parse.
+TEST(ImportParallel, ShortEstimateFromALongHeadGivesTheSameResult) {
+  TempDir dir;
+  std::string text = "time,ax,ay\n";
+  const int n = 600000;
+  for (int k = 0; k < n; ++k) {
+    const std::string pad = k < 10000 ? std::string(120, ' ') : std::string();  // ~1.3 MB of wide lines
+    if (k == 400000) text += "# a comment in the second region\n";
+    text += shortest(k * 0.01) + "," + pad + shortest(std::sin(k * 0.1)) + "," + std::to_string(k % 7 - 3) + "\n";
+  }
+  auto p = dir.file("wide_head.csv", text);
+  auto whole = importBuffer(text, p.string(), {});
+  ASSERT_TRUE(whole.ok()) << whole.error().toString();
+  for (int threads : {1, 2}) {
+    ImportOptions o;
+    o.threads = threads;
+    auto r = importFile(p.string(), o);
+    ASSERT_TRUE(r.ok()) << r.error().toString();
+    EXPECT_EQ(r->summary.rows_read, n);
+    EXPECT_EQ(r->summary.lines, whole->summary.lines);
+    ASSERT_EQ(r->runs.size(), 1u);
+    for (std::size_t k = 0; k < 2; ++k) EXPECT_EQ(r->runs[0].axes[k].data, whole->runs[0].axes[k].data) << threads;
+    EXPECT_EQ(r->summary.tau0, whole->summary.tau0);
+    EXPECT_EQ(r->summary.time.jitter_max, whole->summary.time.jitter_max);
+    EXPECT_EQ(r->summary.time.max_dt, whole->summary.time.max_dt);
+    ASSERT_EQ(r->summary.skipped.size(), whole->summary.skipped.size());
+    EXPECT_EQ(r->summary.skipped[0].first_line, whole->summary.skipped[0].first_line);
+  }
+  // an error after the spill, in the second region: the line of the exact parse
+  std::string bad = text;
+  const std::string needle = "\n" + shortest(550000 * 0.01) + ",";
+  bad.insert(bad.find(needle) + needle.size(), "1e");
+  auto q = dir.file("wide_bad.csv", bad);
+  auto eb = importFile(q.string(), {});
+  auto em = importBuffer(bad, q.string(), {});
+  ASSERT_FALSE(eb.ok());
+  ASSERT_FALSE(em.ok());
+  EXPECT_EQ(eb.error().line, 550000 + 3);
+  EXPECT_EQ(eb.error().line, em.error().line);
+  EXPECT_EQ(eb.error().column, em.error().column);
+  EXPECT_EQ(eb.error().message, em.error().message);
 }
 
 // ---- big inputs through the .gz, UTF-16 and streaming readers -----------------------------------
