@@ -1,17 +1,25 @@
 #!/usr/bin/env bash
-# Whole-process benchmark of `allanite-cli compute`: a 1e7-sample single-column CSV (100 Hz) and
-# OADEV at 93 log-spaced taus, the workload the statistics issue compares with allantools +
-# numpy.loadtxt (~6 s on the issue author's machine; that figure is quoted, not measured here:
-# there is no PyPI on this machine). Usage: scripts/bench_compute.sh [N]
-# Environment: ALLANITE_CLI (binary to time; default: build allanite-cli in $ALLANITE_BUILD),
+# Whole-process benchmark of `allanite-cli compute` against allantools + numpy.loadtxt, side by
+# side in one run: a 1e7-line single-column CSV of %.9g numbers (signs, exponents, varying digit
+# counts, as loggers print them), OADEV at 93 log-spaced taus, --ci none. The two commands run in
+# turn (A B A B ...), and the script prints both medians, their ratio, the ratio of each pair, and
+# Allanite's time split (read / parse / phase / statistics / output) with the machine's load.
+#
+# The peer is allantools from ../shared/peer/ beside the repository (ALLANITE_PEER overrides the
+# folder), with Debian's python3-numpy and python3-scipy; without it the script says so and
+# times Allanite alone.
+# Usage: scripts/bench_compute.sh [RUNS] [LINES]   (defaults 5 and 10000000)
+# Environment: ALLANITE_CLI (binary; default: build allanite-cli in $ALLANITE_BUILD),
 # BENCH_DIR (where the CSV is cached; default $ALLANITE_BUILD/bench-data).
 set -euo pipefail
 export LC_ALL=C
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${ALLANITE_BUILD:-$ROOT/build}"
-N="${1:-10000000}"
+RUNS="${1:-5}"
+N="${2:-10000000}"
 DIR="${BENCH_DIR:-$BUILD/bench-data}"
+PEER="${ALLANITE_PEER:-$ROOT/../shared/peer}"
 mkdir -p "$DIR"
 
 CLI="${ALLANITE_CLI:-}"
@@ -23,11 +31,12 @@ if [ -z "$CLI" ]; then
   CLI="$BUILD/bin/allanite-cli"
 fi
 
-CSV="$DIR/bench_${N}.csv"
+CSV="$DIR/bench_g9_${N}.csv"
 if [ ! -s "$CSV" ]; then
-  echo "generating $CSV ($N samples)..."
-  awk -v n="$N" 'BEGIN { srand(12345); print "acc";
-    for (i = 0; i < n; i++) { s = rand() + rand() + rand() + rand() - 2.0; printf "%.9f\n", 9.80665 + 1e-3 * s } }' \
+  echo "generating $CSV ($N lines)..."
+  # near-Gaussian noise of SD ~6e-3: "-0.0104320657", "0.00816129574", "-4.3958e-05", ...
+  awk -v n="$N" 'BEGIN { srand(12345); print "gyro_x";
+    for (i = 0; i < n; i++) { s = rand() + rand() + rand() + rand() - 2.0; printf "%.9g\n", 0.01 * s } }' \
     >"$CSV.tmp"
   mv "$CSV.tmp" "$CSV"
 fi
@@ -38,21 +47,68 @@ TAUS="$(awk -v n="$N" 'BEGIN { want = 93; top = log(n / 4);
     for (i = 0; i < k; i++) { m = int(exp(top * i / (k - 1)) + 0.5); if (m != prev) { c++; prev = m; s = s (s == "" ? "" : ",") sprintf("%.2f", m / 100.0) } }
     if (c >= want) { print s; exit } } }')"
 COUNT="$(echo "$TAUS" | tr ',' '\n' | wc -l)"
+MB="$(awk -v b="$(stat -c %s "$CSV")" 'BEGIN { printf "%.1f", b / 1e6 }')"
 
-echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
-echo "file: $CSV ($(du -h "$CSV" | cut -f1)), $COUNT taus"
-start=$(date +%s.%N)
-if [ -x /usr/bin/time ]; then
-  /usr/bin/time -f "  (%e s wall, %U s user + %S s system CPU, peak RSS %M KiB)" "$CLI" compute --rate 100 --ci none --taus "$TAUS" -o "$DIR/bench_out.csv" "$CSV"
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), load average $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "file: $CSV ($MB MB, $N lines), $COUNT taus, $RUNS runs each"
+
+have_peer=0
+if [ -d "$PEER/allantools" ] && python3 -c 'import numpy, scipy' 2>/dev/null; then
+  have_peer=1
+  echo "peer: allantools from $PEER with numpy.loadtxt"
 else
-  "$CLI" compute --rate 100 --ci none --taus "$TAUS" -o "$DIR/bench_out.csv" "$CSV"
+  echo "peer: not found ($PEER/allantools, or python3-numpy/python3-scipy missing): timing Allanite alone"
 fi
-end=$(date +%s.%N)
-t=$(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.2f", b - a }')
-start=$(date +%s.%N)
-"$CLI" compute --rate 100 --taus "$TAUS" -o "$DIR/bench_out_ci.csv" "$CSV"
-end=$(date +%s.%N)
-tci=$(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.2f", b - a }')
-rows=$(($(wc -l <"$DIR/bench_out.csv") - 1))
-echo "allanite-cli compute (load + OADEV, $rows taus): $t s; with 68.3 % CIs: $tci s"
-awk -v t="$t" 'BEGIN { printf "speed-up vs the issue'"'"'s 6 s allantools + numpy.loadtxt figure (not measured here): %.1fx (target >= 10x)\n", 6.0 / t }'
+
+TIMEF="$(mktemp)"
+trap 'rm -f "$TIMEF"' EXIT
+# Runs a command, returns "wall cpu" (s) on stdout; the command's output is discarded.
+timed() {
+  /usr/bin/time -o "$TIMEF" -f "%e %U %S" "$@" >/dev/null 2>&1
+  awk '{ printf "%s %.2f\n", $1, $2 + $3 }' "$TIMEF"
+}
+run_a() { timed "$CLI" compute --rate 100 --stat oadev --ci none --taus "$TAUS" -o "$DIR/bench_out.csv" "$CSV"; }
+run_b() {
+  TAUS="$TAUS" CSV="$CSV" PYTHONPATH="$PEER" timed python3 -c '
+import os, numpy as np, allantools as at
+y = np.loadtxt(os.environ["CSV"], skiprows=1)
+t = [float(v) for v in os.environ["TAUS"].split(",")]
+at.oadev(y, rate=100.0, data_type="freq", taus=t)'
+}
+
+run_a >/dev/null  # warm-up: page cache, binary
+a_wall=() a_cpu=() b_wall=() ratios=()
+for ((i = 1; i <= RUNS; i++)); do
+  read -r w c < <(run_a)
+  a_wall+=("$w") a_cpu+=("$c")
+  line="run $i: allanite $w s wall ($c s CPU)"
+  if [ $have_peer = 1 ]; then
+    read -r bw bc < <(run_b)
+    b_wall+=("$bw")
+    r="$(awk -v a="$w" -v b="$bw" 'BEGIN { printf "%.1f", b / a }')"
+    ratios+=("$r")
+    line="$line; peer $bw s wall ($bc s CPU); ratio ${r}x"
+  fi
+  echo "$line"
+done
+median() { printf '%s\n' "$@" | sort -g | awk '{ v[NR] = $1 } END { if (NR % 2) print v[(NR + 1) / 2]; else printf "%.3f\n", (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+ma="$(median "${a_wall[@]}")"
+echo "allanite-cli compute: median $ma s wall, $(median "${a_cpu[@]}") s CPU (wall < CPU: the work overlaps on the cores)"
+if [ $have_peer = 1 ]; then
+  mb="$(median "${b_wall[@]}")"
+  echo "allantools + numpy.loadtxt: median $mb s wall"
+  echo "speed-up: $(awk -v a="$ma" -v b="$mb" 'BEGIN { printf "%.1f", b / a }')x (ratio of medians), pairs: median $(median "${ratios[@]}")x (goal >= 15x, moonshot 25x)"
+fi
+
+# Allanite's time split: the full run, and a one-tau run whose statistics time is the phase build.
+full="$("$CLI" compute --rate 100 --stat oadev --ci none --taus "$TAUS" --timings -o "$DIR/bench_out.csv" "$CSV" 2>&1 | grep timings)"
+one="$("$CLI" compute --rate 100 --stat oadev --ci none --taus 0.01 --timings -o "$DIR/bench_out1.csv" "$CSV" 2>&1 | grep timings)"
+field() { echo "$1" | sed -n "s/.*$2 \([0-9.e+-]*\) s.*/\1/p"; }
+read_s="$(field "$full" "read")"; parse_s="$(field "$full" "parse")"; import_s="$(field "$full" "import")"
+stats_s="$(field "$full" "statistics")"; out_s="$(field "$full" "output")"; phase_s="$(field "$one" "statistics")"
+echo "split (one run): import $import_s s wall = read $read_s s + parse $parse_s s summed over the parse threads;" \
+  "phase ~$phase_s s (the statistics time of a one-tau run); statistics ~$(awk -v a="$stats_s" -v b="$phase_s" 'BEGIN { printf "%.3f", a - b }') s;" \
+  "output $out_s s"
+echo "parse: $(awk -v mb="$MB" -v p="$parse_s" 'BEGIN { printf "%.0f", mb / p }') MB/s per core (file MB / parse CPU seconds)," \
+  "$(awk -v mb="$MB" -v p="$import_s" 'BEGIN { printf "%.0f", mb / p }') MB/s for the whole import on $(nproc) cores"
+echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"

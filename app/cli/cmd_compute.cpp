@@ -3,9 +3,11 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -22,8 +24,9 @@
 namespace allanite::cli {
 namespace {
 
-// Overlapping ADEV in --streaming mode stops at this octave factor (ring buffer of ~2x this).
-constexpr std::int64_t kStreamingOverlapMax = std::int64_t{1} << 16;
+// Streaming OADEV keeps a window of up to 4 m phase points (32 m bytes) per axis for its largest
+// octave m; the windows together get this share of the available memory (at least 64 MB each).
+constexpr double kStreamingWindowShare = 0.25;
 
 const char* kHelp =
     "usage: allanite-cli compute [import options] [--stat LIST] [--taus GRID] [--ci LEVEL|none]\n"
@@ -36,9 +39,12 @@ const char* kHelp =
     "  --format csv|json       output format (default csv)\n"
     "  -o FILE                 write to FILE instead of stdout\n"
     "  --streaming             read the file in chunks with bounded memory (adev and oadev on\n"
-    "                          octave taus only; oadev up to m = 65536; CIs from the B1 ratio);\n"
-    "                          chosen automatically for such requests when a file is too large for memory\n"
-    "  --threads N             worker threads (default: all cores)\n\n"
+    "                          octave taus only; CIs from the B1 ratio; oadev up to the largest octave\n"
+    "                          whose window fits a quarter of the available memory, said when that\n"
+    "                          is short of the record); chosen automatically for such requests when\n"
+    "                          the samples would not fit in the available memory\n"
+    "  --threads N             worker threads (default: all cores)\n"
+    "  --timings               print where the time went on stderr (read, parse, statistics, output)\n\n"
     "CSV columns: file,axis,stat,tau,m,n,dev,dev_lo,dev_hi,alpha,edf (empty cells: no value).\n\n";
 
 struct Series {
@@ -93,11 +99,29 @@ std::string runLabel(const std::string& path, std::size_t k, std::size_t runs) {
   return runs <= 1 ? path : path + "#" + std::to_string(k + 1);
 }
 
+// Wall-clock split of a compute run, printed with --timings.
+struct Timings {
+  double read = 0, parse = 0;     // summed over the parse threads
+  double import = 0, stats = 0, output = 0;
+};
+
+double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 int computeInMemory(const std::string& path, const ImportOptions& import, const std::vector<Statistic>& stats,
-                    const StatOptions& options, std::vector<Series>& out) {
+                    const StatOptions& options, std::vector<Series>& out, Timings& timings) {
   Session session;
-  const int rc = loadSessionOrReport({path}, import, session, nullptr);
+  std::vector<ImportSummary> summaries;
+  auto t0 = std::chrono::steady_clock::now();
+  const int rc = loadSessionOrReport({path}, import, session, &summaries);
   if (rc != kExitOk) return rc;
+  timings.import += since(t0);
+  for (const auto& s : summaries) {
+    timings.read += s.read_seconds;
+    timings.parse += s.parse_seconds;
+  }
+  t0 = std::chrono::steady_clock::now();
   int code = kExitOk;
   for (std::size_t k = 0; k < session.runs.size(); ++k) {
     const Run& run = session.runs[k];
@@ -118,11 +142,12 @@ int computeInMemory(const std::string& path, const ImportOptions& import, const 
       }
     }
   }
+  timings.stats += since(t0);
   return code;
 }
 
 int computeStreaming(const std::string& path, const ImportOptions& import, const std::vector<Statistic>& stats,
-                     const StatOptions& options, std::vector<Series>& out) {
+                     const StatOptions& options, std::int64_t overlap_max, std::vector<Series>& out) {
   // One accumulator per (segment, axis), created at the first chunk of a segment.
   std::map<std::int64_t, std::vector<std::unique_ptr<StreamingAllan>>> acc;
   std::vector<std::string> names;
@@ -133,7 +158,7 @@ int computeStreaming(const std::string& path, const ImportOptions& import, const
       names.assign(c.axis_names.begin(), c.axis_names.end());
       for (std::size_t a = 0; a < c.axes.size(); ++a)
         list.push_back(std::make_unique<StreamingAllan>(
-            StreamingOptions{c.tau0, import.kind, want_oadev ? kStreamingOverlapMax : 0, options.ci_level}));
+            StreamingOptions{c.tau0, import.kind, want_oadev ? overlap_max : 0, options.ci_level}));
     }
     for (std::size_t a = 0; a < c.axes.size() && a < list.size(); ++a) list[a]->push(c.axes[a]);
     return true;
@@ -163,6 +188,24 @@ int computeStreaming(const std::string& path, const ImportOptions& import, const
   }
   return code;
 }
+
+// MemAvailable of /proc/meminfo (ALLANITE_MEMORY_BYTES overrides it: tests, constrained
+// containers); the physical memory when that cannot be read.
+double availableMemory() {
+  if (const char* v = std::getenv("ALLANITE_MEMORY_BYTES")) {
+    if (auto b = parseDouble(v); b && *b > 0.0) return *b;
+  }
+  std::ifstream f("/proc/meminfo");
+  std::string key;
+  double kb = 0.0;
+  std::string unit;
+  while (f >> key >> kb >> unit)
+    if (key == "MemAvailable:") return kb * 1024.0;
+  return static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+}
+
+std::string gib(double bytes) { return formatNumber(bytes / 1e9, 3); }
+std::string mib(double bytes) { return formatNumber(bytes / 1e6, 3); }
 
 int usage(const std::string& message) {
   printUsageError(message);
@@ -217,6 +260,7 @@ int runCompute(Args& args) {
     options.threads = static_cast<int>(*t);
   }
   const bool streaming = args.flag("--streaming");
+  const bool show_timings = args.flag("--timings");
   auto import = takeImportOptions(args);
   if (!import) return usage(import.error().message);
   auto files = args.operands();
@@ -229,36 +273,64 @@ int runCompute(Args& args) {
     if (options.grid.kind != TauGridKind::Octave) return usage("--streaming works on octave taus only");
   }
 
-  // Without --streaming, a file whose samples would not fit in memory is streamed when the
-  // request allows it (adev/oadev on octave taus): text needs >= ~4 bytes per value, memory
-  // 16 bytes (samples + phase), so 4x the file size is a generous estimate.
+  // Without --streaming, a file whose samples would not fit in the available memory is streamed
+  // when the request allows it (adev/oadev on octave taus). In memory a run holds its samples
+  // (8 bytes per sample per axis) and, per axis at a time, a phase and a work buffer of as many.
   const bool streamable = options.grid.kind == TauGridKind::Octave &&
                           std::all_of(stats.begin(), stats.end(), [](Statistic s) {
                             return s == Statistic::Adev || s == Statistic::Oadev;
                           });
-  double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
-  if (const char* v = std::getenv("ALLANITE_MEMORY_BYTES")) {  // override (tests, constrained containers)
-    if (auto b = parseDouble(v); b && *b > 0.0) memory = *b;
-  }
+  const double memory = availableMemory();
 
   std::vector<Series> all;
+  Timings timings;
   int code = kExitOk;
   for (const auto& path : *files) {
     bool stream = streaming;
-    std::error_code ec;
-    const auto bytes = std::filesystem::file_size(path, ec);
-    const bool gz = path.size() > 3 && path.compare(path.size() - 3, 3, ".gz") == 0;
-    const double need = (gz ? 16.0 : 4.0) * static_cast<double>(bytes);  // gzip text: ~4x smaller
-    if (!stream && streamable && !ec && memory > 0.0 && need > 0.5 * memory) {
-      std::cerr << "allanite: note: " << path << " is large for this machine's memory; reading it in streaming mode\n";
-      stream = true;
+    std::int64_t overlap_max = 0;
+    auto estimate = estimateImport(path, import.value());
+    if (estimate) {
+      const ImportEstimate& e = estimate.value();
+      const double need = e.sampleBytes() + 16.0 * static_cast<double>(e.rows);
+      const bool large = e.sampleBytes() >= 256.0 * (1 << 20);
+      if (!stream && streamable && memory > 0.0 && need > 0.8 * memory) stream = true;
+      if (stream) {
+        // the largest octave m whose windows fit the share, and no larger than the record needs
+        const double budget = std::max(64.0 * (1 << 20), kStreamingWindowShare * memory /
+                                                              static_cast<double>(std::max<std::int64_t>(1, e.axes)));
+        std::int64_t m = 1;
+        while (32.0 * static_cast<double>(2 * m) <= budget && 2 * m <= std::max<std::int64_t>(1, e.rows / 2)) m *= 2;
+        overlap_max = m;
+        std::cerr << "allanite: note: " << path << ": ~" << gib(e.sampleBytes()) << " GB of samples"
+                  << (streaming ? "" : " for " + gib(memory) + " GB available") << ": streaming mode (bounded memory, ~"
+                  << mib(32.0 * static_cast<double>(m) * static_cast<double>(e.axes) + 4.0 * (1 << 20) +
+                         65536.0 * 8.0 * static_cast<double>(e.axes))
+                  << " MB)\n";
+        if (2 * m <= e.rows / 2 && std::find(stats.begin(), stats.end(), Statistic::Oadev) != stats.end())
+          std::cerr << "allanite: note: " << path << ": streaming oadev stops at octave m = " << m
+                    << ": a longer tau needs a window of " << gib(64.0 * static_cast<double>(m))
+                    << " GB per axis (more than a quarter of the available memory, at least 64 MB); adev covers every octave\n";
+      } else if (large) {
+        std::cerr << "allanite: note: " << path << ": ~" << gib(e.sampleBytes()) << " GB of samples, "
+                  << gib(memory) << " GB available: computing in memory"
+                  << (need > memory && !streamable ? " (this request cannot stream: only adev/oadev on octave taus can)"
+                                                   : "")
+                  << "\n";
+      }
     }
-    const int rc = stream ? computeStreaming(path, import.value(), stats, options, all)
-                          : computeInMemory(path, import.value(), stats, options, all);
+    const int rc = stream ? computeStreaming(path, import.value(), stats, options, overlap_max > 0 ? overlap_max : 1, all)
+                          : computeInMemory(path, import.value(), stats, options, all, timings);
     if (rc != kExitOk && (code == kExitOk || rc == kExitCancelled)) code = rc;
   }
   if (all.empty() && code != kExitOk) return code;  // nothing to show: the errors said why
+  const auto t_out = std::chrono::steady_clock::now();
   if (!writeOutput(output, json ? toJson(all) : toCsv(all))) return kExitInput;
+  timings.output = since(t_out);
+  if (show_timings)
+    std::cerr << "allanite: timings: import " << formatNumber(timings.import, 3) << " s (read "
+              << formatNumber(timings.read, 3) << " s + parse " << formatNumber(timings.parse, 3)
+              << " s, summed over the parse threads), phase + statistics " << formatNumber(timings.stats, 3)
+              << " s, output " << formatNumber(timings.output, 3) << " s\n";
   return code;
 }
 

@@ -147,24 +147,32 @@ class ByteSource {
   virtual std::int64_t read(char* dst, std::size_t n) = 0;
 };
 
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 class FileRange final : public ByteSource {
  public:
   FileRange(int fd, std::int64_t begin, std::int64_t end) : fd_(fd), pos_(begin), end_(end) {}
   std::int64_t read(char* dst, std::size_t n) override {
     std::size_t want = static_cast<std::size_t>(std::min<std::int64_t>(static_cast<std::int64_t>(n), end_ - pos_));
     if (want == 0) return 0;
+    const auto t0 = std::chrono::steady_clock::now();
     for (;;) {
       ssize_t r = ::pread(fd_, dst, want, pos_);
       if (r < 0 && errno == EINTR) continue;
+      read_seconds_ += secondsSince(t0);
       if (r < 0) return -1;
       pos_ += r;
       return r;
     }
   }
+  [[nodiscard]] double readSeconds() const { return read_seconds_; }
 
  private:
   int fd_;
   std::int64_t pos_, end_;
+  double read_seconds_ = 0.0;
 };
 
 class GzSource final : public ByteSource {
@@ -1001,7 +1009,8 @@ struct Piece {
 template <class Tick>
 std::optional<Error> parsePieces(const Layout& L, int fd, std::int64_t from, std::int64_t to, const std::string& path,
                                  Parsed& P, std::int64_t base, std::int64_t capacity, std::int64_t first_line,
-                                 std::vector<Piece>& pieces, Tick&& tick) {
+                                 std::vector<Piece>& pieces, double* read_s, double* parse_s, Tick&& tick) {
+  const auto t0 = std::chrono::steady_clock::now();
   const std::size_t na = static_cast<std::size_t>(L.axes());
   const bool has_time = L.time_col >= 0;
   pieces.clear();
@@ -1041,6 +1050,8 @@ std::optional<Error> parsePieces(const Layout& L, int fd, std::int64_t from, std
   WindowReader reader(src, kWindow);
   auto err = parseWindows(L, reader, path, st, make_out, on_full, tick);
   pieces.back().st = std::move(st);
+  *read_s = src.readSeconds();
+  *parse_s = secondsSince(t0) - *read_s;
   return err;
 }
 
@@ -1162,11 +1173,12 @@ Result<ImportResult> parseFile(OpenedText& O, const ImportOptions& opt, const Pr
     return !cancel.load();
   };
   std::atomic<bool> b_finished{false};
+  double read_a = 0, parse_a = 0, read_b = 0, parse_b = 0;
   std::thread tb;
   if (two) {
     tb = std::thread([&] {
       try {
-        err_b = parsePieces(L, fd, split, size, path, P, cap_a, cap_b, 1, pieces_b, tick_b);
+        err_b = parsePieces(L, fd, split, size, path, P, cap_a, cap_b, 1, pieces_b, &read_b, &parse_b, tick_b);
       } catch (const std::bad_alloc&) {
         err_b = Error{ErrorCode::Io, "out of memory while importing", path, 0, 0};
       }
@@ -1174,7 +1186,7 @@ Result<ImportResult> parseFile(OpenedText& O, const ImportOptions& opt, const Pr
     });
   }
   try {
-    err_a = parsePieces(L, fd, data_begin, split, path, P, 0, cap_a, L.data_line, pieces_a, tick_a);
+    err_a = parsePieces(L, fd, data_begin, split, path, P, 0, cap_a, L.data_line, pieces_a, &read_a, &parse_a, tick_a);
   } catch (const std::bad_alloc&) {
     err_a = Error{ErrorCode::Io, "out of memory while importing", path, 0, 0};
   }
@@ -1233,6 +1245,8 @@ Result<ImportResult> parseFile(OpenedText& O, const ImportOptions& opt, const Pr
   }
   P.st = std::move(all[0]->st);
   for (std::size_t i = 1; i < all.size(); ++i) appendState(L, P.st, all[i]->st, P.dt.data());
+  O.summary.read_seconds = read_a + read_b;
+  O.summary.parse_seconds = parse_a + parse_b;
   auto res = finishParsed(O, opt);
   if (res) reportProgress(progress, 1.0);
   return res;
@@ -1369,6 +1383,41 @@ Result<ImportResult> importFile(const std::string& path, const ImportOptions& op
     return Error{ErrorCode::Io, "out of memory while importing", path, 0, 0};
   }
 }
+Result<ImportEstimate> estimateImport(const std::string& path, const ImportOptions& opt) {
+  try {
+    const detail::FormatReader* reader = nullptr;
+    auto opened = openFile(path, opt, OpenMode::Stream, &reader);
+    if (!opened) return opened.error();
+    OpenedText& O = *opened.value();
+    ImportEstimate e;
+    if (reader) {
+      // another format: its samples as doubles are at most ~2x the file (4-byte samples); the
+      // row count is not known without the reader
+      e.axes = 1;
+      e.rows = O.size / 4;
+      return e;
+    }
+    e.axes = O.layout.axes();
+    if (O.where == OpenedText::Where::Memory) {
+      e.rows = detail::countLines(O.text.data() + O.layout.data_offset, O.text.data() + O.text.size()) + 1;
+      return e;
+    }
+    std::string_view data_head = O.where == OpenedText::Where::File
+                                     ? std::string_view(O.head).substr(static_cast<std::size_t>(O.data_begin))
+                                     : O.data_head;
+    double total_bytes = static_cast<double>(O.size - O.data_begin);
+    if (O.where == OpenedText::Where::Stream) {  // .gz: the head's compression ratio
+      const double in = static_cast<double>(gzoffset(O.gz.get()));
+      total_bytes = in > 0 ? static_cast<double>(O.size) * static_cast<double>(O.head.size()) / in
+                           : static_cast<double>(O.size) * 4.0;
+    }
+    e.rows = static_cast<std::int64_t>(total_bytes * rowsPerByte(data_head)) + 1;
+    return e;
+  } catch (const std::bad_alloc&) {
+    return Error{ErrorCode::Io, "out of memory while importing", path, 0, 0};
+  }
+}
+
 Result<Session> importFiles(const std::vector<std::string>& paths, const ImportOptions& options,
                             std::vector<ImportSummary>* summaries, const ProgressFn& progress) {
   Session session;

@@ -212,3 +212,31 @@ TEST(CliCompute, ErrorsAndWarnings) {
   EXPECT_TRUE(r.out.empty());
   EXPECT_EQ(runCli({"compute", "--help"}).exit_code, 0);
 }
+
+// The same samples as raw float64 (--raw f64) and as CSV give the same curves; --timings says
+// where the time went.
+TEST(CliCompute, RawBinaryMatchesCsvAndTimingsAreShown) {
+  const std::string csv = nbs1000Csv(false);
+  const auto text = writeFile("nbs1000_raw.csv", csv);
+  std::string bytes;
+  std::size_t pos = 0;
+  while (pos < csv.size()) {
+    const auto nl = csv.find('\n', pos);
+    const double v = std::stod(csv.substr(pos, nl - pos));
+    bytes.append(reinterpret_cast<const char*>(&v), sizeof v);
+    pos = nl + 1;
+  }
+  const auto raw = writeFile("nbs1000.f64", bytes);
+  auto a = runCli({"compute", "--rate", "1", "--ci", "none", "--timings", text.string()});
+  auto b = runCli({"compute", "--rate", "1", "--ci", "none", "--raw", "f64", raw.string()});
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_NE(a.err.find("timings: import"), std::string::npos) << a.err;
+  auto ra = rows(a.out), rb = rows(b.out);
+  ASSERT_EQ(ra.size(), rb.size());
+  ASSERT_FALSE(ra.empty());
+  for (std::size_t i = 0; i < ra.size(); ++i) EXPECT_EQ(ra[i][6], rb[i][6]) << i;
+  auto bad = runCli({"compute", "--rate", "1", "--raw", "f16", raw.string()});
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("--raw must be"), std::string::npos) << bad.err;
+}

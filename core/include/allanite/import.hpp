@@ -127,6 +127,8 @@ struct ImportSummary {
   TimeQa time;
   std::vector<ImportWarning> warnings;
   std::int64_t warnings_dropped = 0;        // beyond the first 100
+  double read_seconds = 0.0;                // time in read calls (summed over the parse threads)
+  double parse_seconds = 0.0;               // time parsing (summed over the parse threads)
 };
 
 struct ImportResult {
@@ -168,6 +170,17 @@ struct StreamChunk {
 Status streamFile(const std::string& path, const ImportOptions& options,
                   const std::function<bool(const StreamChunk&)>& sink, ImportSummary* summary = nullptr,
                   const ProgressFn& progress = {});
+
+// What an import of a file will hold, from its first bytes: rows (estimated from the mean line
+// length of the head for text, exact for binary), axes, and the bytes of the samples as doubles.
+struct ImportEstimate {
+  std::int64_t rows = 0;
+  std::int64_t axes = 0;
+  bool exact = false;
+  [[nodiscard]] double sampleBytes() const { return 8.0 * static_cast<double>(rows) * static_cast<double>(axes); }
+};
+// Fails as importFile does on a file it cannot open or whose layout it cannot detect.
+Result<ImportEstimate> estimateImport(const std::string& path, const ImportOptions& options);
 
 // Maps an input unit to SI: factor and SI unit name ("g" -> 9.80665, "m/s^2"). nullopt if unknown.
 struct UnitConversion {

@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# The big-log case, not part of the test suite: a 10-hour 6-axis 1 kHz log (3.6e7 rows, ~4.9 GB
+# of CSV with a time column, as `allanite-cli simulate` writes it). Times `compute` (OADEV, ADEV
+# at octave taus) in memory and in streaming mode with /usr/bin/time (wall, CPU, peak RSS against
+# the samples' 8 bytes per value), prints the tau range each mode reached, and deletes the file.
+# Usage: scripts/bench_biglog.sh [HOURS] (default 10). Needs ~5 GB free per 10 hours in BENCH_DIR.
+# Environment: ALLANITE_CLI (binary; default build/bin/allanite-cli), BENCH_DIR (default build/bench-data).
+set -euo pipefail
+export LC_ALL=C
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+BUILD="${ALLANITE_BUILD:-$ROOT/build}"
+HOURS="${1:-10}"
+DIR="${BENCH_DIR:-$BUILD/bench-data}"
+CLI="${ALLANITE_CLI:-$BUILD/bin/allanite-cli}"
+mkdir -p "$DIR"
+DUR=$((HOURS * 3600))
+ROWS=$((DUR * 1000))
+need_kb=$((ROWS / 1000 * 140 / 1000 + 1))  # ~140 bytes per row
+free_kb="$(df -Pk "$DIR" | awk 'NR == 2 { print $4 }')"
+if [ "$free_kb" -lt $((need_kb * 1000 + 2000000)) ]; then
+  echo "not enough disk in $DIR: $((free_kb / 1000000)) GB free, ~$((need_kb / 1000)) GB needed"
+  exit 1
+fi
+CSV="$DIR/biglog_${HOURS}h.csv"
+trap 'rm -f "$CSV"' EXIT
+echo "machine: $(nproc) cores, $(free -g | awk '/Mem:/ { print $2 }') GB, load average $(cut -d' ' -f1-3 /proc/loadavg)"
+start=$(date +%s.%N)
+"$CLI" simulate --rate 1000 --duration "$DUR" --axes gx,gy,gz,ax,ay,az --N 1e-4 --B 1e-5 --K 1e-7 --time-column --seed 7 -o "$CSV"
+end=$(date +%s.%N)
+echo "simulated $ROWS rows x 6 axes: $(du -h "$CSV" | cut -f1) in $(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.0f", b - a }') s"
+samples_mb=$((ROWS * 6 * 8 / 1000000))
+echo "samples as doubles: $samples_mb MB"
+for mode in memory streaming; do
+  extra=()
+  [ $mode = streaming ] && extra=(--streaming)
+  out="$DIR/biglog_${mode}.csv"
+  /usr/bin/time -f "%e %U %S %M" -o "$DIR/biglog_time" "$CLI" compute --stat adev,oadev --ci none --timings "${extra[@]}" \
+    -o "$out" "$CSV" 2>"$DIR/biglog_err" || { cat "$DIR/biglog_err"; exit 1; }
+  read -r wall user sys rss <"$DIR/biglog_time"
+  grep -v '^$' "$DIR/biglog_err" | sed 's/^/  /'
+  tmax="$(awk -F, 'NR > 1 && $3 == "oadev" { if ($4 > t) t = $4 } END { print t }' "$out")"
+  amax="$(awk -F, 'NR > 1 && $3 == "adev" { if ($4 > t) t = $4 } END { print t }' "$out")"
+  echo "compute ($mode): $wall s wall, $(awk -v u="$user" -v s="$sys" 'BEGIN { print u + s }') s CPU, peak RSS $((rss / 1000)) MB" \
+    "($(awk -v r="$rss" -v m="$samples_mb" 'BEGIN { printf "%.2f", r / 1000 / m }')x the samples); oadev up to tau = $tmax s, adev up to $amax s"
+  rm -f "$out"
+done
+rm -f "$DIR/biglog_time" "$DIR/biglog_err"
