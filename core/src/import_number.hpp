@@ -29,6 +29,30 @@ struct NumScan {
 
 inline bool isDigit(char c) { return static_cast<unsigned char>(c - '0') < 10; }
 
+// An exponent [eE][+-]?d+ at q, if any: moves q past it, sets e10 and s.exponent. False for
+// "e" without digits ("1e" is not a number: s.end = q, s.ok = false).
+inline bool scanExponent(const char*& q, const char* end, NumScan& s, int& e10) {
+  if (!(q < end && (*q == 'e' || *q == 'E'))) return true;
+  const char* e = q + 1;
+  bool eneg = false;
+  if (e < end && (*e == '+' || *e == '-')) {
+    eneg = *e == '-';
+    ++e;
+  }
+  const char* eb = e;
+  for (; e < end && isDigit(*e); ++e)
+    if (e10 < 100000) e10 = e10 * 10 + (*e - '0');
+  if (e == eb) {
+    s.end = q;
+    s.ok = false;
+    return false;
+  }
+  if (eneg) e10 = -e10;
+  q = e;
+  s.exponent = true;
+  return true;
+}
+
 inline NumScan scanNumberBytes(const char* p, const char* end, char point) {
   NumScan s;
   const char* q = p;
@@ -74,25 +98,7 @@ inline NumScan scanNumberBytes(const char* p, const char* end, char point) {
     return s;
   }
   int e10 = 0;
-  if (q < end && (*q == 'e' || *q == 'E')) {
-    const char* e = q + 1;
-    bool eneg = false;
-    if (e < end && (*e == '+' || *e == '-')) {
-      eneg = *e == '-';
-      ++e;
-    }
-    const char* eb = e;
-    for (; e < end && isDigit(*e); ++e)
-      if (e10 < 100000) e10 = e10 * 10 + (*e - '0');
-    if (e == eb) {  // "1e": not a number
-      s.end = q;
-      s.ok = false;
-      return s;
-    }
-    if (eneg) e10 = -e10;
-    q = e;
-    s.exponent = true;
-  }
+  if (!scanExponent(q, end, s, e10)) return s;
   s.end = q;
   s.ok = true;
   s.mant = m;
@@ -162,25 +168,7 @@ inline NumScan scanNumber(const char* p, const char* end, char point) {
   }
   s.frac_digits = frac;
   int e10 = 0;
-  if (*q == 'e' || *q == 'E') {
-    const char* e = q + 1;
-    bool eneg = false;
-    if (e < end && (*e == '+' || *e == '-')) {
-      eneg = *e == '-';
-      ++e;
-    }
-    const char* eb = e;
-    for (; e < end && isDigit(*e); ++e)
-      if (e10 < 100000) e10 = e10 * 10 + (*e - '0');
-    if (e == eb) {  // "1e": not a number
-      s.end = q;
-      s.ok = false;
-      return s;
-    }
-    if (eneg) e10 = -e10;
-    q = e;
-    s.exponent = true;
-  }
+  if (!scanExponent(q, end, s, e10)) return s;
   s.end = q;
   s.ok = true;
   s.mant = m;
