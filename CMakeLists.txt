@@ -22,6 +22,13 @@ find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+# binary logs: ROS 2 .db3 (SQLite), MCAP chunks (zstd, lz4), ROS 1 chunks (bz2, lz4), HDF5, MATLAB
+find_package(SQLite3 REQUIRED)
+find_package(BZip2 REQUIRED)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
 
 if(ALLANITE_BUILD_UI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Concurrent PrintSupport Svg LinguistTools Test)

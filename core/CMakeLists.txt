@@ -9,7 +9,8 @@ target_include_directories(allanite_core
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(allanite_core
   PUBLIC Eigen3::Eigen
-  PRIVATE Ceres::ceres Boost::headers ZLIB::ZLIB PkgConfig::FFTW3 Threads::Threads)
+  PRIVATE Ceres::ceres Boost::headers ZLIB::ZLIB PkgConfig::FFTW3 Threads::Threads
+          SQLite::SQLite3 BZip2::BZip2 PkgConfig::HDF5 PkgConfig::ZSTD PkgConfig::LZ4 PkgConfig::MATIO)
 target_compile_definitions(allanite_core PUBLIC ALLANITE_VERSION="${PROJECT_VERSION}")
 target_compile_options(allanite_core PRIVATE -Wall -Wextra)
 set_target_properties(allanite_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -45,7 +45,10 @@ const char* importOptionsHelp() {
          "  --static-only           cut each run to its longest static stretch when the motion check finds\n"
          "                          motion or level changes (said in a warning)\n"
          "  --raw TYPE[:COLUMNS]    raw little-endian binary: f32, f64, i16 or i32, COLUMNS per row (default 1);\n"
-         "                          NumPy .npy files are recognised without it\n";
+         "                          NumPy .npy files are recognised without it\n"
+         "  --topic NAME            ROS 1/2 bag or MCAP topic (default: the one sensor_msgs/Imu topic)\n"
+         "  --dataset PATH          HDF5 dataset or MAT variable, repeatable or a comma list\n"
+         "                          (default: those sharing the length of the time vector)\n";
 }
 
 Result<ImportOptions> takeImportOptions(Args& args) {
@@ -122,6 +125,15 @@ Result<ImportOptions> takeImportOptions(Args& args) {
     o.raw = parseRawFormat(*v);
     if (!o.raw) return usage("--raw must be f32, f64, i16 or i32, optionally with :COLUMNS (1..1024), e.g. f32:6 (got '" + *v + "')");
   }
+  if (auto v = args.value("--topic")) {
+    if (v->empty()) return usage("--topic needs a topic name");
+    o.topic = *v;
+  }
+  for (const auto& v : args.values("--dataset"))
+    for (const auto& d : splitList(v)) {
+      if (d.empty()) return usage("--dataset has an empty entry ('" + v + "')");
+      o.datasets.push_back(d);
+    }
   if (args.missingValue()) return usage("option " + args.missingValueName() + " needs a value");
   return o;
 }

@@ -12,7 +12,7 @@
 namespace allanite::cli {
 
 // Takes --rate, --time-column, --time-unit, --columns, --delimiter, --decimal-comma, --input,
-// --scale, --unit, --gaps (and --no-time-column) out of args. Bad values: ErrorCode::Usage.
+// --scale, --unit, --gaps, --topic, --dataset (and --no-time-column) out of args. Bad values: ErrorCode::Usage.
 Result<ImportOptions> takeImportOptions(Args& args);
 
 // One line per option, for a subcommand's --help.

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "allanite/kalibr.hpp"
+#include "allanite/log_import.hpp"
 #include "cli_common.hpp"
 #include "cli_import.hpp"
 #include "cli_pipeline.hpp"
@@ -27,15 +28,27 @@ void help() {
                "Writes Kalibr's imu.yaml (continuous-time noise densities and random walks, SI units) from\n"
                "the fitted N and K of each axis. Both sensors are needed; the data must be in SI units\n"
                "(rad/s, m/s^2: import with --unit). A term the fit did not determine is refused.\n\n"
-               "  --gyro-columns LIST     gyroscope axes (names as imported)\n"
+               "  --gyro-columns LIST     gyroscope axes (names as imported; from a bag's sensor_msgs/Imu\n"
+               "                          topic both default to its gyro_x/y/z and accel_x/y/z)\n"
                "  --accel-columns LIST    accelerometer axes\n"
                "  --reduce max|mean|AXIS  combine the axes (default max); AXIS: a name, x|y|z or 1-3\n"
                "  --inflate F             multiply every value by F > 0 (default 1)\n"
-               "  --rostopic T            default /imu0\n"
+               "  --rostopic T            default /imu0 (from a bag: its sensor_msgs/Imu topic)\n"
                "  --update-rate HZ        default: the data's sample rate\n"
                "  -o, --output FILE       the YAML file ('-': stdout)\n"
                "  --demo                  use the built-in demo session\n\n"
             << importOptionsHelp() << pipelineOptionsHelp();
+}
+
+// The sensor_msgs/Imu topic an import of a bag reads (--topic or the default), nullopt otherwise.
+std::optional<std::string> imuTopicOf(const std::string& path, const ImportOptions& import) {
+  const LogFormat f = detectLogFormat(path);
+  if (f != LogFormat::Ros1Bag && f != LogFormat::Ros2Sqlite && f != LogFormat::Mcap) return std::nullopt;
+  auto l = listLog(path, import);
+  if (!l) return std::nullopt;
+  for (const auto& c : l->candidates)
+    if ((import.topic ? c.name == *import.topic : c.selected) && c.columns == 6) return c.name;
+  return std::nullopt;
 }
 
 int run(Args& args) {
@@ -46,8 +59,8 @@ int run(Args& args) {
   ImportOptions import;
   PipelineOptions pipeline;
   if (!takeAnalysisOptions(args, import, pipeline)) return kExitUsage;
-  const auto gyro_list = args.value("--gyro-columns");
-  const auto accel_list = args.value("--accel-columns");
+  auto gyro_list = args.value("--gyro-columns");
+  auto accel_list = args.value("--accel-columns");
   KalibrOptions ko;
   if (auto v = args.value("--reduce")) {
     if (*v == "max") ko.reduce = KalibrReduce::Max;
@@ -66,7 +79,8 @@ int run(Args& args) {
     }
     ko.inflate = *f;
   }
-  if (auto v = args.value("--rostopic")) ko.rostopic = *v;
+  const auto args_rostopic = args.value("--rostopic");
+  if (args_rostopic) ko.rostopic = *args_rostopic;
   std::optional<double> update_rate;
   if (auto v = args.value("--update-rate")) {
     update_rate = parseDouble(*v);
@@ -80,6 +94,14 @@ int run(Args& args) {
   const bool demo = args.flag("--demo");
   auto files = takeInputFiles(args, demo);
   if (!files) return kExitUsage;
+  // a bag's sensor_msgs/Imu topic says which axes are which, and names the Kalibr topic
+  std::optional<std::string> bag_topic;
+  if (!demo && !files->empty()) bag_topic = imuTopicOf(files->front(), import);
+  if (bag_topic && !gyro_list && !accel_list) {
+    gyro_list = "gyro_x,gyro_y,gyro_z";
+    accel_list = "accel_x,accel_y,accel_z";
+  }
+  if (bag_topic && !args_rostopic) ko.rostopic = *bag_topic;
   if (!gyro_list || !accel_list) {
     printUsageError("export-kalibr needs --gyro-columns and --accel-columns (Kalibr wants both sensors)");
     return kExitUsage;

@@ -3,6 +3,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "allanite/log_import.hpp"
 #include "cli_common.hpp"
 #include "cli_import.hpp"
 
@@ -33,15 +34,54 @@ std::string joinLines(const std::vector<std::int64_t>& lines) {
   return s;
 }
 
+// A binary log's topics or arrays, one per line ("*" marks the default choice).
+std::string logContentsText(const LogContents& c) {
+  std::ostringstream o;
+  const bool bag = c.format == LogFormat::Ros1Bag || c.format == LogFormat::Ros2Sqlite || c.format == LogFormat::Mcap;
+  o << "  " << (bag ? "topics:" : c.format == LogFormat::Mat ? "variables:" : "datasets:") << '\n';
+  for (const auto& x : c.candidates) {
+    o << "    " << (x.selected ? "* " : "  ") << x.name << "  " << x.type << ", " << x.count
+      << (bag ? " messages" : " samples");
+    if (x.rate_hz > 0) o << ", " << num(x.rate_hz) << " Hz";
+    if (x.is_time) o << " (time)";
+    o << '\n';
+  }
+  return o.str();
+}
+
+std::string logContentsJson(const LogContents& c) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < c.candidates.size(); ++i) {
+    const auto& x = c.candidates[i];
+    if (i) s += ',';
+    s += "{\"name\":";
+    s += jsonString(x.name);
+    s += ",\"type\":";
+    s += jsonString(x.type);
+    s += ",\"count\":" + std::to_string(x.count);
+    s += ",\"columns\":" + std::to_string(x.columns);
+    s += ",\"rate_hz\":" + formatNumber(x.rate_hz, 17);
+    s += x.is_time ? ",\"time\":true" : ",\"time\":false";
+    s += x.selected ? ",\"selected\":true}" : ",\"selected\":false}";
+  }
+  return s + "]";
+}
+
 std::string textReport(const ImportSummary& s) {
   std::ostringstream o;
   o << s.path << '\n';
-  o << "  encoding:    " << s.encoding << (s.gzip ? " (gzip)" : "") << '\n';
-  o << "  delimiter:   " << s.delimiter_name << (s.decimal_comma ? ", decimal comma" : "") << '\n';
-  o << "  header:      " << (s.has_header ? "yes (line " + std::to_string(s.header_line) + ")" : "no") << '\n';
-  o << "  columns:     ";
-  for (std::size_t i = 0; i < s.column_names.size(); ++i) o << (i ? ", " : "") << s.column_names[i];
-  o << '\n';
+  const bool log = s.format != "text";
+  if (log) {
+    o << "  format:      " << s.format << '\n';
+    o << "  read:        " << s.selection << '\n';
+  } else {
+    o << "  encoding:    " << s.encoding << (s.gzip ? " (gzip)" : "") << '\n';
+    o << "  delimiter:   " << s.delimiter_name << (s.decimal_comma ? ", decimal comma" : "") << '\n';
+    o << "  header:      " << (s.has_header ? "yes (line " + std::to_string(s.header_line) + ")" : "no") << '\n';
+    o << "  columns:     ";
+    for (std::size_t i = 0; i < s.column_names.size(); ++i) o << (i ? ", " : "") << s.column_names[i];
+    o << '\n';
+  }
   if (s.time.has_time_column)
     o << "  time column: " << s.time.column << " (" << timeUnitName(s.time.unit) << ")\n";
   else
@@ -54,8 +94,11 @@ std::string textReport(const ImportSummary& s) {
   }
   o << '\n';
   o << "  data kind:   " << dataKindName(s.kind) << '\n';
-  o << "  rows:        " << s.rows_read << " (first data line " << s.first_data_line << ", " << s.lines
-    << " lines)\n";
+  if (log)
+    o << "  rows:        " << s.rows_read << " (messages or samples)\n";
+  else
+    o << "  rows:        " << s.rows_read << " (first data line " << s.first_data_line << ", " << s.lines
+      << " lines)\n";
   if (!s.skipped.empty()) {
     o << "  skipped:     ";
     for (std::size_t i = 0; i < s.skipped.size(); ++i)
@@ -70,11 +113,12 @@ std::string textReport(const ImportSummary& s) {
     const auto& t = s.time;
     o << "  time QA:     median dt " << num(t.median_dt) << " s, jitter SD " << num(t.jitter_sd)
       << " s, max |dt - median| " << num(t.jitter_max) << " s\n";
-    o << "               gaps " << t.gaps << (t.gap_lines.empty() ? "" : " (lines " + joinLines(t.gap_lines) + ")")
+    const std::string where = log ? " (messages " : " (lines ";
+    o << "               gaps " << t.gaps << (t.gap_lines.empty() ? "" : where + joinLines(t.gap_lines) + ")")
       << ", steps back " << t.non_monotonic
-      << (t.non_monotonic_lines.empty() ? "" : " (lines " + joinLines(t.non_monotonic_lines) + ")")
+      << (t.non_monotonic_lines.empty() ? "" : where + joinLines(t.non_monotonic_lines) + ")")
       << ", duplicates " << t.duplicates
-      << (t.duplicate_lines.empty() ? "" : " (lines " + joinLines(t.duplicate_lines) + ")")
+      << (t.duplicate_lines.empty() ? "" : where + joinLines(t.duplicate_lines) + ")")
       << ", counter wraps " << t.wraps << '\n';
   }
   o << "  runs:        " << s.runs << '\n';
@@ -110,7 +154,8 @@ std::string jsonNum(double v) {
 
 std::string jsonReport(const ImportSummary& s) {
   std::ostringstream o;
-  o << "{\"path\":" << jsonString(s.path) << ",\"ok\":true,\"encoding\":" << jsonString(s.encoding)
+  o << "{\"path\":" << jsonString(s.path) << ",\"ok\":true,\"format\":" << jsonString(s.format)
+    << ",\"selection\":" << jsonString(s.selection) << ",\"encoding\":" << jsonString(s.encoding)
     << ",\"gzip\":" << (s.gzip ? "true" : "false") << ",\"bytes\":" << s.bytes
     << ",\"delimiter\":" << jsonString(s.delimiter_name) << ",\"decimal_comma\":" << (s.decimal_comma ? "true" : "false")
     << ",\"header\":" << (s.has_header ? "true" : "false") << ",\"header_line\":" << s.header_line
@@ -183,6 +228,12 @@ int runInfo(Args& args) {
   std::string out = json ? "{\"files\":[" : "";
   bool first = true;
   for (const auto& path : *files) {
+    // a binary log: its topics / arrays first, listed even when the import needs a choice
+    std::optional<LogContents> contents;
+    if (detectLogFormat(path) != LogFormat::Text) {
+      auto l = listLog(path, options.value());
+      if (l) contents = std::move(l.value());
+    }
     auto r = importFile(path, options.value());
     if (json) out += first ? "" : ",";
     first = false;
@@ -190,14 +241,24 @@ int runInfo(Args& args) {
       printError(r.error());
       int c = exitCodeFor(r.error());
       if (code == kExitOk || c == kExitCancelled) code = c;
-      if (json) out += jsonError(path, r.error());
+      if (json) {
+        std::string e = jsonError(path, r.error());
+        if (contents) e.insert(e.size() - 1, ",\"candidates\":" + logContentsJson(*contents));
+        out += e;
+      } else if (contents) {
+        if (!out.empty()) out += '\n';
+        out += path + '\n' + logContentsText(*contents);
+      }
       continue;
     }
     if (json) {
-      out += jsonReport(r->summary);
+      std::string rep = jsonReport(r->summary);
+      if (contents) rep.insert(rep.size() - 1, ",\"candidates\":" + logContentsJson(*contents));
+      out += rep;
     } else {
       if (!out.empty()) out += '\n';
       out += textReport(r->summary);
+      if (contents) out += logContentsText(*contents);
     }
   }
   if (json) out += "]}\n";

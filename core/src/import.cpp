@@ -880,6 +880,10 @@ Result<std::unique_ptr<OpenedText>> openFile(const std::string& path, const Impo
   auto O = std::make_unique<OpenedText>();
   O->summary.path = path;
   struct stat sb {};
+  if (::stat(path.c_str(), &sb) == 0 && S_ISDIR(sb.st_mode)) {  // a reader may take a folder (a ROS 2 bag)
+    *reader = detail::findFormatReader(path, {}, opt);
+    if (*reader) return O;
+  }
   auto fdr = openChecked(path, &sb);
   if (!fdr) return fdr.error();
   O->fd.fd = fdr.value();

@@ -14,6 +14,7 @@
 
 #include "import_internal.hpp"
 #include "import_text.hpp"
+#include "log_reader.hpp"
 
 namespace allanite {
 
@@ -452,6 +453,7 @@ const std::vector<FormatReader>& formatReaders() {
   static const std::vector<FormatReader> kReaders = {
       {"raw binary", rawClaims, rawRead, rawStream},
       {"NumPy .npy", npyClaims, npyRead, npyStream},
+      {"binary log (ROS bag, MCAP, HDF5, MAT)", logClaims, logRead, logStream},  // log_import.cpp
   };
   return kReaders;
 }

@@ -62,6 +62,9 @@ struct ImportOptions {
   GapPolicy gaps = GapPolicy::Stop;
   int threads = 0;                          // parse threads for large files; 0 = up to 2 (hardware)
   std::optional<RawFormat> raw;             // the files are raw binary (--raw); NumPy .npy is recognised by itself
+  // Binary logs (log_import.hpp): the bag topic, and the HDF5 datasets / MAT variables, to read.
+  std::optional<std::string> topic;         // nullopt = the one IMU topic
+  std::vector<std::string> datasets;        // empty = the arrays that share the time vector's length
 };
 
 struct ImportWarning {
@@ -94,7 +97,7 @@ struct TimeQa {
   std::int64_t non_monotonic = 0;           // dt < 0 (counter wraps excluded)
   std::int64_t duplicates = 0;              // dt == 0
   std::int64_t wraps = 0;                   // integer tick counter wrapped at 2^16 / 2^32 (unwrapped)
-  std::vector<std::int64_t> gap_lines;      // first lines (up to 20) of each kind
+  std::vector<std::int64_t> gap_lines;      // first lines (up to 20) of each kind (logs: message indices)
   std::vector<std::int64_t> non_monotonic_lines;
   std::vector<std::int64_t> duplicate_lines;
   double start_time = 0.0;                  // first stamp, s (absolute, as a double)
@@ -102,6 +105,8 @@ struct TimeQa {
 
 struct ImportSummary {
   std::string path;
+  std::string format = "text";              // logFormatName(): "text", "ros1-bag", "ros2-db3", "mcap", "hdf5", "mat"
+  std::string selection;                    // logs: what was read ("topic /imu", "datasets /gyro, /accel")
   std::int64_t bytes = 0;                   // size of the (decompressed) text
   bool gzip = false;
   std::string encoding;                     // "utf-8", "utf-8 bom", "utf-16le", "utf-16be", "latin-1 header"

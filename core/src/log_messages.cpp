@@ -1,0 +1,266 @@
+// Message decoders shared by the bag readers (sensor_msgs/Imu, geometry_msgs/Vector3Stamped in the
+// ROS 1 serialization and in CDR), the topic choice, and a read-only file mapping.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <lz4frame.h>
+#include <unistd.h>
+
+#include <bit>
+#include <cerrno>
+#include <charconv>
+#include <cstring>
+
+#include "log_reader.hpp"
+
+namespace allanite::detail {
+
+MsgKind msgKindOf(std::string_view type) {
+  // ROS 1 names ("sensor_msgs/Imu"), ROS 2 names ("sensor_msgs/msg/Imu") and IDL-style "::" names.
+  if (type == "sensor_msgs/Imu" || type == "sensor_msgs/msg/Imu" || type == "sensor_msgs::msg::Imu" ||
+      type == "sensor_msgs::msg::dds_::Imu_")
+    return MsgKind::Imu;
+  if (type == "geometry_msgs/Vector3Stamped" || type == "geometry_msgs/msg/Vector3Stamped" ||
+      type == "geometry_msgs::msg::Vector3Stamped" || type == "geometry_msgs::msg::dds_::Vector3Stamped_")
+    return MsgKind::Vector3Stamped;
+  return MsgKind::None;
+}
+
+int msgValueCount(MsgKind kind) { return kind == MsgKind::Imu ? 6 : kind == MsgKind::Vector3Stamped ? 3 : 0; }
+
+void msgAxes(MsgKind kind, std::string_view topic, std::vector<std::string>& names, std::vector<std::string>& units) {
+  names.clear();
+  units.clear();
+  if (kind == MsgKind::Imu) {
+    names = {"gyro_x", "gyro_y", "gyro_z", "accel_x", "accel_y", "accel_z"};
+    units = {"rad/s", "rad/s", "rad/s", "m/s^2", "m/s^2", "m/s^2"};
+  } else if (kind == MsgKind::Vector3Stamped) {
+    std::string base(topic.substr(topic.rfind('/') == std::string_view::npos ? 0 : topic.rfind('/') + 1));
+    if (base.empty()) base = "vector";
+    names = {base + "_x", base + "_y", base + "_z"};
+    units = {"", "", ""};
+  }
+}
+
+namespace {
+
+// A cursor over a message's bytes; every read is bounds-checked.
+class Cursor {
+ public:
+  Cursor(const std::uint8_t* p, std::size_t n, std::size_t origin, bool swap) : p_(p), n_(n), o_(origin), swap_(swap) {}
+  bool align(std::size_t a) {
+    std::size_t rel = pos_ - o_;
+    std::size_t pad = (a - rel % a) % a;
+    if (pad > n_ - pos_) return false;
+    pos_ += pad;
+    return true;
+  }
+  template <class T>
+  bool get(T& v) {
+    if (sizeof(T) > n_ - pos_) return false;
+    std::memcpy(&v, p_ + pos_, sizeof(T));
+    if (swap_) v = byteswap(v);
+    pos_ += sizeof(T);
+    return true;
+  }
+  bool skip(std::size_t k) {
+    if (k > n_ - pos_) return false;
+    pos_ += k;
+    return true;
+  }
+  void seek(std::size_t pos) { pos_ = pos; }
+
+ private:
+  template <class T>
+  static T byteswap(T v) {
+    unsigned char b[sizeof(T)];
+    std::memcpy(b, &v, sizeof(T));
+    for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(b[i], b[sizeof(T) - 1 - i]);
+    std::memcpy(&v, b, sizeof(T));
+    return v;
+  }
+  const std::uint8_t* p_;
+  std::size_t n_, o_, pos_ = 0;
+  bool swap_;
+};
+
+}  // namespace
+
+bool decodeMessage(MsgKind kind, MsgEncoding enc, const std::uint8_t* data, std::size_t size, std::int64_t* t_ns,
+                   double* values, std::string* why) {
+  if (kind == MsgKind::None) {
+    *why = "not a message type the importer reads";
+    return false;
+  }
+  bool cdr = enc == MsgEncoding::Cdr;
+  bool swap = false;
+  std::size_t origin = 0;
+  if (cdr) {
+    if (size < 4) {
+      *why = "shorter than the CDR header";
+      return false;
+    }
+    // encapsulation: 0x00 0x00 = CDR big endian, 0x00 0x01 = CDR little endian (XCDR1)
+    if (data[0] != 0 || (data[1] != 0 && data[1] != 1)) {
+      *why = "not plain CDR (encapsulation " + std::to_string(data[0]) + "," + std::to_string(data[1]) + ")";
+      return false;
+    }
+    swap = (data[1] == 0) == (std::endian::native == std::endian::little);
+    origin = 4;
+  }
+  Cursor c(data, size, origin, swap);
+  c.seek(origin);
+  std::int64_t sec = 0;
+  std::uint32_t nsec = 0;
+  std::uint32_t len = 0;
+  if (cdr) {
+    std::int32_t s = 0;
+    if (!c.get(s) || !c.get(nsec) || !c.get(len) || !c.skip(len) || !c.align(8)) {
+      *why = "the header is cut off";
+      return false;
+    }
+    sec = s;
+  } else {
+    std::uint32_t seq = 0, s = 0;
+    if (!c.get(seq) || !c.get(s) || !c.get(nsec) || !c.get(len) || !c.skip(len)) {
+      *why = "the header is cut off";
+      return false;
+    }
+    sec = s;
+  }
+  if (nsec >= 1000000000u) {
+    *why = "the header stamp has " + std::to_string(nsec) + " nanoseconds (>= 1e9)";
+    return false;
+  }
+  *t_ns = sec * 1000000000 + static_cast<std::int64_t>(nsec);
+  auto vec3 = [&](double* v) { return c.get(v[0]) && c.get(v[1]) && c.get(v[2]); };
+  if (kind == MsgKind::Vector3Stamped) {
+    if (!vec3(values)) {
+      *why = "the vector is cut off";
+      return false;
+    }
+    return true;
+  }
+  // Imu: orientation (4), its covariance (9), angular_velocity (3), covariance (9), linear_acceleration (3)
+  if (!c.skip(8 * (4 + 9)) || !vec3(values) || !c.skip(8 * 9) || !vec3(values + 3)) {
+    *why = "the Imu message is cut off";
+    return false;
+  }
+  return true;
+}
+
+std::string formatRate(double hz) {
+  char buf[32];
+  auto r = std::to_chars(buf, buf + sizeof buf, hz, std::chars_format::general, 6);
+  return std::string(buf, r.ptr);
+}
+
+void markDefaultTopic(std::vector<LogCandidate>& candidates) {
+  int imu = 0, vec = 0;
+  for (const auto& c : candidates) {
+    MsgKind k = msgKindOf(c.type);
+    imu += k == MsgKind::Imu && c.count > 0;
+    vec += k == MsgKind::Vector3Stamped && c.count > 0;
+  }
+  for (auto& c : candidates) {
+    MsgKind k = msgKindOf(c.type);
+    c.columns = msgValueCount(k);
+    c.selected = c.count > 0 && ((imu == 1 && k == MsgKind::Imu) || (imu == 0 && vec == 1 && k == MsgKind::Vector3Stamped));
+  }
+}
+
+Result<std::size_t> chooseTopic(const std::vector<LogCandidate>& candidates, const ImportOptions& options,
+                                const std::string& path, SampleSpec& spec) {
+  std::string all;
+  for (const auto& c : candidates) all += (all.empty() ? "" : ", ") + c.name + " (" + c.type + ")";
+  if (all.empty()) all = "none";
+  std::optional<std::size_t> pick;
+  if (options.topic) {
+    for (std::size_t i = 0; i < candidates.size(); ++i)
+      if (candidates[i].name == *options.topic) pick = i;
+    if (!pick)
+      return Error{ErrorCode::Layout, "no topic " + *options.topic + " in the bag (topics: " + all + ")", path, 0, 0};
+    const auto& c = candidates[*pick];
+    if (msgKindOf(c.type) == MsgKind::None)
+      return Error{ErrorCode::Layout, "topic " + c.name + " is " + c.type +
+                                          ", not sensor_msgs/Imu or geometry_msgs/Vector3Stamped", path, 0, 0};
+  } else {
+    std::vector<LogCandidate> marked = candidates;
+    markDefaultTopic(marked);
+    std::string imus;
+    for (std::size_t i = 0; i < marked.size(); ++i) {
+      if (marked[i].selected) pick = i;
+      if (msgKindOf(marked[i].type) != MsgKind::None) imus += (imus.empty() ? "" : ", ") + marked[i].name;
+    }
+    if (!pick) {
+      if (imus.empty())
+        return Error{ErrorCode::Layout, "no sensor_msgs/Imu or geometry_msgs/Vector3Stamped topic with messages "
+                                        "(topics: " + all + ")", path, 0, 0};
+      return Error{ErrorCode::Layout, "several IMU topics (" + imus + "): choose one with --topic", path, 0, 0};
+    }
+  }
+  const auto& c = candidates[*pick];
+  if (c.count == 0) return Error{ErrorCode::Layout, "topic " + c.name + " has no messages", path, 0, 0};
+  spec.source = "topic " + c.name;
+  spec.index_word = "message";
+  spec.time_name = "header.stamp";
+  msgAxes(msgKindOf(c.type), c.name, spec.names, spec.units);
+  return *pick;
+}
+
+bool decompressLz4Frame(std::span<const std::uint8_t> in, std::vector<std::uint8_t>& out, std::string* why) {
+  LZ4F_dctx* ctx = nullptr;
+  if (LZ4F_isError(LZ4F_createDecompressionContext(&ctx, LZ4F_VERSION))) {
+    *why = "no lz4 context";
+    return false;
+  }
+  std::size_t in_pos = 0, out_pos = 0, rc = 1;
+  while (rc != 0 && in_pos < in.size()) {
+    std::size_t in_n = in.size() - in_pos, out_n = out.size() - out_pos;
+    rc = LZ4F_decompress(ctx, out.data() + out_pos, &out_n, in.data() + in_pos, &in_n, nullptr);
+    if (LZ4F_isError(rc)) break;
+    in_pos += in_n;
+    out_pos += out_n;
+    if (in_n == 0 && out_n == 0) break;
+  }
+  LZ4F_freeDecompressionContext(ctx);
+  if (LZ4F_isError(rc)) {
+    *why = LZ4F_getErrorName(rc);
+    return false;
+  }
+  if (rc != 0 || out_pos != out.size()) {
+    *why = std::to_string(out_pos) + " bytes instead of " + std::to_string(out.size());
+    return false;
+  }
+  return true;
+}
+
+MappedFile::~MappedFile() {
+  if (data_ && size_ > 0) ::munmap(const_cast<std::uint8_t*>(data_), size_);
+}
+
+Status MappedFile::open(const std::string& path) {
+  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return Error{ErrorCode::Io, std::string("cannot open the file: ") + std::strerror(errno), path, 0, 0};
+  struct stat sb {};
+  if (::fstat(fd, &sb) != 0) {
+    ::close(fd);
+    return Error{ErrorCode::Io, "cannot access the file", path, 0, 0};
+  }
+  size_ = static_cast<std::size_t>(sb.st_size);
+  if (size_ > 0) {
+    void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE, fd, 0);
+    if (p == MAP_FAILED) {
+      ::close(fd);
+      size_ = 0;
+      return Error{ErrorCode::Io, std::string("cannot map the file: ") + std::strerror(errno), path, 0, 0};
+    }
+    ::madvise(p, size_, MADV_SEQUENTIAL);
+    data_ = static_cast<const std::uint8_t*>(p);
+  }
+  ::close(fd);
+  return Ok{};
+}
+
+}  // namespace allanite::detail

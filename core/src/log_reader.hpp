@@ -1,0 +1,117 @@
+// Log readers (internal): one interface over ROS 1 bags, ROS 2 .db3/MCAP, HDF5 and MAT files, and
+// the message decoders the bag formats share.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "allanite/log_import.hpp"
+
+namespace allanite::detail {
+
+// What a reader will deliver once a topic or datasets are chosen.
+struct SampleSpec {
+  std::string source;                // "topic /imu" or "datasets /gyro, /accel": names the data in errors
+  std::string index_word = "message";// what a sample is called in errors ("message", "sample")
+  std::vector<std::string> names;    // one per value
+  std::vector<std::string> units;    // SI unit per value, "" when the log does not say
+  std::string time_name;             // "header.stamp", or the time dataset's name
+};
+
+// One sample: time in ns and the values (spec.names.size() of them). Returning false stops (cancel).
+using SampleFn = std::function<bool(std::int64_t t_ns, const double* values)>;
+
+class LogReader {
+ public:
+  virtual ~LogReader() = default;
+  virtual Result<LogContents> list() = 0;
+  // Chooses what to read from options.topic / options.datasets (or the default) and fills spec.
+  virtual Status select(const ImportOptions& options, SampleSpec& spec) = 0;
+  // Delivers every sample of the selection in file order; progress in [0, 1].
+  virtual Status read(const SampleFn& fn, const ProgressFn& progress) = 0;
+};
+
+Result<std::unique_ptr<LogReader>> openLogReader(const std::string& path, LogFormat format);
+
+// The importer's format-reader entry for the logs (import_formats.cpp): claims a file by its
+// magic bytes (`head`; a directory: a ROS 2 bag folder), reads it with importLog, streams it
+// with streamLog.
+bool logClaims(const std::string& path, std::string_view head, const ImportOptions& options);
+Result<ImportResult> logRead(const std::string& path, const ImportOptions& options, const ProgressFn& progress);
+Status logStream(const std::string& path, const ImportOptions& options,
+                 const std::function<bool(const StreamChunk&)>& sink, ImportSummary* summary,
+                 const ProgressFn& progress);
+// The bag parsers over bytes in memory (also what the fuzz harness drives).
+std::unique_ptr<LogReader> ros1ReaderFromBytes(std::span<const std::uint8_t> bytes, const std::string& path);
+std::unique_ptr<LogReader> mcapReaderFromBytes(std::span<const std::uint8_t> bytes, const std::string& path);
+std::unique_ptr<LogReader> ros2SqliteReader(const std::vector<std::string>& files, const std::string& path);
+std::unique_ptr<LogReader> hdf5Reader(const std::string& path);
+std::unique_ptr<LogReader> matReader(const std::string& path);
+
+// The message types the bag readers decode.
+enum class MsgKind { None, Imu, Vector3Stamped };
+enum class MsgEncoding { Ros1, Cdr };  // ROS 1 serialization; CDR (little or big endian, with its header)
+
+MsgKind msgKindOf(std::string_view type);  // "sensor_msgs/Imu", "sensor_msgs/msg/Imu", ...
+int msgValueCount(MsgKind kind);           // 6 for Imu, 3 for Vector3Stamped
+// Axis names and SI units for a message type; `topic` names the Vector3Stamped axes.
+void msgAxes(MsgKind kind, std::string_view topic, std::vector<std::string>& names, std::vector<std::string>& units);
+// Decodes the header stamp (ns) and the values; false with *why set when the bytes are too short
+// or malformed.
+bool decodeMessage(MsgKind kind, MsgEncoding enc, const std::uint8_t* data, std::size_t size, std::int64_t* t_ns,
+                   double* values, std::string* why);
+
+// Shared topic choice for the bag readers: the named topic (must be a known type), else the one
+// Imu topic (else the one Vector3Stamped topic). Fills spec; returns the index into candidates.
+Result<std::size_t> chooseTopic(const std::vector<LogCandidate>& candidates, const ImportOptions& options,
+                                const std::string& path, SampleSpec& spec);
+
+// Marks the default choice in a bag listing (the one IMU topic).
+void markDefaultTopic(std::vector<LogCandidate>& candidates);
+
+// A read-only whole-file mapping (empty files map to an empty span).
+class MappedFile {
+ public:
+  MappedFile() = default;
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+  ~MappedFile();
+  Status open(const std::string& path);
+  [[nodiscard]] std::span<const std::uint8_t> bytes() const { return {data_, size_}; }
+
+ private:
+  const std::uint8_t* data_ = nullptr;
+  std::size_t size_ = 0;
+};
+
+std::string formatRate(double hz);
+
+// Decompresses an LZ4 frame into out, whose size is the expected uncompressed size; false with
+// *why when the data is corrupt or does not fill out exactly.
+bool decompressLz4Frame(std::span<const std::uint8_t> in, std::vector<std::uint8_t>& out, std::string* why);
+
+}  // namespace allanite::detail
+
+namespace allanite::detail {
+
+// A numeric array of an HDF5 or MAT file, loaded on demand (row-major d0 x d1; d1 = 1 for vectors).
+struct NamedArray {
+  std::string name;            // "/imu/gyro" (HDF5 path) or "gyro" (MAT variable)
+  std::string type;            // "float64", "int64", ...
+  std::int64_t d0 = 0, d1 = 1;
+  bool integer = false;        // stored as integers: time stamps are then read exactly
+  std::function<Status(std::vector<double>&)> load;
+  std::function<Status(std::vector<std::int64_t>&)> load_int;  // set when integer
+};
+
+// The shared HDF5/MAT logic: time vector by name, selection, orientation, sample delivery.
+// `what` is "dataset" or "variable".
+std::unique_ptr<LogReader> arrayReader(std::vector<NamedArray> arrays, std::string path, std::string what);
+
+}  // namespace allanite::detail
