@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer harness with clang (ASan + UBSan) in build-fuzz/ and runs it.
-# usage: scripts/fuzz.sh [SECONDS]   (default 600). The corpus lives in build-fuzz/corpus, seeded
-# from tests/data; crashes are written to build-fuzz/artifacts/.
+# Builds the libFuzzer harnesses with clang (ASan + UBSan) in build-fuzz/ and runs them: the text
+# importer (fuzz_import) for SECONDS, then the bag parsers (fuzz_logs: ROS 1 bag, MCAP, message
+# decoders) for SECONDS. usage: scripts/fuzz.sh [SECONDS]   (default 600). The corpora live in
+# build-fuzz/corpus and build-fuzz/corpus-logs, seeded from tests/data and fuzz_log_seeds;
+# crashes are written to build-fuzz/artifacts/.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 install_missing clang libclang-rt-14-dev
@@ -12,7 +14,7 @@ if [ ! -f "$BUILD/CMakeCache.txt" ]; then
   CC=clang CXX=clang++ cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DALLANITE_BUILD_UI=OFF -DALLANITE_FUZZ=ON
 fi
-cmake --build "$BUILD" --target fuzz_import --parallel 2
+cmake --build "$BUILD" --target fuzz_import fuzz_logs fuzz_log_seeds --parallel 2
 mkdir -p "$BUILD/corpus" "$BUILD/artifacts"
 # seeds: every small fixture, prefixed with an option byte (0 = defaults)
 for f in "$ROOT"/tests/data/*; do
@@ -25,3 +27,7 @@ for f in "$ROOT"/tests/data/*; do
 done
 "$BUILD/fuzz/fuzz_import" -max_total_time="$SECONDS_TO_RUN" -max_len=8192 -timeout=10 -rss_limit_mb=2048 \
   -artifact_prefix="$BUILD/artifacts/" -print_final_stats=1 "$BUILD/corpus"
+mkdir -p "$BUILD/corpus-logs"
+"$BUILD/fuzz/fuzz_log_seeds" "$BUILD/corpus-logs"
+"$BUILD/fuzz/fuzz_logs" -max_total_time="$SECONDS_TO_RUN" -max_len=16384 -timeout=10 -rss_limit_mb=2048 \
+  -artifact_prefix="$BUILD/artifacts/" -print_final_stats=1 "$BUILD/corpus-logs"

@@ -5,7 +5,7 @@ include(GoogleTest)
 
 set(ALLANITE_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 # what tests/log_writers.hpp needs to write .db3, MCAP, ROS 1 bag and MAT v7.3 fixtures
-set(ALLANITE_LOG_WRITER_LIBS SQLite::SQLite3 BZip2::BZip2 PkgConfig::ZSTD PkgConfig::LZ4 PkgConfig::MATIO ZLIB::ZLIB)
+set(ALLANITE_LOG_WRITER_LIBS SQLite::SQLite3 BZip2::BZip2 PkgConfig::ZSTD PkgConfig::LZ4 PkgConfig::MATIO PkgConfig::HDF5 ZLIB::ZLIB)
 
 file(GLOB ALLANITE_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/test_*.cpp)
 foreach(src IN LISTS ALLANITE_CORE_TESTS)

@@ -64,8 +64,9 @@ class Bytes {
  public:
   template <class T>
   void put(T v) {
-    const auto* p = reinterpret_cast<const std::uint8_t*>(&v);
-    b.insert(b.end(), p, p + sizeof(T));
+    const std::size_t at = b.size();
+    b.resize(at + sizeof(T));
+    std::memcpy(b.data() + at, &v, sizeof(T));
   }
   void raw(const void* p, std::size_t n) {
     const auto* q = static_cast<const std::uint8_t*>(p);
@@ -81,6 +82,19 @@ class Bytes {
   std::vector<std::uint8_t> b;
 };
 
+// Imu after its header (both encodings, the doubles already 8-aligned in CDR): orientation,
+// covariance, angular velocity, covariance, linear acceleration, covariance.
+inline void imuBody(Bytes& o, const std::array<double, 6>& v) {
+  const double q[4] = {0, 0, 0, 1};
+  const double cov[9] = {};
+  o.raw(q, sizeof q);
+  o.raw(cov, sizeof cov);
+  o.raw(v.data(), 24);
+  o.raw(cov, sizeof cov);
+  o.raw(v.data() + 3, 24);
+  o.raw(cov, sizeof cov);
+}
+
 // sensor_msgs/msg/Imu in CDR little endian (encapsulation 0x0001), as rosbag2 stores it.
 inline std::vector<std::uint8_t> imuCdr(std::int64_t t_ns, const std::array<double, 6>& v) {
   Bytes o;
@@ -91,14 +105,7 @@ inline std::vector<std::uint8_t> imuCdr(std::int64_t t_ns, const std::array<doub
   o.put(static_cast<std::uint32_t>(frame.size() + 1));
   o.raw(frame.c_str(), frame.size() + 1);
   o.align(8, 4);
-  const double q[4] = {0, 0, 0, 1};
-  o.raw(q, sizeof q);
-  const double cov[9] = {};
-  o.raw(cov, sizeof cov);
-  o.raw(v.data(), 24);
-  o.raw(cov, sizeof cov);
-  o.raw(v.data() + 3, 24);
-  o.raw(cov, sizeof cov);
+  imuBody(o, v);
   return o.b;
 }
 
@@ -109,14 +116,7 @@ inline std::vector<std::uint8_t> imuRos1(std::int64_t t_ns, const std::array<dou
   o.put(static_cast<std::uint32_t>(t_ns / 1000000000));
   o.put(static_cast<std::uint32_t>(t_ns % 1000000000));
   o.str32("imu_link");
-  const double q[4] = {0, 0, 0, 1};
-  o.raw(q, sizeof q);
-  const double cov[9] = {};
-  o.raw(cov, sizeof cov);
-  o.raw(v.data(), 24);
-  o.raw(cov, sizeof cov);
-  o.raw(v.data() + 3, 24);
-  o.raw(cov, sizeof cov);
+  imuBody(o, v);
   return o.b;
 }
 

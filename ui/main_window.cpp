@@ -961,7 +961,7 @@ void MainWindow::exportDialog() {
 void MainWindow::openDialog() {
   const QStringList paths = QFileDialog::getOpenFileNames(
       this, tr("Open sensor logs"), last_folder_,
-      tr("Logs (*.csv *.txt *.tsv *.dat *.log *.gz);;All files (*)"));
+      tr("Logs (*.csv *.txt *.tsv *.dat *.log *.gz *.bag *.db3 *.mcap *.h5 *.hdf5 *.mat);;All files (*)"));
   if (paths.isEmpty()) return;
   last_folder_ = QFileInfo(paths.front()).absolutePath();
   ImportDialog dialog(paths, this);

@@ -152,7 +152,7 @@ class ArrayReader final : public LogReader {
     }
     for (std::size_t i = 0; i < spec.names.size(); ++i)
       for (std::size_t j = 0; j < i; ++j)
-        if (spec.names[i] == spec.names[j]) spec.names[i] += "_" + std::to_string(i + 1);
+        if (spec.names[i] == spec.names[j]) spec.names[i].append("_").append(std::to_string(i + 1));
     spec.units.assign(spec.names.size(), "");
     spec.source = what_ + (chosen_.size() > 1 ? "s " : " ") + names;
     spec.index_word = "sample";
@@ -247,7 +247,39 @@ class ArrayReader final : public LogReader {
   double rate_ = 0.0;
 };
 
+class LazyReader final : public LogReader {
+ public:
+  explicit LazyReader(std::function<Result<std::unique_ptr<LogReader>>()> open) : open_(std::move(open)) {}
+  Result<LogContents> list() override {
+    if (auto st = open(); !st) return st.error();
+    return inner_->list();
+  }
+  Status select(const ImportOptions& o, SampleSpec& s) override {
+    if (auto st = open(); !st) return st;
+    return inner_->select(o, s);
+  }
+  Status read(const SampleFn& fn, const ProgressFn& p) override {
+    if (auto st = open(); !st) return st;
+    return inner_->read(fn, p);
+  }
+
+ private:
+  Status open() {
+    if (inner_) return Ok{};
+    auto r = open_();
+    if (!r) return r.error();
+    inner_ = std::move(r.value());
+    return Ok{};
+  }
+  std::function<Result<std::unique_ptr<LogReader>>()> open_;
+  std::unique_ptr<LogReader> inner_;
+};
+
 }  // namespace
+
+std::unique_ptr<LogReader> lazyReader(std::function<Result<std::unique_ptr<LogReader>>()> open) {
+  return std::make_unique<LazyReader>(std::move(open));
+}
 
 std::unique_ptr<LogReader> arrayReader(std::vector<NamedArray> arrays, std::string path, std::string what) {
   return std::make_unique<ArrayReader>(std::move(arrays), std::move(path), std::move(what));

@@ -83,40 +83,22 @@ herr_t visitLink(hid_t group, const char* name, const H5L_info_t* info, void* da
   return 0;
 }
 
-class Hdf5Reader final : public LogReader {
- public:
-  explicit Hdf5Reader(std::string path) : path_(std::move(path)) {}
-
-  Status open() {
-    if (inner_) return Ok{};
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors come back as values, not printed
-    auto file = std::make_shared<File>();
-    file->id = H5Fopen(path_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    if (file->id < 0) return Error{ErrorCode::Format, "not a readable HDF5 file (corrupt or truncated?)", path_, 0, 0};
-    std::vector<NamedArray> arrays;
-    Visit v{&arrays, file, path_};
-    if (H5Lvisit(file->id, H5_INDEX_NAME, H5_ITER_INC, visitLink, &v) < 0)
-      return Error{ErrorCode::Format, "the HDF5 file's groups cannot be read (corrupt?)", path_, 0, 0};
-    inner_ = arrayReader(std::move(arrays), path_, "dataset");
-    return Ok{};
-  }
-  Result<LogContents> list() override {
-    if (auto st = open(); !st) return st.error();
-    return inner_->list();
-  }
-  Status select(const ImportOptions& o, SampleSpec& s) override {
-    if (auto st = open(); !st) return st;
-    return inner_->select(o, s);
-  }
-  Status read(const SampleFn& fn, const ProgressFn& p) override { return inner_->read(fn, p); }
-
- private:
-  std::string path_;
-  std::unique_ptr<LogReader> inner_;
-};
+Result<std::unique_ptr<LogReader>> openHdf5(const std::string& path) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors come back as values, not printed
+  auto file = std::make_shared<File>();
+  file->id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file->id < 0) return Error{ErrorCode::Format, "not a readable HDF5 file (corrupt or truncated?)", path, 0, 0};
+  std::vector<NamedArray> arrays;
+  Visit v{&arrays, file, path};
+  if (H5Lvisit(file->id, H5_INDEX_NAME, H5_ITER_INC, visitLink, &v) < 0)
+    return Error{ErrorCode::Format, "the HDF5 file's groups cannot be read (corrupt?)", path, 0, 0};
+  return arrayReader(std::move(arrays), path, "dataset");
+}
 
 }  // namespace
 
-std::unique_ptr<LogReader> hdf5Reader(const std::string& path) { return std::make_unique<Hdf5Reader>(path); }
+std::unique_ptr<LogReader> hdf5Reader(const std::string& path) {
+  return lazyReader([path] { return openHdf5(path); });
+}
 
 }  // namespace allanite::detail

@@ -447,7 +447,8 @@ class SampleStage {
 
 // Opens, selects and reads a log through a SampleStage; shared by importLog and streamLog.
 Status runLog(const std::string& path, LogFormat format, const ImportOptions& opt, std::int64_t window,
-              ImportSummary& s, std::function<bool(const Segment&, const SampleSpec&)> out, const ProgressFn& progress) {
+              ImportSummary& s, std::function<bool(const Segment&, const SampleSpec&)> out, const ProgressFn& progress,
+              std::int64_t max_rows = INT64_MAX) {
   try {
     if (opt.rate_hz && !(std::isfinite(*opt.rate_hz) && *opt.rate_hz > 0 && *opt.rate_hz <= 1e9))
       return Error{ErrorCode::Usage, "the rate must be a finite number in (0, 1e9] Hz", path, 0, 0};
@@ -499,7 +500,13 @@ Status runLog(const std::string& path, LogFormat format, const ImportOptions& op
     if (auto e = stage.configure()) return *e;
     std::optional<Error> stop;
     std::vector<double> picked(pick.size());
+    std::int64_t rows = 0;
+    bool cut = false;
     auto st = (*reader)->read([&](std::int64_t t, const double* v) {
+      if (rows++ >= max_rows) {
+        cut = true;
+        return false;
+      }
       if (!pick.empty()) {
         for (std::size_t k = 0; k < pick.size(); ++k) picked[k] = v[pick[k]];
         v = picked.data();
@@ -508,7 +515,7 @@ Status runLog(const std::string& path, LogFormat format, const ImportOptions& op
       return !stop;
     }, [&](double f) { return reportProgress(progress, 0.95 * f); });
     if (stop) return *stop;
-    if (!st) return st.error();
+    if (!st && !cut) return st.error();
     if (auto e = stage.finish()) return *e;
     s.lines = s.rows_read;
     s.first_data_line = 1;
@@ -536,8 +543,10 @@ Result<LogContents> listLog(const std::string& path, const ImportOptions& option
   }
 }
 
-Result<ImportResult> importLog(const std::string& path, LogFormat format, const ImportOptions& options,
-                               const ProgressFn& progress) {
+namespace {
+
+Result<ImportResult> importLogImpl(const std::string& path, LogFormat format, const ImportOptions& options,
+                                   const ProgressFn& progress, std::int64_t max_rows) {
   ImportResult result;
   const std::string stem = stemOf(path);
   auto st = runLog(path, format, options, INT64_MAX, result.summary, [&](const Segment& g, const SampleSpec& spec) {
@@ -558,7 +567,7 @@ Result<ImportResult> importLog(const std::string& path, LogFormat format, const 
     for (std::size_t k = 0; k < g.axes.size(); ++k)
       run.axes[k].data.insert(run.axes[k].data.end(), g.axes[k].begin(), g.axes[k].end());
     return true;
-  }, progress);
+  }, progress, max_rows);
   if (!st) return st.error();
   const auto& s = result.summary;
   for (std::size_t r = 0; r < result.runs.size(); ++r) {
@@ -570,6 +579,19 @@ Result<ImportResult> importLog(const std::string& path, LogFormat format, const 
     }
   }
   return result;
+}
+
+}  // namespace
+
+Result<ImportResult> importLog(const std::string& path, LogFormat format, const ImportOptions& options,
+                               const ProgressFn& progress) {
+  return importLogImpl(path, format, options, progress, INT64_MAX);
+}
+
+Result<ImportResult> previewLog(const std::string& path, const ImportOptions& options, std::int64_t max_rows) {
+  LogFormat f = detectLogFormat(path);
+  if (f == LogFormat::Text) return Error{ErrorCode::Format, "not a ROS bag, MCAP, HDF5 or MAT file", path, 0, 0};
+  return importLogImpl(path, f, options, {}, max_rows);
 }
 
 Status streamLog(const std::string& path, LogFormat format, const ImportOptions& options,

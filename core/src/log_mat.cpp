@@ -77,51 +77,33 @@ Status readVar(const std::string& path, const std::string& name, std::vector<Out
   return Ok{};
 }
 
-class MatReader final : public LogReader {
- public:
-  explicit MatReader(std::string path) : path_(std::move(path)) {}
-
-  Status open() {
-    if (inner_) return Ok{};
-    Mat mat{Mat_Open(path_.c_str(), MAT_ACC_RDONLY)};
-    if (!mat.m) return Error{ErrorCode::Format, "not a readable MAT file (corrupt or truncated?)", path_, 0, 0};
-    std::vector<NamedArray> arrays;
-    for (;;) {
-      Var info{Mat_VarReadNextInfo(mat.m)};
-      if (!info.v) break;
-      const char* cls = className(info.v->class_type);
-      if (!cls || info.v->isComplex || info.v->rank < 1 || info.v->rank > 2 || !info.v->name) continue;
-      NamedArray a;
-      a.name = info.v->name;
-      a.type = cls;
-      a.d0 = static_cast<std::int64_t>(info.v->dims[0]);
-      a.d1 = info.v->rank == 2 ? static_cast<std::int64_t>(info.v->dims[1]) : 1;
-      a.integer = info.v->class_type != MAT_C_DOUBLE && info.v->class_type != MAT_C_SINGLE;
-      const std::string path = path_, name = a.name;
-      a.load = [path, name](std::vector<double>& out) { return readVar(path, name, out); };
-      if (a.integer) a.load_int = [path, name](std::vector<std::int64_t>& out) { return readVar(path, name, out); };
-      arrays.push_back(std::move(a));
-    }
-    inner_ = arrayReader(std::move(arrays), path_, "variable");
-    return Ok{};
+Result<std::unique_ptr<LogReader>> openMat(const std::string& path) {
+  Mat mat{Mat_Open(path.c_str(), MAT_ACC_RDONLY)};
+  if (!mat.m) return Error{ErrorCode::Format, "not a readable MAT file (corrupt or truncated?)", path, 0, 0};
+  std::vector<NamedArray> arrays;
+  for (;;) {
+    Var info{Mat_VarReadNextInfo(mat.m)};
+    if (!info.v) break;
+    const char* cls = className(info.v->class_type);
+    if (!cls || info.v->isComplex || info.v->rank < 1 || info.v->rank > 2 || !info.v->name) continue;
+    NamedArray a;
+    a.name = info.v->name;
+    a.type = cls;
+    a.d0 = static_cast<std::int64_t>(info.v->dims[0]);
+    a.d1 = info.v->rank == 2 ? static_cast<std::int64_t>(info.v->dims[1]) : 1;
+    a.integer = info.v->class_type != MAT_C_DOUBLE && info.v->class_type != MAT_C_SINGLE;
+    const std::string name = a.name;
+    a.load = [path, name](std::vector<double>& out) { return readVar(path, name, out); };
+    if (a.integer) a.load_int = [path, name](std::vector<std::int64_t>& out) { return readVar(path, name, out); };
+    arrays.push_back(std::move(a));
   }
-  Result<LogContents> list() override {
-    if (auto st = open(); !st) return st.error();
-    return inner_->list();
-  }
-  Status select(const ImportOptions& o, SampleSpec& s) override {
-    if (auto st = open(); !st) return st;
-    return inner_->select(o, s);
-  }
-  Status read(const SampleFn& fn, const ProgressFn& p) override { return inner_->read(fn, p); }
-
- private:
-  std::string path_;
-  std::unique_ptr<LogReader> inner_;
-};
+  return arrayReader(std::move(arrays), path, "variable");
+}
 
 }  // namespace
 
-std::unique_ptr<LogReader> matReader(const std::string& path) { return std::make_unique<MatReader>(path); }
+std::unique_ptr<LogReader> matReader(const std::string& path) {
+  return lazyReader([path] { return openMat(path); });
+}
 
 }  // namespace allanite::detail

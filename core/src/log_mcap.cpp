@@ -76,38 +76,22 @@ class McapReader final : public LogReader {
       }, {});
       if (!st && channels_.empty()) return st.error();
       listed_ = true;
-      std::map<std::string, LogCandidate> by_topic;
-      std::map<std::string, std::pair<std::int64_t, std::int64_t>> span;
+      TopicTable table;
       for (const auto& [id, c] : channels_) {
-        auto& cand = by_topic[c.topic];
-        cand.name = c.topic;
-        cand.type = typeOf(c);
         auto it = stats_.find(id);
-        if (it == stats_.end()) continue;
-        auto& sp = span[c.topic];
-        if (cand.count == 0) sp = {it->second.first, it->second.last};
-        sp.first = std::min(sp.first, it->second.first);
-        sp.second = std::max(sp.second, it->second.last);
-        cand.count += it->second.count;
+        if (it == stats_.end()) table.add(c.topic, typeOf(c), 0, 0, 0);
+        else table.add(c.topic, typeOf(c), it->second.count, it->second.first, it->second.last);
       }
-      for (auto& [name, c] : by_topic) {
-        auto it = span.find(name);
-        if (c.count > 1 && it != span.end() && it->second.second > it->second.first)
-          c.rate_hz = static_cast<double>(c.count - 1) * 1e9 / static_cast<double>(it->second.second - it->second.first);
-        contents_.candidates.push_back(c);
-      }
-      markDefaultTopic(contents_.candidates);
+      contents_.candidates = table.candidates();
     }
     return contents_;
   }
 
   Status select(const ImportOptions& options, SampleSpec& spec) override {
-    auto l = list();
-    if (!l) return l.error();
-    auto pick = chooseTopic(l->candidates, options, path_, spec);
+    auto pick = chooseTopic(list(), options, path_, spec);
     if (!pick) return pick.error();
-    topic_ = l->candidates[*pick].name;
-    kind_ = msgKindOf(l->candidates[*pick].type);
+    topic_ = pick->name;
+    kind_ = msgKindOf(pick->type);
     source_ = spec.source;
     wanted_.clear();
     for (const auto& [id, c] : channels_) {

@@ -170,8 +170,35 @@ void markDefaultTopic(std::vector<LogCandidate>& candidates) {
   }
 }
 
-Result<std::size_t> chooseTopic(const std::vector<LogCandidate>& candidates, const ImportOptions& options,
-                                const std::string& path, SampleSpec& spec) {
+void TopicTable::add(const std::string& topic, const std::string& type, std::int64_t count, std::int64_t first_ns,
+                     std::int64_t last_ns) {
+  Entry& e = by_topic_[topic];
+  if (e.type.empty()) e.type = type;
+  if (count <= 0) return;
+  if (e.count == 0 || first_ns < e.first) e.first = first_ns;
+  if (e.count == 0 || last_ns > e.last) e.last = last_ns;
+  e.count += count;
+}
+
+std::vector<LogCandidate> TopicTable::candidates() const {
+  std::vector<LogCandidate> out;
+  for (const auto& [name, e] : by_topic_) {
+    LogCandidate c;
+    c.name = name;
+    c.type = e.type;
+    c.count = e.count;
+    if (e.count > 1 && e.last > e.first)
+      c.rate_hz = static_cast<double>(e.count - 1) * 1e9 / static_cast<double>(e.last - e.first);
+    out.push_back(std::move(c));
+  }
+  markDefaultTopic(out);
+  return out;
+}
+
+Result<LogCandidate> chooseTopic(const Result<LogContents>& listing, const ImportOptions& options,
+                                 const std::string& path, SampleSpec& spec) {
+  if (!listing) return listing.error();
+  const std::vector<LogCandidate>& candidates = listing->candidates;
   std::string all;
   for (const auto& c : candidates) all += (all.empty() ? "" : ", ") + c.name + " (" + c.type + ")";
   if (all.empty()) all = "none";
@@ -206,7 +233,7 @@ Result<std::size_t> chooseTopic(const std::vector<LogCandidate>& candidates, con
   spec.index_word = "message";
   spec.time_name = "header.stamp";
   msgAxes(msgKindOf(c.type), c.name, spec.names, spec.units);
-  return *pick;
+  return c;
 }
 
 bool decompressLz4Frame(std::span<const std::uint8_t> in, std::vector<std::uint8_t>& out, std::string* why) {

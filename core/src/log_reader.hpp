@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <span>
 #include <string>
@@ -67,10 +68,27 @@ void msgAxes(MsgKind kind, std::string_view topic, std::vector<std::string>& nam
 bool decodeMessage(MsgKind kind, MsgEncoding enc, const std::uint8_t* data, std::size_t size, std::int64_t* t_ns,
                    double* values, std::string* why);
 
-// Shared topic choice for the bag readers: the named topic (must be a known type), else the one
-// Imu topic (else the one Vector3Stamped topic). Fills spec; returns the index into candidates.
-Result<std::size_t> chooseTopic(const std::vector<LogCandidate>& candidates, const ImportOptions& options,
-                                const std::string& path, SampleSpec& spec);
+// Shared topic choice for the bag readers over a listing (its error passes through): the named
+// topic (must be a known type), else the one Imu topic (else the one Vector3Stamped topic).
+// Fills spec; returns the chosen candidate.
+Result<LogCandidate> chooseTopic(const Result<LogContents>& listing, const ImportOptions& options,
+                                 const std::string& path, SampleSpec& spec);
+
+// Per-topic message counts and record-time spans, merged over connections, channels or files.
+class TopicTable {
+ public:
+  void add(const std::string& topic, const std::string& type, std::int64_t count, std::int64_t first_ns,
+           std::int64_t last_ns);
+  // By topic name, the rate from the span, the default choice marked.
+  [[nodiscard]] std::vector<LogCandidate> candidates() const;
+
+ private:
+  struct Entry {
+    std::string type;
+    std::int64_t count = 0, first = 0, last = 0;
+  };
+  std::map<std::string, Entry> by_topic_;
+};
 
 // Marks the default choice in a bag listing (the one IMU topic).
 void markDefaultTopic(std::vector<LogCandidate>& candidates);
@@ -113,5 +131,7 @@ struct NamedArray {
 // The shared HDF5/MAT logic: time vector by name, selection, orientation, sample delivery.
 // `what` is "dataset" or "variable".
 std::unique_ptr<LogReader> arrayReader(std::vector<NamedArray> arrays, std::string path, std::string what);
+// A reader that opens its file (finds the arrays) at the first list() or select().
+std::unique_ptr<LogReader> lazyReader(std::function<Result<std::unique_ptr<LogReader>>()> open);
 
 }  // namespace allanite::detail

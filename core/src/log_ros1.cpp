@@ -110,33 +110,22 @@ class Ros1Reader final : public LogReader {
 
   Result<LogContents> list() override {
     if (auto st = scan(); !st) return st.error();
-    LogContents c;
-    for (const auto& [topic, conns] : topics_) {
-      LogCandidate cand;
-      cand.name = topic;
-      cand.type = conns_.at(conns.front()).type;
-      for (auto id : conns) {
-        auto it = stats_.find(id);
-        if (it == stats_.end()) continue;
-        if (cand.count == 0 || it->second.first < first_[topic]) first_[topic] = it->second.first;
-        last_[topic] = std::max(last_[topic], it->second.last);
-        cand.count += it->second.count;
-      }
-      if (cand.count > 1 && last_[topic] > first_[topic])
-        cand.rate_hz = static_cast<double>(cand.count - 1) * 1e9 / static_cast<double>(last_[topic] - first_[topic]);
-      c.candidates.push_back(std::move(cand));
+    TopicTable table;
+    for (const auto& [id, conn] : conns_) {
+      auto it = stats_.find(id);
+      if (it == stats_.end()) table.add(conn.topic, conn.type, 0, 0, 0);
+      else table.add(conn.topic, conn.type, it->second.count, it->second.first, it->second.last);
     }
-    markDefaultTopic(c.candidates);
+    LogContents c;
+    c.candidates = table.candidates();
     return c;
   }
 
   Status select(const ImportOptions& options, SampleSpec& spec) override {
-    auto l = list();
-    if (!l) return l.error();
-    auto pick = chooseTopic(l->candidates, options, path_, spec);
+    auto pick = chooseTopic(list(), options, path_, spec);
     if (!pick) return pick.error();
-    topic_ = l->candidates[*pick].name;
-    kind_ = msgKindOf(l->candidates[*pick].type);
+    topic_ = pick->name;
+    kind_ = msgKindOf(pick->type);
     for (auto id : topics_[topic_]) {
       const auto& c = conns_.at(id);
       std::string_view want = kind_ == MsgKind::Imu ? kImuMd5 : kVector3StampedMd5;
@@ -317,7 +306,6 @@ class Ros1Reader final : public LogReader {
   std::map<std::uint32_t, Connection> conns_;
   std::map<std::string, std::vector<std::uint32_t>> topics_;
   std::map<std::uint32_t, TopicStats> stats_;
-  std::map<std::string, std::int64_t> first_, last_;
   std::string topic_;
   MsgKind kind_ = MsgKind::None;
   std::vector<std::uint32_t> wanted_;

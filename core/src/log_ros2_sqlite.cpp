@@ -31,8 +31,7 @@ class Ros2SqliteReader final : public LogReader {
 
   Result<LogContents> list() override {
     if (listed_) return contents_;
-    std::map<std::string, LogCandidate> by_name;
-    std::map<std::string, std::pair<std::int64_t, std::int64_t>> span;
+    TopicTable table;
     for (const auto& f : files_) {
       Db db;
       if (auto st = open(f, db); !st) return st.error();
@@ -48,41 +47,23 @@ class Ros2SqliteReader final : public LogReader {
           const unsigned char* t = sqlite3_column_text(q.s, i);
           return t ? std::string(reinterpret_cast<const char*>(t)) : std::string();
         };
-        std::string name = text(0);
-        auto& c = by_name[name];
-        c.name = name;
-        c.type = text(1);
+        const std::string name = text(0);
         serialization_[name] = text(2);
-        const std::int64_t n = sqlite3_column_int64(q.s, 3);
-        if (n > 0) {
-          const std::int64_t lo = sqlite3_column_int64(q.s, 4), hi = sqlite3_column_int64(q.s, 5);
-          auto& sp = span[name];
-          if (c.count == 0) sp = {lo, hi};
-          sp.first = std::min(sp.first, lo);
-          sp.second = std::max(sp.second, hi);
-        }
-        c.count += n;
+        table.add(name, text(1), sqlite3_column_int64(q.s, 3), sqlite3_column_int64(q.s, 4),
+                  sqlite3_column_int64(q.s, 5));
       }
       if (rc != SQLITE_DONE)
         return Error{ErrorCode::Format, std::string("cannot read the topics (") + sqlite3_errmsg(db.db) + ")", f, 0, 0};
     }
-    for (auto& [name, c] : by_name) {
-      auto it = span.find(name);
-      if (c.count > 1 && it != span.end() && it->second.second > it->second.first)
-        c.rate_hz = static_cast<double>(c.count - 1) * 1e9 / static_cast<double>(it->second.second - it->second.first);
-      contents_.candidates.push_back(c);
-    }
-    markDefaultTopic(contents_.candidates);
+    contents_.candidates = table.candidates();
     listed_ = true;
     return contents_;
   }
 
   Status select(const ImportOptions& options, SampleSpec& spec) override {
-    auto l = list();
-    if (!l) return l.error();
-    auto pick = chooseTopic(l->candidates, options, path_, spec);
+    auto pick = chooseTopic(list(), options, path_, spec);
     if (!pick) return pick.error();
-    const auto& c = l->candidates[*pick];
+    const LogCandidate& c = *pick;
     topic_ = c.name;
     kind_ = msgKindOf(c.type);
     total_ = c.count;

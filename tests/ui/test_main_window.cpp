@@ -26,6 +26,7 @@
 #include "jobs/job_runner.hpp"
 #include "export/export_controller.hpp"
 #include "main_window.hpp"
+#include "wait_idle.hpp"
 #include "model/analysis_document.hpp"
 #include "plot/region_editor.hpp"
 #include "plot/slope_guides.hpp"
@@ -40,15 +41,7 @@ using namespace allanite::ui;
 
 namespace {
 
-// Waits until the window's job ended (true) or the timeout passed.
-bool waitIdle(MainWindow& w, int timeout_ms = 60000) {
-  if (!w.jobs()->isBusy()) return true;
-  QSignalSpy spy(w.jobs(), &JobRunner::busyChanged);
-  QElapsedTimer t;
-  t.start();
-  while (w.jobs()->isBusy() && t.elapsed() < timeout_ms) spy.wait(200);
-  return !w.jobs()->isBusy();
-}
+using allanite::ui::test::waitIdle;
 
 void appendNumber(std::string& out, double v) {
   char buf[32];

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "dialogs/import_dialog.hpp"
 
+#include "allanite/log_import.hpp"
+#include "dialogs/log_source_picker.hpp"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QCryptographicHash>
@@ -98,6 +101,14 @@ ImportDialog::ImportDialog(const QStringList& paths, QWidget* parent) : QDialog(
   preview_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   preview_->setMinimumHeight(160);
   layout->addWidget(preview_, 2);
+  // binary logs: a topic/dataset picker with its own sample preview instead of the text preview
+  if (const LogFormat f = paths.isEmpty() ? LogFormat::Text : detectLogFormat(QFile::encodeName(paths.front()).toStdString());
+      f != LogFormat::Text) {
+    head_.clear();
+    picker_ = new LogSourcePicker(paths.front(), f, this);
+    layout->addWidget(picker_, 2);
+    preview_->hide();
+  }
 
   auto* form_box = new QGroupBox(tr("Reading"), this);
   auto* form = new QFormLayout(form_box);
@@ -209,6 +220,11 @@ ImportDialog::ImportDialog(const QStringList& paths, QWidget* parent) : QDialog(
     }
     validate();
   });
+  if (picker_) {
+    connect(picker_, &LogSourcePicker::changed, this, &ImportDialog::analyse);
+    delimiter_->setEnabled(false);
+    decimal_comma_->setEnabled(false);
+  }
   resize(860, 820);
   analyse();
 }
@@ -236,6 +252,7 @@ ImportOptions ImportDialog::options() const {
   o.kind = static_cast<DataKind>(kind_->currentData().toInt());
   o.gaps = static_cast<GapPolicy>(gaps_->currentData().toInt());
   o.static_only = static_only_->isChecked();
+  if (picker_) picker_->apply(o);
   bool any_unit = false, any_scale = false;
   std::vector<std::string> columns, units;
   std::vector<double> scales;
@@ -289,7 +306,7 @@ void ImportDialog::analyse() {
   o.gaps = GapPolicy::Ignore;  // the preview reports problems as warnings instead of stopping
   const std::string text = head_.toStdString();
   const std::string display = paths_.isEmpty() ? std::string() : QFile::encodeName(paths_.front()).toStdString();
-  auto result = importBuffer(text, display, o);
+  auto result = picker_ ? picker_->preview(o) : importBuffer(text, display, o);
   const QLocale loc;
   warnings_->clear();
   preview_ok_ = result.ok();
@@ -315,11 +332,17 @@ void ImportDialog::analyse() {
       time = tr("time column “%1” (%2)").arg(qs(summary_.time.column), qs(std::string(timeUnitName(summary_.time.unit))));
     else
       time = tr("no time column");
-    detected_->setText(tr("Detected: <b>%1</b> delimiter, %2, %3, rate %4 Hz (from the first %n line(s))", nullptr,
-                          static_cast<int>(summary_.lines))
-                           .arg(qs(summary_.delimiter_name),
-                                summary_.has_header ? tr("header on line %1").arg(summary_.header_line) : tr("no header"),
-                                time, loc.toString(summary_.rate_hz, 'g', 6)));
+    if (picker_)
+      detected_->setText(tr("Detected: <b>%1</b>, %2, time “%3”, rate %4 Hz (from the first %n sample(s))", nullptr,
+                            static_cast<int>(summary_.rows_read))
+                             .arg(qs(summary_.format), qs(summary_.selection), qs(summary_.time.column),
+                                  loc.toString(summary_.rate_hz, 'g', 6)));
+    else
+      detected_->setText(tr("Detected: <b>%1</b> delimiter, %2, %3, rate %4 Hz (from the first %n line(s))", nullptr,
+                            static_cast<int>(summary_.lines))
+                             .arg(qs(summary_.delimiter_name),
+                                  summary_.has_header ? tr("header on line %1").arg(summary_.header_line) : tr("no header"),
+                                  time, loc.toString(summary_.rate_hz, 'g', 6)));
     if (!use_rate_->isChecked() && summary_.rate_hz > 0.0) {
       const QSignalBlocker block(rate_);
       rate_->setValue(summary_.rate_hz);

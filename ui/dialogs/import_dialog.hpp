@@ -22,6 +22,8 @@ class QTableWidget;
 
 namespace allanite::ui {
 
+class LogSourcePicker;
+
 class ImportDialog : public QDialog {
   Q_OBJECT
 
@@ -52,6 +54,8 @@ class ImportDialog : public QDialog {
 
   // Stores the unit mapping for this header, then closes.
   void accept() override;
+  // The topic/dataset picker, for a binary log (nullptr for text).
+  [[nodiscard]] LogSourcePicker* logPicker() const { return picker_; }
 
  private:
   void analyse();
@@ -81,6 +85,7 @@ class ImportDialog : public QDialog {
   QPlainTextEdit* warnings_;
   QLabel* problem_;
   QPushButton* ok_ = nullptr;
+  LogSourcePicker* picker_ = nullptr;
 };
 
 }  // namespace allanite::ui

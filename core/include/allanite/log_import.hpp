@@ -57,4 +57,7 @@ Status streamLog(const std::string& path, LogFormat format, const ImportOptions&
                  const std::function<bool(const StreamChunk&)>& sink, ImportSummary* summary = nullptr,
                  const ProgressFn& progress = {});
 
+// The first max_rows samples of what importLog would read (a preview: time QA over those only).
+Result<ImportResult> previewLog(const std::string& path, const ImportOptions& options, std::int64_t max_rows);
+
 }  // namespace allanite
