@@ -959,7 +959,7 @@
 <context>
     <name>allanite::ui::ImportDialog</name>
     <message numerus="yes">
-        <location filename="../ui/dialogs/import_dialog.cpp" line="84"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="87"/>
         <source>Import %n log(s)</source>
         <translation>
             <numerusform>Імпорт %n журналу</numerusform>
@@ -968,268 +968,277 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="90"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="93"/>
         <source>Each file becomes a run: %1</source>
         <translation>Кожен файл стає окремим записом: %1</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="102"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="113"/>
         <source>Reading</source>
         <translation>Читання</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="105"/>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="340"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="116"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="363"/>
         <source>Auto-detect</source>
         <translation>Автовизначення</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="106"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="117"/>
         <source>Comma</source>
         <translation>Кома</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="107"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="118"/>
         <source>Semicolon</source>
         <translation>Крапка з комою</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="108"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="119"/>
         <source>Tab</source>
         <translation>Табуляція</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="109"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="120"/>
         <source>Whitespace</source>
         <translation>Пробіли</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="110"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="121"/>
         <source>Delimiter:</source>
         <translation>Роздільник:</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="111"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="122"/>
         <source>Decimal comma (1,5 = 1.5)</source>
         <translation>Десяткова кома (1,5 = 1.5)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="114"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="125"/>
         <source>Rate (sensor output, e.g. m/s² or °/s)</source>
         <translation>Швидкість (вихід датчика, напр. м/с² або °/с)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="115"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="126"/>
         <source>Increment (Δv, Δθ per sample)</source>
         <translation>Приріст (Δv, Δθ за відлік)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="116"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="127"/>
         <source>Phase (integrated: velocity, angle)</source>
         <translation>Фаза (інтегрована: швидкість, кут)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="117"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="128"/>
         <source>Data kind:</source>
         <translation>Тип даних:</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="121"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="132"/>
         <source>The column that holds the time stamps; none: the samples are equally spaced at the nominal rate</source>
         <translation>Стовпець із мітками часу; немає: відліки рівномірні з номінальною частотою</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="123"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="134"/>
         <source>Unit from the name (else s)</source>
         <translation>Одиниця з назви (інакше с)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="124"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="135"/>
         <source>s</source>
         <translation>с</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="125"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="136"/>
         <source>ms</source>
         <translation>мс</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="126"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="137"/>
         <source>µs</source>
         <translation>мкс</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="127"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="138"/>
         <source>ns</source>
         <translation>нс</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="130"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="141"/>
         <source>Time column:</source>
         <translation>Стовпець часу:</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="133"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="144"/>
         <source>Nominal rate</source>
         <translation>Номінальна частота</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="134"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="145"/>
         <source>Take the sample period from a nominal rate; a time column, if any, is still checked for gaps</source>
         <translation>Брати період дискретизації з номінальної частоти; стовпець часу, якщо є, однаково перевіряється на пропуски</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="160"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="171"/>
         <source>Note</source>
         <translation>Примітка</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="162"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="173"/>
         <source>Tick the columns to import as axes; SI value = raw × scale × unit factor (e.g. g → 9.80665 m/s²). An empty unit keeps the values as they are.</source>
         <translation>Позначте стовпці, які імпортувати як осі; значення в SI = сире × масштаб × множник одиниці (напр., g → 9,80665 м/с²). Порожня одиниця залишає значення як є.</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="299"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="316"/>
         <source>. Pick the time column above, or tick “Nominal rate” and give the sample rate.</source>
         <translation>. Виберіть стовпець часу вище або позначте «Номінальна частота» і задайте частоту дискретизації.</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="300"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="317"/>
         <source>&lt;b&gt;The importer cannot read the preview&lt;/b&gt; (line %1): %2</source>
         <translation>&lt;b&gt;Імпортер не може прочитати попередній перегляд&lt;/b&gt; (рядок %1): %2</translation>
     </message>
+    <message numerus="yes">
+        <location filename="../ui/dialogs/import_dialog.cpp" line="336"/>
+        <source>Detected: &lt;b&gt;%1&lt;/b&gt;, %2, time “%3”, rate %4 Hz (from the first %n sample(s))</source>
+        <translation>
+            <numerusform>Виявлено: &lt;b&gt;%1&lt;/b&gt;, %2, час «%3», частота %4 Гц (з першого %n відліку)</numerusform>
+            <numerusform>Виявлено: &lt;b&gt;%1&lt;/b&gt;, %2, час «%3», частота %4 Гц (з перших %n відліків)</numerusform>
+            <numerusform>Виявлено: &lt;b&gt;%1&lt;/b&gt;, %2, час «%3», частота %4 Гц (з перших %n відліків)</numerusform>
+        </translation>
+    </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="339"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="362"/>
         <source>Auto-detect (found “%1”)</source>
         <translation>Автовизначення (знайдено «%1»)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="342"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="365"/>
         <source>None: equally spaced at the nominal rate</source>
         <translation>Немає: рівномірно з номінальною частотою</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="393"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="416"/>
         <source>guessed from the name: check</source>
         <translation>вгадано з назви: перевірте</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="394"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="417"/>
         <source>as last time for this header</source>
         <translation>як минулого разу для цього заголовка</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="433"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="456"/>
         <source>as is</source>
         <translation>як є</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="434"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="457"/>
         <source>The unit of the values in the file; empty: keep them as they are</source>
         <translation>Одиниця значень у файлі; порожня: залишити їх як є</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="465"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="488"/>
         <source>The preview cannot be read with these settings (see above).</source>
         <translation>З цими параметрами попередній перегляд не читається (див. вище).</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="480"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="503"/>
         <source>“%1” is not a unit Allanite knows for %2 data (column %3).</source>
         <translation>«%1» — невідома Allanite одиниця для даних типу «%2» (стовпець %3).</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="492"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="515"/>
         <source>No column is ticked for import.</source>
         <translation>Жоден стовпець не позначено для імпорту.</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="499"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="522"/>
         <source>With these units the accelerometers read |a| = %1 g at rest; a static accelerometer reads about 1 g. Check the units.</source>
         <translation>З цими одиницями акселерометри у спокої показують |a| = %1 g; нерухомий акселерометр показує близько 1 g. Перевірте одиниці.</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="143"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="154"/>
         <source>Rate:</source>
         <translation>Частота:</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="145"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="156"/>
         <source>Stop at the first gap</source>
         <translation>Зупинитися на першому пропуску</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="146"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="157"/>
         <source>Split into gap-free runs</source>
         <translation>Розбити на записи без пропусків</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="147"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="158"/>
         <source>Ignore gaps (treat as equally spaced)</source>
         <translation>Ігнорувати пропуски (вважати рівномірними)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="148"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="159"/>
         <source>Gaps are time steps longer than 1.5 τ0; Allanite never interpolates</source>
         <translation>Пропуски — це кроки часу, довші за 1,5 τ0; Allanite ніколи не інтерполює</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="149"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="160"/>
         <source>Gaps:</source>
         <translation>Пропуски:</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="150"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="161"/>
         <source>Analyse only the longest static stretch of each run</source>
         <translation>Аналізувати лише найдовшу нерухому ділянку кожного запуску</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="151"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="162"/>
         <source>Every run is checked for motion, level changes and handling; this cuts each run to its longest static stretch (the import log says what was left out)</source>
         <translation>Кожен запуск перевіряється на рух, зміни рівня та торкання; це обрізає кожен запуск до найдовшої нерухомої ділянки (журнал імпорту каже, що відкинуто)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="153"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="164"/>
         <source>Motion:</source>
         <translation>Рух:</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="156"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="167"/>
         <source>Axes</source>
         <translation>Осі</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="160"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="171"/>
         <source>Column (import?)</source>
         <translation>Стовпець (імпортувати?)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="160"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="171"/>
         <source>Input unit</source>
         <translation>Вхідна одиниця</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="160"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="171"/>
         <source>Scale</source>
         <translation>Масштаб</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="171"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="182"/>
         <source>No import warnings in the preview</source>
         <translation>У попередньому перегляді немає попереджень імпорту</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="315"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="332"/>
         <source>time column “%1” (%2)</source>
         <translation>стовпець часу «%1» (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="317"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="334"/>
         <source>no time column</source>
         <translation>без стовпця часу</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/dialogs/import_dialog.cpp" line="318"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="341"/>
         <source>Detected: &lt;b&gt;%1&lt;/b&gt; delimiter, %2, %3, rate %4 Hz (from the first %n line(s))</source>
         <translation>
             <numerusform>Визначено: роздільник &lt;b&gt;%1&lt;/b&gt;, %2, %3, частота %4 Гц (за першим %n рядком)</numerusform>
@@ -1238,17 +1247,17 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="321"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="344"/>
         <source>header on line %1</source>
         <translation>заголовок у рядку %1</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="321"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="344"/>
         <source>no header</source>
         <translation>без заголовка</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="329"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="352"/>
         <source>line %1: %2</source>
         <translation>рядок %1: %2</translation>
     </message>
@@ -1264,6 +1273,59 @@
         <location filename="../ui/widgets/job_status_widget.cpp" line="24"/>
         <source>Cancel the running job; the previous results stay</source>
         <translation>Скасувати поточне завдання; попередні результати збережуться</translation>
+    </message>
+</context>
+<context>
+    <name>allanite::ui::LogSourcePicker</name>
+    <message>
+        <location filename="../ui/dialogs/log_source_picker.cpp" line="32"/>
+        <source>Topic (read?)</source>
+        <translation>Топік (читати?)</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/log_source_picker.cpp" line="32"/>
+        <source>Array (read?)</source>
+        <translation>Масив (читати?)</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/log_source_picker.cpp" line="32"/>
+        <source>Type</source>
+        <translation>Тип</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/log_source_picker.cpp" line="32"/>
+        <source>Length</source>
+        <translation>Довжина</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/log_source_picker.cpp" line="32"/>
+        <source>Rate (Hz)</source>
+        <translation>Частота (Гц)</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/log_source_picker.cpp" line="38"/>
+        <source>The first samples of the choice, in SI units</source>
+        <translation>Перші відліки вибраного, в одиницях СІ</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/log_source_picker.cpp" line="44"/>
+        <source>&lt;b&gt;The log cannot be read:&lt;/b&gt; %1</source>
+        <translation>&lt;b&gt;Журнал неможливо прочитати:&lt;/b&gt; %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/log_source_picker.cpp" line="47"/>
+        <source>%1: tick the topic to read (sensor_msgs/Imu gives gyro and accel axes in SI units)</source>
+        <translation>%1: позначте топік для читання (sensor_msgs/Imu дає осі гіроскопа й акселерометра в одиницях СІ)</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/log_source_picker.cpp" line="49"/>
+        <source>%1: tick the arrays to read; the time vector sets the stamps</source>
+        <translation>%1: позначте масиви для читання; вектор часу задає мітки часу</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/log_source_picker.cpp" line="63"/>
+        <source>%1 (time)</source>
+        <translation>%1 (час)</translation>
     </message>
 </context>
 <context>
@@ -1864,8 +1926,8 @@
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="964"/>
-        <source>Logs (*.csv *.txt *.tsv *.dat *.log *.gz);;All files (*)</source>
-        <translation>Журнали (*.csv *.txt *.tsv *.dat *.log *.gz);;Усі файли (*)</translation>
+        <source>Logs (*.csv *.txt *.tsv *.dat *.log *.gz *.bag *.db3 *.mcap *.h5 *.hdf5 *.mat);;All files (*)</source>
+        <translation>Журнали (*.csv *.txt *.tsv *.dat *.log *.gz *.bag *.db3 *.mcap *.h5 *.hdf5 *.mat);;Усі файли (*)</translation>
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="1011"/>

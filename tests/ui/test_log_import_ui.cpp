@@ -46,12 +46,13 @@ class TestLogImportUi : public QObject {
     QTest::addColumn<QString>("file");
     QTest::addColumn<int>("candidates");
     QTest::addColumn<int>("axes");
-    QTest::newRow("ros1") << "imu_bz2.bag" << 1 << 6;
-    QTest::newRow("db3") << "imu.db3" << 2 << 6;
-    QTest::newRow("mcap") << "imu.mcap" << 1 << 6;
-    QTest::newRow("hdf5") << "imu.h5" << 4 << 6;  // /imu/accel, /imu/gyro, /imu/time, /notes_len
-    QTest::newRow("mat5") << "imu_v5.mat" << 3 << 6;
-    QTest::newRow("mat73") << "imu_v73.mat" << 3 << 6;
+    QTest::addColumn<int>("first");  // the CSV column of the first axis (arrays come in file order)
+    QTest::newRow("ros1") << "imu_bz2.bag" << 1 << 6 << 0;
+    QTest::newRow("db3") << "imu.db3" << 2 << 6 << 0;
+    QTest::newRow("mcap") << "imu.mcap" << 1 << 6 << 0;
+    QTest::newRow("hdf5") << "imu.h5" << 4 << 6 << 3;  // /imu/accel, /imu/gyro, /imu/time, /notes_len
+    QTest::newRow("mat5") << "imu_v5.mat" << 3 << 6 << 0;
+    QTest::newRow("mat73") << "imu_v73.mat" << 3 << 6 << 3;
   }
   void dialogPicksTopicsAndPreviews() {
     QFETCH(QString, file);
@@ -66,17 +67,22 @@ class TestLogImportUi : public QObject {
     QCOMPARE(dialog.mappingTable()->rowCount(), axes);
     QVERIFY2(std::abs(dialog.previewSummary().rate_hz - 200.0) < 1e-9, qPrintable(dialog.detectionText()));
     // the first previewed sample is the log's first sample
-    const double first = QLocale().toDouble(picker->samplesTable()->item(0, 0)->text());
-    QVERIFY(std::abs(first - (file.contains(QLatin1String("h5")) || file.contains(QLatin1String("mat"))
-                                  ? (file.contains(QLatin1String("h5")) ? log_.v[0][3] : log_.v[0][0])
-                                  : log_.v[0][0])) < 1e-8);
-    // unticking every row leaves nothing to preview
-    for (int r = 0; r < picker->candidatesTable()->rowCount(); ++r) {
-      QTableWidgetItem* it = picker->candidatesTable()->item(r, 0);
-      if (it->flags() & Qt::ItemIsUserCheckable) it->setCheckState(Qt::Unchecked);
-    }
-    QCOMPARE(picker->samplesTable()->rowCount(), 0);
-    QVERIFY(dialog.detectionText().contains(QLatin1String("cannot read")));
+    QFETCH(int, first);
+    const double v = QLocale().toDouble(picker->samplesTable()->item(0, 0)->text());
+    QVERIFY(std::abs(v - log_.v[0][static_cast<std::size_t>(first)]) < 1e-8);
+  }
+
+  void unTickingADatasetDropsItsAxes() {
+    ImportDialog dialog({dir_.filePath(QStringLiteral("imu.h5"))});
+    LogSourcePicker* picker = dialog.logPicker();
+    QVERIFY(picker);
+    QTableWidget* t = picker->candidatesTable();
+    QCOMPARE(t->item(0, 0)->text(), QStringLiteral("/imu/accel"));
+    t->item(0, 0)->setCheckState(Qt::Unchecked);
+    QCOMPARE(picker->samplesTable()->columnCount(), 3);
+    QCOMPARE(dialog.mappingTable()->rowCount(), 3);
+    const ImportOptions o = dialog.options();
+    QCOMPARE(o.datasets, std::vector<std::string>{"/imu/gyro"});
   }
 
   void dialogOptionsNameTheTopic() {
@@ -91,6 +97,7 @@ class TestLogImportUi : public QObject {
   void windowOpensEachFormat() {
     QFETCH(QString, file);
     QFETCH(int, axes);
+    QFETCH(int, first);
     ImportDialog dialog({dir_.filePath(file)});
     w_->openFiles({dir_.filePath(file)}, dialog.options());
     QVERIFY(waitIdle(*w_));
@@ -98,6 +105,7 @@ class TestLogImportUi : public QObject {
     QCOMPARE(doc->runCount(), 1);
     QCOMPARE(doc->axisCount(), axes);
     QCOMPARE(doc->session()->runs[0].axes[0].data.size(), log_.v.size());
+    QCOMPARE(doc->session()->runs[0].axes[0].data[5], log_.v[5][static_cast<std::size_t>(first)]);
     QCOMPARE(w_->importSummaries().size(), std::size_t{1});
     QVERIFY(w_->windowTitle().contains(QFileInfo(file).completeBaseName()));
   }
