@@ -48,7 +48,10 @@ const char* importOptionsHelp() {
          "                          NumPy .npy files are recognised without it\n"
          "  --spikes keep|remove|split  samples beyond --spike-k robust SD of the running median: keep with a\n"
          "                          warning (default), replace by the running median, or drop and start a new run\n"
-         "  --spike-k K             spike threshold in robust SD (1.4826 MAD; default 8, at least 3)\n";
+         "  --spike-k K             spike threshold in robust SD (1.4826 MAD; default 8, at least 3)\n"
+         "  --topic NAME            ROS 1/2 bag or MCAP topic (default: the one sensor_msgs/Imu topic)\n"
+         "  --dataset PATH          HDF5 dataset or MAT variable, repeatable or a comma list\n"
+         "                          (default: those sharing the length of the time vector)\n";
 }
 
 Result<ImportOptions> takeImportOptions(Args& args) {
@@ -136,6 +139,15 @@ Result<ImportOptions> takeImportOptions(Args& args) {
     o.spikes.k = *k;
     if (auto bad = o.spikes.validate(); !bad.empty()) return usage("--spike-k: " + bad + " (got '" + *v + "')");
   }
+  if (auto v = args.value("--topic")) {
+    if (v->empty()) return usage("--topic needs a topic name");
+    o.topic = *v;
+  }
+  for (const auto& v : args.values("--dataset"))
+    for (const auto& d : splitList(v)) {
+      if (d.empty()) return usage("--dataset has an empty entry ('" + v + "')");
+      o.datasets.push_back(d);
+    }
   if (args.missingValue()) return usage("option " + args.missingValueName() + " needs a value");
   return o;
 }
