@@ -12,6 +12,7 @@
 #include "jobs/job_runner.hpp"
 #include "log_writers.hpp"
 #include "main_window.hpp"
+#include "ui_test_main.hpp"
 #include "wait_idle.hpp"
 #include "model/analysis_document.hpp"
 
@@ -106,7 +107,7 @@ class TestLogImportUi : public QObject {
     QCOMPARE(doc->axisCount(), axes);
     QCOMPARE(doc->session()->runs[0].axes[0].data.size(), log_.v.size());
     QCOMPARE(doc->session()->runs[0].axes[0].data[5], log_.v[5][static_cast<std::size_t>(first)]);
-    QCOMPARE(w_->importSummaries().size(), std::size_t{1});
+    QCOMPARE(w_->document()->provenance().summaries.size(), std::size_t{1});
     QVERIFY(w_->windowTitle().contains(QFileInfo(file).completeBaseName()));
   }
 
@@ -132,5 +133,5 @@ class TestLogImportUi : public QObject {
   MainWindow* w_ = nullptr;
 };
 
-QTEST_MAIN(TestLogImportUi)
+ALLANITE_UI_TEST_MAIN(TestLogImportUi)
 #include "test_log_import_ui.moc"
