@@ -14,6 +14,7 @@
 #include <zstd.h>
 
 #include <array>
+#include <charconv>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -52,7 +53,12 @@ inline void writeCsv(const std::filesystem::path& path, const ImuLog& log) {
   for (std::size_t i = 0; i < log.t_ns.size(); ++i) {
     const std::int64_t t = log.t_ns[i];
     std::fprintf(f, "%lld.%09lld", static_cast<long long>(t / 1000000000), static_cast<long long>(t % 1000000000));
-    for (double x : log.v[i]) std::fprintf(f, ",%.17g", x);
+    for (double x : log.v[i]) {
+      // Not printf: under QApplication the C locale follows the environment (a decimal comma).
+      char buf[32];
+      const auto r = std::to_chars(buf, buf + sizeof buf, x);
+      std::fprintf(f, ",%.*s", static_cast<int>(r.ptr - buf), buf);
+    }
     std::fprintf(f, "\n");
   }
   std::fclose(f);

@@ -60,7 +60,7 @@
 <context>
     <name>AnalysisSteps</name>
     <message>
-        <location filename="../ui/model/analysis_steps.cpp" line="61"/>
+        <location filename="../ui/model/analysis_steps.cpp" line="67"/>
         <source>the noise model needs ADEV, OADEV or TOTDEV</source>
         <translation>модель шуму потребує ADEV, OADEV або TOTDEV</translation>
     </message>
@@ -141,224 +141,82 @@
 <context>
     <name>ProjectFile</name>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="65"/>
-        <source>expected one ASCII character</source>
-        <translation>очікувався один символ ASCII</translation>
-    </message>
-    <message>
-        <location filename="../ui/project/project_file.cpp" line="75"/>
-        <source>unknown time unit &apos;%1&apos;</source>
-        <translation>невідома одиниця часу «%1»</translation>
-    </message>
-    <message>
-        <location filename="../ui/project/project_file.cpp" line="82"/>
-        <source>expected numbers</source>
-        <translation>очікувалися числа</translation>
-    </message>
-    <message>
-        <location filename="../ui/project/project_file.cpp" line="91"/>
-        <source>unknown data kind &apos;%1&apos;</source>
-        <translation>невідомий тип даних «%1»</translation>
-    </message>
-    <message>
-        <location filename="../ui/project/project_file.cpp" line="97"/>
-        <source>unknown gap policy &apos;%1&apos;</source>
-        <translation>невідоме правило для пропусків «%1»</translation>
-    </message>
-    <message>
-        <location filename="../ui/project/project_file.cpp" line="125"/>
-        <location filename="../ui/project/record_json.cpp" line="231"/>
-        <source>unknown statistic &apos;%1&apos;</source>
-        <translation>невідома статистика «%1»</translation>
-    </message>
-    <message>
-        <location filename="../ui/project/project_file.cpp" line="131"/>
-        <source>unknown τ grid &apos;%1&apos;</source>
-        <translation>невідома сітка τ «%1»</translation>
-    </message>
-    <message>
-        <location filename="../ui/project/project_file.cpp" line="139"/>
-        <location filename="../ui/project/record_json.cpp" line="288"/>
-        <source>unknown term &apos;%1&apos;</source>
-        <translation>невідома складова «%1»</translation>
-    </message>
-    <message>
-        <location filename="../ui/project/project_file.cpp" line="150"/>
-        <source>expected a term with [tau_min, tau_max], 0 &lt; tau_min &lt; tau_max</source>
-        <translation>очікувалася складова з [tau_min, tau_max], 0 &lt; tau_min &lt; tau_max</translation>
-    </message>
-    <message>
-        <location filename="../ui/project/project_file.cpp" line="204"/>
-        <source>not a valid project file (corrupt or truncated JSON: %1)</source>
-        <translation>недійсний файл проєкту (пошкоджений або обрізаний JSON: %1)</translation>
-    </message>
-    <message>
-        <location filename="../ui/project/project_file.cpp" line="208"/>
+        <location filename="../ui/project/project_file.cpp" line="69"/>
         <source>not a project file (the JSON is not an object)</source>
         <translation>це не файл проєкту (JSON не є об’єктом)</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="211"/>
+        <location filename="../ui/project/project_file.cpp" line="72"/>
         <source>not an Allanite project (&quot;format&quot; is not &quot;%1&quot;)</source>
         <translation>це не проєкт Allanite («format» не «%1»)</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="214"/>
+        <location filename="../ui/project/project_file.cpp" line="75"/>
         <source>the project has no valid schema_version</source>
         <translation>у проєкті немає дійсного schema_version</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="217"/>
+        <location filename="../ui/project/project_file.cpp" line="79"/>
         <source>the project was written by a newer Allanite (%1, schema %2); this version reads schema %3 and older</source>
         <translation>проєкт записано новішою версією Allanite (%1, схема %2); ця версія читає схему %3 і старші</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="232"/>
-        <location filename="../ui/project/record_json.cpp" line="84"/>
-        <location filename="../ui/project/record_json.cpp" line="253"/>
-        <source>expected an object</source>
-        <translation>очікувався об’єкт</translation>
-    </message>
-    <message>
-        <location filename="../ui/project/project_file.cpp" line="241"/>
-        <source>expected 64 hex digits</source>
-        <translation>очікувалося 64 шістнадцяткові цифри</translation>
-    </message>
-    <message>
-        <location filename="../ui/project/project_file.cpp" line="249"/>
-        <location filename="../ui/project/record_json.cpp" line="68"/>
-        <location filename="../ui/project/record_json.cpp" line="101"/>
-        <source>expected a string</source>
-        <translation>очікувався рядок</translation>
-    </message>
-    <message>
-        <location filename="../ui/project/project_file.cpp" line="254"/>
-        <location filename="../ui/project/project_file.cpp" line="257"/>
-        <location filename="../ui/project/project_file.cpp" line="259"/>
+        <location filename="../ui/project/project_file.cpp" line="118"/>
+        <location filename="../ui/project/project_file.cpp" line="122"/>
         <source>invalid project file: %1</source>
         <translation>недійсний файл проєкту: %1</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="257"/>
-        <source>project.results: expected an object</source>
-        <translation>project.results: очікувався об’єкт</translation>
+        <location filename="../ui/project/project_file.cpp" line="65"/>
+        <source>not a valid project file (%1)</source>
+        <translation>недійсний файл проєкту (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="269"/>
-        <location filename="../ui/project/project_file.cpp" line="273"/>
-        <location filename="../ui/project/project_file.cpp" line="276"/>
+        <location filename="../ui/project/project_file.cpp" line="132"/>
+        <location filename="../ui/project/project_file.cpp" line="136"/>
+        <location filename="../ui/project/project_file.cpp" line="139"/>
         <source>cannot save the project: %1</source>
         <translation>не вдалося зберегти проєкт: %1</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="283"/>
+        <location filename="../ui/project/project_file.cpp" line="146"/>
         <source>the project file does not exist</source>
         <translation>файл проєкту не існує</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="284"/>
+        <location filename="../ui/project/project_file.cpp" line="147"/>
         <source>is a directory, not a project file</source>
         <translation>це каталог, а не файл проєкту</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="287"/>
+        <location filename="../ui/project/project_file.cpp" line="150"/>
         <source>cannot read the project: %1</source>
         <translation>не вдалося прочитати проєкт: %1</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="289"/>
+        <location filename="../ui/project/project_file.cpp" line="152"/>
         <source>the file is too large to be a project</source>
         <translation>файл завеликий для проєкту</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="317"/>
+        <location filename="../ui/project/project_file.cpp" line="179"/>
         <source>data file %1 of the project is missing (looked for %2 and %3)</source>
         <translation>файл даних %1 проєкту відсутній (шукали %2 і %3)</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="325"/>
+        <location filename="../ui/project/project_file.cpp" line="186"/>
         <source>data file %1 changed since the project was saved (SHA-256 %2, expected %3)</source>
         <translation>файл даних %1 змінився після збереження проєкту (SHA-256 %2, очікувалося %3)</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="335"/>
+        <location filename="../ui/project/project_file.cpp" line="196"/>
         <source>no such file</source>
         <translation>файл не існує</translation>
     </message>
     <message>
-        <location filename="../ui/project/project_file.cpp" line="348"/>
+        <location filename="../ui/project/project_file.cpp" line="209"/>
         <source>no data file %1 in the project</source>
         <translation>у проєкті немає файлу даних %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/project/record_json.cpp" line="49"/>
-        <source>missing number</source>
-        <translation>бракує числа</translation>
-    </message>
-    <message>
-        <location filename="../ui/project/record_json.cpp" line="49"/>
-        <source>expected a number</source>
-        <translation>очікувалося число</translation>
-    </message>
-    <message>
-        <location filename="../ui/project/record_json.cpp" line="60"/>
-        <source>missing integer</source>
-        <translation>бракує цілого числа</translation>
-    </message>
-    <message>
-        <location filename="../ui/project/record_json.cpp" line="60"/>
-        <source>expected an integer</source>
-        <translation>очікувалося ціле число</translation>
-    </message>
-    <message>
-        <location filename="../ui/project/record_json.cpp" line="68"/>
-        <source>missing string</source>
-        <translation>бракує рядка</translation>
-    </message>
-    <message>
-        <location filename="../ui/project/record_json.cpp" line="76"/>
-        <source>missing true/false</source>
-        <translation>бракує true/false</translation>
-    </message>
-    <message>
-        <location filename="../ui/project/record_json.cpp" line="76"/>
-        <source>expected true or false</source>
-        <translation>очікувалося true або false</translation>
-    </message>
-    <message>
-        <location filename="../ui/project/record_json.cpp" line="84"/>
-        <source>missing object</source>
-        <translation>бракує об’єкта</translation>
-    </message>
-    <message>
-        <location filename="../ui/project/record_json.cpp" line="92"/>
-        <source>missing array</source>
-        <translation>бракує масиву</translation>
-    </message>
-    <message>
-        <location filename="../ui/project/record_json.cpp" line="92"/>
-        <source>expected an array</source>
-        <translation>очікувався масив</translation>
-    </message>
-    <message>
-        <location filename="../ui/project/record_json.cpp" line="243"/>
-        <source>expected [name, value]</source>
-        <translation>очікувалося [назва, значення]</translation>
-    </message>
-    <message>
-        <location filename="../ui/project/record_json.cpp" line="271"/>
-        <source>expected [tau, m, n, dev, dev_lo, dev_hi, alpha, edf]</source>
-        <translation>очікувалося [tau, m, n, dev, dev_lo, dev_hi, alpha, edf]</translation>
-    </message>
-    <message>
-        <location filename="../ui/project/record_json.cpp" line="295"/>
-        <source>expected [tau_min, tau_max]</source>
-        <translation>очікувалося [tau_min, tau_max]</translation>
-    </message>
-    <message>
-        <location filename="../ui/project/record_json.cpp" line="337"/>
-        <source>%1 cells for %2 columns</source>
-        <translation>%1 клітинок для %2 стовпців</translation>
     </message>
 </context>
 <context>
@@ -595,17 +453,17 @@
         <translation>Значення</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="396"/>
+        <location filename="../ui/export/report_writer.cpp" line="397"/>
         <source>Statistic</source>
         <translation>Статистика</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="397"/>
+        <location filename="../ui/export/report_writer.cpp" line="398"/>
         <source>τ grid</source>
         <translation>Сітка τ</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="398"/>
+        <location filename="../ui/export/report_writer.cpp" line="399"/>
         <source>Confidence level</source>
         <translation>Довірчий рівень</translation>
     </message>
@@ -899,127 +757,127 @@
 <context>
     <name>allanite::ui::ExportController</name>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="32"/>
+        <location filename="../ui/export/export_controller.cpp" line="33"/>
         <source>cannot write the file: %1</source>
         <translation>не вдалося записати файл: %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="52"/>
+        <location filename="../ui/export/export_controller.cpp" line="53"/>
         <source>PDF report (*.pdf);;HTML report (*.html)</source>
         <translation>Звіт PDF (*.pdf);;Звіт HTML (*.html)</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="54"/>
+        <location filename="../ui/export/export_controller.cpp" line="55"/>
         <source>CSV (*.csv);;JSON (*.json)</source>
         <translation>CSV (*.csv);;JSON (*.json)</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="55"/>
+        <location filename="../ui/export/export_controller.cpp" line="56"/>
         <source>Kalibr IMU file (*.yaml)</source>
         <translation>Файл IMU для Kalibr (*.yaml)</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="56"/>
+        <location filename="../ui/export/export_controller.cpp" line="57"/>
         <source>Allanite project (*.allanite)</source>
         <translation>Проєкт Allanite (*.allanite)</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="58"/>
+        <location filename="../ui/export/export_controller.cpp" line="59"/>
         <source>Export</source>
         <translation>Експорт</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="62"/>
+        <location filename="../ui/export/export_controller.cpp" line="63"/>
         <source>Project data</source>
         <translation>Дані проєкту</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="63"/>
+        <location filename="../ui/export/export_controller.cpp" line="64"/>
         <source>Relink…</source>
         <translation>Перепривʼязати…</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="64"/>
+        <location filename="../ui/export/export_controller.cpp" line="65"/>
         <source>Use the stored results</source>
         <translation>Використати збережені результати</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="71"/>
+        <location filename="../ui/export/export_controller.cpp" line="72"/>
         <source>Allanite</source>
         <translation>Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="79"/>
+        <location filename="../ui/export/export_controller.cpp" line="80"/>
         <source>Open project</source>
         <translation>Відкрити проєкт</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="115"/>
+        <location filename="../ui/export/export_controller.cpp" line="116"/>
         <source>Export &amp;report…</source>
         <translation>Експортувати з&amp;віт…</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="116"/>
+        <location filename="../ui/export/export_controller.cpp" line="117"/>
         <source>PDF or HTML report: provenance, settings, plots, coefficients, bias accuracy</source>
         <translation>Звіт PDF або HTML: походження даних, налаштування, графіки, коефіцієнти, точність зміщення</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="117"/>
+        <location filename="../ui/export/export_controller.cpp" line="118"/>
         <source>Export c&amp;urves…</source>
         <translation>Експортувати &amp;криві…</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="118"/>
+        <location filename="../ui/export/export_controller.cpp" line="119"/>
         <source>Every curve point with its interval, α and edf, as CSV or JSON</source>
         <translation>Кожна точка кривої з інтервалом, α та edf, як CSV або JSON</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="119"/>
+        <location filename="../ui/export/export_controller.cpp" line="120"/>
         <source>Export coe&amp;fficients…</source>
         <translation>Експортувати ко&amp;ефіцієнти…</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="120"/>
+        <location filename="../ui/export/export_controller.cpp" line="121"/>
         <source>Export &amp;Kalibr imu.yaml…</source>
         <translation>Експортувати imu.yaml для &amp;Kalibr…</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="121"/>
+        <location filename="../ui/export/export_controller.cpp" line="122"/>
         <source>&amp;Save project…</source>
         <translation>&amp;Зберегти проєкт…</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="122"/>
+        <location filename="../ui/export/export_controller.cpp" line="123"/>
         <source>Open &amp;project…</source>
         <translation>Відкрити &amp;проєкт…</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="228"/>
+        <location filename="../ui/export/export_controller.cpp" line="209"/>
         <source>no hash of the loaded file</source>
         <translation>немає хешу завантаженого файлу</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="260"/>
+        <location filename="../ui/export/export_controller.cpp" line="241"/>
         <source>Kalibr needs gyroscope axes in rad/s and accelerometer axes in m/s² (import with SI units)</source>
         <translation>Kalibr потребує осей гіроскопа в рад/с і осей акселерометра в м/с² (імпортуйте з одиницями SI)</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="294"/>
+        <location filename="../ui/export/export_controller.cpp" line="275"/>
         <source>The data file %1 of the project was not found.</source>
         <translation>Файл даних %1 проєкту не знайдено.</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="295"/>
+        <location filename="../ui/export/export_controller.cpp" line="276"/>
         <source>The data file %1 changed since the project was saved (its SHA-256 differs).</source>
         <translation>Файл даних %1 змінився після збереження проєкту (його SHA-256 інший).</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="300"/>
+        <location filename="../ui/export/export_controller.cpp" line="281"/>
         <source>the project has no stored results</source>
         <translation>у проєкті немає збережених результатів</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="308"/>
+        <location filename="../ui/export/export_controller.cpp" line="289"/>
         <source>Locate %1</source>
         <translation>Знайти %1</translation>
     </message>
@@ -1027,7 +885,7 @@
 <context>
     <name>allanite::ui::ImportDialog</name>
     <message numerus="yes">
-        <location filename="../ui/dialogs/import_dialog.cpp" line="84"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="87"/>
         <source>Import %n log(s)</source>
         <translation>
             <numerusform>Імпорт %n журналу</numerusform>
@@ -1036,268 +894,277 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="90"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="93"/>
         <source>Each file becomes a run: %1</source>
         <translation>Кожен файл стає окремим записом: %1</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="102"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="113"/>
         <source>Reading</source>
         <translation>Читання</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="105"/>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="340"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="116"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="363"/>
         <source>Auto-detect</source>
         <translation>Автовизначення</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="106"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="117"/>
         <source>Comma</source>
         <translation>Кома</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="107"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="118"/>
         <source>Semicolon</source>
         <translation>Крапка з комою</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="108"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="119"/>
         <source>Tab</source>
         <translation>Табуляція</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="109"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="120"/>
         <source>Whitespace</source>
         <translation>Пробіли</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="110"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="121"/>
         <source>Delimiter:</source>
         <translation>Роздільник:</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="111"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="122"/>
         <source>Decimal comma (1,5 = 1.5)</source>
         <translation>Десяткова кома (1,5 = 1.5)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="114"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="125"/>
         <source>Rate (sensor output, e.g. m/s² or °/s)</source>
         <translation>Швидкість (вихід датчика, напр. м/с² або °/с)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="115"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="126"/>
         <source>Increment (Δv, Δθ per sample)</source>
         <translation>Приріст (Δv, Δθ за відлік)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="116"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="127"/>
         <source>Phase (integrated: velocity, angle)</source>
         <translation>Фаза (інтегрована: швидкість, кут)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="117"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="128"/>
         <source>Data kind:</source>
         <translation>Тип даних:</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="121"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="132"/>
         <source>The column that holds the time stamps; none: the samples are equally spaced at the nominal rate</source>
         <translation>Стовпець із мітками часу; немає: відліки рівномірні з номінальною частотою</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="123"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="134"/>
         <source>Unit from the name (else s)</source>
         <translation>Одиниця з назви (інакше с)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="124"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="135"/>
         <source>s</source>
         <translation>с</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="125"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="136"/>
         <source>ms</source>
         <translation>мс</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="126"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="137"/>
         <source>µs</source>
         <translation>мкс</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="127"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="138"/>
         <source>ns</source>
         <translation>нс</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="130"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="141"/>
         <source>Time column:</source>
         <translation>Стовпець часу:</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="133"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="144"/>
         <source>Nominal rate</source>
         <translation>Номінальна частота</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="134"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="145"/>
         <source>Take the sample period from a nominal rate; a time column, if any, is still checked for gaps</source>
         <translation>Брати період дискретизації з номінальної частоти; стовпець часу, якщо є, однаково перевіряється на пропуски</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="160"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="171"/>
         <source>Note</source>
         <translation>Примітка</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="162"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="173"/>
         <source>Tick the columns to import as axes; SI value = raw × scale × unit factor (e.g. g → 9.80665 m/s²). An empty unit keeps the values as they are.</source>
         <translation>Позначте стовпці, які імпортувати як осі; значення в SI = сире × масштаб × множник одиниці (напр., g → 9,80665 м/с²). Порожня одиниця залишає значення як є.</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="299"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="316"/>
         <source>. Pick the time column above, or tick “Nominal rate” and give the sample rate.</source>
         <translation>. Виберіть стовпець часу вище або позначте «Номінальна частота» і задайте частоту дискретизації.</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="300"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="317"/>
         <source>&lt;b&gt;The importer cannot read the preview&lt;/b&gt; (line %1): %2</source>
         <translation>&lt;b&gt;Імпортер не може прочитати попередній перегляд&lt;/b&gt; (рядок %1): %2</translation>
     </message>
+    <message numerus="yes">
+        <location filename="../ui/dialogs/import_dialog.cpp" line="336"/>
+        <source>Detected: &lt;b&gt;%1&lt;/b&gt;, %2, time “%3”, rate %4 Hz (from the first %n sample(s))</source>
+        <translation>
+            <numerusform>Виявлено: &lt;b&gt;%1&lt;/b&gt;, %2, час «%3», частота %4 Гц (з першого %n відліку)</numerusform>
+            <numerusform>Виявлено: &lt;b&gt;%1&lt;/b&gt;, %2, час «%3», частота %4 Гц (з перших %n відліків)</numerusform>
+            <numerusform>Виявлено: &lt;b&gt;%1&lt;/b&gt;, %2, час «%3», частота %4 Гц (з перших %n відліків)</numerusform>
+        </translation>
+    </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="339"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="362"/>
         <source>Auto-detect (found “%1”)</source>
         <translation>Автовизначення (знайдено «%1»)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="342"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="365"/>
         <source>None: equally spaced at the nominal rate</source>
         <translation>Немає: рівномірно з номінальною частотою</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="393"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="416"/>
         <source>guessed from the name: check</source>
         <translation>вгадано з назви: перевірте</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="394"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="417"/>
         <source>as last time for this header</source>
         <translation>як минулого разу для цього заголовка</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="433"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="456"/>
         <source>as is</source>
         <translation>як є</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="434"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="457"/>
         <source>The unit of the values in the file; empty: keep them as they are</source>
         <translation>Одиниця значень у файлі; порожня: залишити їх як є</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="465"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="488"/>
         <source>The preview cannot be read with these settings (see above).</source>
         <translation>З цими параметрами попередній перегляд не читається (див. вище).</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="480"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="503"/>
         <source>“%1” is not a unit Allanite knows for %2 data (column %3).</source>
         <translation>«%1» — невідома Allanite одиниця для даних типу «%2» (стовпець %3).</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="492"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="515"/>
         <source>No column is ticked for import.</source>
         <translation>Жоден стовпець не позначено для імпорту.</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="499"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="522"/>
         <source>With these units the accelerometers read |a| = %1 g at rest; a static accelerometer reads about 1 g. Check the units.</source>
         <translation>З цими одиницями акселерометри у спокої показують |a| = %1 g; нерухомий акселерометр показує близько 1 g. Перевірте одиниці.</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="143"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="154"/>
         <source>Rate:</source>
         <translation>Частота:</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="145"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="156"/>
         <source>Stop at the first gap</source>
         <translation>Зупинитися на першому пропуску</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="146"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="157"/>
         <source>Split into gap-free runs</source>
         <translation>Розбити на записи без пропусків</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="147"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="158"/>
         <source>Ignore gaps (treat as equally spaced)</source>
         <translation>Ігнорувати пропуски (вважати рівномірними)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="148"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="159"/>
         <source>Gaps are time steps longer than 1.5 τ0; Allanite never interpolates</source>
         <translation>Пропуски — це кроки часу, довші за 1,5 τ0; Allanite ніколи не інтерполює</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="149"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="160"/>
         <source>Gaps:</source>
         <translation>Пропуски:</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="150"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="161"/>
         <source>Analyse only the longest static stretch of each run</source>
         <translation>Аналізувати лише найдовшу нерухому ділянку кожного запуску</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="151"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="162"/>
         <source>Every run is checked for motion, level changes and handling; this cuts each run to its longest static stretch (the import log says what was left out)</source>
         <translation>Кожен запуск перевіряється на рух, зміни рівня та торкання; це обрізає кожен запуск до найдовшої нерухомої ділянки (журнал імпорту каже, що відкинуто)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="153"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="164"/>
         <source>Motion:</source>
         <translation>Рух:</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="156"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="167"/>
         <source>Axes</source>
         <translation>Осі</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="160"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="171"/>
         <source>Column (import?)</source>
         <translation>Стовпець (імпортувати?)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="160"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="171"/>
         <source>Input unit</source>
         <translation>Вхідна одиниця</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="160"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="171"/>
         <source>Scale</source>
         <translation>Масштаб</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="171"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="182"/>
         <source>No import warnings in the preview</source>
         <translation>У попередньому перегляді немає попереджень імпорту</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="315"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="332"/>
         <source>time column “%1” (%2)</source>
         <translation>стовпець часу «%1» (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="317"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="334"/>
         <source>no time column</source>
         <translation>без стовпця часу</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/dialogs/import_dialog.cpp" line="318"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="341"/>
         <source>Detected: &lt;b&gt;%1&lt;/b&gt; delimiter, %2, %3, rate %4 Hz (from the first %n line(s))</source>
         <translation>
             <numerusform>Визначено: роздільник &lt;b&gt;%1&lt;/b&gt;, %2, %3, частота %4 Гц (за першим %n рядком)</numerusform>
@@ -1306,17 +1173,17 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="321"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="344"/>
         <source>header on line %1</source>
         <translation>заголовок у рядку %1</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="321"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="344"/>
         <source>no header</source>
         <translation>без заголовка</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="329"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="352"/>
         <source>line %1: %2</source>
         <translation>рядок %1: %2</translation>
     </message>
@@ -1332,6 +1199,59 @@
         <location filename="../ui/widgets/job_status_widget.cpp" line="24"/>
         <source>Cancel the running job; the previous results stay</source>
         <translation>Скасувати поточне завдання; попередні результати збережуться</translation>
+    </message>
+</context>
+<context>
+    <name>allanite::ui::LogSourcePicker</name>
+    <message>
+        <location filename="../ui/dialogs/log_source_picker.cpp" line="32"/>
+        <source>Topic (read?)</source>
+        <translation>Топік (читати?)</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/log_source_picker.cpp" line="32"/>
+        <source>Array (read?)</source>
+        <translation>Масив (читати?)</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/log_source_picker.cpp" line="32"/>
+        <source>Type</source>
+        <translation>Тип</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/log_source_picker.cpp" line="32"/>
+        <source>Length</source>
+        <translation>Довжина</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/log_source_picker.cpp" line="32"/>
+        <source>Rate (Hz)</source>
+        <translation>Частота (Гц)</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/log_source_picker.cpp" line="38"/>
+        <source>The first samples of the choice, in SI units</source>
+        <translation>Перші відліки вибраного, в одиницях СІ</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/log_source_picker.cpp" line="44"/>
+        <source>&lt;b&gt;The log cannot be read:&lt;/b&gt; %1</source>
+        <translation>&lt;b&gt;Журнал неможливо прочитати:&lt;/b&gt; %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/log_source_picker.cpp" line="47"/>
+        <source>%1: tick the topic to read (sensor_msgs/Imu gives gyro and accel axes in SI units)</source>
+        <translation>%1: позначте топік для читання (sensor_msgs/Imu дає осі гіроскопа й акселерометра в одиницях СІ)</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/log_source_picker.cpp" line="49"/>
+        <source>%1: tick the arrays to read; the time vector sets the stamps</source>
+        <translation>%1: позначте масиви для читання; вектор часу задає мітки часу</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/log_source_picker.cpp" line="63"/>
+        <source>%1 (time)</source>
+        <translation>%1 (час)</translation>
     </message>
 </context>
 <context>
@@ -1368,7 +1288,7 @@
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="113"/>
-        <location filename="../ui/main_window.cpp" line="651"/>
+        <location filename="../ui/main_window.cpp" line="661"/>
         <source>Open logs</source>
         <translation>Відкрити журнали</translation>
     </message>
@@ -1393,7 +1313,7 @@
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="160"/>
-        <location filename="../ui/main_window.cpp" line="519"/>
+        <location filename="../ui/main_window.cpp" line="527"/>
         <source>%1 — Allanite</source>
         <translation>%1 — Allanite</translation>
     </message>
@@ -1401,10 +1321,6 @@
         <location filename="../ui/main_window.cpp" line="272"/>
         <source>Set %1 region</source>
         <translation>Задати область %1</translation>
-    </message>
-    <message>
-        <source>%1 failed: %2</source>
-        <translation type="vanished">%1: помилка: %2</translation>
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="187"/>
@@ -1451,372 +1367,387 @@
         <translation>Підгонка за статтею</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="384"/>
+        <location filename="../ui/main_window.cpp" line="391"/>
         <source>Fit %1</source>
         <translation>Підбирати %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="385"/>
+        <location filename="../ui/main_window.cpp" line="392"/>
         <source>Do not fit %1</source>
         <translation>Не підбирати %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="520"/>
+        <location filename="../ui/main_window.cpp" line="528"/>
         <source>Allanite</source>
         <translation>Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="521"/>
+        <location filename="../ui/main_window.cpp" line="529"/>
         <source>Allan deviation</source>
         <translation>Девіація Аллана</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="522"/>
+        <location filename="../ui/main_window.cpp" line="530"/>
         <source>Time series</source>
         <translation>Часовий ряд</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="523"/>
+        <location filename="../ui/main_window.cpp" line="531"/>
         <source>&amp;Open logs…</source>
         <translation>&amp;Відкрити журнали…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="524"/>
+        <location filename="../ui/main_window.cpp" line="532"/>
         <source>Open one or more sensor logs; each file becomes a run (Ctrl+O)</source>
         <translation>Відкрити один або кілька журналів датчика; кожен файл стає записом (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="525"/>
+        <location filename="../ui/main_window.cpp" line="533"/>
         <source>Open &amp;demo session</source>
         <translation>Відкрити &amp;демонстраційний сеанс</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="526"/>
+        <location filename="../ui/main_window.cpp" line="534"/>
         <source>Three simulated 3-hour runs of a 3-axis MEMS accelerometer (Ctrl+D)</source>
         <translation>Три змодельовані 3-годинні записи 3-осьового МЕМС-акселерометра (Ctrl+D)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="527"/>
+        <location filename="../ui/main_window.cpp" line="535"/>
         <source>&amp;Export plot…</source>
         <translation>&amp;Експортувати графік…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="528"/>
+        <location filename="../ui/main_window.cpp" line="536"/>
         <source>Save the Allan plot as PNG, SVG or PDF (Ctrl+E)</source>
         <translation>Зберегти графік Аллана як PNG, SVG або PDF (Ctrl+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="529"/>
+        <location filename="../ui/main_window.cpp" line="537"/>
         <source>&amp;Quit</source>
         <translation>Ви&amp;йти</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="530"/>
+        <location filename="../ui/main_window.cpp" line="538"/>
         <source>&amp;Copy table</source>
         <translation>&amp;Копіювати таблицю</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="531"/>
+        <location filename="../ui/main_window.cpp" line="539"/>
         <source>Copy the visible results table as TSV and HTML (Ctrl+Shift+C)</source>
         <translation>Копіювати видиму таблицю результатів як TSV і HTML (Ctrl+Shift+C)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="532"/>
+        <location filename="../ui/main_window.cpp" line="540"/>
         <source>Slope &amp;guides</source>
         <translation>Лінії &amp;нахилу</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="533"/>
+        <location filename="../ui/main_window.cpp" line="541"/>
         <source>Show the −1, −½, 0, +½, +1 slope lines with their IEEE read-offs; drag a line to move it (G)</source>
         <translation>Показати лінії нахилу −1, −½, 0, +½, +1 зі зчитуванням за IEEE; перетягніть лінію, щоб її пересунути (G)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="534"/>
+        <location filename="../ui/main_window.cpp" line="542"/>
         <source>Model &amp;components</source>
         <translation>&amp;Складові моделі</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="535"/>
+        <location filename="../ui/main_window.cpp" line="543"/>
         <source>Draw each noise term of the selected run&apos;s fit as a dashed line (C)</source>
         <translation>Показати кожну складову шуму моделі вибраного запису штриховою лінією (C)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="536"/>
+        <location filename="../ui/main_window.cpp" line="544"/>
         <source>&amp;Fitted model</source>
         <translation>&amp;Підібрана модель</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="537"/>
+        <location filename="../ui/main_window.cpp" line="545"/>
         <source>Draw the fitted noise model over each curve (F)</source>
         <translation>Показати підібрану модель шуму над кожною кривою (F)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="538"/>
+        <location filename="../ui/main_window.cpp" line="546"/>
         <source>&amp;Weighted fit (Ceres)</source>
         <translation>&amp;Зважена підгонка (Ceres)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="539"/>
+        <location filename="../ui/main_window.cpp" line="547"/>
         <source>Weights from each point&apos;s confidence interval instead of the paper&apos;s iterative least squares</source>
         <translation>Ваги з довірчого інтервалу кожної точки замість ітеративних найменших квадратів зі статті</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="540"/>
+        <location filename="../ui/main_window.cpp" line="548"/>
+        <source>&amp;Robust Allan variance</source>
+        <translation>&amp;Робастна дисперсія Аллана</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="549"/>
+        <source>ADEV/OADEV by a robust M-estimator that resists spikes and heavy tails, with its own intervals; the fit uses it</source>
+        <translation>ADEV/OADEV робастним M-оцінювачем, стійким до викидів і важких хвостів, з власними інтервалами; підгонка використовує її</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="550"/>
         <source>&amp;Datasheet units</source>
         <translation>Одиниці &amp;довідника</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="541"/>
+        <location filename="../ui/main_window.cpp" line="551"/>
         <source>Show the tables in datasheet units (µg/√Hz, °/√h, ...) instead of SI (U)</source>
         <translation>Показувати таблиці в одиницях довідкових даних (µg/√Гц, °/√год, ...) замість SI (U)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="542"/>
+        <location filename="../ui/main_window.cpp" line="552"/>
         <source>&amp;Reset zoom</source>
         <translation>&amp;Скинути масштаб</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="543"/>
+        <location filename="../ui/main_window.cpp" line="553"/>
         <source>Fit the axes to the data (Home)</source>
         <translation>Підлаштувати осі під дані (Home)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="544"/>
+        <location filename="../ui/main_window.cpp" line="554"/>
         <source>&amp;About Allanite</source>
         <translation>&amp;Про Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="545"/>
+        <location filename="../ui/main_window.cpp" line="555"/>
         <source>&amp;Preferences…</source>
         <translation>&amp;Параметри…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="546"/>
+        <location filename="../ui/main_window.cpp" line="556"/>
         <source>About &amp;Qt</source>
         <translation>Про &amp;Qt</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="547"/>
+        <location filename="../ui/main_window.cpp" line="557"/>
         <source>&amp;Undo</source>
         <translation>&amp;Скасувати</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="548"/>
+        <location filename="../ui/main_window.cpp" line="558"/>
         <source>&amp;Redo</source>
         <translation>&amp;Повторити</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="549"/>
+        <location filename="../ui/main_window.cpp" line="559"/>
         <source>&amp;File</source>
         <translation>&amp;Файл</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="550"/>
+        <location filename="../ui/main_window.cpp" line="560"/>
         <source>Open &amp;recent</source>
         <translation>&amp;Недавні</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="551"/>
+        <location filename="../ui/main_window.cpp" line="561"/>
         <source>&amp;Edit</source>
         <translation>&amp;Редагування</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="552"/>
+        <location filename="../ui/main_window.cpp" line="562"/>
         <source>&amp;View</source>
         <translation>&amp;Вигляд</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="553"/>
+        <location filename="../ui/main_window.cpp" line="563"/>
         <source>&amp;Theme</source>
         <translation>&amp;Тема</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="554"/>
+        <location filename="../ui/main_window.cpp" line="564"/>
         <source>&amp;Language</source>
         <translation>&amp;Мова</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="555"/>
+        <location filename="../ui/main_window.cpp" line="565"/>
         <source>&amp;Analysis</source>
         <translation>&amp;Аналіз</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="556"/>
+        <location filename="../ui/main_window.cpp" line="566"/>
         <source>&amp;Help</source>
         <translation>&amp;Довідка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="557"/>
+        <location filename="../ui/main_window.cpp" line="567"/>
         <source>System</source>
         <translation>Системна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="557"/>
+        <location filename="../ui/main_window.cpp" line="567"/>
         <source>Light</source>
         <translation>Світла</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="557"/>
+        <location filename="../ui/main_window.cpp" line="567"/>
         <source>Dark</source>
         <translation>Темна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="559"/>
+        <location filename="../ui/main_window.cpp" line="569"/>
         <source>System language</source>
         <translation>Мова системи</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="561"/>
+        <location filename="../ui/main_window.cpp" line="571"/>
         <source>Main toolbar</source>
         <translation>Головна панель інструментів</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="562"/>
+        <location filename="../ui/main_window.cpp" line="572"/>
         <source>Data</source>
         <translation>Дані</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="563"/>
+        <location filename="../ui/main_window.cpp" line="573"/>
         <source>Results</source>
         <translation>Результати</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="564"/>
+        <location filename="../ui/main_window.cpp" line="574"/>
         <source>Table 2 (run to run)</source>
         <translation>Таблиця 2 (між записами)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="565"/>
+        <location filename="../ui/main_window.cpp" line="575"/>
         <source>Bias accuracy</source>
         <translation>Точність зміщення</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="566"/>
+        <location filename="../ui/main_window.cpp" line="576"/>
         <source>Regions</source>
         <translation>Області</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="567"/>
+        <location filename="../ui/main_window.cpp" line="577"/>
         <source>Import log</source>
         <translation>Журнал імпорту</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="568"/>
+        <location filename="../ui/main_window.cpp" line="578"/>
         <source>What the importer reported about the opened files appears here</source>
         <translation>Тут з’являється те, що імпортер повідомив про відкриті файли</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="569"/>
+        <location filename="../ui/main_window.cpp" line="579"/>
         <source>Statistic: ADEV non-overlapping, OADEV overlapping Allan, MDEV modified, TDEV time, HDEV/OHDEV Hadamard, TOTDEV total</source>
         <translation>Статистика: ADEV без перекриття, OADEV Аллана з перекриттям, MDEV модифікована, TDEV часова, HDEV/OHDEV Адамара, TOTDEV повна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="570"/>
+        <location filename="../ui/main_window.cpp" line="580"/>
         <source>Octave τ</source>
         <translation>τ за октавами</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="570"/>
-        <source>Decade τ (1-2-5)</source>
-        <translation>τ за декадами (1-2-5)</translation>
+        <location filename="../ui/main_window.cpp" line="1022"/>
+        <source>Logs (*.csv *.txt *.tsv *.dat *.log *.gz *.bag *.db3 *.mcap *.h5 *.hdf5 *.mat);;All files (*)</source>
+        <translation>Журнали (*.csv *.txt *.tsv *.dat *.log *.gz *.bag *.db3 *.mcap *.h5 *.hdf5 *.mat);;Усі файли (*)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="570"/>
+        <location filename="../ui/main_window.cpp" line="580"/>
         <source>Many τ (~20/decade)</source>
         <translation>Багато τ (~20 на декаду)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="570"/>
+        <location filename="../ui/main_window.cpp" line="580"/>
         <source>All τ</source>
         <translation>Усі τ</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="572"/>
+        <location filename="../ui/main_window.cpp" line="580"/>
+        <source>Decade τ (1-2-4)</source>
+        <translation>τ за декадами (1-2-4)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="582"/>
         <source>Which averaging times τ = m·τ0 to evaluate</source>
         <translation>Для яких часів усереднення τ = m·τ0 обчислювати</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="573"/>
+        <location filename="../ui/main_window.cpp" line="583"/>
         <source>CI 68.3 %</source>
         <translation>ДІ 68,3 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="573"/>
+        <location filename="../ui/main_window.cpp" line="583"/>
         <source>CI 90 %</source>
         <translation>ДІ 90 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="573"/>
+        <location filename="../ui/main_window.cpp" line="583"/>
         <source>CI 95 %</source>
         <translation>ДІ 95 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="573"/>
+        <location filename="../ui/main_window.cpp" line="583"/>
         <source>CI 99 %</source>
         <translation>ДІ 99 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="575"/>
+        <location filename="../ui/main_window.cpp" line="585"/>
         <source>Two-sided χ² confidence level of each point (EDF after Greenhall &amp; Riley)</source>
         <translation>Двобічний довірчий рівень χ² кожної точки (EDF за Greenhall і Riley)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="576"/>
+        <location filename="../ui/main_window.cpp" line="586"/>
         <source>Hide CIs</source>
         <translation>Сховати ДІ</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="576"/>
+        <location filename="../ui/main_window.cpp" line="586"/>
         <source>Error bars</source>
         <translation>Планки похибок</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="576"/>
+        <location filename="../ui/main_window.cpp" line="586"/>
         <source>Band</source>
         <translation>Смуга</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="578"/>
+        <location filename="../ui/main_window.cpp" line="588"/>
         <source>How the confidence intervals are drawn</source>
         <translation>Як показувати довірчі інтервали</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="579"/>
+        <location filename="../ui/main_window.cpp" line="589"/>
         <source> Region: </source>
         <translation> Область: </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="580"/>
+        <location filename="../ui/main_window.cpp" line="590"/>
         <source>Pan</source>
         <translation>Зсув</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="581"/>
+        <location filename="../ui/main_window.cpp" line="591"/>
         <source>Drag to pan, wheel to zoom (Alt+0)</source>
         <translation>Перетягуйте для зсуву, коліщатко — масштаб (Alt+0)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="585"/>
+        <location filename="../ui/main_window.cpp" line="595"/>
         <source>Drag across the plot to set the τ band fitted by this term (Alt+%1). %2</source>
         <translation>Протягніть по графіку, щоб задати смугу τ для цієї складової (Alt+%1). %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="588"/>
+        <location filename="../ui/main_window.cpp" line="598"/>
         <source>Fit term %1</source>
         <translation>Підбирати складову %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="608"/>
+        <location filename="../ui/main_window.cpp" line="618"/>
         <source>Simulating the demo session</source>
         <translation>Моделювання демонстраційного сеансу</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="616"/>
+        <location filename="../ui/main_window.cpp" line="626"/>
         <source>Demo session ready in %1 s</source>
         <translation>Демонстраційний сеанс готовий за %1 с</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="637"/>
+        <location filename="../ui/main_window.cpp" line="647"/>
         <source>%n files</source>
         <translation>
             <numerusform>%n файл</numerusform>
@@ -1825,17 +1756,17 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="639"/>
+        <location filename="../ui/main_window.cpp" line="649"/>
         <source>Importing %1</source>
         <translation>Імпорт %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="650"/>
+        <location filename="../ui/main_window.cpp" line="660"/>
         <source>Not added: %1</source>
         <translation>Не додано: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="659"/>
+        <location filename="../ui/main_window.cpp" line="669"/>
         <source>Loaded %1 (%n import warning(s))</source>
         <translation>
             <numerusform>Завантажено %1 (%n попередження імпорту)</numerusform>
@@ -1844,7 +1775,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="667"/>
+        <location filename="../ui/main_window.cpp" line="677"/>
         <source>%1: %2 rows, %3 Hz, %4 delimiter, %n warning(s)</source>
         <translation>
             <numerusform>%1: %2 рядків, %3 Гц, роздільник %4, %n попередження</numerusform>
@@ -1853,133 +1784,138 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="672"/>
+        <location filename="../ui/main_window.cpp" line="682"/>
         <source>  line %1: %2</source>
         <translation>  рядок %1: %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="673"/>
+        <location filename="../ui/main_window.cpp" line="683"/>
         <source>  … and %1 more</source>
         <translation>  … і ще %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="689"/>
+        <location filename="../ui/main_window.cpp" line="686"/>
+        <source>  line %1: axis &apos;%2&apos; spike %3 dropped</source>
+        <translation>  рядок %1: вісь «%2», викид %3 відкинуто</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="687"/>
+        <source>  line %1: axis &apos;%2&apos; spike %3 replaced by %4</source>
+        <translation>  рядок %1: вісь «%2», викид %3 замінено на %4</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="705"/>
         <source>Computing %1</source>
         <translation>Обчислення %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="714"/>
+        <location filename="../ui/main_window.cpp" line="730"/>
         <source>%1 · %2: %3 realisations of the fitted model</source>
         <translation>%1 · %2: %3 реалізацій підібраної моделі</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="717"/>
+        <location filename="../ui/main_window.cpp" line="733"/>
         <source>Monte Carlo check</source>
         <translation>Перевірка Монте-Карло</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="759"/>
+        <location filename="../ui/main_window.cpp" line="775"/>
         <source>%1 of %2 curves fitted in %3 ms</source>
         <translation>Підібрано %1 з %2 кривих за %3 мс</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="822"/>
+        <location filename="../ui/main_window.cpp" line="838"/>
         <source>Run</source>
         <translation>Запис</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="825"/>
+        <location filename="../ui/main_window.cpp" line="841"/>
         <source>τ_opt (s)</source>
         <translation>τ_opt (с)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="825"/>
+        <location filename="../ui/main_window.cpp" line="841"/>
         <source>σ_min (%1)</source>
         <translation>σ_min (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="825"/>
+        <location filename="../ui/main_window.cpp" line="841"/>
         <source>χ²/dof</source>
         <translation>χ²/ст. св.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="851"/>
+        <location filename="../ui/main_window.cpp" line="867"/>
         <source>eq. 11 (N, B, K)</source>
         <translation>рівн. 11 (N, B, K)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="854"/>
+        <location filename="../ui/main_window.cpp" line="870"/>
         <source>no minimum: τ_opt ≥ %1 s</source>
         <translation>мінімуму немає: τ_opt ≥ %1 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="855"/>
+        <location filename="../ui/main_window.cpp" line="871"/>
         <source>no minimum in the model</source>
         <translation>у моделі немає мінімуму</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="877"/>
+        <location filename="../ui/main_window.cpp" line="893"/>
         <source>mean</source>
         <translation>середнє</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="877"/>
+        <location filename="../ui/main_window.cpp" line="893"/>
         <source>CI low (%1 %)</source>
         <translation>ДІ нижня (%1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="878"/>
+        <location filename="../ui/main_window.cpp" line="894"/>
         <source>CI high (%1 %)</source>
         <translation>ДІ верхня (%1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="878"/>
+        <location filename="../ui/main_window.cpp" line="894"/>
         <source>SD (run to run)</source>
         <translation>СКВ (між записами)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="933"/>
+        <location filename="../ui/main_window.cpp" line="950"/>
         <source>τ = %1 s   σ = %2</source>
         <translation>τ = %1 с   σ = %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="949"/>
+        <location filename="../ui/main_window.cpp" line="966"/>
         <source>   %1 · %2: σ(%3 s) = %4, local slope %5</source>
         <translation>   %1 · %2: σ(%3 с) = %4, локальний нахил %5</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="964"/>
+        <location filename="../ui/main_window.cpp" line="981"/>
         <source>Unknown image type: use .png, .svg or .pdf</source>
         <translation>Невідомий тип зображення: використовуйте .png, .svg або .pdf</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="992"/>
-        <location filename="../ui/main_window.cpp" line="998"/>
+        <location filename="../ui/main_window.cpp" line="1009"/>
+        <location filename="../ui/main_window.cpp" line="1015"/>
         <source>Export plot</source>
         <translation>Експорт графіка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="993"/>
+        <location filename="../ui/main_window.cpp" line="1010"/>
         <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
         <translation>Зображення PNG (*.png);;Рисунок SVG (*.svg);;Документ PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="999"/>
+        <location filename="../ui/main_window.cpp" line="1016"/>
         <source>Saved %1</source>
         <translation>Збережено %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1004"/>
+        <location filename="../ui/main_window.cpp" line="1021"/>
         <source>Open sensor logs</source>
         <translation>Відкрити журнали датчиків</translation>
     </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="1005"/>
-        <source>Logs (*.csv *.txt *.tsv *.dat *.log *.gz);;All files (*)</source>
-        <translation>Журнали (*.csv *.txt *.tsv *.dat *.log *.gz);;Усі файли (*)</translation>
-    </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="1039"/>
+        <location filename="../ui/main_window.cpp" line="1056"/>
         <source>%1 + %n more</source>
         <translation>
             <numerusform>%1 і ще %n</numerusform>
@@ -1988,12 +1924,12 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1062"/>
+        <location filename="../ui/main_window.cpp" line="1079"/>
         <source>About Allanite</source>
         <translation>Про Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1063"/>
+        <location filename="../ui/main_window.cpp" line="1080"/>
         <source>&lt;h3&gt;Allanite %1&lt;/h3&gt;&lt;p&gt;An Allan-variance workbench for inertial sensors: Allan-family statistics with confidence intervals, the five-term IEEE noise model, and the optimal bias-averaging time after A. V. Rudyk.&lt;/p&gt;&lt;p&gt;Licence: GNU General Public License, version 3 or later.&lt;/p&gt;&lt;p&gt;Built with Qt %2, QCustomPlot, Eigen, Ceres Solver, Boost.Math and FFTW.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Allanite %1&lt;/h3&gt;&lt;p&gt;Робоче місце аналізу варіації Аллана для інерціальних датчиків: статистики сімейства Аллана з довірчими інтервалами, п’ятискладова модель шуму IEEE та оптимальний час усереднення зміщення за О. В. Рудиком.&lt;/p&gt;&lt;p&gt;Ліцензія: GNU General Public License, версія 3 або новіша.&lt;/p&gt;&lt;p&gt;Зібрано з Qt %2, QCustomPlot, Eigen, Ceres Solver, Boost.Math і FFTW.&lt;/p&gt;</translation>
     </message>
@@ -2141,7 +2077,7 @@
         <translation>Відлік (SI)</translation>
     </message>
     <message>
-        <location filename="../ui/plot/time_series_view.cpp" line="115"/>
+        <location filename="../ui/plot/time_series_view.cpp" line="119"/>
         <source>Sample (%1)</source>
         <translation>Відлік (%1)</translation>
     </message>

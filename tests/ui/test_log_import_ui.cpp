@@ -40,6 +40,8 @@ class TestLogImportUi : public QObject {
     allanite::test::writeMcap(d / "imu.mcap", log_, "lz4");
     QVERIFY(allanite::test::writeMat73(d / "imu_v73.mat", log_));
     w_ = new MainWindow;
+    // Opening into a loaded session replaces it here (test_session_ui covers the question).
+    w_->setOpenPrompt([](const QStringList&) { return MainWindow::OpenChoice::Replace; });
   }
   void cleanupTestCase() { delete w_; }
 

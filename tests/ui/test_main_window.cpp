@@ -100,6 +100,8 @@ class TestMainWindow : public QObject {
   void initTestCase() {
     QVERIFY(QStandardPaths::isTestModeEnabled());  // ALLANITE_UI_TEST_MAIN: QSettings in a test location
     w_ = new MainWindow;
+    // Opening into a loaded session replaces it here (test_session_ui covers the question).
+    w_->setOpenPrompt([](const QStringList&) { return MainWindow::OpenChoice::Replace; });
     w_->setErrorPrompt([this](const QString&, const QString& text) { prompts_ << text; });
     w_->resize(1400, 900);
     w_->show();

@@ -59,7 +59,7 @@ class TestSessionUi : public QObject {
     QVERIFY(waitIdle(*w_));
     QCOMPARE(asked_, 0);  // nothing loaded yet: no question
     QCOMPARE(w_->document()->runCount(), 2);
-    AnalysisSettings s = w_->document()->settings();
+    ui::AnalysisSettings s = w_->document()->settings();
     s.regions[QStringLiteral("N")] = {0.1, 2.0};
     w_->document()->changeSettings(s, QStringLiteral("region"));
     // Today the session was replaced without a word. Now: asked; "add as runs" keeps runs and regions.

@@ -20,7 +20,7 @@ Result<CurveGrid> computeCurves(const Session& session, const AnalysisSettings& 
       const double span = total ? 1.0 / static_cast<double>(total) : 1.0;
       auto sub = [&](double f) { return reportProgress(progress, base + span * f); };
       const bool robust = settings.robust && (options.stat == Statistic::Adev || options.stat == Statistic::Oadev);
-      Result<std::vector<DevPoint>> points = Error{ErrorCode::Cancelled, "cancelled"};
+      Result<std::vector<DevPoint>> points = Error::cancelled();
       if (robust) {
         auto r = computeRobustAllan(axis.data, axis.kind, axis.tau0, options, {}, sub);
         if (r) points = std::move(r->points);

@@ -100,6 +100,10 @@ void TimeSeriesView::setPaneCount(int count) {
 void TimeSeriesView::setRun(const Run* run, int run_index) {
   Q_UNUSED(run_index);
   run_ = run;
+  // clearGraphs removes legend items from the plot's own legend only: the panes' legends would
+  // keep items of deleted graphs (a crash at the next replot).
+  for (QCPLegend* legend : std::as_const(legends_))
+    if (legend) legend->clearItems();
   plot_->clearGraphs();
   graphs_.clear();
   if (!run_ || run_->axes.empty()) {
