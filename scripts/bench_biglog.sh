@@ -2,9 +2,13 @@
 # The big-log case, not part of the test suite: a 10-hour 6-axis 1 kHz log (3.6e7 rows, ~4.9 GB
 # of CSV with a time column, as `allanite-cli simulate` writes it). Times `compute` (OADEV, ADEV
 # at octave taus) in memory and in streaming mode with /usr/bin/time (wall, CPU, peak RSS against
-# the samples' 8 bytes per value), prints the tau range each mode reached, and deletes the file.
+# the samples' 8 bytes per value), prints the tau range each mode reached, then opens the file in
+# the workbench (offscreen, `allanite --screenshot`: from the start to the window drawn with the
+# data loaded and its first analysis done) and prints the time and peak RSS; deletes the file.
 # Usage: scripts/bench_biglog.sh [HOURS] (default 10). Needs ~5 GB free per 10 hours in BENCH_DIR.
-# Environment: ALLANITE_CLI (binary; default build/bin/allanite-cli), BENCH_DIR (default build/bench-data).
+# Environment: ALLANITE_CLI (binary; default build/bin/allanite-cli), ALLANITE_GUI (default
+# build/bin/allanite; NO_GUI=1 skips it), BENCH_DIR (default build/bench-data), BIGLOG_KEEP=1 keeps
+# the CSV (and reuses one that is there).
 set -euo pipefail
 export LC_ALL=C
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -12,6 +16,7 @@ BUILD="${ALLANITE_BUILD:-$ROOT/build}"
 HOURS="${1:-10}"
 DIR="${BENCH_DIR:-$BUILD/bench-data}"
 CLI="${ALLANITE_CLI:-$BUILD/bin/allanite-cli}"
+GUI="${ALLANITE_GUI:-$BUILD/bin/allanite}"
 mkdir -p "$DIR"
 DUR=$((HOURS * 3600))
 ROWS=$((DUR * 1000))
@@ -22,12 +27,17 @@ if [ "$free_kb" -lt $((need_kb * 1000 + 2000000)) ]; then
   exit 1
 fi
 CSV="$DIR/biglog_${HOURS}h.csv"
-trap 'rm -f "$CSV"' EXIT
+[ "${BIGLOG_KEEP:-0}" = 1 ] || trap 'rm -f "$CSV"' EXIT
 echo "machine: $(nproc) cores, $(free -g | awk '/Mem:/ { print $2 }') GB, load average $(cut -d' ' -f1-3 /proc/loadavg)"
-start=$(date +%s.%N)
-"$CLI" simulate --rate 1000 --duration "$DUR" --axes gx,gy,gz,ax,ay,az --N 1e-4 --B 1e-5 --K 1e-7 --time-column --seed 7 -o "$CSV"
-end=$(date +%s.%N)
-echo "simulated $ROWS rows x 6 axes: $(du -h "$CSV" | cut -f1) in $(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.0f", b - a }') s"
+if [ "${BIGLOG_KEEP:-0}" = 1 ] && [ -s "$CSV" ]; then
+  echo "reusing $CSV"
+else
+  start=$(date +%s.%N)
+  "$CLI" simulate --rate 1000 --duration "$DUR" --axes gx,gy,gz,ax,ay,az --N 1e-4 --B 1e-5 --K 1e-7 --time-column --seed 7 -o "$CSV.tmp"
+  mv "$CSV.tmp" "$CSV"
+  end=$(date +%s.%N)
+  echo "simulated $ROWS rows x 6 axes: $(du -h "$CSV" | cut -f1) in $(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.0f", b - a }') s"
+fi
 samples_mb=$((ROWS * 6 * 8 / 1000000))
 echo "samples as doubles: $samples_mb MB"
 for mode in memory streaming; do
@@ -44,4 +54,13 @@ for mode in memory streaming; do
     "($(awk -v r="$rss" -v m="$samples_mb" 'BEGIN { printf "%.2f", r / 1000 / m }')x the samples); oadev up to tau = $tmax s, adev up to $amax s"
   rm -f "$out"
 done
+if [ "${NO_GUI:-0}" != 1 ] && [ -x "$GUI" ]; then
+  shot="$DIR/biglog_gui.png"
+  QT_QPA_PLATFORM="${QT_QPA_PLATFORM:-offscreen}" /usr/bin/time -f "%e %U %S %M" -o "$DIR/biglog_time" \
+    "$GUI" --screenshot "$shot" --size 1500x950 "$CSV" 2>"$DIR/biglog_err" || { cat "$DIR/biglog_err"; exit 1; }
+  read -r wall user sys rss <"$DIR/biglog_time"
+  echo "workbench (offscreen, open to first analysis drawn): $wall s wall, $(awk -v u="$user" -v s="$sys" 'BEGIN { print u + s }') s CPU," \
+    "peak RSS $((rss / 1000)) MB ($(awk -v r="$rss" -v m="$samples_mb" 'BEGIN { printf "%.2f", r / 1000 / m }')x the samples; goal < 30 s, <= 1.5x)"
+  rm -f "$shot"
+fi
 rm -f "$DIR/biglog_time" "$DIR/biglog_err"

@@ -25,8 +25,9 @@
 namespace allanite::cli {
 namespace {
 
-// Streaming OADEV keeps a window of up to 4 m phase points (32 m bytes) per axis for its largest
-// octave m; the windows together get this share of the available memory (at least 64 MB each).
+// Streaming keeps a window of up to ~2 span m phase points per axis for its largest in-memory
+// octave m (span 3 for mdev/tdev/ohdev, 2 for oadev/totdev); the windows together get this share
+// of the available memory (at least 64 MB each); longer octaves are read from the phase file.
 constexpr double kStreamingWindowShare = 0.25;
 
 const char* kHelp =
@@ -39,11 +40,13 @@ const char* kHelp =
     "  --ci LEVEL|none         two-sided chi-square confidence level in (0,1) (default 0.683)\n"
     "  --format csv|json       output format (default csv)\n"
     "  -o FILE                 write to FILE instead of stdout\n"
-    "  --streaming             read the file in chunks with bounded memory (adev and oadev on\n"
-    "                          octave taus only; CIs from the B1 ratio; oadev up to the largest octave\n"
-    "                          whose window fits a quarter of the available memory, said when that\n"
-    "                          is short of the record); chosen automatically for such requests when\n"
-    "                          the samples would not fit in the available memory\n"
+    "  --streaming             read the file in chunks with bounded memory: every statistic on\n"
+    "                          octave taus up to the record's limit (CIs from the B1 ratio); the\n"
+    "                          overlapping sums of octaves whose window (~6 m phase points per axis)\n"
+    "                          does not fit a quarter of the available memory are read back from a\n"
+    "                          temporary phase file (8 bytes per sample per axis, in TMPDIR). Chosen\n"
+    "                          automatically for octave taus when the samples would not fit in the\n"
+    "                          available memory; other grids and --robust need the samples in memory\n"
     "  --robust                also a robust curve (M-estimator) for adev and oadev, with its own\n"
     "                          intervals (robust: true in JSON, 1 in the CSV robust column)\n"
     "  --threads N             worker threads (default: all cores)\n"
@@ -169,27 +172,32 @@ int computeInMemory(const std::string& path, const ImportOptions& import, const 
 }
 
 int computeStreaming(const std::string& path, const ImportOptions& import, const std::vector<Statistic>& stats,
-                     const StatOptions& options, std::int64_t overlap_max, std::vector<Series>& out) {
+                     const StatOptions& options, std::int64_t window_m, std::vector<Series>& out, Timings& timings) {
   // One accumulator per (segment, axis), created at the first chunk of a segment.
   std::map<std::int64_t, std::vector<std::unique_ptr<StreamingAllan>>> acc;
   std::vector<std::string> names;
-  const bool want_oadev = std::find(stats.begin(), stats.end(), Statistic::Oadev) != stats.end();
   auto sink = [&](const StreamChunk& c) {
     auto& list = acc[c.segment];
     if (list.empty()) {
       names.assign(c.axis_names.begin(), c.axis_names.end());
       for (std::size_t a = 0; a < c.axes.size(); ++a)
         list.push_back(std::make_unique<StreamingAllan>(
-            StreamingOptions{c.tau0, import.kind, want_oadev ? overlap_max : 0, options.ci_level}));
+            StreamingOptions{c.tau0, import.kind, window_m, options.ci_level, stats, {}}));
     }
     for (std::size_t a = 0; a < c.axes.size() && a < list.size(); ++a) list[a]->push(c.axes[a]);
     return true;
   };
-  Status st = streamFile(path, import, sink);
+  auto t0 = std::chrono::steady_clock::now();
+  ImportSummary summary;
+  Status st = streamFile(path, import, sink, &summary);
   if (!st) {
     printError(st.error());
     return exitCodeFor(st.error());
   }
+  timings.import += since(t0);
+  timings.read += summary.read_seconds;
+  timings.parse += summary.parse_seconds;
+  t0 = std::chrono::steady_clock::now();
   int code = kExitOk;
   std::size_t k = 0;
   for (auto& [segment, list] : acc) {
@@ -205,9 +213,10 @@ int computeStreaming(const std::string& path, const ImportOptions& import, const
         if (code == kExitOk) code = exitCodeFor(e);
         continue;
       }
-      for (Statistic s : stats) out.push_back({label, axis, s, s == Statistic::Adev ? r->adev : r->oadev});
+      for (auto& c : r->curves) out.push_back({label, axis, c.stat, std::move(c.points)});
     }
   }
+  timings.stats += since(t0);
   return code;
 }
 
@@ -294,20 +303,13 @@ int runCompute(Args& args) {
     if (std::none_of(stats.begin(), stats.end(), [](Statistic s) { return s == Statistic::Adev || s == Statistic::Oadev; }))
       return usage("--robust is defined for adev and oadev: add one of them to --stat");
   }
-  if (streaming) {
-    for (Statistic s : stats)
-      if (s != Statistic::Adev && s != Statistic::Oadev)
-        return usage("--streaming computes adev and oadev only (got " + std::string(statisticName(s)) + ")");
-    if (options.grid.kind != TauGridKind::Octave) return usage("--streaming works on octave taus only");
-  }
+  if (streaming && options.grid.kind != TauGridKind::Octave)
+    return usage("--streaming works on octave taus only: the other grids need every sample in memory");
 
   // Without --streaming, a file whose samples would not fit in the available memory is streamed
-  // when the request allows it (adev/oadev on octave taus). In memory a run holds its samples
+  // when the request allows it (octave taus, no --robust). In memory a run holds its samples
   // (8 bytes per sample per axis) and, per axis at a time, a phase and a work buffer of as many.
-  const bool streamable = options.grid.kind == TauGridKind::Octave &&
-                          std::all_of(stats.begin(), stats.end(), [](Statistic s) {
-                            return s == Statistic::Adev || s == Statistic::Oadev;
-                          });
+  const bool streamable = options.grid.kind == TauGridKind::Octave;
   const double memory = availableMemory();
 
   std::vector<Series> all;
@@ -315,7 +317,7 @@ int runCompute(Args& args) {
   int code = kExitOk;
   for (const auto& path : *files) {
     bool stream = streaming;
-    std::int64_t overlap_max = 0;
+    std::int64_t window_m = 0;
     auto estimate = estimateImport(path, import.value());
     if (estimate) {
       const ImportEstimate& e = estimate.value();
@@ -323,30 +325,46 @@ int runCompute(Args& args) {
       const bool large = e.sampleBytes() >= 256.0 * (1 << 20);
       if (!stream && streamable && !robust && memory > 0.0 && need > 0.8 * memory) stream = true;
       if (stream) {
-        // the largest octave m whose windows fit the share, and no larger than the record needs
-        const double budget = std::max(64.0 * (1 << 20), kStreamingWindowShare * memory /
-                                                              static_cast<double>(std::max<std::int64_t>(1, e.axes)));
-        std::int64_t m = 1;
-        while (32.0 * static_cast<double>(2 * m) <= budget && 2 * m <= std::max<std::int64_t>(1, e.rows / 2)) m *= 2;
-        overlap_max = m;
+        // the largest octave m whose window fits the share, and no larger than the record needs
+        const double axes = static_cast<double>(std::max<std::int64_t>(1, e.axes));
+        const double budget = std::max(64.0 * (1 << 20), kStreamingWindowShare * memory / axes);
+        const std::int64_t n_phase = phasePointCount(import->kind, e.rows);
+        std::int64_t m_top = 0;
+        for (Statistic s : stats)
+          if (s != Statistic::Adev && s != Statistic::Hdev) m_top = std::max(m_top, maxAveragingFactor(s, n_phase));
+        StreamingOptions so{1.0, import->kind, 1, 0.0, stats, {}};
+        while (so.window_m < m_top) {
+          so.window_m *= 2;
+          if (8.0 * static_cast<double>(so.windowPoints()) > budget) {
+            so.window_m /= 2;
+            break;
+          }
+        }
+        window_m = m_top > 0 ? so.window_m : 0;
+        const double window_bytes = 8.0 * static_cast<double>(so.windowPoints()) * axes;
         std::cerr << "allanite: note: " << path << ": ~" << gib(e.sampleBytes()) << " GB of samples"
                   << (streaming ? "" : " for " + gib(memory) + " GB available") << ": streaming mode (bounded memory, ~"
-                  << mib(32.0 * static_cast<double>(m) * static_cast<double>(e.axes) + 4.0 * (1 << 20) +
-                         65536.0 * 8.0 * static_cast<double>(e.axes))
-                  << " MB)\n";
-        if (2 * m <= e.rows / 2 && std::find(stats.begin(), stats.end(), Statistic::Oadev) != stats.end())
-          std::cerr << "allanite: note: " << path << ": streaming oadev stops at octave m = " << m
-                    << ": a longer tau needs a window of " << gib(64.0 * static_cast<double>(m))
-                    << " GB per axis (more than a quarter of the available memory, at least 64 MB); adev covers every octave\n";
+                  << mib(window_bytes + 4.0 * (1 << 20) * axes + 2.0 * (1 << 20)) << " MB)\n";
+        if (m_top > window_m) {
+          const char* tmp = std::getenv("TMPDIR");
+          std::cerr << "allanite: note: " << path << ": overlapping sums above m = " << window_m
+                    << " are read back from a temporary phase file (~" << gib(8.0 * static_cast<double>(n_phase) * axes)
+                    << " GB in " << (tmp && *tmp ? tmp : "/tmp") << "), one pass per octave\n";
+        }
       } else if (large) {
         std::cerr << "allanite: note: " << path << ": ~" << gib(e.sampleBytes()) << " GB of samples, "
                   << gib(memory) << " GB available: computing in memory"
-                  << (need > memory && !streamable ? " (this request cannot stream: only adev/oadev on octave taus can)"
-                                                   : "")
+                  << (need > memory && !streamable ? " (this request cannot stream: only octave taus can)" : "")
                   << "\n";
       }
     }
-    const int rc = stream ? computeStreaming(path, import.value(), stats, options, overlap_max > 0 ? overlap_max : 1, all)
+    if (stream && !estimate) {  // no size known: the largest window the share allows
+      StreamingOptions so{1.0, import->kind, 1, 0.0, stats, {}};
+      const double budget = std::max(64.0 * (1 << 20), kStreamingWindowShare * memory / 8.0);
+      while (so.window_m < (std::int64_t{1} << 40) && 16.0 * static_cast<double>(so.windowPoints()) <= budget) so.window_m *= 2;
+      window_m = so.window_m;
+    }
+    const int rc = stream ? computeStreaming(path, import.value(), stats, options, window_m, all, timings)
                           : computeInMemory(path, import.value(), stats, options, robust, all, timings);
     if (rc != kExitOk && (code == kExitOk || rc == kExitCancelled)) code = rc;
   }

@@ -158,8 +158,9 @@ TEST(CliCompute, CiNoneLeavesEmptyCellsAndOutputFile) {
 
 TEST(CliCompute, StreamingMatchesInMemory) {
   const auto file = writeFile("nbs1000_rate.csv", nbs1000Csv(false));
-  auto a = runCli({"compute", "--rate", "1", "--stat", "adev,oadev", "--ci", "none", file.string()});
-  auto b = runCli({"compute", "--rate", "1", "--stat", "adev,oadev", "--ci", "none", "--streaming", file.string()});
+  const std::string all = "adev,oadev,mdev,tdev,hdev,ohdev,totdev";
+  auto a = runCli({"compute", "--rate", "1", "--stat", all, "--ci", "none", file.string()});
+  auto b = runCli({"compute", "--rate", "1", "--stat", all, "--ci", "none", "--streaming", file.string()});
   ASSERT_EQ(a.exit_code, 0) << a.err;
   ASSERT_EQ(b.exit_code, 0) << b.err;
   auto ra = rows(a.out), rb = rows(b.out);
@@ -170,16 +171,21 @@ TEST(CliCompute, StreamingMatchesInMemory) {
     EXPECT_EQ(ra[i][5], rb[i][5]);
     EXPECT_NEAR(num(rb[i][6]) / num(ra[i][6]), 1.0, 1e-9);
   }
-  auto bad = runCli({"compute", "--rate", "1", "--stat", "mdev", "--streaming", file.string()});
+  // Other grids cannot stream: refused with the reason.
+  auto bad = runCli({"compute", "--rate", "1", "--taus", "decade", "--streaming", file.string()});
   EXPECT_EQ(bad.exit_code, 1);
-  // Automatic streaming when the file is large for the (here: pretended) memory.
-  auto c = runCli({"compute", "--rate", "1", "--stat", "adev,oadev", "--ci", "none", file.string()},
+  EXPECT_NE(bad.err.find("octave taus only"), std::string::npos) << bad.err;
+  // Automatic streaming when the file is large for the (here: pretended) memory; the long
+  // octaves come from the phase file, to the record's limit.
+  auto c = runCli({"compute", "--rate", "1", "--stat", all, "--ci", "none", file.string()},
                   {"ALLANITE_MEMORY_BYTES=10000"});
   ASSERT_EQ(c.exit_code, 0) << c.err;
   EXPECT_NE(c.err.find("streaming mode"), std::string::npos) << c.err;
-  EXPECT_EQ(rows(c.out).size(), ra.size());
+  auto rc = rows(c.out);
+  ASSERT_EQ(rc.size(), ra.size());
+  for (std::size_t i = 0; i < ra.size(); ++i) EXPECT_NEAR(num(rc[i][6]) / num(ra[i][6]), 1.0, 1e-9);
   // A request streaming cannot serve stays in memory.
-  auto d = runCli({"compute", "--rate", "1", "--stat", "mdev", "--ci", "none", file.string()},
+  auto d = runCli({"compute", "--rate", "1", "--stat", "mdev", "--taus", "decade", "--ci", "none", file.string()},
                   {"ALLANITE_MEMORY_BYTES=10000"});
   ASSERT_EQ(d.exit_code, 0) << d.err;
   EXPECT_EQ(d.err.find("streaming mode"), std::string::npos) << d.err;

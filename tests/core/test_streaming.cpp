@@ -54,73 +54,82 @@ StatOptions octave(Statistic s) {
   return o;
 }
 
+
+const std::vector<Statistic> kAll{Statistic::Adev, Statistic::Oadev, Statistic::Mdev, Statistic::Tdev,
+                                  Statistic::Hdev, Statistic::Ohdev, Statistic::Totdev};
+
+// Every statistic of a stream against the in-memory octave curves of the same samples.
+void expectSameAsInMemory(const std::vector<double>& v, DataKind kind, double tau0, std::int64_t window_m,
+                          bool expect_file, double tol) {
+  SCOPED_TRACE("window_m " + std::to_string(window_m));
+  StreamingAllan s({tau0, kind, window_m, 0.0, kAll, {}});
+  pushInChunks(s, v);
+  auto r = s.finish();
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(r->samples, static_cast<std::int64_t>(v.size()));
+  EXPECT_EQ(r->spilled_bytes > 0, expect_file);
+  ASSERT_EQ(r->curves.size(), kAll.size());
+  for (Statistic stat : kAll) {
+    SCOPED_TRACE(std::string(statisticName(stat)));
+    auto want = computeStatistic(v, kind, tau0, octave(stat));
+    ASSERT_TRUE(want.ok());
+    const auto* got = r->curve(stat);
+    ASSERT_NE(got, nullptr);
+    expectSameCurve(*got, *want, tol);
+  }
+}
+
 }  // namespace
 
-TEST(Streaming, EqualsInMemoryForRateIncrementAndPhase) {
+TEST(Streaming, EveryStatisticEqualsInMemoryFromWindowAndPhaseFile) {
   const double tau0 = 0.01;
-  const auto y = noise(300001, 42, 9.80665, 1e-7);  // 1 g offset on 1e-7 noise
+  // 1 g offset on 1e-7 noise (input case 20), plus a slow random walk so that the long octaves
+  // are not all white noise
+  auto y = noise(200001, 42, 9.80665, 1e-7);
+  double walk = 0.0;
+  const auto steps = noise(static_cast<std::int64_t>(y.size()), 9, 0.0, 1e-9);
+  for (std::size_t i = 0; i < y.size(); ++i) y[i] += (walk += steps[i]);
+  // all octaves in the window (no file), some from the file, all from the file
+  expectSameAsInMemory(y, DataKind::Rate, tau0, std::int64_t{1} << 17, false, 1e-9);
+  expectSameAsInMemory(y, DataKind::Rate, tau0, 64, true, 1e-9);
+  expectSameAsInMemory(y, DataKind::Rate, tau0, 0, true, 1e-9);
+}
+
+TEST(Streaming, IncrementAndPhaseInput) {
+  const double tau0 = 0.01;
+  const auto y = noise(100001, 5, 9.80665, 1e-7);
   std::vector<double> inc(y.size()), phase{0.0};
   long double acc = 0.0L;
   for (std::size_t i = 0; i < y.size(); ++i) {
     inc[i] = y[i] * tau0;
     phase.push_back(static_cast<double>(acc += static_cast<long double>(y[i]) * tau0));
   }
-  auto adev = computeStatistic(y, DataKind::Rate, tau0, octave(Statistic::Adev));
-  auto oadev = computeStatistic(y, DataKind::Rate, tau0, octave(Statistic::Oadev));
-  ASSERT_TRUE(adev.ok() && oadev.ok());
-  std::vector<DevPoint> oadev_512;
-  for (const auto& p : *oadev)
-    if (p.m <= 512) oadev_512.push_back(p);
-
-  StreamingAllan rate({tau0, DataKind::Rate, 512, 0.0});
-  pushInChunks(rate, y);
-  auto r = rate.finish();
-  ASSERT_TRUE(r.ok()) << r.error().message;
-  EXPECT_EQ(r->samples, static_cast<std::int64_t>(y.size()));
-  {
-    SCOPED_TRACE("rate adev");
-    expectSameCurve(r->adev, *adev, 1e-9);
-  }
-  {
-    SCOPED_TRACE("rate oadev");
-    expectSameCurve(r->oadev, oadev_512, 1e-9);
-  }
-
-  StreamingAllan incr({tau0, DataKind::Increment, 512, 0.0});
-  pushInChunks(incr, inc);
-  auto ri = incr.finish();
-  ASSERT_TRUE(ri.ok());
-  {
-    // Compared with the in-memory result of the same increments: y * tau0 rounded to double
-    // differs from the rate data by ~1e-8 of the 1e-9 noise steps.
-    SCOPED_TRACE("increment");
-    auto adev_i = computeStatistic(inc, DataKind::Increment, tau0, octave(Statistic::Adev));
-    ASSERT_TRUE(adev_i.ok());
-    expectSameCurve(ri->adev, *adev_i, 1e-9);
-  }
-
-  // Phase input is limited by the rounding of the given phase (|x| ~ 3e4 with 1e-9 steps).
-  StreamingAllan ph({tau0, DataKind::Phase, 512, 0.0});
-  pushInChunks(ph, phase);
-  auto rp = ph.finish();
-  ASSERT_TRUE(rp.ok());
-  auto adev_p = computeStatistic(phase, DataKind::Phase, tau0, octave(Statistic::Adev));
-  ASSERT_TRUE(adev_p.ok());
-  SCOPED_TRACE("phase");
-  expectSameCurve(rp->adev, *adev_p, 1e-9);
+  // Compared with the in-memory result of the same increments / phase points.
+  expectSameAsInMemory(inc, DataKind::Increment, tau0, 16, true, 1e-9);
+  // Phase input is limited by the rounding of the given phase (|x| ~ 1e4 with 1e-9 steps).
+  expectSameAsInMemory(phase, DataKind::Phase, tau0, 16, true, 1e-6);
 }
 
 TEST(Streaming, Nbs14TenPoint) {
   const std::vector<double> y = {892, 809, 823, 798, 671, 644, 883, 903, 677};
-  StreamingAllan s({1.0, DataKind::Rate, 4, 0.683});
+  StreamingAllan s({1.0, DataKind::Rate, 4, 0.683, kAll, {}});
   s.push(y);
   auto r = s.finish();
   ASSERT_TRUE(r.ok());
-  ASSERT_GE(r->adev.size(), 2u);
-  EXPECT_NEAR(r->adev[0].dev / 91.22945, 1.0, 1e-6);
-  EXPECT_NEAR(r->adev[1].dev / 115.8082, 1.0, 1e-6);
-  ASSERT_GE(r->oadev.size(), 2u);
-  EXPECT_NEAR(r->oadev[1].dev / 85.95287, 1.0, 1e-6);
+  const auto& adev = *r->curve(Statistic::Adev);
+  ASSERT_GE(adev.size(), 2u);
+  EXPECT_NEAR(adev[0].dev / 91.22945, 1.0, 1e-6);
+  EXPECT_NEAR(adev[1].dev / 115.8082, 1.0, 1e-6);
+  const auto& oadev = *r->curve(Statistic::Oadev);
+  ASSERT_GE(oadev.size(), 2u);
+  EXPECT_NEAR(oadev[1].dev / 85.95287, 1.0, 1e-6);
+  // the others as the in-memory engine (checked there against NIST SP 1065's NBS14 values)
+  for (Statistic stat : kAll) {
+    SCOPED_TRACE(std::string(statisticName(stat)));
+    auto want = computeStatistic(y, DataKind::Rate, 1.0, octave(stat));
+    ASSERT_TRUE(want.ok());
+    expectSameCurve(*r->curve(stat), *want, 1e-12);
+  }
 }
 
 TEST(Streaming, CiFromB1AndErrors) {
@@ -129,13 +138,16 @@ TEST(Streaming, CiFromB1AndErrors) {
   s.push(y);
   auto r = s.finish();
   ASSERT_TRUE(r.ok());
-  EXPECT_TRUE(r->oadev.empty());
-  for (const auto& p : r->adev) {
-    if (p.n < 100) break;
-    EXPECT_EQ(p.alpha, 0.0) << p.m;  // white FM
-    EXPECT_LT(p.dev_lo, p.dev);
-    EXPECT_GT(p.dev_hi, p.dev);
+  ASSERT_EQ(r->curves.size(), 2u);  // adev, oadev by default
+  for (Statistic stat : {Statistic::Adev, Statistic::Oadev}) {
+    for (const auto& p : *r->curve(stat)) {
+      if (p.m > 1000) break;  // B1 from at least 100 clusters
+      EXPECT_EQ(p.alpha, 0.0) << p.m;  // white FM
+      EXPECT_LT(p.dev_lo, p.dev);
+      EXPECT_GT(p.dev_hi, p.dev);
+    }
   }
+  EXPECT_EQ(s.finish().error().code, ErrorCode::Usage);  // once only
   StreamingAllan bad({1.0, DataKind::Rate, 0, 0.0});
   const std::vector<double> v = {1.0, NAN, 2.0, 3.0};
   bad.push(v);
@@ -145,4 +157,14 @@ TEST(Streaming, CiFromB1AndErrors) {
   StreamingAllan no_tau({0.0, DataKind::Rate, 0, 0.0});
   no_tau.push(y);
   EXPECT_EQ(no_tau.finish().error().code, ErrorCode::Usage);
+}
+
+TEST(Streaming, PhaseFileThatCannotBeWrittenIsAnIoError) {
+  const auto y = noise(300000, 3, 0.0, 1.0);
+  StreamingAllan s({1.0, DataKind::Rate, 4, 0.0, {Statistic::Oadev}, "/nonexistent-allanite-dir"});
+  pushInChunks(s, y);
+  auto r = s.finish();
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::Io);
+  EXPECT_NE(r.error().message.find("/nonexistent-allanite-dir"), std::string::npos) << r.error().message;
 }
