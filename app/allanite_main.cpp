@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QElapsedTimer>
 #include <QSettings>
 #include <QTimer>
 #include <exception>
@@ -12,6 +13,12 @@
 #include "model/settings_keys.hpp"
 #include "jobs/job_runner.hpp"
 #include "main_window.hpp"
+
+namespace {
+std::string formatSeconds(const QElapsedTimer& clock) {
+  return QString::number(static_cast<double>(clock.elapsed()) / 1000.0, 'f', 2).toStdString();
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   try {
@@ -37,6 +44,9 @@ int main(int argc, char** argv) {
                             QStringLiteral("file.png"));
     QCommandLineOption size(QStringLiteral("size"), QStringLiteral("Window size for --screenshot, WxH"),
                             QStringLiteral("WxH"), QStringLiteral("1500x950"));
+    QCommandLineOption timings(QStringLiteral("timings"),
+                               QStringLiteral("Print when each background job starts and ends (s since start) on stderr"));
+    parser.addOption(timings);
     parser.addOption(lang);
     parser.addOption(theme);
     parser.addOption(shot);
@@ -53,6 +63,15 @@ int main(int argc, char** argv) {
         parser.isSet(lang) ? parser.value(lang) : settings.value(allanite::ui::settings_key::kLanguage, QStringLiteral("system")).toString();
     window.setLanguage(lang_code);
     window.setThemeChoice(static_cast<int>(allanite::ui::parseThemeKey(theme_key)));
+    QElapsedTimer clock;
+    clock.start();
+    if (parser.isSet(timings)) {
+      auto say = [&clock](const char* what, const QString& title) {
+        std::cerr << "allanite: timings: " << formatSeconds(clock) << " s: " << what << ' ' << title.toStdString() << '\n';
+      };
+      QObject::connect(window.jobs(), &allanite::ui::JobRunner::started, &window, [say](const QString& t) { say("started", t); });
+      QObject::connect(window.jobs(), &allanite::ui::JobRunner::finished, &window, [say](const QString& t) { say("finished", t); });
+    }
     if (parser.isSet(shot)) {
       const QStringList wh = parser.value(size).split(QLatin1Char('x'));
       if (wh.size() == 2) window.resize(wh[0].toInt(), wh[1].toInt());

@@ -5,9 +5,10 @@
 # turn (A B A B ...), and the script prints both medians, their ratio, the ratio of each pair, and
 # Allanite's time split (read / parse / phase / statistics / output) with the machine's load.
 #
-# The peer is allantools from ../shared/peer/ beside the repository (ALLANITE_PEER overrides the
-# folder), with Debian's python3-numpy and python3-scipy; without it the script says so and
-# times Allanite alone.
+# The peer is allantools from ../shared/peer/ beside the repository, or beside the main checkout
+# when this is a git worktree (ALLANITE_PEER overrides the folder), run by Debian's python3
+# (/usr/bin/python3; ALLANITE_PYTHON overrides it) with python3-numpy and python3-scipy; without
+# them the script says so and times Allanite alone.
 # Usage: scripts/bench_compute.sh [RUNS] [LINES]   (defaults 5 and 10000000)
 # Environment: ALLANITE_CLI (binary; default: build allanite-cli in $ALLANITE_BUILD),
 # BENCH_DIR (where the CSV is cached; default $ALLANITE_BUILD/bench-data).
@@ -19,7 +20,16 @@ BUILD="${ALLANITE_BUILD:-$ROOT/build}"
 RUNS="${1:-5}"
 N="${2:-10000000}"
 DIR="${BENCH_DIR:-$BUILD/bench-data}"
-PEER="${ALLANITE_PEER:-$ROOT/../shared/peer}"
+PEER="${ALLANITE_PEER:-}"
+if [ -z "$PEER" ]; then
+  PEER="$ROOT/../shared/peer"
+  common="$(git -C "$ROOT" rev-parse --path-format=absolute --git-common-dir 2>/dev/null || true)"
+  if [ ! -d "$PEER" ] && [ -n "$common" ] && [ -d "$(dirname "$common")/../shared/peer" ]; then
+    PEER="$(cd "$(dirname "$common")/../shared/peer" && pwd)"
+  fi
+fi
+PYTHON="${ALLANITE_PYTHON:-/usr/bin/python3}"
+[ -x "$PYTHON" ] || PYTHON=python3
 mkdir -p "$DIR"
 
 CLI="${ALLANITE_CLI:-}"
@@ -53,11 +63,11 @@ echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -
 echo "file: $CSV ($MB MB, $N lines), $COUNT taus, $RUNS runs each"
 
 have_peer=0
-if [ -d "$PEER/allantools" ] && python3 -c 'import numpy, scipy' 2>/dev/null; then
+if [ -d "$PEER/allantools" ] && "$PYTHON" -c 'import numpy, scipy' 2>/dev/null; then
   have_peer=1
-  echo "peer: allantools from $PEER with numpy.loadtxt"
+  echo "peer: allantools from $PEER with numpy.loadtxt ($PYTHON, numpy $("$PYTHON" -c 'import numpy; print(numpy.__version__)'))"
 else
-  echo "peer: not found ($PEER/allantools, or python3-numpy/python3-scipy missing): timing Allanite alone"
+  echo "peer: not found ($PEER/allantools, or numpy/scipy missing in $PYTHON): timing Allanite alone"
 fi
 
 TIMEF="$(mktemp)"
@@ -69,7 +79,7 @@ timed() {
 }
 run_a() { timed "$CLI" compute --rate 100 --stat oadev --ci none --taus "$TAUS" -o "$DIR/bench_out.csv" "$CSV"; }
 run_b() {
-  TAUS="$TAUS" CSV="$CSV" PYTHONPATH="$PEER" timed python3 -c '
+  TAUS="$TAUS" CSV="$CSV" PYTHONPATH="$PEER" timed "$PYTHON" -c '
 import os, numpy as np, allantools as at
 y = np.loadtxt(os.environ["CSV"], skiprows=1)
 t = [float(v) for v in os.environ["TAUS"].split(",")]
@@ -93,7 +103,8 @@ for ((i = 1; i <= RUNS; i++)); do
 done
 median() { printf '%s\n' "$@" | sort -g | awk '{ v[NR] = $1 } END { if (NR % 2) print v[(NR + 1) / 2]; else printf "%.3f\n", (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 ma="$(median "${a_wall[@]}")"
-echo "allanite-cli compute: median $ma s wall, $(median "${a_cpu[@]}") s CPU (wall < CPU: the work overlaps on the cores)"
+mc="$(median "${a_cpu[@]}")"
+echo "allanite-cli compute: median $ma s wall, $mc s CPU ($(awk -v w="$ma" -v c="$mc" 'BEGIN { print (w < c ? "wall < CPU: the work overlaps on the cores" : "wall >= CPU: no overlap, or a loaded machine") }'))"
 if [ $have_peer = 1 ]; then
   mb="$(median "${b_wall[@]}")"
   echo "allantools + numpy.loadtxt: median $mb s wall"

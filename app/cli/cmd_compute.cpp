@@ -53,7 +53,8 @@ const char* kHelp =
     "  --timings               print where the time went on stderr (read, parse, statistics, output)\n\n"
     "CSV columns: file,axis,stat,tau,m,n,dev,dev_lo,dev_hi,alpha,edf,non_gaussian,robust (empty cells: no\n"
     "value). non_gaussian = 1: the Allan differences at that tau are far from Gaussian, its chi-square\n"
-    "interval is unreliable (adev and oadev; not in --streaming mode).\n\n";
+    "interval is unreliable (adev and oadev; empty with --ci none, which has no interval, and in\n"
+    "--streaming mode).\n\n";
 
 struct Series {
   std::string file;
@@ -61,6 +62,7 @@ struct Series {
   Statistic stat;
   std::vector<DevPoint> points;
   bool robust = false;
+  bool gauss_checked = true;  // false: non_gaussian was not evaluated (empty CSV cell)
 };
 
 std::string cell(double v) { return std::isnan(v) ? std::string() : formatNumber(v, 10); }
@@ -73,7 +75,7 @@ std::string toCsv(const std::vector<Series>& all) {
     for (const auto& p : s.points) {
       out += head + formatNumber(p.tau, 10) + ',' + std::to_string(p.m) + ',' + std::to_string(p.n) + ',' +
              formatNumber(p.dev, 10) + ',' + cell(p.dev_lo) + ',' + cell(p.dev_hi) + ',' + cell(p.alpha) + ',' +
-             cell(p.edf) + ',' + (p.non_gaussian ? '1' : '0') + ',' + (s.robust ? '1' : '0') + '\n';
+             cell(p.edf) + ',' + (s.gauss_checked ? (p.non_gaussian ? "1" : "0") : "") + ',' + (s.robust ? '1' : '0') + '\n';
     }
   }
   return out;
@@ -148,8 +150,10 @@ int computeInMemory(const std::string& path, const ImportOptions& import, const 
       }
       for (auto& curve : r.value()) {
         for (const auto& w : curve.warnings) warn(label, "axis " + axis.name + ": " + w);
-        flagNonGaussianPoints(axis.data, axis.kind, axis.tau0, curve.stat, curve.points);
-        out.push_back({label, axis.name, curve.stat, std::move(curve.points)});
+        // The flag is about the chi-square interval: without intervals there is nothing to flag.
+        const bool check = options.ci_level > 0.0 && options.ci_level < 1.0;
+        if (check) flagNonGaussianPoints(axis.data, axis.kind, axis.tau0, curve.stat, curve.points);
+        out.push_back({label, axis.name, curve.stat, std::move(curve.points), false, check});
         if (!robust || (curve.stat != Statistic::Adev && curve.stat != Statistic::Oadev)) continue;
         StatOptions ro = options;
         ro.stat = curve.stat;
@@ -213,7 +217,7 @@ int computeStreaming(const std::string& path, const ImportOptions& import, const
         if (code == kExitOk) code = exitCodeFor(e);
         continue;
       }
-      for (auto& c : r->curves) out.push_back({label, axis, c.stat, std::move(c.points)});
+      for (auto& c : r->curves) out.push_back({label, axis, c.stat, std::move(c.points), false, false});
     }
   }
   timings.stats += since(t0);

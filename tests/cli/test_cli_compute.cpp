@@ -153,7 +153,7 @@ TEST(CliCompute, CiNoneLeavesEmptyCellsAndOutputFile) {
   auto rs = rows(allanite::test::slurp(out));
   ASSERT_EQ(rs.size(), 3u);  // octave m = 1, 2, 4
   for (const auto& row : rs)
-    for (int c = 7; c <= 10; ++c) EXPECT_TRUE(row[c].empty());
+    for (int c = 7; c <= 11; ++c) EXPECT_TRUE(row[c].empty());  // intervals, alpha, edf, non_gaussian
 }
 
 TEST(CliCompute, StreamingMatchesInMemory) {
