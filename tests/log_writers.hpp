@@ -7,6 +7,7 @@
 #pragma once
 
 #include <bzlib.h>
+#include <hdf5.h>
 #include <lz4frame.h>
 #include <matio.h>
 #include <sqlite3.h>
@@ -390,6 +391,32 @@ inline bool writeMat73(const std::filesystem::path& path, const ImuLog& log) {
   put("gyro", gyro, 3);
   put("accel", accel, 3);
   Mat_Close(m);
+  return ok;
+}
+
+// HDF5 through libhdf5's own API: /time_ns (int64, N) and /gyro, /accel (N x 3 doubles).
+inline bool writeHdf5(const std::filesystem::path& path, const ImuLog& log) {
+  const hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (f < 0) return false;
+  const auto n = static_cast<hsize_t>(log.t_ns.size());
+  bool ok = true;
+  auto put = [&](const char* name, hid_t type, const void* data, int rank, const hsize_t* dims) {
+    const hid_t space = H5Screate_simple(rank, dims, nullptr);
+    const hid_t d = H5Dcreate2(f, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    ok = ok && d >= 0 && H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0;
+    if (d >= 0) H5Dclose(d);
+    H5Sclose(space);
+  };
+  put("time_ns", H5T_NATIVE_INT64, log.t_ns.data(), 1, &n);
+  std::vector<double> gyro, accel;
+  for (const auto& v : log.v) {
+    gyro.insert(gyro.end(), v.begin(), v.begin() + 3);
+    accel.insert(accel.end(), v.begin() + 3, v.end());
+  }
+  const hsize_t dims[2] = {n, 3};
+  put("gyro", H5T_NATIVE_DOUBLE, gyro.data(), 2, dims);
+  put("accel", H5T_NATIVE_DOUBLE, accel.data(), 2, dims);
+  H5Fclose(f);
   return ok;
 }
 

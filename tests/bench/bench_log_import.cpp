@@ -3,7 +3,6 @@
 // and the same samples as CSV for reference. Prints the best of 3 importFile wall times.
 // usage: bench_log_import [SECONDS (default 3600)] [RATE_HZ (default 200)]
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include <hdf5.h>
 #include <matio.h>
 
 #include <chrono>
@@ -19,29 +18,6 @@ namespace fs = std::filesystem;
 using allanite::test::ImuLog;
 
 namespace {
-
-void writeHdf5(const fs::path& path, const ImuLog& log) {
-  const hsize_t n = log.t_ns.size();
-  hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  auto put = [&](const char* name, hid_t type, const void* data, int rank, const hsize_t* dims) {
-    hid_t sp = H5Screate_simple(rank, dims, nullptr);
-    hid_t ds = H5Dcreate2(f, name, type, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
-    H5Dclose(ds);
-    H5Sclose(sp);
-  };
-  std::vector<double> gyro(3 * n), accel(3 * n);
-  for (hsize_t i = 0; i < n; ++i)
-    for (hsize_t k = 0; k < 3; ++k) {
-      gyro[i * 3 + k] = log.v[i][k];
-      accel[i * 3 + k] = log.v[i][k + 3];
-    }
-  const hsize_t d1[1] = {n}, d2[2] = {n, 3};
-  put("time_ns", H5T_NATIVE_INT64, log.t_ns.data(), 1, d1);
-  put("gyro", H5T_NATIVE_DOUBLE, gyro.data(), 2, d2);
-  put("accel", H5T_NATIVE_DOUBLE, accel.data(), 2, d2);
-  H5Fclose(f);
-}
 
 void writeMat5(const fs::path& path, const ImuLog& log) {
   fs::remove(path);
@@ -109,7 +85,7 @@ int main(int argc, char** argv) {
       {"imu_plain.mcap", [&](const fs::path& p) { allanite::test::writeMcap(p, log, "", 2000); }, {}},
       {"imu_zstd.mcap", [&](const fs::path& p) { allanite::test::writeMcap(p, log, "zstd", 2000); }, {}},
       {"imu_lz4.mcap", [&](const fs::path& p) { allanite::test::writeMcap(p, log, "lz4", 2000); }, {}},
-      {"imu.h5", [&](const fs::path& p) { writeHdf5(p, log); }, {}},
+      {"imu.h5", [&](const fs::path& p) { allanite::test::writeHdf5(p, log); }, {}},
       {"imu_v5.mat", [&](const fs::path& p) { writeMat5(p, log); }, mat},
       {"imu_v73.mat", [&](const fs::path& p) { allanite::test::writeMat73(p, log); }, mat},
   };

@@ -363,4 +363,105 @@ TEST_F(LogImport, NotALogAtAll) {
   ASSERT_FALSE(r.ok());
 }
 
+// The input cases of docs/input-cases.md that apply to binary logs, for every importer: the log
+// written by each format's writer (ROS 1 bag 2.0, ROS 2 .db3, MCAP, HDF5 via libhdf5, MAT v7.3
+// via matio; MAT v5 from scipy in the fixtures above) with a bad sample, a single sample, a
+// constant signal, at a path with spaces and non-ASCII characters, empty, or missing.
+struct LogWriter {
+  const char* ext;
+  bool (*write)(const fs::path&, const test::ImuLog&);
+};
+const LogWriter kWriters[] = {
+    {".bag", [](const fs::path& p, const test::ImuLog& l) { test::writeRos1Bag(p, l, "lz4"); return true; }},
+    {".db3", [](const fs::path& p, const test::ImuLog& l) {
+       test::writeDb3(p, {{"/imu", "sensor_msgs/msg/Imu", &l}});
+       return true;
+     }},
+    {".mcap", [](const fs::path& p, const test::ImuLog& l) { test::writeMcap(p, l, "zstd"); return true; }},
+    {".h5", [](const fs::path& p, const test::ImuLog& l) { return test::writeHdf5(p, l); }},
+    {".mat", [](const fs::path& p, const test::ImuLog& l) { return test::writeMat73(p, l); }},
+};
+
+TEST_F(LogImport, EveryImporterSurvivesTheInputCases) {
+  const fs::path odd = dir_ / "a folder with spaces" / "ünïcödé";  // case 6
+  fs::create_directories(odd);
+  for (const LogWriter& w : kWriters) {
+    SCOPED_TRACE(w.ext);
+    // case 6: spaces and non-ASCII in the path; the numbers are the CSV's
+    const fs::path good = odd / (std::string("imu log ü") + w.ext);
+    ASSERT_TRUE(w.write(good, log_));
+    auto r = importFile(good.string(), {});
+    ASSERT_TRUE(r.ok()) << r.error().toString();
+    ASSERT_EQ(r->runs.size(), 1u);
+    const Axis* gx = nullptr;
+    for (const Axis& a : r->runs[0].axes)
+      if (a.name == "gyro_x") gx = &a;
+    ASSERT_NE(gx, nullptr);
+    ASSERT_EQ(gx->data.size(), kSamples);
+    for (std::size_t i = 0; i < kSamples; i += 997) EXPECT_EQ(gx->data[i], log_.v[i][0]);
+
+    // case 13: NaN in a sample names the file, the source and the sample (message) index
+    test::ImuLog bad = log_;
+    bad.v[41][2] = std::nan("");
+    const fs::path nan = dir_ / (std::string("nan") + w.ext);
+    ASSERT_TRUE(w.write(nan, bad));
+    r = importFile(nan.string(), {});
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().code, ErrorCode::Number);
+    EXPECT_EQ(r.error().path, nan.string());
+    EXPECT_NE(r.error().message.find(" 42: gyro_z is NaN"), std::string::npos) << r.error().message;
+
+    // case 2: a single sample loads; the statistics then say it is too short
+    test::ImuLog one;
+    one.t_ns = {log_.t_ns[0]};
+    one.v = {log_.v[0]};
+    const fs::path single = dir_ / (std::string("single") + w.ext);
+    ASSERT_TRUE(w.write(single, one));
+    r = importFile(single.string(), {});
+    if (r.ok()) {
+      ASSERT_FALSE(r->runs.empty());
+      StatOptions o;
+      auto st = computeStatistic(r->runs[0].axes.at(0), o);
+      ASSERT_FALSE(st.ok());
+      EXPECT_EQ(st.error().code, ErrorCode::TooShort);
+    } else {
+      EXPECT_EQ(r.error().path, single.string()) << r.error().toString();
+    }
+
+    // case 19: a constant signal is a warning, not a crash or a NaN
+    test::ImuLog flat = log_;
+    for (auto& v : flat.v) v = {1e-3, 1e-3, 1e-3, 9.81, 9.81, 9.81};
+    const fs::path constant = dir_ / (std::string("constant") + w.ext);
+    ASSERT_TRUE(w.write(constant, flat));
+    r = importFile(constant.string(), {});
+    ASSERT_TRUE(r.ok()) << r.error().toString();
+    bool said = false;
+    for (const auto& warning : r->summary.warnings) said = said || warning.code == "constant-signal";
+    EXPECT_TRUE(said);
+
+    // cases 1 and 5: an empty file, a folder and a missing file of that name
+    const fs::path empty = dir_ / (std::string("empty") + w.ext);
+    std::ofstream(empty).close();
+    const fs::path folder = dir_ / (std::string("folder") + w.ext);
+    fs::create_directories(folder);
+    for (const fs::path& p : {empty, folder, dir_ / (std::string("missing") + w.ext)}) {
+      auto e = importFile(p.string(), {});
+      ASSERT_FALSE(e.ok()) << p;
+      EXPECT_EQ(e.error().path, p.string()) << e.error().toString();
+      EXPECT_FALSE(e.error().message.empty());
+    }
+
+    // a cut-off file: an error, never a crash
+    auto bytes = readAll(good);
+    for (std::size_t cut : {bytes.size() / 3, bytes.size() - 7}) {
+      bytes.resize(cut);
+      const fs::path cut_file = dir_ / (std::string("cut") + w.ext);
+      writeAll(cut_file, bytes);
+      auto c = importFile(cut_file.string(), {});
+      if (!c.ok()) EXPECT_EQ(c.error().path, cut_file.string()) << c.error().toString();
+    }
+  }
+}
+
 }  // namespace
+
