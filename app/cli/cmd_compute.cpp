@@ -8,10 +8,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "allanite/import.hpp"
@@ -180,6 +182,8 @@ int computeStreaming(const std::string& path, const ImportOptions& import, const
   // One accumulator per (segment, axis), created at the first chunk of a segment.
   std::map<std::int64_t, std::vector<std::unique_ptr<StreamingAllan>>> acc;
   std::vector<std::string> names;
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const int workers = options.threads > 0 ? options.threads : static_cast<int>(std::min(hw, 2u));
   auto sink = [&](const StreamChunk& c) {
     auto& list = acc[c.segment];
     if (list.empty()) {
@@ -188,7 +192,19 @@ int computeStreaming(const std::string& path, const ImportOptions& import, const
         list.push_back(std::make_unique<StreamingAllan>(
             StreamingOptions{c.tau0, import.kind, window_m, options.ci_level, stats, {}}));
     }
-    for (std::size_t a = 0; a < c.axes.size() && a < list.size(); ++a) list[a]->push(c.axes[a]);
+    // The axes are independent: with two or more, the second worker takes every other one (the
+    // spans are valid during this call only, so it is joined before returning).
+    const std::size_t axes = std::min(c.axes.size(), list.size());
+    auto pushEvery = [&](std::size_t first) {
+      for (std::size_t a = first; a < axes; a += 2) list[a]->push(c.axes[a]);
+    };
+    if (axes >= 2 && workers >= 2) {
+      auto other = std::async(std::launch::async, pushEvery, 1);
+      pushEvery(0);
+      other.get();
+    } else {
+      for (std::size_t a = 0; a < axes; ++a) list[a]->push(c.axes[a]);
+    }
     return true;
   };
   auto t0 = std::chrono::steady_clock::now();
