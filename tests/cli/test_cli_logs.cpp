@@ -1,5 +1,6 @@
 // allanite-cli on binary logs: info lists topics, compute gives the CSV's numbers, analyze, report
-// and export-kalibr (gyro/accel from the Imu message type) work on each bag format and MAT v7.3.
+// and export-kalibr (gyro/accel from the Imu message type; named columns for arrays) work on each
+// bag format, HDF5 and MAT v7.3.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <gtest/gtest.h>
 
@@ -44,6 +45,7 @@ class CliLogs : public ::testing::Test {
                                                 {"/chatter", "std_msgs/msg/String", nullptr}});
     allanite::test::writeMcap(dir_ / "imu.mcap", log, "zstd");
     ASSERT_TRUE(allanite::test::writeMat73(dir_ / "imu.mat", log));
+    ASSERT_TRUE(allanite::test::writeHdf5(dir_ / "imu.h5", log));
   }
   static fs::path dir_;
 };
@@ -92,9 +94,30 @@ TEST_F(CliLogs, ComputeGivesTheCsvNumbers) {
     ASSERT_EQ(r.exit_code, 0) << f << ": " << r.err;
     EXPECT_EQ(numbersOf(r.out), numbersOf(csv.out)) << f;
   }
-  auto m = runCli({"compute", "--dataset", "gyro,accel", (dir_ / "imu.mat").string()});
-  ASSERT_EQ(m.exit_code, 0) << m.err;
-  EXPECT_EQ(numbersOf(m.out), numbersOf(csv.out));
+  for (const char* f : {"imu.mat", "imu.h5"}) {
+    auto m = runCli({"compute", "--dataset", "gyro,accel", (dir_ / f).string()});
+    ASSERT_EQ(m.exit_code, 0) << f << ": " << m.err;
+    EXPECT_EQ(numbersOf(m.out), numbersOf(csv.out)) << f;
+  }
+}
+
+TEST_F(CliLogs, ArraysThroughEveryCommand) {
+  for (const char* f : {"imu.mat", "imu.h5"}) {
+    SCOPED_TRACE(f);
+    const std::string path = (dir_ / f).string();
+    auto i = runCli({"info", path});
+    ASSERT_EQ(i.exit_code, 0) << i.err;
+    EXPECT_NE(i.out.find("gyro"), std::string::npos) << i.out;
+    auto a = runCli({"analyze", "--dataset", "gyro,accel", "--json", path + ".json", path});
+    EXPECT_EQ(a.exit_code, 0) << a.err;
+    auto rep = runCli({"report", "--dataset", "gyro,accel", "--html", path + ".html", path});
+    EXPECT_EQ(rep.exit_code, 0) << rep.err;
+    EXPECT_TRUE(fs::exists(path + ".html"));
+    auto k = runCli({"export-kalibr", "--dataset", "gyro,accel", "--gyro-columns", "gyro_x,gyro_y,gyro_z",
+                     "--accel-columns", "accel_x,accel_y,accel_z", "-o", "-", path});
+    ASSERT_EQ(k.exit_code, 0) << k.err;
+    EXPECT_NE(k.out.find("gyroscope_noise_density"), std::string::npos) << k.out;
+  }
 }
 
 TEST_F(CliLogs, AnalyzeReportAndKalibr) {

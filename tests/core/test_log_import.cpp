@@ -1,6 +1,6 @@
 // Binary logs against the CSV of the same samples: ROS 1 bags written by python3-rosbag (plain,
 // bz2, lz4 chunks) and by the spec writer, ROS 2 .db3 and MCAP (plain, zstd, lz4) from the spec
-// writers, HDF5 from h5py, MAT v5/v7 from scipy.io.savemat and v7.3 from h5py; then bad input.
+// writers, HDF5 from h5py, MAT v5/v7 from scipy.io.savemat and v7.3 from matio; then bad input.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <gtest/gtest.h>
 
