@@ -57,7 +57,8 @@ done
 if [ "${NO_GUI:-0}" != 1 ] && [ -x "$GUI" ]; then
   shot="$DIR/biglog_gui.png"
   QT_QPA_PLATFORM="${QT_QPA_PLATFORM:-offscreen}" /usr/bin/time -f "%e %U %S %M" -o "$DIR/biglog_time" \
-    "$GUI" --screenshot "$shot" --size 1500x950 "$CSV" 2>"$DIR/biglog_err" || { cat "$DIR/biglog_err"; exit 1; }
+    "$GUI" --timings --screenshot "$shot" --size 1500x950 "$CSV" 2>"$DIR/biglog_err" || { cat "$DIR/biglog_err"; exit 1; }
+  grep "timings" "$DIR/biglog_err" | sed "s/^/  /"
   read -r wall user sys rss <"$DIR/biglog_time"
   echo "workbench (offscreen, open to first analysis drawn): $wall s wall, $(awk -v u="$user" -v s="$sys" 'BEGIN { print u + s }') s CPU," \
     "peak RSS $((rss / 1000)) MB ($(awk -v r="$rss" -v m="$samples_mb" 'BEGIN { printf "%.2f", r / 1000 / m }')x the samples; goal < 30 s, <= 1.5x)"
