@@ -75,11 +75,19 @@ QString withSigma(double value, double sigma) {
   return t;
 }
 
-// A coefficient in display units (× per_si); a term the data do not determine shows its bound.
-QString coefficientText(const Coefficient& c, double per_si) {
-  if (!c.requested) return {};
-  if (!c.identified) return MainWindow::tr("< %1 (n.i.)").arg(formatValue(c.upper_bound * per_si, 3));
-  return withSigma(c.value * per_si, c.sigma * per_si);
+// A fitted term in display units (× per_si); a term the data do not determine shows its bound.
+QString coefficientText(const TermRecord* c, double per_si) {
+  if (!c) return {};
+  if (!c->determined)
+    return std::isfinite(c->upper_bound) ? MainWindow::tr("< %1 (n.i.)").arg(formatValue(c->upper_bound * per_si, 3))
+                                         : MainWindow::tr("n.i.");
+  return withSigma(c->coefficient.value * per_si, c->sigma * per_si);
+}
+
+const TermRecord* termOf(const AxisRecord& a, int t) {
+  for (const TermRecord& tr : a.terms)
+    if (termIndex(tr.term) == t) return &tr;
+  return nullptr;
 }
 
 }  // namespace
@@ -204,11 +212,11 @@ MainWindow::MainWindow(QWidget* parent)
     const int axes = doc_->axisCount();
     if (axes == 0) return {};
     const int r = row / axes, a = row % axes;
-    const AxisFit* f = doc_->fit(r, a);
-    if (!f || !f->fit) return tr("no fit");
+    const AxisRecord* f = doc_->axisRecord(r, a);
+    if (!f || !f->has_fit) return tr("no fit");
     const UnitChoice unit = displayUnitFor(doc_->session()->runs[r].axes[a].unit, Quantity::Rate,
                                            act_units_ && act_units_->isChecked());
-    auto t = averagingTimeFor(f->fit->model, eps / unit.per_si);
+    auto t = averagingTimeFor(f->model(), eps / unit.per_si);
     if (!t) return qs(t.error().message);
     if (!t->reachable)
       return tr("unreachable: the floor is σ_min = %1 %2").arg(formatValue(t->floor_sigma * unit.per_si, 4), unit.label);
@@ -702,10 +710,11 @@ void MainWindow::startRecompute(const AnalysisSettings& settings) {
     syncToolbar();
     return;
   }
-  jobs_->start(tr("Computing %1").arg(statisticShortName(settings.stat)), [this, session, settings](const ProgressFn& progress) -> Result<JobApply> {
-    auto curves = computeCurves(*session, settings, progress);
+  const ImportProvenance provenance = doc_->provenance();
+  jobs_->start(tr("Computing %1").arg(statisticShortName(settings.stat)), [this, session, settings, provenance](const ProgressFn& progress) -> Result<JobApply> {
+    auto curves = computeSessionCurves(*session, settings, provenance, progress);
     if (!curves) return curves.error();
-    auto grid = std::make_shared<CurveGrid>(std::move(*curves));
+    auto grid = std::make_shared<AnalysisRecord>(std::move(*curves));
     return JobApply([this, grid, settings, session]() {
       if (doc_->sharedSession() != session) return;  // another session was loaded meanwhile
       doc_->setCurves(std::move(*grid), settings);
@@ -717,9 +726,9 @@ void MainWindow::runMonteCarlo(int row) {
   const int axes = doc_->axisCount();
   if (axes == 0 || row < 0) return;
   const int r = row / axes, a = row % axes;
-  const AxisFit* fit = doc_->fit(r, a);
-  if (!fit || !fit->fit) return;
-  const NoiseModel model = fit->fit->model;
+  const AxisRecord* fit = doc_->axisRecord(r, a);
+  if (!fit || !fit->has_fit) return;
+  const NoiseModel model = fit->model();
   const Axis& axis = doc_->session()->runs[r].axes[a];
   const double tau_max = std::max(10.0 * axis.tau0, axis.duration() / 10.0);
   MonteCarloOptions options;
@@ -766,11 +775,10 @@ void MainWindow::setCiLevel(double level) {
 
 void MainWindow::showFitStatus() {
   int ok = 0, total = 0;
-  for (const auto& run : doc_->fits())
-    for (const AxisFit& f : run) {
-      ++total;
-      ok += f.fit.has_value();
-    }
+  for (const AxisRecord& a : doc_->record().axes) {
+    ++total;
+    ok += a.has_fit;
+  }
   if (total > 0) {
     fit_status_->setText(tr("%1 of %2 curves fitted in %3 ms")
                              .arg(ok)
@@ -842,62 +850,57 @@ void MainWindow::refreshTables() {
     QVector<QStringList> rows;
     for (int r = 0; r < doc_->runCount(); ++r) {
       QStringList row{qs(session->runs[r].name)};
-      const AxisFit* f = doc_->fit(r, a);
-      static const std::optional<BiasAccuracy> kNone;
-      const std::optional<BiasAccuracy>& b = r < doc_->biasAccuracy().size() && a < doc_->biasAccuracy()[r].size()
-                                                 ? doc_->biasAccuracy()[r][a]
-                                                 : kNone;
+      const AxisRecord* f = doc_->axisRecord(r, a);
       BiasRow br;
       br.run = qs(session->runs[r].name);
       br.axis = qs(session->runs[r].axes[a].name);
       br.unit = rate_unit.label;
-      if (f && f->fit) {
+      if (f && f->has_fit) {
         for (int t = 0; t < 5; ++t) {
           if (!terms[t]) continue;
-          const Coefficient& c = f->fit->coefficients[t];
-          row << coefficientText(c, units[t].per_si);
+          row << coefficientText(termOf(*f, t), units[t].per_si);
         }
-        if (b && b->has_minimum) {
+        const BiasAccuracyRecord& b = f->bias;
+        if (b.found) {
           br.found = true;
-          br.tau_opt = b->tau_opt;
-          br.tau_opt_sigma = b->tau_opt_sigma;
-          br.avar_min = b->var_min * rate_unit.per_si * rate_unit.per_si;
-          br.avar_min_sigma = b->var_min_sigma * rate_unit.per_si * rate_unit.per_si;
-          br.sigma_min = b->sigma_min * rate_unit.per_si;
-          if (b->closed_form) br.note = tr("eq. 11 (N, B, K)");
+          br.tau_opt = b.tau_opt.value;
+          br.tau_opt_sigma = b.tau_opt_sigma;
+          br.avar_min = b.avar_min.value * rate_unit.per_si * rate_unit.per_si;
+          br.avar_min_sigma = b.avar_min_sigma * rate_unit.per_si * rate_unit.per_si;
+          br.sigma_min = b.sigma_min.value * rate_unit.per_si;
+          if (b.closed_form) br.note = tr("eq. 11 (N, B, K)");
         } else {
-          br.note = b && b->tau_opt_lower_bound > 0.0
-                        ? tr("no minimum: τ_opt ≥ %1 s").arg(formatValue(b->tau_opt_lower_bound, 3))
+          br.note = b.tau_opt_lower_bound > 0.0
+                        ? tr("no minimum: τ_opt ≥ %1 s").arg(formatValue(b.tau_opt_lower_bound, 3))
                         : tr("no minimum in the model");
         }
         row << (br.found ? withSigma(br.tau_opt, br.tau_opt_sigma) : QStringLiteral("—"))
-            << (br.found ? withSigma(br.sigma_min, b->sigma_min_sigma * rate_unit.per_si) : QStringLiteral("—"))
-            << formatValue(f->fit->reduced_chi2, 3);
+            << (br.found ? withSigma(br.sigma_min, b.sigma_min_sigma * rate_unit.per_si) : QStringLiteral("—"))
+            << formatValue(f->fit_chi2, 3);
       } else {
         for (int t = 0; t < 5; ++t)
           if (terms[t]) row << QStringLiteral("—");
-        row << QString() << QString() << (f ? f->error : QString());
+        row << QString() << QString() << (f ? qs(f->fit_error) : QString());
       }
       rows.push_back(row);
       bias_rows.push_back(br);
     }
     // Table 2 summary: mean, Student-t CI of the mean (n − 1 dof), run-to-run SD.
     // (computed by the document in SI; every statistic scales linearly with the display unit)
-    if (a < doc_->runToRun().size()) {
-      const RunToRun& rr = doc_->runToRun()[a];
-      std::vector<std::pair<std::optional<RunStatistics>, double>> columns;  // statistics, display factor
+    if (const AxisSummary* rr = doc_->runToRun(a)) {
+      std::vector<std::pair<const RunToRunStat*, double>> columns;  // statistics, display factor
       for (int t = 0; t < 5; ++t)
-        if (terms[t]) columns.emplace_back(rr.terms[t], units[t].per_si);
-      columns.emplace_back(rr.tau_opt, 1.0);
-      columns.emplace_back(rr.sigma_min, rate_unit.per_si);
+        if (terms[t]) columns.emplace_back(rr->find(termName(static_cast<Term>(t))), units[t].per_si);
+      columns.emplace_back(rr->find("tau_opt"), 1.0);
+      columns.emplace_back(rr->find("bias_sigma_min"), rate_unit.per_si);
       const QStringList labels{tr("mean"), tr("CI low (%1 %)").arg(formatValue(100 * (1 - alpha), 3)),
                                tr("CI high (%1 %)").arg(formatValue(100 * (1 - alpha), 3)), tr("SD (run to run)")};
       for (int k = 0; k < 4; ++k) {
         QStringList row{labels[k]};
         for (const auto& [st, per_si] : columns) {
-          if (!st) { row << QStringLiteral("—"); continue; }
+          if (!st || st->n == 0) { row << QStringLiteral("—"); continue; }
           const double v = k == 0 ? st->mean : k == 1 ? st->ci_low : k == 2 ? st->ci_high : st->sd;
-          row << ((k == 1 || k == 2 || k == 3) && !st->has_interval ? QStringLiteral("—") : formatValue(v * per_si, 5));
+          row << (std::isfinite(v) ? formatValue(v * per_si, 5) : QStringLiteral("—"));
         }
         row << QString();
         rows.push_back(row);

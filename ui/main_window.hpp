@@ -10,7 +10,7 @@
 #include "allanite/bias.hpp"
 #include "allanite/import.hpp"
 #include "dialogs/settings_dialog.hpp"
-#include "model/analysis_steps.hpp"
+#include "model/analysis_document.hpp"
 #include "plot/plot_exporter.hpp"
 
 class QAction;

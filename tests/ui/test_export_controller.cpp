@@ -37,7 +37,7 @@ class TestExportController : public QObject {
     QVERIFY(!ctl_->kalibrAction()->text().isEmpty());
     window_->loadDemo();
     QTRY_VERIFY_WITH_TIMEOUT(window_->document()->session() != nullptr, 120000);
-    QTRY_VERIFY_WITH_TIMEOUT(!window_->document()->fits().isEmpty() && !window_->document()->fits()[0].isEmpty() && window_->document()->fits()[0][0].fit,
+    QTRY_VERIFY_WITH_TIMEOUT(window_->document()->axisRecord(0, 0) && window_->document()->axisRecord(0, 0)->has_fit,
                              60000);
     QVERIFY(ctl_->reportAction()->isEnabled());
   }

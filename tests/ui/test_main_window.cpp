@@ -87,8 +87,11 @@ QString writeFixture(const QTemporaryDir& dir, const QString& name = QStringLite
 }
 
 double coefficientN(const MainWindow& w, int run, int axis) {
-  const auto& f = w.document()->fits()[run][axis].fit;
-  return f ? f->coefficients[termIndex(Term::N)].value : -1.0;
+  const AxisRecord* f = w.document()->axisRecord(run, axis);
+  if (!f || !f->has_fit) return -1.0;
+  for (const TermRecord& t : f->terms)
+    if (t.term == Term::N) return t.coefficient.value;
+  return -1.0;
 }
 
 }  // namespace
@@ -339,7 +342,7 @@ class TestMainWindow : public QObject {
     QVERIFY(waitIdle(*w_));
     QCOMPARE(w_->document()->settings().stat, Statistic::Adev);
     QCOMPARE(w_->statisticBox()->currentData().toInt(), static_cast<int>(Statistic::Adev));
-    QVERIFY(w_->document()->fits()[0][0].fit.has_value());
+    QVERIFY(w_->document()->axisRecord(0, 0) && w_->document()->axisRecord(0, 0)->has_fit);
     w_->setStatistic(Statistic::Oadev);
     QVERIFY(waitIdle(*w_));
   }

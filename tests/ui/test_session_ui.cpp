@@ -69,7 +69,7 @@ class TestSessionUi : public QObject {
     QCOMPARE(asked_, 1);
     QCOMPARE(w_->document()->runCount(), 3);
     QVERIFY(w_->document()->settings().regions.contains(QStringLiteral("N")));
-    QCOMPARE(w_->document()->fits().size(), 3);
+    QCOMPARE(w_->document()->record().axes.size(), std::size_t{3} * static_cast<std::size_t>(w_->document()->axisCount()));
     QCOMPARE(w_->document()->provenance().summaries.size(), std::size_t{3});
     QCOMPARE(w_->document()->provenance().sha256.size(), 3);
     // Other options than the session's: refused with a message, nothing changes.

@@ -18,7 +18,6 @@
 #include "allanite/record_builder.hpp"
 #include "export/report_writer.hpp"
 #include "model/analysis_document.hpp"
-#include "model/analysis_steps.hpp"
 #include "project/project_replay.hpp"
 
 namespace allanite::ui {
@@ -146,44 +145,11 @@ void ExportController::run(SaveKind kind) {
 }
 
 AnalysisRecord ExportController::record() const {
-  const AnalysisDocument* doc = doc_;
-  const Session* session = doc->session();
-  if (!session && stored_) return *stored_;
-  // The record of the document's curves, fitted by the core pipeline (fitRecord): the same steps
-  // and numbers as `allanite-cli analyze` / `run`. (ui's part of issue 9 moves this into the document.)
-  const allanite::AnalysisSettings settings = coreSettings(doc->settings());
-  AnalysisRecord rec;
+  // The document's record is the core pipeline's (fitRecord): the same steps and numbers as
+  // `allanite-cli analyze` / `run`.
+  if (!doc_->session() && stored_) return *stored_;
+  AnalysisRecord rec = doc_->record();
   rec.created_utc = utcNowIso8601();
-  rec.settings = settings;
-  rec.import = doc->provenance().options;
-  if (!session) return rec;
-  rec.session = session->name.empty() ? doc->sourceName().toStdString() : session->name;
-  // Provenance: one record per source file, with the hash taken when it was loaded.
-  std::set<std::string> seen;
-  for (const auto& run : session->runs) {
-    if (run.source_path.empty() || !seen.insert(run.source_path).second) continue;
-    SourceRecord s;
-    s.path = QFileInfo(QString::fromStdString(run.source_path)).absoluteFilePath().toStdString();
-    s.sha256 = doc->provenance().sha256.value(QString::fromStdString(s.path)).toStdString();
-    s.bytes = QFileInfo(QString::fromStdString(run.source_path)).size();
-    for (const auto& r : session->runs) {
-      if (r.source_path != run.source_path || r.axes.empty()) continue;
-      s.rows += r.axes.front().size();
-      s.duration_s += r.axes.front().duration();
-      s.rate_hz = r.axes.front().tau0 > 0 ? 1.0 / r.axes.front().tau0 : 0.0;
-    }
-    rec.sources.push_back(std::move(s));
-  }
-  if (seen.empty()) rec.import.reset();  // the demo session
-  const CurveGrid& curves = doc->curves();
-  for (int r = 0; r < static_cast<int>(session->runs.size()); ++r) {
-    const Run& run = session->runs[static_cast<std::size_t>(r)];
-    for (int a = 0; a < static_cast<int>(run.axes.size()); ++a) {
-      if (r >= curves.size() || a >= curves[r].size()) continue;
-      rec.axes.push_back(makeAxisRecord(run, run.axes[static_cast<std::size_t>(a)], curves[r][a]));
-    }
-  }
-  if (auto st = fitRecord(rec, settings); !st) rec.notes.push_back(st.error().message);
   return rec;
 }
 

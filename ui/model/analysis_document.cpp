@@ -8,8 +8,9 @@
 #include <set>
 
 #include "allanite/demo.hpp"
+#include "allanite/pipeline.hpp"
+#include "allanite/record_builder.hpp"
 #include "allanite/sha256.hpp"
-#include "model/analysis_steps.hpp"
 #include "model/settings_command.hpp"
 
 namespace allanite::ui {
@@ -32,7 +33,8 @@ Result<LoadedSession> finishLoad(Session session, const AnalysisSettings& settin
   LoadedSession out;
   auto shared = std::make_shared<const Session>(std::move(session));
   if (auto st = hashSources(*shared, &provenance.sha256, {}); !st) return st.error();
-  auto curves = computeCurves(*shared, settings, [&](double f) { return reportProgress(progress, from + (1.0 - from) * f); });
+  auto curves = computeSessionCurves(*shared, settings, provenance,
+                                     [&](double f) { return reportProgress(progress, from + (1.0 - from) * f); });
   if (!curves) return curves.error();
   out.session = std::move(shared);
   out.curves = std::move(*curves);
@@ -42,7 +44,31 @@ Result<LoadedSession> finishLoad(Session session, const AnalysisSettings& settin
   return out;
 }
 
+// One source record per input file: what the importer said, with the hash taken at loading.
+std::vector<SourceRecord> sourceRecords(const ImportProvenance& provenance) {
+  std::vector<SourceRecord> out;
+  for (const ImportSummary& summary : provenance.summaries) {
+    SourceRecord s = makeSourceRecord(summary);
+    s.path = QFileInfo(QString::fromStdString(summary.path)).absoluteFilePath().toStdString();
+    s.sha256 = provenance.sha256.value(QString::fromStdString(s.path)).toStdString();
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
 }  // namespace
+
+Result<AnalysisRecord> computeSessionCurves(const Session& session, const AnalysisSettings& settings,
+                                            const ImportProvenance& provenance, const ProgressFn& progress) {
+  AnalysisProvenance p;
+  if (!provenance.demo && !provenance.summaries.empty()) {
+    p.sources = sourceRecords(provenance);
+    p.import = provenance.options;
+  }
+  allanite::AnalysisSettings core = coreSettings(settings);
+  core.do_fit = false;  // the document fits (fitRecord) on the GUI thread, with the settings of the moment
+  return allanite::computeCurves(session, core, std::move(p), progress);
+}
 
 Result<LoadedSession> loadFiles(const std::vector<std::string>& files, const ImportOptions& options,
                                 const AnalysisSettings& settings, const QString& source, const ProgressFn& progress) {
@@ -73,11 +99,14 @@ void AnalysisDocument::setSession(LoadedSession loaded) {
   settings_.stat = loaded.computed_with.stat;
   settings_.grid = loaded.computed_with.grid;
   settings_.ci_level = loaded.computed_with.ci_level;
+  settings_.robust = loaded.computed_with.robust;
+  settings_.base.curves = loaded.computed_with.base.curves;
   session_ = std::move(loaded.session);
   source_ = loaded.source;
   groups_ = session_ ? curveGroups(*session_) : QVector<CurveGroup>{};
   provenance_ = std::move(loaded.provenance);
-  curves_ = std::move(loaded.curves);
+  record_ = std::move(loaded.curves);
+  if (session_) record_.session = session_->name.empty() ? source_.toStdString() : session_->name;
   shown_.clear();
   for (int r = 0; r < runCount(); ++r)
     shown_.push_back(QVector<bool>(static_cast<int>(session_->runs[r].axes.size()), true));
@@ -118,7 +147,9 @@ Status AnalysisDocument::addRuns(LoadedSession loaded) {
   const ImportOptions& n = loaded.provenance.options;
   if (o.delimiter != n.delimiter || o.decimal_comma != n.decimal_comma || o.rate_hz != n.rate_hz ||
       o.time_column != n.time_column || o.no_time_column != n.no_time_column || o.time_unit != n.time_unit ||
-      o.columns != n.columns || o.scales != n.scales || o.units != n.units || o.kind != n.kind || o.gaps != n.gaps)
+      o.columns != n.columns || o.scales != n.scales || o.units != n.units || o.kind != n.kind || o.gaps != n.gaps ||
+      o.static_only != n.static_only || o.spikes.policy != n.spikes.policy || o.spikes.k != n.spikes.k ||
+      o.topic != n.topic || o.datasets != n.datasets)
     return Error{ErrorCode::Usage,
                  QCoreApplication::translate("AnalysisDocument",
                                              "added runs must be imported with the session's import options")
@@ -127,7 +158,8 @@ Status AnalysisDocument::addRuns(LoadedSession loaded) {
   auto merged = std::make_shared<Session>(*session_);
   for (const Run& run : added.runs) merged->runs.push_back(run);
   session_ = std::move(merged);
-  for (auto& row : loaded.curves) curves_.push_back(std::move(row));
+  for (auto& axis : loaded.curves.axes) record_.axes.push_back(std::move(axis));
+  for (auto& src : loaded.curves.sources) record_.sources.push_back(std::move(src));
   for (const Run& run : added.runs) shown_.push_back(QVector<bool>(static_cast<int>(run.axes.size()), true));
   for (auto& s : loaded.provenance.summaries) provenance_.summaries.push_back(std::move(s));
   for (auto it = loaded.provenance.sha256.cbegin(); it != loaded.provenance.sha256.cend(); ++it)
@@ -145,21 +177,42 @@ int AnalysisDocument::groupOfAxis(int axis) const {
   return -1;
 }
 
+int AnalysisDocument::axisIndex(int run, int axis) const {
+  if (!session_ || run < 0 || run >= runCount() || axis < 0) return -1;
+  std::size_t index = 0;
+  for (int r = 0; r < run; ++r) index += session_->runs[static_cast<std::size_t>(r)].axes.size();
+  if (axis >= static_cast<int>(session_->runs[static_cast<std::size_t>(run)].axes.size())) return -1;
+  index += static_cast<std::size_t>(axis);
+  return index < record_.axes.size() ? static_cast<int>(index) : -1;
+}
+
+const AxisRecord* AnalysisDocument::axisRecord(int run, int axis) const {
+  const int i = axisIndex(run, axis);
+  return i < 0 ? nullptr : &record_.axes[static_cast<std::size_t>(i)];
+}
+
 const std::vector<DevPoint>* AnalysisDocument::curve(int run, int axis) const {
-  if (run < 0 || run >= curves_.size() || axis < 0 || axis >= curves_[run].size()) return nullptr;
-  return &curves_[run][axis];
+  const AxisRecord* a = axisRecord(run, axis);
+  return a ? &a->curve : nullptr;
 }
 
-const AxisFit* AnalysisDocument::fit(int run, int axis) const {
-  if (run < 0 || run >= fits_.size() || axis < 0 || axis >= fits_[run].size()) return nullptr;
-  return &fits_[run][axis];
+const AxisSummary* AnalysisDocument::runToRun(int axis) const {
+  if (runCount() < 2 || axis < 0 || axis >= axisCount()) return nullptr;
+  const std::string& name = session_->runs.front().axes[static_cast<std::size_t>(axis)].name;
+  for (const AxisSummary& s : record_.summary)
+    if (s.axis == name) return &s;
+  return nullptr;
 }
 
-void AnalysisDocument::setCurves(CurveGrid curves, const AnalysisSettings& computed_with) {
-  curves_ = std::move(curves);
+void AnalysisDocument::setCurves(AnalysisRecord curves, const AnalysisSettings& computed_with) {
   settings_.stat = computed_with.stat;
   settings_.grid = computed_with.grid;
   settings_.ci_level = computed_with.ci_level;
+  settings_.robust = computed_with.robust;
+  settings_.base.curves = computed_with.base.curves;
+  const std::string name = record_.session;
+  record_ = std::move(curves);
+  record_.session = name;
   refit(settings_, false);
   emit curvesChanged();
 }
@@ -169,6 +222,9 @@ void AnalysisDocument::changeSettings(const AnalysisSettings& settings, const QS
   fit_only.terms = settings.terms;
   fit_only.weighted_fit = settings.weighted_fit;
   fit_only.regions = settings.regions;
+  fit_only.base = settings.base;
+  fit_only.base.curves = settings_.base.curves;
+  fit_only.base.robust = settings_.base.robust;
   if (fit_only == settings_) return;
   undo_->push(new SettingsCommand(this, settings_, fit_only, description));
 }
@@ -179,6 +235,12 @@ void AnalysisDocument::applySettings(const AnalysisSettings& settings) {
   settings_.terms = settings.terms;
   settings_.weighted_fit = settings.weighted_fit;
   settings_.regions = settings.regions;
+  // The fit's hidden options too (Gauss-Markov, alpha, iterations); curves follow setCurves.
+  const StatOptions curves = settings_.base.curves;
+  const bool robust = settings_.base.robust;
+  settings_.base = settings.base;
+  settings_.base.curves = curves;
+  settings_.base.robust = robust;
   refit(settings_, false);
   emit settingsChanged(previous);
 }
@@ -192,46 +254,14 @@ void AnalysisDocument::refitLive(const QString& term, double tau_min, double tau
 void AnalysisDocument::refit(const AnalysisSettings& settings, bool live) {
   QElapsedTimer timer;
   timer.start();
-  fits_ = fitCurves(curves_, settings);
-  bias_.clear();
-  for (const auto& run : std::as_const(fits_)) {
-    QVector<std::optional<BiasAccuracy>> row;
-    for (const AxisFit& f : run) {
-      std::optional<BiasAccuracy> b;
-      if (f.fit)
-        if (auto acc = allanite::biasAccuracy(*f.fit)) b = acc.value();
-      row.push_back(b);
-    }
-    bias_.push_back(std::move(row));
-  }
-  // Table 2 summary: mean, Student-t CI of the mean (n − 1 dof), run-to-run SD, per axis.
-  run_to_run_.clear();
-  if (runCount() >= 2) {
-    for (int a = 0; a < axisCount(); ++a) {
-      std::array<std::vector<std::optional<double>>, 5> per_term;
-      std::vector<std::optional<double>> per_tau, per_sigma;
-      for (int r = 0; r < fits_.size(); ++r) {
-        const AxisFit* f = fit(r, a);
-        const std::optional<BiasAccuracy>& b = bias_[r][a];
-        for (int t = 0; t < 5; ++t) {
-          const Coefficient* c = f && f->fit ? &f->fit->coefficients[t] : nullptr;
-          per_term[t].push_back(c && c->identified ? std::optional<double>(c->value) : std::nullopt);
-        }
-        const bool found = b && b->has_minimum;
-        per_tau.push_back(found ? std::optional<double>(b->tau_opt) : std::nullopt);
-        per_sigma.push_back(found ? std::optional<double>(b->sigma_min) : std::nullopt);
-      }
-      auto summarise = [&](const std::vector<std::optional<double>>& v) {
-        auto st = runStatistics(std::span<const std::optional<double>>(v), runToRunAlpha());
-        return st ? std::optional<RunStatistics>(st.value()) : std::nullopt;
-      };
-      RunToRun row;
-      for (int t = 0; t < 5; ++t)
-        if (settings.terms[t]) row.terms[t] = summarise(per_term[t]);
-      row.tau_opt = summarise(per_tau);
-      row.sigma_min = summarise(per_sigma);
-      run_to_run_.push_back(row);
-    }
+  // The core pipeline's steps 2-4 (fit, bias accuracy, run-to-run summary and tables): the same
+  // numbers as `allanite-cli analyze`. It fails only on invalid settings, which the controls
+  // cannot produce; the record then keeps its curves and says why in its notes.
+  if (auto st = fitRecord(record_, coreSettings(settings)); !st) {
+    for (AxisRecord& a : record_.axes) clearAxisFit(a);
+    record_.summary.clear();
+    record_.tables.clear();
+    record_.notes = {st.error().message};
   }
   last_refit_ms_ = static_cast<double>(timer.nsecsElapsed()) / 1e6;
   emit resultsChanged(live);

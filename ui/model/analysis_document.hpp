@@ -1,7 +1,8 @@
-// The workbench document: the loaded session, its stability curves, the analysis settings (with
-// undo/redo), the results (fits, bias accuracy, run-to-run statistics), the import provenance and
-// which runs × axes are shown. No widgets: the main window wires views to it, and exports, reports
-// and projects read it.
+// The workbench document: the loaded session, the analysis settings (with undo/redo), the
+// analysis itself as the core pipeline returns it (pipeline.hpp: curves, fits, bias accuracy,
+// run-to-run summary and tables in one AnalysisRecord, the same as `allanite-cli analyze`), the
+// import provenance and which runs × axes are shown. No widgets: the main window wires views to
+// it, and exports, reports and projects read its record.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
@@ -14,10 +15,9 @@
 #include <optional>
 #include <vector>
 
-#include "allanite/bias.hpp"
-#include "allanite/fit.hpp"
+#include "allanite/analysis_record.hpp"
 #include "allanite/import.hpp"
-#include "allanite/multirun.hpp"
+#include "allanite/progress.hpp"
 #include "allanite/series.hpp"
 #include "allanite/statistics.hpp"
 #include "model/analysis_settings.hpp"
@@ -26,24 +26,6 @@
 class QUndoStack;
 
 namespace allanite::ui {
-
-using CurveGrid = QVector<QVector<std::vector<DevPoint>>>;  // [run][axis]
-
-// A fit of one curve, or why there is none.
-struct AxisFit {
-  std::optional<FitResult> fit;
-  QString error;
-};
-using FitGrid = QVector<QVector<AxisFit>>;                               // [run][axis]
-using BiasGrid = QVector<QVector<std::optional<BiasAccuracy>>>;          // [run][axis]
-
-// Run-to-run statistics of one axis over the runs (Table 2 summary rows), in SI units; nullopt
-// where fewer than one run has a value. Empty (runs < 2) for a single run.
-struct RunToRun {
-  std::array<std::optional<RunStatistics>, 5> terms;  // Q, N, B, K, R (only fitted terms filled)
-  std::optional<RunStatistics> tau_opt;               // s
-  std::optional<RunStatistics> sigma_min;             // U
-};
 
 // Where the data came from: how it was imported, what the importer said, and the SHA-256 of every
 // source file (computed in the loading job, never on the GUI thread).
@@ -57,12 +39,16 @@ struct ImportProvenance {
 // Everything a loading job produces; applied on the GUI thread with AnalysisDocument::setSession.
 struct LoadedSession {
   std::shared_ptr<const Session> session;
-  CurveGrid curves;
+  AnalysisRecord curves;               // core computeCurves: every run × axis, not fitted
   AnalysisSettings computed_with;
   QString source;
   ImportProvenance provenance;
 };
 
+// The curves of a session with the workbench's settings (core computeCurves; sources and import
+// from the provenance), thread-safe.
+Result<AnalysisRecord> computeSessionCurves(const Session& session, const AnalysisSettings& settings,
+                                            const ImportProvenance& provenance, const ProgressFn& progress);
 // The loading steps, run in jobs (thread-safe): import (or simulate) -> hash -> curves.
 Result<LoadedSession> loadFiles(const std::vector<std::string>& files, const ImportOptions& options,
                                 const AnalysisSettings& settings, const QString& source, const ProgressFn& progress);
@@ -91,10 +77,10 @@ class AnalysisDocument : public QObject {
   // (Usage) when it was imported with other options (a project replays one import for every file).
   Status addRuns(LoadedSession loaded);
   [[nodiscard]] const ImportProvenance& provenance() const { return provenance_; }
-  [[nodiscard]] const CurveGrid& curves() const { return curves_; }
   [[nodiscard]] const std::vector<DevPoint>* curve(int run, int axis) const;
-  // Replaces the curves after a recomputation; takes over their statistic, grid and level; refits.
-  void setCurves(CurveGrid curves, const AnalysisSettings& computed_with);
+  // Replaces the curves after a recomputation (computeSessionCurves); takes over their statistic,
+  // grid, level and robust choice; refits.
+  void setCurves(AnalysisRecord curves, const AnalysisSettings& computed_with);
 
   [[nodiscard]] const AnalysisSettings& settings() const { return settings_; }
   // Records an undoable change of the fit settings: terms, method, regions (a no-op when nothing
@@ -104,12 +90,15 @@ class AnalysisDocument : public QObject {
   void applySettings(const AnalysisSettings& settings);
   [[nodiscard]] QUndoStack* undoStack() const { return undo_; }
 
-  // --- results (recomputed on every settings or curve change) ---
-  [[nodiscard]] const FitGrid& fits() const { return fits_; }
-  [[nodiscard]] const AxisFit* fit(int run, int axis) const;
-  [[nodiscard]] const BiasGrid& biasAccuracy() const { return bias_; }
-  [[nodiscard]] const QVector<RunToRun>& runToRun() const { return run_to_run_; }  // [axis]
-  [[nodiscard]] double runToRunAlpha() const { return 0.05; }
+  // --- results (recomputed on every settings or curve change by core fitRecord) ---
+  // The whole analysis: settings, sources, import, every run × axis (run-major) with its curve,
+  // fit and bias accuracy, the run-to-run summary and tables, notes.
+  [[nodiscard]] const AnalysisRecord& record() const { return record_; }
+  // One run × axis of the record; nullptr when out of range.
+  [[nodiscard]] const AxisRecord* axisRecord(int run, int axis) const;
+  // The run-to-run statistics of one axis over the runs (empty for a single run).
+  [[nodiscard]] const AxisSummary* runToRun(int axis) const;
+  [[nodiscard]] double runToRunAlpha() const { return record_.settings.alpha; }
   [[nodiscard]] double lastRefitMs() const { return last_refit_ms_; }
   // Refits with one region changed but without an undo entry (while a band is dragged).
   void refitLive(const QString& term, double tau_min, double tau_max);
@@ -133,16 +122,14 @@ class AnalysisDocument : public QObject {
 
  private:
   void refit(const AnalysisSettings& settings, bool live);
+  [[nodiscard]] int axisIndex(int run, int axis) const;  // into record_.axes, -1 when out of range
 
   std::shared_ptr<const Session> session_;
   QString source_;
   QVector<CurveGroup> groups_;
   ImportProvenance provenance_;
-  CurveGrid curves_;
   AnalysisSettings settings_;
-  FitGrid fits_;
-  BiasGrid bias_;
-  QVector<RunToRun> run_to_run_;
+  AnalysisRecord record_;
   double last_refit_ms_ = 0.0;
   QVector<QVector<bool>> shown_;
   int focus_run_ = 0;

@@ -1,4 +1,5 @@
-// The analysis choices of a session: statistic, τ grid, confidence level, fitted terms, regions.
+// The analysis choices of a session as the workbench's controls show them: statistic, τ grid,
+// confidence level, fitted terms, fit method, robust curves, regions.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
@@ -7,6 +8,7 @@
 #include <QString>
 #include <array>
 
+#include "allanite/analysis_settings.hpp"
 #include "allanite/statistics.hpp"
 
 namespace allanite::ui {
@@ -21,15 +23,18 @@ struct AnalysisSettings {
   bool weighted_fit = true;                                  // false: the paper's IWLS (the CLI default is weighted too)
   bool robust = false;                                       // adev/oadev: the robust M-estimator (robust_allan.hpp)
   RegionMap regions;
+  // Every core setting the workbench has no control for (Gauss-Markov, run-to-run alpha, fit
+  // iteration options, display units, an explicit or many:N τ grid while the grid stays this
+  // kind): kept as loaded from a project so that saving it again loses nothing.
+  allanite::AnalysisSettings base;
 
-  [[nodiscard]] StatOptions statOptions() const {
-    StatOptions o;
-    o.stat = stat;
-    o.grid.kind = grid;
-    o.ci_level = ci_level;
-    return o;
-  }
   bool operator==(const AnalysisSettings&) const = default;
 };
+
+// The one bridge to the core settings (pipeline.hpp): the workbench's controls over `base`.
+// workbenchSettings(coreSettings(w)) == w, and coreSettings(workbenchSettings(s)) == s for every
+// valid s.
+allanite::AnalysisSettings coreSettings(const AnalysisSettings& workbench);
+AnalysisSettings workbenchSettings(const allanite::AnalysisSettings& settings);
 
 }  // namespace allanite::ui

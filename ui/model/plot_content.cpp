@@ -3,7 +3,6 @@
 
 #include <QCoreApplication>
 
-#include "allanite/bias.hpp"
 
 namespace allanite::ui {
 QString statisticShortName(Statistic stat) {
@@ -27,7 +26,6 @@ QString statisticAxisLabel(Statistic stat, const QString& unit) {
 }
 
 AllanPlotContent buildPlotContent(const AnalysisDocument& doc, const QVector<int>& axes, bool all_components) {
-  const FitGrid& fits = doc.fits();
   AllanPlotContent content;
   const Session* session = doc.session();
   if (!session) return content;
@@ -42,16 +40,15 @@ AllanPlotContent buildPlotContent(const AnalysisDocument& doc, const QVector<int
       PlotCurve c = curveFromPoints(*points, label, a, r);
       c.visible = doc.isShown(r, a);
       content.curves.push_back(c);
-      if (r < fits.size() && a < fits[r].size() && fits[r][a].fit && !points->empty()) {
-        const FitResult& f = *fits[r][a].fit;
-        PlotFit pf = fitFromModel(f.model, points->front().tau, points->back().tau, label, a, r);
+      const AxisRecord* rec = doc.axisRecord(r, a);
+      if (rec && rec->has_fit && !points->empty()) {
+        PlotFit pf = fitFromModel(rec->model(), points->front().tau, points->back().tau, label, a, r);
         pf.visible = c.visible;
         pf.show_components = all_components || (r == doc.focusRun() && a == doc.focusAxis());
         // τ_opt marker: the minimum of the fitted model (Rudyk eq. 10–11, core/bias.hpp).
-        const auto& b = doc.biasAccuracy()[r][a];
-        if (b && b->has_minimum) {
-          pf.tau_opt = b->tau_opt;
-          pf.sigma_min = b->sigma_min;
+        if (rec->bias.found) {
+          pf.tau_opt = rec->bias.tau_opt.value;
+          pf.sigma_min = rec->bias.sigma_min.value;
         }
         content.fits.push_back(pf);
       }

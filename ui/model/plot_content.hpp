@@ -4,7 +4,7 @@
 
 #include <QString>
 
-#include "model/analysis_steps.hpp"
+#include "model/analysis_document.hpp"
 #include "plot/allan_plot.hpp"
 
 namespace allanite::ui {

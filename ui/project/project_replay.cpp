@@ -8,35 +8,6 @@
 
 namespace allanite::ui {
 
-allanite::AnalysisSettings coreSettings(const AnalysisSettings& w) {
-  allanite::AnalysisSettings s;
-  s.curves.stat = w.stat;
-  s.curves.grid = TauGrid{};
-  s.curves.grid.kind = w.grid;
-  s.curves.ci_level = w.ci_level > 0.0 ? w.ci_level : 0.0;
-  s.robust = w.robust && (w.stat == Statistic::Adev || w.stat == Statistic::Oadev);
-  s.fit.terms = w.terms;
-  s.fit.method = w.weighted_fit ? FitMethod::Weighted : FitMethod::Paper;
-  for (auto it = w.regions.cbegin(); it != w.regions.cend(); ++it)
-    if (const auto term = parseTerm(it.key().toStdString()))
-      s.fit.regions[static_cast<std::size_t>(termIndex(*term))] = TauRange{it.value().first, it.value().second};
-  return s;
-}
-
-AnalysisSettings workbenchSettings(const allanite::AnalysisSettings& s) {
-  AnalysisSettings w;
-  w.stat = s.curves.stat;
-  w.grid = s.curves.grid.kind == TauGridKind::Explicit ? TauGridKind::Many : s.curves.grid.kind;
-  w.ci_level = s.curves.ci_level;
-  w.robust = s.robust;
-  w.terms = s.fit.terms;
-  w.weighted_fit = s.fit.method == FitMethod::Weighted;
-  for (Term t : kAllTerms)
-    if (const auto& r = s.fit.regions[static_cast<std::size_t>(termIndex(t))])
-      w.regions.insert(QString::fromStdString(std::string(termName(t))), qMakePair(r->tau_min, r->tau_max));
-  return w;
-}
-
 Result<AnalysisRecord> replayProject(const Project& project, const QString& project_path, const ProgressFn& progress) {
   Session session;
   AnalysisProvenance provenance;

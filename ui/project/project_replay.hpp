@@ -13,13 +13,6 @@
 
 namespace allanite::ui {
 
-// Bridge between the workbench's settings and the core settings type, until the workbench holds
-// allanite::AnalysisSettings itself (ui's part of issue 9). workbenchSettings keeps what the
-// workbench can show: an explicit or many:N grid falls back to its kind, Gauss-Markov, alpha and
-// the fit options are dropped.
-allanite::AnalysisSettings coreSettings(const AnalysisSettings& workbench);
-AnalysisSettings workbenchSettings(const allanite::AnalysisSettings& settings);
-
 // Re-imports the project's data (after verifyProjectData) or re-simulates the demo session, and
 // recomputes every result with allanite::analyze. Fails like verifyProjectData, the importer or
 // the pipeline.

@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "model/analysis_settings.hpp"
+
+namespace allanite::ui {
+
+allanite::AnalysisSettings coreSettings(const AnalysisSettings& w) {
+  allanite::AnalysisSettings s = w.base;
+  s.curves.stat = w.stat;
+  if (s.curves.grid.kind != w.grid) s.curves.grid = TauGrid{w.grid, TauGrid{}.per_decade, {}};
+  s.curves.ci_level = w.ci_level > 0.0 ? w.ci_level : 0.0;
+  s.robust = w.robust && (w.stat == Statistic::Adev || w.stat == Statistic::Oadev);
+  s.fit.terms = w.terms;
+  s.fit.method = w.weighted_fit ? FitMethod::Weighted : FitMethod::Paper;
+  for (auto& r : s.fit.regions) r.reset();
+  for (auto it = w.regions.cbegin(); it != w.regions.cend(); ++it)
+    if (const auto term = parseTerm(it.key().toStdString()))
+      s.fit.regions[static_cast<std::size_t>(termIndex(*term))] = TauRange{it.value().first, it.value().second};
+  return s;
+}
+
+AnalysisSettings workbenchSettings(const allanite::AnalysisSettings& s) {
+  AnalysisSettings w;
+  w.base = s;
+  w.stat = s.curves.stat;
+  w.grid = s.curves.grid.kind;
+  w.ci_level = s.curves.ci_level;
+  w.robust = s.robust;
+  w.terms = s.fit.terms;
+  w.weighted_fit = s.fit.method == FitMethod::Weighted;
+  for (Term t : kAllTerms)
+    if (const auto& r = s.fit.regions[static_cast<std::size_t>(termIndex(t))])
+      w.regions.insert(QString::fromStdString(std::string(termName(t))), qMakePair(r->tau_min, r->tau_max));
+  return w;
+}
+
+}  // namespace allanite::ui
