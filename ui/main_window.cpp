@@ -226,9 +226,9 @@ MainWindow::MainWindow(QWidget* parent)
   connect(bias_panel_, &BiasPanel::monteCarloRequested, this, &MainWindow::runMonteCarlo);
   // Reports, data exports and projects (ui/export) hang off the File menu.
   export_controller_ = new ExportController(doc_, file_menu_, this);
-  export_controller_->setLoader({[this]() { loadDemo(); },
-                                 [this](const QStringList& paths, const ImportOptions& options) {
-                                   openFiles(paths, options, /*keep_regions=*/true);
+  export_controller_->setLoader({[this](const AnalysisSettings& settings) { loadDemo(settings); },
+                                 [this](const QStringList& paths, const ImportOptions& options, const AnalysisSettings& settings) {
+                                   openFiles(paths, options, settings);
                                  }});
 
   retranslate();
@@ -308,7 +308,7 @@ void MainWindow::createActions() {
   connect(act_open_, &QAction::triggered, this, &MainWindow::openDialog);
   act_demo_ = new QAction(this);
   act_demo_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_D));
-  connect(act_demo_, &QAction::triggered, this, &MainWindow::loadDemo);
+  connect(act_demo_, &QAction::triggered, this, [this]() { loadDemo(); });
   act_export_ = new QAction(this);
   act_export_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
   connect(act_export_, &QAction::triggered, this, &MainWindow::exportDialog);
@@ -618,8 +618,9 @@ void MainWindow::changeEvent(QEvent* event) {
 
 // ---------------------------------------------------------------- jobs
 
-void MainWindow::loadDemo() {
-  const AnalysisSettings settings = doc_->settings();
+void MainWindow::loadDemo(const std::optional<AnalysisSettings>& given) {
+  AnalysisSettings settings = given ? *given : doc_->settings();
+  if (!given) settings.regions.clear();  // regions belong to the data they were drawn on
   auto timer = std::make_shared<QElapsedTimer>();
   timer->start();
   const QString source = QString::fromLatin1(kDemoSessionName.data());
@@ -636,9 +637,11 @@ void MainWindow::loadDemo() {
   });
 }
 
-void MainWindow::openFiles(const QStringList& paths, const ImportOptions& options, bool keep_regions) {
+void MainWindow::openFiles(const QStringList& paths, const ImportOptions& options,
+                           const std::optional<AnalysisSettings>& given) {
   if (paths.isEmpty()) return;
-  AnalysisSettings settings = doc_->settings();
+  const bool keep_regions = given.has_value();
+  AnalysisSettings settings = given ? *given : doc_->settings();
   if (!keep_regions) settings.regions.clear();  // regions belong to the data they were drawn on
   // With a session loaded, ask: add the files as runs (regions stay) or replace it.
   bool add = false;

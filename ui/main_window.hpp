@@ -93,9 +93,13 @@ class MainWindow : public QMainWindow {
   void setErrorPrompt(ErrorPrompt prompt) { error_prompt_ = std::move(prompt); }
 
   // --- actions without dialogs (the menus call these after asking) ---
-  void loadDemo();                                                  // job
-  // Opens the files as a new session; `keep_regions` keeps the document's regions (project loading).
-  void openFiles(const QStringList& paths, const ImportOptions& options = {}, bool keep_regions = false);  // job
+  // Loads the demo session, with the document's settings (regions cleared) or the given ones.
+  void loadDemo(const std::optional<AnalysisSettings>& settings = std::nullopt);  // job
+  // Opens the files as a new session (or, if the user says so, as runs added to it). The curves are
+  // computed with `settings` (a project's, regions kept) or the document's with its regions cleared
+  // (they belong to the data they were drawn on); the new session adopts those settings.
+  void openFiles(const QStringList& paths, const ImportOptions& options = {},
+                 const std::optional<AnalysisSettings>& settings = std::nullopt);  // job
   void setStatistic(Statistic stat);                                // job (recompute)
   void setTauGrid(TauGridKind grid);                                // job
   void setCiLevel(double level);                                    // job

@@ -28,8 +28,8 @@ class TestExportController : public QObject {
     QMenu* file = window_->menuBar()->actions().first()->menu();
     QVERIFY(file);
     ctl_ = new ExportController(window_->document(), file, window_);
-    ctl_->setLoader({[this]() { window_->loadDemo(); },
-                     [this](const QStringList& p, const ImportOptions& o) { window_->openFiles(p, o, true); }});
+    ctl_->setLoader({[this](const ui::AnalysisSettings& s) { window_->loadDemo(s); },
+                     [this](const QStringList& p, const ImportOptions& o, const ui::AnalysisSettings& s) { window_->openFiles(p, o, s); }});
     ctl_->setErrorSink([this](const QString& m) { errors_ << m; });
     QVERIFY(!ctl_->reportAction()->isEnabled());  // nothing loaded yet
     QVERIFY(file->actions().contains(ctl_->reportAction()));

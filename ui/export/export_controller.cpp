@@ -264,13 +264,13 @@ bool ExportController::openProject(const QString& path) {
     project_files_.clear();
     for (const auto& c : checks) project_files_ << c.resolved_path;
   }
-  // The settings first: loading computes the curves with the document's settings and keeps its regions.
-  doc_->applySettings(workbenchSettings(p.analysis));
+  // Loading computes the curves with the project's settings and adopts all of them.
+  const AnalysisSettings settings = workbenchSettings(p.analysis);
   stored_.reset();
   if (p.demo) {
-    if (loader_.demo) loader_.demo();
+    if (loader_.demo) loader_.demo(settings);
   } else if (loader_.files) {
-    loader_.files(project_files_, p.import);
+    loader_.files(project_files_, p.import, settings);
   }
   return true;
 }

@@ -13,6 +13,7 @@
 
 #include "allanite/analysis_record.hpp"
 #include "allanite/import.hpp"
+#include "model/analysis_settings.hpp"
 #include "project/project_file.hpp"
 
 class QAction;
@@ -34,11 +35,11 @@ class ExportController : public QObject {
   using OpenChooser = std::function<QString(const QString& caption)>;
   using MissingDataAsker = std::function<MissingDataChoice(const QString& problem)>;
   using ErrorSink = std::function<void(const QString& message)>;
-  // How a project's data is loaded into the document (the window runs these as jobs); the
-  // document's settings (regions included) are already the project's when they are called.
+  // How a project's data is loaded into the document (the window runs these as jobs) with the
+  // project's settings (every one: curves, fit choices, regions, the options without a control).
   struct Loader {
-    std::function<void()> demo;
-    std::function<void(const QStringList& paths, const ImportOptions& options)> files;
+    std::function<void(const ui::AnalysisSettings& settings)> demo;
+    std::function<void(const QStringList& paths, const ImportOptions& options, const ui::AnalysisSettings& settings)> files;
   };
 
   // Adds the actions to `file_menu` (before its last separator, if any). The defaults use

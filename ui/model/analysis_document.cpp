@@ -65,9 +65,9 @@ Result<AnalysisRecord> computeSessionCurves(const Session& session, const Analys
     p.sources = sourceRecords(provenance);
     p.import = provenance.options;
   }
-  allanite::AnalysisSettings core = coreSettings(settings);
-  core.do_fit = false;  // the document fits (fitRecord) on the GUI thread, with the settings of the moment
-  return allanite::computeCurves(session, core, std::move(p), progress);
+  // Only the curves: the document fits them (fitRecord) on the GUI thread with the settings of the
+  // moment. With a fit ahead the engine computes every point's edf even when no interval is shown.
+  return allanite::computeCurves(session, coreSettings(settings), std::move(p), progress);
 }
 
 Result<LoadedSession> loadFiles(const std::vector<std::string>& files, const ImportOptions& options,
@@ -96,11 +96,10 @@ int AnalysisDocument::axisCount() const {
 }
 
 void AnalysisDocument::setSession(LoadedSession loaded) {
-  settings_.stat = loaded.computed_with.stat;
-  settings_.grid = loaded.computed_with.grid;
-  settings_.ci_level = loaded.computed_with.ci_level;
-  settings_.robust = loaded.computed_with.robust;
-  settings_.base.curves = loaded.computed_with.base.curves;
+  const AnalysisSettings previous = settings_;
+  // Every setting the load was started with (the caller cleared the regions unless they belong to
+  // this data, as a project's do).
+  settings_ = loaded.computed_with;
   session_ = std::move(loaded.session);
   source_ = loaded.source;
   groups_ = session_ ? curveGroups(*session_) : QVector<CurveGroup>{};
@@ -112,12 +111,11 @@ void AnalysisDocument::setSession(LoadedSession loaded) {
     shown_.push_back(QVector<bool>(static_cast<int>(session_->runs[r].axes.size()), true));
   focus_run_ = 0;
   focus_axis_ = 0;
-  // Regions belong to the data they were drawn on.
-  settings_.regions.clear();
   undo_->clear();
   refit(settings_, false);
   emit sessionChanged();
   emit curvesChanged();
+  if (!(previous == settings_)) emit settingsChanged(previous);
 }
 
 Status AnalysisDocument::addRuns(LoadedSession loaded) {

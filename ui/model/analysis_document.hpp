@@ -69,8 +69,8 @@ class AnalysisDocument : public QObject {
   [[nodiscard]] const QVector<CurveGroup>& groups() const { return groups_; }
   [[nodiscard]] int groupOfAxis(int axis) const;  // -1 when out of range
 
-  // Replaces the session, its curves and provenance; clears the regions and the undo history and
-  // refits.
+  // Replaces the session, its curves and provenance; adopts the settings it was loaded with
+  // (regions included), clears the undo history and refits.
   void setSession(LoadedSession loaded);
   // Appends the runs of `loaded` to the session (File → Open, "Add as runs"): the regions, settings
   // and undo history stay. Fails (Layout) when its axes (names, units) differ from the session's, or
