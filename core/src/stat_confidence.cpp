@@ -83,15 +83,36 @@ double binomial(int n, int k) {
   return r;
 }
 
+// Sums run in double over blocks of kSumBlock terms, added up in long double: the rounding stays
+// at ~1e-13 of the result (a long double per term costs several times as much on x86-64, and these
+// loops see every sample at the short taus).
+constexpr std::int64_t kSumBlock = 4096;
+
 double lag1Acf(const double* v, std::int64_t n) {
-  long double mean = 0.0L;
-  for (std::int64_t i = 0; i < n; ++i) mean += v[i];
-  mean /= static_cast<long double>(n);
+  long double total = 0.0L;
+  for (std::int64_t b = 0; b < n; b += kSumBlock) {
+    const std::int64_t e = std::min(n, b + kSumBlock);
+    double s0 = 0.0, s1 = 0.0;
+    std::int64_t i = b;
+    for (; i + 2 <= e; i += 2) {
+      s0 += v[i];
+      s1 += v[i + 1];
+    }
+    if (i < e) s0 += v[i];
+    total += static_cast<long double>(s0) + s1;
+  }
+  const double mean = static_cast<double>(total / static_cast<long double>(n));
   long double num = 0.0L, den = 0.0L;
-  for (std::int64_t i = 0; i < n; ++i) {
-    const long double a = v[i] - mean;
-    den += a * a;
-    if (i + 1 < n) num += a * (v[i + 1] - mean);
+  for (std::int64_t b = 0; b < n; b += kSumBlock) {
+    const std::int64_t e = std::min(n, b + kSumBlock);
+    double nb = 0.0, db = 0.0;
+    for (std::int64_t i = b; i < e; ++i) {
+      const double a = v[i] - mean;
+      db += a * a;
+      if (i + 1 < n) nb += a * (v[i + 1] - mean);
+    }
+    num += nb;
+    den += db;
   }
   return den > 0.0L ? static_cast<double>(num / den) : 0.0;
 }
@@ -103,15 +124,24 @@ void removePolynomial(std::vector<double>& v, int degree) {
   const int k_terms = degree + 1;
   if (n < k_terms) return;
   long double s[5] = {0, 0, 0, 0, 0}, b[3] = {0, 0, 0};
-  const long double half = (n - 1) / 2.0L;
-  for (std::int64_t i = 0; i < n; ++i) {
-    const long double t = (i - half) / std::max(half, 1.0L);
-    long double p = 1.0L;
-    for (int k = 0; k < 2 * k_terms - 1; ++k) {
-      s[k] += p;
-      if (k < k_terms) b[k] += p * v[i];
-      p *= t;
+  const double half = static_cast<double>(n - 1) / 2.0;
+  const double inv = 1.0 / std::max(half, 1.0);
+  for (std::int64_t blk = 0; blk < n; blk += kSumBlock) {
+    const std::int64_t e = std::min(n, blk + kSumBlock);
+    double sb[5] = {0, 0, 0, 0, 0}, bb[3] = {0, 0, 0};
+    for (std::int64_t i = blk; i < e; ++i) {
+      const double t = (static_cast<double>(i) - half) * inv, t2 = t * t;
+      sb[1] += t;
+      sb[2] += t2;
+      sb[3] += t2 * t;
+      sb[4] += t2 * t2;
+      bb[0] += v[static_cast<std::size_t>(i)];
+      bb[1] += t * v[static_cast<std::size_t>(i)];
+      bb[2] += t2 * v[static_cast<std::size_t>(i)];
     }
+    s[0] += static_cast<long double>(e - blk);
+    for (int k = 1; k < 5; ++k) s[k] += sb[k];
+    for (int k = 0; k < 3; ++k) b[k] += bb[k];
   }
   long double a[3][4] = {};
   for (int r = 0; r < k_terms; ++r) {
@@ -132,9 +162,10 @@ void removePolynomial(std::vector<double>& v, int degree) {
   }
   long double coef[3] = {0, 0, 0};
   for (int k = 0; k < k_terms; ++k) coef[k] = a[k][3] / a[k][k];
+  const double c0 = static_cast<double>(coef[0]), c1 = static_cast<double>(coef[1]), c2 = static_cast<double>(coef[2]);
   for (std::int64_t i = 0; i < n; ++i) {
-    const long double t = (i - half) / std::max(half, 1.0L);
-    v[i] = static_cast<double>(v[i] - (coef[0] + t * (coef[1] + t * coef[2])));
+    const double t = (static_cast<double>(i) - half) * inv;
+    v[static_cast<std::size_t>(i)] -= c0 + t * (c1 + t * c2);
   }
 }
 
