@@ -256,7 +256,7 @@ double availableMemory() {
 }
 
 std::string gib(double bytes) { return formatNumber(bytes / 1e9, 3); }
-std::string mib(double bytes) { return formatNumber(bytes / 1e6, 3); }
+std::string mib(double bytes) { return std::to_string(std::llround(bytes / 1e6)); }
 
 int usage(const std::string& message) {
   printUsageError(message);

@@ -326,19 +326,34 @@ void StreamingAllan::addIncrement(long double u) {
   ++points_;
   if (span_ > 0) hist_.push_back(static_cast<double>(phase_));
   // Non-overlapping: the level-0 cluster is the increment itself; complete clusters cascade up.
+  if (levels_.empty()) levels_.emplace_back();
+  Level& l0 = levels_[0];
+  const double c0 = static_cast<double>(u);
+  if (l0.clusters >= 1) {
+    const double d = c0 - prev0_;
+    acc0_[0] += d * d;
+  }
+  if (l0.clusters >= 2) {
+    const double h = c0 - 2.0 * prev0_ + prev20_;
+    acc0_[1] += h * h;
+  }
+  prev20_ = prev0_;
+  prev0_ = c0;
+  acc0_[2] += c0;
+  acc0_[3] += c0 * c0;
+  ++l0.clusters;
+  if (++acc0_n_ == kBlock) flushLevel0();
   long double c = u;
-  for (std::size_t k = 0; k < static_cast<std::size_t>(kMaxLevels); ++k) {
+  for (std::size_t k = 1; k < static_cast<std::size_t>(kMaxLevels); ++k) {
     if (k == levels_.size()) levels_.emplace_back();
     Level& level = levels_[k];
-    if (k > 0) {
-      if (!level.half) {
-        level.partial = c;
-        level.half = true;
-        return;
-      }
-      c += level.partial;
-      level.half = false;
+    if (!level.half) {
+      level.partial = c;
+      level.half = true;
+      return;
     }
+    c += level.partial;
+    level.half = false;
     if (level.clusters >= 1) level.sum_sq_diff += (c - level.prev) * (c - level.prev);
     if (level.clusters >= 2) {
       const long double h = c - 2.0L * level.prev + level.prev2;
@@ -352,6 +367,17 @@ void StreamingAllan::addIncrement(long double u) {
   }
 }
 
+void StreamingAllan::flushLevel0() {
+  if (levels_.empty()) return;
+  Level& l0 = levels_[0];
+  l0.sum_sq_diff += acc0_[0];
+  l0.sum_sq_diff2 += acc0_[1];
+  l0.sum += acc0_[2];
+  l0.sum_sq += acc0_[3];
+  acc0_[0] = acc0_[1] = acc0_[2] = acc0_[3] = 0.0;
+  acc0_n_ = 0;
+}
+
 Result<StreamingAllan::Curves> StreamingAllan::finish() {
   if (finished_) return Error{ErrorCode::Usage, "finish() was called twice", "", 0, 0};
   finished_ = true;
@@ -360,6 +386,7 @@ Result<StreamingAllan::Curves> StreamingAllan::finish() {
   if (non_finite_ > 0)
     return Error{ErrorCode::Number, std::to_string(non_finite_) + " samples are not finite", "", 0, 0};
   if (points_ < 3) return Error{ErrorCode::TooShort, "fewer than 3 phase points", "", 0, 0};
+  flushLevel0();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const bool ci = options_.ci_level > 0.0 && options_.ci_level < 1.0;
   const double t0 = options_.tau0;

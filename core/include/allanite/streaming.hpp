@@ -74,6 +74,7 @@ class StreamingAllan {
   struct OctaveSums;                // overlapping sums of one octave (stat_streaming.cpp)
 
   void addIncrement(long double u);
+  void flushLevel0();
   void windowChunk();
   void compact();
   bool readPhase(std::int64_t first, std::int64_t count, double* out);
@@ -83,6 +84,11 @@ class StreamingAllan {
   bool want_[7] = {};              // per Statistic
   int span_ = 0;                   // window span in m: 3 (mdev, ohdev), 2 (oadev, totdev), 0
   std::vector<Level> levels_;
+  // Level 0 sees every increment: its sums run in double over blocks, added to levels_[0] in
+  // long double (flushLevel0); the increments are noise-sized once the offset is removed.
+  double prev0_ = 0.0, prev20_ = 0.0;
+  double acc0_[4] = {0.0, 0.0, 0.0, 0.0};  // (S_j - S_{j-1})^2, HDEV term^2, S_j, S_j^2
+  int acc0_n_ = 0;
   std::vector<OctaveSums> octaves_;  // window octaves
 
   std::vector<double> hist_;       // phase points hist_base_ .. ; values minus shift_
