@@ -144,7 +144,9 @@ std::int64_t StreamingOptions::windowPoints() const {
     else if ((s == Statistic::Oadev || s == Statistic::Totdev) && span < 2) span = 2;
   }
   if (span == 0) return 0;
-  return 2 * (span * std::max<std::int64_t>(window_m, 0) + 2) + kSlack;
+  const std::int64_t m = std::max<std::int64_t>(window_m, 0);
+  const bool totdev = std::find(stats.begin(), stats.end(), Statistic::Totdev) != stats.end();
+  return 2 * (span * m + 2) + kSlack + (totdev ? 2 * m + 1 : 0);  // TOTDEV also keeps the first 2m + 1
 }
 
 const std::vector<DevPoint>* StreamingAllan::Curves::curve(Statistic stat) const {
@@ -161,7 +163,10 @@ StreamingAllan::StreamingAllan(const StreamingOptions& options) : options_(optio
   if (span_ > 0) {
     for (std::int64_t m = 1; m <= options_.window_m && m <= (std::int64_t{1} << 40); m *= 2)
       octaves_.push_back({m});
-    hist_.reserve(static_cast<std::size_t>(std::min<std::int64_t>(options_.windowPoints(), std::int64_t{1} << 24)));
+    // once, at the bound: growing by doubling would touch up to twice the window (the pages of
+    // the reserve are only committed as the window fills them)
+    const std::int64_t bound = options_.windowPoints();
+    hist_.reserve(static_cast<std::size_t>(bound <= (std::int64_t{1} << 32) ? bound : std::int64_t{1} << 24));
   }
 }
 
@@ -195,7 +200,8 @@ void StreamingAllan::push(std::span<const double> samples) {
   }
   if (span_ > 0) {
     windowChunk();
-    if (static_cast<std::int64_t>(hist_.size()) > options_.windowPoints() - kSlack / 2) compact();
+    const std::int64_t top = octaves_.empty() ? 0 : octaves_.back().m;
+    if (static_cast<std::int64_t>(hist_.size()) > 2 * (span_ * top + 2) + kSlack / 2) compact();
   }
 }
 
@@ -461,10 +467,13 @@ Result<StreamingAllan::Curves> StreamingAllan::finish() {
   for (Statistic s : options_.stats)
     if (s != Statistic::Adev && s != Statistic::Hdev) m_top = std::max(m_top, maxAveragingFactor(s, n));
   if (spill_) {  // the file gets the window's points too
-    std::vector<double> buf(hist_.size());
-    for (std::size_t i = 0; i < hist_.size(); ++i) buf[i] = static_cast<double>(hist_[i] + shift_);
-    if (spill_error_.empty() && std::fwrite(buf.data(), sizeof(double), buf.size(), spill_) != buf.size())
-      spill_error_ = std::string("cannot write the phase file: ") + std::strerror(errno);
+    std::vector<double> buf(65536);  // converted piece by piece: a copy of the window would double it
+    for (std::size_t i = 0; spill_error_.empty() && i < hist_.size(); i += buf.size()) {
+      const std::size_t len = std::min(buf.size(), hist_.size() - i);
+      for (std::size_t k = 0; k < len; ++k) buf[k] = static_cast<double>(hist_[i + k] + shift_);
+      if (std::fwrite(buf.data(), sizeof(double), len, spill_) != len)
+        spill_error_ = std::string("cannot write the phase file: ") + std::strerror(errno);
+    }
     if (spill_error_.empty() && std::fflush(spill_) != 0)
       spill_error_ = std::string("cannot write the phase file: ") + std::strerror(errno);
     out.spilled_bytes = n * static_cast<std::int64_t>(sizeof(double));
