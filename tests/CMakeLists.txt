@@ -2,6 +2,8 @@
 # (GoogleTest driving the real allanite-cli), tests/ui (QtTest, offscreen), tests/bench
 # (benchmarks: built, never run by ctest's default suite).
 include(GoogleTest)
+# Tests, benchmarks and fuzz harnesses build warning-free too.
+add_compile_options(-Wall -Wextra)
 
 set(ALLANITE_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 # what tests/log_writers.hpp needs to write .db3, MCAP, ROS 1 bag and MAT v7.3 fixtures

@@ -13,7 +13,7 @@
 namespace allanite {
 namespace {
 
-Error usage(std::string message) { return Error{ErrorCode::Usage, std::move(message), {}, 0, 0}; }
+Error usage(std::string message) { return Error::usage(std::move(message)); }
 
 // YAML 1.1 float (what PyYAML resolves): [-+]?[0-9]*\.[0-9]+([eE][-+][0-9]+)? — to_chars'
 // scientific form has the signed exponent; make sure the mantissa has a '.'.
@@ -94,13 +94,11 @@ Result<Reduced> reduceTerm(const std::vector<KalibrAxisNoise>& list, const std::
     const auto& a = list[i];
     const double v = term == 0 ? a.noise_density : a.random_walk;
     if (!std::isfinite(v) || v <= 0.0) {
-      return Error{ErrorCode::Computation,
-                   std::string(sensor) + " axis '" + a.axis + "': the " + term_name +
+      return Error::computation(std::string(sensor) + " axis '" + a.axis + "': the " + term_name +
                        " is undetermined (the noise fit found no such term" +
                        (std::isfinite(v) ? ", value " + formatNumber(v, 6) : std::string()) +
                        "); Kalibr rejects values <= 0. Record longer data, refit with the term, or choose "
-                       "another axis with --reduce",
-                   {}, 0, 0};
+                       "another axis with --reduce");
     }
     r.value = std::max(r.value, v);
     sum += v;

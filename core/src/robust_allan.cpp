@@ -194,12 +194,12 @@ Result<RobustCurve> computeRobustAllan(std::span<const double> samples, DataKind
                                        const StatOptions& options, const RobustOptions& robust,
                                        const ProgressFn& progress) {
   if (!isAllan(options.stat))
-    return Error{ErrorCode::Usage, "the robust estimator is defined for adev and oadev only", "", 0, 0};
+    return Error::usage("the robust estimator is defined for adev and oadev only");
   if (!std::isfinite(robust.huber_c) || robust.huber_c < 1.0 || robust.huber_c > 10.0)
-    return Error{ErrorCode::Usage, "the robust clip c must be in [1, 10]", "", 0, 0};
-  if (!(tau0 > 0.0) || !std::isfinite(tau0)) return Error{ErrorCode::Usage, "tau0 must be positive", "", 0, 0};
+    return Error::usage("the robust clip c must be in [1, 10]");
+  if (!(tau0 > 0.0) || !std::isfinite(tau0)) return Error::usage("tau0 must be positive");
   for (double v : samples)
-    if (!std::isfinite(v)) return Error{ErrorCode::Number, "the series has a non-finite sample", "", 0, 0};
+    if (!std::isfinite(v)) return Error::number("the series has a non-finite sample");
 
   std::vector<double> x;
   detail::buildPhase(samples, kind, tau0, x);
@@ -207,7 +207,7 @@ Result<RobustCurve> computeRobustAllan(std::span<const double> samples, DataKind
   curve.stat = options.stat;
   const Rejection rejection = rejectOutlyingIncrements(x, robust);
   curve.rejected_samples = rejection.samples;
-  if (!reportProgress(progress, 0.1)) return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0};
+  if (!reportProgress(progress, 0.1)) return Error::cancelled();
 
   // The grid, the noise identification and the classic EDF come from the classic estimator on
   // the cleaned series (its increments, read as increments, rebuild the same phase).
@@ -249,7 +249,7 @@ Result<RobustCurve> computeRobustAllan(std::span<const double> samples, DataKind
       pt.dev_lo = pt.dev_hi = kNaN;
     }
     if (!reportProgress(progress, 0.5 + 0.5 * static_cast<double>(p + 1) / static_cast<double>(curve.points.size())))
-      return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0};
+      return Error::cancelled();
   }
   return curve;
 }

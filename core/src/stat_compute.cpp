@@ -40,16 +40,16 @@ Result<std::vector<StatCurve>> computeAll(std::span<const double> samples, DataK
                                           std::span<const Statistic> stats, const StatOptions& options,
                                           const ProgressFn& progress) {
   if (!(tau0 > 0.0) || !std::isfinite(tau0))
-    return Error{ErrorCode::Usage, "the sample period must be positive and finite", "", 0, 0};
-  if (stats.empty()) return Error{ErrorCode::Usage, "no statistic requested", "", 0, 0};
+    return Error::usage("the sample period must be positive and finite");
+  if (stats.empty()) return Error::usage("no statistic requested");
   for (std::size_t i = 0; i < samples.size(); ++i) {
     if (!std::isfinite(samples[i]))
-      return Error{ErrorCode::Number, "sample " + std::to_string(i + 1) + " is not finite", "", 0, 0};
+      return Error::number("sample " + std::to_string(i + 1) + " is not finite");
   }
   const auto n_samples = static_cast<std::int64_t>(samples.size());
   const std::int64_t np = phasePointCount(kind, n_samples);
   ProgressScope root(progress);
-  if (!root.report(0.0, true)) return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0};
+  if (!root.report(0.0, true)) return Error::cancelled();
 
   // Factors per statistic first, so that a too-short series fails before any work.
   std::vector<TauFactors> factors;
@@ -58,19 +58,18 @@ Result<std::vector<StatCurve>> computeAll(std::span<const double> samples, DataK
     factors.push_back(tauFactors(options.grid, s, np, tau0));
     if (factors.back().m.empty()) {
       if (!factors.back().rejected_taus.empty())
-        return Error{ErrorCode::Usage, "no requested tau is within the range of " + std::string(statisticName(s)), "", 0, 0};
-      return Error{ErrorCode::TooShort,
-                   std::to_string(n_samples) + " samples are too few for " + std::string(statisticName(s)), "", 0, 0};
+        return Error::usage("no requested tau is within the range of " + std::string(statisticName(s)));
+      return Error::tooShort(std::to_string(n_samples) + " samples are too few for " + std::string(statisticName(s)));
     }
     for (auto m : factors.back().m) total_work += static_cast<double>(termCount(s, np, m));
   }
 
   detail::HugeBuffer phase_buffer(static_cast<std::size_t>(np));
-  if (!phase_buffer.ok()) return Error{ErrorCode::Computation, "out of memory for the phase buffer", "", 0, 0};
+  if (!phase_buffer.ok()) return Error::computation("out of memory for the phase buffer");
   {
     ProgressScope phase_scope = root.sub(0.0, 0.02);
     if (!detail::buildPhaseInto(samples, kind, tau0, phase_buffer.span(), &phase_scope))
-      return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0};
+      return Error::cancelled();
   }
   const std::span<const double> x = std::as_const(phase_buffer).span();
 
@@ -97,7 +96,7 @@ Result<std::vector<StatCurve>> computeAll(std::span<const double> samples, DataK
       }
       curves.push_back(std::move(curve));
     }
-    if (!root.report(1.0, true)) return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0};
+    if (!root.report(1.0, true)) return Error::cancelled();
     return curves;
   }
   const bool want_ci = options.ci_level > 0.0 && options.ci_level < 1.0;
@@ -191,11 +190,11 @@ Result<std::vector<StatCurve>> computeAll(std::span<const double> samples, DataK
       }
       curve.points.push_back(p);
       if (!ci_scope.report(static_cast<double>(++ci_done) / static_cast<double>(std::max<std::size_t>(ci_total, 1))))
-        return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0};
+        return Error::cancelled();
     }
     curves.push_back(std::move(curve));
   }
-  if (!root.report(1.0, true)) return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0};
+  if (!root.report(1.0, true)) return Error::cancelled();
   return curves;
 }
 
@@ -207,7 +206,7 @@ Result<std::vector<StatCurve>> computeStatistics(std::span<const double> samples
   try {
     return computeAll(samples, kind, tau0, stats, options, progress);
   } catch (const std::bad_alloc&) {
-    return Error{ErrorCode::Computation, "out of memory for " + std::to_string(samples.size()) + " samples", "", 0, 0};
+    return Error::computation("out of memory for " + std::to_string(samples.size()) + " samples");
   }
 }
 

@@ -349,8 +349,8 @@ Status blockedOverlapping(SumKind kind, std::span<const double> x, std::span<con
   for (int w = 1; w < workers; ++w) pool.emplace_back(guarded(work, failed, progress), w);
   guarded(work, failed, progress)(0);  // a throw here must not skip the joins below
   for (auto& t : pool) t.join();
-  if (failed) return Error{ErrorCode::Computation, "out of memory in a worker thread", "", 0, 0};
-  if (progress.cancelled()) return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0};
+  if (failed) return Error::computation("out of memory in a worker thread");
+  if (progress.cancelled()) return Error::cancelled();
   sums.assign(ms.size(), 0.0L);
   for (std::size_t k = 0; k < ms.size(); ++k)
     for (int w = 0; w < workers; ++w) sums[k] += partial[static_cast<std::size_t>(w)][k];
@@ -395,8 +395,8 @@ Status sumsForFactors(SumKind kind, std::span<const double> x, std::span<const s
   for (int w = 1; w < workers; ++w) pool.emplace_back(guarded(work, failed, progress), w);
   guarded(work, failed, progress)(0);  // a throw here must not skip the joins below
   for (auto& t : pool) t.join();
-  if (failed) return Error{ErrorCode::Computation, "out of memory in a worker thread", "", 0, 0};
-  if (progress.cancelled()) return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0};
+  if (failed) return Error::computation("out of memory in a worker thread");
+  if (progress.cancelled()) return Error::cancelled();
   for (std::size_t k = 0; k < ms.size(); ++k)
     for (int w = 0; w < workers; ++w) sums[k] += partial[static_cast<std::size_t>(w)][k];
   return Ok{};

@@ -119,7 +119,7 @@ Status oadevAllSums(std::span<const double> x_in, std::int64_t m_max, std::vecto
   };
   const std::vector<long double> P = prefixSquares(xc);
   const std::vector<long double> Pr = prefixSquares(xr);
-  if (!progress.report(0.05)) return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0};
+  if (!progress.report(0.05)) return Error::cancelled();
 
   std::vector<long double> H(static_cast<std::size_t>(s_total), 0.0L), T(static_cast<std::size_t>(s_total), 0.0L);
   std::vector<double> errH(static_cast<std::size_t>(s_total), 0.0), errT(static_cast<std::size_t>(s_total), 0.0);
@@ -174,9 +174,9 @@ Status oadevAllSums(std::span<const double> x_in, std::int64_t m_max, std::vecto
     headTask(xc, P, H, errH, true, 0.1, 0.2);
     headTask(xr, Pr, T, errT, true, 0.3, 0.2);
   }
-  if (!alloc_ok) return Error{ErrorCode::Computation, "out of memory for the FFT work buffers", "", 0, 0};
-  if (progress.cancelled()) return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0};
-  if (!progress.report(0.5)) return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0};
+  if (!alloc_ok) return Error::computation("out of memory for the FFT work buffers");
+  if (progress.cancelled()) return Error::cancelled();
+  if (!progress.report(0.5)) return Error::cancelled();
 
   std::vector<std::int64_t> direct;
   if (error_bounds) error_bounds->assign(sums.size(), 0.0);

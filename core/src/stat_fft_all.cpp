@@ -228,8 +228,8 @@ void runPair(bool two, F&& f, std::atomic<bool>& failed) {
   }
 }
 
-Status cancelledError() { return Error{ErrorCode::Cancelled, "cancelled", "", 0, 0}; }
-Status memoryError() { return Error{ErrorCode::Computation, "out of memory for the FFT work buffers", "", 0, 0}; }
+Status cancelledError() { return Error::cancelled(); }
+Status memoryError() { return Error::computation("out of memory for the FFT work buffers"); }
 
 // The 4-tap third-difference sums over every m of `sraw` (long double series), for OHDEV (the
 // phase) and MDEV (its prefix sums), with their error bounds.
@@ -444,7 +444,7 @@ Status overlappingAllSums(SumKind kind, std::span<const double> x, std::int64_t 
       if (direct_count) *direct_count = inner_direct + edge_direct;
       return progress.report(1.0) ? Status{Ok{}} : cancelledError();
     }
-    return Error{ErrorCode::Computation, "no all-tau FFT path for this statistic", "", 0, 0};
+    return Error::computation("no all-tau FFT path for this statistic");
   } catch (const std::bad_alloc&) {
     return memoryError();
   }

@@ -38,7 +38,9 @@ std::map<std::string, std::string> readYaml(const std::string& text) {
     if (line.empty() || line[0] == '#') continue;
     std::smatch m;
     EXPECT_TRUE(std::regex_match(line, m, re)) << line;
-    if (!m.empty()) EXPECT_TRUE(kv.emplace(m[1], m[2]).second) << "duplicate " << m[1];
+    if (!m.empty()) {
+      EXPECT_TRUE(kv.emplace(m[1], m[2]).second) << "duplicate " << m[1];
+    }
   }
   return kv;
 }

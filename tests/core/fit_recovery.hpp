@@ -99,7 +99,9 @@ inline void checkPaperAccuracy(int seeds) {
   const double limit[kNumTerms] = {0, 0.03, 1.0, 0.6, 0};
   EXPECT_EQ(c.identified[1], c.fits);  // N always
   for (int j = 1; j <= 3; ++j)
-    if (c.identified[j] > 0) EXPECT_LT(c.rel_err[j] / c.identified[j], limit[j]) << termName(static_cast<Term>(j));
+    if (c.identified[j] > 0) {
+      EXPECT_LT(c.rel_err[j] / c.identified[j], limit[j]) << termName(static_cast<Term>(j));
+    }
 }
 
 }  // namespace allanite::test

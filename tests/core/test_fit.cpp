@@ -317,7 +317,7 @@ TEST(Fit, NegligibleTermIsNeverIdentified) {
   spec.rate_hz = 100.0;
   spec.duration_s = 300.0;
   spec.axes = {"x", "y", "z"};
-  spec.noise = {AxisNoise{.N = 1e-3, .B = 1e-4, .K = 2e-5}};
+  spec.noise = {AxisNoise{.N = 1e-3, .B = 1e-4, .K = 2e-5, .gauss_markov = std::nullopt}};
   spec.seed = 3;
   auto run = simulateRun(spec);
   ASSERT_TRUE(run.ok()) << run.error().message;
@@ -338,7 +338,9 @@ TEST(Fit, NegligibleTermIsNeverIdentified) {
       }
       auto bias = biasAccuracy(*fit);
       ASSERT_TRUE(bias.ok());
-      if (bias->has_minimum) EXPECT_LT(bias->tau_opt, 1e7) << axis.name;
+      if (bias->has_minimum) {
+        EXPECT_LT(bias->tau_opt, 1e7) << axis.name;
+      }
     }
   }
 }

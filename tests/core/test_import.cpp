@@ -67,7 +67,9 @@ void expectError(const Result<ImportResult>& r, ErrorCode code, std::int64_t lin
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().code, code) << r.error().toString();
   EXPECT_EQ(r.error().line, line) << r.error().toString();
-  if (column >= 0) EXPECT_EQ(r.error().column, column) << r.error().toString();
+  if (column >= 0) {
+    EXPECT_EQ(r.error().column, column) << r.error().toString();
+  }
   EXPECT_FALSE(r.error().path.empty());
 }
 
@@ -1036,7 +1038,9 @@ TEST(ImportNumbers, WordScanEqualsByteScan) {
       const auto sa = detail::convertNumber(fast, b, fast.end, point == ',', a);
       const auto sc = detail::convertNumber(ref, b, ref.end, point == ',', c);
       ASSERT_EQ(sa, sc) << s;
-      if (sa == detail::NumStatus::Ok) ASSERT_EQ(std::memcmp(&a, &c, sizeof a), 0) << s;
+      if (sa == detail::NumStatus::Ok) {
+        ASSERT_EQ(std::memcmp(&a, &c, sizeof a), 0) << s;
+      }
     }
   }
 }

@@ -201,7 +201,9 @@ TEST_F(LogImport, ListsTopicsAndDatasets) {
   for (const auto& c : h->candidates) {
     time += c.is_time;
     selected += c.selected;
-    if (c.is_time) EXPECT_NEAR(c.rate_hz, 200.0, 1e-6);
+    if (c.is_time) {
+      EXPECT_NEAR(c.rate_hz, 200.0, 1e-6);
+    }
   }
   EXPECT_EQ(time, 1);
   EXPECT_EQ(selected, 2);  // gyro and accel; not notes_len
@@ -458,7 +460,9 @@ TEST_F(LogImport, EveryImporterSurvivesTheInputCases) {
       const fs::path cut_file = dir_ / (std::string("cut") + w.ext);
       writeAll(cut_file, bytes);
       auto c = importFile(cut_file.string(), {});
-      if (!c.ok()) EXPECT_EQ(c.error().path, cut_file.string()) << c.error().toString();
+      if (!c.ok()) {
+        EXPECT_EQ(c.error().path, cut_file.string()) << c.error().toString();
+      }
     }
   }
 }

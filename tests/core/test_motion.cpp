@@ -39,7 +39,7 @@ Run staticLog(double duration_s, std::uint64_t seed) {
   an.N = 2e-3;
   an.B = 1e-4;
   an.K = 2e-5;
-  a.noise = {an, an, AxisNoise{.N = 2e-3, .B = 1e-4, .K = 2e-5, .offset = 9.80665}};
+  a.noise = {an, an, AxisNoise{.N = 2e-3, .B = 1e-4, .K = 2e-5, .offset = 9.80665, .gauss_markov = std::nullopt}};
   a.unit = "m/s^2";
   a.seed = seed + 1000;
   Run accel = *simulateRun(a);

@@ -86,8 +86,9 @@ TEST(StatAllTau, FftSumsMatchDirectSums) {
       // Variances within 1e-9 (deviations within 5e-10).
       EXPECT_LT(worst, 1e-9) << c.name << " " << statisticName(stat) << " worst at m=" << worst_m
                              << ", direct fall-backs " << direct;
-      if (c.name != "random-walk FM")
+      if (c.name != "random-walk FM") {
         EXPECT_LT(direct, m_max / 2) << c.name << " " << statisticName(stat) << ": the FFT path must carry most taus";
+      }
     }
   }
 }

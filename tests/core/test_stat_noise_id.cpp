@@ -168,7 +168,9 @@ TEST(StatNoiseId, TrendSignalsMatchPublishedAlgorithm) {
                                     " dmax=" + std::to_string(dmax);
           if (ref == -99) {  // below 30 points: the B1 fallback
             EXPECT_LT(noiseIdPoints(static_cast<std::int64_t>(x.size()), m, input), kLag1MinPoints) << where;
-            if (id) EXPECT_TRUE(id->by_b1) << where;
+            if (id) {
+              EXPECT_TRUE(id->by_b1) << where;
+            }
             continue;
           }
           ASSERT_TRUE(id.has_value()) << where;
@@ -177,7 +179,9 @@ TEST(StatNoiseId, TrendSignalsMatchPublishedAlgorithm) {
           // The true type where enough points resolve it (flicker PM from a few hundred
           // detrended points reads as white PM, for the published algorithm as well).
           const std::int64_t points = noiseIdPoints(static_cast<std::int64_t>(x.size()), m, input);
-          if (points >= (s.truth == 1 ? 512 : 64)) EXPECT_EQ(id->alpha, s.truth) << where;
+          if (points >= (s.truth == 1 ? 512 : 64)) {
+            EXPECT_EQ(id->alpha, s.truth) << where;
+          }
           ++checked;
         }
       }

@@ -392,9 +392,13 @@ TEST(StatNumerics, LongestTauCarriesAlphaAndSmallEdf) {
   EXPECT_GT(last.edf, 0.5);
   EXPECT_LT(last.edf, 5.0) << "n = " << last.n;
   for (const auto& p : *r) {
-    if (p.m <= 128) EXPECT_EQ(p.alpha, 0.0) << "m=" << p.m;  // lag-1 method with >= 157 points
+    if (p.m <= 128) {  // lag-1 method with >= 157 points
+      EXPECT_EQ(p.alpha, 0.0) << "m=" << p.m;
+    }
     // FM noise: never more degrees of freedom than ~1.5 T/tau (independent cluster pairs).
-    if (p.alpha <= 0.0) EXPECT_LT(p.edf, 1.5 * 20000.0 / static_cast<double>(p.m) + 2.0) << "m=" << p.m;
+    if (p.alpha <= 0.0) {
+      EXPECT_LT(p.edf, 1.5 * 20000.0 / static_cast<double>(p.m) + 2.0) << "m=" << p.m;
+    }
   }
   std::vector<double> x;
   detail::buildPhase(y, DataKind::Rate, 1.0, x);

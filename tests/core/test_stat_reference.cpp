@@ -116,7 +116,9 @@ TEST(StatReference, Nbs1000AllStatisticsRateAndPhase) {
         expectRel((*r)[k].dev, c.devs[k], 1e-6,
                   std::string(statisticName(c.stat)) + " " + std::string(dataKindName(kind)) + " point " +
                       std::to_string(k));
-        if (terms.count(c.stat)) EXPECT_EQ((*r)[k].n, terms.at(c.stat)[k]) << statisticName(c.stat);
+        if (terms.count(c.stat)) {
+          EXPECT_EQ((*r)[k].n, terms.at(c.stat)[k]) << statisticName(c.stat);
+        }
       }
     }
   }

@@ -134,7 +134,7 @@ TEST(Streaming, Nbs14TenPoint) {
 
 TEST(Streaming, CiFromB1AndErrors) {
   const auto y = noise(100000, 7, 0.0, 1.0);
-  StreamingAllan s({1.0, DataKind::Rate, 0, 0.683});
+  StreamingAllan s({1.0, DataKind::Rate, 0, 0.683, {Statistic::Adev, Statistic::Oadev}, {}});
   s.push(y);
   auto r = s.finish();
   ASSERT_TRUE(r.ok());
@@ -148,13 +148,13 @@ TEST(Streaming, CiFromB1AndErrors) {
     }
   }
   EXPECT_EQ(s.finish().error().code, ErrorCode::Usage);  // once only
-  StreamingAllan bad({1.0, DataKind::Rate, 0, 0.0});
+  StreamingAllan bad({1.0, DataKind::Rate, 0, 0.0, {Statistic::Adev, Statistic::Oadev}, {}});
   const std::vector<double> v = {1.0, NAN, 2.0, 3.0};
   bad.push(v);
   EXPECT_EQ(bad.finish().error().code, ErrorCode::Number);
-  StreamingAllan shortie({1.0, DataKind::Rate, 0, 0.0});
+  StreamingAllan shortie({1.0, DataKind::Rate, 0, 0.0, {Statistic::Adev, Statistic::Oadev}, {}});
   EXPECT_EQ(shortie.finish().error().code, ErrorCode::TooShort);
-  StreamingAllan no_tau({0.0, DataKind::Rate, 0, 0.0});
+  StreamingAllan no_tau({0.0, DataKind::Rate, 0, 0.0, {Statistic::Adev, Statistic::Oadev}, {}});
   no_tau.push(y);
   EXPECT_EQ(no_tau.finish().error().code, ErrorCode::Usage);
 }

@@ -30,7 +30,7 @@ inline void writeImuLog(const QString& path, std::uint64_t seed, double rate_hz 
                  AxisNoise{0.0, 1e-4, 2e-5, 1e-6, 0.0, 0.0, std::nullopt},
                  AxisNoise{0.0, 1e-4, 2e-5, 1e-6, 0.0, 1.0, std::nullopt}};
   accel.seed = seed + 1000;
-  accel.unit = "g";
+  accel.unit = std::string(1, 'g');  // not = "g": GCC 12 warns falsely (-Wrestrict, PR 105329)
   auto g = simulateRun(gyro);
   auto a = simulateRun(accel);
   if (!g || !a) qFatal("simulateRun failed");

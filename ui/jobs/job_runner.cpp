@@ -91,9 +91,9 @@ void JobRunner::start(const QString& title, JobWork work) {
     try {
       promise.addResult(work(progress));
     } catch (const std::exception& e) {
-      promise.addResult(Result<JobApply>(Error{ErrorCode::Computation, e.what(), {}, 0, 0}));
+      promise.addResult(Result<JobApply>(Error::computation(e.what())));
     } catch (...) {
-      promise.addResult(Result<JobApply>(Error{ErrorCode::Computation, "unknown error", {}, 0, 0}));
+      promise.addResult(Result<JobApply>(Error::computation("unknown error")));
     }
   });
   watcher_->setFuture(future);
