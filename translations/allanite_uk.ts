@@ -9,28 +9,33 @@
         <translation>Область %1</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="241"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="184"/>
+        <source>non-Gaussian: interval unreliable</source>
+        <translation>негаусові: інтервал ненадійний</translation>
+    </message>
+    <message>
+        <location filename="../ui/plot/allan_plot.cpp" line="246"/>
         <source>Averaging time τ (s)</source>
         <translation>Час усереднення τ (с)</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="242"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="247"/>
         <source>Allan deviation σ(τ)</source>
         <translation>Девіація Аллана σ(τ)</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="329"/>
-        <location filename="../ui/plot/allan_plot.cpp" line="341"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="371"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="383"/>
         <source>fitted model</source>
         <translation>підібрана модель</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="360"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="402"/>
         <source>%1 term</source>
         <translation>складова %1</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="372"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="414"/>
         <source>τ_opt (minimum)</source>
         <translation>τ_opt (мінімум)</translation>
     </message>
@@ -38,31 +43,23 @@
 <context>
     <name>AnalysisDocument</name>
     <message>
-        <location filename="../ui/model/analysis_document.cpp" line="112"/>
+        <location filename="../ui/model/analysis_document.cpp" line="171"/>
         <source>the added runs&apos; axes (%1) differ from the session&apos;s (%2)</source>
         <translation>осі доданих записів (%1) відрізняються від осей сеансу (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/model/analysis_document.cpp" line="123"/>
+        <location filename="../ui/model/analysis_document.cpp" line="184"/>
         <source>added runs must be imported with the session&apos;s import options</source>
         <translation>додані записи слід імпортувати з параметрами імпорту сеансу</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/model/analysis_document.cpp" line="135"/>
+        <location filename="../ui/model/analysis_document.cpp" line="201"/>
         <source>%n run(s)</source>
         <translation>
             <numerusform>%n запис</numerusform>
             <numerusform>%n записи</numerusform>
             <numerusform>%n записів</numerusform>
         </translation>
-    </message>
-</context>
-<context>
-    <name>AnalysisSteps</name>
-    <message>
-        <location filename="../ui/model/analysis_steps.cpp" line="67"/>
-        <source>the noise model needs ADEV, OADEV or TOTDEV</source>
-        <translation>модель шуму потребує ADEV, OADEV або TOTDEV</translation>
     </message>
 </context>
 <context>
@@ -86,39 +83,44 @@
 <context>
     <name>PlotContent</name>
     <message>
-        <location filename="../ui/model/plot_content.cpp" line="17"/>
+        <location filename="../ui/model/plot_content.cpp" line="16"/>
         <source>Allan deviation σ(τ)</source>
         <translation>Девіація Аллана σ(τ)</translation>
     </message>
     <message>
-        <location filename="../ui/model/plot_content.cpp" line="18"/>
+        <location filename="../ui/model/plot_content.cpp" line="17"/>
         <source>Overlapping Allan deviation σ(τ)</source>
         <translation>Девіація Аллана з перекриттям σ(τ)</translation>
     </message>
     <message>
-        <location filename="../ui/model/plot_content.cpp" line="19"/>
+        <location filename="../ui/model/plot_content.cpp" line="18"/>
         <source>Modified Allan deviation mod σ(τ)</source>
         <translation>Модифікована девіація Аллана mod σ(τ)</translation>
     </message>
     <message>
-        <location filename="../ui/model/plot_content.cpp" line="20"/>
+        <location filename="../ui/model/plot_content.cpp" line="19"/>
         <source>Time deviation x(τ)</source>
         <translation>Часова девіація x(τ)</translation>
     </message>
     <message>
-        <location filename="../ui/model/plot_content.cpp" line="21"/>
+        <location filename="../ui/model/plot_content.cpp" line="20"/>
         <source>Hadamard deviation H(τ)</source>
         <translation>Девіація Адамара H(τ)</translation>
     </message>
     <message>
-        <location filename="../ui/model/plot_content.cpp" line="22"/>
+        <location filename="../ui/model/plot_content.cpp" line="21"/>
         <source>Overlapping Hadamard deviation H(τ)</source>
         <translation>Девіація Адамара з перекриттям H(τ)</translation>
     </message>
     <message>
-        <location filename="../ui/model/plot_content.cpp" line="23"/>
+        <location filename="../ui/model/plot_content.cpp" line="22"/>
         <source>Total deviation σ_tot(τ)</source>
         <translation>Повна девіація σ_tot(τ)</translation>
+    </message>
+    <message>
+        <location filename="../ui/model/plot_content.cpp" line="44"/>
+        <source>%1 (classic)</source>
+        <translation>%1 (класична)</translation>
     </message>
 </context>
 <context>
@@ -276,384 +278,404 @@
 <context>
     <name>ReportWriter</name>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="37"/>
+        <location filename="../ui/export/report_writer.cpp" line="38"/>
         <source>Q (quantisation)</source>
         <translation>Q (квантування)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="38"/>
+        <location filename="../ui/export/report_writer.cpp" line="39"/>
         <source>N (white noise)</source>
         <translation>N (білий шум)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="39"/>
+        <location filename="../ui/export/report_writer.cpp" line="40"/>
         <source>B (bias instability)</source>
         <translation>B (нестабільність зміщення)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="40"/>
+        <location filename="../ui/export/report_writer.cpp" line="41"/>
         <source>K (rate random walk)</source>
         <translation>K (випадкове блукання швидкості)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="41"/>
+        <location filename="../ui/export/report_writer.cpp" line="42"/>
         <source>R (rate ramp)</source>
         <translation>R (лінійний дрейф)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="48"/>
+        <location filename="../ui/export/report_writer.cpp" line="49"/>
         <source>Allan deviation (ADEV)</source>
         <translation>девіація Аллана (ADEV)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="49"/>
+        <location filename="../ui/export/report_writer.cpp" line="50"/>
         <source>overlapping Allan deviation (OADEV)</source>
         <translation>девіація Аллана з перекриттям (OADEV)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="50"/>
+        <location filename="../ui/export/report_writer.cpp" line="51"/>
         <source>modified Allan deviation (MDEV)</source>
         <translation>модифікована девіація Аллана (MDEV)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="51"/>
+        <location filename="../ui/export/report_writer.cpp" line="52"/>
         <source>time deviation (TDEV)</source>
         <translation>часова девіація (TDEV)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="52"/>
+        <location filename="../ui/export/report_writer.cpp" line="53"/>
         <source>Hadamard deviation (HDEV)</source>
         <translation>девіація Адамара (HDEV)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="53"/>
+        <location filename="../ui/export/report_writer.cpp" line="54"/>
         <source>overlapping Hadamard deviation (OHDEV)</source>
         <translation>девіація Адамара з перекриттям (OHDEV)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="54"/>
+        <location filename="../ui/export/report_writer.cpp" line="55"/>
         <source>total deviation (TOTDEV)</source>
         <translation>повна девіація (TOTDEV)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="69"/>
+        <location filename="../ui/export/report_writer.cpp" line="70"/>
         <source>&lt; %1 (not resolved)</source>
         <translation>&lt; %1 (не визначено)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="70"/>
-        <location filename="../ui/export/report_writer.cpp" line="101"/>
+        <location filename="../ui/export/report_writer.cpp" line="71"/>
+        <location filename="../ui/export/report_writer.cpp" line="102"/>
         <source>not resolved</source>
         <translation>не визначено</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="100"/>
+        <location filename="../ui/export/report_writer.cpp" line="101"/>
         <source>&lt; %1 %2 (not resolved)</source>
         <translation>&lt; %1 %2 (не визначено)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="156"/>
+        <location filename="../ui/export/report_writer.cpp" line="157"/>
         <source>Fit residuals</source>
         <translation>Залишки підгонки</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="156"/>
+        <location filename="../ui/export/report_writer.cpp" line="157"/>
         <source>Allan deviation</source>
         <translation>Девіація Аллана</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="301"/>
+        <location filename="../ui/export/report_writer.cpp" line="302"/>
         <source>page %1</source>
         <translation>сторінка %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="346"/>
+        <location filename="../ui/export/report_writer.cpp" line="347"/>
         <source>%1 — created %2 — %3</source>
         <translation>%1 — створено %2 — %3</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="347"/>
+        <location filename="../ui/export/report_writer.cpp" line="348"/>
         <source>session</source>
         <translation>сеанс</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="350"/>
+        <location filename="../ui/export/report_writer.cpp" line="351"/>
         <source>Data provenance</source>
         <translation>Походження даних</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="352"/>
+        <location filename="../ui/export/report_writer.cpp" line="353"/>
         <source>Simulated data (no input files).</source>
         <translation>Змодельовані дані (без вхідних файлів).</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="355"/>
-        <location filename="../ui/export/report_writer.cpp" line="369"/>
+        <location filename="../ui/export/report_writer.cpp" line="356"/>
+        <location filename="../ui/export/report_writer.cpp" line="370"/>
         <source>#</source>
         <translation>№</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="355"/>
+        <location filename="../ui/export/report_writer.cpp" line="356"/>
         <source>File</source>
         <translation>Файл</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="355"/>
+        <location filename="../ui/export/report_writer.cpp" line="356"/>
         <source>Rows</source>
         <translation>Рядки</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="355"/>
+        <location filename="../ui/export/report_writer.cpp" line="356"/>
         <source>Rate (Hz)</source>
         <translation>Частота (Гц)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="355"/>
+        <location filename="../ui/export/report_writer.cpp" line="356"/>
         <source>Duration (s)</source>
         <translation>Тривалість (с)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="355"/>
+        <location filename="../ui/export/report_writer.cpp" line="356"/>
         <source>Size (bytes)</source>
         <translation>Розмір (байт)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="364"/>
+        <location filename="../ui/export/report_writer.cpp" line="365"/>
         <source>not recorded</source>
         <translation>не записано</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="369"/>
+        <location filename="../ui/export/report_writer.cpp" line="370"/>
         <source>SHA-256 of the file</source>
         <translation>SHA-256 файлу</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="373"/>
+        <location filename="../ui/export/report_writer.cpp" line="374"/>
         <source>Import warnings</source>
         <translation>Попередження імпорту</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="376"/>
+        <location filename="../ui/export/report_writer.cpp" line="377"/>
         <source>The importer reported no warnings.</source>
         <translation>Імпортер не повідомив про попередження.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="381"/>
+        <location filename="../ui/export/report_writer.cpp" line="382"/>
         <source>Settings</source>
         <translation>Налаштування</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="384"/>
+        <location filename="../ui/export/report_writer.cpp" line="385"/>
         <source>Setting</source>
         <translation>Параметр</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="384"/>
+        <location filename="../ui/export/report_writer.cpp" line="385"/>
         <source>Value</source>
         <translation>Значення</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="397"/>
+        <location filename="../ui/export/report_writer.cpp" line="398"/>
         <source>Statistic</source>
         <translation>Статистика</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="398"/>
+        <location filename="../ui/export/report_writer.cpp" line="399"/>
         <source>τ grid</source>
         <translation>Сітка τ</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="399"/>
+        <location filename="../ui/export/report_writer.cpp" line="400"/>
+        <source>Estimator</source>
+        <translation>Оцінювач</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/report_writer.cpp" line="400"/>
+        <source>robust (M-estimator, its own intervals)</source>
+        <translation>робастний (M-оцінювач, власні інтервали)</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/report_writer.cpp" line="400"/>
+        <source>classic</source>
+        <translation>класичний</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/report_writer.cpp" line="401"/>
         <source>Confidence level</source>
         <translation>Довірчий рівень</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="399"/>
+        <location filename="../ui/export/report_writer.cpp" line="401"/>
         <source>no intervals</source>
         <translation>без інтервалів</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="400"/>
+        <location filename="../ui/export/report_writer.cpp" line="402"/>
         <source>Fit method</source>
         <translation>Метод підгонки</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="401"/>
+        <location filename="../ui/export/report_writer.cpp" line="403"/>
         <source>Fitted terms</source>
         <translation>Складові моделі</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="402"/>
+        <location filename="../ui/export/report_writer.cpp" line="404"/>
         <source>Regions</source>
         <translation>Області</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="402"/>
+        <location filename="../ui/export/report_writer.cpp" line="404"/>
         <source>none (every term fitted to the whole curve)</source>
         <translation>немає (кожну складову підібрано по всій кривій)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="403"/>
+        <location filename="../ui/export/report_writer.cpp" line="405"/>
         <source>Import: %1</source>
         <translation>Імпорт: %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="415"/>
+        <location filename="../ui/export/report_writer.cpp" line="417"/>
         <source>angular rate (%1)</source>
         <translation>кутова швидкість (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="416"/>
+        <location filename="../ui/export/report_writer.cpp" line="418"/>
         <source>acceleration (%1)</source>
         <translation>прискорення (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="422"/>
+        <location filename="../ui/export/report_writer.cpp" line="424"/>
         <source>Noise coefficients (Table 2)</source>
         <translation>Коефіцієнти шуму (таблиця 2)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="423"/>
+        <location filename="../ui/export/report_writer.cpp" line="425"/>
         <source>Fitted noise-model coefficients in SI units with 1σ uncertainties. A term marked “not resolved” is not determined by the data; its bound is shown instead.</source>
         <translation>Підібрані коефіцієнти моделі шуму в одиницях SI з похибками 1σ. Складова з позначкою «не визначено» не визначається даними; замість неї показано її межу.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="428"/>
+        <location filename="../ui/export/report_writer.cpp" line="430"/>
         <source>Table 2: %1</source>
         <translation>Таблиця 2: %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="436"/>
-        <location filename="../ui/export/report_writer.cpp" line="461"/>
+        <location filename="../ui/export/report_writer.cpp" line="438"/>
+        <location filename="../ui/export/report_writer.cpp" line="463"/>
         <source>Run · axis</source>
         <translation>Запис · вісь</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="438"/>
+        <location filename="../ui/export/report_writer.cpp" line="440"/>
         <source>χ²/dof</source>
         <translation>χ²/ст. св.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="448"/>
+        <location filename="../ui/export/report_writer.cpp" line="450"/>
         <source>Bias-estimation accuracy</source>
         <translation>Точність оцінювання зміщення</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="449"/>
+        <location filename="../ui/export/report_writer.cpp" line="451"/>
         <source>τ_opt is the averaging time with the smallest Allan variance of the model; σ²_min is that variance, the best accuracy of a bias estimated by averaging (Rudyk, eq. 10–11). 1σ uncertainties.</source>
         <translation>τ_opt — час усереднення з найменшою варіацією Аллана моделі; σ²_min — ця варіація, найкраща точність зміщення, оціненого усередненням (Рудик, рівн. 10–11). Похибки 1σ.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="454"/>
+        <location filename="../ui/export/report_writer.cpp" line="456"/>
         <source>Bias accuracy: %1</source>
         <translation>Точність зміщення: %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="461"/>
+        <location filename="../ui/export/report_writer.cpp" line="463"/>
         <source>τ_opt (s)</source>
         <translation>τ_opt (с)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="461"/>
+        <location filename="../ui/export/report_writer.cpp" line="463"/>
         <source>σ²_min (%1)</source>
         <translation>σ²_min (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="462"/>
+        <location filename="../ui/export/report_writer.cpp" line="464"/>
         <source>σ_min (%1)</source>
         <translation>σ_min (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="462"/>
+        <location filename="../ui/export/report_writer.cpp" line="464"/>
         <source>Note</source>
         <translation>Примітка</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="466"/>
+        <location filename="../ui/export/report_writer.cpp" line="468"/>
         <source>no minimum</source>
         <translation>мінімуму немає</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="475"/>
+        <location filename="../ui/export/report_writer.cpp" line="477"/>
         <source>Quantity</source>
         <translation>Величина</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="475"/>
-        <location filename="../ui/export/report_writer.cpp" line="496"/>
+        <location filename="../ui/export/report_writer.cpp" line="477"/>
+        <location filename="../ui/export/report_writer.cpp" line="504"/>
         <source>Unit</source>
         <translation>Одиниця</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="488"/>
+        <location filename="../ui/export/report_writer.cpp" line="490"/>
         <source>%1 samples of %2, τ₀ = %3 s, %4 points on the curve.</source>
         <translation>%1 відліків %2, τ₀ = %3 с, %4 точок на кривій.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="496"/>
+        <location filename="../ui/export/report_writer.cpp" line="498"/>
+        <source>□ %1 of the %2 points (open squares, dashed intervals) are fed by clearly non-Gaussian differences: their intervals are unreliable.</source>
+        <translation>□ %1 з %2 точок (порожні квадрати, пунктирні інтервали) обчислено з явно негаусових різниць: їхні інтервали ненадійні.</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/report_writer.cpp" line="504"/>
         <source>Term</source>
         <translation>Складова</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="496"/>
+        <location filename="../ui/export/report_writer.cpp" line="504"/>
         <source>Coefficient ± 1σ</source>
         <translation>Коефіцієнт ± 1σ</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="496"/>
+        <location filename="../ui/export/report_writer.cpp" line="504"/>
         <source>Region (s)</source>
         <translation>Область (с)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="496"/>
+        <location filename="../ui/export/report_writer.cpp" line="504"/>
         <source>Datasheet units</source>
         <translation>Одиниці довідкових даних</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="502"/>
-        <location filename="../ui/export/report_writer.cpp" line="507"/>
+        <location filename="../ui/export/report_writer.cpp" line="510"/>
+        <location filename="../ui/export/report_writer.cpp" line="515"/>
         <source>whole curve</source>
         <translation>уся крива</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="505"/>
+        <location filename="../ui/export/report_writer.cpp" line="513"/>
         <source>Gauss–Markov σ, T</source>
         <translation>Гаусса–Маркова σ, T</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="509"/>
+        <location filename="../ui/export/report_writer.cpp" line="517"/>
         <source>Fit residuals (σ − model)/model, χ²/dof = %1</source>
         <translation>Залишки підгонки (σ − модель)/модель, χ²/ст. св. = %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="513"/>
+        <location filename="../ui/export/report_writer.cpp" line="521"/>
         <source>No noise model was fitted to this axis.</source>
         <translation>Для цієї осі модель шуму не підбиралася.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="518"/>
+        <location filename="../ui/export/report_writer.cpp" line="526"/>
         <source>Notes</source>
         <translation>Примітки</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="579"/>
+        <location filename="../ui/export/report_writer.cpp" line="587"/>
         <source>Generated by %1 on %2.</source>
         <translation>Створено %1 %2.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="585"/>
-        <location filename="../ui/export/report_writer.cpp" line="634"/>
+        <location filename="../ui/export/report_writer.cpp" line="593"/>
         <location filename="../ui/export/report_writer.cpp" line="642"/>
+        <location filename="../ui/export/report_writer.cpp" line="650"/>
         <source>cannot write the report: %1</source>
         <translation>не вдалося записати звіт: %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="596"/>
+        <location filename="../ui/export/report_writer.cpp" line="604"/>
         <source>cannot start the PDF writer</source>
         <translation>не вдалося запустити запис PDF</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="650"/>
+        <location filename="../ui/export/report_writer.cpp" line="658"/>
         <source>the report file must end in .pdf or .html: %1</source>
         <translation>файл звіту має закінчуватися на .pdf або .html: %1</translation>
     </message>
@@ -757,127 +779,127 @@
 <context>
     <name>allanite::ui::ExportController</name>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="33"/>
+        <location filename="../ui/export/export_controller.cpp" line="32"/>
         <source>cannot write the file: %1</source>
         <translation>не вдалося записати файл: %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="53"/>
+        <location filename="../ui/export/export_controller.cpp" line="52"/>
         <source>PDF report (*.pdf);;HTML report (*.html)</source>
         <translation>Звіт PDF (*.pdf);;Звіт HTML (*.html)</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="55"/>
+        <location filename="../ui/export/export_controller.cpp" line="54"/>
         <source>CSV (*.csv);;JSON (*.json)</source>
         <translation>CSV (*.csv);;JSON (*.json)</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="56"/>
+        <location filename="../ui/export/export_controller.cpp" line="55"/>
         <source>Kalibr IMU file (*.yaml)</source>
         <translation>Файл IMU для Kalibr (*.yaml)</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="57"/>
+        <location filename="../ui/export/export_controller.cpp" line="56"/>
         <source>Allanite project (*.allanite)</source>
         <translation>Проєкт Allanite (*.allanite)</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="59"/>
+        <location filename="../ui/export/export_controller.cpp" line="58"/>
         <source>Export</source>
         <translation>Експорт</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="63"/>
+        <location filename="../ui/export/export_controller.cpp" line="62"/>
         <source>Project data</source>
         <translation>Дані проєкту</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="64"/>
+        <location filename="../ui/export/export_controller.cpp" line="63"/>
         <source>Relink…</source>
         <translation>Перепривʼязати…</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="65"/>
+        <location filename="../ui/export/export_controller.cpp" line="64"/>
         <source>Use the stored results</source>
         <translation>Використати збережені результати</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="72"/>
+        <location filename="../ui/export/export_controller.cpp" line="71"/>
         <source>Allanite</source>
         <translation>Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="80"/>
+        <location filename="../ui/export/export_controller.cpp" line="79"/>
         <source>Open project</source>
         <translation>Відкрити проєкт</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="116"/>
+        <location filename="../ui/export/export_controller.cpp" line="115"/>
         <source>Export &amp;report…</source>
         <translation>Експортувати з&amp;віт…</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="117"/>
+        <location filename="../ui/export/export_controller.cpp" line="116"/>
         <source>PDF or HTML report: provenance, settings, plots, coefficients, bias accuracy</source>
         <translation>Звіт PDF або HTML: походження даних, налаштування, графіки, коефіцієнти, точність зміщення</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="118"/>
+        <location filename="../ui/export/export_controller.cpp" line="117"/>
         <source>Export c&amp;urves…</source>
         <translation>Експортувати &amp;криві…</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="119"/>
+        <location filename="../ui/export/export_controller.cpp" line="118"/>
         <source>Every curve point with its interval, α and edf, as CSV or JSON</source>
         <translation>Кожна точка кривої з інтервалом, α та edf, як CSV або JSON</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="120"/>
+        <location filename="../ui/export/export_controller.cpp" line="119"/>
         <source>Export coe&amp;fficients…</source>
         <translation>Експортувати ко&amp;ефіцієнти…</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="121"/>
+        <location filename="../ui/export/export_controller.cpp" line="120"/>
         <source>Export &amp;Kalibr imu.yaml…</source>
         <translation>Експортувати imu.yaml для &amp;Kalibr…</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="122"/>
+        <location filename="../ui/export/export_controller.cpp" line="121"/>
         <source>&amp;Save project…</source>
         <translation>&amp;Зберегти проєкт…</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="123"/>
+        <location filename="../ui/export/export_controller.cpp" line="122"/>
         <source>Open &amp;project…</source>
         <translation>Відкрити &amp;проєкт…</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="209"/>
+        <location filename="../ui/export/export_controller.cpp" line="175"/>
         <source>no hash of the loaded file</source>
         <translation>немає хешу завантаженого файлу</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="241"/>
+        <location filename="../ui/export/export_controller.cpp" line="207"/>
         <source>Kalibr needs gyroscope axes in rad/s and accelerometer axes in m/s² (import with SI units)</source>
         <translation>Kalibr потребує осей гіроскопа в рад/с і осей акселерометра в м/с² (імпортуйте з одиницями SI)</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="275"/>
+        <location filename="../ui/export/export_controller.cpp" line="241"/>
         <source>The data file %1 of the project was not found.</source>
         <translation>Файл даних %1 проєкту не знайдено.</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="276"/>
+        <location filename="../ui/export/export_controller.cpp" line="242"/>
         <source>The data file %1 changed since the project was saved (its SHA-256 differs).</source>
         <translation>Файл даних %1 змінився після збереження проєкту (його SHA-256 інший).</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="281"/>
+        <location filename="../ui/export/export_controller.cpp" line="247"/>
         <source>the project has no stored results</source>
         <translation>у проєкті немає збережених результатів</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="289"/>
+        <location filename="../ui/export/export_controller.cpp" line="255"/>
         <source>Locate %1</source>
         <translation>Знайти %1</translation>
     </message>
@@ -905,7 +927,7 @@
     </message>
     <message>
         <location filename="../ui/dialogs/import_dialog.cpp" line="116"/>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="363"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="386"/>
         <source>Auto-detect</source>
         <translation>Автовизначення</translation>
     </message>
@@ -1005,27 +1027,67 @@
         <translation>Брати період дискретизації з номінальної частоти; стовпець часу, якщо є, однаково перевіряється на пропуски</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="171"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="167"/>
+        <source>Keep them (warn only)</source>
+        <translation>Залишити (лише попередити)</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="168"/>
+        <source>Replace each by the running median</source>
+        <translation>Замінити кожен ковзною медіаною</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="169"/>
+        <source>Split into runs at each spike cluster</source>
+        <translation>Розділити на прогони в кожному скупченні викидів</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="170"/>
+        <source>A spike is a sample beyond k robust SD of the running median; every sample replaced or dropped is listed in the import log</source>
+        <translation>Викид — відлік, що відхиляється від ковзної медіани більш ніж на k робастних СКВ; кожен замінений або вилучений відлік наведено в журналі імпорту</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="178"/>
+        <source>k = </source>
+        <translation>k = </translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="179"/>
+        <source> robust SD</source>
+        <translation> робастних СКВ</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="180"/>
+        <source>Spike threshold in robust standard deviations (1.4826 × MAD); at least 3</source>
+        <translation>Поріг викиду в робастних стандартних відхиленнях (1.4826 × MAD); щонайменше 3</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="183"/>
+        <source>Spikes:</source>
+        <translation>Викиди:</translation>
+    </message>
+    <message>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="190"/>
         <source>Note</source>
         <translation>Примітка</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="173"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="192"/>
         <source>Tick the columns to import as axes; SI value = raw × scale × unit factor (e.g. g → 9.80665 m/s²). An empty unit keeps the values as they are.</source>
         <translation>Позначте стовпці, які імпортувати як осі; значення в SI = сире × масштаб × множник одиниці (напр., g → 9,80665 м/с²). Порожня одиниця залишає значення як є.</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="316"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="339"/>
         <source>. Pick the time column above, or tick “Nominal rate” and give the sample rate.</source>
         <translation>. Виберіть стовпець часу вище або позначте «Номінальна частота» і задайте частоту дискретизації.</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="317"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="340"/>
         <source>&lt;b&gt;The importer cannot read the preview&lt;/b&gt; (line %1): %2</source>
         <translation>&lt;b&gt;Імпортер не може прочитати попередній перегляд&lt;/b&gt; (рядок %1): %2</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/dialogs/import_dialog.cpp" line="336"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="359"/>
         <source>Detected: &lt;b&gt;%1&lt;/b&gt;, %2, time “%3”, rate %4 Hz (from the first %n sample(s))</source>
         <translation>
             <numerusform>Виявлено: &lt;b&gt;%1&lt;/b&gt;, %2, час «%3», частота %4 Гц (з першого %n відліку)</numerusform>
@@ -1034,52 +1096,52 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="362"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="385"/>
         <source>Auto-detect (found “%1”)</source>
         <translation>Автовизначення (знайдено «%1»)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="365"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="388"/>
         <source>None: equally spaced at the nominal rate</source>
         <translation>Немає: рівномірно з номінальною частотою</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="416"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="439"/>
         <source>guessed from the name: check</source>
         <translation>вгадано з назви: перевірте</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="417"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="440"/>
         <source>as last time for this header</source>
         <translation>як минулого разу для цього заголовка</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="456"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="479"/>
         <source>as is</source>
         <translation>як є</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="457"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="480"/>
         <source>The unit of the values in the file; empty: keep them as they are</source>
         <translation>Одиниця значень у файлі; порожня: залишити їх як є</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="488"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="511"/>
         <source>The preview cannot be read with these settings (see above).</source>
         <translation>З цими параметрами попередній перегляд не читається (див. вище).</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="503"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="526"/>
         <source>“%1” is not a unit Allanite knows for %2 data (column %3).</source>
         <translation>«%1» — невідома Allanite одиниця для даних типу «%2» (стовпець %3).</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="515"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="538"/>
         <source>No column is ticked for import.</source>
         <translation>Жоден стовпець не позначено для імпорту.</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="522"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="545"/>
         <source>With these units the accelerometers read |a| = %1 g at rest; a static accelerometer reads about 1 g. Check the units.</source>
         <translation>З цими одиницями акселерометри у спокої показують |a| = %1 g; нерухомий акселерометр показує близько 1 g. Перевірте одиниці.</translation>
     </message>
@@ -1129,42 +1191,42 @@
         <translation>Рух:</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="167"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="186"/>
         <source>Axes</source>
         <translation>Осі</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="171"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="190"/>
         <source>Column (import?)</source>
         <translation>Стовпець (імпортувати?)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="171"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="190"/>
         <source>Input unit</source>
         <translation>Вхідна одиниця</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="171"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="190"/>
         <source>Scale</source>
         <translation>Масштаб</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="182"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="201"/>
         <source>No import warnings in the preview</source>
         <translation>У попередньому перегляді немає попереджень імпорту</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="332"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="355"/>
         <source>time column “%1” (%2)</source>
         <translation>стовпець часу «%1» (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="334"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="357"/>
         <source>no time column</source>
         <translation>без стовпця часу</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/dialogs/import_dialog.cpp" line="341"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="364"/>
         <source>Detected: &lt;b&gt;%1&lt;/b&gt; delimiter, %2, %3, rate %4 Hz (from the first %n line(s))</source>
         <translation>
             <numerusform>Визначено: роздільник &lt;b&gt;%1&lt;/b&gt;, %2, %3, частота %4 Гц (за першим %n рядком)</numerusform>
@@ -1173,17 +1235,17 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="344"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="367"/>
         <source>header on line %1</source>
         <translation>заголовок у рядку %1</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="344"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="367"/>
         <source>no header</source>
         <translation>без заголовка</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="352"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="375"/>
         <source>line %1: %2</source>
         <translation>рядок %1: %2</translation>
     </message>
@@ -1282,18 +1344,18 @@
         <translation>R — лінійний дрейф: нахил +1 (σ² = R²τ²/2)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="81"/>
+        <location filename="../ui/main_window.cpp" line="82"/>
         <source>&lt; %1 (n.i.)</source>
         <translation>&lt; %1 (не визн.)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="113"/>
-        <location filename="../ui/main_window.cpp" line="661"/>
+        <location filename="../ui/main_window.cpp" line="121"/>
+        <location filename="../ui/main_window.cpp" line="679"/>
         <source>Open logs</source>
         <translation>Відкрити журнали</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="114"/>
+        <location filename="../ui/main_window.cpp" line="122"/>
         <source>A session with %n run(s) is open. Add the %1 file(s) as runs, or replace the session?</source>
         <translation>
             <numerusform>Відкрито сеанс із %n записом. Додати файли (%1) як записи чи замінити сеанс?</numerusform>
@@ -1302,33 +1364,38 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="118"/>
+        <location filename="../ui/main_window.cpp" line="126"/>
         <source>Add as runs</source>
         <translation>Додати як записи</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="119"/>
+        <location filename="../ui/main_window.cpp" line="127"/>
         <source>Replace</source>
         <translation>Замінити</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="160"/>
-        <location filename="../ui/main_window.cpp" line="527"/>
+        <location filename="../ui/main_window.cpp" line="168"/>
+        <location filename="../ui/main_window.cpp" line="540"/>
         <source>%1 — Allanite</source>
         <translation>%1 — Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="272"/>
+        <location filename="../ui/main_window.cpp" line="280"/>
         <source>Set %1 region</source>
         <translation>Задати область %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="187"/>
+        <location filename="../ui/main_window.cpp" line="195"/>
         <source>%1 failed (%2): %3</source>
         <translation>%1: помилка (%2): %3</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="189"/>
+        <location filename="../ui/main_window.cpp" line="83"/>
+        <source>n.i.</source>
+        <translation>не визн.</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="197"/>
         <source>%1
 
 (error: %2)</source>
@@ -1337,417 +1404,432 @@
 (помилка: %2)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="192"/>
+        <location filename="../ui/main_window.cpp" line="200"/>
         <source>%1 cancelled; the previous results are kept</source>
         <translation>%1: скасовано; попередні результати збережено</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="208"/>
+        <location filename="../ui/main_window.cpp" line="216"/>
         <source>no fit</source>
         <translation>немає підгонки</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="214"/>
+        <location filename="../ui/main_window.cpp" line="222"/>
         <source>unreachable: the floor is σ_min = %1 %2</source>
         <translation>недосяжно: нижня межа σ_min = %1 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="215"/>
+        <location filename="../ui/main_window.cpp" line="223"/>
         <source>average for τ ≥ %1 s</source>
         <translation>усереднюйте τ ≥ %1 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="341"/>
+        <location filename="../ui/main_window.cpp" line="349"/>
         <source>Weighted fit</source>
         <translation>Зважена підгонка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="341"/>
+        <location filename="../ui/main_window.cpp" line="349"/>
         <source>Paper&apos;s fit</source>
         <translation>Підгонка за статтею</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="391"/>
+        <location filename="../ui/main_window.cpp" line="403"/>
         <source>Fit %1</source>
         <translation>Підбирати %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="392"/>
+        <location filename="../ui/main_window.cpp" line="404"/>
         <source>Do not fit %1</source>
         <translation>Не підбирати %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="528"/>
+        <location filename="../ui/main_window.cpp" line="541"/>
         <source>Allanite</source>
         <translation>Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="529"/>
+        <location filename="../ui/main_window.cpp" line="542"/>
         <source>Allan deviation</source>
         <translation>Девіація Аллана</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="530"/>
+        <location filename="../ui/main_window.cpp" line="543"/>
         <source>Time series</source>
         <translation>Часовий ряд</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="531"/>
+        <location filename="../ui/main_window.cpp" line="544"/>
         <source>&amp;Open logs…</source>
         <translation>&amp;Відкрити журнали…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="532"/>
+        <location filename="../ui/main_window.cpp" line="545"/>
         <source>Open one or more sensor logs; each file becomes a run (Ctrl+O)</source>
         <translation>Відкрити один або кілька журналів датчика; кожен файл стає записом (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="533"/>
+        <location filename="../ui/main_window.cpp" line="546"/>
         <source>Open &amp;demo session</source>
         <translation>Відкрити &amp;демонстраційний сеанс</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="534"/>
+        <location filename="../ui/main_window.cpp" line="547"/>
         <source>Three simulated 3-hour runs of a 3-axis MEMS accelerometer (Ctrl+D)</source>
         <translation>Три змодельовані 3-годинні записи 3-осьового МЕМС-акселерометра (Ctrl+D)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="535"/>
+        <location filename="../ui/main_window.cpp" line="548"/>
         <source>&amp;Export plot…</source>
         <translation>&amp;Експортувати графік…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="536"/>
+        <location filename="../ui/main_window.cpp" line="549"/>
         <source>Save the Allan plot as PNG, SVG or PDF (Ctrl+E)</source>
         <translation>Зберегти графік Аллана як PNG, SVG або PDF (Ctrl+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="537"/>
+        <location filename="../ui/main_window.cpp" line="550"/>
         <source>&amp;Quit</source>
         <translation>Ви&amp;йти</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="538"/>
+        <location filename="../ui/main_window.cpp" line="551"/>
         <source>&amp;Copy table</source>
         <translation>&amp;Копіювати таблицю</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="539"/>
+        <location filename="../ui/main_window.cpp" line="552"/>
         <source>Copy the visible results table as TSV and HTML (Ctrl+Shift+C)</source>
         <translation>Копіювати видиму таблицю результатів як TSV і HTML (Ctrl+Shift+C)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="540"/>
+        <location filename="../ui/main_window.cpp" line="553"/>
+        <source>Show &amp;classic curve beside robust</source>
+        <translation>Показувати &amp;класичну криву поруч із робастною</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="554"/>
+        <source>With robust curves, draw the classic curve lighter behind each robust one (never fitted)</source>
+        <translation>За робастних кривих малювати світлішу класичну криву позаду кожної робастної (не апроксимується)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="555"/>
         <source>Slope &amp;guides</source>
         <translation>Лінії &amp;нахилу</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="541"/>
+        <location filename="../ui/main_window.cpp" line="556"/>
         <source>Show the −1, −½, 0, +½, +1 slope lines with their IEEE read-offs; drag a line to move it (G)</source>
         <translation>Показати лінії нахилу −1, −½, 0, +½, +1 зі зчитуванням за IEEE; перетягніть лінію, щоб її пересунути (G)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="542"/>
+        <location filename="../ui/main_window.cpp" line="557"/>
         <source>Model &amp;components</source>
         <translation>&amp;Складові моделі</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="543"/>
+        <location filename="../ui/main_window.cpp" line="558"/>
         <source>Draw each noise term of the selected run&apos;s fit as a dashed line (C)</source>
         <translation>Показати кожну складову шуму моделі вибраного запису штриховою лінією (C)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="544"/>
+        <location filename="../ui/main_window.cpp" line="559"/>
         <source>&amp;Fitted model</source>
         <translation>&amp;Підібрана модель</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="545"/>
+        <location filename="../ui/main_window.cpp" line="560"/>
         <source>Draw the fitted noise model over each curve (F)</source>
         <translation>Показати підібрану модель шуму над кожною кривою (F)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="546"/>
+        <location filename="../ui/main_window.cpp" line="561"/>
         <source>&amp;Weighted fit (Ceres)</source>
         <translation>&amp;Зважена підгонка (Ceres)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="547"/>
+        <location filename="../ui/main_window.cpp" line="562"/>
         <source>Weights from each point&apos;s confidence interval instead of the paper&apos;s iterative least squares</source>
         <translation>Ваги з довірчого інтервалу кожної точки замість ітеративних найменших квадратів зі статті</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="548"/>
+        <location filename="../ui/main_window.cpp" line="563"/>
         <source>&amp;Robust Allan variance</source>
         <translation>&amp;Робастна дисперсія Аллана</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="549"/>
+        <location filename="../ui/main_window.cpp" line="564"/>
         <source>ADEV/OADEV by a robust M-estimator that resists spikes and heavy tails, with its own intervals; the fit uses it</source>
         <translation>ADEV/OADEV робастним M-оцінювачем, стійким до викидів і важких хвостів, з власними інтервалами; підгонка використовує її</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="550"/>
+        <location filename="../ui/main_window.cpp" line="565"/>
         <source>&amp;Datasheet units</source>
         <translation>Одиниці &amp;довідника</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="551"/>
+        <location filename="../ui/main_window.cpp" line="566"/>
         <source>Show the tables in datasheet units (µg/√Hz, °/√h, ...) instead of SI (U)</source>
         <translation>Показувати таблиці в одиницях довідкових даних (µg/√Гц, °/√год, ...) замість SI (U)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="552"/>
+        <location filename="../ui/main_window.cpp" line="567"/>
         <source>&amp;Reset zoom</source>
         <translation>&amp;Скинути масштаб</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="553"/>
+        <location filename="../ui/main_window.cpp" line="568"/>
         <source>Fit the axes to the data (Home)</source>
         <translation>Підлаштувати осі під дані (Home)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="554"/>
+        <location filename="../ui/main_window.cpp" line="569"/>
         <source>&amp;About Allanite</source>
         <translation>&amp;Про Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="555"/>
+        <location filename="../ui/main_window.cpp" line="570"/>
         <source>&amp;Preferences…</source>
         <translation>&amp;Параметри…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="556"/>
+        <location filename="../ui/main_window.cpp" line="571"/>
         <source>About &amp;Qt</source>
         <translation>Про &amp;Qt</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="557"/>
+        <location filename="../ui/main_window.cpp" line="572"/>
         <source>&amp;Undo</source>
         <translation>&amp;Скасувати</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="558"/>
+        <location filename="../ui/main_window.cpp" line="573"/>
         <source>&amp;Redo</source>
         <translation>&amp;Повторити</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="559"/>
+        <location filename="../ui/main_window.cpp" line="574"/>
         <source>&amp;File</source>
         <translation>&amp;Файл</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="560"/>
+        <location filename="../ui/main_window.cpp" line="575"/>
         <source>Open &amp;recent</source>
         <translation>&amp;Недавні</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="561"/>
+        <location filename="../ui/main_window.cpp" line="576"/>
         <source>&amp;Edit</source>
         <translation>&amp;Редагування</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="562"/>
+        <location filename="../ui/main_window.cpp" line="577"/>
         <source>&amp;View</source>
         <translation>&amp;Вигляд</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="563"/>
+        <location filename="../ui/main_window.cpp" line="578"/>
         <source>&amp;Theme</source>
         <translation>&amp;Тема</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="564"/>
+        <location filename="../ui/main_window.cpp" line="579"/>
         <source>&amp;Language</source>
         <translation>&amp;Мова</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="565"/>
+        <location filename="../ui/main_window.cpp" line="580"/>
         <source>&amp;Analysis</source>
         <translation>&amp;Аналіз</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="566"/>
+        <location filename="../ui/main_window.cpp" line="581"/>
         <source>&amp;Help</source>
         <translation>&amp;Довідка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="567"/>
+        <location filename="../ui/main_window.cpp" line="582"/>
         <source>System</source>
         <translation>Системна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="567"/>
+        <location filename="../ui/main_window.cpp" line="582"/>
         <source>Light</source>
         <translation>Світла</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="567"/>
+        <location filename="../ui/main_window.cpp" line="582"/>
         <source>Dark</source>
         <translation>Темна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="569"/>
+        <location filename="../ui/main_window.cpp" line="584"/>
         <source>System language</source>
         <translation>Мова системи</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="571"/>
+        <location filename="../ui/main_window.cpp" line="586"/>
         <source>Main toolbar</source>
         <translation>Головна панель інструментів</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="572"/>
+        <location filename="../ui/main_window.cpp" line="587"/>
         <source>Data</source>
         <translation>Дані</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="573"/>
+        <location filename="../ui/main_window.cpp" line="588"/>
         <source>Results</source>
         <translation>Результати</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="574"/>
+        <location filename="../ui/main_window.cpp" line="589"/>
         <source>Table 2 (run to run)</source>
         <translation>Таблиця 2 (між записами)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="575"/>
+        <location filename="../ui/main_window.cpp" line="590"/>
         <source>Bias accuracy</source>
         <translation>Точність зміщення</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="576"/>
+        <location filename="../ui/main_window.cpp" line="591"/>
         <source>Regions</source>
         <translation>Області</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="577"/>
+        <location filename="../ui/main_window.cpp" line="592"/>
         <source>Import log</source>
         <translation>Журнал імпорту</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="578"/>
+        <location filename="../ui/main_window.cpp" line="593"/>
         <source>What the importer reported about the opened files appears here</source>
         <translation>Тут з’являється те, що імпортер повідомив про відкриті файли</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="579"/>
+        <location filename="../ui/main_window.cpp" line="594"/>
         <source>Statistic: ADEV non-overlapping, OADEV overlapping Allan, MDEV modified, TDEV time, HDEV/OHDEV Hadamard, TOTDEV total</source>
         <translation>Статистика: ADEV без перекриття, OADEV Аллана з перекриттям, MDEV модифікована, TDEV часова, HDEV/OHDEV Адамара, TOTDEV повна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="580"/>
+        <location filename="../ui/main_window.cpp" line="595"/>
         <source>Octave τ</source>
         <translation>τ за октавами</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1022"/>
+        <location filename="../ui/main_window.cpp" line="989"/>
+        <source> — non-Gaussian differences: its interval is unreliable</source>
+        <translation> — негаусові різниці: її інтервал ненадійний</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="1042"/>
         <source>Logs (*.csv *.txt *.tsv *.dat *.log *.gz *.bag *.db3 *.mcap *.h5 *.hdf5 *.mat);;All files (*)</source>
         <translation>Журнали (*.csv *.txt *.tsv *.dat *.log *.gz *.bag *.db3 *.mcap *.h5 *.hdf5 *.mat);;Усі файли (*)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="580"/>
+        <location filename="../ui/main_window.cpp" line="595"/>
         <source>Many τ (~20/decade)</source>
         <translation>Багато τ (~20 на декаду)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="580"/>
+        <location filename="../ui/main_window.cpp" line="595"/>
         <source>All τ</source>
         <translation>Усі τ</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="580"/>
+        <location filename="../ui/main_window.cpp" line="595"/>
         <source>Decade τ (1-2-4)</source>
         <translation>τ за декадами (1-2-4)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="582"/>
+        <location filename="../ui/main_window.cpp" line="597"/>
         <source>Which averaging times τ = m·τ0 to evaluate</source>
         <translation>Для яких часів усереднення τ = m·τ0 обчислювати</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="583"/>
+        <location filename="../ui/main_window.cpp" line="598"/>
         <source>CI 68.3 %</source>
         <translation>ДІ 68,3 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="583"/>
+        <location filename="../ui/main_window.cpp" line="598"/>
         <source>CI 90 %</source>
         <translation>ДІ 90 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="583"/>
+        <location filename="../ui/main_window.cpp" line="598"/>
         <source>CI 95 %</source>
         <translation>ДІ 95 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="583"/>
+        <location filename="../ui/main_window.cpp" line="598"/>
         <source>CI 99 %</source>
         <translation>ДІ 99 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="585"/>
+        <location filename="../ui/main_window.cpp" line="600"/>
         <source>Two-sided χ² confidence level of each point (EDF after Greenhall &amp; Riley)</source>
         <translation>Двобічний довірчий рівень χ² кожної точки (EDF за Greenhall і Riley)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="586"/>
+        <location filename="../ui/main_window.cpp" line="601"/>
         <source>Hide CIs</source>
         <translation>Сховати ДІ</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="586"/>
+        <location filename="../ui/main_window.cpp" line="601"/>
         <source>Error bars</source>
         <translation>Планки похибок</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="586"/>
+        <location filename="../ui/main_window.cpp" line="601"/>
         <source>Band</source>
         <translation>Смуга</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="588"/>
+        <location filename="../ui/main_window.cpp" line="603"/>
         <source>How the confidence intervals are drawn</source>
         <translation>Як показувати довірчі інтервали</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="589"/>
+        <location filename="../ui/main_window.cpp" line="604"/>
         <source> Region: </source>
         <translation> Область: </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="590"/>
+        <location filename="../ui/main_window.cpp" line="605"/>
         <source>Pan</source>
         <translation>Зсув</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="591"/>
+        <location filename="../ui/main_window.cpp" line="606"/>
         <source>Drag to pan, wheel to zoom (Alt+0)</source>
         <translation>Перетягуйте для зсуву, коліщатко — масштаб (Alt+0)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="595"/>
+        <location filename="../ui/main_window.cpp" line="610"/>
         <source>Drag across the plot to set the τ band fitted by this term (Alt+%1). %2</source>
         <translation>Протягніть по графіку, щоб задати смугу τ для цієї складової (Alt+%1). %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="598"/>
+        <location filename="../ui/main_window.cpp" line="613"/>
         <source>Fit term %1</source>
         <translation>Підбирати складову %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="618"/>
+        <location filename="../ui/main_window.cpp" line="634"/>
         <source>Simulating the demo session</source>
         <translation>Моделювання демонстраційного сеансу</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="626"/>
+        <location filename="../ui/main_window.cpp" line="642"/>
         <source>Demo session ready in %1 s</source>
         <translation>Демонстраційний сеанс готовий за %1 с</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="647"/>
+        <location filename="../ui/main_window.cpp" line="665"/>
         <source>%n files</source>
         <translation>
             <numerusform>%n файл</numerusform>
@@ -1756,17 +1838,17 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="649"/>
+        <location filename="../ui/main_window.cpp" line="667"/>
         <source>Importing %1</source>
         <translation>Імпорт %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="660"/>
+        <location filename="../ui/main_window.cpp" line="678"/>
         <source>Not added: %1</source>
         <translation>Не додано: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="669"/>
+        <location filename="../ui/main_window.cpp" line="687"/>
         <source>Loaded %1 (%n import warning(s))</source>
         <translation>
             <numerusform>Завантажено %1 (%n попередження імпорту)</numerusform>
@@ -1775,7 +1857,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="677"/>
+        <location filename="../ui/main_window.cpp" line="695"/>
         <source>%1: %2 rows, %3 Hz, %4 delimiter, %n warning(s)</source>
         <translation>
             <numerusform>%1: %2 рядків, %3 Гц, роздільник %4, %n попередження</numerusform>
@@ -1784,138 +1866,138 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="682"/>
+        <location filename="../ui/main_window.cpp" line="700"/>
         <source>  line %1: %2</source>
         <translation>  рядок %1: %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="683"/>
+        <location filename="../ui/main_window.cpp" line="701"/>
         <source>  … and %1 more</source>
         <translation>  … і ще %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="686"/>
+        <location filename="../ui/main_window.cpp" line="704"/>
         <source>  line %1: axis &apos;%2&apos; spike %3 dropped</source>
         <translation>  рядок %1: вісь «%2», викид %3 відкинуто</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="687"/>
+        <location filename="../ui/main_window.cpp" line="705"/>
         <source>  line %1: axis &apos;%2&apos; spike %3 replaced by %4</source>
         <translation>  рядок %1: вісь «%2», викид %3 замінено на %4</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="705"/>
+        <location filename="../ui/main_window.cpp" line="724"/>
         <source>Computing %1</source>
         <translation>Обчислення %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="730"/>
+        <location filename="../ui/main_window.cpp" line="754"/>
         <source>%1 · %2: %3 realisations of the fitted model</source>
         <translation>%1 · %2: %3 реалізацій підібраної моделі</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="733"/>
+        <location filename="../ui/main_window.cpp" line="757"/>
         <source>Monte Carlo check</source>
         <translation>Перевірка Монте-Карло</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="775"/>
+        <location filename="../ui/main_window.cpp" line="798"/>
         <source>%1 of %2 curves fitted in %3 ms</source>
         <translation>Підібрано %1 з %2 кривих за %3 мс</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="838"/>
+        <location filename="../ui/main_window.cpp" line="861"/>
         <source>Run</source>
         <translation>Запис</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="841"/>
+        <location filename="../ui/main_window.cpp" line="864"/>
         <source>τ_opt (s)</source>
         <translation>τ_opt (с)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="841"/>
+        <location filename="../ui/main_window.cpp" line="864"/>
         <source>σ_min (%1)</source>
         <translation>σ_min (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="841"/>
+        <location filename="../ui/main_window.cpp" line="864"/>
         <source>χ²/dof</source>
         <translation>χ²/ст. св.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="867"/>
+        <location filename="../ui/main_window.cpp" line="886"/>
         <source>eq. 11 (N, B, K)</source>
         <translation>рівн. 11 (N, B, K)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="870"/>
+        <location filename="../ui/main_window.cpp" line="889"/>
         <source>no minimum: τ_opt ≥ %1 s</source>
         <translation>мінімуму немає: τ_opt ≥ %1 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="871"/>
+        <location filename="../ui/main_window.cpp" line="890"/>
         <source>no minimum in the model</source>
         <translation>у моделі немає мінімуму</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="893"/>
+        <location filename="../ui/main_window.cpp" line="911"/>
         <source>mean</source>
         <translation>середнє</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="893"/>
+        <location filename="../ui/main_window.cpp" line="911"/>
         <source>CI low (%1 %)</source>
         <translation>ДІ нижня (%1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="894"/>
+        <location filename="../ui/main_window.cpp" line="912"/>
         <source>CI high (%1 %)</source>
         <translation>ДІ верхня (%1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="894"/>
+        <location filename="../ui/main_window.cpp" line="912"/>
         <source>SD (run to run)</source>
         <translation>СКВ (між записами)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="950"/>
+        <location filename="../ui/main_window.cpp" line="968"/>
         <source>τ = %1 s   σ = %2</source>
         <translation>τ = %1 с   σ = %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="966"/>
+        <location filename="../ui/main_window.cpp" line="984"/>
         <source>   %1 · %2: σ(%3 s) = %4, local slope %5</source>
         <translation>   %1 · %2: σ(%3 с) = %4, локальний нахил %5</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="981"/>
+        <location filename="../ui/main_window.cpp" line="1001"/>
         <source>Unknown image type: use .png, .svg or .pdf</source>
         <translation>Невідомий тип зображення: використовуйте .png, .svg або .pdf</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1009"/>
-        <location filename="../ui/main_window.cpp" line="1015"/>
+        <location filename="../ui/main_window.cpp" line="1029"/>
+        <location filename="../ui/main_window.cpp" line="1035"/>
         <source>Export plot</source>
         <translation>Експорт графіка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1010"/>
+        <location filename="../ui/main_window.cpp" line="1030"/>
         <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
         <translation>Зображення PNG (*.png);;Рисунок SVG (*.svg);;Документ PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1016"/>
+        <location filename="../ui/main_window.cpp" line="1036"/>
         <source>Saved %1</source>
         <translation>Збережено %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1021"/>
+        <location filename="../ui/main_window.cpp" line="1041"/>
         <source>Open sensor logs</source>
         <translation>Відкрити журнали датчиків</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="1056"/>
+        <location filename="../ui/main_window.cpp" line="1076"/>
         <source>%1 + %n more</source>
         <translation>
             <numerusform>%1 і ще %n</numerusform>
@@ -1924,12 +2006,12 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1079"/>
+        <location filename="../ui/main_window.cpp" line="1099"/>
         <source>About Allanite</source>
         <translation>Про Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1080"/>
+        <location filename="../ui/main_window.cpp" line="1100"/>
         <source>&lt;h3&gt;Allanite %1&lt;/h3&gt;&lt;p&gt;An Allan-variance workbench for inertial sensors: Allan-family statistics with confidence intervals, the five-term IEEE noise model, and the optimal bias-averaging time after A. V. Rudyk.&lt;/p&gt;&lt;p&gt;Licence: GNU General Public License, version 3 or later.&lt;/p&gt;&lt;p&gt;Built with Qt %2, QCustomPlot, Eigen, Ceres Solver, Boost.Math and FFTW.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Allanite %1&lt;/h3&gt;&lt;p&gt;Робоче місце аналізу варіації Аллана для інерціальних датчиків: статистики сімейства Аллана з довірчими інтервалами, п’ятискладова модель шуму IEEE та оптимальний час усереднення зміщення за О. В. Рудиком.&lt;/p&gt;&lt;p&gt;Ліцензія: GNU General Public License, версія 3 або новіша.&lt;/p&gt;&lt;p&gt;Зібрано з Qt %2, QCustomPlot, Eigen, Ceres Solver, Boost.Math і FFTW.&lt;/p&gt;</translation>
     </message>

@@ -355,6 +355,10 @@ void MainWindow::createActions() {
     s.robust = on;
     startRecompute(s);
   });
+  act_classic_ = new QAction(this);
+  act_classic_->setCheckable(true);
+  act_classic_->setChecked(doc_->showClassic());
+  connect(act_classic_, &QAction::toggled, doc_, &AnalysisDocument::setShowClassic);
   act_units_ = new QAction(this);
   act_units_->setCheckable(true);
   act_units_->setShortcut(QKeySequence(Qt::Key_U));
@@ -425,6 +429,7 @@ void MainWindow::createMenus() {
   view_menu_->addAction(act_fit_);
   view_menu_->addAction(act_components_);
   view_menu_->addAction(act_guides_);
+  view_menu_->addAction(act_classic_);
   view_menu_->addAction(act_reset_zoom_);
   view_menu_->addAction(act_units_);
   view_menu_->addSeparator();
@@ -545,6 +550,8 @@ void MainWindow::retranslate() {
   act_quit_->setText(tr("&Quit"));
   act_copy_->setText(tr("&Copy table"));
   act_copy_->setToolTip(tr("Copy the visible results table as TSV and HTML (Ctrl+Shift+C)"));
+  act_classic_->setText(tr("Show &classic curve beside robust"));
+  act_classic_->setToolTip(tr("With robust curves, draw the classic curve lighter behind each robust one (never fitted)"));
   act_guides_->setText(tr("Slope &guides"));
   act_guides_->setToolTip(tr("Show the −1, −½, 0, +½, +1 slope lines with their IEEE read-offs; drag a line to move it (G)"));
   act_components_->setText(tr("Model &components"));
@@ -715,12 +722,17 @@ void MainWindow::startRecompute(const AnalysisSettings& settings) {
   }
   const ImportProvenance provenance = doc_->provenance();
   jobs_->start(tr("Computing %1").arg(statisticShortName(settings.stat)), [this, session, settings, provenance](const ProgressFn& progress) -> Result<JobApply> {
-    auto curves = computeSessionCurves(*session, settings, provenance, progress);
+    // With robust curves the classic ones follow in the same job (the last tenth of its progress).
+    const double split = settings.robust ? 0.9 : 1.0;
+    auto curves = computeSessionCurves(*session, settings, provenance, [&](double f) { return reportProgress(progress, split * f); });
     if (!curves) return curves.error();
+    auto classic = computeClassicCurves(*session, settings, [&](double f) { return reportProgress(progress, split + (1.0 - split) * f); });
+    if (!classic) return classic.error();
     auto grid = std::make_shared<AnalysisRecord>(std::move(*curves));
-    return JobApply([this, grid, settings, session]() {
+    auto beside = std::make_shared<ClassicCurves>(std::move(*classic));
+    return JobApply([this, grid, beside, settings, session]() {
       if (doc_->sharedSession() != session) return;  // another session was loaded meanwhile
-      doc_->setCurves(std::move(*grid), settings);
+      doc_->setCurves(std::move(*grid), settings, std::move(*beside));
     });
   });
 }
@@ -973,6 +985,8 @@ void MainWindow::updateReadout(QCustomPlot* plot, QMouseEvent* event) {
                     .arg(qs(doc_->session()->runs[r].name), qs(doc_->session()->runs[r].axes[a].name),
                          formatValue((*c)[i].tau, 4), formatValue((*c)[i].dev, 4),
                          formatFixed(s, 2));
+        if ((*c)[i].non_gaussian)
+          slope += tr(" — non-Gaussian differences: its interval is unreliable");
       }
     }
   }

@@ -66,6 +66,8 @@ class MainWindow : public QMainWindow {
   const AllanPlotItems& plotItems() const { return paneItems(0); }
   LanguageManager* language() const { return language_; }
   QAction* slopeGuidesAction() const { return act_guides_; }
+  QAction* robustAction() const { return act_robust_; }
+  QAction* classicCurveAction() const { return act_classic_; }
   QAction* undoAction() const { return act_undo_; }
   QAction* unitsAction() const { return act_units_; }
   QAction* redoAction() const { return act_redo_; }
@@ -199,6 +201,7 @@ class MainWindow : public QMainWindow {
   QAction* act_about_qt_ = nullptr;
   QAction* act_weighted_ = nullptr;
   QAction* act_robust_ = nullptr;
+  QAction* act_classic_ = nullptr;
   QActionGroup* region_group_ = nullptr;
   QVector<QAction*> region_actions_;  // pan, Q, N, B, K, R
   QActionGroup* theme_group_ = nullptr;

@@ -5,6 +5,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QFile>
 #include <QPushButton>
 #include <QSettings>
@@ -202,6 +203,40 @@ class TestImportDialog : public QObject {
     QVERIFY(!dialog.options().static_only);
     dialog.staticOnlyBox()->setChecked(true);
     QVERIFY(dialog.options().static_only);
+  }
+
+  void spikePolicyReachesTheOptions() {
+    // One spike in an otherwise quiet gyro: keep by default with k = 8, remove replaces it (listed).
+    QTemporaryDir dir;
+    const QString path = writeLog(dir, kPlainHeader);
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QList<QByteArray> lines = f.readAll().split('\n');
+    f.close();
+    lines[201] = "2.00,25.0" + lines[201].mid(lines[201].indexOf(',', 5));  // data line 201 = file line 202
+    QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    f.write(lines.join('\n'));
+    f.close();
+    ImportDialog dialog({path});
+    QVERIFY2(dialog.previewOk(), qPrintable(dialog.detectionText()));
+    QCOMPARE(dialog.options().spikes.policy, SpikePolicy::Keep);
+    QCOMPARE(dialog.options().spikes.k, 8.0);
+    dialog.spikeKBox()->setValue(1.0);
+    QCOMPARE(dialog.spikeKBox()->value(), 3.0);  // never below 3
+    dialog.unitBox(0)->setEditText(QString());  // as is: the spike keeps its written value
+    dialog.spikeKBox()->setValue(6.0);
+    dialog.spikePolicyBox()->setCurrentIndex(dialog.spikePolicyBox()->findData(static_cast<int>(SpikePolicy::Remove)));
+    QVERIFY(dialog.okButton()->isEnabled());
+    const ImportOptions o = dialog.options();
+    QCOMPARE(o.spikes.policy, SpikePolicy::Remove);
+    QCOMPARE(o.spikes.k, 6.0);
+    auto imported = importFile(path.toStdString(), o);
+    QVERIFY2(imported.ok(), imported ? "" : imported.error().message.c_str());
+    QCOMPARE(imported->summary.spike_changes.size(), std::size_t{1});
+    QCOMPARE(imported->summary.spike_changes.front().line, std::int64_t{202});
+    QCOMPARE(imported->summary.spike_changes.front().old_value, 25.0);
+    dialog.spikePolicyBox()->setCurrentIndex(dialog.spikePolicyBox()->findData(static_cast<int>(SpikePolicy::Split)));
+    QCOMPARE(dialog.options().spikes.policy, SpikePolicy::Split);
   }
 };
 

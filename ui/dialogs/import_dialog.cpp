@@ -162,6 +162,25 @@ ImportDialog::ImportDialog(const QStringList& paths, QWidget* parent) : QDialog(
   static_only_->setToolTip(tr("Every run is checked for motion, level changes and handling; this cuts each run to its "
                               "longest static stretch (the import log says what was left out)"));
   form->addRow(tr("Motion:"), static_only_);
+  auto* spike_row = new QHBoxLayout;
+  spike_policy_ = new QComboBox(form_box);
+  spike_policy_->addItem(tr("Keep them (warn only)"), static_cast<int>(SpikePolicy::Keep));
+  spike_policy_->addItem(tr("Replace each by the running median"), static_cast<int>(SpikePolicy::Remove));
+  spike_policy_->addItem(tr("Split into runs at each spike cluster"), static_cast<int>(SpikePolicy::Split));
+  spike_policy_->setToolTip(tr("A spike is a sample beyond k robust SD of the running median; every sample replaced or "
+                               "dropped is listed in the import log"));
+  spike_k_ = new QDoubleSpinBox(form_box);
+  const SpikeOptions spike_defaults;
+  spike_k_->setRange(3.0, 1000.0);
+  spike_k_->setDecimals(1);
+  spike_k_->setSingleStep(0.5);
+  spike_k_->setValue(spike_defaults.k);
+  spike_k_->setPrefix(tr("k = "));
+  spike_k_->setSuffix(tr(" robust SD"));
+  spike_k_->setToolTip(tr("Spike threshold in robust standard deviations (1.4826 × MAD); at least 3"));
+  spike_row->addWidget(spike_policy_, 2);
+  spike_row->addWidget(spike_k_, 1);
+  form->addRow(tr("Spikes:"), spike_row);
   layout->addWidget(form_box);
 
   auto* map_box = new QGroupBox(tr("Axes"), this);
@@ -207,6 +226,8 @@ ImportDialog::ImportDialog(const QStringList& paths, QWidget* parent) : QDialog(
   });
   connect(time_unit_, &QComboBox::currentIndexChanged, this, &ImportDialog::analyse);
   connect(gaps_, &QComboBox::currentIndexChanged, this, &ImportDialog::analyse);
+  connect(spike_policy_, &QComboBox::currentIndexChanged, this, &ImportDialog::analyse);
+  connect(spike_k_, &QDoubleSpinBox::valueChanged, this, &ImportDialog::analyse);
   connect(kind_, &QComboBox::currentIndexChanged, this, [this]() {
     // The offered units follow the data kind (rates or integrated quantities).
     for (int r = 0; r < mapping_->rowCount(); ++r) {
@@ -252,6 +273,8 @@ ImportOptions ImportDialog::options() const {
   o.kind = static_cast<DataKind>(kind_->currentData().toInt());
   o.gaps = static_cast<GapPolicy>(gaps_->currentData().toInt());
   o.static_only = static_only_->isChecked();
+  o.spikes.policy = static_cast<SpikePolicy>(spike_policy_->currentData().toInt());
+  o.spikes.k = spike_k_->value();
   if (picker_) picker_->apply(o);
   bool any_unit = false, any_scale = false;
   std::vector<std::string> columns, units;

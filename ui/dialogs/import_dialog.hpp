@@ -48,6 +48,9 @@ class ImportDialog : public QDialog {
   [[nodiscard]] QCheckBox* nominalRateBox() const { return use_rate_; }
   [[nodiscard]] QComboBox* kindBox() const { return kind_; }
   [[nodiscard]] QCheckBox* staticOnlyBox() const { return static_only_; }
+  // Spike policy (keep / remove / split) and its threshold k in robust SD (>= 3).
+  [[nodiscard]] QComboBox* spikePolicyBox() const { return spike_policy_; }
+  [[nodiscard]] QDoubleSpinBox* spikeKBox() const { return spike_k_; }
   [[nodiscard]] QPushButton* okButton() const { return ok_; }
   // Why OK is disabled ("" when it is enabled).
   [[nodiscard]] QString problemText() const;
@@ -82,6 +85,8 @@ class ImportDialog : public QDialog {
   QDoubleSpinBox* rate_;
   QCheckBox* decimal_comma_;
   QCheckBox* static_only_;
+  QComboBox* spike_policy_;
+  QDoubleSpinBox* spike_k_;
   QPlainTextEdit* warnings_;
   QLabel* problem_;
   QPushButton* ok_ = nullptr;

@@ -15,6 +15,7 @@
 #include <QPdfWriter>
 #include <QSaveFile>
 #include <QSvgGenerator>
+#include <algorithm>
 #include <cmath>
 
 #include "allanite/text_format.hpp"
@@ -396,6 +397,7 @@ QVector<ReportBlock> ReportWriter::blocks(const AnalysisRecord& r, const ReportO
     const double ci = r.settings.curves.ci_level;
     t->rows = {{tr("Statistic"), statisticLabel(r.settings.curves.stat)},
                {tr("τ grid"), qs(formatTauGrid(r.settings.curves.grid))},
+               {tr("Estimator"), r.settings.robust ? tr("robust (M-estimator, its own intervals)") : tr("classic")},
                {tr("Confidence level"), ci > 0 ? QStringLiteral("%1 %").arg(reportNumber(100 * ci, 4)) : tr("no intervals")},
                {tr("Fit method"), qs(std::string(fitMethodName(r.settings.fit.method)))},
                {tr("Fitted terms"), terms.join(QStringLiteral(", "))},
@@ -491,6 +493,12 @@ QVector<ReportBlock> ReportWriter::blocks(const AnalysisRecord& r, const ReportO
                           .arg(reportNumber(a.tau0, 6))
                           .arg(a.curve.size()));
     add(K::Plot)->axis = i;
+    const auto non_gaussian = std::count_if(a.curve.begin(), a.curve.end(), [](const DevPoint& p) { return p.non_gaussian; });
+    if (non_gaussian > 0)
+      add(K::Paragraph, tr("□ %1 of the %2 points (open squares, dashed intervals) are fed by clearly non-Gaussian "
+                           "differences: their intervals are unreliable.")
+                            .arg(non_gaussian)
+                            .arg(a.curve.size()));
     if (a.has_fit) {
       ReportBlock* t = add(K::Table);
       t->header = {tr("Term"), tr("Coefficient ± 1σ"), tr("Unit"), tr("Datasheet units"), tr("Region (s)")};

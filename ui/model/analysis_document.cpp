@@ -5,10 +5,12 @@
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QUndoStack>
+#include <algorithm>
 #include <set>
 
 #include "allanite/demo.hpp"
 #include "allanite/pipeline.hpp"
+#include "allanite/robust_allan.hpp"
 #include "allanite/record_builder.hpp"
 #include "allanite/sha256.hpp"
 #include "model/settings_command.hpp"
@@ -33,9 +35,15 @@ Result<LoadedSession> finishLoad(Session session, const AnalysisSettings& settin
   LoadedSession out;
   auto shared = std::make_shared<const Session>(std::move(session));
   if (auto st = hashSources(*shared, &provenance.sha256, {}); !st) return st.error();
+  // With robust curves the classic ones follow in the same job (the last tenth of its progress).
+  const double split = settings.robust ? from + 0.9 * (1.0 - from) : 1.0;
   auto curves = computeSessionCurves(*shared, settings, provenance,
-                                     [&](double f) { return reportProgress(progress, from + (1.0 - from) * f); });
+                                     [&](double f) { return reportProgress(progress, from + (split - from) * f); });
   if (!curves) return curves.error();
+  auto classic = computeClassicCurves(*shared, settings,
+                                      [&](double f) { return reportProgress(progress, split + (1.0 - split) * f); });
+  if (!classic) return classic.error();
+  out.classic = std::move(*classic);
   out.session = std::move(shared);
   out.curves = std::move(*curves);
   out.computed_with = settings;
@@ -68,6 +76,29 @@ Result<AnalysisRecord> computeSessionCurves(const Session& session, const Analys
   // Only the curves: the document fits them (fitRecord) on the GUI thread with the settings of the
   // moment. With a fit ahead the engine computes every point's edf even when no interval is shown.
   return allanite::computeCurves(session, coreSettings(settings), std::move(p), progress);
+}
+
+Result<ClassicCurves> computeClassicCurves(const Session& session, const AnalysisSettings& settings,
+                                           const ProgressFn& progress) {
+  ClassicCurves out;
+  if (!settings.robust) return out;
+  const allanite::AnalysisSettings core = coreSettings(settings);
+  const StatOptions stat = core.statOptionsForFit();
+  std::size_t total = 0, done = 0;
+  for (const Run& run : session.runs) total += run.axes.size();
+  const double span = 1.0 / static_cast<double>(std::max<std::size_t>(1, total));
+  for (const Run& run : session.runs) {
+    for (const Axis& axis : run.axes) {
+      const double base = static_cast<double>(done++) * span;
+      auto curve = computeStatistic(axis, stat, [&](double f) { return reportProgress(progress, base + span * f); });
+      if (!curve) return curve.error();
+      flagNonGaussianPoints(axis.data, axis.kind, axis.tau0, stat.stat, *curve);
+      if (!core.showsIntervals())
+        for (DevPoint& p : *curve) p.dev_lo = p.dev_hi = kNaN;
+      out.push_back(std::move(*curve));
+    }
+  }
+  return out;
 }
 
 Result<LoadedSession> loadFiles(const std::vector<std::string>& files, const ImportOptions& options,
@@ -105,6 +136,7 @@ void AnalysisDocument::setSession(LoadedSession loaded) {
   groups_ = session_ ? curveGroups(*session_) : QVector<CurveGroup>{};
   provenance_ = std::move(loaded.provenance);
   record_ = std::move(loaded.curves);
+  classic_ = std::move(loaded.classic);
   if (session_) record_.session = session_->name.empty() ? source_.toStdString() : session_->name;
   shown_.clear();
   for (int r = 0; r < runCount(); ++r)
@@ -156,6 +188,10 @@ Status AnalysisDocument::addRuns(LoadedSession loaded) {
   auto merged = std::make_shared<Session>(*session_);
   for (const Run& run : added.runs) merged->runs.push_back(run);
   session_ = std::move(merged);
+  // Classic curves only while every run has them (the added runs were computed with these settings).
+  if (classic_.size() + loaded.classic.size() == record_.axes.size() + loaded.curves.axes.size() && !loaded.classic.empty())
+    for (auto& c : loaded.classic) classic_.push_back(std::move(c));
+  else classic_.clear();
   for (auto& axis : loaded.curves.axes) record_.axes.push_back(std::move(axis));
   for (auto& src : loaded.curves.sources) record_.sources.push_back(std::move(src));
   for (const Run& run : added.runs) shown_.push_back(QVector<bool>(static_cast<int>(run.axes.size()), true));
@@ -202,7 +238,19 @@ const AxisSummary* AnalysisDocument::runToRun(int axis) const {
   return nullptr;
 }
 
-void AnalysisDocument::setCurves(AnalysisRecord curves, const AnalysisSettings& computed_with) {
+const std::vector<DevPoint>* AnalysisDocument::classicCurve(int run, int axis) const {
+  const int i = axisIndex(run, axis);
+  if (i < 0 || !record_.settings.robust || classic_.size() != record_.axes.size()) return nullptr;
+  return &classic_[static_cast<std::size_t>(i)];
+}
+
+void AnalysisDocument::setShowClassic(bool on) {
+  if (show_classic_ == on) return;
+  show_classic_ = on;
+  emit visibilityChanged();
+}
+
+void AnalysisDocument::setCurves(AnalysisRecord curves, const AnalysisSettings& computed_with, ClassicCurves classic) {
   settings_.stat = computed_with.stat;
   settings_.grid = computed_with.grid;
   settings_.ci_level = computed_with.ci_level;
@@ -211,6 +259,7 @@ void AnalysisDocument::setCurves(AnalysisRecord curves, const AnalysisSettings& 
   const std::string name = record_.session;
   record_ = std::move(curves);
   record_.session = name;
+  classic_ = std::move(classic);
   refit(settings_, false);
   emit curvesChanged();
 }

@@ -36,10 +36,14 @@ struct ImportProvenance {
   QMap<QString, QString> sha256;            // absolute path -> hex digest
 };
 
+// The classic (non-robust) curve of every run × axis, run-major like AnalysisRecord::axes.
+using ClassicCurves = std::vector<std::vector<DevPoint>>;
+
 // Everything a loading job produces; applied on the GUI thread with AnalysisDocument::setSession.
 struct LoadedSession {
   std::shared_ptr<const Session> session;
   AnalysisRecord curves;               // core computeCurves: every run × axis, not fitted
+  ClassicCurves classic;               // with robust curves: the classic ones beside them (else empty)
   AnalysisSettings computed_with;
   QString source;
   ImportProvenance provenance;
@@ -49,6 +53,11 @@ struct LoadedSession {
 // from the provenance), thread-safe.
 Result<AnalysisRecord> computeSessionCurves(const Session& session, const AnalysisSettings& settings,
                                             const ImportProvenance& provenance, const ProgressFn& progress);
+// With settings.robust: the classic curves of the same statistic, grid and level (core
+// computeStatistic, non-Gaussian points flagged), drawn beside the robust ones but never fitted.
+// Empty without robust. Thread-safe; fails like computeStatistic.
+Result<ClassicCurves> computeClassicCurves(const Session& session, const AnalysisSettings& settings,
+                                           const ProgressFn& progress);
 // The loading steps, run in jobs (thread-safe): import (or simulate) -> hash -> curves.
 Result<LoadedSession> loadFiles(const std::vector<std::string>& files, const ImportOptions& options,
                                 const AnalysisSettings& settings, const QString& source, const ProgressFn& progress);
@@ -80,7 +89,12 @@ class AnalysisDocument : public QObject {
   [[nodiscard]] const std::vector<DevPoint>* curve(int run, int axis) const;
   // Replaces the curves after a recomputation (computeSessionCurves); takes over their statistic,
   // grid, level and robust choice; refits.
-  void setCurves(AnalysisRecord curves, const AnalysisSettings& computed_with);
+  void setCurves(AnalysisRecord curves, const AnalysisSettings& computed_with, ClassicCurves classic = {});
+  // The classic curve of a run × axis while the record's curves are robust; nullptr otherwise.
+  [[nodiscard]] const std::vector<DevPoint>* classicCurve(int run, int axis) const;
+  // View choice: draw the classic curve (lighter) behind the robust one.
+  [[nodiscard]] bool showClassic() const { return show_classic_; }
+  void setShowClassic(bool on);
 
   [[nodiscard]] const AnalysisSettings& settings() const { return settings_; }
   // Records an undoable change of the fit settings: terms, method, regions (a no-op when nothing
@@ -130,6 +144,8 @@ class AnalysisDocument : public QObject {
   ImportProvenance provenance_;
   AnalysisSettings settings_;
   AnalysisRecord record_;
+  ClassicCurves classic_;  // parallel to record_.axes, or empty
+  bool show_classic_ = true;
   double last_refit_ms_ = 0.0;
   QVector<QVector<bool>> shown_;
   int focus_run_ = 0;

@@ -39,6 +39,13 @@ AllanPlotContent buildPlotContent(const AnalysisDocument& doc, const QVector<int
                                                           QString::fromStdString(run.axes[a].name));
       PlotCurve c = curveFromPoints(*points, label, a, r);
       c.visible = doc.isShown(r, a);
+      // The classic curve first, so that the robust one is drawn over it.
+      if (const auto* classic = doc.showClassic() ? doc.classicCurve(r, a) : nullptr) {
+        PlotCurve behind = curveFromPoints(*classic, QCoreApplication::translate("PlotContent", "%1 (classic)").arg(label), a, r);
+        behind.visible = c.visible;
+        behind.faded = true;
+        content.curves.push_back(behind);
+      }
       content.curves.push_back(c);
       const AxisRecord* rec = doc.axisRecord(r, a);
       if (rec && rec->has_fit && !points->empty()) {

@@ -180,6 +180,10 @@ void addRegionBand(QCustomPlot* plot, const PlotRegion& region, PlotTheme theme,
   }
 }
 
+QString nonGaussianLegend() {
+  return QCoreApplication::translate("AllanPlot", "non-Gaussian: interval unreliable");
+}
+
 PlotCurve curveFromPoints(const std::vector<DevPoint>& points, const QString& label, int axis_index,
                           int run_index) {
   PlotCurve c;
@@ -192,6 +196,7 @@ PlotCurve curveFromPoints(const std::vector<DevPoint>& points, const QString& la
     c.dev.push_back(p.dev);
     c.lo.push_back(p.dev_lo);
     c.hi.push_back(p.dev_hi);
+    c.non_gaussian.push_back(p.non_gaussian);
   }
   return c;
 }
@@ -258,15 +263,21 @@ AllanPlotItems fillAllanPlot(QCustomPlot* plot, const AllanPlotContent& content,
       addRegionBand(plot, r, options.theme, &items);
   }
 
+  bool legend_non_gaussian = false;  // one legend entry for every curve's non-Gaussian markers
   for (const PlotCurve& c : content.curves) {
     QCPGraph* g = plot->addGraph();
     g->setName(c.label);
     QColor color = axisColor(c.axis_index);
     if (dark) color = color.lighter(125);
-    g->setPen(QPen(color, 1.4, runPenStyle(c.run_index)));
-    g->setScatterStyle(QCPScatterStyle(runShape(c.run_index), color, color, 5));
+    if (c.faded) color.setAlpha(90);
+    g->setPen(QPen(color, c.faded ? 1.0 : 1.4, runPenStyle(c.run_index)));
+    g->setScatterStyle(c.faded ? QCPScatterStyle(QCPScatterStyle::ssNone)
+                               : QCPScatterStyle(runShape(c.run_index), color, color, 5));
     g->setLineStyle(QCPGraph::lsLine);
+    if (c.faded) g->setSelectable(QCP::stNone);
     QVector<double> keys, values, lo_err, hi_err, band_lo, band_hi;
+    // Non-Gaussian points: their own marker graph, and their intervals drawn grey and dashed.
+    QVector<double> ng_keys, ng_values, ng_lo_err, ng_hi_err;
     for (qsizetype i = 0; i < c.tau.size() && i < c.dev.size(); ++i) {
       if (!positive(c.tau[i]) || !positive(c.dev[i])) continue;
       keys.push_back(c.tau[i]);
@@ -275,8 +286,15 @@ AllanPlotItems fillAllanPlot(QCustomPlot* plot, const AllanPlotContent& content,
       const double lo = i < c.lo.size() ? c.lo[i] : std::nan("");
       const double hi = i < c.hi.size() ? c.hi[i] : std::nan("");
       const bool has = positive(lo) && positive(hi);
-      lo_err.push_back(has ? c.dev[i] - lo : std::nan(""));
-      hi_err.push_back(has ? hi - c.dev[i] : std::nan(""));
+      const bool ng = !c.faded && i < c.non_gaussian.size() && c.non_gaussian[i];
+      if (ng) {
+        ng_keys.push_back(c.tau[i]);
+        ng_values.push_back(c.dev[i]);
+        ng_lo_err.push_back(has ? c.dev[i] - lo : std::nan(""));
+        ng_hi_err.push_back(has ? hi - c.dev[i] : std::nan(""));
+      }
+      lo_err.push_back(has && !ng ? c.dev[i] - lo : std::nan(""));
+      hi_err.push_back(has && !ng ? hi - c.dev[i] : std::nan(""));
       band_lo.push_back(has ? lo : c.dev[i]);
       band_hi.push_back(has ? hi : c.dev[i]);
       if (has) {
@@ -288,6 +306,7 @@ AllanPlotItems fillAllanPlot(QCustomPlot* plot, const AllanPlotContent& content,
     g->setVisible(c.visible);
     if (!c.visible) g->removeFromLegend();  // the legend lists what is drawn (screen and exports)
     items.curve_graphs.push_back(g);
+    if (c.faded) continue;  // the curve behind: no intervals, no markers
     if (options.ci == CiStyle::Bars && !keys.isEmpty()) {
       auto* bars = new QCPErrorBars(plot->xAxis, plot->yAxis);
       bars->setDataPlottable(g);
@@ -316,6 +335,29 @@ AllanPlotItems fillAllanPlot(QCustomPlot* plot, const AllanPlotContent& content,
       hi_g->setVisible(c.visible);
       lo_g->setSelectable(QCP::stNone);
       hi_g->setSelectable(QCP::stNone);
+    }
+    if (!ng_keys.isEmpty()) {
+      QCPGraph* ng = plot->addGraph();
+      ng->setName(nonGaussianLegend());
+      ng->setData(ng_keys, ng_values, true);
+      ng->setLineStyle(QCPGraph::lsNone);
+      const QColor grey = dark ? QColor(190, 190, 190) : QColor(110, 110, 110);
+      ng->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssSquare, QPen(grey, 1.5), Qt::NoBrush, 10));
+      ng->setSelectable(QCP::stNone);
+      ng->setVisible(c.visible);
+      if (!c.visible || legend_non_gaussian) ng->removeFromLegend();
+      else legend_non_gaussian = true;
+      items.non_gaussian_graphs.push_back(ng);
+      if (options.ci != CiStyle::None) {
+        auto* bars = new QCPErrorBars(plot->xAxis, plot->yAxis);
+        bars->setDataPlottable(ng);
+        bars->setData(ng_lo_err, ng_hi_err);
+        bars->setPen(QPen(grey, 1, Qt::DashLine));
+        bars->setWhiskerWidth(4);
+        bars->removeFromLegend();
+        bars->setVisible(c.visible);
+        bars->setSelectable(QCP::stNone);
+      }
     }
   }
 

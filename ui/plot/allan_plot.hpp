@@ -26,9 +26,12 @@ enum class CiStyle { None, Bars, Band };
 struct PlotCurve {
   QString label;                 // legend text, e.g. "run 1 · X"
   QVector<double> tau, dev, lo, hi;
+  QVector<bool> non_gaussian;    // per point: DevPoint::non_gaussian (its interval is unreliable)
   int axis_index = 0;            // picks the colour
   int run_index = 0;             // picks the line style and marker
   bool visible = true;
+  bool faded = false;            // drawn lighter and thinner, without intervals or markers (the
+                                 // classic curve behind a robust one)
 };
 
 // A per-term component of a fitted model (drawn dashed).
@@ -80,11 +83,15 @@ struct AllanPlotOptions {
 // What fillAllanPlot created, for callers that make items interactive.
 struct AllanPlotItems {
   QVector<QCPGraph*> curve_graphs;               // parallel to content.curves
+  QVector<QCPGraph*> non_gaussian_graphs;        // open-square markers of the non-Gaussian points
   QVector<QCPGraph*> fit_graphs;                 // parallel to content.fits
   QVector<QCPGraph*> component_graphs;           // dashed per-term lines of the drawn fits
   QHash<QString, QCPItemRect*> region_rects;     // by term
   QHash<QString, QCPItemText*> region_labels;    // by term
 };
+
+// Legend text of the non-Gaussian markers ("non-Gaussian: interval unreliable").
+QString nonGaussianLegend();
 
 // "m/s^2" -> "m/s²" for labels.
 QString prettyUnit(const QString& unit);
