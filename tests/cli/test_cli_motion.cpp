@@ -24,7 +24,7 @@ std::string writeMovingLog() {
   allanite::SimulationSpec spec;
   spec.duration_s = 120.0;
   spec.axes = {"gyro_x", "gyro_y", "gyro_z"};
-  spec.noise = {allanite::AxisNoise{.N = 6e-4, .B = 7e-5}};
+  spec.noise = {allanite::AxisNoise{.N = 6e-4, .B = 7e-5, .gauss_markov = std::nullopt}};
   spec.unit = "rad/s";
   spec.seed = 5;
   allanite::Run run = *allanite::simulateRun(spec);

@@ -100,7 +100,7 @@ TEST_F(CliReport, LogToPdfHtmlPlotsAndJson) {
   const std::string text = tool("pdftotext -layout '" + pdf.string() + "' -");
   auto sha = allanite::sha256File(imuLog().string());
   ASSERT_TRUE(sha.ok());
-  for (const std::string s : {std::string("Bench IMU report"), *sha, std::string("200000"), std::string("gx [rad/s]"),
+  for (const std::string& s : {std::string("Bench IMU report"), *sha, std::string("200000"), std::string("gx [rad/s]"),
                               std::string("az [m/s²]"), std::string("Bias-estimation accuracy"), std::string("Fit residuals")})
     EXPECT_NE(text.find(s), std::string::npos) << s;
   const std::string h = slurp(html);
