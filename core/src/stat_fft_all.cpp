@@ -10,8 +10,8 @@
 // OHDEV is the third difference (-1, 3, -3, 1) of the phase x; MDEV the same of its prefix sums
 // P_k = sum_{i<k} x_i, since SP 1065's Mod sigma^2 window sum sum_{i=j}^{j+m-1} (x_{i+2m} -
 // 2x_{i+m} + x_i) is P_{j+3m} - 3P_{j+2m} + 3P_{j+m} - P_j.
-// The series first loses the line through its end points (no difference of order >= 2 sees a
-// line), so that it starts and ends at 0 and the heads and tails, computed in double by FFT
+// The series first loses the line through its end points and a parabola that vanishes there
+// (no third difference sees either), so that it starts and ends at 0 and the heads and tails, computed in double by FFT
 // rectangles, carry small errors bounded by the local norms they multiply. R spans the whole
 // record, where the cancellation is worst, so it is computed in long double (FFTW's fftwl,
 // rounding 2^-64), and Q with compensated long double sums. Each tau whose error bound exceeds
@@ -193,15 +193,27 @@ std::vector<long double> autocorrelationLong(const std::vector<double>& v, std::
   return R;
 }
 
-// The series less the line through its end points, in long double, rounded to double; the
-// largest |value| in *max_abs.
+// The series less the line through its end points and less the least-squares multiple of the
+// parabola i (n - 1 - i) that vanishes at both ends, in long double, rounded to double; the
+// largest |value| in *max_abs. A third difference annihilates both. The parabola matters: the
+// phase loses its frequency offset (a line) before this, so MDEV's prefix sums carry a
+// parabola of size ~ n |offset| / 8 that, left in, inflates every error bound by its square
+// and sent most taus of a 1e6-sample white-PM record to the direct fall-back.
 std::vector<double> lessEndLine(const std::vector<long double>& s, double* max_abs) {
   const auto n = static_cast<std::int64_t>(s.size());
   std::vector<double> out(s.size());
   const long double a = s.front(), slope = n > 1 ? (s.back() - s.front()) / (n - 1) : 0.0L;
+  auto bowl = [n](std::int64_t i) { return static_cast<long double>(i) * static_cast<long double>(n - 1 - i); };
+  long double rw = 0.0L, ww = 0.0L;
+  for (std::int64_t i = 0; i < n; ++i) {
+    const long double w = bowl(i);
+    rw += (s[static_cast<std::size_t>(i)] - (a + slope * i)) * w;
+    ww += w * w;
+  }
+  const long double c = ww > 0.0L ? rw / ww : 0.0L;
   double mx = 0.0;
   for (std::int64_t i = 0; i < n; ++i) {
-    out[static_cast<std::size_t>(i)] = static_cast<double>(s[static_cast<std::size_t>(i)] - (a + slope * i));
+    out[static_cast<std::size_t>(i)] = static_cast<double>(s[static_cast<std::size_t>(i)] - (a + slope * i) - c * bowl(i));
     mx = std::max(mx, std::abs(out[static_cast<std::size_t>(i)]));
   }
   *max_abs = mx;

@@ -57,6 +57,34 @@ std::vector<Case> cases(std::int64_t n) {
 
 }  // namespace
 
+// Phase data reach the FFT path through buildPhase, which removes the frequency offset, i.e.
+// the line through the end points: with white PM whose end samples differ by d, the prefix sums
+// MDEV differences then carry a parabola ~ n d / 8 against their random walk ~ sqrt(n). Left
+// in, it inflated every error bound by its square, and at 1e6 samples of white PM 89 % of the
+// taus went to the slow direct sums (290 s instead of seconds). Here 20 000 samples whose end
+// samples differ by 4 sigma; the bounds stay honest (values match the definition).
+TEST(StatAllTau, OffsetFreePhaseStaysOnTheFftPath) {
+  const std::int64_t n = 20000;
+  std::vector<double> phase = normals(n, 41), x;
+  phase.front() = -2.0;
+  phase.back() = 2.0;
+  detail::buildPhase(phase, DataKind::Phase, 1.0, x);
+  for (detail::SumKind kind : {detail::SumKind::Mdev, detail::SumKind::Ohdev}) {
+    const Statistic stat = kind == detail::SumKind::Mdev ? Statistic::Mdev : Statistic::Ohdev;
+    const std::int64_t m_max = maxAveragingFactor(stat, n);
+    std::vector<long double> sums;
+    detail::ProgressScope progress;
+    std::int64_t direct = 0;
+    ASSERT_TRUE(detail::overlappingAllSums(kind, x, m_max, sums, 0, 5e-10, progress, &direct).ok());
+    EXPECT_LT(direct, m_max / 100) << statisticName(stat) << ": direct fall-backs " << direct << " of " << m_max;
+    for (std::int64_t m : {std::int64_t{1}, std::int64_t{7}, std::int64_t{100}, m_max / 2, m_max}) {
+      const long double ref = directSum(kind, x, m);
+      EXPECT_LT(static_cast<double>(std::abs(sums[static_cast<std::size_t>(m)] / ref - 1.0L)), 1e-9)
+          << statisticName(stat) << " m=" << m;
+    }
+  }
+}
+
 // Every m checked up to 120, then a sparse sweep to the largest m.
 TEST(StatAllTau, FftSumsMatchDirectSums) {
   const std::int64_t n = 6000;
