@@ -142,7 +142,7 @@ std::string textReport(const ImportSummary& s) {
     for (const auto& w : s.warnings) {
       o << "    ";
       if (w.line > 0) o << "line " << w.line << ": ";
-      o << '[' << w.code << "] " << w.message << '\n';
+      o << '[' << warningCodeName(w.code) << "] " << w.message << '\n';
     }
     if (s.warnings_dropped > 0) o << "    (" << s.warnings_dropped << " more)\n";
   }
@@ -201,7 +201,7 @@ std::string jsonReport(const ImportSummary& s) {
   o << ",\"warnings\":[";
   for (std::size_t i = 0; i < s.warnings.size(); ++i) {
     const auto& w = s.warnings[i];
-    o << (i ? "," : "") << "{\"code\":" << jsonString(w.code) << ",\"message\":" << jsonString(w.message)
+    o << (i ? "," : "") << "{\"code\":" << jsonString(warningCodeName(w.code)) << ",\"message\":" << jsonString(w.message)
       << ",\"line\":" << w.line << ",\"column\":" << w.column << '}';
   }
   o << "],\"warnings_dropped\":" << s.warnings_dropped << ",\"signal_shape\":[";

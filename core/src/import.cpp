@@ -47,6 +47,42 @@ std::optional<GapPolicy> parseGapPolicy(std::string_view name) {
   return std::nullopt;
 }
 
+namespace {
+constexpr std::pair<WarningCode, std::string_view> kWarningNames[] = {
+    {WarningCode::TruncatedLastLine, "truncated-last-line"},
+    {WarningCode::ConstantSignal, "constant-signal"},
+    {WarningCode::Clipped, "clipped"},
+    {WarningCode::Quantization, "quantization"},
+    {WarningCode::Gap, "gap"},
+    {WarningCode::NonMonotonic, "non-monotonic"},
+    {WarningCode::DuplicateTime, "duplicate-time"},
+    {WarningCode::CounterWrap, "counter-wrap"},
+    {WarningCode::Jitter, "jitter"},
+    {WarningCode::RateMismatch, "rate-mismatch"},
+    {WarningCode::Latin1Header, "latin1-header"},
+    {WarningCode::Preamble, "preamble"},
+    {WarningCode::ColumnName, "column-name"},
+    {WarningCode::IgnoredColumn, "ignored-column"},
+    {WarningCode::TimeUnit, "time-unit"},
+    {WarningCode::Motion, "motion"},
+    {WarningCode::StaticOnly, "static-only"},
+    {WarningCode::Spikes, "spikes"},
+    {WarningCode::Kurtosis, "kurtosis"},
+};
+}  // namespace
+
+std::string_view warningCodeName(WarningCode code) {
+  for (const auto& [c, name] : kWarningNames)
+    if (c == code) return name;
+  return "unknown";
+}
+
+std::optional<WarningCode> parseWarningCode(std::string_view name) {
+  for (const auto& [c, n] : kWarningNames)
+    if (n == name) return c;
+  return std::nullopt;
+}
+
 std::string_view timeUnitName(TimeUnit unit) {
   switch (unit) {
     case TimeUnit::Seconds: return "s";
@@ -447,29 +483,29 @@ std::optional<Error> timeProblem(TimeChecker::Kind kind, double dt, double tau0,
                                  const ImportOptions& opt, ImportSummary& s, int wrap_bits) {
   TimeQa& qa = s.time;
   std::string msg;
-  std::string code;
+  WarningCode code = WarningCode::Gap;
   switch (kind) {
     case TimeChecker::Gap:
       ++qa.gaps;
       if (qa.gap_lines.size() < kMaxLines) qa.gap_lines.push_back(line);
       msg = "gap in the time column: step " + fmt(dt) + " s = " + fmt(dt / tau0) + " tau0 (tau0 " + fmt(tau0) +
             " s) before this line";
-      code = "gap";
+      code = WarningCode::Gap;
       break;
     case TimeChecker::Duplicate:
       ++qa.duplicates;
       if (qa.duplicate_lines.size() < kMaxLines) qa.duplicate_lines.push_back(line);
       msg = "duplicate time stamp (same as the previous row)";
-      code = "duplicate-time";
+      code = WarningCode::DuplicateTime;
       break;
     case TimeChecker::Back:
       ++qa.non_monotonic;
       if (qa.non_monotonic_lines.size() < kMaxLines) qa.non_monotonic_lines.push_back(line);
       msg = "time goes backwards by " + fmt(-dt) + " s";
-      code = "non-monotonic";
+      code = WarningCode::NonMonotonic;
       break;
     case TimeChecker::Wrap:
-      addWarning(s, {"counter-wrap", "the time counter wrapped at 2^" + std::to_string(wrap_bits) +
+      addWarning(s, {WarningCode::CounterWrap, "the time counter wrapped at 2^" + std::to_string(wrap_bits) +
                                          " ticks; unwrapped (step " + fmt(dt) + " s)", line, 0});
       return std::nullopt;
     case TimeChecker::Ok: return std::nullopt;
@@ -508,7 +544,7 @@ void describeSkipped(const Layout& L, const RegionState& st, ImportSummary& s) {
   if (st.blank) s.skipped.push_back({"blank", st.blank, st.blank_first});
   if (st.truncated) {
     s.skipped.push_back({"truncated", 1, st.truncated_line});
-    addWarning(s, {"truncated-last-line", "the last line is cut off (" + st.truncated_reason + "); skipped",
+    addWarning(s, {WarningCode::TruncatedLastLine, "the last line is cut off (" + st.truncated_reason + "); skipped",
                    st.truncated_line, 0});
   }
 }
@@ -557,10 +593,10 @@ Result<ImportResult> finish(const Layout& L, Parsed& P, const ImportOptions& opt
     }
     tau0 = opt.rate_hz ? 1.0 / *opt.rate_hz : median;
     if (opt.rate_hz && npos > 0 && std::abs(median - tau0) > 0.01 * tau0)
-      addWarning(s, {"rate-mismatch", "the time column's median step " + fmt(median) + " s differs from 1/--rate = " +
+      addWarning(s, {WarningCode::RateMismatch, "the time column's median step " + fmt(median) + " s differs from 1/--rate = " +
                                           fmt(tau0) + " s", 0, 0});
     if (st.time_integral && median >= 1000.0)
-      addWarning(s, {"time-unit", "the time stamps are integers with a median step of " + fmt(median) +
+      addWarning(s, {WarningCode::TimeUnit, "the time stamps are integers with a median step of " + fmt(median) +
                                       " s; if they are device ticks give --time-unit ms|us|ns", 0, 0});
     TimeChecker tc(L, opt, tau0, median, st.time_integral, qa, s);
     std::size_t ei = 0;
@@ -575,7 +611,7 @@ Result<ImportResult> finish(const Layout& L, Parsed& P, const ImportOptions& opt
     }
     tc.finish();
     if (qa.jitter_sd > 0.05 * tau0)
-      addWarning(s, {"jitter", "the time steps jitter: SD " + fmt(qa.jitter_sd) + " s = " +
+      addWarning(s, {WarningCode::Jitter, "the time steps jitter: SD " + fmt(qa.jitter_sd) + " s = " +
                                    fmt(100.0 * qa.jitter_sd / tau0) + " % of tau0; tau0 is the median step", 0, 0});
   } else {
     tau0 = 1.0 / *opt.rate_hz;
@@ -1457,7 +1493,7 @@ Result<Session> importFiles(const std::vector<std::string>& paths, const ImportO
     } else if (!session.runs.empty() && session.runs[0].axes[0].tau0 > 0) {
       double t0 = session.runs[0].axes[0].tau0;
       if (std::abs(res.summary.tau0 - t0) > 0.01 * t0)
-        addWarning(res.summary, {"rate-mismatch", "tau0 " + fmt(res.summary.tau0) + " s differs from " + fmt(t0) +
+        addWarning(res.summary, {WarningCode::RateMismatch, "tau0 " + fmt(res.summary.tau0) + " s differs from " + fmt(t0) +
                                                       " s of " + paths[0], 0, 0});
     }
     for (auto& run : res.runs) session.runs.push_back(std::move(run));

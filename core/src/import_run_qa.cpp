@@ -17,7 +17,7 @@ void runQa(std::vector<Run>& runs, const ImportOptions& options, ImportSummary& 
     const std::string where = runs.size() > 1 ? "run '" + run.name + "': " : std::string();
     const std::vector<std::string> lines = describeMotion(report);
     for (std::size_t i = 0; i < report.segments.size(); ++i)
-      addWarning(summary, {"motion", where + lines[i] + ": the sensor was not static; " +
+      addWarning(summary, {WarningCode::Motion, where + lines[i] + ": the sensor was not static; " +
                                          (options.static_only ? "left out" : "the static part alone can be analysed"),
                            line_of(r, report.segments[i].begin), 0});
     if (!options.static_only) continue;
@@ -25,7 +25,7 @@ void runQa(std::vector<Run>& runs, const ImportOptions& options, ImportSummary& 
     const std::int64_t kept = report.static_end - report.static_begin;
     Run cut = cutToStatic(run, report);
     cut.first_line = line_of(r, report.static_begin);
-    addWarning(summary, {"static-only", where + "analysing only the longest static stretch, " +
+    addWarning(summary, {WarningCode::StaticOnly, where + "analysing only the longest static stretch, " +
                                             formatShort(static_cast<double>(report.static_begin) * tau0) + "–" +
                                             formatShort(static_cast<double>(report.static_end) * tau0) + " s (" +
                                             std::to_string(kept) + " of " + std::to_string(run.axes.front().size()) +

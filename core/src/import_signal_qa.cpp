@@ -51,7 +51,7 @@ class LevelCheck final : public SignalCheck {
     const double sd = n > 1 ? std::sqrt(std::max(0.0, s2 - s1 * s1 / nn) / (nn - 1.0)) : 0.0;
     if (mn == mx) {
       if (n > 1)
-        addWarning(s, {"constant-signal", "axis '" + name + "' is constant (" + formatShort(mn) +
+        addWarning(s, {WarningCode::ConstantSignal, "axis '" + name + "' is constant (" + formatShort(mn) +
                                               "): zero variance, no noise to analyse" +
                                               (axis.exponent ? "" : " (or the printed resolution, " +
                                                                         std::to_string(axis.frac_digits) +
@@ -62,7 +62,7 @@ class LevelCheck final : public SignalCheck {
     constexpr std::int64_t kClipRun = 20;
     if (run_max >= kClipRun || run_min >= kClipRun) {
       bool hi = run_max >= kClipRun;
-      addWarning(s, {"clipped", "axis '" + name + "' looks clipped/saturated: " +
+      addWarning(s, {WarningCode::Clipped, "axis '" + name + "' looks clipped/saturated: " +
                                     std::to_string(hi ? run_max : run_min) + " consecutive samples at its " +
                                     (hi ? "maximum " + formatShort(mx) : "minimum " + formatShort(mn)), 0, 0});
     }
@@ -71,7 +71,7 @@ class LevelCheck final : public SignalCheck {
       double step = std::pow(10.0, -axis.frac_digits) * std::abs(axis.factor);
       double q = step / std::sqrt(12.0);
       if (q > 0.3 * sd)
-        addWarning(s, {"quantization", "axis '" + name + "': the printed resolution (" +
+        addWarning(s, {WarningCode::Quantization, "axis '" + name + "': the printed resolution (" +
                                            std::to_string(axis.frac_digits) + " decimals, step " + formatShort(step) +
                                            ") gives a quantization noise " + formatShort(q) + " near the sample SD " +
                                            formatShort(sd) + "; the short-tau results show it", 0, 0});

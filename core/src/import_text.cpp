@@ -538,7 +538,7 @@ void countPreamble(const SampleLines& S, Layout& L) {
     }
   }
   if (L.preamble_lines > 0)
-    L.warnings.push_back({"preamble", std::to_string(L.preamble_lines) + " preamble line(s) before the " +
+    L.warnings.push_back({WarningCode::Preamble, std::to_string(L.preamble_lines) + " preamble line(s) before the " +
                                           (L.has_header ? "header" : "data") + " skipped",
                           L.preamble_first, 0});
 }
@@ -555,13 +555,13 @@ void nameColumns(const std::vector<std::string>& header, Layout& L) {
     if (name.empty()) {
       name = "col" + std::to_string(i + 1);
       if (L.has_header)
-        L.warnings.push_back({"column-name", "column " + std::to_string(i + 1) + " has no name; called " + name,
+        L.warnings.push_back({WarningCode::ColumnName, "column " + std::to_string(i + 1) + " has no name; called " + name,
                               L.header_line, 0});
     }
     for (int k = 0; k < i; ++k) {
       if (L.names[static_cast<std::size_t>(k)] == name) {
         std::string renamed = name + "#" + std::to_string(i + 1);
-        L.warnings.push_back({"column-name", "duplicate column name '" + name + "' (columns " +
+        L.warnings.push_back({WarningCode::ColumnName, "duplicate column name '" + name + "' (columns " +
                                                  std::to_string(k + 1) + " and " + std::to_string(i + 1) +
                                                  "); column " + std::to_string(i + 1) + " called '" + renamed + "'",
                               L.header_line, 0});
@@ -572,7 +572,7 @@ void nameColumns(const std::vector<std::string>& header, Layout& L) {
     L.names[static_cast<std::size_t>(i)] = name;
   }
   if (latin1)
-    L.warnings.push_back({"latin1-header", "the header is not UTF-8; read as Latin-1", L.header_line, 0});
+    L.warnings.push_back({WarningCode::Latin1Header, "the header is not UTF-8; read as Latin-1", L.header_line, 0});
 }
 
 // A column given by name (exact, then case-insensitive) or 1-based index.
@@ -650,7 +650,7 @@ std::optional<Error> pickAxes(const std::vector<std::string>& first_fields, cons
       if (isNumber(first_fields[static_cast<std::size_t>(i)], L.point)) {
         L.axis_cols.push_back(i);
       } else {
-        L.warnings.push_back({"ignored-column",
+        L.warnings.push_back({WarningCode::IgnoredColumn,
                               "column '" + L.names[static_cast<std::size_t>(i)] + "' is not numeric; not imported",
                               L.data_line, 0});
       }

@@ -275,11 +275,11 @@ class SampleStage {
       s_.time.max_dt = s_.time.median_dt + max_dev_;
     }
     if (s_.time.jitter_sd > 0.05 * tau0_)
-      addWarning(s_, {"jitter", "the time steps jitter: SD " + fmt(s_.time.jitter_sd) + " s = " +
+      addWarning(s_, {WarningCode::Jitter, "the time steps jitter: SD " + fmt(s_.time.jitter_sd) + " s = " +
                                     fmt(100.0 * s_.time.jitter_sd / tau0_) + " % of tau0; tau0 is the median step", 0, 0});
     for (std::size_t k = 0; k < cols_.size(); ++k)
       if (n_const_[k] && index_ > 1)
-        addWarning(s_, {"constant-signal", "axis '" + spec_.names[k] + "' is constant (" + fmt(first_[k]) +
+        addWarning(s_, {WarningCode::ConstantSignal, "axis '" + spec_.names[k] + "' is constant (" + fmt(first_[k]) +
                                                "): zero variance, no noise to analyse", 0, 0});
     s_.rows_read = index_;
     s_.tau0 = tau0_;
@@ -320,7 +320,7 @@ class SampleStage {
     tau0_ = opt_.rate_hz ? 1.0 / *opt_.rate_hz : median;
     tau0_ns_ = tau0_ * 1e9;
     if (opt_.rate_hz && med > 0 && std::abs(median - tau0_) > 0.01 * tau0_)
-      addWarning(s_, {"rate-mismatch", "the time stamps' median step " + fmt(median) + " s differs from 1/--rate = " +
+      addWarning(s_, {WarningCode::RateMismatch, "the time stamps' median step " + fmt(median) + " s differs from 1/--rate = " +
                                            fmt(tau0_) + " s", 0, 0});
     s_.time.start_time = static_cast<double>(times_[0]) / 1e9;
     return std::nullopt;
@@ -336,23 +336,24 @@ class SampleStage {
     min_dev_ = std::min(min_dev_, dev);
     max_dev_ = std::max(max_dev_, dev);
     TimeQa& qa = s_.time;
-    std::string msg, code;
+    std::string msg;
+    WarningCode code = WarningCode::Gap;
     if (d < 0) {
       ++qa.non_monotonic;
       if (qa.non_monotonic_lines.size() < kMaxIndices) qa.non_monotonic_lines.push_back(gi);
       msg = "time goes backwards by " + fmt(-dt) + " s";
-      code = "non-monotonic";
+      code = WarningCode::NonMonotonic;
     } else if (d == 0) {
       ++qa.duplicates;
       if (qa.duplicate_lines.size() < kMaxIndices) qa.duplicate_lines.push_back(gi);
       msg = "duplicate time stamp (same as the previous " + spec_.index_word + ")";
-      code = "duplicate-time";
+      code = WarningCode::DuplicateTime;
     } else if (static_cast<double>(d) > 1.5 * tau0_ns_) {
       ++qa.gaps;
       if (qa.gap_lines.size() < kMaxIndices) qa.gap_lines.push_back(gi);
       msg = "gap in the time stamps: step " + fmt(dt) + " s = " + fmt(dt / tau0_) + " tau0 (tau0 " + fmt(tau0_) +
             " s) before this " + spec_.index_word;
-      code = "gap";
+      code = WarningCode::Gap;
     } else {
       ++n_ok_;
       ok_sum_ += dev;

@@ -57,13 +57,13 @@ std::vector<RowRange> signalShapeQa(std::vector<std::vector<double>>& axes, cons
       const char* what = options.policy == SpikePolicy::Remove ? "; replaced by the running median as asked"
                          : options.policy == SpikePolicy::Split ? "; dropped, a new run starts after each cluster"
                                                                 : "; kept (--spikes remove|split to handle them)";
-      warn({"spikes", "axis '" + a.axis + "': " + std::to_string(shape.spikes.size()) + " spike(s) beyond " +
+      warn({WarningCode::Spikes, "axis '" + a.axis + "': " + std::to_string(shape.spikes.size()) + " spike(s) beyond " +
                           num(options.k) + " robust SD (" + num(shape.robust_sd) + ") of the running median, at line(s) " +
                           lines + what,
             a.spike_lines.front(), 0});
     }
     if (shape.non_gaussian)
-      warn({"kurtosis", "axis '" + a.axis + "': the noise is clearly non-Gaussian (excess kurtosis " +
+      warn({WarningCode::Kurtosis, "axis '" + a.axis + "': the noise is clearly non-Gaussian (excess kurtosis " +
                             num(shape.excess_kurtosis) + " of the sample differences, " +
                             num(100.0 * shape.tail_fraction) + " % of the samples beyond 5 robust SD); " +
                             "chi-square intervals do not hold (try --robust)",

@@ -15,6 +15,7 @@
 #include <fstream>
 #include <numbers>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -75,7 +76,7 @@ void expectError(const Result<ImportResult>& r, ErrorCode code, std::int64_t lin
 
 bool hasWarning(const ImportSummary& s, const std::string& code, std::int64_t line = -1) {
   return std::any_of(s.warnings.begin(), s.warnings.end(),
-                     [&](const ImportWarning& w) { return w.code == code && (line < 0 || w.line == line); });
+                     [&](const ImportWarning& w) { return warningCodeName(w.code) == code && (line < 0 || w.line == line); });
 }
 
 class TempDir {
@@ -1189,4 +1190,17 @@ TEST(ImportStream, SignalWarningsMatchTheWholeImport) {
     EXPECT_EQ(s.rows_read, whole->summary.rows_read) << name;
     EXPECT_EQ(s.tau0, whole->summary.tau0) << name;
   }
+}
+
+// Warning codes are an enum with one name table: every code has a distinct name that parses back.
+TEST(ImportWarnings, CodeNamesRoundTrip) {
+  std::set<std::string_view> seen;
+  for (int i = 0; i <= static_cast<int>(WarningCode::Kurtosis); ++i) {
+    const auto code = static_cast<WarningCode>(i);
+    const std::string_view name = warningCodeName(code);
+    EXPECT_NE(name, "unknown") << i;
+    EXPECT_TRUE(seen.insert(name).second) << name;
+    EXPECT_EQ(parseWarningCode(name), code) << name;
+  }
+  EXPECT_FALSE(parseWarningCode("no-such-warning").has_value());
 }

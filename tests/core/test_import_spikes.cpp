@@ -45,7 +45,7 @@ ImportOptions options(SpikePolicy policy) {
 
 const ImportWarning* findWarning(const ImportSummary& s, const std::string& code, const std::string& axis) {
   for (const auto& w : s.warnings)
-    if (w.code == code && w.message.find("axis '" + axis + "'") != std::string::npos) return &w;
+    if (warningCodeName(w.code) == code && w.message.find("axis '" + axis + "'") != std::string::npos) return &w;
   return nullptr;
 }
 

@@ -438,7 +438,7 @@ TEST_F(LogImport, EveryImporterSurvivesTheInputCases) {
     r = importFile(constant.string(), {});
     ASSERT_TRUE(r.ok()) << r.error().toString();
     bool said = false;
-    for (const auto& warning : r->summary.warnings) said = said || warning.code == "constant-signal";
+    for (const auto& warning : r->summary.warnings) said = said || warning.code == WarningCode::ConstantSignal;
     EXPECT_TRUE(said);
 
     // cases 1 and 5: an empty file, a folder and a missing file of that name

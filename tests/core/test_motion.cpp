@@ -183,7 +183,7 @@ TEST(MotionImport, WarnsWithLineAndCutsOnRequest) {
   ASSERT_TRUE(all.ok()) << all.error().message;
   const ImportWarning* motion = nullptr;
   for (const ImportWarning& w : all->summary.warnings)
-    if (w.code == "motion") motion = &w;
+    if (w.code == WarningCode::Motion) motion = &w;
   ASSERT_NE(motion, nullptr);
   // Sample 5000 (the window before the turn) is on line 5003: preamble, header, then data.
   EXPECT_GE(motion->line, 4903);
@@ -201,7 +201,7 @@ TEST(MotionImport, WarnsWithLineAndCutsOnRequest) {
   EXPECT_EQ(run.first_line, 3 + dropped);
   EXPECT_NEAR(run.start_time, 0.01 * static_cast<double>(dropped), 1e-9);
   bool said = false;
-  for (const ImportWarning& w : cut->summary.warnings) said = said || w.code == "static-only";
+  for (const ImportWarning& w : cut->summary.warnings) said = said || w.code == WarningCode::StaticOnly;
   EXPECT_TRUE(said);
   EXPECT_TRUE(detectMotion(run).isStatic());
 }

@@ -69,11 +69,34 @@ struct ImportOptions {
   std::vector<std::string> datasets;        // empty = the arrays that share the time vector's length
 };
 
+// What an import warning is about. Its name (warningCodeName) is the stable id that `info`
+// prints and JSON carries; every code is listed once, in import.cpp's name table.
+enum class WarningCode {
+  TruncatedLastLine,  // "truncated-last-line"
+  ConstantSignal,     // "constant-signal"
+  Clipped,            // "clipped"
+  Quantization,       // "quantization"
+  Gap,                // "gap"
+  NonMonotonic,       // "non-monotonic"
+  DuplicateTime,      // "duplicate-time"
+  CounterWrap,        // "counter-wrap"
+  Jitter,             // "jitter"
+  RateMismatch,       // "rate-mismatch"
+  Latin1Header,       // "latin1-header"
+  Preamble,           // "preamble"
+  ColumnName,         // "column-name"
+  IgnoredColumn,      // "ignored-column"
+  TimeUnit,           // "time-unit"
+  Motion,             // "motion"
+  StaticOnly,         // "static-only"
+  Spikes,             // "spikes"
+  Kurtosis,           // "kurtosis"
+};
+std::string_view warningCodeName(WarningCode code);
+std::optional<WarningCode> parseWarningCode(std::string_view name);
+
 struct ImportWarning {
-  std::string code;        // stable id: "truncated-last-line", "constant-signal", "clipped", "quantization",
-                           // "gap", "non-monotonic", "duplicate-time", "counter-wrap", "jitter", "rate-mismatch",
-                           // "latin1-header", "preamble", "ignored-column", "time-unit", "motion", "static-only",
-                           // "spikes", "kurtosis"
+  WarningCode code = WarningCode::Gap;
   std::string message;
   std::int64_t line = 0;   // 1-based, 0 when not tied to a line
   std::int64_t column = 0; // 1-based byte column, 0 when n/a
