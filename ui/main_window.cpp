@@ -117,6 +117,7 @@ MainWindow::MainWindow(QWidget* parent)
   createDocks();
 
   error_prompt_ = [this](const QString& title, const QString& text) { QMessageBox::warning(this, title, text); };
+  import_prompt_ = [](ImportDialog& dialog) { return dialog.exec() == QDialog::Accepted; };
   open_prompt_ = [this](const QStringList& paths) {
     QMessageBox box(QMessageBox::Question, tr("Open logs"),
                     tr("A session with %n run(s) is open. Add the %1 file(s) as runs, or replace the session?", nullptr,
@@ -1042,9 +1043,12 @@ void MainWindow::openDialog() {
       tr("Logs (*.csv *.txt *.tsv *.dat *.log *.gz *.bag *.db3 *.mcap *.h5 *.hdf5 *.mat);;All files (*)"));
   if (paths.isEmpty()) return;
   last_folder_ = QFileInfo(paths.front()).absolutePath();
+  importThroughDialog(paths);
+}
+
+void MainWindow::importThroughDialog(const QStringList& paths) {
   ImportDialog dialog(paths, this);
-  if (dialog.exec() != QDialog::Accepted) return;
-  openFiles(paths, dialog.options());
+  if (import_prompt_ && import_prompt_(dialog)) openFiles(paths, dialog.options());
 }
 
 void MainWindow::addRecentFile(const QStringList& paths) {
@@ -1062,9 +1066,7 @@ void MainWindow::addRecentFile(const QStringList& paths) {
 
 void MainWindow::openRecent(int index) {
   if (index < 0 || index >= recent_sets_.size()) return;
-  const QStringList set = recent_sets_[index];
-  ImportDialog dialog(set, this);
-  if (dialog.exec() == QDialog::Accepted) openFiles(set, dialog.options());
+  importThroughDialog(recent_sets_[index]);
 }
 
 void MainWindow::rebuildRecentMenu() {
@@ -1090,8 +1092,8 @@ void MainWindow::dropEvent(QDropEvent* event) {
   for (const QUrl& url : event->mimeData()->urls())
     if (url.isLocalFile()) paths << url.toLocalFile();
   if (paths.isEmpty()) return;
-  ImportDialog dialog(paths, this);
-  if (dialog.exec() == QDialog::Accepted) openFiles(paths, dialog.options());
+  event->acceptProposedAction();
+  importThroughDialog(paths);
 }
 
 void MainWindow::showAbout() {

@@ -29,6 +29,7 @@ class AnalysisDocument;
 class BiasPanel;
 class DataPanel;
 class ExportController;
+class ImportDialog;
 class JobRunner;
 class JobStatusWidget;
 class LanguageManager;
@@ -94,6 +95,11 @@ class MainWindow : public QMainWindow {
   using ErrorPrompt = std::function<void(const QString& title, const QString& text)>;
   void setErrorPrompt(ErrorPrompt prompt) { error_prompt_ = std::move(prompt); }
 
+  // Runs the import dialog built for dropped, picked or recent files; true when the user accepted it
+  // (default: dialog.exec(); tests inject one that reads and accepts the real dialog).
+  using ImportPrompt = std::function<bool(ImportDialog& dialog)>;
+  void setImportPrompt(ImportPrompt prompt) { import_prompt_ = std::move(prompt); }
+
   // --- actions without dialogs (the menus call these after asking) ---
   // Loads the demo session, with the document's settings (regions cleared) or the given ones.
   void loadDemo(const std::optional<AnalysisSettings>& settings = std::nullopt);  // job
@@ -138,6 +144,8 @@ class MainWindow : public QMainWindow {
   void addRecentFile(const QStringList& paths);
   void rebuildRecentMenu();
   void openDialog();
+  // Shows the import dialog for `paths` through the import prompt; opens them when it is accepted.
+  void importThroughDialog(const QStringList& paths);
   void exportDialog();
   void showAbout();
   void readSettings();
@@ -212,6 +220,7 @@ class MainWindow : public QMainWindow {
   std::optional<Error> last_error_;
   ErrorPrompt error_prompt_;
   OpenPrompt open_prompt_;
+  ImportPrompt import_prompt_;
   QList<QStringList> recent_sets_;
   ExportController* export_controller_ = nullptr;
   QString last_folder_;
