@@ -366,10 +366,12 @@ inline void writeRos1Bag(const std::filesystem::path& path, const ImuLog& log, c
                                               static_cast<std::streamsize>(f.b.size()));
 }
 
-// MATLAB v7.3 (HDF5-based) through matio's own writer: time (N x 1, s), gyro and accel (N x 3).
-inline bool writeMat73(const std::filesystem::path& path, const ImuLog& log) {
+// MATLAB through matio's own writer: time (N x 1, s), gyro and accel (N x 3); v7.3 (HDF5-based) by
+// default, or MAT_FT_MAT5 (zlib-compressed, i.e. v7, when `compression` says so).
+inline bool writeMat(const std::filesystem::path& path, const ImuLog& log, mat_ft version = MAT_FT_MAT73,
+                     matio_compression compression = MAT_COMPRESSION_NONE) {
   std::filesystem::remove(path);
-  mat_t* m = Mat_CreateVer(path.c_str(), nullptr, MAT_FT_MAT73);
+  mat_t* m = Mat_CreateVer(path.c_str(), nullptr, version);
   if (!m) return false;
   const std::size_t n = log.t_ns.size();
   std::vector<double> t(n), gyro(3 * n), accel(3 * n);
@@ -384,7 +386,7 @@ inline bool writeMat73(const std::filesystem::path& path, const ImuLog& log) {
   auto put = [&](const char* name, std::vector<double>& d, std::size_t cols) {
     std::size_t dims[2] = {n, cols};
     matvar_t* v = Mat_VarCreate(name, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, d.data(), MAT_F_DONT_COPY_DATA);
-    ok = ok && v && Mat_VarWrite(m, v, MAT_COMPRESSION_NONE) == 0;
+    ok = ok && v && Mat_VarWrite(m, v, compression) == 0;
     if (v) Mat_VarFree(v);
   };
   put("time", t, 1);
@@ -393,6 +395,8 @@ inline bool writeMat73(const std::filesystem::path& path, const ImuLog& log) {
   Mat_Close(m);
   return ok;
 }
+
+inline bool writeMat73(const std::filesystem::path& path, const ImuLog& log) { return writeMat(path, log); }
 
 // HDF5 through libhdf5's own API: /time_ns (int64, N) and /gyro, /accel (N x 3 doubles).
 inline bool writeHdf5(const std::filesystem::path& path, const ImuLog& log) {

@@ -172,7 +172,7 @@ int unitExp(TimeUnit u) {
 constexpr std::size_t kMaxLines = 20;
 
 Error ioError(const std::string& path, const std::string& what) {
-  return Error{ErrorCode::Io, what, path, 0, 0};
+  return Error::io(what, path);
 }
 
 // ---- byte sources and a reader that hands out windows of complete lines -----------------
@@ -511,7 +511,7 @@ std::optional<Error> timeProblem(TimeChecker::Kind kind, double dt, double tau0,
     case TimeChecker::Ok: return std::nullopt;
   }
   if (opt.gaps == GapPolicy::Stop)
-    return Error{ErrorCode::Time, msg + " (use --gaps split or --gaps ignore)", s.path, line, 0};
+    return Error::time(msg + " (use --gaps split or --gaps ignore)", s.path, line);
   addWarning(s, {code, msg + (opt.gaps == GapPolicy::Split ? "; a new run starts here" : "; ignored as asked"),
                  line, 0});
   return std::nullopt;
@@ -557,9 +557,7 @@ Result<ImportResult> finish(const Layout& L, Parsed& P, const ImportOptions& opt
   describeSkipped(L, st, s);
   s.rows_read = rows;
   if (rows == 0) {
-    return Error{ErrorCode::Layout,
-                 L.has_header ? "header only: the file has no data rows" : "the file has no data rows", s.path,
-                 st.truncated ? st.truncated_line : L.data_line, 0};
+    return Error::layout(L.has_header ? "header only: the file has no data rows" : "the file has no data rows", s.path, st.truncated ? st.truncated_line : L.data_line);
   }
 
   // time
@@ -583,13 +581,13 @@ Result<ImportResult> finish(const Layout& L, Parsed& P, const ImportOptions& opt
     }
     qa.median_dt = median;
     if (rows == 1 && !opt.rate_hz)
-      return Error{ErrorCode::Time, "a single data row: the sample period cannot be found from the time column; "
-                                    "give --rate HZ", s.path, L.data_line, 0};
+      return Error::time("a single data row: the sample period cannot be found from the time column; "
+                         "give --rate HZ", s.path, L.data_line);
     if (npos == 0 && !opt.rate_hz) {
       bool constant = std::all_of(st.events.begin(), st.events.end(), [](const auto& e) { return e.dt == 0; });
       if (constant)
-        return Error{ErrorCode::Time, "the time column is constant", s.path, st.lineOfRow(1), 0};
-      return Error{ErrorCode::Time, "the time column never increases", s.path, st.lineOfRow(1), 0};
+        return Error::time("the time column is constant", s.path, st.lineOfRow(1));
+      return Error::time("the time column never increases", s.path, st.lineOfRow(1));
     }
     tau0 = opt.rate_hz ? 1.0 / *opt.rate_hz : median;
     if (opt.rate_hz && npos > 0 && std::abs(median - tau0) > 0.01 * tau0)
@@ -637,7 +635,7 @@ Result<ImportResult> finish(const Layout& L, Parsed& P, const ImportOptions& opt
   for (std::size_t g = 0; g + 1 < starts.size(); ++g) segments.emplace_back(starts[g], starts[g + 1]);
   if (!spike_drops.empty()) segments = detail::cutSegments(segments, spike_drops);
   if (segments.empty())
-    return Error{ErrorCode::Layout, "no samples are left once the spike clusters are dropped", s.path, 0, 0};
+    return Error::layout("no samples are left once the spike clusters are dropped", s.path);
   const std::size_t nseg = segments.size();
   for (std::size_t g = 0; g < nseg; ++g) {
     const std::int64_t a = segments[g].first, b = segments[g].second;
@@ -677,7 +675,7 @@ Result<ImportResult> finish(const Layout& L, Parsed& P, const ImportOptions& opt
 
 Error regionError(const RegionState& st, int code, const std::string& path) {
   if (code == -1) return ioError(path, "read error");
-  return Error{ErrorCode::Layout, "line longer than 1 MiB", path, st.line, 0};
+  return Error::layout("line longer than 1 MiB", path, st.line);
 }
 
 
@@ -702,7 +700,7 @@ std::optional<Error> parseWindows(const Layout& L, WindowReader& reader, const s
       }
       b = stop;
     }
-    if (!tick(reader.consumed())) return Error{ErrorCode::Cancelled, "cancelled", path, 0, 0};
+    if (!tick(reader.consumed())) return Error::cancelled(path);
   }
   return std::nullopt;
 }
@@ -718,7 +716,7 @@ std::optional<Error> parseRegion(const Layout& L, WindowReader& reader, const st
     return RowOutput{ptrs.data(), L.time_col >= 0 ? P.dt.data() + base : nullptr, capacity};
   };
   auto on_full = [&]() -> std::optional<Error> {
-    if (!grow) return Error{ErrorCode::Layout, "internal: more rows than lines", path, st.line, 0};
+    if (!grow) return Error::layout("internal: more rows than lines", path, st.line);
     std::int64_t cap = std::max<std::int64_t>(capacity * 3 / 2, capacity + 65536);
     for (auto& v : P.axes) v.resize(static_cast<std::size_t>(base + cap));
     if (L.time_col >= 0) P.dt.resize(static_cast<std::size_t>(base + cap));
@@ -771,8 +769,8 @@ namespace {
 // The options every entry point checks once, before reading (as Ceres' Options::IsValid).
 std::optional<Error> validateOptions(const ImportOptions& opt, const std::string& path) {
   if (opt.rate_hz && !(std::isfinite(*opt.rate_hz) && *opt.rate_hz > 0 && *opt.rate_hz <= 1e9))
-    return Error{ErrorCode::Usage, "the rate must be a finite number in (0, 1e9] Hz", path, 0, 0};
-  if (auto bad = opt.spikes.validate(); !bad.empty()) return Error{ErrorCode::Usage, bad, path, 0, 0};
+    return Error::usage("the rate must be a finite number in (0, 1e9] Hz", path);
+  if (auto bad = opt.spikes.validate(); !bad.empty()) return Error::usage(bad, path);
   return std::nullopt;
 }
 
@@ -849,7 +847,7 @@ std::optional<Error> openMemory(OpenedText& O, std::string_view text, const Impo
   const Encoding enc = detectEncoding(text);
   if (isUtf16(enc)) {
     auto u = detail::utf16ToUtf8(text.substr(2), enc == Encoding::Utf16Le);
-    if (!u) return Error{ErrorCode::Encoding, "malformed UTF-16 text", s.path, 0, 0};
+    if (!u) return Error::encoding("malformed UTF-16 text", s.path);
     if (s.bytes == 0) s.bytes = static_cast<std::int64_t>(text.size());
     O.owned = std::move(*u);
     text = O.owned;
@@ -879,7 +877,7 @@ std::optional<Error> openGz(OpenedText& O, const ImportOptions& opt, OpenMode mo
   O.source = std::make_unique<GzSource>(O.gz.get());
   if (!readUpTo(*O.source, kHead + 1, O.head)) {
     int errnum = 0;
-    return Error{ErrorCode::Io, std::string("cannot decompress: ") + gzerror(O.gz.get(), &errnum), path, 0, 0};
+    return Error::io(std::string("cannot decompress: ") + gzerror(O.gz.get(), &errnum), path);
   }
   if (O.head.size() <= kHead) {
     O.summary.bytes = static_cast<std::int64_t>(O.head.size());
@@ -888,11 +886,9 @@ std::optional<Error> openGz(OpenedText& O, const ImportOptions& opt, OpenMode mo
   }
   const Encoding enc = detectEncoding(O.head);
   if (isUtf16(enc))
-    return Error{ErrorCode::Encoding,
-                 mode == OpenMode::Stream
+    return Error::encoding(mode == OpenMode::Stream
                      ? "UTF-16 text cannot be streamed; import it whole or save it as UTF-8"
-                     : "UTF-16 text larger than 1 MiB inside .gz is not supported; save it as UTF-8",
-                 path, 0, 0};
+                     : "UTF-16 text larger than 1 MiB inside .gz is not supported; save it as UTF-8", path);
   O.summary.encoding = encodingName(enc);
   const std::size_t bom = enc == Encoding::Utf8Bom ? 3 : 0;
   O.where = OpenedText::Where::Stream;
@@ -907,7 +903,7 @@ std::optional<Error> openPlain(OpenedText& O, const ImportOptions& opt, OpenMode
   const std::string& path = O.summary.path;
   const Encoding enc = detectEncoding(O.head);
   if (isUtf16(enc) && mode == OpenMode::Stream && O.size > static_cast<std::int64_t>(kHead))
-    return Error{ErrorCode::Encoding, "UTF-16 text cannot be streamed; import it whole or save it as UTF-8", path, 0, 0};
+    return Error::encoding("UTF-16 text cannot be streamed; import it whole or save it as UTF-8", path);
   if (isUtf16(enc) || O.size <= static_cast<std::int64_t>(kHead)) {
     if (O.size <= static_cast<std::int64_t>(kHead)) {
       O.owned = std::move(O.head);
@@ -930,7 +926,7 @@ std::optional<Error> openPlain(OpenedText& O, const ImportOptions& opt, OpenMode
 // Opens a file: validates the options, offers the file to the other format readers (*reader is
 // set when one claims it; nothing else is done then), else opens it as text.
 Result<std::unique_ptr<OpenedText>> openFile(const std::string& path, const ImportOptions& opt, OpenMode mode,
-                                             const detail::FormatReader** reader) {
+                                  const detail::FormatReader** reader) {
   if (auto err = validateOptions(opt, path)) return *err;
   auto O = std::make_unique<OpenedText>();
   O->summary.path = path;
@@ -955,7 +951,7 @@ Result<std::unique_ptr<OpenedText>> openFile(const std::string& path, const Impo
 
 // Opens text already in memory (not copied: `text` must outlive the result).
 Result<std::unique_ptr<OpenedText>> openBuffer(std::string_view text, const std::string& path,
-                                               const ImportOptions& opt) {
+                                    const ImportOptions& opt) {
   if (auto err = validateOptions(opt, path)) return *err;
   auto O = std::make_unique<OpenedText>();
   O->summary.path = path;
@@ -1013,10 +1009,10 @@ Result<ImportResult> parseMemory(OpenedText& O, const ImportOptions& opt, const 
     if (slice_end < e) slice_end = detail::nextLineStart(slice_end, e);
     const char* stop = detail::parseLines(L, p, slice_end, slice_end == e, path, unit_s, P.st, out);
     if (!stop) return *P.st.error;
-    if (stop < slice_end) return Error{ErrorCode::Layout, "internal: more rows than lines", path, P.st.line, 0};
+    if (stop < slice_end) return Error::layout("internal: more rows than lines", path, P.st.line);
     p = stop;
     if (!reportProgress(progress, static_cast<double>(p - text.data()) / static_cast<double>(text.size())))
-      return Error{ErrorCode::Cancelled, "cancelled", path, 0, 0};
+      return Error::cancelled(path);
   }
   return finishParsed(O, opt);
 }
@@ -1231,7 +1227,7 @@ Result<ImportResult> parseFile(OpenedText& O, const ImportOptions& opt, const Pr
       try {
         err_b = parsePieces(L, fd, split, size, path, P, cap_a, cap_b, 1, pieces_b, &read_b, &parse_b, tick_b);
       } catch (const std::bad_alloc&) {
-        err_b = Error{ErrorCode::Io, "out of memory while importing", path, 0, 0};
+        err_b = Error::io("out of memory while importing", path);
       }
       b_finished = true;
     });
@@ -1239,7 +1235,7 @@ Result<ImportResult> parseFile(OpenedText& O, const ImportOptions& opt, const Pr
   try {
     err_a = parsePieces(L, fd, data_begin, split, path, P, 0, cap_a, L.data_line, pieces_a, &read_a, &parse_a, tick_a);
   } catch (const std::bad_alloc&) {
-    err_a = Error{ErrorCode::Io, "out of memory while importing", path, 0, 0};
+    err_a = Error::io("out of memory while importing", path);
   }
   if (err_a) cancel = true;  // region B's result no longer matters
   if (two) {
@@ -1256,7 +1252,7 @@ Result<ImportResult> parseFile(OpenedText& O, const ImportOptions& opt, const Pr
     if (err_b->code != ErrorCode::Cancelled && err_b->line > 0) err_b->line += shift;
     return *err_b;
   }
-  if (cancel) return Error{ErrorCode::Cancelled, "cancelled", path, 0, 0};
+  if (cancel) return Error::cancelled(path);
   for (auto& pc : pieces_b) shiftLines(pc.st, shift);
 
   // join the pieces: A's, then B's
@@ -1314,7 +1310,7 @@ Result<ImportResult> importColumns(ImportedColumns c, const ImportOptions& opt, 
   if (auto err = validateOptions(opt, path)) return *err;
   const bool has_time = !c.time_ns.empty();
   if (!has_time && !opt.rate_hz)
-    return Error{ErrorCode::Time, "no time stamps in the file; give --rate HZ", path, 0, 0};
+    return Error::time("no time stamps in the file; give --rate HZ", path);
   Layout L;
   if (has_time) L.names.push_back(c.time_name.empty() ? std::string("time") : c.time_name);
   for (const auto& n : c.names) L.names.push_back(n);
@@ -1340,28 +1336,27 @@ Result<ImportResult> importColumns(ImportedColumns c, const ImportOptions& opt, 
       if (!at) {
         std::string list;
         for (const auto& n : c.names) list += (list.empty() ? "" : ", ") + n;
-        return Error{ErrorCode::Layout, "no column '" + spec + "' (columns: " + list + ")", path, 0, 0};
+        return Error::layout("no column '" + spec + "' (columns: " + list + ")", path);
       }
       if (std::find(picked.begin(), picked.end(), *at) != picked.end())
-        return Error{ErrorCode::Usage, "column '" + spec + "' is selected twice", path, 0, 0};
+        return Error::usage("column '" + spec + "' is selected twice", path);
       picked.push_back(*at);
     }
   }
   for (std::size_t k : picked) L.axis_cols.push_back(first_axis + static_cast<int>(k));
-  if (L.axis_cols.empty()) return Error{ErrorCode::Layout, "no numeric columns to import", path, 0, 0};
+  if (L.axis_cols.empty()) return Error::layout("no numeric columns to import", path);
   if (auto err = detail::assignAxisFactors(opt, L, path)) return *err;
   const std::int64_t n = c.axes.empty() ? 0 : static_cast<std::int64_t>(c.axes[picked[0]].size());
   Parsed P;
   for (std::size_t j = 0; j < picked.size(); ++j) {
     std::vector<double>& v = c.axes[picked[j]];
     if (static_cast<std::int64_t>(v.size()) != n)
-      return Error{ErrorCode::Layout, "the columns differ in length", path, 0, 0};
+      return Error::layout("the columns differ in length", path);
     if (L.factors[j] != 1.0)
       for (double& x : v) x *= L.factors[j];
     for (std::int64_t i = 0; i < n; ++i)
       if (!std::isfinite(v[static_cast<std::size_t>(i)]))
-        return Error{ErrorCode::Number, "column '" + c.names[picked[j]] + "' holds a non-finite value (NaN or infinity)",
-                     path, c.first_index + i, 0};
+        return Error::number("column '" + c.names[picked[j]] + "' holds a non-finite value (NaN or infinity)", path, c.first_index + i);
     P.axes.push_back(std::move(v));
   }
   RegionState& st = P.st;
@@ -1372,7 +1367,7 @@ Result<ImportResult> importColumns(ImportedColumns c, const ImportOptions& opt, 
   if (n > 0) st.jumps.push_back({0, c.first_index});
   if (has_time) {
     if (static_cast<std::int64_t>(c.time_ns.size()) != n)
-      return Error{ErrorCode::Layout, "the time stamps and the samples differ in count", path, 0, 0};
+      return Error::layout("the time stamps and the samples differ in count", path);
     constexpr TimeFixed kNs = static_cast<TimeFixed>(1000000000) * 1000000000;  // 1 ns in 1e-18 ns
     P.dt.assign(static_cast<std::size_t>(n), 0.0f);
     st.have_time = n > 0;
@@ -1410,7 +1405,7 @@ Result<ImportResult> importBuffer(std::string_view text, const std::string& disp
     if (!opened) return opened.error();
     return parseMemory(*opened.value(), options, progress);
   } catch (const std::bad_alloc&) {
-    return Error{ErrorCode::Io, "out of memory while importing", display_path, 0, 0};
+    return Error::io("out of memory while importing", display_path);
   }
 }
 
@@ -1431,7 +1426,7 @@ Result<ImportResult> importFile(const std::string& path, const ImportOptions& op
     }
     return parseFile(O, opt, progress);
   } catch (const std::bad_alloc&) {
-    return Error{ErrorCode::Io, "out of memory while importing", path, 0, 0};
+    return Error::io("out of memory while importing", path);
   }
 }
 Result<ImportEstimate> estimateImport(const std::string& path, const ImportOptions& opt) {
@@ -1465,14 +1460,14 @@ Result<ImportEstimate> estimateImport(const std::string& path, const ImportOptio
     e.rows = static_cast<std::int64_t>(total_bytes * rowsPerByte(data_head)) + 1;
     return e;
   } catch (const std::bad_alloc&) {
-    return Error{ErrorCode::Io, "out of memory while importing", path, 0, 0};
+    return Error::io("out of memory while importing", path);
   }
 }
 
 Result<Session> importFiles(const std::vector<std::string>& paths, const ImportOptions& options,
                             std::vector<ImportSummary>* summaries, const ProgressFn& progress) {
   Session session;
-  if (paths.empty()) return Error{ErrorCode::Usage, "no input file given", "", 0, 0};
+  if (paths.empty()) return Error::usage("no input file given");
   std::vector<std::string> axes;
   const double n = static_cast<double>(paths.size());
   for (std::size_t i = 0; i < paths.size(); ++i) {
@@ -1488,8 +1483,7 @@ Result<Session> importFiles(const std::vector<std::string>& paths, const ImportO
       std::string a, b;
       for (const auto& x : axes) a += (a.empty() ? "" : ", ") + x;
       for (const auto& x : res.summary.axis_names) b += (b.empty() ? "" : ", ") + x;
-      return Error{ErrorCode::Layout, "the axes (" + b + ") differ from those of " + paths[0] + " (" + a + ")",
-                   paths[i], res.summary.header_line, 0};
+      return Error::layout("the axes (" + b + ") differ from those of " + paths[0] + " (" + a + ")", paths[i], res.summary.header_line);
     } else if (!session.runs.empty() && session.runs[0].axes[0].tau0 > 0) {
       double t0 = session.runs[0].axes[0].tau0;
       if (std::abs(res.summary.tau0 - t0) > 0.01 * t0)
@@ -1512,8 +1506,7 @@ Status streamFile(const std::string& path, const ImportOptions& opt, const std::
     if (!opened) return opened.error();
     if (format) {
       if (!format->stream)
-        return Error{ErrorCode::Usage, std::string(format->name) + " input cannot be streamed; import it whole", path,
-                     0, 0};
+        return Error::usage(std::string(format->name) + " input cannot be streamed; import it whole", path);
       opened.value().reset();  // the reader opens the file itself
       return format->stream(path, opt, sink, summary_out, progress);
     }
@@ -1602,8 +1595,7 @@ Status streamFile(const std::string& path, const ImportOptions& opt, const std::
               break;
             }
           if (npos == 0 && !opt.rate_hz)
-            return Error{ErrorCode::Time, n == 1 ? "a single data row: give --rate HZ" : "the time column is constant",
-                         path, st.lineOfRow(n > 1 ? 1 : 0), 0};
+            return Error::time(n == 1 ? "a single data row: give --rate HZ" : "the time column is constant", path, st.lineOfRow(n > 1 ? 1 : 0));
           s.time.median_dt = median;
           if (!opt.rate_hz) tau0 = median;
           tc.emplace(L, opt, tau0, median, st.time_integral, s.time, s);
@@ -1617,7 +1609,7 @@ Status streamFile(const std::string& path, const ImportOptions& opt, const std::
           auto err = timeProblem(kind, dt[static_cast<std::size_t>(r)], tau0, st.lineOfRow(r), opt, s, tc->wrapBits());
           if (err) return err;
           if (kind != TimeChecker::Wrap && opt.gaps == GapPolicy::Split) {
-            if (!deliver(seg_begin, r, st.lineOfRow(seg_begin))) return Error{ErrorCode::Cancelled, "cancelled", path, 0, 0};
+            if (!deliver(seg_begin, r, st.lineOfRow(seg_begin))) return Error::cancelled(path);
             ++segment;
             seg_sample = 0;
             seg_begin = r;
@@ -1626,7 +1618,7 @@ Status streamFile(const std::string& path, const ImportOptions& opt, const std::
         last_time = st.prev_time;
         have_last = true;
       }
-      if (!deliver(seg_begin, n, st.lineOfRow(seg_begin))) return Error{ErrorCode::Cancelled, "cancelled", path, 0, 0};
+      if (!deliver(seg_begin, n, st.lineOfRow(seg_begin))) return Error::cancelled(path);
       total_rows += n;
       // keep counters, reset the per-chunk parts
       st.rows = 0;
@@ -1646,8 +1638,7 @@ Status streamFile(const std::string& path, const ImportOptions& opt, const std::
     if (auto err = parseWindows(L, reader, path, st, [&] { return out; }, flush, tick)) return *err;
     if (st.rows > 0 || total_rows == 0) {
       if (st.rows == 0 && total_rows == 0)
-        return Error{ErrorCode::Layout, L.has_header ? "header only: the file has no data rows" : "no data rows", path,
-                     L.data_line, 0};
+        return Error::layout(L.has_header ? "header only: the file has no data rows" : "no data rows", path, L.data_line);
       if (auto err = flush()) return *err;
     }
     if (tc) tc->finish();
@@ -1668,7 +1659,7 @@ Status streamFile(const std::string& path, const ImportOptions& opt, const std::
     reportProgress(progress, 1.0);
     return Ok{};
   } catch (const std::bad_alloc&) {
-    return Error{ErrorCode::Io, "out of memory while importing", path, 0, 0};
+    return Error::io("out of memory while importing", path);
   }
 }
 

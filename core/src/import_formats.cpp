@@ -64,7 +64,7 @@ struct BinaryLayout {
   std::string format;             // summary "encoding": "raw f32:6", "npy <f8"
 };
 
-Error ioError(const std::string& path, const std::string& what) { return Error{ErrorCode::Io, what, path, 0, 0}; }
+Error ioError(const std::string& path, const std::string& what) { return Error::io(what, path); }
 
 struct Fd {
   int fd = -1;
@@ -133,7 +133,7 @@ std::optional<Error> forEachBlock(int fd, const BinaryLayout& B, const std::stri
       const std::int64_t n = std::min(block_rows, B.rows - r);
       if (!preadAll(fd, buf.data(), static_cast<std::size_t>(n * row_bytes), base + r * row_bytes))
         return ioError(path, "read error (the file is shorter than its header says?)");
-      if (!use(n, static_cast<const char*>(buf.data()), r, col)) return Error{ErrorCode::Cancelled, "cancelled", path, 0, 0};
+      if (!use(n, static_cast<const char*>(buf.data()), r, col)) return Error::cancelled(path);
     }
   }
   return std::nullopt;
@@ -150,7 +150,7 @@ Result<ImportResult> readBinary(const std::string& path, const BinaryLayout& B, 
   Fd fd;
   auto size = openBinary(path, fd);
   if (!size) return size.error();
-  if (B.rows == 0) return Error{ErrorCode::Layout, "the file has no samples", path, 0, 0};
+  if (B.rows == 0) return Error::layout("the file has no samples", path);
   ImportedColumns cols;
   cols.names = columnNames(B.columns);
   cols.axes.resize(static_cast<std::size_t>(B.columns));
@@ -192,10 +192,9 @@ Status streamBinary(const std::string& path, const BinaryLayout& B, std::int64_t
                     const std::function<bool(const StreamChunk&)>& sink, ImportSummary* summary_out,
                     const ProgressFn& progress) {
   if (B.column_major)
-    return Error{ErrorCode::Usage, "a column-major (Fortran-order) .npy file cannot be streamed; import it whole", path,
-                 0, 0};
-  if (!opt.rate_hz) return Error{ErrorCode::Time, "no time stamps in the file; give --rate HZ", path, 0, 0};
-  if (B.rows == 0) return Error{ErrorCode::Layout, "the file has no samples", path, 0, 0};
+    return Error::usage("a column-major (Fortran-order) .npy file cannot be streamed; import it whole", path);
+  if (!opt.rate_hz) return Error::time("no time stamps in the file; give --rate HZ", path);
+  if (B.rows == 0) return Error::layout("the file has no samples", path);
   Fd fd;
   auto size = openBinary(path, fd);
   if (!size) return size.error();
@@ -215,8 +214,8 @@ Status streamBinary(const std::string& path, const BinaryLayout& B, std::int64_t
         if (idx >= 1 && idx <= L.names.size()) k = idx - 1;
       }
       if (k >= L.names.size())
-        return Error{ErrorCode::Layout, "no column '" + spec + "' (the file has " + std::to_string(B.columns) +
-                                            " columns)", path, 0, 0};
+        return Error::layout("no column '" + spec + "' (the file has " + std::to_string(B.columns) +
+                                 " columns)", path);
       picked.push_back(k);
     }
   }
@@ -257,8 +256,7 @@ Status streamBinary(const std::string& path, const BinaryLayout& B, std::int64_t
       for (const auto& v : cols)
         for (std::size_t i = 0; i < v.size(); ++i)
           if (!std::isfinite(v[i]))
-            return Error{ErrorCode::Number, "a non-finite value (NaN or infinity) in the samples", path,
-                         delivered + static_cast<std::int64_t>(i) + 1, 0};
+            return Error::number("a non-finite value (NaN or infinity) in the samples", path, delivered + static_cast<std::int64_t>(i) + 1);
     }
     return *err;
   }
@@ -304,9 +302,8 @@ Result<BinaryLayout> rawLayout(const std::string& path, const ImportOptions& opt
   B.format = "raw " + rawFormatName(f);
   const std::int64_t row = elemSize(B.elem) * B.columns;
   if (size.value() % row != 0)
-    return Error{ErrorCode::Layout, "the file size (" + std::to_string(size.value()) + " bytes) is not a whole number of " +
-                                        rawFormatName(f) + " rows (" + std::to_string(row) + " bytes each)",
-                 path, 0, 0};
+    return Error::layout("the file size (" + std::to_string(size.value()) + " bytes) is not a whole number of " +
+                             rawFormatName(f) + " rows (" + std::to_string(row) + " bytes each)", path);
   B.rows = size.value() / row;
   return B;
 }
@@ -368,7 +365,7 @@ Result<BinaryLayout> npyLayout(const std::string& path, std::int64_t* bytes) {
   auto size = openBinary(path, fd);
   if (!size) return size.error();
   *bytes = size.value();
-  auto bad = [&](const std::string& why) { return Error{ErrorCode::Layout, "not a readable .npy file: " + why, path, 0, 0}; };
+  auto bad = [&](const std::string& why) { return Error::layout("not a readable .npy file: " + why, path); };
   char pre[12];
   if (size.value() < 10 || !preadAll(fd.fd, pre, 10, 0)) return bad("too short");
   const int major = static_cast<unsigned char>(pre[6]);

@@ -94,14 +94,14 @@ class ArrayReader final : public LogReader {
     if (all.empty()) all = "none";
     if (options.datasets.empty()) {
       if (time_ < 0 && !options.rate_hz)
-        return Error{ErrorCode::Layout, "no time " + what_ + " (named time, t, timestamp, time_ns...) among " + all +
-                                            ": name the " + what_ + "s with --dataset and give --rate HZ", path_, 0, 0};
+        return Error::layout("no time " + what_ + " (named time, t, timestamp, time_ns...) among " + all +
+                                 ": name the " + what_ + "s with --dataset and give --rate HZ", path_);
     }
     std::int64_t n = time_ >= 0 ? length(arrays_[static_cast<std::size_t>(time_)]) : 0;
     if (!options.datasets.empty()) {
       for (const auto& want : options.datasets) {
         auto idx = find(want);
-        if (!idx) return Error{ErrorCode::Layout, "no " + what_ + " " + want + " (" + what_ + "s: " + all + ")", path_, 0, 0};
+        if (!idx) return Error::layout("no " + what_ + " " + want + " (" + what_ + "s: " + all + ")", path_);
         chosen_.push_back(*idx);
       }
     } else {
@@ -115,9 +115,9 @@ class ArrayReader final : public LogReader {
           if (arrays_[i].d0 == n || arrays_[i].d1 == n) chosen_.push_back(i);
       }
       if (chosen_.empty())
-        return Error{ErrorCode::Layout, "no " + what_ + " shares the length " + std::to_string(n) + " of the time " +
-                                            what_ + " " + arrays_[static_cast<std::size_t>(time_)].name + " (" + what_ +
-                                            "s: " + all + "); name them with --dataset", path_, 0, 0};
+        return Error::layout("no " + what_ + " shares the length " + std::to_string(n) + " of the time " +
+                                 what_ + " " + arrays_[static_cast<std::size_t>(time_)].name + " (" + what_ +
+                                 "s: " + all + "); name them with --dataset", path_);
     }
     if (n == 0) {
       const auto& a = arrays_[chosen_[0]];
@@ -128,12 +128,12 @@ class ArrayReader final : public LogReader {
     for (std::size_t i : chosen_) {
       const auto& a = arrays_[i];
       if (static_cast<int>(i) == time_)
-        return Error{ErrorCode::Layout, a.name + " is the time " + what_ + ", not data", path_, 0, 0};
+        return Error::layout(a.name + " is the time " + what_ + ", not data", path_);
       if (a.d0 != n && a.d1 != n)
-        return Error{ErrorCode::Layout, what_ + " " + a.name + " is " + std::to_string(a.d0) + "x" + std::to_string(a.d1) +
-                                            ": no dimension has the " + std::to_string(n) + " samples of " +
-                                            (time_ >= 0 ? arrays_[static_cast<std::size_t>(time_)].name : "the others"),
-                     path_, 0, 0};
+        return Error::layout(what_ + " " + a.name + " is " + std::to_string(a.d0) + "x" + std::to_string(a.d1) +
+                                 ": no dimension has the " + std::to_string(n) + " samples of " +
+                                 (time_ >= 0 ? arrays_[static_cast<std::size_t>(time_)].name : "the others"),
+                             path_);
       const std::int64_t cols = a.d0 == n ? a.d1 : a.d0;
       const std::string base = baseName(a.name);
       if (cols == 1) {
@@ -181,8 +181,8 @@ class ArrayReader final : public LogReader {
       const auto& a = arrays_[chosen_[c]];
       if (auto st = a.load(store[c]); !st) return st;
       if (static_cast<std::int64_t>(store[c].size()) != a.d0 * a.d1)
-        return Error{ErrorCode::Format, what_ + " " + a.name + ": read " + std::to_string(store[c].size()) +
-                                            " values instead of " + std::to_string(a.d0 * a.d1), path_, 0, 0};
+        return Error::format(what_ + " " + a.name + ": read " + std::to_string(store[c].size()) +
+                                 " values instead of " + std::to_string(a.d0 * a.d1), path_);
       const bool rows_are_samples = a.d0 == n_;
       const std::int64_t ncol = rows_are_samples ? a.d1 : a.d0;
       for (std::int64_t k = 0; k < ncol; ++k) {
@@ -194,9 +194,9 @@ class ArrayReader final : public LogReader {
     std::vector<double> v(cols.size());
     for (std::int64_t i = 0; i < n_; ++i) {
       for (std::size_t k = 0; k < cols.size(); ++k) v[k] = cols[k].p[i * cols[k].stride];
-      if (!fn(t[static_cast<std::size_t>(i)], v.data())) return Error{ErrorCode::Cancelled, "cancelled", path_, 0, 0};
+      if (!fn(t[static_cast<std::size_t>(i)], v.data())) return Error::cancelled(path_);
       if ((i & 65535) == 0 && !reportProgress(progress, static_cast<double>(i) / static_cast<double>(n_)))
-        return Error{ErrorCode::Cancelled, "cancelled", path_, 0, 0};
+        return Error::cancelled(path_);
     }
     return Ok{};
   }
@@ -231,8 +231,8 @@ class ArrayReader final : public LogReader {
     for (std::size_t i = 0; i < d.size(); ++i) {
       const double ns = d[i] * time_ns_;
       if (!std::isfinite(ns) || std::abs(ns) > 9.2e18)
-        return Error{ErrorCode::Number, "time " + what_ + " " + a.name + ", sample " + std::to_string(i + 1) +
-                                            ": not a finite time stamp", path_, 0, 0};
+        return Error::number("time " + what_ + " " + a.name + ", sample " + std::to_string(i + 1) +
+                                 ": not a finite time stamp", path_);
       t[i] = std::llround(ns);  // stamps are kept to 1 ns
     }
     return Ok{};

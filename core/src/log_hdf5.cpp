@@ -43,10 +43,10 @@ template <class T>
 Status readAll(const std::shared_ptr<File>& file, const std::string& name, const std::string& path, hid_t mem_type,
                std::vector<T>& out, std::int64_t count) {
   Handle ds{H5Dopen2(file->id, name.c_str(), H5P_DEFAULT), H5Dclose};
-  if (ds.id < 0) return Error{ErrorCode::Format, "dataset " + name + " cannot be opened", path, 0, 0};
+  if (ds.id < 0) return Error::format("dataset " + name + " cannot be opened", path);
   out.resize(static_cast<std::size_t>(count));
   if (count > 0 && H5Dread(ds.id, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
-    return Error{ErrorCode::Format, "dataset " + name + " cannot be read (corrupt or an unsupported filter)", path, 0, 0};
+    return Error::format("dataset " + name + " cannot be read (corrupt or an unsupported filter)", path);
   return Ok{};
 }
 
@@ -87,11 +87,11 @@ Result<std::unique_ptr<LogReader>> openHdf5(const std::string& path) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors come back as values, not printed
   auto file = std::make_shared<File>();
   file->id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (file->id < 0) return Error{ErrorCode::Format, "not a readable HDF5 file (corrupt or truncated?)", path, 0, 0};
+  if (file->id < 0) return Error::format("not a readable HDF5 file (corrupt or truncated?)", path);
   std::vector<NamedArray> arrays;
   Visit v{&arrays, file, path};
   if (H5Lvisit(file->id, H5_INDEX_NAME, H5_ITER_INC, visitLink, &v) < 0)
-    return Error{ErrorCode::Format, "the HDF5 file's groups cannot be read (corrupt?)", path, 0, 0};
+    return Error::format("the HDF5 file's groups cannot be read (corrupt?)", path);
   return arrayReader(std::move(arrays), path, "dataset");
 }
 

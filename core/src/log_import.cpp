@@ -137,13 +137,13 @@ Status logStream(const std::string& path, const ImportOptions& options,
 
 Result<std::unique_ptr<LogReader>> openLogReader(const std::string& path, LogFormat format) {
   struct stat sb {};
-  if (::stat(path.c_str(), &sb) != 0) return Error{ErrorCode::Io, "no such file", path, 0, 0};
+  if (::stat(path.c_str(), &sb) != 0) return Error::io("no such file", path);
   const bool dir = S_ISDIR(sb.st_mode);
   std::vector<std::string> files{path};
   if (dir) {
     LogFormat f = LogFormat::Text;
     files = bagFolderFiles(path, &f);
-    if (files.empty()) return Error{ErrorCode::Io, "is a directory without a ROS 2 bag (.db3 or .mcap)", path, 0, 0};
+    if (files.empty()) return Error::io("is a directory without a ROS 2 bag (.db3 or .mcap)", path);
   }
   switch (format) {
     case LogFormat::Ros1Bag:
@@ -167,7 +167,7 @@ Result<std::unique_ptr<LogReader>> openLogReader(const std::string& path, LogFor
     case LogFormat::Mat: return matReader(path);
     case LogFormat::Text: break;
   }
-  return Error{ErrorCode::Format, "not a binary log", path, 0, 0};
+  return Error::format("not a binary log", path);
 }
 
 }  // namespace detail
@@ -227,8 +227,8 @@ class SampleStage {
     const std::size_t na = cols_.size();
     auto per_axis = [&](std::size_t n, const char* what) -> std::optional<Error> {
       if (n > 1 && n != na)
-        return Error{ErrorCode::Usage, std::string(what) + " needs one value or one per axis (" +
-                                           std::to_string(na) + " axes), got " + std::to_string(n), path_, 0, 0};
+        return Error::usage(std::string(what) + " needs one value or one per axis (" +
+                                std::to_string(na) + " axes), got " + std::to_string(n), path_);
       return std::nullopt;
     };
     if (auto e = per_axis(opt_.scales.size(), "--scale")) return e;
@@ -237,7 +237,7 @@ class SampleStage {
       if (!opt_.scales.empty()) factors_[k] *= opt_.scales[opt_.scales.size() == 1 ? 0 : k];
       if (!opt_.units.empty()) {
         auto u = lookupInputUnit(opt_.units[opt_.units.size() == 1 ? 0 : k], opt_.kind);
-        if (!u) return Error{ErrorCode::Usage, "unknown unit '" + opt_.units[k] + "'", path_, 0, 0};
+        if (!u) return Error::usage("unknown unit '" + opt_.units[k] + "'", path_);
         factors_[k] *= u->factor;
         units_[k] = u->si_unit;
       }
@@ -250,9 +250,9 @@ class SampleStage {
     ++index_;
     for (std::size_t k = 0; k < cols_.size(); ++k) {
       if (!std::isfinite(v[k]))
-        return Error{ErrorCode::Number, spec_.source + ", " + spec_.index_word + " " + std::to_string(index_) + ": " +
-                                            spec_.names[k] + " is " + (std::isnan(v[k]) ? "NaN" : "infinite") +
-                                            " (not a finite number)", path_, 0, 0};
+        return Error::number(spec_.source + ", " + spec_.index_word + " " + std::to_string(index_) + ": " +
+                                 spec_.names[k] + " is " + (std::isnan(v[k]) ? "NaN" : "infinite") +
+                                 " (not a finite number)", path_);
       cols_[k].push_back(v[k] * factors_[k]);
     }
     times_.push_back(t_ns);
@@ -262,7 +262,7 @@ class SampleStage {
 
   std::optional<Error> finish() {
     if (index_ == 0)
-      return Error{ErrorCode::Layout, spec_.source + " has no " + spec_.index_word + "s", path_, 0, 0};
+      return Error::layout(spec_.source + " has no " + spec_.index_word + "s", path_);
     if (auto e = flush()) return e;
     if (n_ok_ > 0) {
       const double mean = ok_sum_ / static_cast<double>(n_ok_);
@@ -304,10 +304,9 @@ class SampleStage {
     const std::string where = spec_.source + " (time " + spec_.time_name + ")";
     if (pos.empty() && !opt_.rate_hz) {
       if (n == 1)
-        return Error{ErrorCode::Time, where + ": a single " + spec_.index_word +
-                                          ": the sample period cannot be found from the stamps; give --rate HZ",
-                     path_, 0, 0};
-      return Error{ErrorCode::Time, where + ": the time stamps never increase", path_, 0, 0};
+        return Error::time(where + ": a single " + spec_.index_word +
+                               ": the sample period cannot be found from the stamps; give --rate HZ", path_);
+      return Error::time(where + ": the time stamps never increase", path_);
     }
     std::int64_t med = 0;
     if (!pos.empty()) {
@@ -363,7 +362,7 @@ class SampleStage {
     }
     const std::string where = spec_.source + ", " + spec_.index_word + " " + std::to_string(gi) + ": ";
     if (opt_.gaps == GapPolicy::Stop)
-      return Error{ErrorCode::Time, where + msg + " (use --gaps split or --gaps ignore)", path_, 0, 0};
+      return Error::time(where + msg + " (use --gaps split or --gaps ignore)", path_);
     addWarning(s_, {code, where + msg + (opt_.gaps == GapPolicy::Split ? "; a new run starts here" : "; ignored as asked"),
                     gi, 0});
     *split = opt_.gaps == GapPolicy::Split;
@@ -413,13 +412,13 @@ class SampleStage {
       if (auto e = check(t - prev_, base + i, &split)) return e;
       prev_ = t;
       if (split) {
-        if (!deliver(seg_begin, i)) return Error{ErrorCode::Cancelled, "cancelled", path_, 0, 0};
+        if (!deliver(seg_begin, i)) return Error::cancelled(path_);
         ++segment_;
         seg_sample_ = 0;
         seg_begin = i;
       }
     }
-    if (!deliver(seg_begin, n)) return Error{ErrorCode::Cancelled, "cancelled", path_, 0, 0};
+    if (!deliver(seg_begin, n)) return Error::cancelled(path_);
     times_.clear();
     for (auto& c : cols_) c.clear();
     return std::nullopt;
@@ -452,7 +451,7 @@ Status runLog(const std::string& path, LogFormat format, const ImportOptions& op
               std::int64_t max_rows = INT64_MAX) {
   try {
     if (opt.rate_hz && !(std::isfinite(*opt.rate_hz) && *opt.rate_hz > 0 && *opt.rate_hz <= 1e9))
-      return Error{ErrorCode::Usage, "the rate must be a finite number in (0, 1e9] Hz", path, 0, 0};
+      return Error::usage("the rate must be a finite number in (0, 1e9] Hz", path);
     auto reader = detail::openLogReader(path, format);
     if (!reader) return reader.error();
     SampleSpec spec;
@@ -471,7 +470,7 @@ Status runLog(const std::string& path, LogFormat format, const ImportOptions& op
       if (!k) {
         std::string all;
         for (const auto& n : spec.names) all += (all.empty() ? "" : ", ") + n;
-        return Error{ErrorCode::Layout, "no axis '" + c + "' in " + spec.source + " (axes: " + all + ")", path, 0, 0};
+        return Error::layout("no axis '" + c + "' in " + spec.source + " (axes: " + all + ")", path);
       }
       pick.push_back(*k);
     }
@@ -523,7 +522,7 @@ Status runLog(const std::string& path, LogFormat format, const ImportOptions& op
     reportProgress(progress, 1.0);
     return Ok{};
   } catch (const std::bad_alloc&) {
-    return Error{ErrorCode::Io, "out of memory while reading the log", path, 0, 0};
+    return Error::io("out of memory while reading the log", path);
   }
 }
 
@@ -533,21 +532,21 @@ Result<LogContents> listLog(const std::string& path, const ImportOptions& option
   (void)options;
   try {
     LogFormat f = detectLogFormat(path);
-    if (f == LogFormat::Text) return Error{ErrorCode::Format, "not a ROS bag, MCAP, HDF5 or MAT file", path, 0, 0};
+    if (f == LogFormat::Text) return Error::format("not a ROS bag, MCAP, HDF5 or MAT file", path);
     auto reader = detail::openLogReader(path, f);
     if (!reader) return reader.error();
     auto r = (*reader)->list();
     if (r) r->format = f;
     return r;
   } catch (const std::bad_alloc&) {
-    return Error{ErrorCode::Io, "out of memory while reading the log", path, 0, 0};
+    return Error::io("out of memory while reading the log", path);
   }
 }
 
 namespace {
 
 Result<ImportResult> importLogImpl(const std::string& path, LogFormat format, const ImportOptions& options,
-                                   const ProgressFn& progress, std::int64_t max_rows) {
+                        const ProgressFn& progress, std::int64_t max_rows) {
   ImportResult result;
   const std::string stem = stemOf(path);
   auto st = runLog(path, format, options, INT64_MAX, result.summary, [&](const Segment& g, const SampleSpec& spec) {
@@ -591,7 +590,7 @@ Result<ImportResult> importLog(const std::string& path, LogFormat format, const 
 
 Result<ImportResult> previewLog(const std::string& path, const ImportOptions& options, std::int64_t max_rows) {
   LogFormat f = detectLogFormat(path);
-  if (f == LogFormat::Text) return Error{ErrorCode::Format, "not a ROS bag, MCAP, HDF5 or MAT file", path, 0, 0};
+  if (f == LogFormat::Text) return Error::format("not a ROS bag, MCAP, HDF5 or MAT file", path);
   return importLogImpl(path, f, options, {}, max_rows);
 }
 

@@ -52,12 +52,18 @@ void convert(const void* data, std::size_t n, std::size_t d0, std::size_t d1, st
 template <class Out>
 Status readVar(const std::string& path, const std::string& name, std::vector<Out>& out) {
   Mat mat{Mat_Open(path.c_str(), MAT_ACC_RDONLY)};
-  if (!mat.m) return Error{ErrorCode::Format, "not a readable MAT file", path, 0, 0};
+  if (!mat.m) return Error::format("not a readable MAT file", path);
   Var var{Mat_VarRead(mat.m, name.c_str())};
   if (!var.v || !var.v->data)
-    return Error{ErrorCode::Format, "variable " + name + " cannot be read (corrupt or truncated?)", path, 0, 0};
+    return Error::format("variable " + name + " cannot be read (corrupt or truncated?)", path);
   const std::size_t d0 = var.v->dims[0], d1 = var.v->rank >= 2 ? var.v->dims[1] : 1;
-  const std::size_t n = d0 * d1;
+  if (!className(var.v->class_type)) return Error::format("variable " + name + " is not numeric", path);
+  std::size_t n = 0, bytes = 0;
+  const std::size_t size = Mat_SizeOfClass(var.v->class_type);
+  // A corrupt file may claim more values than it holds: check before reading any of them.
+  if (__builtin_mul_overflow(d0, d1, &n) || size == 0 || __builtin_mul_overflow(n, size, &bytes) ||
+      var.v->nbytes < bytes)
+    return Error::format("variable " + name + " holds fewer values than its size", path);
   const void* p = var.v->data;
   switch (var.v->class_type) {
     case MAT_C_DOUBLE: convert<double>(p, n, d0, d1, out); break;
@@ -70,16 +76,14 @@ Status readVar(const std::string& path, const std::string& name, std::vector<Out
     case MAT_C_UINT32: convert<std::uint32_t>(p, n, d0, d1, out); break;
     case MAT_C_INT64: convert<std::int64_t>(p, n, d0, d1, out); break;
     case MAT_C_UINT64: convert<std::uint64_t>(p, n, d0, d1, out); break;
-    default: return Error{ErrorCode::Format, "variable " + name + " is not numeric", path, 0, 0};
+    default: return Error::format("variable " + name + " is not numeric", path);
   }
-  if (var.v->nbytes < n * static_cast<std::size_t>(Mat_SizeOfClass(var.v->class_type)))
-    return Error{ErrorCode::Format, "variable " + name + " holds fewer values than its size", path, 0, 0};
   return Ok{};
 }
 
 Result<std::unique_ptr<LogReader>> openMat(const std::string& path) {
   Mat mat{Mat_Open(path.c_str(), MAT_ACC_RDONLY)};
-  if (!mat.m) return Error{ErrorCode::Format, "not a readable MAT file (corrupt or truncated?)", path, 0, 0};
+  if (!mat.m) return Error::format("not a readable MAT file (corrupt or truncated?)", path);
   std::vector<NamedArray> arrays;
   for (;;) {
     Var info{Mat_VarReadNextInfo(mat.m)};

@@ -4,7 +4,6 @@
 // The data section is read in file order; the summary section is not needed.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <zlib.h>
-#include <zstd.h>
 
 #include <cstring>
 #include <map>
@@ -97,8 +96,8 @@ class McapReader final : public LogReader {
     for (const auto& [id, c] : channels_) {
       if (c.topic != topic_) continue;
       if (c.encoding != "cdr" && c.encoding != "ros1")
-        return Error{ErrorCode::Format, "topic " + topic_ + " has message encoding '" + c.encoding +
-                                            "' (cdr or ros1 are read)", path_, 0, 0};
+        return Error::format("topic " + topic_ + " has message encoding '" + c.encoding +
+                                 "' (cdr or ros1 are read)", path_);
       wanted_[id] = c.encoding == "cdr" ? MsgEncoding::Cdr : MsgEncoding::Ros1;
     }
     return Ok{};
@@ -115,11 +114,11 @@ class McapReader final : public LogReader {
       std::int64_t t = 0;
       std::string why;
       if (!decodeMessage(kind_, it->second, data.data(), data.size(), &t, v.data(), &why)) {
-        stop = Error{ErrorCode::Format, source_ + ", message " + std::to_string(index) + ": " + why, path_, 0, 0};
+        stop = Error::format(source_ + ", message " + std::to_string(index) + ": " + why, path_);
         return false;
       }
       if (!fn(t, v.data())) {
-        stop = Error{ErrorCode::Cancelled, "cancelled", path_, 0, 0};
+        stop = Error::cancelled(path_);
         return false;
       }
       return true;
@@ -144,17 +143,17 @@ class McapReader final : public LogReader {
       return s + ": ";
     };
     if (b_.size() < 8 || std::memcmp(b_.data(), kMagic, 8) != 0)
-      return Error{ErrorCode::Format, "not an MCAP file (no MCAP magic)", path_, 0, 0};
+      return Error::format("not an MCAP file (no MCAP magic)", path_);
     std::size_t pos = 8;
     std::size_t chunks = 0;
     while (pos < b_.size()) {
       if (b_.size() - pos < 9)
-        return Error{ErrorCode::Format, where(pos) + "the file is cut off inside a record header (truncated?)", path_, 0, 0};
+        return Error::format(where(pos) + "the file is cut off inside a record header (truncated?)", path_);
       const std::uint8_t op = b_[pos];
       std::uint64_t len;
       std::memcpy(&len, b_.data() + pos + 1, 8);
       if (len > b_.size() - pos - 9)
-        return Error{ErrorCode::Format, where(pos) + "the file is cut off inside a record (truncated?)", path_, 0, 0};
+        return Error::format(where(pos) + "the file is cut off inside a record (truncated?)", path_);
       auto content = b_.subspan(pos + 9, static_cast<std::size_t>(len));
       if (op == kOpDataEnd || op == kOpFooter) return Ok{};
       if (op == kOpChunk) {
@@ -166,26 +165,23 @@ class McapReader final : public LogReader {
         while (ip < data.size()) {
           std::uint64_t ilen = 0;
           if (data.size() - ip < 9 || (std::memcpy(&ilen, data.data() + ip + 1, 8), ilen > data.size() - ip - 9))
-            return Error{ErrorCode::Format, where(pos) + "chunk " + std::to_string(chunks) +
-                                                " is corrupt (a record runs past its end)", path_, 0, 0};
+            return Error::format(where(pos) + "chunk " + std::to_string(chunks) +
+                                     " is corrupt (a record runs past its end)", path_);
           auto r = record(data[ip], data.subspan(ip + 9, static_cast<std::size_t>(ilen)), on_message);
-          if (!r) return Error{ErrorCode::Format, where(pos) + "chunk " + std::to_string(chunks) + " holds a malformed record",
-                               path_, 0, 0};
+          if (!r) return Error::format(where(pos) + "chunk " + std::to_string(chunks) + " holds a malformed record", path_);
           if (*r == 0) return Ok{};
           ip += 9 + static_cast<std::size_t>(ilen);
         }
       } else {
         auto r = record(op, content, on_message);
-        if (!r) return Error{ErrorCode::Format, where(pos) + "a malformed record (opcode " + std::to_string(op) + ")",
-                             path_, 0, 0};
+        if (!r) return Error::format(where(pos) + "a malformed record (opcode " + std::to_string(op) + ")", path_);
         if (*r == 0) return Ok{};
       }
       pos += 9 + static_cast<std::size_t>(len);
       if (progress && !progress(static_cast<double>(pos) / static_cast<double>(b_.size())))
-        return Error{ErrorCode::Cancelled, "cancelled", path_, 0, 0};
+        return Error::cancelled(path_);
     }
-    return Error{ErrorCode::Format, where(pos) + "the file ends without a data-end record or footer (truncated?)",
-                 path_, 0, 0};
+    return Error::format(where(pos) + "the file ends without a data-end record or footer (truncated?)", path_);
   }
 
   // One record outside or inside a chunk: 1 = go on, 0 = stop, nullopt = malformed.
@@ -227,33 +223,22 @@ class McapReader final : public LogReader {
     std::span<const std::uint8_t> recs;
     if (!in.get(start) || !in.get(end) || !in.get(usize) || !in.get(crc) || !in.str(comp) ||
         !in.bytes<std::uint64_t>(recs))
-      return Error{ErrorCode::Format, where(pos) + "a malformed chunk record", path_, 0, 0};
+      return Error::format(where(pos) + "a malformed chunk record", path_);
     // the uncompressed records' CRC-32 (0 = not computed); zstd and lz4 frames may carry none
     auto checked = [&](std::span<const std::uint8_t> d) -> Result<std::span<const std::uint8_t>> {
       if (crc != 0 && static_cast<std::uint32_t>(crc32(0L, d.data(), static_cast<uInt>(d.size()))) != crc)
-        return Error{ErrorCode::Format, where(pos) + "a chunk fails its CRC check (corrupt chunk)", path_, 0, 0};
+        return Error::format(where(pos) + "a chunk fails its CRC check (corrupt chunk)", path_);
       return d;
     };
     if (comp.empty()) return checked(recs);
     if (usize > (std::uint64_t{1} << 32))
-      return Error{ErrorCode::Format, where(pos) + "a chunk claims " + std::to_string(usize) + " bytes", path_, 0, 0};
+      return Error::format(where(pos) + "a chunk claims " + std::to_string(usize) + " bytes", path_);
+    if (comp != "zstd" && comp != "lz4")  // MCAP's well-known chunk compressions
+      return Error::format(where(pos) + "unknown chunk compression '" + std::string(comp) + "'", path_);
     buf_.resize(static_cast<std::size_t>(usize));
-    if (comp == "zstd") {
-      std::size_t n = ZSTD_decompress(buf_.data(), buf_.size(), recs.data(), recs.size());
-      if (ZSTD_isError(n) || n != usize)
-        return Error{ErrorCode::Format, where(pos) + "a zstd chunk does not decompress (corrupt chunk" +
-                                            std::string(ZSTD_isError(n) ? ": " + std::string(ZSTD_getErrorName(n)) : "") +
-                                            ")", path_, 0, 0};
-      return checked(std::span<const std::uint8_t>(buf_.data(), n));
-    }
-    if (comp == "lz4") {
-      std::string why;
-      if (!decompressLz4Frame(recs, buf_, &why))
-        return Error{ErrorCode::Format, where(pos) + "an lz4 chunk does not decompress (corrupt chunk: " + why + ")",
-                     path_, 0, 0};
-      return checked(std::span<const std::uint8_t>(buf_.data(), buf_.size()));
-    }
-    return Error{ErrorCode::Format, where(pos) + "unknown chunk compression '" + std::string(comp) + "'", path_, 0, 0};
+    std::string why;
+    if (!decompressChunk(comp, recs, buf_, &why)) return Error::format(where(pos) + why, path_);
+    return checked(std::span<const std::uint8_t>(buf_.data(), buf_.size()));
   }
 
   std::span<const std::uint8_t> b_;

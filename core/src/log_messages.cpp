@@ -4,7 +4,9 @@
 #include <fcntl.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
+#include <bzlib.h>
 #include <lz4frame.h>
+#include <zstd.h>
 #include <unistd.h>
 
 #include <bit>
@@ -207,11 +209,11 @@ Result<LogCandidate> chooseTopic(const Result<LogContents>& listing, const Impor
     for (std::size_t i = 0; i < candidates.size(); ++i)
       if (candidates[i].name == *options.topic) pick = i;
     if (!pick)
-      return Error{ErrorCode::Layout, "no topic " + *options.topic + " in the bag (topics: " + all + ")", path, 0, 0};
+      return Error::layout("no topic " + *options.topic + " in the bag (topics: " + all + ")", path);
     const auto& c = candidates[*pick];
     if (msgKindOf(c.type) == MsgKind::None)
-      return Error{ErrorCode::Layout, "topic " + c.name + " is " + c.type +
-                                          ", not sensor_msgs/Imu or geometry_msgs/Vector3Stamped", path, 0, 0};
+      return Error::layout("topic " + c.name + " is " + c.type +
+                               ", not sensor_msgs/Imu or geometry_msgs/Vector3Stamped", path);
   } else {
     std::vector<LogCandidate> marked = candidates;
     markDefaultTopic(marked);
@@ -222,13 +224,13 @@ Result<LogCandidate> chooseTopic(const Result<LogContents>& listing, const Impor
     }
     if (!pick) {
       if (imus.empty())
-        return Error{ErrorCode::Layout, "no sensor_msgs/Imu or geometry_msgs/Vector3Stamped topic with messages "
-                                        "(topics: " + all + ")", path, 0, 0};
-      return Error{ErrorCode::Layout, "several IMU topics (" + imus + "): choose one with --topic", path, 0, 0};
+        return Error::layout("no sensor_msgs/Imu or geometry_msgs/Vector3Stamped topic with messages "
+                             "(topics: " + all + ")", path);
+      return Error::layout("several IMU topics (" + imus + "): choose one with --topic", path);
     }
   }
   const auto& c = candidates[*pick];
-  if (c.count == 0) return Error{ErrorCode::Layout, "topic " + c.name + " has no messages", path, 0, 0};
+  if (c.count == 0) return Error::layout("topic " + c.name + " has no messages", path);
   spec.source = "topic " + c.name;
   spec.index_word = "message";
   spec.time_name = "header.stamp";
@@ -263,17 +265,45 @@ bool decompressLz4Frame(std::span<const std::uint8_t> in, std::vector<std::uint8
   return true;
 }
 
+bool decompressChunk(std::string_view compression, std::span<const std::uint8_t> in, std::vector<std::uint8_t>& out,
+                     std::string* why) {
+  if (compression == "bz2") {
+    auto n = static_cast<unsigned int>(out.size());
+    const int rc = BZ2_bzBuffToBuffDecompress(reinterpret_cast<char*>(out.data()), &n,
+                                              const_cast<char*>(reinterpret_cast<const char*>(in.data())),
+                                              static_cast<unsigned int>(in.size()), 0, 0);
+    if (rc == BZ_OK && n == out.size()) return true;
+    *why = "a bz2 chunk does not decompress (corrupt chunk, bzip2 code " + std::to_string(rc) + ")";
+    return false;
+  }
+  if (compression == "zstd") {
+    const std::size_t n = ZSTD_decompress(out.data(), out.size(), in.data(), in.size());
+    if (!ZSTD_isError(n) && n == out.size()) return true;
+    *why = "a zstd chunk does not decompress (corrupt chunk" +
+           std::string(ZSTD_isError(n) ? ": " + std::string(ZSTD_getErrorName(n)) : "") + ")";
+    return false;
+  }
+  if (compression == "lz4") {
+    std::string lz4;
+    if (decompressLz4Frame(in, out, &lz4)) return true;
+    *why = "an lz4 chunk does not decompress (corrupt chunk: " + lz4 + ")";
+    return false;
+  }
+  *why = "unknown chunk compression '" + std::string(compression) + "'";
+  return false;
+}
+
 MappedFile::~MappedFile() {
   if (data_ && size_ > 0) ::munmap(const_cast<std::uint8_t*>(data_), size_);
 }
 
 Status MappedFile::open(const std::string& path) {
   int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) return Error{ErrorCode::Io, std::string("cannot open the file: ") + std::strerror(errno), path, 0, 0};
+  if (fd < 0) return Error::io(std::string("cannot open the file: ") + std::strerror(errno), path);
   struct stat sb {};
   if (::fstat(fd, &sb) != 0) {
     ::close(fd);
-    return Error{ErrorCode::Io, "cannot access the file", path, 0, 0};
+    return Error::io("cannot access the file", path);
   }
   size_ = static_cast<std::size_t>(sb.st_size);
   if (size_ > 0) {
@@ -281,7 +311,7 @@ Status MappedFile::open(const std::string& path) {
     if (p == MAP_FAILED) {
       ::close(fd);
       size_ = 0;
-      return Error{ErrorCode::Io, std::string("cannot map the file: ") + std::strerror(errno), path, 0, 0};
+      return Error::io(std::string("cannot map the file: ") + std::strerror(errno), path);
     }
     ::madvise(p, size_, MADV_SEQUENTIAL);
     data_ = static_cast<const std::uint8_t*>(p);

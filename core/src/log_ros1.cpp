@@ -4,7 +4,6 @@
 // Debian's librosbag-storage-dev cannot be used outside a ROS workspace: its bag.h includes
 // pluginlib, which Debian does not package.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include <bzlib.h>
 
 #include <algorithm>
 #include <cstring>
@@ -130,8 +129,8 @@ class Ros1Reader final : public LogReader {
       const auto& c = conns_.at(id);
       std::string_view want = kind_ == MsgKind::Imu ? kImuMd5 : kVector3StampedMd5;
       if (c.md5 != want && c.md5 != "*")
-        return Error{ErrorCode::Format, "topic " + topic_ + ": " + c.type + " with MD5 sum " + c.md5 +
-                                            " is not the standard definition (" + std::string(want) + ")", path_, 0, 0};
+        return Error::format("topic " + topic_ + ": " + c.type + " with MD5 sum " + c.md5 +
+                                 " is not the standard definition (" + std::string(want) + ")", path_);
       wanted_.push_back(id);
     }
     source_ = spec.source;
@@ -150,11 +149,11 @@ class Ros1Reader final : public LogReader {
       std::int64_t t = 0;
       std::string why;
       if (!decodeMessage(kind_, MsgEncoding::Ros1, r.data.data(), r.data.size(), &t, v.data(), &why)) {
-        stop = Error{ErrorCode::Format, source_ + ", message " + std::to_string(index) + ": " + why, path_, 0, 0};
+        stop = Error::format(source_ + ", message " + std::to_string(index) + ": " + why, path_);
         return false;
       }
       if (!fn(t, v.data())) {
-        stop = Error{ErrorCode::Cancelled, "cancelled", path_, 0, 0};
+        stop = Error::cancelled(path_);
         return false;
       }
       return true;
@@ -177,14 +176,13 @@ class Ros1Reader final : public LogReader {
     };
     if (b_.size() < kMagic.size() ||
         std::memcmp(b_.data(), kMagic.data(), kMagic.size()) != 0)
-      return Error{ErrorCode::Format, "not a ROS bag of format 2.0 (the file does not start with #ROSBAG V2.0)",
-                   path_, 0, 0};
+      return Error::format("not a ROS bag of format 2.0 (the file does not start with #ROSBAG V2.0)", path_);
     std::size_t pos = kMagic.size();
     Record r, inner;
     std::size_t chunks = 0;
     while (pos < b_.size()) {
       if (auto e = readRecord(b_, pos, r))
-        return Error{ErrorCode::Format, where(pos) + "the bag is " + *e + " (truncated?)", path_, 0, 0};
+        return Error::format(where(pos) + "the bag is " + *e + " (truncated?)", path_);
       const int op = r.op();
       if (op == kOpChunk && descend) {
         ++chunks;
@@ -194,8 +192,7 @@ class Ros1Reader final : public LogReader {
         std::size_t ip = 0;
         while (ip < data.size()) {
           if (auto e = readRecord(data, ip, inner))
-            return Error{ErrorCode::Format, where(pos) + "chunk " + std::to_string(chunks) + " is corrupt (" + *e + ")",
-                         path_, 0, 0};
+            return Error::format(where(pos) + "chunk " + std::to_string(chunks) + " is corrupt (" + *e + ")", path_);
           if (inner.op() == kOpConnection) addConnection(inner);
           if (!on_record(inner)) return Ok{};
           ip = inner.end;
@@ -206,7 +203,7 @@ class Ros1Reader final : public LogReader {
       }
       pos = r.end;
       if (progress && !progress(static_cast<double>(pos) / static_cast<double>(b_.size())))
-        return Error{ErrorCode::Cancelled, "cancelled", path_, 0, 0};
+        return Error::cancelled(path_);
     }
     return Ok{};
   }
@@ -216,27 +213,14 @@ class Ros1Reader final : public LogReader {
   Result<std::span<const std::uint8_t>> chunkData(const Record& r, std::size_t pos, Where&& where) {
     auto comp = r.field("compression");
     auto size = r.num<std::uint32_t>("size");
-    if (!comp || !size) return Error{ErrorCode::Format, where(pos) + "a chunk without compression or size", path_, 0, 0};
+    if (!comp || !size) return Error::format(where(pos) + "a chunk without compression or size", path_);
     if (*comp == "none") return r.data;
+    if (*comp != "bz2" && *comp != "lz4")  // bag 2.0 chunks: none, bz2 or lz4
+      return Error::format(where(pos) + "unknown chunk compression '" + std::string(*comp) + "'", path_);
     buf_.resize(*size);
-    if (*comp == "bz2") {
-      unsigned int out = *size;
-      int rc = BZ2_bzBuffToBuffDecompress(reinterpret_cast<char*>(buf_.data()), &out,
-                                          const_cast<char*>(reinterpret_cast<const char*>(r.data.data())),
-                                          static_cast<unsigned int>(r.data.size()), 0, 0);
-      if (rc != BZ_OK || out != *size)
-        return Error{ErrorCode::Format, where(pos) + "a bz2 chunk does not decompress (corrupt chunk, bzip2 code " +
-                                            std::to_string(rc) + ")", path_, 0, 0};
-      return std::span<const std::uint8_t>(buf_.data(), out);
-    }
-    if (*comp == "lz4") {
-      std::string why;
-      if (!decompressLz4Frame(r.data, buf_, &why))
-        return Error{ErrorCode::Format, where(pos) + "an lz4 chunk does not decompress (corrupt chunk: " + why + ")",
-                     path_, 0, 0};
-      return std::span<const std::uint8_t>(buf_.data(), buf_.size());
-    }
-    return Error{ErrorCode::Format, where(pos) + "unknown chunk compression '" + std::string(*comp) + "'", path_, 0, 0};
+    std::string why;
+    if (!decompressChunk(*comp, r.data, buf_, &why)) return Error::format(where(pos) + why, path_);
+    return std::span<const std::uint8_t>(buf_.data(), buf_.size());
   }
 
   void addConnection(const Record& r) {
@@ -294,7 +278,7 @@ class Ros1Reader final : public LogReader {
     }, {}, nullptr);
     if (conns_.empty()) {
       if (!deep) return deep.error();
-      return Error{ErrorCode::Layout, "the bag has no connections (no topics)", path_, 0, 0};
+      return Error::layout("the bag has no connections (no topics)", path_);
     }
     return Ok{};
   }

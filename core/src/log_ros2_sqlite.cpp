@@ -40,7 +40,7 @@ class Ros2SqliteReader final : public LogReader {
           "SELECT t.name, t.type, t.serialization_format, COUNT(m.id), MIN(m.timestamp), MAX(m.timestamp) "
           "FROM topics t LEFT JOIN messages m ON m.topic_id = t.id GROUP BY t.id ORDER BY t.name";
       if (sqlite3_prepare_v2(db.db, sql, -1, &q.s, nullptr) != SQLITE_OK)
-        return Error{ErrorCode::Format, std::string("not a ROS 2 bag (") + sqlite3_errmsg(db.db) + ")", f, 0, 0};
+        return Error::format(std::string("not a ROS 2 bag (") + sqlite3_errmsg(db.db) + ")", f);
       int rc;
       while ((rc = sqlite3_step(q.s)) == SQLITE_ROW) {
         auto text = [&](int i) {
@@ -53,7 +53,7 @@ class Ros2SqliteReader final : public LogReader {
                   sqlite3_column_int64(q.s, 5));
       }
       if (rc != SQLITE_DONE)
-        return Error{ErrorCode::Format, std::string("cannot read the topics (") + sqlite3_errmsg(db.db) + ")", f, 0, 0};
+        return Error::format(std::string("cannot read the topics (") + sqlite3_errmsg(db.db) + ")", f);
     }
     contents_.candidates = table.candidates();
     listed_ = true;
@@ -69,8 +69,8 @@ class Ros2SqliteReader final : public LogReader {
     total_ = c.count;
     source_ = spec.source;
     if (serialization_[topic_] != "cdr")
-      return Error{ErrorCode::Format, "topic " + topic_ + " is serialized as '" + serialization_[topic_] +
-                                          "', not cdr", path_, 0, 0};
+      return Error::format("topic " + topic_ + " is serialized as '" + serialization_[topic_] +
+                               "', not cdr", path_);
     return Ok{};
   }
 
@@ -84,7 +84,7 @@ class Ros2SqliteReader final : public LogReader {
       const char* sql =
           "SELECT m.data FROM messages m JOIN topics t ON m.topic_id = t.id WHERE t.name = ?1 ORDER BY m.id";
       if (sqlite3_prepare_v2(db.db, sql, -1, &q.s, nullptr) != SQLITE_OK)
-        return Error{ErrorCode::Format, std::string("cannot read the messages (") + sqlite3_errmsg(db.db) + ")", f, 0, 0};
+        return Error::format(std::string("cannot read the messages (") + sqlite3_errmsg(db.db) + ")", f);
       sqlite3_bind_text(q.s, 1, topic_.c_str(), -1, SQLITE_STATIC);
       int rc;
       while ((rc = sqlite3_step(q.s)) == SQLITE_ROW) {
@@ -94,15 +94,15 @@ class Ros2SqliteReader final : public LogReader {
         std::int64_t t = 0;
         std::string why;
         if (!decodeMessage(kind_, MsgEncoding::Cdr, data, size, &t, v.data(), &why))
-          return Error{ErrorCode::Format, source_ + ", message " + std::to_string(index) + ": " + why, f, 0, 0};
-        if (!fn(t, v.data())) return Error{ErrorCode::Cancelled, "cancelled", path_, 0, 0};
+          return Error::format(source_ + ", message " + std::to_string(index) + ": " + why, f);
+        if (!fn(t, v.data())) return Error::cancelled(path_);
         if ((index & 4095) == 0 && progress && total_ > 0 &&
             !progress(static_cast<double>(index) / static_cast<double>(total_)))
-          return Error{ErrorCode::Cancelled, "cancelled", path_, 0, 0};
+          return Error::cancelled(path_);
       }
       if (rc != SQLITE_DONE)
-        return Error{ErrorCode::Format, source_ + ", after message " + std::to_string(index) +
-                                            ": the database is corrupt (" + sqlite3_errmsg(db.db) + ")", f, 0, 0};
+        return Error::format(source_ + ", after message " + std::to_string(index) +
+                                 ": the database is corrupt (" + sqlite3_errmsg(db.db) + ")", f);
     }
     return Ok{};
   }
@@ -110,8 +110,7 @@ class Ros2SqliteReader final : public LogReader {
  private:
   static Status open(const std::string& f, Db& db) {
     if (sqlite3_open_v2(f.c_str(), &db.db, SQLITE_OPEN_READONLY | SQLITE_OPEN_NOMUTEX, nullptr) != SQLITE_OK)
-      return Error{ErrorCode::Io, std::string("cannot open the database: ") + (db.db ? sqlite3_errmsg(db.db) : "?"), f,
-                   0, 0};
+      return Error::io(std::string("cannot open the database: ") + (db.db ? sqlite3_errmsg(db.db) : "?"), f);
     return Ok{};
   }
 

@@ -49,12 +49,14 @@ struct Error {
   static Error time(std::string message, std::string path = {}, std::int64_t line = 0, std::int64_t column = 0) {
     return make(ErrorCode::Time, std::move(message), std::move(path), line, column);
   }
-  static Error usage(std::string message) { return make(ErrorCode::Usage, std::move(message)); }
+  static Error usage(std::string message, std::string path = {}) {
+    return make(ErrorCode::Usage, std::move(message), std::move(path));
+  }
   static Error tooShort(std::string message, std::string path = {}) {
     return make(ErrorCode::TooShort, std::move(message), std::move(path));
   }
   static Error computation(std::string message) { return make(ErrorCode::Computation, std::move(message)); }
-  static Error cancelled() { return make(ErrorCode::Cancelled, "cancelled"); }
+  static Error cancelled(std::string path = {}) { return make(ErrorCode::Cancelled, "cancelled", std::move(path)); }
   static Error format(std::string message, std::string path = {}, std::int64_t line = 0, std::int64_t column = 0) {
     return make(ErrorCode::Format, std::move(message), std::move(path), line, column);
   }
