@@ -364,318 +364,318 @@
         <translation>Девіація Аллана</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="302"/>
+        <location filename="../ui/export/report_writer.cpp" line="306"/>
         <source>page %1</source>
         <translation>сторінка %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="347"/>
+        <location filename="../ui/export/report_writer.cpp" line="351"/>
         <source>%1 — created %2 — %3</source>
         <translation>%1 — створено %2 — %3</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="348"/>
+        <location filename="../ui/export/report_writer.cpp" line="352"/>
         <source>session</source>
         <translation>сеанс</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="351"/>
+        <location filename="../ui/export/report_writer.cpp" line="355"/>
         <source>Data provenance</source>
         <translation>Походження даних</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="353"/>
+        <location filename="../ui/export/report_writer.cpp" line="357"/>
         <source>Simulated data (no input files).</source>
         <translation>Змодельовані дані (без вхідних файлів).</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="356"/>
-        <location filename="../ui/export/report_writer.cpp" line="370"/>
+        <location filename="../ui/export/report_writer.cpp" line="360"/>
+        <location filename="../ui/export/report_writer.cpp" line="374"/>
         <source>#</source>
         <translation>№</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="356"/>
+        <location filename="../ui/export/report_writer.cpp" line="360"/>
         <source>File</source>
         <translation>Файл</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="356"/>
+        <location filename="../ui/export/report_writer.cpp" line="360"/>
         <source>Rows</source>
         <translation>Рядки</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="356"/>
+        <location filename="../ui/export/report_writer.cpp" line="360"/>
         <source>Rate (Hz)</source>
         <translation>Частота (Гц)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="356"/>
+        <location filename="../ui/export/report_writer.cpp" line="360"/>
         <source>Duration (s)</source>
         <translation>Тривалість (с)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="356"/>
+        <location filename="../ui/export/report_writer.cpp" line="360"/>
         <source>Size (bytes)</source>
         <translation>Розмір (байт)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="365"/>
+        <location filename="../ui/export/report_writer.cpp" line="369"/>
         <source>not recorded</source>
         <translation>не записано</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="370"/>
+        <location filename="../ui/export/report_writer.cpp" line="374"/>
         <source>SHA-256 of the file</source>
         <translation>SHA-256 файлу</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="374"/>
+        <location filename="../ui/export/report_writer.cpp" line="378"/>
         <source>Import warnings</source>
         <translation>Попередження імпорту</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="377"/>
+        <location filename="../ui/export/report_writer.cpp" line="381"/>
         <source>The importer reported no warnings.</source>
         <translation>Імпортер не повідомив про попередження.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="382"/>
+        <location filename="../ui/export/report_writer.cpp" line="386"/>
         <source>Settings</source>
         <translation>Налаштування</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="385"/>
+        <location filename="../ui/export/report_writer.cpp" line="389"/>
         <source>Setting</source>
         <translation>Параметр</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="385"/>
+        <location filename="../ui/export/report_writer.cpp" line="389"/>
         <source>Value</source>
         <translation>Значення</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="398"/>
+        <location filename="../ui/export/report_writer.cpp" line="402"/>
         <source>Statistic</source>
         <translation>Статистика</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="399"/>
+        <location filename="../ui/export/report_writer.cpp" line="403"/>
         <source>τ grid</source>
         <translation>Сітка τ</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="400"/>
+        <location filename="../ui/export/report_writer.cpp" line="404"/>
         <source>Estimator</source>
         <translation>Оцінювач</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="400"/>
+        <location filename="../ui/export/report_writer.cpp" line="404"/>
         <source>robust (M-estimator, its own intervals)</source>
         <translation>робастний (M-оцінювач, власні інтервали)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="400"/>
+        <location filename="../ui/export/report_writer.cpp" line="404"/>
         <source>classic</source>
         <translation>класичний</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="401"/>
+        <location filename="../ui/export/report_writer.cpp" line="405"/>
         <source>Confidence level</source>
         <translation>Довірчий рівень</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="401"/>
+        <location filename="../ui/export/report_writer.cpp" line="405"/>
         <source>no intervals</source>
         <translation>без інтервалів</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="402"/>
+        <location filename="../ui/export/report_writer.cpp" line="406"/>
         <source>Fit method</source>
         <translation>Метод підгонки</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="403"/>
+        <location filename="../ui/export/report_writer.cpp" line="407"/>
         <source>Fitted terms</source>
         <translation>Складові моделі</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="404"/>
+        <location filename="../ui/export/report_writer.cpp" line="408"/>
         <source>Regions</source>
         <translation>Області</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="404"/>
+        <location filename="../ui/export/report_writer.cpp" line="408"/>
         <source>none (every term fitted to the whole curve)</source>
         <translation>немає (кожну складову підібрано по всій кривій)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="405"/>
+        <location filename="../ui/export/report_writer.cpp" line="409"/>
         <source>Import: %1</source>
         <translation>Імпорт: %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="417"/>
+        <location filename="../ui/export/report_writer.cpp" line="421"/>
         <source>angular rate (%1)</source>
         <translation>кутова швидкість (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="418"/>
+        <location filename="../ui/export/report_writer.cpp" line="422"/>
         <source>acceleration (%1)</source>
         <translation>прискорення (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="424"/>
+        <location filename="../ui/export/report_writer.cpp" line="428"/>
         <source>Noise coefficients (Table 2)</source>
         <translation>Коефіцієнти шуму (таблиця 2)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="425"/>
+        <location filename="../ui/export/report_writer.cpp" line="429"/>
         <source>Fitted noise-model coefficients in SI units with 1σ uncertainties. A term marked “not resolved” is not determined by the data; its bound is shown instead.</source>
         <translation>Підібрані коефіцієнти моделі шуму в одиницях SI з похибками 1σ. Складова з позначкою «не визначено» не визначається даними; замість неї показано її межу.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="430"/>
+        <location filename="../ui/export/report_writer.cpp" line="434"/>
         <source>Table 2: %1</source>
         <translation>Таблиця 2: %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="438"/>
-        <location filename="../ui/export/report_writer.cpp" line="463"/>
+        <location filename="../ui/export/report_writer.cpp" line="442"/>
+        <location filename="../ui/export/report_writer.cpp" line="467"/>
         <source>Run · axis</source>
         <translation>Запис · вісь</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="440"/>
+        <location filename="../ui/export/report_writer.cpp" line="444"/>
         <source>χ²/dof</source>
         <translation>χ²/ст. св.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="450"/>
+        <location filename="../ui/export/report_writer.cpp" line="454"/>
         <source>Bias-estimation accuracy</source>
         <translation>Точність оцінювання зміщення</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="451"/>
+        <location filename="../ui/export/report_writer.cpp" line="455"/>
         <source>τ_opt is the averaging time with the smallest Allan variance of the model; σ²_min is that variance, the best accuracy of a bias estimated by averaging (Rudyk, eq. 10–11). 1σ uncertainties.</source>
         <translation>τ_opt — час усереднення з найменшою варіацією Аллана моделі; σ²_min — ця варіація, найкраща точність зміщення, оціненого усередненням (Рудик, рівн. 10–11). Похибки 1σ.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="456"/>
+        <location filename="../ui/export/report_writer.cpp" line="460"/>
         <source>Bias accuracy: %1</source>
         <translation>Точність зміщення: %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="463"/>
+        <location filename="../ui/export/report_writer.cpp" line="467"/>
         <source>τ_opt (s)</source>
         <translation>τ_opt (с)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="463"/>
+        <location filename="../ui/export/report_writer.cpp" line="467"/>
         <source>σ²_min (%1)</source>
         <translation>σ²_min (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="464"/>
+        <location filename="../ui/export/report_writer.cpp" line="468"/>
         <source>σ_min (%1)</source>
         <translation>σ_min (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="464"/>
+        <location filename="../ui/export/report_writer.cpp" line="468"/>
         <source>Note</source>
         <translation>Примітка</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="468"/>
+        <location filename="../ui/export/report_writer.cpp" line="472"/>
         <source>no minimum</source>
         <translation>мінімуму немає</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="477"/>
+        <location filename="../ui/export/report_writer.cpp" line="481"/>
         <source>Quantity</source>
         <translation>Величина</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="477"/>
-        <location filename="../ui/export/report_writer.cpp" line="504"/>
+        <location filename="../ui/export/report_writer.cpp" line="481"/>
+        <location filename="../ui/export/report_writer.cpp" line="508"/>
         <source>Unit</source>
         <translation>Одиниця</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="490"/>
+        <location filename="../ui/export/report_writer.cpp" line="494"/>
         <source>%1 samples of %2, τ₀ = %3 s, %4 points on the curve.</source>
         <translation>%1 відліків %2, τ₀ = %3 с, %4 точок на кривій.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="498"/>
+        <location filename="../ui/export/report_writer.cpp" line="502"/>
         <source>□ %1 of the %2 points (open squares, dashed intervals) are fed by clearly non-Gaussian differences: their intervals are unreliable.</source>
         <translation>□ %1 з %2 точок (порожні квадрати, пунктирні інтервали) обчислено з явно негаусових різниць: їхні інтервали ненадійні.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="504"/>
+        <location filename="../ui/export/report_writer.cpp" line="508"/>
         <source>Term</source>
         <translation>Складова</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="504"/>
+        <location filename="../ui/export/report_writer.cpp" line="508"/>
         <source>Coefficient ± 1σ</source>
         <translation>Коефіцієнт ± 1σ</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="504"/>
+        <location filename="../ui/export/report_writer.cpp" line="508"/>
         <source>Region (s)</source>
         <translation>Область (с)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="504"/>
+        <location filename="../ui/export/report_writer.cpp" line="508"/>
         <source>Datasheet units</source>
         <translation>Одиниці довідкових даних</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="510"/>
-        <location filename="../ui/export/report_writer.cpp" line="515"/>
+        <location filename="../ui/export/report_writer.cpp" line="514"/>
+        <location filename="../ui/export/report_writer.cpp" line="519"/>
         <source>whole curve</source>
         <translation>уся крива</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="513"/>
+        <location filename="../ui/export/report_writer.cpp" line="517"/>
         <source>Gauss–Markov σ, T</source>
         <translation>Гаусса–Маркова σ, T</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="517"/>
+        <location filename="../ui/export/report_writer.cpp" line="521"/>
         <source>Fit residuals (σ − model)/model, χ²/dof = %1</source>
         <translation>Залишки підгонки (σ − модель)/модель, χ²/ст. св. = %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="521"/>
+        <location filename="../ui/export/report_writer.cpp" line="525"/>
         <source>No noise model was fitted to this axis.</source>
         <translation>Для цієї осі модель шуму не підбиралася.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="526"/>
+        <location filename="../ui/export/report_writer.cpp" line="530"/>
         <source>Notes</source>
         <translation>Примітки</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="587"/>
+        <location filename="../ui/export/report_writer.cpp" line="609"/>
         <source>Generated by %1 on %2.</source>
         <translation>Створено %1 %2.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="593"/>
-        <location filename="../ui/export/report_writer.cpp" line="642"/>
-        <location filename="../ui/export/report_writer.cpp" line="650"/>
+        <location filename="../ui/export/report_writer.cpp" line="654"/>
+        <location filename="../ui/export/report_writer.cpp" line="662"/>
+        <location filename="../ui/export/report_writer.cpp" line="722"/>
         <source>cannot write the report: %1</source>
         <translation>не вдалося записати звіт: %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="604"/>
+        <location filename="../ui/export/report_writer.cpp" line="675"/>
         <source>cannot start the PDF writer</source>
         <translation>не вдалося запустити запис PDF</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="658"/>
+        <location filename="../ui/export/report_writer.cpp" line="646"/>
         <source>the report file must end in .pdf or .html: %1</source>
         <translation>файл звіту має закінчуватися на .pdf або .html: %1</translation>
     </message>
@@ -779,127 +779,132 @@
 <context>
     <name>allanite::ui::ExportController</name>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="32"/>
+        <location filename="../ui/export/export_controller.cpp" line="33"/>
         <source>cannot write the file: %1</source>
         <translation>не вдалося записати файл: %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="52"/>
+        <location filename="../ui/export/export_controller.cpp" line="53"/>
         <source>PDF report (*.pdf);;HTML report (*.html)</source>
         <translation>Звіт PDF (*.pdf);;Звіт HTML (*.html)</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="54"/>
+        <location filename="../ui/export/export_controller.cpp" line="55"/>
         <source>CSV (*.csv);;JSON (*.json)</source>
         <translation>CSV (*.csv);;JSON (*.json)</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="55"/>
+        <location filename="../ui/export/export_controller.cpp" line="56"/>
         <source>Kalibr IMU file (*.yaml)</source>
         <translation>Файл IMU для Kalibr (*.yaml)</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="56"/>
+        <location filename="../ui/export/export_controller.cpp" line="57"/>
         <source>Allanite project (*.allanite)</source>
         <translation>Проєкт Allanite (*.allanite)</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="58"/>
+        <location filename="../ui/export/export_controller.cpp" line="59"/>
         <source>Export</source>
         <translation>Експорт</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="62"/>
+        <location filename="../ui/export/export_controller.cpp" line="63"/>
         <source>Project data</source>
         <translation>Дані проєкту</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="63"/>
+        <location filename="../ui/export/export_controller.cpp" line="64"/>
         <source>Relink…</source>
         <translation>Перепривʼязати…</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="64"/>
+        <location filename="../ui/export/export_controller.cpp" line="65"/>
         <source>Use the stored results</source>
         <translation>Використати збережені результати</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="71"/>
+        <location filename="../ui/export/export_controller.cpp" line="72"/>
         <source>Allanite</source>
         <translation>Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="79"/>
+        <location filename="../ui/export/export_controller.cpp" line="80"/>
         <source>Open project</source>
         <translation>Відкрити проєкт</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="115"/>
+        <location filename="../ui/export/export_controller.cpp" line="116"/>
         <source>Export &amp;report…</source>
         <translation>Експортувати з&amp;віт…</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="116"/>
+        <location filename="../ui/export/export_controller.cpp" line="117"/>
         <source>PDF or HTML report: provenance, settings, plots, coefficients, bias accuracy</source>
         <translation>Звіт PDF або HTML: походження даних, налаштування, графіки, коефіцієнти, точність зміщення</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="117"/>
+        <location filename="../ui/export/export_controller.cpp" line="118"/>
         <source>Export c&amp;urves…</source>
         <translation>Експортувати &amp;криві…</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="118"/>
+        <location filename="../ui/export/export_controller.cpp" line="119"/>
         <source>Every curve point with its interval, α and edf, as CSV or JSON</source>
         <translation>Кожна точка кривої з інтервалом, α та edf, як CSV або JSON</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="119"/>
+        <location filename="../ui/export/export_controller.cpp" line="120"/>
         <source>Export coe&amp;fficients…</source>
         <translation>Експортувати ко&amp;ефіцієнти…</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="120"/>
+        <location filename="../ui/export/export_controller.cpp" line="121"/>
         <source>Export &amp;Kalibr imu.yaml…</source>
         <translation>Експортувати imu.yaml для &amp;Kalibr…</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="121"/>
+        <location filename="../ui/export/export_controller.cpp" line="122"/>
         <source>&amp;Save project…</source>
         <translation>&amp;Зберегти проєкт…</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="122"/>
+        <location filename="../ui/export/export_controller.cpp" line="123"/>
         <source>Open &amp;project…</source>
         <translation>Відкрити &amp;проєкт…</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="175"/>
+        <location filename="../ui/export/export_controller.cpp" line="176"/>
         <source>no hash of the loaded file</source>
         <translation>немає хешу завантаженого файлу</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="207"/>
+        <location filename="../ui/export/export_controller.cpp" line="193"/>
+        <source>Writing the report</source>
+        <translation>Запис звіту</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/export_controller.cpp" line="223"/>
         <source>Kalibr needs gyroscope axes in rad/s and accelerometer axes in m/s² (import with SI units)</source>
         <translation>Kalibr потребує осей гіроскопа в рад/с і осей акселерометра в м/с² (імпортуйте з одиницями SI)</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="241"/>
+        <location filename="../ui/export/export_controller.cpp" line="257"/>
         <source>The data file %1 of the project was not found.</source>
         <translation>Файл даних %1 проєкту не знайдено.</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="242"/>
+        <location filename="../ui/export/export_controller.cpp" line="258"/>
         <source>The data file %1 changed since the project was saved (its SHA-256 differs).</source>
         <translation>Файл даних %1 змінився після збереження проєкту (його SHA-256 інший).</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="247"/>
+        <location filename="../ui/export/export_controller.cpp" line="263"/>
         <source>the project has no stored results</source>
         <translation>у проєкті немає збережених результатів</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="255"/>
+        <location filename="../ui/export/export_controller.cpp" line="271"/>
         <source>Locate %1</source>
         <translation>Знайти %1</translation>
     </message>
@@ -1349,13 +1354,13 @@
         <translation>&lt; %1 (не визн.)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="121"/>
-        <location filename="../ui/main_window.cpp" line="679"/>
+        <location filename="../ui/main_window.cpp" line="122"/>
+        <location filename="../ui/main_window.cpp" line="686"/>
         <source>Open logs</source>
         <translation>Відкрити журнали</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="122"/>
+        <location filename="../ui/main_window.cpp" line="123"/>
         <source>A session with %n run(s) is open. Add the %1 file(s) as runs, or replace the session?</source>
         <translation>
             <numerusform>Відкрито сеанс із %n записом. Додати файли (%1) як записи чи замінити сеанс?</numerusform>
@@ -1364,28 +1369,28 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="126"/>
+        <location filename="../ui/main_window.cpp" line="127"/>
         <source>Add as runs</source>
         <translation>Додати як записи</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="127"/>
+        <location filename="../ui/main_window.cpp" line="128"/>
         <source>Replace</source>
         <translation>Замінити</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="168"/>
-        <location filename="../ui/main_window.cpp" line="540"/>
+        <location filename="../ui/main_window.cpp" line="169"/>
+        <location filename="../ui/main_window.cpp" line="547"/>
         <source>%1 — Allanite</source>
         <translation>%1 — Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="280"/>
+        <location filename="../ui/main_window.cpp" line="287"/>
         <source>Set %1 region</source>
         <translation>Задати область %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="195"/>
+        <location filename="../ui/main_window.cpp" line="196"/>
         <source>%1 failed (%2): %3</source>
         <translation>%1: помилка (%2): %3</translation>
     </message>
@@ -1395,7 +1400,7 @@
         <translation>не визн.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="197"/>
+        <location filename="../ui/main_window.cpp" line="198"/>
         <source>%1
 
 (error: %2)</source>
@@ -1404,432 +1409,432 @@
 (помилка: %2)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="200"/>
+        <location filename="../ui/main_window.cpp" line="201"/>
         <source>%1 cancelled; the previous results are kept</source>
         <translation>%1: скасовано; попередні результати збережено</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="216"/>
+        <location filename="../ui/main_window.cpp" line="217"/>
         <source>no fit</source>
         <translation>немає підгонки</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="222"/>
+        <location filename="../ui/main_window.cpp" line="223"/>
         <source>unreachable: the floor is σ_min = %1 %2</source>
         <translation>недосяжно: нижня межа σ_min = %1 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="223"/>
+        <location filename="../ui/main_window.cpp" line="224"/>
         <source>average for τ ≥ %1 s</source>
         <translation>усереднюйте τ ≥ %1 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="349"/>
+        <location filename="../ui/main_window.cpp" line="356"/>
         <source>Weighted fit</source>
         <translation>Зважена підгонка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="349"/>
+        <location filename="../ui/main_window.cpp" line="356"/>
         <source>Paper&apos;s fit</source>
         <translation>Підгонка за статтею</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="403"/>
+        <location filename="../ui/main_window.cpp" line="410"/>
         <source>Fit %1</source>
         <translation>Підбирати %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="404"/>
+        <location filename="../ui/main_window.cpp" line="411"/>
         <source>Do not fit %1</source>
         <translation>Не підбирати %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="541"/>
+        <location filename="../ui/main_window.cpp" line="548"/>
         <source>Allanite</source>
         <translation>Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="542"/>
+        <location filename="../ui/main_window.cpp" line="549"/>
         <source>Allan deviation</source>
         <translation>Девіація Аллана</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="543"/>
+        <location filename="../ui/main_window.cpp" line="550"/>
         <source>Time series</source>
         <translation>Часовий ряд</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="544"/>
+        <location filename="../ui/main_window.cpp" line="551"/>
         <source>&amp;Open logs…</source>
         <translation>&amp;Відкрити журнали…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="545"/>
+        <location filename="../ui/main_window.cpp" line="552"/>
         <source>Open one or more sensor logs; each file becomes a run (Ctrl+O)</source>
         <translation>Відкрити один або кілька журналів датчика; кожен файл стає записом (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="546"/>
+        <location filename="../ui/main_window.cpp" line="553"/>
         <source>Open &amp;demo session</source>
         <translation>Відкрити &amp;демонстраційний сеанс</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="547"/>
+        <location filename="../ui/main_window.cpp" line="554"/>
         <source>Three simulated 3-hour runs of a 3-axis MEMS accelerometer (Ctrl+D)</source>
         <translation>Три змодельовані 3-годинні записи 3-осьового МЕМС-акселерометра (Ctrl+D)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="548"/>
+        <location filename="../ui/main_window.cpp" line="555"/>
         <source>&amp;Export plot…</source>
         <translation>&amp;Експортувати графік…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="549"/>
+        <location filename="../ui/main_window.cpp" line="556"/>
         <source>Save the Allan plot as PNG, SVG or PDF (Ctrl+E)</source>
         <translation>Зберегти графік Аллана як PNG, SVG або PDF (Ctrl+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="550"/>
+        <location filename="../ui/main_window.cpp" line="557"/>
         <source>&amp;Quit</source>
         <translation>Ви&amp;йти</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="551"/>
+        <location filename="../ui/main_window.cpp" line="558"/>
         <source>&amp;Copy table</source>
         <translation>&amp;Копіювати таблицю</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="552"/>
+        <location filename="../ui/main_window.cpp" line="559"/>
         <source>Copy the visible results table as TSV and HTML (Ctrl+Shift+C)</source>
         <translation>Копіювати видиму таблицю результатів як TSV і HTML (Ctrl+Shift+C)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="553"/>
+        <location filename="../ui/main_window.cpp" line="560"/>
         <source>Show &amp;classic curve beside robust</source>
         <translation>Показувати &amp;класичну криву поруч із робастною</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="554"/>
+        <location filename="../ui/main_window.cpp" line="561"/>
         <source>With robust curves, draw the classic curve lighter behind each robust one (never fitted)</source>
         <translation>За робастних кривих малювати світлішу класичну криву позаду кожної робастної (не апроксимується)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="555"/>
+        <location filename="../ui/main_window.cpp" line="562"/>
         <source>Slope &amp;guides</source>
         <translation>Лінії &amp;нахилу</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="556"/>
+        <location filename="../ui/main_window.cpp" line="563"/>
         <source>Show the −1, −½, 0, +½, +1 slope lines with their IEEE read-offs; drag a line to move it (G)</source>
         <translation>Показати лінії нахилу −1, −½, 0, +½, +1 зі зчитуванням за IEEE; перетягніть лінію, щоб її пересунути (G)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="557"/>
+        <location filename="../ui/main_window.cpp" line="564"/>
         <source>Model &amp;components</source>
         <translation>&amp;Складові моделі</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="558"/>
+        <location filename="../ui/main_window.cpp" line="565"/>
         <source>Draw each noise term of the selected run&apos;s fit as a dashed line (C)</source>
         <translation>Показати кожну складову шуму моделі вибраного запису штриховою лінією (C)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="559"/>
+        <location filename="../ui/main_window.cpp" line="566"/>
         <source>&amp;Fitted model</source>
         <translation>&amp;Підібрана модель</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="560"/>
+        <location filename="../ui/main_window.cpp" line="567"/>
         <source>Draw the fitted noise model over each curve (F)</source>
         <translation>Показати підібрану модель шуму над кожною кривою (F)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="561"/>
+        <location filename="../ui/main_window.cpp" line="568"/>
         <source>&amp;Weighted fit (Ceres)</source>
         <translation>&amp;Зважена підгонка (Ceres)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="562"/>
+        <location filename="../ui/main_window.cpp" line="569"/>
         <source>Weights from each point&apos;s confidence interval instead of the paper&apos;s iterative least squares</source>
         <translation>Ваги з довірчого інтервалу кожної точки замість ітеративних найменших квадратів зі статті</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="563"/>
+        <location filename="../ui/main_window.cpp" line="570"/>
         <source>&amp;Robust Allan variance</source>
         <translation>&amp;Робастна дисперсія Аллана</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="564"/>
+        <location filename="../ui/main_window.cpp" line="571"/>
         <source>ADEV/OADEV by a robust M-estimator that resists spikes and heavy tails, with its own intervals; the fit uses it</source>
         <translation>ADEV/OADEV робастним M-оцінювачем, стійким до викидів і важких хвостів, з власними інтервалами; підгонка використовує її</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="565"/>
+        <location filename="../ui/main_window.cpp" line="572"/>
         <source>&amp;Datasheet units</source>
         <translation>Одиниці &amp;довідника</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="566"/>
+        <location filename="../ui/main_window.cpp" line="573"/>
         <source>Show the tables in datasheet units (µg/√Hz, °/√h, ...) instead of SI (U)</source>
         <translation>Показувати таблиці в одиницях довідкових даних (µg/√Гц, °/√год, ...) замість SI (U)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="567"/>
+        <location filename="../ui/main_window.cpp" line="574"/>
         <source>&amp;Reset zoom</source>
         <translation>&amp;Скинути масштаб</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="568"/>
+        <location filename="../ui/main_window.cpp" line="575"/>
         <source>Fit the axes to the data (Home)</source>
         <translation>Підлаштувати осі під дані (Home)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="569"/>
+        <location filename="../ui/main_window.cpp" line="576"/>
         <source>&amp;About Allanite</source>
         <translation>&amp;Про Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="570"/>
+        <location filename="../ui/main_window.cpp" line="577"/>
         <source>&amp;Preferences…</source>
         <translation>&amp;Параметри…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="571"/>
+        <location filename="../ui/main_window.cpp" line="578"/>
         <source>About &amp;Qt</source>
         <translation>Про &amp;Qt</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="572"/>
+        <location filename="../ui/main_window.cpp" line="579"/>
         <source>&amp;Undo</source>
         <translation>&amp;Скасувати</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="573"/>
+        <location filename="../ui/main_window.cpp" line="580"/>
         <source>&amp;Redo</source>
         <translation>&amp;Повторити</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="574"/>
+        <location filename="../ui/main_window.cpp" line="581"/>
         <source>&amp;File</source>
         <translation>&amp;Файл</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="575"/>
+        <location filename="../ui/main_window.cpp" line="582"/>
         <source>Open &amp;recent</source>
         <translation>&amp;Недавні</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="576"/>
+        <location filename="../ui/main_window.cpp" line="583"/>
         <source>&amp;Edit</source>
         <translation>&amp;Редагування</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="577"/>
+        <location filename="../ui/main_window.cpp" line="584"/>
         <source>&amp;View</source>
         <translation>&amp;Вигляд</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="578"/>
+        <location filename="../ui/main_window.cpp" line="585"/>
         <source>&amp;Theme</source>
         <translation>&amp;Тема</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="579"/>
+        <location filename="../ui/main_window.cpp" line="586"/>
         <source>&amp;Language</source>
         <translation>&amp;Мова</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="580"/>
+        <location filename="../ui/main_window.cpp" line="587"/>
         <source>&amp;Analysis</source>
         <translation>&amp;Аналіз</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="581"/>
+        <location filename="../ui/main_window.cpp" line="588"/>
         <source>&amp;Help</source>
         <translation>&amp;Довідка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="582"/>
+        <location filename="../ui/main_window.cpp" line="589"/>
         <source>System</source>
         <translation>Системна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="582"/>
+        <location filename="../ui/main_window.cpp" line="589"/>
         <source>Light</source>
         <translation>Світла</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="582"/>
+        <location filename="../ui/main_window.cpp" line="589"/>
         <source>Dark</source>
         <translation>Темна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="584"/>
+        <location filename="../ui/main_window.cpp" line="591"/>
         <source>System language</source>
         <translation>Мова системи</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="586"/>
+        <location filename="../ui/main_window.cpp" line="593"/>
         <source>Main toolbar</source>
         <translation>Головна панель інструментів</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="587"/>
+        <location filename="../ui/main_window.cpp" line="594"/>
         <source>Data</source>
         <translation>Дані</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="588"/>
+        <location filename="../ui/main_window.cpp" line="595"/>
         <source>Results</source>
         <translation>Результати</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="589"/>
+        <location filename="../ui/main_window.cpp" line="596"/>
         <source>Table 2 (run to run)</source>
         <translation>Таблиця 2 (між записами)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="590"/>
+        <location filename="../ui/main_window.cpp" line="597"/>
         <source>Bias accuracy</source>
         <translation>Точність зміщення</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="591"/>
+        <location filename="../ui/main_window.cpp" line="598"/>
         <source>Regions</source>
         <translation>Області</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="592"/>
+        <location filename="../ui/main_window.cpp" line="599"/>
         <source>Import log</source>
         <translation>Журнал імпорту</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="593"/>
+        <location filename="../ui/main_window.cpp" line="600"/>
         <source>What the importer reported about the opened files appears here</source>
         <translation>Тут з’являється те, що імпортер повідомив про відкриті файли</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="594"/>
+        <location filename="../ui/main_window.cpp" line="601"/>
         <source>Statistic: ADEV non-overlapping, OADEV overlapping Allan, MDEV modified, TDEV time, HDEV/OHDEV Hadamard, TOTDEV total</source>
         <translation>Статистика: ADEV без перекриття, OADEV Аллана з перекриттям, MDEV модифікована, TDEV часова, HDEV/OHDEV Адамара, TOTDEV повна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="595"/>
+        <location filename="../ui/main_window.cpp" line="602"/>
         <source>Octave τ</source>
         <translation>τ за октавами</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="989"/>
+        <location filename="../ui/main_window.cpp" line="996"/>
         <source> — non-Gaussian differences: its interval is unreliable</source>
         <translation> — негаусові різниці: її інтервал ненадійний</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1042"/>
+        <location filename="../ui/main_window.cpp" line="1049"/>
         <source>Logs (*.csv *.txt *.tsv *.dat *.log *.gz *.bag *.db3 *.mcap *.h5 *.hdf5 *.mat);;All files (*)</source>
         <translation>Журнали (*.csv *.txt *.tsv *.dat *.log *.gz *.bag *.db3 *.mcap *.h5 *.hdf5 *.mat);;Усі файли (*)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="595"/>
+        <location filename="../ui/main_window.cpp" line="602"/>
         <source>Many τ (~20/decade)</source>
         <translation>Багато τ (~20 на декаду)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="595"/>
+        <location filename="../ui/main_window.cpp" line="602"/>
         <source>All τ</source>
         <translation>Усі τ</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="595"/>
+        <location filename="../ui/main_window.cpp" line="602"/>
         <source>Decade τ (1-2-4)</source>
         <translation>τ за декадами (1-2-4)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="597"/>
+        <location filename="../ui/main_window.cpp" line="604"/>
         <source>Which averaging times τ = m·τ0 to evaluate</source>
         <translation>Для яких часів усереднення τ = m·τ0 обчислювати</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="598"/>
+        <location filename="../ui/main_window.cpp" line="605"/>
         <source>CI 68.3 %</source>
         <translation>ДІ 68,3 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="598"/>
+        <location filename="../ui/main_window.cpp" line="605"/>
         <source>CI 90 %</source>
         <translation>ДІ 90 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="598"/>
+        <location filename="../ui/main_window.cpp" line="605"/>
         <source>CI 95 %</source>
         <translation>ДІ 95 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="598"/>
+        <location filename="../ui/main_window.cpp" line="605"/>
         <source>CI 99 %</source>
         <translation>ДІ 99 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="600"/>
+        <location filename="../ui/main_window.cpp" line="607"/>
         <source>Two-sided χ² confidence level of each point (EDF after Greenhall &amp; Riley)</source>
         <translation>Двобічний довірчий рівень χ² кожної точки (EDF за Greenhall і Riley)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="601"/>
+        <location filename="../ui/main_window.cpp" line="608"/>
         <source>Hide CIs</source>
         <translation>Сховати ДІ</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="601"/>
+        <location filename="../ui/main_window.cpp" line="608"/>
         <source>Error bars</source>
         <translation>Планки похибок</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="601"/>
+        <location filename="../ui/main_window.cpp" line="608"/>
         <source>Band</source>
         <translation>Смуга</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="603"/>
+        <location filename="../ui/main_window.cpp" line="610"/>
         <source>How the confidence intervals are drawn</source>
         <translation>Як показувати довірчі інтервали</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="604"/>
+        <location filename="../ui/main_window.cpp" line="611"/>
         <source> Region: </source>
         <translation> Область: </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="605"/>
+        <location filename="../ui/main_window.cpp" line="612"/>
         <source>Pan</source>
         <translation>Зсув</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="606"/>
+        <location filename="../ui/main_window.cpp" line="613"/>
         <source>Drag to pan, wheel to zoom (Alt+0)</source>
         <translation>Перетягуйте для зсуву, коліщатко — масштаб (Alt+0)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="610"/>
+        <location filename="../ui/main_window.cpp" line="617"/>
         <source>Drag across the plot to set the τ band fitted by this term (Alt+%1). %2</source>
         <translation>Протягніть по графіку, щоб задати смугу τ для цієї складової (Alt+%1). %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="613"/>
+        <location filename="../ui/main_window.cpp" line="620"/>
         <source>Fit term %1</source>
         <translation>Підбирати складову %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="634"/>
+        <location filename="../ui/main_window.cpp" line="641"/>
         <source>Simulating the demo session</source>
         <translation>Моделювання демонстраційного сеансу</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="642"/>
+        <location filename="../ui/main_window.cpp" line="649"/>
         <source>Demo session ready in %1 s</source>
         <translation>Демонстраційний сеанс готовий за %1 с</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="665"/>
+        <location filename="../ui/main_window.cpp" line="672"/>
         <source>%n files</source>
         <translation>
             <numerusform>%n файл</numerusform>
@@ -1838,17 +1843,17 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="667"/>
+        <location filename="../ui/main_window.cpp" line="674"/>
         <source>Importing %1</source>
         <translation>Імпорт %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="678"/>
+        <location filename="../ui/main_window.cpp" line="685"/>
         <source>Not added: %1</source>
         <translation>Не додано: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="687"/>
+        <location filename="../ui/main_window.cpp" line="694"/>
         <source>Loaded %1 (%n import warning(s))</source>
         <translation>
             <numerusform>Завантажено %1 (%n попередження імпорту)</numerusform>
@@ -1857,7 +1862,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="695"/>
+        <location filename="../ui/main_window.cpp" line="702"/>
         <source>%1: %2 rows, %3 Hz, %4 delimiter, %n warning(s)</source>
         <translation>
             <numerusform>%1: %2 рядків, %3 Гц, роздільник %4, %n попередження</numerusform>
@@ -1866,138 +1871,138 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="700"/>
+        <location filename="../ui/main_window.cpp" line="707"/>
         <source>  line %1: %2</source>
         <translation>  рядок %1: %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="701"/>
+        <location filename="../ui/main_window.cpp" line="708"/>
         <source>  … and %1 more</source>
         <translation>  … і ще %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="704"/>
+        <location filename="../ui/main_window.cpp" line="711"/>
         <source>  line %1: axis &apos;%2&apos; spike %3 dropped</source>
         <translation>  рядок %1: вісь «%2», викид %3 відкинуто</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="705"/>
+        <location filename="../ui/main_window.cpp" line="712"/>
         <source>  line %1: axis &apos;%2&apos; spike %3 replaced by %4</source>
         <translation>  рядок %1: вісь «%2», викид %3 замінено на %4</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="724"/>
+        <location filename="../ui/main_window.cpp" line="731"/>
         <source>Computing %1</source>
         <translation>Обчислення %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="754"/>
+        <location filename="../ui/main_window.cpp" line="761"/>
         <source>%1 · %2: %3 realisations of the fitted model</source>
         <translation>%1 · %2: %3 реалізацій підібраної моделі</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="757"/>
+        <location filename="../ui/main_window.cpp" line="764"/>
         <source>Monte Carlo check</source>
         <translation>Перевірка Монте-Карло</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="798"/>
+        <location filename="../ui/main_window.cpp" line="805"/>
         <source>%1 of %2 curves fitted in %3 ms</source>
         <translation>Підібрано %1 з %2 кривих за %3 мс</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="861"/>
+        <location filename="../ui/main_window.cpp" line="868"/>
         <source>Run</source>
         <translation>Запис</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="864"/>
+        <location filename="../ui/main_window.cpp" line="871"/>
         <source>τ_opt (s)</source>
         <translation>τ_opt (с)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="864"/>
+        <location filename="../ui/main_window.cpp" line="871"/>
         <source>σ_min (%1)</source>
         <translation>σ_min (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="864"/>
+        <location filename="../ui/main_window.cpp" line="871"/>
         <source>χ²/dof</source>
         <translation>χ²/ст. св.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="886"/>
+        <location filename="../ui/main_window.cpp" line="893"/>
         <source>eq. 11 (N, B, K)</source>
         <translation>рівн. 11 (N, B, K)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="889"/>
+        <location filename="../ui/main_window.cpp" line="896"/>
         <source>no minimum: τ_opt ≥ %1 s</source>
         <translation>мінімуму немає: τ_opt ≥ %1 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="890"/>
+        <location filename="../ui/main_window.cpp" line="897"/>
         <source>no minimum in the model</source>
         <translation>у моделі немає мінімуму</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="911"/>
+        <location filename="../ui/main_window.cpp" line="918"/>
         <source>mean</source>
         <translation>середнє</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="911"/>
+        <location filename="../ui/main_window.cpp" line="918"/>
         <source>CI low (%1 %)</source>
         <translation>ДІ нижня (%1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="912"/>
+        <location filename="../ui/main_window.cpp" line="919"/>
         <source>CI high (%1 %)</source>
         <translation>ДІ верхня (%1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="912"/>
+        <location filename="../ui/main_window.cpp" line="919"/>
         <source>SD (run to run)</source>
         <translation>СКВ (між записами)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="968"/>
+        <location filename="../ui/main_window.cpp" line="975"/>
         <source>τ = %1 s   σ = %2</source>
         <translation>τ = %1 с   σ = %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="984"/>
+        <location filename="../ui/main_window.cpp" line="991"/>
         <source>   %1 · %2: σ(%3 s) = %4, local slope %5</source>
         <translation>   %1 · %2: σ(%3 с) = %4, локальний нахил %5</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1001"/>
+        <location filename="../ui/main_window.cpp" line="1008"/>
         <source>Unknown image type: use .png, .svg or .pdf</source>
         <translation>Невідомий тип зображення: використовуйте .png, .svg або .pdf</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1029"/>
-        <location filename="../ui/main_window.cpp" line="1035"/>
+        <location filename="../ui/main_window.cpp" line="1036"/>
+        <location filename="../ui/main_window.cpp" line="1042"/>
         <source>Export plot</source>
         <translation>Експорт графіка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1030"/>
+        <location filename="../ui/main_window.cpp" line="1037"/>
         <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
         <translation>Зображення PNG (*.png);;Рисунок SVG (*.svg);;Документ PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1036"/>
+        <location filename="../ui/main_window.cpp" line="1043"/>
         <source>Saved %1</source>
         <translation>Збережено %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1041"/>
+        <location filename="../ui/main_window.cpp" line="1048"/>
         <source>Open sensor logs</source>
         <translation>Відкрити журнали датчиків</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="1076"/>
+        <location filename="../ui/main_window.cpp" line="1084"/>
         <source>%1 + %n more</source>
         <translation>
             <numerusform>%1 і ще %n</numerusform>
@@ -2006,12 +2011,12 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1099"/>
+        <location filename="../ui/main_window.cpp" line="1107"/>
         <source>About Allanite</source>
         <translation>Про Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1100"/>
+        <location filename="../ui/main_window.cpp" line="1108"/>
         <source>&lt;h3&gt;Allanite %1&lt;/h3&gt;&lt;p&gt;An Allan-variance workbench for inertial sensors: Allan-family statistics with confidence intervals, the five-term IEEE noise model, and the optimal bias-averaging time after A. V. Rudyk.&lt;/p&gt;&lt;p&gt;Licence: GNU General Public License, version 3 or later.&lt;/p&gt;&lt;p&gt;Built with Qt %2, QCustomPlot, Eigen, Ceres Solver, Boost.Math and FFTW.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Allanite %1&lt;/h3&gt;&lt;p&gt;Робоче місце аналізу варіації Аллана для інерціальних датчиків: статистики сімейства Аллана з довірчими інтервалами, п’ятискладова модель шуму IEEE та оптимальний час усереднення зміщення за О. В. Рудиком.&lt;/p&gt;&lt;p&gt;Ліцензія: GNU General Public License, версія 3 або новіша.&lt;/p&gt;&lt;p&gt;Зібрано з Qt %2, QCustomPlot, Eigen, Ceres Solver, Boost.Math і FFTW.&lt;/p&gt;</translation>
     </message>

@@ -231,6 +231,12 @@ MainWindow::MainWindow(QWidget* parent)
                                  [this](const QStringList& paths, const ImportOptions& options, const AnalysisSettings& settings) {
                                    openFiles(paths, options, settings);
                                  }});
+  // The report's file is written by a job; never at the cost of a running one (it would be cancelled).
+  export_controller_->setJobStarter([this](const QString& title, JobWork work) {
+    if (jobs_->isBusy()) return false;
+    jobs_->start(title, std::move(work));
+    return true;
+  });
 
   retranslate();
   readSettings();

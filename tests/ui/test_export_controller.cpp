@@ -4,12 +4,15 @@
 #include <QFile>
 #include <QMenu>
 #include <QMenuBar>
+#include <QRegularExpression>
 #include <QTemporaryDir>
+#include <QThread>
 #include <QtTest>
 
 #include "ui_test_main.hpp"
 
 #include "export/export_controller.hpp"
+#include "export/report_writer.hpp"
 #include "main_window.hpp"
 #include "model/analysis_document.hpp"
 #include "project/project_file.hpp"
@@ -40,6 +43,47 @@ class TestExportController : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(window_->document()->axisRecord(0, 0) && window_->document()->axisRecord(0, 0)->has_fit,
                              60000);
     QVERIFY(ctl_->reportAction()->isEnabled());
+  }
+
+  // The Report action draws the plots here and hands the PDF writing to a job on a worker thread;
+  // the file equals the one written in one go (same pages), and a cancelled write leaves no file.
+  void reportWrittenByAJob() {
+    QThread* worker = nullptr;
+    QStringList titles;
+    ctl_->setJobStarter([this, &worker, &titles](const QString& title, JobWork work) {
+      titles << title;
+      window_->jobs()->start(title, [&worker, work](const ProgressFn& progress) {
+        worker = QThread::currentThread();
+        return work(progress);
+      });
+      return true;
+    });
+    const QString job_pdf = dir_.filePath(QStringLiteral("job.pdf")), direct_pdf = dir_.filePath(QStringLiteral("direct.pdf"));
+    ctl_->setSaveChooser([&](ExportController::SaveKind, const QString&) { return job_pdf; });
+    ctl_->reportAction()->trigger();
+    window_->jobs()->waitForFinished();
+    QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(job_pdf), 30000);
+    QCOMPARE(titles.size(), 1);
+    QVERIFY(worker != nullptr);
+    QVERIFY(worker != QCoreApplication::instance()->thread());
+    QVERIFY(ctl_->exportReport(direct_pdf).ok());
+    auto pages = [](const QString& path) {
+      QFile f(path);
+      if (!f.open(QIODevice::ReadOnly)) return -1;
+      const QString text = QString::fromLatin1(f.readAll());
+      return static_cast<int>(text.count(QRegularExpression(QStringLiteral("/Type\\s*/Page(?!s)"))));
+    };
+    QVERIFY(pages(job_pdf) > 3);
+    QCOMPARE(pages(job_pdf), pages(direct_pdf));
+    QVERIFY(errors_.isEmpty());
+
+    auto prepared = ReportWriter::prepare(ctl_->record(), dir_.filePath(QStringLiteral("cancelled.pdf")), {});
+    QVERIFY(prepared.ok());
+    auto st = ReportWriter::writePrepared(*prepared, [](double f) { return f < 0.3; });
+    QVERIFY(!st.ok());
+    QCOMPARE(st.error().code, ErrorCode::Cancelled);
+    QVERIFY(!QFile::exists(dir_.filePath(QStringLiteral("cancelled.pdf"))));
+    ctl_->setJobStarter({});
   }
 
   void recordOfTheDemo() {

@@ -9,6 +9,7 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSaveFile>
+#include <memory>
 #include <set>
 
 #include "allanite/bias.hpp"
@@ -136,7 +137,7 @@ void ExportController::run(SaveKind kind) {
   const QString path = save_chooser_(kind, QString::fromLatin1(kSuffix[static_cast<int>(kind)]));
   if (path.isEmpty()) return;
   switch (kind) {
-    case SaveKind::Report: report(exportReport(path)); break;
+    case SaveKind::Report: exportReportInBackground(path); break;
     case SaveKind::Curves: report(exportCurves(path)); break;
     case SaveKind::Coefficients: report(exportCoefficients(path)); break;
     case SaveKind::Kalibr: report(exportKalibr(path)); break;
@@ -181,6 +182,21 @@ Result<Project> ExportController::project() const {
 }
 
 Status ExportController::exportReport(const QString& path) const { return ReportWriter::write(record(), path, {}); }
+
+void ExportController::exportReportInBackground(const QString& path) {
+  auto prepared = ReportWriter::prepare(record(), path, {});
+  if (!prepared) {
+    report(prepared.error());
+    return;
+  }
+  auto shared = std::make_shared<const PreparedReport>(std::move(*prepared));
+  const bool started = job_starter_ && job_starter_(tr("Writing the report"), [shared](const ProgressFn& progress) -> Result<JobApply> {
+    Status st = ReportWriter::writePrepared(*shared, progress);
+    if (!st) return st.error();
+    return JobApply{};
+  });
+  if (!started) report(ReportWriter::writePrepared(*shared));
+}
 
 Status ExportController::exportCurves(const QString& path) const {
   const auto c = curveExports(record());

@@ -13,6 +13,7 @@
 
 #include "allanite/analysis_record.hpp"
 #include "allanite/import.hpp"
+#include "jobs/job_runner.hpp"
 #include "model/analysis_settings.hpp"
 #include "project/project_file.hpp"
 
@@ -35,6 +36,9 @@ class ExportController : public QObject {
   using OpenChooser = std::function<QString(const QString& caption)>;
   using MissingDataAsker = std::function<MissingDataChoice(const QString& problem)>;
   using ErrorSink = std::function<void(const QString& message)>;
+  // Runs `work` as a background job (the window's JobRunner); false when it cannot start one now
+  // (another job is running), and the controller then does the work itself.
+  using JobStarter = std::function<bool(const QString& title, JobWork work)>;
   // How a project's data is loaded into the document (the window runs these as jobs) with the
   // project's settings (every one: curves, fit choices, regions, the options without a control).
   struct Loader {
@@ -51,6 +55,7 @@ class ExportController : public QObject {
   void setOpenChooser(OpenChooser f) { open_chooser_ = std::move(f); }
   void setMissingDataAsker(MissingDataAsker f) { missing_asker_ = std::move(f); }
   void setErrorSink(ErrorSink f) { error_sink_ = std::move(f); }
+  void setJobStarter(JobStarter f) { job_starter_ = std::move(f); }
 
   // The current analysis as a record (curves, fits, bias accuracy, provenance with the SHA-256
   // computed when the data was loaded);
@@ -61,6 +66,9 @@ class ExportController : public QObject {
 
   // The actions' work without dialogs (the actions call these after asking for a path).
   Status exportReport(const QString& path) const;                 // .pdf or .html
+  // The Report action's way: plots drawn here, the file written by a job when a JobStarter is set
+  // (its errors reach the job's failed()), else here (errors to the ErrorSink).
+  void exportReportInBackground(const QString& path);
   Status exportCurves(const QString& path) const;                 // .csv or .json
   Status exportCoefficients(const QString& path) const;           // .csv or .json
   Status exportKalibr(const QString& path) const;                 // gyro = rad/s axes, accel = m/s^2 axes
@@ -94,6 +102,7 @@ class ExportController : public QObject {
   OpenChooser open_chooser_;
   MissingDataAsker missing_asker_;
   ErrorSink error_sink_;
+  JobStarter job_starter_;
   QStringList project_files_;               // data files of the opened project
   std::optional<AnalysisRecord> stored_;     // stored results in use (data missing)
   QAction* act_report_;

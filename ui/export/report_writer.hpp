@@ -5,12 +5,14 @@
 #pragma once
 
 #include <QCoreApplication>
+#include <QPicture>
 #include <QString>
 #include <QStringList>
 #include <QVector>
 
 #include "allanite/analysis_record.hpp"
 #include "allanite/error.hpp"
+#include "allanite/progress.hpp"
 
 namespace allanite::ui {
 
@@ -32,6 +34,19 @@ struct ReportBlock {
   int axis = -1;                    // Plot / ResidualPlot: index into record.axes
 };
 
+// A report made ready on the GUI thread, where QCustomPlot (a widget) must draw: its blocks and
+// every plot drawn once, as a QPicture (PDF) or inline SVG (HTML). Writing it (page layout, fonts,
+// PDF encoding, the file) touches no widget, so the workbench runs it as a job.
+struct PreparedReport {
+  AnalysisRecord record;
+  QString path;
+  bool pdf = true;                  // else HTML
+  ReportPageSize page = ReportPageSize::A4;
+  QVector<ReportBlock> blocks;
+  QVector<QPicture> pictures;       // PDF: per block, the plot of a Plot/ResidualPlot block
+  QVector<QString> svgs;            // HTML: per block, likewise
+};
+
 class ReportWriter {
   Q_DECLARE_TR_FUNCTIONS(ReportWriter)
 
@@ -47,6 +62,12 @@ class ReportWriter {
   static Status writeHtml(const AnalysisRecord& record, const QString& path, const ReportOptions& options);
   // By suffix: .pdf or .html/.htm (ErrorCode::Usage otherwise).
   static Status write(const AnalysisRecord& record, const QString& path, const ReportOptions& options);
+
+  // write() in two steps: prepare() on the GUI thread (blocks and plots; ErrorCode::Usage for a
+  // bad suffix), then writePrepared() on any thread; `progress` returning false cancels (nothing
+  // is written, ErrorCode::Cancelled).
+  static Result<PreparedReport> prepare(const AnalysisRecord& record, const QString& path, const ReportOptions& options);
+  static Status writePrepared(const PreparedReport& report, const ProgressFn& progress = {});
 };
 
 // Number formatting shared by the report tables: 4 significant digits, "—" for NaN.
