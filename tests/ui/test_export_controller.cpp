@@ -6,13 +6,18 @@
 #include <QMenuBar>
 #include <QRegularExpression>
 #include <QTemporaryDir>
+#include <QScopeGuard>
+#include <QSignalSpy>
 #include <QThread>
+#include <atomic>
+#include <memory>
 #include <QtTest>
 
 #include "ui_test_main.hpp"
 
 #include "export/export_controller.hpp"
 #include "export/report_writer.hpp"
+#include "jobs/job_runner.hpp"
 #include "main_window.hpp"
 #include "model/analysis_document.hpp"
 #include "project/project_file.hpp"
@@ -48,24 +53,30 @@ class TestExportController : public QObject {
   // The Report action draws the plots here and hands the PDF writing to a job on a worker thread;
   // the file equals the one written in one go (same pages), and a cancelled write leaves no file.
   void reportWrittenByAJob() {
-    QThread* worker = nullptr;
-    QStringList titles;
-    ctl_->setJobStarter([this, &worker, &titles](const QString& title, JobWork work) {
-      titles << title;
-      window_->jobs()->start(title, [&worker, work](const ProgressFn& progress) {
-        worker = QThread::currentThread();
+    // Shared with the job (which may outlive a failing check); the starter goes when the slot ends.
+    auto worker = std::make_shared<std::atomic<QThread*>>(nullptr);
+    auto titles = std::make_shared<QStringList>();
+    const auto reset = qScopeGuard([this] { ctl_->setJobStarter({}); });
+    ctl_->setJobStarter([this, worker, titles](const QString& title, JobWork work) {
+      *titles << title;
+      window_->jobs()->start(title, [worker, work](const ProgressFn& progress) {
+        *worker = QThread::currentThread();
         return work(progress);
       });
       return true;
     });
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->jobs()->isBusy(), 60000);
+    QSignalSpy finished(window_->jobs(), &JobRunner::finished);
     const QString job_pdf = dir_.filePath(QStringLiteral("job.pdf")), direct_pdf = dir_.filePath(QStringLiteral("direct.pdf"));
     ctl_->setSaveChooser([&](ExportController::SaveKind, const QString&) { return job_pdf; });
     ctl_->reportAction()->trigger();
-    window_->jobs()->waitForFinished();
-    QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(job_pdf), 30000);
-    QCOMPARE(titles.size(), 1);
-    QVERIFY(worker != nullptr);
-    QVERIFY(worker != QCoreApplication::instance()->thread());
+    // Waited for with the event loop running: JobRunner::waitForFinished could run a job that has
+    // not started yet on this thread (QFuture takes it from the pool).
+    QTRY_VERIFY_WITH_TIMEOUT(finished.count() == 1, 60000);
+    QVERIFY(QFile::exists(job_pdf));
+    QCOMPARE(titles->size(), 1);
+    QVERIFY(worker->load() != nullptr);
+    QVERIFY(worker->load() != QCoreApplication::instance()->thread());
     QVERIFY(ctl_->exportReport(direct_pdf).ok());
     auto pages = [](const QString& path) {
       QFile f(path);
@@ -83,7 +94,6 @@ class TestExportController : public QObject {
     QVERIFY(!st.ok());
     QCOMPARE(st.error().code, ErrorCode::Cancelled);
     QVERIFY(!QFile::exists(dir_.filePath(QStringLiteral("cancelled.pdf"))));
-    ctl_->setJobStarter({});
   }
 
   void recordOfTheDemo() {
