@@ -3,8 +3,15 @@
 // column-major order.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <matio.h>
+#include <zlib.h>
 
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <map>
 #include <memory>
+#include <optional>
+#include <span>
 
 #include "log_reader.hpp"
 
@@ -40,6 +47,148 @@ const char* className(matio_classes c) {
   }
 }
 
+// What a MAT v5 file's numeric variables hold (matio fills a variable whose dimensions claim more
+// values than its data element holds with whatever memory held): by name, the values of the real
+// part's data element. Uncompressed and zlib-compressed (v7) elements; other variables are left out.
+class Mat5Sizes {
+ public:
+  explicit Mat5Sizes(const std::string& path) {
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) return;
+    std::uint8_t header[128];
+    if (std::fread(header, 1, 128, f) == 128) {
+      swap_ = header[126] == 'M' && header[127] == 'I';
+      scan(f);
+    }
+    std::fclose(f);
+  }
+  // The values variable `name` holds, or nullopt when it was not seen.
+  [[nodiscard]] std::optional<std::uint64_t> values(const std::string& name) const {
+    auto it = values_.find(name);
+    if (it == values_.end()) return std::nullopt;
+    return it->second;
+  }
+
+ private:
+  static constexpr std::uint32_t kMiMatrix = 14, kMiCompressed = 15;
+  static constexpr std::size_t kHead = 65536;  // a matrix's sub-elements before its data fit here
+
+  void scan(std::FILE* f) {
+    std::vector<std::uint8_t> buf(kHead);
+    for (;;) {
+      std::uint8_t tag[8];
+      if (std::fread(tag, 1, 8, f) != 8) return;
+      const std::uint32_t type = u32(tag), bytes = u32(tag + 4);
+      const long start = std::ftell(f);
+      if (type == kMiMatrix) {
+        const std::size_t got = std::fread(buf.data(), 1, std::min<std::size_t>(bytes, kHead), f);
+        std::fseek(f, 0, SEEK_END);
+        const long end = std::ftell(f);
+        // what the matrix holds is bounded by the file, whatever its tag claims
+        const std::uint64_t body = std::min<std::uint64_t>(bytes, static_cast<std::uint64_t>(end - start));
+        matrix(std::span<const std::uint8_t>(buf.data(), got), body);
+      } else if (type == kMiCompressed) {
+        compressed(f, bytes);
+      }
+      // uncompressed elements are padded to 8 bytes, compressed ones are not
+      const std::uint64_t next = static_cast<std::uint64_t>(start) +
+                                 (type == kMiCompressed ? bytes : (std::uint64_t{bytes} + 7) / 8 * 8);
+      if (std::fseek(f, static_cast<long>(next), SEEK_SET) != 0) return;
+    }
+  }
+  std::uint32_t u32(const std::uint8_t* p) const {
+    std::uint32_t v;
+    std::memcpy(&v, p, 4);
+    return swap_ ? __builtin_bswap32(v) : v;
+  }
+  static std::size_t typeSize(std::uint32_t t) {
+    switch (t) {
+      case 1: case 2: return 1;            // miINT8, miUINT8
+      case 3: case 4: return 2;            // miINT16, miUINT16
+      case 5: case 6: case 7: return 4;    // miINT32, miUINT32, miSINGLE
+      case 9: case 12: case 13: return 8;  // miDOUBLE, miINT64, miUINT64
+      default: return 0;
+    }
+  }
+  // The sub-element at p (normal or small format): its type and payload; p moves to the next one.
+  bool element(std::span<const std::uint8_t> in, std::size_t& p, std::uint32_t& type,
+               std::span<const std::uint8_t>& data) const {
+    if (p > in.size() || in.size() - p < 8) return false;
+    const std::uint32_t tag = u32(&in[p]);
+    if (tag >> 16) {  // small data element: size in the upper half, data in the next 4 bytes
+      type = tag & 0xFFFF;
+      if ((tag >> 16) > 4) return false;
+      data = in.subspan(p + 4, tag >> 16);
+      p += 8;
+      return true;
+    }
+    type = tag;
+    const std::size_t n = std::min<std::size_t>(u32(&in[p + 4]), in.size() - p - 8);
+    data = in.subspan(p + 8, n);
+    p += 8 + (n + 7) / 8 * 8;
+    return true;
+  }
+  // A matrix element whose first bytes are `head` and whose payload is `body` bytes in all.
+  void matrix(std::span<const std::uint8_t> head, std::uint64_t body) {
+    std::size_t p = 0;
+    std::uint32_t type = 0;
+    std::span<const std::uint8_t> flags, dims, name;
+    if (!element(head, p, type, flags) || flags.size() < 4) return;
+    const std::uint32_t cls = u32(flags.data()) & 0xFF;
+    if (cls < 6 || cls > 15) return;  // mxDOUBLE_CLASS .. mxUINT64_CLASS
+    if (!element(head, p, type, dims) || !element(head, p, type, name)) return;
+    const std::string key(name.begin(), name.end());
+    if (p > head.size() || head.size() - p < 8) {
+      values_[key] = 0;
+      return;
+    }
+    const std::uint32_t tag = u32(&head[p]);
+    std::uint64_t n = 0;
+    if (tag >> 16) {
+      type = tag & 0xFFFF;
+      n = tag >> 16;
+    } else {
+      type = tag;
+      n = std::min<std::uint64_t>(u32(&head[p + 4]), body > p + 8 ? body - p - 8 : 0);
+    }
+    const std::size_t size = typeSize(type);
+    values_[key] = size ? n / size : 0;
+  }
+  // A compressed element of `bytes` at the file position: inflated in pieces (only the first is
+  // kept), so that what it holds is bounded by what inflates.
+  void compressed(std::FILE* f, std::uint32_t bytes) {
+    z_stream s{};
+    if (inflateInit(&s) != Z_OK) return;
+    std::vector<std::uint8_t> in(65536), head(kHead + 8), sink(65536);
+    std::size_t head_len = 0;
+    std::uint64_t left = bytes;
+    int rc = Z_OK;
+    while (rc == Z_OK) {
+      if (s.avail_in == 0) {
+        const std::size_t got = left ? std::fread(in.data(), 1, std::min<std::uint64_t>(left, in.size()), f) : 0;
+        if (got == 0) break;
+        left -= got;
+        s.next_in = in.data();
+        s.avail_in = static_cast<uInt>(got);
+      }
+      const bool keep = head_len < head.size();
+      const std::size_t room = keep ? head.size() - head_len : sink.size();
+      s.next_out = keep ? head.data() + head_len : sink.data();
+      s.avail_out = static_cast<uInt>(room);
+      rc = inflate(&s, Z_NO_FLUSH);
+      if (keep) head_len += room - s.avail_out;
+    }
+    const std::uint64_t total = s.total_out;
+    inflateEnd(&s);
+    if (head_len < 8 || u32(head.data()) != kMiMatrix) return;
+    const std::uint64_t body = std::min<std::uint64_t>(u32(&head[4]), total - 8);
+    matrix(std::span<const std::uint8_t>(head.data() + 8, head_len - 8), body);
+  }
+
+  bool swap_ = false;
+  std::map<std::string, std::uint64_t> values_;
+};
+
 template <class T, class Out>
 void convert(const void* data, std::size_t n, std::size_t d0, std::size_t d1, std::vector<Out>& out) {
   const T* p = static_cast<const T*>(data);
@@ -50,7 +199,8 @@ void convert(const void* data, std::size_t n, std::size_t d0, std::size_t d1, st
 
 // Reads variable `name` whole into row-major `out`.
 template <class Out>
-Status readVar(const std::string& path, const std::string& name, std::vector<Out>& out) {
+Status readVar(const std::string& path, const std::string& name, const std::shared_ptr<const Mat5Sizes>& held_by,
+               std::vector<Out>& out) {
   Mat mat{Mat_Open(path.c_str(), MAT_ACC_RDONLY)};
   if (!mat.m) return Error::format("not a readable MAT file", path);
   Var var{Mat_VarRead(mat.m, name.c_str())};
@@ -64,6 +214,13 @@ Status readVar(const std::string& path, const std::string& name, std::vector<Out
   if (__builtin_mul_overflow(d0, d1, &n) || size == 0 || __builtin_mul_overflow(n, size, &bytes) ||
       var.v->nbytes < bytes)
     return Error::format("variable " + name + " holds fewer values than its size", path);
+  if (held_by) {
+    const auto held = held_by->values(name);
+    if (held && *held < n)
+      return Error::format("variable " + name + " is " + std::to_string(d0) + "x" + std::to_string(d1) + " but holds " +
+                               std::to_string(*held) + " values (corrupt or truncated?)",
+                           path);
+  }
   const void* p = var.v->data;
   switch (var.v->class_type) {
     case MAT_C_DOUBLE: convert<double>(p, n, d0, d1, out); break;
@@ -85,6 +242,9 @@ Result<std::unique_ptr<LogReader>> openMat(const std::string& path) {
   Mat mat{Mat_Open(path.c_str(), MAT_ACC_RDONLY)};
   if (!mat.m) return Error::format("not a readable MAT file (corrupt or truncated?)", path);
   std::vector<NamedArray> arrays;
+  // v5/v7: what each variable's data element holds (v7.3 is HDF5, which checks its own sizes)
+  std::shared_ptr<const Mat5Sizes> held;
+  if (Mat_GetVersion(mat.m) != MAT_FT_MAT73) held = std::make_shared<const Mat5Sizes>(path);
   for (;;) {
     Var info{Mat_VarReadNextInfo(mat.m)};
     if (!info.v) break;
@@ -97,8 +257,9 @@ Result<std::unique_ptr<LogReader>> openMat(const std::string& path) {
     a.d1 = info.v->rank == 2 ? static_cast<std::int64_t>(info.v->dims[1]) : 1;
     a.integer = info.v->class_type != MAT_C_DOUBLE && info.v->class_type != MAT_C_SINGLE;
     const std::string name = a.name;
-    a.load = [path, name](std::vector<double>& out) { return readVar(path, name, out); };
-    if (a.integer) a.load_int = [path, name](std::vector<std::int64_t>& out) { return readVar(path, name, out); };
+    a.load = [path, name, held](std::vector<double>& out) { return readVar(path, name, held, out); };
+    if (a.integer)
+      a.load_int = [path, name, held](std::vector<std::int64_t>& out) { return readVar(path, name, held, out); };
     arrays.push_back(std::move(a));
   }
   return arrayReader(std::move(arrays), path, "variable");

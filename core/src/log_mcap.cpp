@@ -7,6 +7,7 @@
 
 #include <cstring>
 #include <map>
+#include <optional>
 
 #include "log_reader.hpp"
 
@@ -74,6 +75,7 @@ class McapReader final : public LogReader {
         return true;
       }, {});
       if (!st && channels_.empty()) return st.error();
+      if (!st) walk_error_ = st.error();  // the channels are listed; why their counts may be short
       listed_ = true;
       TopicTable table;
       for (const auto& [id, c] : channels_) {
@@ -88,7 +90,7 @@ class McapReader final : public LogReader {
 
   Status select(const ImportOptions& options, SampleSpec& spec) override {
     auto pick = chooseTopic(list(), options, path_, spec);
-    if (!pick) return pick.error();
+    if (!pick) return walk_error_ ? *walk_error_ : pick.error();  // a corrupt chunk says more
     topic_ = pick->name;
     kind_ = msgKindOf(pick->type);
     source_ = spec.source;
@@ -235,15 +237,16 @@ class McapReader final : public LogReader {
       return Error::format(where(pos) + "a chunk claims " + std::to_string(usize) + " bytes", path_);
     if (comp != "zstd" && comp != "lz4")  // MCAP's well-known chunk compressions
       return Error::format(where(pos) + "unknown chunk compression '" + std::string(comp) + "'", path_);
-    buf_.resize(static_cast<std::size_t>(usize));
     std::string why;
-    if (!decompressChunk(comp, recs, buf_, &why)) return Error::format(where(pos) + why, path_);
+    if (!decompressChunk(comp, recs, static_cast<std::size_t>(usize), buf_, &why))
+      return Error::format(where(pos) + why, path_);
     return checked(std::span<const std::uint8_t>(buf_.data(), buf_.size()));
   }
 
   std::span<const std::uint8_t> b_;
   std::string path_;
   bool listed_ = false;
+  std::optional<Error> walk_error_;
   LogContents contents_;
   std::map<std::uint16_t, std::string> schemas_;
   std::map<std::uint16_t, Channel> channels_;

@@ -238,7 +238,32 @@ Result<LogCandidate> chooseTopic(const Result<LogContents>& listing, const Impor
   return c;
 }
 
-bool decompressLz4Frame(std::span<const std::uint8_t> in, std::vector<std::uint8_t>& out, std::string* why) {
+namespace {
+
+// Output that grows as data arrive, up to the size the chunk claims: a corrupt size field costs no
+// more memory than the chunk really decompresses to (a few times its compressed size at first).
+class GrowingOutput {
+ public:
+  GrowingOutput(std::vector<std::uint8_t>& out, std::size_t claimed, std::size_t compressed)
+      : out_(out), claimed_(claimed) {
+    out_.resize(std::min<std::size_t>(claimed, 4 * compressed + 65536));
+  }
+  // Room after `used` bytes: grows (doubling, at most to the claimed size) when none is left.
+  std::size_t room(std::size_t used) {
+    if (used == out_.size() && out_.size() < claimed_)
+      out_.resize(std::min<std::size_t>(claimed_, std::max<std::size_t>(2 * out_.size(), 65536)));
+    return out_.size() - used;
+  }
+  [[nodiscard]] std::uint8_t* at(std::size_t used) { return out_.data() + used; }
+  [[nodiscard]] std::size_t claimed() const { return claimed_; }
+
+ private:
+  std::vector<std::uint8_t>& out_;
+  std::size_t claimed_;
+};
+
+// The decoders, each filling `out` to exactly `claimed` bytes; false with *why.
+bool lz4Frame(std::span<const std::uint8_t> in, GrowingOutput& out, std::string* why) {
   LZ4F_dctx* ctx = nullptr;
   if (LZ4F_isError(LZ4F_createDecompressionContext(&ctx, LZ4F_VERSION))) {
     *why = "no lz4 context";
@@ -246,8 +271,8 @@ bool decompressLz4Frame(std::span<const std::uint8_t> in, std::vector<std::uint8
   }
   std::size_t in_pos = 0, out_pos = 0, rc = 1;
   while (rc != 0 && in_pos < in.size()) {
-    std::size_t in_n = in.size() - in_pos, out_n = out.size() - out_pos;
-    rc = LZ4F_decompress(ctx, out.data() + out_pos, &out_n, in.data() + in_pos, &in_n, nullptr);
+    std::size_t in_n = in.size() - in_pos, out_n = out.room(out_pos);  // may grow: before out.at()
+    rc = LZ4F_decompress(ctx, out.at(out_pos), &out_n, in.data() + in_pos, &in_n, nullptr);
     if (LZ4F_isError(rc)) break;
     in_pos += in_n;
     out_pos += out_n;
@@ -258,35 +283,85 @@ bool decompressLz4Frame(std::span<const std::uint8_t> in, std::vector<std::uint8
     *why = LZ4F_getErrorName(rc);
     return false;
   }
-  if (rc != 0 || out_pos != out.size()) {
-    *why = std::to_string(out_pos) + " bytes instead of " + std::to_string(out.size());
+  if (rc != 0 || out_pos != out.claimed()) {
+    *why = std::to_string(out_pos) + " bytes instead of " + std::to_string(out.claimed());
     return false;
   }
   return true;
 }
 
-bool decompressChunk(std::string_view compression, std::span<const std::uint8_t> in, std::vector<std::uint8_t>& out,
-                     std::string* why) {
+bool bz2Stream(std::span<const std::uint8_t> in, GrowingOutput& out, std::string* why) {
+  bz_stream s{};
+  if (BZ2_bzDecompressInit(&s, 0, 0) != BZ_OK) {
+    *why = "no bzip2 context";
+    return false;
+  }
+  s.next_in = const_cast<char*>(reinterpret_cast<const char*>(in.data()));
+  s.avail_in = static_cast<unsigned int>(in.size());
+  std::size_t used = 0;
+  int rc = BZ_OK;
+  while (rc == BZ_OK) {
+    const std::size_t room = out.room(used);
+    if (room == 0) {
+      rc = BZ_OUTBUFF_FULL;  // more data than the chunk claims
+      break;
+    }
+    const std::size_t step = std::min<std::size_t>(room, 1u << 30);
+    s.next_out = reinterpret_cast<char*>(out.at(used));
+    s.avail_out = static_cast<unsigned int>(step);
+    rc = BZ2_bzDecompress(&s);
+    used += step - s.avail_out;
+    if (rc == BZ_OK && s.avail_in == 0 && s.avail_out > 0) rc = BZ_UNEXPECTED_EOF;  // cut off
+  }
+  BZ2_bzDecompressEnd(&s);
+  if (rc == BZ_STREAM_END && used == out.claimed()) return true;
+  if (rc == BZ_STREAM_END) rc = BZ_OK;  // fewer bytes than claimed (code 0, as before)
+  *why = "corrupt chunk, bzip2 code " + std::to_string(rc);
+  return false;
+}
+
+bool zstdStream(std::span<const std::uint8_t> in, GrowingOutput& out, std::string* why) {
+  ZSTD_DStream* z = ZSTD_createDStream();
+  if (!z) {
+    *why = "no zstd context";
+    return false;
+  }
+  ZSTD_inBuffer src{in.data(), in.size(), 0};
+  std::size_t used = 0, rc = 1;
+  for (;;) {
+    const std::size_t before = src.pos;
+    const std::size_t room = out.room(used);  // may grow the buffer: before taking its address
+    ZSTD_outBuffer dst{out.at(used), room, 0};
+    rc = ZSTD_decompressStream(z, &dst, &src);
+    used += dst.pos;
+    if (ZSTD_isError(rc) || (rc == 0 && src.pos == src.size)) break;  // an error, or every frame done
+    if (dst.pos == 0 && src.pos == before) break;                      // more than claimed, or cut off
+  }
+  ZSTD_freeDStream(z);
+  if (!ZSTD_isError(rc) && rc == 0 && used == out.claimed()) return true;
+  *why = "corrupt chunk" + std::string(ZSTD_isError(rc) ? ": " + std::string(ZSTD_getErrorName(rc)) : "");
+  return false;
+}
+
+}  // namespace
+
+bool decompressChunk(std::string_view compression, std::span<const std::uint8_t> in, std::size_t size,
+                     std::vector<std::uint8_t>& out, std::string* why) {
+  GrowingOutput o(out, size, in.size());
+  std::string detail;
   if (compression == "bz2") {
-    auto n = static_cast<unsigned int>(out.size());
-    const int rc = BZ2_bzBuffToBuffDecompress(reinterpret_cast<char*>(out.data()), &n,
-                                              const_cast<char*>(reinterpret_cast<const char*>(in.data())),
-                                              static_cast<unsigned int>(in.size()), 0, 0);
-    if (rc == BZ_OK && n == out.size()) return true;
-    *why = "a bz2 chunk does not decompress (corrupt chunk, bzip2 code " + std::to_string(rc) + ")";
+    if (bz2Stream(in, o, &detail)) return true;
+    *why = "a bz2 chunk does not decompress (" + detail + ")";
     return false;
   }
   if (compression == "zstd") {
-    const std::size_t n = ZSTD_decompress(out.data(), out.size(), in.data(), in.size());
-    if (!ZSTD_isError(n) && n == out.size()) return true;
-    *why = "a zstd chunk does not decompress (corrupt chunk" +
-           std::string(ZSTD_isError(n) ? ": " + std::string(ZSTD_getErrorName(n)) : "") + ")";
+    if (zstdStream(in, o, &detail)) return true;
+    *why = "a zstd chunk does not decompress (" + detail + ")";
     return false;
   }
   if (compression == "lz4") {
-    std::string lz4;
-    if (decompressLz4Frame(in, out, &lz4)) return true;
-    *why = "an lz4 chunk does not decompress (corrupt chunk: " + lz4 + ")";
+    if (lz4Frame(in, o, &detail)) return true;
+    *why = "an lz4 chunk does not decompress (corrupt chunk: " + detail + ")";
     return false;
   }
   *why = "unknown chunk compression '" + std::string(compression) + "'";

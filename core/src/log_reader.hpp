@@ -110,14 +110,12 @@ class MappedFile {
 
 std::string formatRate(double hz);
 
-// Decompresses an LZ4 frame into out, whose size is the expected uncompressed size; false with
-// *why when the data is corrupt or does not fill out exactly.
-bool decompressLz4Frame(std::span<const std::uint8_t> in, std::vector<std::uint8_t>& out, std::string* why);
-// Decompresses a bag chunk ("bz2", "lz4" or "zstd") into out, whose size is the chunk's uncompressed
-// size; false with *why ("a bz2 chunk does not decompress (corrupt chunk, ...)", "unknown chunk
-// compression 'x'") when it is corrupt, does not fill out exactly or the compression is unknown.
-bool decompressChunk(std::string_view compression, std::span<const std::uint8_t> in, std::vector<std::uint8_t>& out,
-                     std::string* why);
+// Decompresses a bag chunk ("bz2", "lz4" or "zstd") that claims `size` uncompressed bytes into out
+// (which ends that size); false with *why ("a bz2 chunk does not decompress (corrupt chunk, ...)",
+// "unknown chunk compression 'x'") when it is corrupt, does not give exactly `size` bytes or the
+// compression is unknown. Memory grows with the data, not with the claim.
+bool decompressChunk(std::string_view compression, std::span<const std::uint8_t> in, std::size_t size,
+                     std::vector<std::uint8_t>& out, std::string* why);
 
 }  // namespace allanite::detail
 

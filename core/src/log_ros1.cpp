@@ -217,9 +217,8 @@ class Ros1Reader final : public LogReader {
     if (*comp == "none") return r.data;
     if (*comp != "bz2" && *comp != "lz4")  // bag 2.0 chunks: none, bz2 or lz4
       return Error::format(where(pos) + "unknown chunk compression '" + std::string(*comp) + "'", path_);
-    buf_.resize(*size);
     std::string why;
-    if (!decompressChunk(*comp, r.data, buf_, &why)) return Error::format(where(pos) + why, path_);
+    if (!decompressChunk(*comp, r.data, *size, buf_, &why)) return Error::format(where(pos) + why, path_);
     return std::span<const std::uint8_t>(buf_.data(), buf_.size());
   }
 

@@ -17,6 +17,9 @@ endfunction()
 
 # import.cpp reaches the other format readers (import_formats.cpp, and through it the logs)
 file(GLOB ALLANITE_FUZZ_IMPORT_SOURCES ${PROJECT_SOURCE_DIR}/core/src/import*.cpp ${PROJECT_SOURCE_DIR}/core/src/log_*.cpp)
+# and what the import QA calls: motion detection, spike QA
+list(APPEND ALLANITE_FUZZ_IMPORT_SOURCES ${PROJECT_SOURCE_DIR}/core/src/motion.cpp ${PROJECT_SOURCE_DIR}/core/src/spike_qa.cpp
+     ${PROJECT_SOURCE_DIR}/core/src/spikes.cpp)
 set(ALLANITE_FUZZ_IMPORT_LIBS ZLIB::ZLIB Threads::Threads SQLite::SQLite3 BZip2::BZip2 PkgConfig::HDF5
     PkgConfig::ZSTD PkgConfig::LZ4 PkgConfig::MATIO)
 allanite_fuzzer(fuzz_import SOURCES fuzz_import.cpp ${ALLANITE_FUZZ_IMPORT_SOURCES} ${PROJECT_SOURCE_DIR}/core/src/series.cpp
