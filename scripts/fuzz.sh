@@ -21,6 +21,8 @@ if [ ! -f "$BUILD/CMakeCache.txt" ]; then
 fi
 cmake --build "$BUILD" --target "${TARGETS[@]}" fuzz_log_seeds --parallel 2
 mkdir -p "$BUILD/artifacts"
+# leaks inside libhdf5/matio on a corrupt file are theirs (tests/fuzz/lsan.supp); ours still stop the run
+export LSAN_OPTIONS="suppressions=$ROOT/tests/fuzz/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 
 corpus_of() {
   case "$1" in
