@@ -18,9 +18,11 @@
 #include <QMimeData>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QResizeEvent>
 #include <QSplitter>
 #include <QSettings>
 #include <QStatusBar>
+#include <QStyle>
 #include <QTabWidget>
 #include <QTableWidgetItem>
 #include <QToolBar>
@@ -138,6 +140,11 @@ MainWindow::MainWindow(QWidget* parent)
   fit_status_ = new QLabel(this);
   statusBar()->addWidget(readout_);
   statusBar()->addWidget(fit_status_, 1);
+  static_button_ = new QPushButton(this);
+  static_button_->setObjectName(QStringLiteral("staticOnlyButton"));
+  static_button_->setVisible(false);
+  connect(static_button_, &QPushButton::clicked, act_static_only_, &QAction::trigger);
+  statusBar()->addPermanentWidget(static_button_);
   statusBar()->addPermanentWidget(job_status_);
 
   connect(doc_, &AnalysisDocument::resultsChanged, this, [this](bool live) {
@@ -159,6 +166,11 @@ MainWindow::MainWindow(QWidget* parent)
         }
       panes_[i].guides->anchorToCurve(t, d);
       panes_[i].guides->setSnapCurve(t, d);
+      // Read-offs in the pane's SI unit, as Table 2's headers (N in rad/s·√s, ...).
+      std::array<QString, SlopeGuides::kCount> units;
+      if (const std::string si = i < doc_->groups().size() ? doc_->groups()[i].unit.toStdString() : std::string(); !si.empty())
+        for (int k = 0; k < SlopeGuides::kCount; ++k) units[k] = displayUnitFor(si, quantityOf(static_cast<Term>(k)), false).label;
+      panes_[i].guides->setTermUnits(units);
     }
     syncToolbar();
   });
@@ -167,6 +179,9 @@ MainWindow::MainWindow(QWidget* parent)
     const Session* s = doc_->session();
     ts_view_->setRun(s && !s->runs.empty() ? &s->runs.front() : nullptr, 0);
     setWindowTitle(tr("%1 — Allanite").arg(doc_->sourceName()));
+    // The motion check found the sensor moving: offer the longest static stretch, in plain sight.
+    act_static_only_->setEnabled(motionUncut());
+    static_button_->setVisible(motionUncut());
   });
   connect(doc_, &AnalysisDocument::settingsChanged, this, [this](const AnalysisSettings&) {
     refreshPlot(false);
@@ -204,6 +219,7 @@ MainWindow::MainWindow(QWidget* parent)
   connect(jobs_, &JobRunner::busyChanged, this, [this](bool busy) {
     act_demo_->setEnabled(!busy);
     act_open_->setEnabled(!busy);
+    act_static_only_->setEnabled(!busy && motionUncut());
   });
   connect(doc_->undoStack(), &QUndoStack::canUndoChanged, act_undo_, &QAction::setEnabled);
   connect(doc_->undoStack(), &QUndoStack::canRedoChanged, act_redo_, &QAction::setEnabled);
@@ -240,6 +256,7 @@ MainWindow::MainWindow(QWidget* parent)
 
   retranslate();
   readSettings();
+  styleToolBars();
 }
 
 MainWindow::~MainWindow() = default;
@@ -366,6 +383,9 @@ void MainWindow::createActions() {
   act_classic_->setCheckable(true);
   act_classic_->setChecked(doc_->showClassic());
   connect(act_classic_, &QAction::toggled, doc_, &AnalysisDocument::setShowClassic);
+  act_static_only_ = new QAction(this);
+  act_static_only_->setEnabled(false);
+  connect(act_static_only_, &QAction::triggered, this, &MainWindow::analyseStaticOnly);
   act_units_ = new QAction(this);
   act_units_->setCheckable(true);
   act_units_->setShortcut(QKeySequence(Qt::Key_U));
@@ -467,6 +487,7 @@ void MainWindow::createMenus() {
   analysis_menu_->addSeparator();
   analysis_menu_->addAction(act_weighted_);
   analysis_menu_->addAction(act_robust_);
+  analysis_menu_->addAction(act_static_only_);
   analysis_menu_->addSeparator();
   for (QAction* a : std::as_const(region_actions_)) analysis_menu_->addAction(a);
 
@@ -496,16 +517,19 @@ void MainWindow::createToolBar() {
   toolbar_->addWidget(grid_box_);
   toolbar_->addWidget(ci_box_);
   toolbar_->addWidget(ci_style_box_);
-  toolbar_->addSeparator();
-  toolbar_->addAction(act_fit_);
-  toolbar_->addAction(act_components_);
-  toolbar_->addAction(act_guides_);
-  toolbar_->addSeparator();
-  region_label_ = new QLabel(toolbar_);
-  toolbar_->addWidget(region_label_);
-  for (QAction* a : std::as_const(region_actions_)) toolbar_->addAction(a);
-  toolbar_->addSeparator();
-  toolbar_->addAction(act_reset_zoom_);
+  // The plot tools are a toolbar of their own, so that they wrap onto a second row when the
+  // window (or a longer language) leaves no room beside the first (fitToolBars).
+  plot_toolbar_ = addToolBar(QString());
+  plot_toolbar_->setObjectName(QStringLiteral("plotToolBar"));
+  plot_toolbar_->addAction(act_fit_);
+  plot_toolbar_->addAction(act_components_);
+  plot_toolbar_->addAction(act_guides_);
+  plot_toolbar_->addSeparator();
+  region_label_ = new QLabel(plot_toolbar_);
+  plot_toolbar_->addWidget(region_label_);
+  for (QAction* a : std::as_const(region_actions_)) plot_toolbar_->addAction(a);
+  plot_toolbar_->addSeparator();
+  plot_toolbar_->addAction(act_reset_zoom_);
   connect(stat_box_, &QComboBox::activated, this,
           [this](int) { setStatistic(static_cast<Statistic>(stat_box_->currentData().toInt())); });
   connect(grid_box_, &QComboBox::activated, this,
@@ -573,6 +597,11 @@ void MainWindow::retranslate() {
   act_units_->setToolTip(tr("Show the tables in datasheet units (µg/√Hz, °/√h, ...) instead of SI (U)"));
   act_reset_zoom_->setText(tr("&Reset zoom"));
   act_reset_zoom_->setToolTip(tr("Fit the axes to the data (Home)"));
+  act_static_only_->setText(tr("Analyse &static segment only"));
+  act_static_only_->setToolTip(tr("The motion check found the sensor moving: import the files again with each run cut "
+                                  "to its longest static stretch"));
+  static_button_->setText(tr("Analyse static segment only"));
+  static_button_->setToolTip(act_static_only_->toolTip());
   act_about_->setText(tr("&About Allanite"));
   act_settings_->setText(tr("&Preferences…"));
   act_about_qt_->setText(tr("About &Qt"));
@@ -591,6 +620,7 @@ void MainWindow::retranslate() {
   const QStringList langs{tr("System language"), QStringLiteral("English"), QStringLiteral("Українська")};
   for (int i = 0; i < language_group_->actions().size(); ++i) language_group_->actions()[i]->setText(langs[i]);
   toolbar_->setWindowTitle(tr("Main toolbar"));
+  plot_toolbar_->setWindowTitle(tr("Plot tools"));
   data_dock_->setWindowTitle(tr("Data"));
   results_dock_->setWindowTitle(tr("Results"));
   results_tabs_->setTabText(0, tr("Table 2 (run to run)"));
@@ -623,11 +653,54 @@ void MainWindow::retranslate() {
   for (QAction* a : region_actions_) a->setStatusTip(a->toolTip());
   refreshTables();
   refreshPlot(false);
+  fitToolBars();
 }
 
 void MainWindow::changeEvent(QEvent* event) {
   if (event->type() == QEvent::LanguageChange) retranslate();
+  if (event->type() == QEvent::PaletteChange) styleToolBars();
   QMainWindow::changeEvent(event);
+}
+
+void MainWindow::resizeEvent(QResizeEvent* event) {
+  QMainWindow::resizeEvent(event);
+  fitToolBars();
+}
+
+namespace {
+
+// The width a toolbar needs to show every item in one row (its layout's own hint is cached until
+// the next layout pass, too late right after a retranslation).
+int rowWidth(const QToolBar* bar) {
+  const QStyle* st = bar->style();
+  int w = st->pixelMetric(QStyle::PM_ToolBarHandleExtent, nullptr, bar) +
+          2 * (st->pixelMetric(QStyle::PM_ToolBarFrameWidth, nullptr, bar) + st->pixelMetric(QStyle::PM_ToolBarItemMargin, nullptr, bar));
+  const int spacing = st->pixelMetric(QStyle::PM_ToolBarItemSpacing, nullptr, bar);
+  for (QAction* a : bar->actions())
+    if (const QWidget* item = bar->widgetForAction(a); item && a->isVisible()) w += item->sizeHint().width() + spacing;
+  return w;
+}
+
+}  // namespace
+
+void MainWindow::fitToolBars() {
+  if (!toolbar_ || !plot_toolbar_) return;
+  // Both in the top row unless the user moved them: then their placement is theirs.
+  if (toolBarArea(toolbar_) != Qt::TopToolBarArea || toolBarArea(plot_toolbar_) != Qt::TopToolBarArea ||
+      toolbar_->isFloating() || plot_toolbar_->isFloating())
+    return;
+  const int slack = 16;  // the main window's layout margins
+  const bool wrap = rowWidth(toolbar_) + rowWidth(plot_toolbar_) + slack > width();
+  if (wrap == toolBarBreak(plot_toolbar_)) return;
+  if (wrap) insertToolBarBreak(plot_toolbar_);
+  else removeToolBarBreak(plot_toolbar_);
+}
+
+void MainWindow::styleToolBars() {
+  if (!toolbar_ || !plot_toolbar_) return;
+  const QString sheet = toolBarStyleSheet(QApplication::palette());
+  for (QToolBar* bar : {toolbar_, plot_toolbar_})
+    if (bar->styleSheet() != sheet) bar->setStyleSheet(sheet);
 }
 
 // ---------------------------------------------------------------- jobs
@@ -694,6 +767,28 @@ void MainWindow::openFiles(const QStringList& paths, const ImportOptions& option
       statusBar()->showMessage(tr("Loaded %1 (%n import warning(s))", nullptr, warnings).arg(source), 8000);
     });
   });
+}
+
+bool MainWindow::motionUncut() const {
+  const ImportProvenance& p = doc_->provenance();
+  if (p.demo || p.options.static_only) return false;
+  for (const ImportSummary& s : p.summaries)
+    for (const ImportWarning& w : s.warnings)
+      if (w.code == "motion") return true;
+  return false;
+}
+
+void MainWindow::analyseStaticOnly() {
+  if (!motionUncut() || jobs_->isBusy()) return;
+  const ImportProvenance& p = doc_->provenance();
+  QStringList paths;
+  for (const ImportSummary& s : p.summaries)
+    if (const QString path = QFile::decodeName(QByteArray::fromStdString(s.path)); !paths.contains(path)) paths << path;
+  ImportOptions options = p.options;
+  options.static_only = true;  // the importer cuts each run (and says so in a "static-only" warning)
+  AnalysisSettings settings = doc_->settings();
+  settings.regions.clear();  // they were drawn on the moving data
+  openFiles(paths, options, settings);
 }
 
 void MainWindow::showImportLog() {
@@ -1119,6 +1214,7 @@ void MainWindow::setThemeChoice(int choice) {
   if (QAction* a = theme_group_->actions().value(choice)) a->setChecked(true);
   QSettings().setValue(settings_key::kTheme, themeKey(static_cast<ThemeChoice>(choice)));
   ts_view_->setTheme(currentPlotTheme());
+  styleToolBars();
   refreshPlot(false);
 }
 

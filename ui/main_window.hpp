@@ -20,6 +20,9 @@ class QCustomPlot;
 class QLabel;
 class QMenu;
 class QPlainTextEdit;
+class QPushButton;
+class QResizeEvent;
+class QToolBar;
 class QSplitter;
 class QTabWidget;
 
@@ -72,9 +75,14 @@ class MainWindow : public QMainWindow {
   QAction* undoAction() const { return act_undo_; }
   QAction* unitsAction() const { return act_units_; }
   QAction* redoAction() const { return act_redo_; }
+  // Enabled after an import whose motion check found the sensor moving (and not yet cut).
+  QAction* staticOnlyAction() const { return act_static_only_; }
+  QToolBar* mainToolBar() const { return toolbar_; }
+  QToolBar* plotToolBar() const { return plot_toolbar_; }
   QComboBox* statisticBox() const { return stat_box_; }
   QComboBox* tauGridBox() const { return grid_box_; }
   QComboBox* ciBox() const { return ci_box_; }
+  QComboBox* ciStyleBox() const { return ci_style_box_; }  // CiStyle order: hidden, bars, band
   // The last job failure (code, file, line), as the status bar and the dialog showed it.
   const std::optional<Error>& lastError() const { return last_error_; }
   ExportController* exportController() const { return export_controller_; }
@@ -112,6 +120,9 @@ class MainWindow : public QMainWindow {
   void setTauGrid(TauGridKind grid);                                // job
   void setCiLevel(double level);                                    // job
   void setRegionTerm(const QString& term);                          // "" = pan/zoom
+  // Re-imports the session's files with each run cut to its longest static stretch (the motion
+  // check's offer); the regions are cleared. A no-op when no motion was found.
+  void analyseStaticOnly();                                         // job
   void runMonteCarlo(int bias_row);                                 // job; fills the bias panel
   bool exportPlotTo(const QString& path, QSize size = {}, double scale = 1.0, QString* error = nullptr);
   void setThemeChoice(int choice);                                  // ThemeChoice as int
@@ -121,6 +132,7 @@ class MainWindow : public QMainWindow {
  protected:
   void closeEvent(QCloseEvent* event) override;
   void changeEvent(QEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
 
@@ -128,6 +140,9 @@ class MainWindow : public QMainWindow {
   void createActions();
   void createMenus();
   void createToolBar();
+  void fitToolBars();    // wraps the plot tools onto a second row when one row does not fit
+  void styleToolBars();  // checked toggles visible in the current palette
+  [[nodiscard]] bool motionUncut() const;  // the import found motion and the runs were not cut
   void createDocks();
   void retranslate();
   void startRecompute(const AnalysisSettings& settings);
@@ -188,6 +203,7 @@ class MainWindow : public QMainWindow {
   QMenu* analysis_menu_ = nullptr;
   QMenu* help_menu_ = nullptr;
   QToolBar* toolbar_ = nullptr;
+  QToolBar* plot_toolbar_ = nullptr;   // curve display, region tools, reset zoom
   QDockWidget* data_dock_ = nullptr;
   QDockWidget* results_dock_ = nullptr;
   QTabWidget* results_tabs_ = nullptr;
@@ -210,6 +226,8 @@ class MainWindow : public QMainWindow {
   QAction* act_weighted_ = nullptr;
   QAction* act_robust_ = nullptr;
   QAction* act_classic_ = nullptr;
+  QAction* act_static_only_ = nullptr;
+  QPushButton* static_button_ = nullptr;  // the status bar's offer of act_static_only_
   QActionGroup* region_group_ = nullptr;
   QVector<QAction*> region_actions_;  // pan, Q, N, B, K, R
   QActionGroup* theme_group_ = nullptr;

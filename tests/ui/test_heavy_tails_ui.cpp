@@ -10,6 +10,7 @@
 #include <QLabel>
 #include <QStatusBar>
 #include <QTemporaryDir>
+#include <QComboBox>
 #include <QtTest>
 #include <charconv>
 #include <qcustomplot.h>
@@ -17,6 +18,7 @@
 #include <string>
 
 #include "allanite/statistics.hpp"
+#include "export/export_controller.hpp"
 #include "export/report_writer.hpp"
 #include "main_window.hpp"
 #include "model/analysis_document.hpp"
@@ -123,6 +125,70 @@ class TestHeavyTailsUi : public QObject {
     };
     QVERIFY2(hover(flagged).contains(QStringLiteral("unreliable")), qPrintable(hover(flagged)));
     QVERIFY2(!hover(clean).contains(QStringLiteral("unreliable")), qPrintable(hover(clean)));
+  }
+
+  void theReportHasAPerAxisSpikeSection() {
+    // Before: the spikes reached the report only through the import-warnings list (20 per file).
+    const ImportSummary& summary = w_->document()->provenance().summaries.front();
+    QCOMPARE(summary.signal_shape.size(), std::size_t{1});
+    const AxisSignalShape& shape = summary.signal_shape.front();
+    QVERIFY(shape.spikes > 20);
+    const QString html_path = dir_.filePath(QStringLiteral("report.html"));
+    QVERIFY(w_->exportController()->exportReport(html_path).ok());  // the window's own report
+    QFile f(html_path);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QString html = QString::fromUtf8(f.readAll());
+    QVERIFY(html.contains(ReportWriter::tr("Spikes and heavy tails (per axis)")));
+    ReportOptions options;
+    options.imports = w_->document()->provenance().summaries;
+    const QVector<ReportBlock> blocks = ReportWriter::blocks(w_->document()->record(), options);
+    const ReportBlock* table = nullptr;
+    for (int i = 0; i + 1 < blocks.size(); ++i)
+      if (blocks[i].kind == ReportBlock::Kind::Subheading && blocks[i].text == ReportWriter::tr("Spikes and heavy tails (per axis)"))
+        table = &blocks[i + 1];
+    QVERIFY(table && table->kind == ReportBlock::Kind::Table);
+    QCOMPARE(table->rows.size(), 1);
+    const QStringList& row = table->rows.front();
+    QCOMPARE(row[1], QStringLiteral("gx"));
+    QCOMPARE(row[2], QString::number(shape.spikes));
+    QVERIFY2(row[3].startsWith(QStringLiteral("%1, %2").arg(shape.spike_lines[0]).arg(shape.spike_lines[1])), qPrintable(row[3]));
+    QVERIFY(row[3].endsWith(QStringLiteral("…")));
+    QCOMPARE(row[4], reportNumber(shape.excess_kurtosis, 3));
+    QVERIFY(shape.non_gaussian);
+    QCOMPARE(row[6], ReportWriter::tr("heavy-tailed: χ² intervals unreliable"));
+    QVERIFY(ReportWriter::writePdf(w_->document()->record(), dir_.filePath(QStringLiteral("qa.pdf")), options).ok());
+  }
+
+  void theBandIsHatchedOverNonGaussianPoints() {
+    QComboBox* style = w_->ciStyleBox();
+    style->setCurrentIndex(2);
+    emit style->activated(2);  // as a user's choice of "Band"
+    const auto& items = w_->plotItems();
+    QCOMPARE(items.band_graphs.size(), 1);  // one classic curve (robust is still off)
+    QVERIFY(!items.non_gaussian_band_graphs.isEmpty());
+    QCPGraph* hatched = items.non_gaussian_band_graphs.front();
+    QCOMPARE(hatched->brush().style(), Qt::BDiagPattern);
+    QCOMPARE(hatched->pen().style(), Qt::DashLine);
+    QCPGraph* solid = items.band_graphs.back();
+    QCOMPARE(solid->brush().style(), Qt::SolidPattern);
+    // Every non-Gaussian τ lies on the hatched band and has a gap in the solid one.
+    const auto& c = *w_->document()->curve(0, 0);
+    int checked = 0;
+    for (const DevPoint& p : c) {
+      if (!p.non_gaussian || !(p.dev_hi > 0.0)) continue;
+      bool on_hatched = false, on_solid = false;
+      for (auto it = hatched->data()->constBegin(); it != hatched->data()->constEnd(); ++it)
+        on_hatched = on_hatched || (it->key == p.tau && std::isfinite(it->value));
+      for (auto it = solid->data()->constBegin(); it != solid->data()->constEnd(); ++it)
+        on_solid = on_solid || (it->key == p.tau && std::isfinite(it->value));
+      QVERIFY(on_hatched);
+      QVERIFY(!on_solid);
+      ++checked;
+    }
+    QVERIFY(checked > 0);
+    style->setCurrentIndex(1);
+    emit style->activated(1);
+    QVERIFY(w_->plotItems().non_gaussian_band_graphs.isEmpty());
   }
 
   void theReportCountsThemAndNamesTheEstimator() {

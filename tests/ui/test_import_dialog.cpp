@@ -19,6 +19,7 @@
 
 #include "allanite/import.hpp"
 #include "dialogs/import_dialog.hpp"
+#include "model/settings_keys.hpp"
 
 using namespace allanite;
 using namespace allanite::ui;
@@ -93,6 +94,13 @@ class TestImportDialog : public QObject {
     for (int r = 3; r < 6; ++r) QCOMPARE(dialog.unitBox(r)->currentText(), QStringLiteral("g"));
     QVERIFY(dialog.okButton()->isEnabled());
     QVERIFY2(dialog.problemText().isEmpty(), qPrintable(dialog.problemText()));  // |a| = 1 g: plausible
+    // ALLANITE_SCREENSHOT_DIR (the closing notes): the dialog with its guesses.
+    if (const QString shots = qEnvironmentVariable("ALLANITE_SCREENSHOT_DIR"); !shots.isEmpty()) {
+      dialog.resize(900, 860);
+      dialog.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+      QVERIFY(dialog.grab().save(QDir(shots).filePath(QStringLiteral("import-dialog-guessed-units.png"))));
+    }
     // Changing one makes it the user's.
     dialog.unitBox(0)->setEditText(QStringLiteral("rad/s"));
     QCOMPARE(dialog.unitSource(0), ImportDialog::UnitSource::User);
@@ -237,6 +245,31 @@ class TestImportDialog : public QObject {
     QCOMPARE(imported->summary.spike_changes.front().old_value, 25.0);
     dialog.spikePolicyBox()->setCurrentIndex(dialog.spikePolicyBox()->findData(static_cast<int>(SpikePolicy::Split)));
     QCOMPARE(dialog.options().spikes.policy, SpikePolicy::Split);
+  }
+
+  void spikeChoiceIsRememberedNextTime() {
+    // Today each dialog starts at "keep", k = 8 again, whatever was chosen last time.
+    QTemporaryDir dir;
+    const QString path = writeLog(dir, kPlainHeader);
+    {
+      ImportDialog first({path});
+      first.spikePolicyBox()->setCurrentIndex(first.spikePolicyBox()->findData(static_cast<int>(SpikePolicy::Remove)));
+      first.spikeKBox()->setValue(6.5);
+      first.accept();
+    }
+    {
+      ImportDialog cancelled({path});  // a cancelled dialog stores nothing
+      cancelled.spikePolicyBox()->setCurrentIndex(cancelled.spikePolicyBox()->findData(static_cast<int>(SpikePolicy::Split)));
+      cancelled.reject();
+    }
+    ImportDialog next({path});
+    QCOMPARE(next.options().spikes.policy, SpikePolicy::Remove);
+    QCOMPARE(next.options().spikes.k, 6.5);
+    QSettings().remove(settings_key::kSpikePolicy);
+    QSettings().remove(settings_key::kSpikeK);
+    ImportDialog fresh({path});
+    QCOMPARE(fresh.options().spikes.policy, SpikePolicy::Keep);
+    QCOMPARE(fresh.options().spikes.k, 8.0);
   }
 };
 

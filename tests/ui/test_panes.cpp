@@ -19,6 +19,8 @@
 #include "main_window.hpp"
 #include "model/analysis_document.hpp"
 #include "plot/allan_plot.hpp"
+#include "plot/slope_guides.hpp"
+#include "model/unit_choice.hpp"
 #include "plot/time_series_view.hpp"
 #include "widgets/result_table.hpp"
 
@@ -202,6 +204,43 @@ class TestPanes : public QObject {
     QCOMPARE(plot.legend->itemCount(), 1);
     QVERIFY(legendItem(&plot, plot.graph(0)) != nullptr);
     QVERIFY(legendItem(&plot, plot.graph(1)) == nullptr);
+  }
+
+  void slopeGuideLabelsCarryUnitsAndStayOffTheirCurve() {
+    // Before: "−½ N = 0.0031" (no unit), set above the guide, where the curve it touches runs.
+    w_->slopeGuidesAction()->setChecked(true);
+    for (int pane = 0; pane < w_->paneCount(); ++pane) {
+      QCustomPlot* plot = w_->panePlot(pane);
+      SlopeGuides* guides = w_->paneGuides(pane);
+      plot->replot(QCustomPlot::rpImmediateRefresh);
+      const int axis = pane == 0 ? 0 : 3;  // the guides anchor on run 1's first axis of the pane
+      const std::string si = w_->document()->session()->runs.front().axes[axis].unit;
+      const auto* curve = w_->document()->curve(0, axis);
+      QVERIFY(curve && curve->size() > 3);
+      int labels_on_plot = 0;
+      for (int k = 0; k < SlopeGuides::kCount; ++k) {
+        const QString unit = displayUnitFor(si, quantityOf(static_cast<Term>(k)), false).label;
+        QVERIFY2(guides->labelText(k).endsWith(QLatin1Char(' ') + unit), qPrintable(guides->labelText(k)));
+        const QRectF box = guides->labelRect(k);
+        QVERIFY(!box.isEmpty());
+        if (!QRectF(plot->axisRect()->rect()).intersects(box)) continue;  // clipped away
+        ++labels_on_plot;
+        // Neither a point of the curve nor its line between points (sampled) falls in the label.
+        for (std::size_t i = 0; i + 1 < curve->size(); ++i)
+          for (int step = 0; step <= 10; ++step) {
+            const double f = step / 10.0;
+            const double tau = std::exp((1 - f) * std::log((*curve)[i].tau) + f * std::log((*curve)[i + 1].tau));
+            const double dev = std::exp((1 - f) * std::log((*curve)[i].dev) + f * std::log((*curve)[i + 1].dev));
+            const QPointF px(plot->xAxis->coordToPixel(tau), plot->yAxis->coordToPixel(dev));
+            QVERIFY2(!box.contains(px), qPrintable(QStringLiteral("pane %1: the label “%2” covers its curve at τ = %3 s")
+                                                       .arg(pane)
+                                                       .arg(guides->labelText(k))
+                                                       .arg(tau)));
+          }
+      }
+      QVERIFY(labels_on_plot >= 3);
+    }
+    w_->slopeGuidesAction()->setChecked(false);
   }
 
   void screenshotWhenAsked() {

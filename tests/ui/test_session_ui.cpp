@@ -1,11 +1,8 @@
 // Opening files into a loaded session (issue 13.7): an injected prompt chooses "add as runs" or
 // "replace" (regions kept when adding), Open recent keeps file sets, slope guides re-anchor to new
-// data. Toolbar (13.9): in Ukrainian "Reset zoom" stays reachable (on the toolbar or behind its
-// overflow chevron); one number format throughout the locale.
+// data; one number format throughout the locale (the toolbar in Ukrainian: test_toolbar).
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <QTemporaryDir>
-#include <QToolBar>
-#include <QToolButton>
 #include <QtTest>
 
 #include "ui_test_main.hpp"
@@ -125,25 +122,6 @@ class TestSessionUi : public QObject {
     bool stored_set = false;
     for (const QString& e : stored) stored_set = stored_set || e.split(QLatin1Char('\n')).size() == 2;
     QVERIFY(stored_set);
-  }
-
-  void ukrainianToolbarKeepsResetZoomReachable() {
-    QVERIFY(w_->setLanguage(QStringLiteral("uk")));
-    w_->resize(1280, 900);
-    QApplication::processEvents();
-    QToolBar* bar = w_->findChild<QToolBar*>(QStringLiteral("mainToolBar"));
-    QAction* reset = nullptr;
-    for (QAction* a : bar->actions())
-      if (a->shortcut() == QKeySequence(Qt::Key_Home)) reset = a;
-    QVERIFY(reset);
-    QWidget* button = bar->widgetForAction(reset);
-    QVERIFY(button);
-    const bool on_bar = button->isVisible() && bar->rect().contains(button->geometry());
-    // Otherwise the toolbar's overflow chevron must be there to reach it.
-    QToolButton* chevron = bar->findChild<QToolButton*>(QStringLiteral("qt_toolbar_ext_button"));
-    const bool behind_chevron = chevron && chevron->isVisible();
-    QVERIFY2(on_bar || behind_chevron, "Reset zoom is neither on the toolbar nor behind its overflow menu");
-    QVERIFY(w_->setLanguage(QStringLiteral("en")));
   }
 
   void oneNumberFormatThroughoutTheLocale() {

@@ -59,6 +59,12 @@ void applyTheme(ThemeChoice theme) {
   }
 }
 
+QString toolBarStyleSheet(const QPalette& palette) {
+  const QColor fill = palette.color(QPalette::Highlight);
+  return QStringLiteral("QToolButton:checked { background-color: %1; color: %2; border: 1px solid %3; border-radius: 3px; }")
+      .arg(fill.name(), palette.color(QPalette::HighlightedText).name(), fill.darker(130).name());
+}
+
 PlotTheme currentPlotTheme() {
   const QColor window = QApplication::palette().color(QPalette::Window);
   return window.lightness() < 128 ? PlotTheme::Dark : PlotTheme::Light;

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <QPalette>
 #include <QString>
 
 #include "plot/allan_plot.hpp"
@@ -15,6 +16,10 @@ ThemeChoice parseThemeKey(const QString& key);       // unknown: System
 
 // Sets the Fusion style and the palette on the running QApplication.
 void applyTheme(ThemeChoice theme);
+// A style sheet for toolbars that fills a checked toggle with the palette's highlight, so that it
+// reads as checked in every theme (Fusion only darkens the button colour by 10 %, which a dark
+// palette hides).
+QString toolBarStyleSheet(const QPalette& palette);
 // The plot theme that matches the current application palette.
 PlotTheme currentPlotTheme();
 

@@ -3,6 +3,8 @@
 
 #include "allanite/log_import.hpp"
 #include "dialogs/log_source_picker.hpp"
+#include "model/number_format.hpp"
+#include "model/settings_keys.hpp"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -16,7 +18,6 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
-#include <QLocale>
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QRegularExpression>
@@ -178,6 +179,15 @@ ImportDialog::ImportDialog(const QStringList& paths, QWidget* parent) : QDialog(
   spike_k_->setPrefix(tr("k = "));
   spike_k_->setSuffix(tr(" robust SD"));
   spike_k_->setToolTip(tr("Spike threshold in robust standard deviations (1.4826 × MAD); at least 3"));
+  {
+    // The last accepted spike choice (a lab tends to treat all its logs alike).
+    const QSettings settings;
+    const auto policy = parseSpikePolicy(settings.value(settings_key::kSpikePolicy).toString().toStdString());
+    if (policy) spike_policy_->setCurrentIndex(spike_policy_->findData(static_cast<int>(*policy)));
+    bool ok = false;
+    const double k = settings.value(settings_key::kSpikeK).toDouble(&ok);
+    if (ok && k >= spike_k_->minimum()) spike_k_->setValue(k);
+  }
   spike_row->addWidget(spike_policy_, 2);
   spike_row->addWidget(spike_k_, 1);
   form->addRow(tr("Spikes:"), spike_row);
@@ -279,7 +289,6 @@ ImportOptions ImportDialog::options() const {
   bool any_unit = false, any_scale = false;
   std::vector<std::string> columns, units;
   std::vector<double> scales;
-  const QLocale loc;
   for (int r = 0; r < mapping_->rowCount(); ++r) {
     const QTableWidgetItem* col = mapping_->item(r, 0);
     if (!col || col->checkState() != Qt::Checked) continue;
@@ -288,7 +297,7 @@ ImportOptions ImportDialog::options() const {
     units.push_back(unit.toStdString());  // "" = as is (no conversion), never another column's unit
     any_unit = any_unit || !unit.isEmpty();
     bool ok = false;
-    const double scale = mapping_->item(r, 2) ? loc.toDouble(mapping_->item(r, 2)->text(), &ok) : 1.0;
+    const double scale = mapping_->item(r, 2) ? parseNumber(mapping_->item(r, 2)->text(), &ok) : 1.0;
     scales.push_back(ok && std::isfinite(scale) && scale != 0.0 ? scale : 1.0);
     any_scale = any_scale || (ok && scale != 1.0);
   }
@@ -317,6 +326,11 @@ void ImportDialog::accept() {
     all.insert(headerSignature(), mapping);
     settings.setValue(kUnitMappingsKey, all);
   }
+  QSettings settings;
+  const auto policy = static_cast<SpikePolicy>(spike_policy_->currentData().toInt());
+  settings.setValue(settings_key::kSpikePolicy, QString::fromLatin1(spikePolicyName(policy).data(),
+                                                                     static_cast<qsizetype>(spikePolicyName(policy).size())));
+  settings.setValue(settings_key::kSpikeK, spike_k_->value());
   QDialog::accept();
 }
 
@@ -330,7 +344,6 @@ void ImportDialog::analyse() {
   const std::string text = head_.toStdString();
   const std::string display = paths_.isEmpty() ? std::string() : QFile::encodeName(paths_.front()).toStdString();
   auto result = picker_ ? picker_->preview(o) : importBuffer(text, display, o);
-  const QLocale loc;
   warnings_->clear();
   preview_ok_ = result.ok();
   if (!result) {
@@ -359,13 +372,13 @@ void ImportDialog::analyse() {
       detected_->setText(tr("Detected: <b>%1</b>, %2, time “%3”, rate %4 Hz (from the first %n sample(s))", nullptr,
                             static_cast<int>(summary_.rows_read))
                              .arg(qs(summary_.format), qs(summary_.selection), qs(summary_.time.column),
-                                  loc.toString(summary_.rate_hz, 'g', 6)));
+                                  formatValue(summary_.rate_hz, 6)));
     else
       detected_->setText(tr("Detected: <b>%1</b> delimiter, %2, %3, rate %4 Hz (from the first %n line(s))", nullptr,
                             static_cast<int>(summary_.lines))
                              .arg(qs(summary_.delimiter_name),
                                   summary_.has_header ? tr("header on line %1").arg(summary_.header_line) : tr("no header"),
-                                  time, loc.toString(summary_.rate_hz, 'g', 6)));
+                                  time, formatValue(summary_.rate_hz, 6)));
     if (!use_rate_->isChecked() && summary_.rate_hz > 0.0) {
       const QSignalBlocker block(rate_);
       rate_->setValue(summary_.rate_hz);
@@ -463,7 +476,6 @@ void ImportDialog::rebuildMapping() {
       kept.insert(mapping_->item(r, 0)->data(Qt::UserRole).toString(), {box->currentText(), static_cast<int>(unitSource(r))});
   mapped_axes_ = axes;
   const QVariantMap remembered = QSettings().value(kUnitMappingsKey).toMap().value(headerSignature()).toMap();
-  const QLocale loc;
   const auto kind = static_cast<DataKind>(kind_->currentData().toInt());
   mapping_->setRowCount(0);
   mapping_->setRowCount(static_cast<int>(axes.size()));
@@ -479,7 +491,7 @@ void ImportDialog::rebuildMapping() {
     box->lineEdit()->setPlaceholderText(tr("as is"));
     box->setToolTip(tr("The unit of the values in the file; empty: keep them as they are"));
     mapping_->setCellWidget(r, 1, box);
-    mapping_->setItem(r, 2, new QTableWidgetItem(loc.toString(1.0)));
+    mapping_->setItem(r, 2, new QTableWidgetItem(formatValue(1.0)));
     if (kept.contains(axes[r])) {
       setUnit(r, kept[axes[r]].first, static_cast<UnitSource>(kept[axes[r]].second));
     } else if (remembered.contains(axes[r])) {
@@ -529,7 +541,7 @@ void ImportDialog::validate() {
     }
     if (conv->si_unit == "m/s^2" && kind == DataKind::Rate && raw_means_.contains(col->text())) {
       bool ok = false;
-      const double scale = QLocale().toDouble(mapping_->item(r, 2)->text(), &ok);
+      const double scale = parseNumber(mapping_->item(r, 2)->text(), &ok);
       const double v = raw_means_.value(col->text()) * conv->factor * (ok ? scale : 1.0);
       accel_sq += v * v;
       ++accel_axes;
@@ -544,7 +556,7 @@ void ImportDialog::validate() {
     if (g < 0.5 || g > 1.5)
       hint = tr("With these units the accelerometers read |a| = %1 g at rest; a static accelerometer reads about 1 g. "
                 "Check the units.")
-                 .arg(QLocale().toString(g, 'g', 3));
+                 .arg(formatValue(g, 3));
   }
   problem_->setText(problems.isEmpty() ? hint : problems.join(QLatin1Char('\n')));
 }

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "dialogs/log_source_picker.hpp"
+#include "model/number_format.hpp"
 
 #include <QFile>
 #include <QHeaderView>
 #include <QLabel>
-#include <QLocale>
 #include <QSignalBlocker>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -38,7 +38,6 @@ LogSourcePicker::LogSourcePicker(const QString& path, LogFormat format, QWidget*
   samples_->setToolTip(tr("The first samples of the choice, in SI units"));
   layout->addWidget(samples_, 1);
 
-  const QLocale loc;
   auto contents = listLog(QFile::encodeName(path).toStdString());
   if (!contents) {
     title_->setText(tr("<b>The log cannot be read:</b> %1").arg(qs(contents.error().toString()).toHtmlEscaped()));
@@ -61,8 +60,8 @@ LogSourcePicker::LogSourcePicker(const QString& path, LogFormat format, QWidget*
     }
     candidates_->setItem(r, 0, name);
     candidates_->setItem(r, 1, new QTableWidgetItem(c.is_time ? tr("%1 (time)").arg(qs(c.type)) : qs(c.type)));
-    candidates_->setItem(r, 2, new QTableWidgetItem(loc.toString(static_cast<qlonglong>(c.count))));
-    candidates_->setItem(r, 3, new QTableWidgetItem(c.rate_hz > 0 ? loc.toString(c.rate_hz, 'g', 6) : QString()));
+    candidates_->setItem(r, 2, new QTableWidgetItem(formatCount(static_cast<qint64>(c.count))));
+    candidates_->setItem(r, 3, new QTableWidgetItem(c.rate_hz > 0 ? formatValue(c.rate_hz, 6) : QString()));
   }
   connect(candidates_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
     if (item->column() == 0) onItemChanged(item->row());
@@ -114,10 +113,9 @@ void LogSourcePicker::showSamples(const Result<ImportResult>& r) {
   samples_->setHorizontalHeaderLabels(headers);
   const int rows = run.axes.empty() ? 0 : static_cast<int>(run.axes[0].data.size());
   samples_->setRowCount(rows);
-  const QLocale loc;
   for (int c = 0; c < static_cast<int>(run.axes.size()); ++c)
     for (int i = 0; i < rows; ++i)
-      samples_->setItem(i, c, new QTableWidgetItem(loc.toString(run.axes[static_cast<std::size_t>(c)].data[static_cast<std::size_t>(i)], 'g', 9)));
+      samples_->setItem(i, c, new QTableWidgetItem(formatValue(run.axes[static_cast<std::size_t>(c)].data[static_cast<std::size_t>(i)], 9)));
 }
 
 }  // namespace allanite::ui

@@ -181,10 +181,16 @@ Result<Project> ExportController::project() const {
   return p;
 }
 
-Status ExportController::exportReport(const QString& path) const { return ReportWriter::write(record(), path, {}); }
+Status ExportController::exportReport(const QString& path) const {
+  ReportOptions options;
+  options.imports = doc_->provenance().summaries;  // the per-axis spike QA
+  return ReportWriter::write(record(), path, options);
+}
 
 void ExportController::exportReportInBackground(const QString& path) {
-  auto prepared = ReportWriter::prepare(record(), path, {});
+  ReportOptions options;
+  options.imports = doc_->provenance().summaries;  // the per-axis spike QA
+  auto prepared = ReportWriter::prepare(record(), path, options);
   if (!prepared) {
     report(prepared.error());
     return;

@@ -337,6 +337,35 @@ QString reportEstimate(const Estimate& e, int digits) {
   return QStringLiteral("%1 [%2, %3]").arg(reportNumber(e.value, digits), reportNumber(e.lo, digits), reportNumber(e.hi, digits));
 }
 
+void ReportWriter::addSpikeQa(const std::vector<ImportSummary>& imports, QVector<ReportBlock>& out) {
+  // Per axis, not the general warnings list (which stops at 20 per file): every axis's spike count,
+  // its first lines and the excess kurtosis, whether or not anything was found.
+  constexpr std::size_t kLinesShown = 8;
+  QVector<QStringList> rows;
+  for (const ImportSummary& s : imports)
+    for (const AxisSignalShape& a : s.signal_shape) {
+      QStringList lines;
+      for (std::size_t i = 0; i < a.spike_lines.size() && i < kLinesShown; ++i) lines << QString::number(a.spike_lines[i]);
+      if (a.spikes > static_cast<std::int64_t>(lines.size()) && !lines.isEmpty()) lines << QStringLiteral("…");
+      rows.push_back({QFileInfo(qs(s.path)).fileName(), qs(a.axis), QString::number(a.spikes),
+                      lines.isEmpty() ? QStringLiteral("—") : lines.join(QStringLiteral(", ")),
+                      reportNumber(a.excess_kurtosis, 3), reportNumber(100.0 * a.tail_fraction, 3),
+                      a.non_gaussian ? tr("heavy-tailed: χ² intervals unreliable") : tr("close to Gaussian")});
+    }
+  if (rows.isEmpty()) return;
+  ReportBlock heading;
+  heading.kind = ReportBlock::Kind::Subheading;
+  heading.text = tr("Spikes and heavy tails (per axis)");
+  out.push_back(heading);
+  ReportBlock table;
+  table.kind = ReportBlock::Kind::Table;
+  table.header = {tr("File"), tr("Axis"), tr("Spikes"), tr("First lines"), tr("Excess kurtosis"), tr("Beyond 5 robust SD (%)"),
+                  tr("Verdict")};
+  table.wrap_anywhere = {true, false, false, true, false, false, false};
+  table.rows = rows;
+  out.push_back(table);
+}
+
 QVector<ReportBlock> ReportWriter::blocks(const AnalysisRecord& r, const ReportOptions& options) {
   using K = ReportBlock::Kind;
   QVector<ReportBlock> out;
@@ -381,6 +410,7 @@ QVector<ReportBlock> ReportWriter::blocks(const AnalysisRecord& r, const ReportO
       add(K::Paragraph, tr("The importer reported no warnings."));
     }
   }
+  addSpikeQa(options.imports, out);
 
   // Settings.
   add(K::Heading, tr("Settings"));

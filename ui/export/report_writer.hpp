@@ -12,6 +12,7 @@
 
 #include "allanite/analysis_record.hpp"
 #include "allanite/error.hpp"
+#include "allanite/import.hpp"
 #include "allanite/progress.hpp"
 
 namespace allanite::ui {
@@ -21,6 +22,9 @@ enum class ReportPageSize { A4, Letter };
 struct ReportOptions {
   ReportPageSize page = ReportPageSize::A4;
   bool residuals = true;   // include the fit-residual plots
+  // What the importer said about each file: its per-axis spike and tail QA (signal_shape) becomes
+  // the report's "Spikes and heavy tails" section. Empty: no such section (demo, CLI).
+  std::vector<ImportSummary> imports;
 };
 
 // One piece of a report, in reading order.
@@ -68,6 +72,9 @@ class ReportWriter {
   // is written, ErrorCode::Cancelled).
   static Result<PreparedReport> prepare(const AnalysisRecord& record, const QString& path, const ReportOptions& options);
   static Status writePrepared(const PreparedReport& report, const ProgressFn& progress = {});
+
+ private:
+  static void addSpikeQa(const std::vector<ImportSummary>& imports, QVector<ReportBlock>& out);
 };
 
 // Number formatting shared by the report tables: 4 significant digits, "—" for NaN.

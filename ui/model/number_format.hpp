@@ -29,4 +29,19 @@ inline QString formatValue(double value, int digits = 4) {
 // `decimals` digits after the separator ('f').
 inline QString formatFixed(double value, int decimals) { return displayLocale().toString(value, 'f', decimals); }
 
+// A count (samples, rows), ungrouped like every other number: "20000", never "20 000".
+inline QString formatCount(qint64 count) { return displayLocale().toString(count); }
+
+// Reads what formatValue / formatFixed wrote (or a C-locale number a user pasted); sets *ok.
+inline double parseNumber(const QString& text, bool* ok) {
+  const QLocale loc = displayLocale();
+  QString t = text.trimmed();
+  double v = loc.toDouble(t, ok);
+  if (*ok) return v;
+  t.replace(QLatin1Char('e'), loc.exponential());
+  v = loc.toDouble(t, ok);
+  if (*ok) return v;
+  return QLocale::c().toDouble(text.trimmed(), ok);
+}
+
 }  // namespace allanite::ui

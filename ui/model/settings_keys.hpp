@@ -15,6 +15,8 @@ inline constexpr QLatin1String kOpenFolder{"folders/open"};
 inline constexpr QLatin1String kExportFolder{"folders/export"};
 inline constexpr QLatin1String kWindowGeometry{"window/geometry"};
 inline constexpr QLatin1String kWindowState{"window/state"};
+inline constexpr QLatin1String kSpikePolicy{"import/spikePolicy"};  // "keep" | "remove" | "split" (core spikePolicyName)
+inline constexpr QLatin1String kSpikeK{"import/spikeK"};            // spike threshold k, robust SD
 
 inline constexpr QLatin1String kUnitsDatasheet{"datasheet"};
 inline constexpr QLatin1String kUnitsSi{"si"};

@@ -5,6 +5,8 @@
 
 #include <QCoreApplication>
 #include <cmath>
+
+#include "model/number_format.hpp"
 #include <limits>
 
 namespace allanite::ui {
@@ -114,6 +116,9 @@ void applyPlotTheme(QCustomPlot* plot, PlotTheme theme) {
   const QColor grid = dark ? QColor(80, 84, 88) : QColor(200, 200, 200);
   const QColor sub_grid = dark ? QColor(55, 58, 62) : QColor(232, 232, 232);
   plot->setBackground(bg);
+  // Tick labels in the display locale, as every table (QCustomPlot keeps the locale it was created
+  // with, so a language switch would leave "0.5" on the axis beside "0,5" in the tables).
+  plot->setLocale(displayLocale());
   // Every axis rect (stacked panes too) and every legend.
   QList<QCPAxis*> axes;
   QList<QCPLegend*> legends;
@@ -321,20 +326,59 @@ AllanPlotItems fillAllanPlot(QCustomPlot* plot, const AllanPlotContent& content,
     } else if (options.ci == CiStyle::Band && !keys.isEmpty()) {
       QColor fill = color;
       fill.setAlpha(dark ? 55 : 40);
-      QCPGraph* lo_g = plot->addGraph();
-      QCPGraph* hi_g = plot->addGraph();
-      lo_g->setData(keys, band_lo, true);
-      hi_g->setData(keys, band_hi, true);
-      lo_g->setPen(Qt::NoPen);
-      hi_g->setPen(Qt::NoPen);
-      hi_g->setBrush(QBrush(fill));
-      hi_g->setChannelFillGraph(lo_g);
-      lo_g->removeFromLegend();
-      hi_g->removeFromLegend();
-      lo_g->setVisible(c.visible);
-      hi_g->setVisible(c.visible);
-      lo_g->setSelectable(QCP::stNone);
-      hi_g->setSelectable(QCP::stNone);
+      // The band is solid between Gaussian points; every segment that touches a non-Gaussian point
+      // is drawn hatched with dashed edges instead (its interval is unreliable). NaN splits a band.
+      const double gap = std::nan("");
+      QVector<double> solid_lo = band_lo, solid_hi = band_hi;
+      QVector<double> ng_band_keys, ng_band_lo, ng_band_hi;
+      QVector<bool> flagged(keys.size(), false);
+      for (qsizetype k = 0, j = 0; k < c.tau.size() && k < c.dev.size(); ++k) {
+        if (!positive(c.tau[k]) || !positive(c.dev[k])) continue;
+        flagged[j++] = !c.faded && k < c.non_gaussian.size() && c.non_gaussian[k];
+      }
+      for (qsizetype k = 0; k < keys.size(); ++k)
+        if (flagged[k]) solid_lo[k] = solid_hi[k] = gap;
+      for (qsizetype k = 0; k + 1 < keys.size(); ++k) {
+        if (!flagged[k] && !flagged[k + 1]) continue;
+        if (ng_band_keys.isEmpty() || ng_band_keys.back() != keys[k]) {
+          if (!ng_band_keys.isEmpty()) {  // a break between separate hatched stretches
+            ng_band_keys.push_back(std::sqrt(ng_band_keys.back() * keys[k]));
+            ng_band_lo.push_back(gap);
+            ng_band_hi.push_back(gap);
+          }
+          ng_band_keys.push_back(keys[k]);
+          ng_band_lo.push_back(band_lo[k]);
+          ng_band_hi.push_back(band_hi[k]);
+        }
+        ng_band_keys.push_back(keys[k + 1]);
+        ng_band_lo.push_back(band_lo[k + 1]);
+        ng_band_hi.push_back(band_hi[k + 1]);
+      }
+      const auto addBand = [&](const QVector<double>& k, const QVector<double>& lo, const QVector<double>& hi,
+                               const QBrush& brush, const QPen& edge) {
+        QCPGraph* lo_g = plot->addGraph();
+        QCPGraph* hi_g = plot->addGraph();
+        lo_g->setData(k, lo, true);
+        hi_g->setData(k, hi, true);
+        lo_g->setPen(edge);
+        hi_g->setPen(edge);
+        hi_g->setBrush(brush);
+        hi_g->setChannelFillGraph(lo_g);
+        for (QCPGraph* b : {lo_g, hi_g}) {
+          b->removeFromLegend();
+          b->setVisible(c.visible);
+          b->setSelectable(QCP::stNone);
+        }
+        return hi_g;
+      };
+      items.band_graphs.push_back(addBand(keys, solid_lo, solid_hi, QBrush(fill), Qt::NoPen));
+      if (!ng_band_keys.isEmpty()) {
+        const QColor grey = dark ? QColor(190, 190, 190) : QColor(110, 110, 110);
+        QColor hatch = grey;
+        hatch.setAlpha(150);
+        items.non_gaussian_band_graphs.push_back(
+            addBand(ng_band_keys, ng_band_lo, ng_band_hi, QBrush(hatch, Qt::BDiagPattern), QPen(grey, 1, Qt::DashLine)));
+      }
     }
     if (!ng_keys.isEmpty()) {
       QCPGraph* ng = plot->addGraph();

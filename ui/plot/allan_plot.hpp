@@ -85,6 +85,9 @@ struct AllanPlotItems {
   QVector<QCPGraph*> curve_graphs;               // parallel to content.curves
   QVector<QCPGraph*> non_gaussian_graphs;        // open-square markers of the non-Gaussian points
   QVector<QCPGraph*> fit_graphs;                 // parallel to content.fits
+  QVector<QCPGraph*> band_graphs;                // CiStyle::Band: each curve's solid band (upper edge; NaN at
+                                                 // its non-Gaussian points)
+  QVector<QCPGraph*> non_gaussian_band_graphs;   // the hatched, dashed band over its non-Gaussian points
   QVector<QCPGraph*> component_graphs;           // dashed per-term lines of the drawn fits
   QHash<QString, QCPItemRect*> region_rects;     // by term
   QHash<QString, QCPItemText*> region_labels;    // by term
@@ -103,7 +106,7 @@ Qt::PenStyle runPenStyle(int run_index);
 
 // Sets log axes with 10ⁿ labels on x and y.
 void setupLogAxes(QCustomPlot* plot);
-// Backgrounds, axis pens, grid and legend for the theme.
+// Backgrounds, axis pens, grid and legend for the theme; tick labels in the display locale.
 void applyPlotTheme(QCustomPlot* plot, PlotTheme theme);
 
 // Clears the plot's graphs and items and fills it; returns the created objects. Does not replot.

@@ -79,12 +79,33 @@ void SlopeGuides::setAnchor(int index, QPointF tau_sigma) {
     lines_[index]->point2->setCoords(tau_sigma.x() * 10.0, tau_sigma.y() * std::pow(10.0, s));
     const QPointF r = readOffPoint(index);
     tracers_[index]->position->setCoords(r);
-    labels_[index]->position->setCoords(r);
-    labels_[index]->setText(QStringLiteral("%1 %2 = %3")
-                                .arg(slopeText(s), QString::fromLatin1(kNames[index]),
-                                     formatValue(readOff(index), 3)));
+    // The guide touches its curve from below, so the curve lies above it everywhere: the label
+    // hangs a few pixels below the read-off point, on the side where the line rises (left of a
+    // falling guide, right of a rising one), and so never covers that curve.
+    labels_[index]->setPositionAlignment(Qt::AlignTop | (s < 0.0 ? Qt::AlignRight : Qt::AlignLeft));
+    labels_[index]->position->setCoords(s < 0.0 ? -5.0 : 5.0, 5.0);  // px from the tracer
+    labels_[index]->setText(labelText(index));
   }
   emit changed();
+}
+
+void SlopeGuides::setTermUnits(const std::array<QString, kCount>& units) {
+  units_ = units;
+  for (int i = 0; i < kCount; ++i)
+    if (labels_[i]) labels_[i]->setText(labelText(i));
+}
+
+QString SlopeGuides::labelText(int index) const {
+  const QString value = formatValue(readOff(index), 3);
+  const QString unit = units_.at(index);
+  return QStringLiteral("%1 %2 = %3").arg(slopeText(kSlopes.at(index)), QString::fromLatin1(kNames[index]),
+                                          unit.isEmpty() ? value : value + QLatin1Char(' ') + unit);
+}
+
+QRectF SlopeGuides::labelRect(int index) const {
+  const QCPItemText* label = labels_.at(index);
+  if (!label) return {};
+  return QRectF(label->topLeft->pixelPosition(), label->bottomRight->pixelPosition()).normalized();
 }
 
 void SlopeGuides::setSnapCurve(const QVector<double>& tau, const QVector<double>& dev) {
@@ -125,11 +146,10 @@ void SlopeGuides::rebuild() {
     tracer->setBrush(QBrush(QColor(255, 255, 255, 180)));
     tracer->setSelectable(false);
     auto* label = new QCPItemText(plot_);
-    label->setPositionAlignment(Qt::AlignLeft | Qt::AlignBottom);
-    label->setPadding(QMargins(6, 0, 0, 4));
     label->setColor(QColor(90, 90, 90));
     label->setSelectable(false);
     label->setClipToAxisRect(true);
+    label->position->setParentAnchor(tracer->position);  // its coordinates: a pixel offset
     lines_[i] = line;
     tracers_[i] = tracer;
     labels_[i] = label;

@@ -4,6 +4,8 @@
 
 #include <QObject>
 #include <QPointF>
+#include <QRectF>
+#include <QString>
 #include <QVector>
 #include <array>
 
@@ -34,6 +36,12 @@ class SlopeGuides : public QObject {
   [[nodiscard]] double readOff(int index) const;
   // (τ, σ) of the read-off point on the guide.
   [[nodiscard]] QPointF readOffPoint(int index) const;
+
+  // The unit of each read-off (Q, N, B, K, R: e.g. "rad/s·√s" for N), shown after its value.
+  void setTermUnits(const std::array<QString, kCount>& units);
+  [[nodiscard]] QString labelText(int index) const;  // "−½ N = 3e-3 rad/s·√s"
+  // The label's rectangle in plot pixels (empty while hidden).
+  [[nodiscard]] QRectF labelRect(int index) const;
 
   // Anchors each guide tangent to the curve from below (minimum of log σ − s·log τ).
   void anchorToCurve(const QVector<double>& tau, const QVector<double>& dev);
@@ -70,6 +78,7 @@ class SlopeGuides : public QObject {
   int drag_index_ = -1;
   bool free_drag_ = false;
   QVector<double> snap_tau_, snap_dev_;
+  std::array<QString, kCount> units_{};
 };
 
 }  // namespace allanite::ui

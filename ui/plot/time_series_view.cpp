@@ -3,6 +3,7 @@
 
 #include <qcustomplot.h>
 
+#include <QEvent>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -52,8 +53,7 @@ TimeSeriesView::TimeSeriesView(QWidget* parent) : QWidget(parent) {
   plot_->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
   plot_->axisRect()->setRangeDrag(Qt::Horizontal);
   plot_->axisRect()->setRangeZoom(Qt::Horizontal);
-  plot_->xAxis->setLabel(tr("Time (s)"));
-  plot_->yAxis->setLabel(tr("Sample (SI)"));
+  relabel();
   plot_->legend->setVisible(true);
   legends_ = {plot_->legend};
   layout->addWidget(plot_);
@@ -114,9 +114,9 @@ void TimeSeriesView::setRun(const Run* run, int run_index) {
   const QVector<CurveGroup> groups = curveGroups(*run_);
   setPaneCount(static_cast<int>(groups.size()));
   graphs_.resize(static_cast<int>(run_->axes.size()));
+  relabel();
   for (int g = 0; g < groups.size(); ++g) {
     QCPAxisRect* rect = pane(g);
-    rect->axis(QCPAxis::atLeft)->setLabel(tr("Sample (%1)").arg(prettyUnit(groups[g].unit)));
     for (int a : groups[g].axes) {
       QCPGraph* graph = plot_->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
       graph->setName(QString::fromStdString(run_->axes[static_cast<std::size_t>(a)].name));
@@ -135,6 +135,26 @@ void TimeSeriesView::setRun(const Run* run, int run_index) {
   for (int g = 0; g < paneCount(); ++g) pane(g)->axis(QCPAxis::atLeft)->rescale();
   applyPlotTheme(plot_, theme_);
   plot_->replot();
+}
+
+void TimeSeriesView::relabel() {
+  plot_->xAxis->setLabel(tr("Time (s)"));
+  if (!run_ || run_->axes.empty()) {
+    plot_->yAxis->setLabel(tr("Sample (SI)"));
+    return;
+  }
+  const QVector<CurveGroup> groups = curveGroups(*run_);
+  for (int g = 0; g < groups.size() && g < paneCount(); ++g)
+    pane(g)->axis(QCPAxis::atLeft)->setLabel(tr("Sample (%1)").arg(prettyUnit(groups[g].unit)));
+}
+
+void TimeSeriesView::changeEvent(QEvent* event) {
+  if (event->type() == QEvent::LanguageChange) {
+    relabel();
+    applyPlotTheme(plot_, theme_);  // and the new locale's tick labels
+    plot_->replot(QCustomPlot::rpQueuedReplot);
+  }
+  QWidget::changeEvent(event);
 }
 
 void TimeSeriesView::setTheme(PlotTheme theme) {

@@ -37,7 +37,11 @@ class TimeSeriesView : public QWidget {
   [[nodiscard]] int paneCount() const;
   [[nodiscard]] QCPAxisRect* pane(int index) const;
 
+ protected:
+  void changeEvent(QEvent* event) override;
+
  private:
+  void relabel();
   void redecimate();
   void setPaneCount(int count);
 

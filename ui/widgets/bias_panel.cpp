@@ -7,7 +7,6 @@
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QLabel>
-#include <QLocale>
 #include <QPushButton>
 #include <QVBoxLayout>
 
@@ -66,7 +65,6 @@ void BiasPanel::changeEvent(QEvent* event) {
 
 void BiasPanel::setRows(const QVector<BiasRow>& rows) {
   rows_ = rows;
-  const QLocale loc;
   QVector<QStringList> cells;
   for (const BiasRow& r : rows) {
     auto withSigma = [&](double v, double s) {

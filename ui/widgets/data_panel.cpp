@@ -3,10 +3,10 @@
 
 #include <QEvent>
 #include <QHeaderView>
-#include <QLocale>
 #include <QPainter>
 
 #include "model/analysis_document.hpp"
+#include "model/number_format.hpp"
 #include "plot/allan_plot.hpp"
 
 namespace allanite::ui {
@@ -23,10 +23,9 @@ QIcon swatch(int axis, int run) {
 }
 
 QString durationText(double s) {
-  const QLocale loc;
-  if (s >= 3600.0) return loc.toString(s / 3600.0, 'f', 2) + QStringLiteral(" h");
-  if (s >= 60.0) return loc.toString(s / 60.0, 'f', 1) + QStringLiteral(" min");
-  return loc.toString(s, 'g', 4) + QStringLiteral(" s");
+  if (s >= 3600.0) return formatFixed(s / 3600.0, 2) + QStringLiteral(" h");
+  if (s >= 60.0) return formatFixed(s / 60.0, 1) + QStringLiteral(" min");
+  return formatValue(s, 4) + QStringLiteral(" s");
 }
 
 }  // namespace
@@ -69,7 +68,10 @@ void DataPanel::retranslate() {
 }
 
 void DataPanel::changeEvent(QEvent* event) {
-  if (event->type() == QEvent::LanguageChange) retranslate();
+  if (event->type() == QEvent::LanguageChange) {
+    retranslate();
+    rebuild();  // the numbers follow the new locale too
+  }
   QTreeWidget::changeEvent(event);
 }
 
@@ -78,7 +80,6 @@ void DataPanel::rebuild() {
   clear();
   const Session* session = doc_->session();
   if (session) {
-    const QLocale loc;
     for (int r = 0; r < static_cast<int>(session->runs.size()); ++r) {
       const Run& run = session->runs[r];
       auto* top = new QTreeWidgetItem(this);
@@ -94,9 +95,9 @@ void DataPanel::rebuild() {
         item->setIcon(0, swatch(a, r));
         item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
         item->setCheckState(0, doc_->isShown(r, a) ? Qt::Checked : Qt::Unchecked);
-        item->setText(1, loc.toString(static_cast<qlonglong>(axis.size())));
+        item->setText(1, formatCount(static_cast<qint64>(axis.size())));
         item->setText(2, QStringLiteral("%1 Hz · %2")
-                             .arg(loc.toString(axis.tau0 > 0 ? 1.0 / axis.tau0 : 0.0, 'g', 6),
+                             .arg(formatValue(axis.tau0 > 0 ? 1.0 / axis.tau0 : 0.0, 6),
                                   durationText(axis.duration())));
       }
       top->setExpanded(true);

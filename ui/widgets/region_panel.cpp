@@ -5,7 +5,6 @@
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QHeaderView>
-#include <QLocale>
 #include <QPushButton>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -68,7 +67,6 @@ void RegionPanel::rebuild() {
   const RegionMap& regions = doc_->settings().regions;
   table_->setRowCount(static_cast<int>(regions.size()));
   int row = 0;
-  const QLocale loc;
   for (auto it = regions.cbegin(); it != regions.cend(); ++it, ++row) {
     auto* term = new QTableWidgetItem(tr("%1 region").arg(it.key()));
     term->setData(Qt::UserRole, it.key());
@@ -83,10 +81,9 @@ void RegionPanel::rebuild() {
 }
 
 void RegionPanel::commitRow(int row) {
-  const QLocale loc;
   bool ok_lo = false, ok_hi = false;
-  const double lo = loc.toDouble(table_->item(row, 1)->text(), &ok_lo);
-  const double hi = loc.toDouble(table_->item(row, 2)->text(), &ok_hi);
+  const double lo = parseNumber(table_->item(row, 1)->text(), &ok_lo);
+  const double hi = parseNumber(table_->item(row, 2)->text(), &ok_hi);
   const QString term = table_->item(row, 0)->data(Qt::UserRole).toString();
   if (!ok_lo || !ok_hi || !(lo > 0.0) || !(hi > lo)) {
     rebuild();  // refuse: restore the previous bounds
