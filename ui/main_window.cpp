@@ -774,7 +774,7 @@ bool MainWindow::motionUncut() const {
   if (p.demo || p.options.static_only) return false;
   for (const ImportSummary& s : p.summaries)
     for (const ImportWarning& w : s.warnings)
-      if (w.code == "motion") return true;
+      if (w.code == WarningCode::Motion) return true;
   return false;
 }
 
