@@ -296,14 +296,25 @@ void MainWindow::addPane() {
   p.regions = new RegionEditor(p.plot, this);
   p.regions->setActiveTerm(region_term_);
   p.plot->setInteraction(QCP::iRangeDrag, region_term_.isEmpty());
-  connect(p.regions, &RegionEditor::regionEdited, doc_, &AnalysisDocument::refitLive);
+  // A band drawn on a pane belongs to the pane's quantity ("N"), or to one of its axes ("N@gx").
+  const auto scopeOf = [this, index](const QString& key) {
+    const QString only = key.section(QLatin1Char('@'), 1);
+    if (!only.isEmpty()) return QString::fromStdString(axisRegionKey(only.toStdString()));
+    return index < doc_->groups().size() ? doc_->groups()[index].key : QString();
+  };
+  connect(p.regions, &RegionEditor::regionEdited, this, [this, scopeOf](const QString& key, double lo, double hi) {
+    doc_->refitLive(scopeOf(key), key.section(QLatin1Char('@'), 0, 0), lo, hi);
+  });
   connect(p.regions, &RegionEditor::regionCommitted, this,
-          [this](const QString& term, double lo, double hi, double, double) {
+          [this, scopeOf](const QString& key, double lo, double hi, double, double) {
+            const QString scope = scopeOf(key), term = key.section(QLatin1Char('@'), 0, 0);
             AnalysisSettings s = doc_->settings();
-            s.regions[term] = {lo, hi};
+            (scope.isEmpty() ? s.regions : s.scoped_regions[scope])[term] = {lo, hi};
             doc_->changeSettings(s, tr("Set %1 region").arg(term));
             // The live fits used [lo, hi]; when the document did not take it, refit to its settings.
-            if (doc_->settings().regions.value(term) != qMakePair(lo, hi)) doc_->applySettings(doc_->settings());
+            const AnalysisSettings& now = doc_->settings();
+            if ((scope.isEmpty() ? now.regions : now.scoped_regions.value(scope)).value(term) != qMakePair(lo, hi))
+              doc_->applySettings(now);
           });
   QCustomPlot* plot = p.plot;
   connect(plot, &QCustomPlot::mouseMove, this, [this, plot](QMouseEvent* e) { updateReadout(plot, e); });
@@ -707,7 +718,10 @@ void MainWindow::styleToolBars() {
 
 void MainWindow::loadDemo(const std::optional<AnalysisSettings>& given) {
   AnalysisSettings settings = given ? *given : doc_->settings();
-  if (!given) settings.regions.clear();  // regions belong to the data they were drawn on
+  if (!given) {  // regions belong to the data they were drawn on
+    settings.regions.clear();
+    settings.scoped_regions.clear();
+  }
   auto timer = std::make_shared<QElapsedTimer>();
   timer->start();
   const QString source = QString::fromLatin1(kDemoSessionName.data());
@@ -729,7 +743,10 @@ void MainWindow::openFiles(const QStringList& paths, const ImportOptions& option
   if (paths.isEmpty()) return;
   const bool keep_regions = given.has_value();
   AnalysisSettings settings = given ? *given : doc_->settings();
-  if (!keep_regions) settings.regions.clear();  // regions belong to the data they were drawn on
+  if (!keep_regions) {  // regions belong to the data they were drawn on
+    settings.regions.clear();
+    settings.scoped_regions.clear();
+  }
   // With a session loaded, ask: add the files as runs (regions stay) or replace it.
   bool add = false;
   if (doc_->session() && !doc_->provenance().demo && !keep_regions && open_prompt_) {
@@ -788,6 +805,7 @@ void MainWindow::analyseStaticOnly() {
   options.static_only = true;  // the importer cuts each run (and says so in a "static-only" warning)
   AnalysisSettings settings = doc_->settings();
   settings.regions.clear();  // they were drawn on the moving data
+  settings.scoped_regions.clear();
   openFiles(paths, options, settings);
 }
 
@@ -922,9 +940,6 @@ AllanPlotOptions MainWindow::plotOptions(int pane, PlotTheme theme, bool rescale
 
 void MainWindow::refreshPlot(bool rescale) {
   if (panes_.isEmpty() || !ci_style_box_) return;
-  RegionMap live = doc_->settings().regions;
-  for (const Pane& p : std::as_const(panes_))
-    if (p.regions->isDragging()) live = p.regions->regions();
   for (int i = 0; i < panes_.size(); ++i) {
     Pane& p = panes_[i];
     const AllanPlotOptions options = plotOptions(i, currentPlotTheme(), rescale);
@@ -934,7 +949,8 @@ void MainWindow::refreshPlot(bool rescale) {
     for (const PlotCurve& c : content.curves) p.curve_keys.push_back({c.run_index, c.axis_index});
     p.items = fillAllanPlot(p.plot, content, options);
     p.regions->setTheme(options.theme);
-    p.regions->setRegions(live);
+    // Each pane's own bands (a pane being dragged keeps the band under the mouse).
+    p.regions->setRegions(p.regions->isDragging() ? p.regions->regions() : doc_->groupBands(i));
     p.guides->rebuild();
     p.plot->replot();
   }
@@ -1115,7 +1131,7 @@ bool MainWindow::exportPlotTo(const QString& path, QSize size, double scale, QSt
     offscreen->xAxis->setRange(panes_[i].plot->xAxis->range());
     offscreen->yAxis->setRange(panes_[i].plot->yAxis->range());
     RegionEditor regions(offscreen.get());
-    regions.setRegions(doc_->settings().regions);
+    regions.setRegions(doc_->groupBands(i));
     offscreen->replot();
     raw.push_back(offscreen.get());
     plots.push_back(std::move(offscreen));

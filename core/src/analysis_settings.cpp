@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "allanite/text_format.hpp"
+#include "allanite/units.hpp"
 
 namespace allanite {
 namespace {
@@ -56,14 +57,22 @@ Status AnalysisSettings::validate() const {
   bool any = fit.gauss_markov;
   for (bool t : fit.terms) any = any || t;
   if (!any) return Error::usage("no noise term to fit (enable one of Q, N, B, K, R or Gauss-Markov)");
-  for (Term t : kAllTerms) {
-    const auto& r = fit.regions[static_cast<std::size_t>(termIndex(t))];
-    if (!r) continue;
-    if (!fit.terms[static_cast<std::size_t>(termIndex(t))])
-      return Error::usage("a region is given for term " + std::string(termName(t)) + ", which is not fitted");
-    if (!(r->tau_min >= 0.0 && r->tau_max > r->tau_min) || std::isnan(r->tau_max))
-      return Error::usage("the region of term " + std::string(termName(t)) + " needs 0 <= tau_min < tau_max (got " +
-                        formatRegionSpec(t, *r) + ")");
+  const auto checkRegions = [&](const RegionSet& regions, const std::string& scope) -> Status {
+    for (Term t : kAllTerms) {
+      const auto& r = regions[static_cast<std::size_t>(termIndex(t))];
+      if (!r) continue;
+      if (!fit.terms[static_cast<std::size_t>(termIndex(t))])
+        return Error::usage("a region" + scope + " is given for term " + std::string(termName(t)) + ", which is not fitted");
+      if (!(r->tau_min >= 0.0 && r->tau_max > r->tau_min) || std::isnan(r->tau_max))
+        return Error::usage("the region" + scope + " of term " + std::string(termName(t)) +
+                            " needs 0 <= tau_min < tau_max (got " + formatRegionSpec(t, *r) + ")");
+    }
+    return Ok{};
+  };
+  if (auto st = checkRegions(fit.regions, ""); !st) return st;
+  for (const auto& [key, regions] : scoped_regions) {
+    if (key.empty()) return Error::usage("a scoped region set needs a quantity or axis key");
+    if (auto st = checkRegions(regions, " for '" + key + "'"); !st) return st;
   }
   if (fit.max_iterations < 1) return Error::usage("the fit needs at least one iteration");
   if (!(fit.tolerance > 0.0 && std::isfinite(fit.tolerance))) return Error::usage("the fit tolerance must be positive");
@@ -71,6 +80,29 @@ Status AnalysisSettings::validate() const {
     return Error::usage("the identification and bound sigmas must be positive");
   return Ok{};
 }
+
+FitOptions AnalysisSettings::fitOptionsFor(const std::string& axis, const std::string& unit) const {
+  FitOptions o = fit;
+  // The broader scope first, so that the axis's own regions win.
+  for (const std::string& key : {quantityKey(unit), axisRegionKey(axis)}) {
+    const auto it = scoped_regions.find(key);
+    if (it == scoped_regions.end()) continue;
+    for (std::size_t i = 0; i < it->second.size(); ++i)
+      if (it->second[i]) o.regions[i] = it->second[i];
+  }
+  return o;
+}
+
+std::string quantityKey(const std::string& si_unit) {
+  switch (sensorKindForUnit(si_unit)) {
+    case SensorKind::Gyro: return "gyro";
+    case SensorKind::Accelerometer: return "accel";
+    case SensorKind::Generic: break;
+  }
+  return "unit:" + si_unit;
+}
+
+std::string axisRegionKey(const std::string& axis) { return "axis:" + axis; }
 
 bool AnalysisSettings::operator==(const AnalysisSettings& o) const {
   const auto& a = curves;
@@ -80,6 +112,13 @@ bool AnalysisSettings::operator==(const AnalysisSettings& o) const {
     return false;
   for (int i = 0; i < kNumTerms; ++i)
     if (!sameRange(fit.regions[static_cast<std::size_t>(i)], o.fit.regions[static_cast<std::size_t>(i)])) return false;
+  if (scoped_regions.size() != o.scoped_regions.size()) return false;
+  for (const auto& [key, regions] : scoped_regions) {
+    const auto it = o.scoped_regions.find(key);
+    if (it == o.scoped_regions.end()) return false;
+    for (int i = 0; i < kNumTerms; ++i)
+      if (!sameRange(regions[static_cast<std::size_t>(i)], it->second[static_cast<std::size_t>(i)])) return false;
+  }
   return fit.method == o.fit.method && fit.terms == o.fit.terms && fit.gauss_markov == o.fit.gauss_markov &&
          fit.max_iterations == o.fit.max_iterations && fit.tolerance == o.fit.tolerance &&
          fit.identify_sigmas == o.fit.identify_sigmas && fit.bound_sigmas == o.fit.bound_sigmas &&

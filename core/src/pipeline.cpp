@@ -71,7 +71,8 @@ Status fitRecord(AnalysisRecord& rec, const AnalysisSettings& settings, const Pr
       continue;
     }
     const std::string who = a.run + " / " + a.axis + ": ";
-    auto fit = fitNoiseModel(a.curve, s.fit);
+    const FitOptions fo = s.fitOptionsFor(a.axis, a.unit);  // with the regions of its quantity or axis
+    auto fit = fitNoiseModel(a.curve, fo);
     if (!fit) {
       if (fit.error().code == ErrorCode::Cancelled) return fit.error();
       a.fit_error = fit.error().message;
@@ -80,7 +81,7 @@ Status fitRecord(AnalysisRecord& rec, const AnalysisSettings& settings, const Pr
     }
     auto bias = biasAccuracy(*fit);
     if (!bias) rec.notes.push_back(who + "bias accuracy: " + bias.error().message);
-    setAxisFit(a, *fit, bias ? &*bias : nullptr, s.fit);
+    setAxisFit(a, *fit, bias ? &*bias : nullptr, fo);
     for (const auto& w : fit->warnings) rec.notes.push_back(who + w);
     if (!reportProgress(progress, static_cast<double>(i + 1) / static_cast<double>(total))) return Error::cancelled();
   }

@@ -62,6 +62,17 @@ Value settingsToJson(const AnalysisSettings& s) {
       regions.set(termName(t), Value(Value::Array{regionBound(r->tau_min, true), regionBound(r->tau_max, false)}));
   }
   o.set("regions", std::move(regions));
+  if (!s.scoped_regions.empty()) {
+    Value scoped = Value::object();
+    for (const auto& [key, set] : s.scoped_regions) {
+      Value one = Value::object();
+      for (Term t : kAllTerms)
+        if (const auto& r = set[static_cast<std::size_t>(termIndex(t))])
+          one.set(termName(t), Value(Value::Array{regionBound(r->tau_min, true), regionBound(r->tau_max, false)}));
+      scoped.set(key, std::move(one));
+    }
+    o.set("scoped_regions", std::move(scoped));
+  }
   o.set("fit", s.do_fit);
   o.set("alpha", s.alpha);
   o.set("fit_options", Value::object()
@@ -73,6 +84,28 @@ Value settingsToJson(const AnalysisSettings& s) {
   for (const auto& [k, v] : s.display_units) units.set(k, v);
   o.set("display_units", std::move(units));
   return o;
+}
+
+// {"K": [200, "end"], ...} into `out`; the first malformed entry fails `r` at its path.
+static void readRegions(Reader& r, const Value& regions, const std::string& path, RegionSet& out) {
+  for (const auto& m : regions.members()) {
+    const std::string rp = child(path, m.key);
+    auto term = parseTerm(m.key);
+    const Value& v = m.value;
+    auto bound = [&](const Value& b, bool lower, double& x) {
+      if (b.isNumber()) x = b.asNumber();
+      else if (b.isString() && b.asString() == (lower ? "start" : "end")) x = lower ? 0.0 : kInf;
+      else return false;
+      return true;
+    };
+    TauRange range;
+    if (!term || !v.isArray() || v.items().size() != 2 || !bound(v.items()[0], true, range.tau_min) ||
+        !bound(v.items()[1], false, range.tau_max) || !(range.tau_min >= 0.0 && range.tau_max > range.tau_min)) {
+      r.fail(rp, "expected a term with [tau_min, tau_max], 0 <= tau_min < tau_max ('start' / 'end' for open bounds)");
+      return;
+    }
+    out[static_cast<std::size_t>(termIndex(*term))] = range;
+  }
 }
 
 AnalysisSettings settingsFromJson(Reader& r, const Value& o, const std::string& p) {
@@ -107,24 +140,15 @@ AnalysisSettings settingsFromJson(Reader& r, const Value& o, const std::string& 
     // Schema 1 projects.
     s.fit.method = r.boolean(o, "weighted_fit", p, true, true) ? FitMethod::Weighted : FitMethod::Paper;
   }
-  const Value& regions = r.object(o, "regions", p, true);
-  for (const auto& m : regions.members()) {
-    const std::string rp = child(child(p, "regions"), m.key);
-    auto term = parseTerm(m.key);
-    const Value& v = m.value;
-    auto bound = [&](const Value& b, bool lower, double& out) {
-      if (b.isNumber()) out = b.asNumber();
-      else if (b.isString() && b.asString() == (lower ? "start" : "end")) out = lower ? 0.0 : kInf;
-      else return false;
-      return true;
-    };
-    TauRange range;
-    if (!term || !v.isArray() || v.items().size() != 2 || !bound(v.items()[0], true, range.tau_min) ||
-        !bound(v.items()[1], false, range.tau_max) || !(range.tau_min >= 0.0 && range.tau_max > range.tau_min)) {
-      r.fail(rp, "expected a term with [tau_min, tau_max], 0 <= tau_min < tau_max ('start' / 'end' for open bounds)");
+  readRegions(r, r.object(o, "regions", p, true), child(p, "regions"), s.fit.regions);
+  const Value& scoped = r.object(o, "scoped_regions", p, true);
+  for (const auto& g : scoped.members()) {
+    const std::string gp = child(child(p, "scoped_regions"), g.key);
+    if (!g.value.isObject()) {
+      r.fail(gp, "expected an object of term regions");
       break;
     }
-    s.fit.regions[static_cast<std::size_t>(termIndex(*term))] = range;
+    readRegions(r, g.value, gp, s.scoped_regions[g.key]);
   }
   s.do_fit = r.boolean(o, "fit", p, true, true);
   s.alpha = r.number(o, "alpha", p, true, AnalysisSettings{}.alpha);

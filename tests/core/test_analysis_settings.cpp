@@ -113,6 +113,7 @@ TEST(AnalysisSettings, EqualitySeesEveryField) {
       [](AnalysisSettings& s) { s.do_fit = false; },
       [](AnalysisSettings& s) { s.alpha = 0.1; },
       [](AnalysisSettings& s) { s.display_units["accel"] = "mg"; },
+      [](AnalysisSettings& s) { s.scoped_regions["gyro"][termIndex(Term::N)] = TauRange{0.1, 2.0}; },
   };
   for (std::size_t i = 0; i < changes.size(); ++i) {
     AnalysisSettings b;
@@ -120,4 +121,31 @@ TEST(AnalysisSettings, EqualitySeesEveryField) {
     EXPECT_FALSE(a == b) << "change " << i;
   }
   EXPECT_TRUE(a == AnalysisSettings{});
+}
+
+TEST(AnalysisSettings, ScopedRegionsResolvePerAxis) {
+  AnalysisSettings s;
+  const auto n = static_cast<std::size_t>(termIndex(Term::N));
+  const auto k = static_cast<std::size_t>(termIndex(Term::K));
+  s.fit.regions[n] = TauRange{0.01, 1.0};                   // every curve
+  s.scoped_regions["gyro"][n] = TauRange{0.1, 2.0};         // the gyros
+  s.scoped_regions["gyro"][k] = TauRange{50.0, 500.0};
+  s.scoped_regions[axisRegionKey("gz")][k] = TauRange{100.0, 1000.0};  // gz in every run
+  EXPECT_EQ(quantityKey("rad/s"), "gyro");
+  EXPECT_EQ(quantityKey("m/s^2"), "accel");
+  EXPECT_EQ(quantityKey("V"), "unit:V");
+  const FitOptions gx = s.fitOptionsFor("gx", "rad/s");
+  EXPECT_EQ(gx.regions[n]->tau_min, 0.1);
+  EXPECT_EQ(gx.regions[k]->tau_min, 50.0);
+  const FitOptions gz = s.fitOptionsFor("gz", "rad/s");
+  EXPECT_EQ(gz.regions[n]->tau_min, 0.1);
+  EXPECT_EQ(gz.regions[k]->tau_min, 100.0);  // its own beats its quantity's
+  const FitOptions ax = s.fitOptionsFor("ax", "m/s^2");
+  EXPECT_EQ(ax.regions[n]->tau_min, 0.01);   // only the region of every curve
+  EXPECT_FALSE(ax.regions[k].has_value());
+  EXPECT_TRUE(s.validate().ok());
+  s.scoped_regions["gyro"][static_cast<std::size_t>(termIndex(Term::Q))] = TauRange{1.0, 2.0};  // Q is not fitted
+  const Status bad = s.validate();
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.error().message.find("'gyro'"), std::string::npos) << bad.error().message;
 }

@@ -54,6 +54,8 @@ AnalysisSettings unusualSettings() {
   s.fit.bound_sigmas = 1.5;
   s.alpha = 0.1;
   s.display_units = {{"gyro", "deg/h"}, {"accel", "mg"}};
+  s.scoped_regions["gyro"][termIndex(Term::K)] = TauRange{20.0, std::numeric_limits<double>::infinity()};
+  s.scoped_regions["axis:gx"][termIndex(Term::N)] = TauRange{0.0, 0.5};
   return s;
 }
 

@@ -198,7 +198,9 @@ class TestMainWindow : public QObject {
           static_cast<double>(live.nsecsElapsed()) / 5e6);
     QVERIFY(per_move_ms < 100.0);
     QTest::mouseRelease(plot, Qt::LeftButton, Qt::NoModifier, to);
-    const RegionMap& regions = w_->document()->settings().regions;
+    // The band belongs to the pane's quantity (the demo's accelerometers), not to every curve.
+    QVERIFY(w_->document()->settings().regions.isEmpty());
+    const RegionMap regions = w_->document()->settings().scoped_regions.value(QStringLiteral("accel"));
     QVERIFY(regions.contains(QStringLiteral("N")));
     const auto band = regions.value(QStringLiteral("N"));
     QVERIFY2(band.first > 0.03 && band.first < 0.08, qPrintable(QString::number(band.first)));
@@ -212,7 +214,7 @@ class TestMainWindow : public QObject {
 
     QVERIFY(w_->undoAction()->isEnabled());
     w_->undoAction()->trigger();
-    QVERIFY(w_->document()->settings().regions.isEmpty());
+    QVERIFY(w_->document()->settings().scoped_regions.isEmpty());
     QCOMPARE(coefficientN(*w_, 0, 0), n_before);
     QCOMPARE(w_->table2(0)->cellText(0, 1), cell_before);
     w_->redoAction()->trigger();

@@ -269,6 +269,7 @@ void AnalysisDocument::changeSettings(const AnalysisSettings& settings, const QS
   fit_only.terms = settings.terms;
   fit_only.weighted_fit = settings.weighted_fit;
   fit_only.regions = settings.regions;
+  fit_only.scoped_regions = settings.scoped_regions;
   fit_only.base = settings.base;
   fit_only.base.curves = settings_.base.curves;
   fit_only.base.robust = settings_.base.robust;
@@ -282,6 +283,7 @@ void AnalysisDocument::applySettings(const AnalysisSettings& settings) {
   settings_.terms = settings.terms;
   settings_.weighted_fit = settings.weighted_fit;
   settings_.regions = settings.regions;
+  settings_.scoped_regions = settings.scoped_regions;
   // The fit's hidden options too (Gauss-Markov, alpha, iterations); curves follow setCurves.
   const StatOptions curves = settings_.base.curves;
   const bool robust = settings_.base.robust;
@@ -292,10 +294,49 @@ void AnalysisDocument::applySettings(const AnalysisSettings& settings) {
   emit settingsChanged(previous);
 }
 
-void AnalysisDocument::refitLive(const QString& term, double tau_min, double tau_max) {
+void AnalysisDocument::refitLive(const QString& scope, const QString& term, double tau_min, double tau_max) {
   AnalysisSettings s = settings_;
-  s.regions[term] = {tau_min, tau_max};
+  (scope.isEmpty() ? s.regions : s.scoped_regions[scope])[term] = {tau_min, tau_max};
   refit(s, true);
+}
+
+RegionMap AnalysisDocument::groupBands(int group) const {
+  RegionMap bands = settings_.regions;
+  if (group < 0 || group >= groups_.size()) return bands;
+  const CurveGroup& g = groups_[group];
+  const RegionMap own = settings_.scoped_regions.value(g.key);
+  for (auto it = own.cbegin(); it != own.cend(); ++it) bands[it.key()] = it.value();
+  if (!session_ || session_->runs.empty()) return bands;
+  for (int a : g.axes) {
+    const QString name = QString::fromStdString(session_->runs.front().axes[static_cast<std::size_t>(a)].name);
+    const RegionMap axis = settings_.scoped_regions.value(QString::fromStdString(axisRegionKey(name.toStdString())));
+    for (auto it = axis.cbegin(); it != axis.cend(); ++it) bands[it.key() + QLatin1Char('@') + name] = it.value();
+  }
+  return bands;
+}
+
+QString AnalysisDocument::regionScopeOf(int axis, const QString& term) const {
+  if (!session_ || session_->runs.empty() || axis < 0 || axis >= axisCount()) return {};
+  const Axis& a = session_->runs.front().axes[static_cast<std::size_t>(axis)];
+  const QString own = QString::fromStdString(axisRegionKey(a.name));
+  if (settings_.scoped_regions.value(own).contains(term)) return own;
+  const QString quantity = QString::fromStdString(quantityKey(a.unit));
+  if (settings_.scoped_regions.value(quantity).contains(term)) return quantity;
+  if (settings_.regions.contains(term)) return QStringLiteral("");
+  return {};
+}
+
+QStringList AnalysisDocument::curvesOfBand(const QString& scope, const QString& term) const {
+  QStringList out;
+  if (!session_) return out;
+  for (int a = 0; a < axisCount(); ++a) {
+    const QString from = regionScopeOf(a, term);
+    if (from.isNull() || from != scope) continue;
+    for (const Run& run : session_->runs)
+      out << QStringLiteral("%1 · %2").arg(QString::fromStdString(run.name),
+                                          QString::fromStdString(run.axes[static_cast<std::size_t>(a)].name));
+  }
+  return out;
 }
 
 void AnalysisDocument::refit(const AnalysisSettings& settings, bool live) {

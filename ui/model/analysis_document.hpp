@@ -114,8 +114,17 @@ class AnalysisDocument : public QObject {
   [[nodiscard]] const AxisSummary* runToRun(int axis) const;
   [[nodiscard]] double runToRunAlpha() const { return record_.settings.alpha; }
   [[nodiscard]] double lastRefitMs() const { return last_refit_ms_; }
-  // Refits with one region changed but without an undo entry (while a band is dragged).
-  void refitLive(const QString& term, double tau_min, double tau_max);
+  // Refits with one region changed but without an undo entry (while a band is dragged); `scope`
+  // as in AnalysisSettings::scoped_regions, "" for every curve's.
+  void refitLive(const QString& scope, const QString& term, double tau_min, double tau_max);
+  // The bands a quantity group's pane shows, keyed for its region editor: "N" (the group's own, else
+  // every curve's) and "N@gx" (one axis of the group, every run).
+  [[nodiscard]] RegionMap groupBands(int group) const;
+  // Where an axis's band of `term` comes from: "axis:NAME", the group key, "" (every curve's), or
+  // a null string when the axis has none.
+  [[nodiscard]] QString regionScopeOf(int axis, const QString& term) const;
+  // "run 1 · gx" for every run × axis whose fit uses the band (scope, term).
+  [[nodiscard]] QStringList curvesOfBand(const QString& scope, const QString& term) const;
 
   [[nodiscard]] bool isShown(int run, int axis) const;
   void setShown(int run, int axis, bool shown);

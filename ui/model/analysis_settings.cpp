@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "model/analysis_settings.hpp"
 
+#include <algorithm>
+
 namespace allanite::ui {
 
 allanite::AnalysisSettings coreSettings(const AnalysisSettings& w) {
@@ -15,6 +17,15 @@ allanite::AnalysisSettings coreSettings(const AnalysisSettings& w) {
   for (auto it = w.regions.cbegin(); it != w.regions.cend(); ++it)
     if (const auto term = parseTerm(it.key().toStdString()))
       s.fit.regions[static_cast<std::size_t>(termIndex(*term))] = TauRange{it.value().first, it.value().second};
+  s.scoped_regions.clear();
+  for (auto scope = w.scoped_regions.cbegin(); scope != w.scoped_regions.cend(); ++scope) {
+    RegionSet set{};
+    for (auto it = scope.value().cbegin(); it != scope.value().cend(); ++it)
+      if (const auto term = parseTerm(it.key().toStdString()))
+        set[static_cast<std::size_t>(termIndex(*term))] = TauRange{it.value().first, it.value().second};
+    if (std::any_of(set.begin(), set.end(), [](const auto& r) { return r.has_value(); }))
+      s.scoped_regions[scope.key().toStdString()] = set;
+  }
   return s;
 }
 
@@ -30,6 +41,11 @@ AnalysisSettings workbenchSettings(const allanite::AnalysisSettings& s) {
   for (Term t : kAllTerms)
     if (const auto& r = s.fit.regions[static_cast<std::size_t>(termIndex(t))])
       w.regions.insert(QString::fromStdString(std::string(termName(t))), qMakePair(r->tau_min, r->tau_max));
+  for (const auto& [key, set] : s.scoped_regions)
+    for (Term t : kAllTerms)
+      if (const auto& r = set[static_cast<std::size_t>(termIndex(t))])
+        w.scoped_regions[QString::fromStdString(key)].insert(QString::fromStdString(std::string(termName(t))),
+                                                             qMakePair(r->tau_min, r->tau_max));
   return w;
 }
 

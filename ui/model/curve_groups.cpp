@@ -3,6 +3,8 @@
 
 #include <QCoreApplication>
 
+#include "allanite/analysis_settings.hpp"
+
 #include "plot/allan_plot.hpp"
 
 namespace allanite::ui {
@@ -16,9 +18,7 @@ QVector<CurveGroup> curveGroups(const Run& run) {
   for (int a = 0; a < static_cast<int>(run.axes.size()); ++a) {
     const std::string& unit = run.axes[static_cast<std::size_t>(a)].unit;
     const SensorKind kind = sensorKindForUnit(unit);
-    const QString key = kind == SensorKind::Gyro            ? QStringLiteral("gyro")
-                        : kind == SensorKind::Accelerometer ? QStringLiteral("accel")
-                                                            : QStringLiteral("unit:") + QString::fromStdString(unit);
+    const QString key = QString::fromStdString(quantityKey(unit));  // also the key of its regions
     auto it = std::find_if(groups.begin(), groups.end(), [&](const CurveGroup& g) { return g.key == key; });
     if (it == groups.end()) {
       groups.push_back(CurveGroup{key, QString::fromStdString(unit), kind, {}});

@@ -61,7 +61,8 @@ AllanPlotContent buildPlotContent(const AnalysisDocument& doc, const QVector<int
       }
     }
   }
-  for (auto it = doc.settings().regions.cbegin(); it != doc.settings().regions.cend(); ++it)
+  const RegionMap bands = doc.groupBands(axes.isEmpty() ? -1 : doc.groupOfAxis(axes.front()));
+  for (auto it = bands.cbegin(); it != bands.cend(); ++it)
     content.regions.push_back(PlotRegion{it.key(), it.value().first, it.value().second});
   return content;
 }

@@ -151,7 +151,10 @@ void applyPlotTheme(QCustomPlot* plot, PlotTheme theme) {
 
 void addRegionBand(QCustomPlot* plot, const PlotRegion& region, PlotTheme theme, AllanPlotItems* items) {
   QCPLayer* layer = regionLayer(plot);
-  const QColor c = termColor(region.term);
+  // "N@gx": the N band of axis gx only.
+  const QString term = region.term.section(QLatin1Char('@'), 0, 0);
+  const QString only = region.term.section(QLatin1Char('@'), 1);
+  const QColor c = termColor(term);
   auto* rect = new QCPItemRect(plot);
   rect->setLayer(layer);
   rect->topLeft->setTypeX(QCPItemPosition::ptPlotCoords);
@@ -175,7 +178,8 @@ void addRegionBand(QCustomPlot* plot, const PlotRegion& region, PlotTheme theme,
   label->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
   label->position->setCoords(0.0, 0.01);
   label->setPositionAlignment(Qt::AlignTop | Qt::AlignHCenter);
-  label->setText(QCoreApplication::translate("AllanPlot", "%1 region").arg(region.term));
+  label->setText(only.isEmpty() ? QCoreApplication::translate("AllanPlot", "%1 region").arg(term)
+                                 : QCoreApplication::translate("AllanPlot", "%1 region · %2").arg(term, only));
   label->setColor(c.darker(theme == PlotTheme::Dark ? 60 : 130));
   label->setFont(QFont(plot->font().family(), 9, QFont::Bold));
   label->setSelectable(false);

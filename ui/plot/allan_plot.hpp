@@ -55,7 +55,7 @@ struct PlotFit {
 
 // A weighting region for one noise term: a labelled translucent band over [tau_min, tau_max].
 struct PlotRegion {
-  QString term;
+  QString term;                  // "N", or "N@gx" for a band of one axis
   double tau_min = 0.0;
   double tau_max = 0.0;
 };

@@ -64,7 +64,10 @@ bool RegionEditor::eventFilter(QObject* watched, QEvent* event) {
       const double x1 = plot_->xAxis->coordToPixel(it.value().second);
       if (std::abs(x - x0) <= 5.0) { mode_ = Mode::ResizeMin; drag_term_ = it.key(); break; }
       if (std::abs(x - x1) <= 5.0) { mode_ = Mode::ResizeMax; drag_term_ = it.key(); break; }
-      if (it.key() == active_term_ && x > x0 && x < x1) { mode_ = Mode::Move; drag_term_ = it.key(); }
+      if (it.key().section(QLatin1Char('@'), 0, 0) == active_term_ && x > x0 && x < x1) {
+        mode_ = Mode::Move;
+        drag_term_ = it.key();
+      }
     }
     existed_ = regions_.contains(drag_term_);
     before_ = regions_.value(drag_term_, {0.0, 0.0});

@@ -27,6 +27,7 @@ class RegionEditor : public QObject {
   [[nodiscard]] QString activeTerm() const { return active_term_; }
   void setActiveTerm(const QString& term);
 
+  // Keyed "N" or "N@gx" (a band of one axis); signals carry the key.
   [[nodiscard]] const RegionMap& regions() const { return regions_; }
   void setRegions(const RegionMap& regions);   // does not emit
   void setTheme(PlotTheme theme) { theme_ = theme; }

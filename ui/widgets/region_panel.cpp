@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "model/number_format.hpp"
 #include "widgets/region_panel.hpp"
 
+#include <QComboBox>
 #include <QEvent>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -9,16 +9,40 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include "allanite/analysis_settings.hpp"
 #include "model/analysis_document.hpp"
+#include "model/number_format.hpp"
 
 namespace allanite::ui {
+namespace {
+
+constexpr int kScopeRole = Qt::UserRole + 1;  // on column 0: the band's scope key ("" = every curve)
+
+// The band (scope, term) of the settings, or nullptr.
+QPair<double, double>* bandOf(AnalysisSettings& s, const QString& scope, const QString& term) {
+  RegionMap& map = scope.isEmpty() ? s.regions : s.scoped_regions[scope];
+  auto it = map.find(term);
+  return it == map.end() ? nullptr : &it.value();
+}
+
+void removeBand(AnalysisSettings& s, const QString& scope, const QString& term) {
+  if (scope.isEmpty()) {
+    s.regions.remove(term);
+    return;
+  }
+  s.scoped_regions[scope].remove(term);
+  if (s.scoped_regions[scope].isEmpty()) s.scoped_regions.remove(scope);
+}
+
+}  // namespace
 
 RegionPanel::RegionPanel(AnalysisDocument* doc, QWidget* parent) : QWidget(parent), doc_(doc) {
   auto* layout = new QVBoxLayout(this);
   table_ = new QTableWidget(this);
-  table_->setColumnCount(3);
+  table_->setColumnCount(5);
   table_->verticalHeader()->setVisible(false);
-  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->setStretchLastSection(true);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   layout->addWidget(table_);
   auto* buttons = new QHBoxLayout;
@@ -39,22 +63,25 @@ RegionPanel::RegionPanel(AnalysisDocument* doc, QWidget* parent) : QWidget(paren
     if (row < 0) return;
     AnalysisSettings s = doc_->settings();
     const QString term = table_->item(row, 0)->data(Qt::UserRole).toString();
-    s.regions.remove(term);
+    removeBand(s, table_->item(row, 0)->data(kScopeRole).toString(), term);
     doc_->changeSettings(s, tr("Remove %1 region").arg(term));
   });
   connect(clear_, &QPushButton::clicked, this, [this]() {
     AnalysisSettings s = doc_->settings();
     s.regions.clear();
+    s.scoped_regions.clear();
     doc_->changeSettings(s, tr("Remove all regions"));
   });
 }
 
 void RegionPanel::retranslate() {
-  table_->setHorizontalHeaderLabels({tr("Term"), tr("τ min (s)"), tr("τ max (s)")});
+  table_->setHorizontalHeaderLabels({tr("Term"), tr("τ min (s)"), tr("τ max (s)"), tr("Applies to"), tr("Curves fitted with it")});
   remove_->setText(tr("Remove"));
   remove_->setToolTip(tr("Remove the selected region: its term is fitted outside all regions again"));
   clear_->setText(tr("Remove all"));
-  table_->setToolTip(tr("Double-click a bound to edit it; drag on the plot with a term selected to draw a region"));
+  table_->setToolTip(tr("Double-click a bound to edit it; drag on a plot pane with a term selected to draw a region "
+                        "for that pane's quantity; “Applies to” narrows it to one axis (every run)"));
+  rebuild();
 }
 
 void RegionPanel::changeEvent(QEvent* event) {
@@ -62,22 +89,79 @@ void RegionPanel::changeEvent(QEvent* event) {
   QWidget::changeEvent(event);
 }
 
+QStringList RegionPanel::scopeChoices(const QString& scope, QStringList* keys) const {
+  // Every curve (kept for the CLI's regions), each quantity, each axis of the session.
+  QStringList labels{tr("Every curve")};
+  *keys = QStringList{QString()};
+  const Session* session = doc_->session();
+  for (const CurveGroup& g : doc_->groups()) {
+    labels << tr("%1: all axes").arg(groupTitle(g));
+    *keys << g.key;
+    if (!session || session->runs.empty()) continue;
+    for (int a : g.axes) {
+      const std::string& name = session->runs.front().axes[static_cast<std::size_t>(a)].name;
+      labels << tr("%1 only (every run)").arg(QString::fromStdString(name));
+      *keys << QString::fromStdString(axisRegionKey(name));
+    }
+  }
+  if (!keys->contains(scope)) {  // a scope of axes this session does not have (from a project)
+    labels << scope;
+    *keys << scope;
+  }
+  return labels;
+}
+
 void RegionPanel::rebuild() {
   building_ = true;
-  const RegionMap& regions = doc_->settings().regions;
-  table_->setRowCount(static_cast<int>(regions.size()));
-  int row = 0;
-  for (auto it = regions.cbegin(); it != regions.cend(); ++it, ++row) {
-    auto* term = new QTableWidgetItem(tr("%1 region").arg(it.key()));
-    term->setData(Qt::UserRole, it.key());
+  const AnalysisSettings& s = doc_->settings();
+  QVector<QPair<QString, QString>> bands;  // (scope, term)
+  for (auto it = s.regions.cbegin(); it != s.regions.cend(); ++it) bands.push_back({QString(), it.key()});
+  for (auto scope = s.scoped_regions.cbegin(); scope != s.scoped_regions.cend(); ++scope)
+    for (auto it = scope.value().cbegin(); it != scope.value().cend(); ++it) bands.push_back({scope.key(), it.key()});
+  table_->setRowCount(static_cast<int>(bands.size()));
+  for (int row = 0; row < bands.size(); ++row) {
+    const auto& [scope, key] = bands[row];
+    const auto range = (scope.isEmpty() ? s.regions : s.scoped_regions.value(scope)).value(key);
+    auto* term = new QTableWidgetItem(tr("%1 region").arg(key));
+    term->setData(Qt::UserRole, key);
+    term->setData(kScopeRole, scope);
     term->setFlags(term->flags() & ~Qt::ItemIsEditable);
     table_->setItem(row, 0, term);
-    table_->setItem(row, 1, new QTableWidgetItem(formatValue(it.value().first, 4)));
-    table_->setItem(row, 2, new QTableWidgetItem(formatValue(it.value().second, 4)));
+    QStringList keys;
+    const QStringList labels = scopeChoices(scope, &keys);
+    auto* box = new QComboBox(table_);
+    box->addItems(labels);
+    for (int i = 0; i < keys.size(); ++i) box->setItemData(i, keys[i]);
+    box->setCurrentIndex(static_cast<int>(keys.indexOf(scope)));
+    box->setToolTip(tr("Which curves this band is fitted on"));
+    connect(box, &QComboBox::activated, this, [this, scope, key, box](int) { moveBand(scope, key, box->currentData().toString()); });
+    table_->setCellWidget(row, 3, box);
+    auto* hidden = new QTableWidgetItem(labels.value(static_cast<int>(keys.indexOf(scope))));
+    hidden->setFlags(hidden->flags() & ~Qt::ItemIsEditable);
+    table_->setItem(row, 3, hidden);  // the scope as text too (copy, tests)
+    table_->setItem(row, 1, new QTableWidgetItem(formatValue(range.first, 4)));
+    table_->setItem(row, 2, new QTableWidgetItem(formatValue(range.second, 4)));
+    const QStringList curves = doc_->curvesOfBand(scope, key);
+    auto* applies = new QTableWidgetItem(curves.isEmpty() ? tr("none (narrower bands replace it)") : curves.join(QStringLiteral(", ")));
+    applies->setToolTip(curves.join(QLatin1Char('\n')));
+    applies->setData(Qt::UserRole, curves);
+    applies->setFlags(applies->flags() & ~Qt::ItemIsEditable);
+    table_->setItem(row, 4, applies);
   }
-  remove_->setEnabled(!regions.isEmpty());
-  clear_->setEnabled(!regions.isEmpty());
+  remove_->setEnabled(!bands.isEmpty());
+  clear_->setEnabled(!bands.isEmpty());
   building_ = false;
+}
+
+void RegionPanel::moveBand(const QString& from, const QString& term, const QString& to) {
+  if (from == to) return;
+  AnalysisSettings s = doc_->settings();
+  const QPair<double, double>* band = bandOf(s, from, term);
+  if (!band) return;
+  const QPair<double, double> range = *band;
+  removeBand(s, from, term);
+  (to.isEmpty() ? s.regions : s.scoped_regions[to])[term] = range;
+  doc_->changeSettings(s, tr("Apply %1 region to other curves").arg(term));
 }
 
 void RegionPanel::commitRow(int row) {
@@ -85,12 +169,13 @@ void RegionPanel::commitRow(int row) {
   const double lo = parseNumber(table_->item(row, 1)->text(), &ok_lo);
   const double hi = parseNumber(table_->item(row, 2)->text(), &ok_hi);
   const QString term = table_->item(row, 0)->data(Qt::UserRole).toString();
+  const QString scope = table_->item(row, 0)->data(kScopeRole).toString();
   if (!ok_lo || !ok_hi || !(lo > 0.0) || !(hi > lo)) {
     rebuild();  // refuse: restore the previous bounds
     return;
   }
   AnalysisSettings s = doc_->settings();
-  s.regions[term] = {lo, hi};
+  (scope.isEmpty() ? s.regions : s.scoped_regions[scope])[term] = {lo, hi};
   doc_->changeSettings(s, tr("Edit %1 region").arg(term));
 }
 

@@ -1,8 +1,10 @@
-// The weighting-regions table: one row per term with a region; τ bounds edited numerically,
-// rows removed. Edits become undoable document changes.
+// The weighting-regions table: one row per band (term and the curves it belongs to: every curve,
+// a quantity, or one axis in every run); τ bounds edited numerically, the scope chosen, the fitted
+// curves listed, rows removed. Edits become undoable document changes.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <QStringList>
 #include <QWidget>
 
 class QTableWidget;
@@ -27,6 +29,9 @@ class RegionPanel : public QWidget {
   void rebuild();
   void retranslate();
   void commitRow(int row);
+  // The scope choices for a band now in `scope`: labels, and their keys in *keys.
+  QStringList scopeChoices(const QString& scope, QStringList* keys) const;
+  void moveBand(const QString& from, const QString& term, const QString& to);
 
   AnalysisDocument* doc_;
   QTableWidget* table_;

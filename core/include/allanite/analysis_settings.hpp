@@ -5,6 +5,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <array>
 #include <map>
 #include <optional>
 #include <string>
@@ -18,12 +19,19 @@
 
 namespace allanite {
 
+// Fit regions by term (Q, N, B, K, R), as FitOptions::regions.
+using RegionSet = std::array<std::optional<TauRange>, kNumTerms>;
+
 struct AnalysisSettings {
   // The curves: statistic, tau grid, CI level (<= 0: no intervals; the fit still gets each point's edf).
   StatOptions curves{Statistic::Oadev, TauGrid{TauGridKind::Many, 20, {}}, 0.683, 0};
   // The noise-model fit: terms, Gauss-Markov, method, regions (tau_min 0 = start, tau_max inf = end)
   // and the identification / iteration options.
   FitOptions fit{};
+  // Regions for some axes only (the workbench draws them per quantity pane), keyed by a quantity
+  // (quantityKey(): "gyro", "accel", "unit:V") or by one axis of every run ("axis:" + name). Per
+  // term, an axis takes its own axis key's region, else its quantity's, else fit.regions.
+  std::map<std::string, RegionSet> scoped_regions;
   // ADEV / OADEV by the robust M-estimator (robust_allan.hpp), with its own intervals.
   bool robust = false;
   bool do_fit = true;       // false: curves only (no fit, bias accuracy or run-to-run table)
@@ -35,6 +43,8 @@ struct AnalysisSettings {
   // outside [0, 1), no term to fit, a region for a term that is not fitted or with
   // tau_min >= tau_max, robust with a statistic other than ADEV / OADEV, alpha outside (0, 1), non-positive fit tolerances).
   [[nodiscard]] Status validate() const;
+  // The fit options of one axis (SI unit `unit`): fit with the regions resolved as above.
+  [[nodiscard]] FitOptions fitOptionsFor(const std::string& axis, const std::string& unit) const;
   // Whether the noise model is fitted: do_fit and an Allan-type statistic (statisticIsFittable).
   [[nodiscard]] bool fits() const;
   // The statistic options the pipeline computes with: with a fit, intervals (and so each point's
@@ -45,6 +55,11 @@ struct AnalysisSettings {
   // Every field but curves.threads (how, not what, is computed).
   bool operator==(const AnalysisSettings& other) const;
 };
+
+// The quantity an SI unit measures, as a key: "gyro" (rad/s), "accel" (m/s^2), else "unit:" + unit.
+std::string quantityKey(const std::string& si_unit);
+// The key of one axis (every run's axis of that name) in AnalysisSettings::scoped_regions.
+std::string axisRegionKey(const std::string& axis);
 
 // The noise model is an Allan-variance model: it is fitted to ADEV, OADEV and TOTDEV curves only.
 bool statisticIsFittable(Statistic stat);

@@ -1,0 +1,146 @@
+// Regions per curve group in the real window, offscreen (issue 13.6): a band drawn on the gyro pane
+// belongs to the gyro axes only (the accel pane and the accel fits do not see it); the Regions tab
+// says which curves it applies to and narrows it to one axis in every run; the fit uses only the
+// bands of each curve's group; a project keeps the scoped bands.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <QComboBox>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "ui_test_main.hpp"
+
+#include <qcustomplot.h>
+
+#include "allanite/analysis_settings.hpp"
+#include "imu_fixture.hpp"
+#include "main_window.hpp"
+#include "model/analysis_document.hpp"
+#include "plot/region_editor.hpp"
+#include "wait_idle.hpp"
+#include "widgets/region_panel.hpp"
+
+using namespace allanite;
+using namespace allanite::ui;
+
+namespace {
+
+// The N region the fit of run × axis used, or nullopt.
+std::optional<std::pair<double, double>> regionOfN(MainWindow& w, int run, int axis) {
+  const AxisRecord* a = w.document()->axisRecord(run, axis);
+  if (!a) return std::nullopt;
+  for (const TermRecord& t : a->terms)
+    if (t.term == Term::N) return t.region;
+  return std::nullopt;
+}
+
+}  // namespace
+
+class TestRegionsUi : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase() {
+    QVERIFY(dir_.isValid());
+    QStringList paths;
+    for (int i = 1; i <= 2; ++i) {
+      paths << dir_.filePath(QStringLiteral("imu%1.csv").arg(i));
+      allanite::test::writeImuLog(paths.back(), 90 + static_cast<std::uint64_t>(i), 20.0, 300.0);
+    }
+    w_ = new MainWindow;
+    w_->setErrorPrompt([](const QString&, const QString& text) { QFAIL(qPrintable(text)); });
+    w_->resize(1500, 950);
+    w_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w_));
+    w_->openFiles(paths, allanite::test::imuImportOptions());
+    QVERIFY(ui::test::waitIdle(*w_));
+    QCOMPARE(w_->paneCount(), 2);
+    QCOMPARE(w_->document()->axisCount(), 6);
+  }
+
+  void aBandDrawnOnTheGyroPaneBelongsToTheGyros() {
+    // Before: one global set of bands, fitted on gyro and accel curves alike.
+    QCustomPlot* gyro = w_->panePlot(0);
+    w_->setRegionTerm(QStringLiteral("N"));
+    const int py = static_cast<int>(gyro->yAxis->coordToPixel(std::sqrt(gyro->yAxis->range().lower * gyro->yAxis->range().upper)));
+    const QPoint from(static_cast<int>(gyro->xAxis->coordToPixel(0.2)), py);
+    const QPoint to(static_cast<int>(gyro->xAxis->coordToPixel(5.0)), py);
+    QTest::mousePress(gyro, Qt::LeftButton, Qt::NoModifier, from);
+    for (int i = 1; i <= 4; ++i) QTest::mouseMove(gyro, from + (to - from) * i / 4);
+    QTest::mouseRelease(gyro, Qt::LeftButton, Qt::NoModifier, to);
+    w_->setRegionTerm(QString());
+
+    const ui::AnalysisSettings& s = w_->document()->settings();
+    QVERIFY(s.regions.isEmpty());
+    QVERIFY(s.scoped_regions.value(QStringLiteral("gyro")).contains(QStringLiteral("N")));
+    QVERIFY(!s.scoped_regions.contains(QStringLiteral("accel")));
+    // Each pane draws its own bands.
+    QVERIFY(w_->paneRegions(0)->regions().contains(QStringLiteral("N")));
+    QVERIFY(w_->paneRegions(1)->regions().isEmpty());
+    // The fit: every gyro curve with the band, no accel curve.
+    const auto band = s.scoped_regions.value(QStringLiteral("gyro")).value(QStringLiteral("N"));
+    for (int r = 0; r < 2; ++r) {
+      for (int a = 0; a < 3; ++a) {
+        const auto used = regionOfN(*w_, r, a);
+        QVERIFY(used.has_value());
+        QCOMPARE(used->first, band.first);
+        QCOMPARE(used->second, band.second);
+      }
+      for (int a = 3; a < 6; ++a) QVERIFY2(!regionOfN(*w_, r, a).has_value(), qPrintable(QString::number(a)));
+    }
+    // The Regions tab says which curves it applies to.
+    QTableWidget* t = w_->regionPanel()->table();
+    QCOMPARE(t->rowCount(), 1);
+    const QStringList curves = t->item(0, 4)->data(Qt::UserRole).toStringList();
+    QCOMPARE(curves.size(), 6);  // 2 runs × gx, gy, gz
+    for (const QString& c : curves) QVERIFY2(c.contains(QStringLiteral(" · g")), qPrintable(c));
+    auto* scope = qobject_cast<QComboBox*>(t->cellWidget(0, 3));
+    QVERIFY(scope);
+    QCOMPARE(scope->currentData().toString(), QStringLiteral("gyro"));
+  }
+
+  void theRegionsTabNarrowsABandToOneAxisOfEveryRun() {
+    QTableWidget* t = w_->regionPanel()->table();
+    auto* scope = qobject_cast<QComboBox*>(t->cellWidget(0, 3));
+    QVERIFY(scope);
+    const int gx = scope->findData(QString::fromStdString(axisRegionKey("gx")));
+    QVERIFY(gx >= 0);
+    scope->setCurrentIndex(gx);
+    emit scope->activated(gx);  // as chosen by the user
+    const ui::AnalysisSettings& s = w_->document()->settings();
+    QVERIFY(!s.scoped_regions.contains(QStringLiteral("gyro")));
+    QVERIFY(s.scoped_regions.value(QStringLiteral("axis:gx")).contains(QStringLiteral("N")));
+    for (int r = 0; r < 2; ++r) {
+      QVERIFY(regionOfN(*w_, r, 0).has_value());   // gx
+      QVERIFY(!regionOfN(*w_, r, 1).has_value());  // gy
+      QVERIFY(!regionOfN(*w_, r, 3).has_value());  // ax
+    }
+    t = w_->regionPanel()->table();  // rebuilt
+    QCOMPARE(t->item(0, 4)->data(Qt::UserRole).toStringList().size(), 2);
+    // The gyro pane labels it as gx's band.
+    QVERIFY(w_->paneRegions(0)->regions().contains(QStringLiteral("N@gx")));
+    // Undo brings the quantity's band back.
+    w_->undoAction()->trigger();
+    QVERIFY(w_->document()->settings().scoped_regions.value(QStringLiteral("gyro")).contains(QStringLiteral("N")));
+  }
+
+  void theSettingsOfAScopedBandSurviveTheCoreBridge() {
+    // What projects and reports store: the core settings, and back.
+    const ui::AnalysisSettings& s = w_->document()->settings();
+    QVERIFY(!s.scoped_regions.isEmpty());
+    QCOMPARE(workbenchSettings(coreSettings(s)).scoped_regions, s.scoped_regions);
+    const allanite::AnalysisSettings core = coreSettings(s);
+    QVERIFY(core.scoped_regions.count("gyro") == 1);
+    QVERIFY(core.fitOptionsFor("gy", "rad/s").regions[static_cast<std::size_t>(termIndex(Term::N))].has_value());
+    QVERIFY(!core.fitOptionsFor("ay", "m/s^2").regions[static_cast<std::size_t>(termIndex(Term::N))].has_value());
+  }
+
+  void cleanupTestCase() { delete w_; }
+
+ private:
+  QTemporaryDir dir_;
+  MainWindow* w_ = nullptr;
+};
+
+ALLANITE_UI_TEST_MAIN(TestRegionsUi)
+#include "test_regions_ui.moc"
