@@ -4,38 +4,43 @@
 <context>
     <name>AllanPlot</name>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="173"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="181"/>
         <source>%1 region</source>
         <translation>Область %1</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="184"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="182"/>
+        <source>%1 region · %2</source>
+        <translation>Область %1 · %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/plot/allan_plot.cpp" line="193"/>
         <source>non-Gaussian: interval unreliable</source>
         <translation>негаусові: інтервал ненадійний</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="246"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="255"/>
         <source>Averaging time τ (s)</source>
         <translation>Час усереднення τ (с)</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="247"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="256"/>
         <source>Allan deviation σ(τ)</source>
         <translation>Девіація Аллана σ(τ)</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="371"/>
-        <location filename="../ui/plot/allan_plot.cpp" line="383"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="419"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="431"/>
         <source>fitted model</source>
         <translation>підібрана модель</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="402"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="450"/>
         <source>%1 term</source>
         <translation>складова %1</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="414"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="462"/>
         <source>τ_opt (minimum)</source>
         <translation>τ_opt (мінімум)</translation>
     </message>
@@ -369,313 +374,359 @@
         <translation>сторінка %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="351"/>
+        <location filename="../ui/export/report_writer.cpp" line="380"/>
         <source>%1 — created %2 — %3</source>
         <translation>%1 — створено %2 — %3</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="352"/>
+        <location filename="../ui/export/report_writer.cpp" line="381"/>
         <source>session</source>
         <translation>сеанс</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="355"/>
+        <location filename="../ui/export/report_writer.cpp" line="384"/>
         <source>Data provenance</source>
         <translation>Походження даних</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="357"/>
+        <location filename="../ui/export/report_writer.cpp" line="386"/>
         <source>Simulated data (no input files).</source>
         <translation>Змодельовані дані (без вхідних файлів).</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="360"/>
-        <location filename="../ui/export/report_writer.cpp" line="374"/>
+        <location filename="../ui/export/report_writer.cpp" line="389"/>
+        <location filename="../ui/export/report_writer.cpp" line="403"/>
         <source>#</source>
         <translation>№</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="360"/>
+        <location filename="../ui/export/report_writer.cpp" line="362"/>
+        <location filename="../ui/export/report_writer.cpp" line="389"/>
         <source>File</source>
         <translation>Файл</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="360"/>
+        <location filename="../ui/export/report_writer.cpp" line="353"/>
+        <source>heavy-tailed: χ² intervals unreliable</source>
+        <translation>важкі хвости: інтервали χ² ненадійні</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/report_writer.cpp" line="353"/>
+        <source>close to Gaussian</source>
+        <translation>близький до гауссового</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/report_writer.cpp" line="358"/>
+        <source>Spikes and heavy tails (per axis)</source>
+        <translation>Викиди та важкі хвости (за осями)</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/report_writer.cpp" line="362"/>
+        <source>Axis</source>
+        <translation>Вісь</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/report_writer.cpp" line="362"/>
+        <source>Spikes</source>
+        <translation>Викиди</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/report_writer.cpp" line="362"/>
+        <source>First lines</source>
+        <translation>Перші рядки</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/report_writer.cpp" line="362"/>
+        <source>Excess kurtosis</source>
+        <translation>Надлишковий ексцес</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/report_writer.cpp" line="362"/>
+        <source>Beyond 5 robust SD (%)</source>
+        <translation>Понад 5 робастних СКВ (%)</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/report_writer.cpp" line="363"/>
+        <source>Verdict</source>
+        <translation>Висновок</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/report_writer.cpp" line="389"/>
         <source>Rows</source>
         <translation>Рядки</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="360"/>
+        <location filename="../ui/export/report_writer.cpp" line="389"/>
         <source>Rate (Hz)</source>
         <translation>Частота (Гц)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="360"/>
+        <location filename="../ui/export/report_writer.cpp" line="389"/>
         <source>Duration (s)</source>
         <translation>Тривалість (с)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="360"/>
+        <location filename="../ui/export/report_writer.cpp" line="389"/>
         <source>Size (bytes)</source>
         <translation>Розмір (байт)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="369"/>
+        <location filename="../ui/export/report_writer.cpp" line="398"/>
         <source>not recorded</source>
         <translation>не записано</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="374"/>
+        <location filename="../ui/export/report_writer.cpp" line="403"/>
         <source>SHA-256 of the file</source>
         <translation>SHA-256 файлу</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="378"/>
+        <location filename="../ui/export/report_writer.cpp" line="407"/>
         <source>Import warnings</source>
         <translation>Попередження імпорту</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="381"/>
+        <location filename="../ui/export/report_writer.cpp" line="410"/>
         <source>The importer reported no warnings.</source>
         <translation>Імпортер не повідомив про попередження.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="386"/>
+        <location filename="../ui/export/report_writer.cpp" line="416"/>
         <source>Settings</source>
         <translation>Налаштування</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="389"/>
+        <location filename="../ui/export/report_writer.cpp" line="419"/>
         <source>Setting</source>
         <translation>Параметр</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="389"/>
+        <location filename="../ui/export/report_writer.cpp" line="419"/>
         <source>Value</source>
         <translation>Значення</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="402"/>
+        <location filename="../ui/export/report_writer.cpp" line="432"/>
         <source>Statistic</source>
         <translation>Статистика</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="403"/>
+        <location filename="../ui/export/report_writer.cpp" line="433"/>
         <source>τ grid</source>
         <translation>Сітка τ</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="404"/>
+        <location filename="../ui/export/report_writer.cpp" line="434"/>
         <source>Estimator</source>
         <translation>Оцінювач</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="404"/>
+        <location filename="../ui/export/report_writer.cpp" line="434"/>
         <source>robust (M-estimator, its own intervals)</source>
         <translation>робастний (M-оцінювач, власні інтервали)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="404"/>
+        <location filename="../ui/export/report_writer.cpp" line="434"/>
         <source>classic</source>
         <translation>класичний</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="405"/>
+        <location filename="../ui/export/report_writer.cpp" line="435"/>
         <source>Confidence level</source>
         <translation>Довірчий рівень</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="405"/>
+        <location filename="../ui/export/report_writer.cpp" line="435"/>
         <source>no intervals</source>
         <translation>без інтервалів</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="406"/>
+        <location filename="../ui/export/report_writer.cpp" line="436"/>
         <source>Fit method</source>
         <translation>Метод підгонки</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="407"/>
+        <location filename="../ui/export/report_writer.cpp" line="437"/>
         <source>Fitted terms</source>
         <translation>Складові моделі</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="408"/>
+        <location filename="../ui/export/report_writer.cpp" line="438"/>
         <source>Regions</source>
         <translation>Області</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="408"/>
+        <location filename="../ui/export/report_writer.cpp" line="438"/>
         <source>none (every term fitted to the whole curve)</source>
         <translation>немає (кожну складову підібрано по всій кривій)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="409"/>
+        <location filename="../ui/export/report_writer.cpp" line="439"/>
         <source>Import: %1</source>
         <translation>Імпорт: %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="421"/>
+        <location filename="../ui/export/report_writer.cpp" line="451"/>
         <source>angular rate (%1)</source>
         <translation>кутова швидкість (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="422"/>
+        <location filename="../ui/export/report_writer.cpp" line="452"/>
         <source>acceleration (%1)</source>
         <translation>прискорення (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="428"/>
+        <location filename="../ui/export/report_writer.cpp" line="458"/>
         <source>Noise coefficients (Table 2)</source>
         <translation>Коефіцієнти шуму (таблиця 2)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="429"/>
+        <location filename="../ui/export/report_writer.cpp" line="459"/>
         <source>Fitted noise-model coefficients in SI units with 1σ uncertainties. A term marked “not resolved” is not determined by the data; its bound is shown instead.</source>
         <translation>Підібрані коефіцієнти моделі шуму в одиницях SI з похибками 1σ. Складова з позначкою «не визначено» не визначається даними; замість неї показано її межу.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="434"/>
+        <location filename="../ui/export/report_writer.cpp" line="464"/>
         <source>Table 2: %1</source>
         <translation>Таблиця 2: %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="442"/>
-        <location filename="../ui/export/report_writer.cpp" line="467"/>
+        <location filename="../ui/export/report_writer.cpp" line="472"/>
+        <location filename="../ui/export/report_writer.cpp" line="497"/>
         <source>Run · axis</source>
         <translation>Запис · вісь</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="444"/>
+        <location filename="../ui/export/report_writer.cpp" line="474"/>
         <source>χ²/dof</source>
         <translation>χ²/ст. св.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="454"/>
+        <location filename="../ui/export/report_writer.cpp" line="484"/>
         <source>Bias-estimation accuracy</source>
         <translation>Точність оцінювання зміщення</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="455"/>
+        <location filename="../ui/export/report_writer.cpp" line="485"/>
         <source>τ_opt is the averaging time with the smallest Allan variance of the model; σ²_min is that variance, the best accuracy of a bias estimated by averaging (Rudyk, eq. 10–11). 1σ uncertainties.</source>
         <translation>τ_opt — час усереднення з найменшою варіацією Аллана моделі; σ²_min — ця варіація, найкраща точність зміщення, оціненого усередненням (Рудик, рівн. 10–11). Похибки 1σ.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="460"/>
+        <location filename="../ui/export/report_writer.cpp" line="490"/>
         <source>Bias accuracy: %1</source>
         <translation>Точність зміщення: %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="467"/>
+        <location filename="../ui/export/report_writer.cpp" line="497"/>
         <source>τ_opt (s)</source>
         <translation>τ_opt (с)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="467"/>
+        <location filename="../ui/export/report_writer.cpp" line="497"/>
         <source>σ²_min (%1)</source>
         <translation>σ²_min (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="468"/>
+        <location filename="../ui/export/report_writer.cpp" line="498"/>
         <source>σ_min (%1)</source>
         <translation>σ_min (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="468"/>
+        <location filename="../ui/export/report_writer.cpp" line="498"/>
         <source>Note</source>
         <translation>Примітка</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="472"/>
+        <location filename="../ui/export/report_writer.cpp" line="502"/>
         <source>no minimum</source>
         <translation>мінімуму немає</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="481"/>
+        <location filename="../ui/export/report_writer.cpp" line="511"/>
         <source>Quantity</source>
         <translation>Величина</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="481"/>
-        <location filename="../ui/export/report_writer.cpp" line="508"/>
+        <location filename="../ui/export/report_writer.cpp" line="511"/>
+        <location filename="../ui/export/report_writer.cpp" line="538"/>
         <source>Unit</source>
         <translation>Одиниця</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="494"/>
+        <location filename="../ui/export/report_writer.cpp" line="524"/>
         <source>%1 samples of %2, τ₀ = %3 s, %4 points on the curve.</source>
         <translation>%1 відліків %2, τ₀ = %3 с, %4 точок на кривій.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="502"/>
+        <location filename="../ui/export/report_writer.cpp" line="532"/>
         <source>□ %1 of the %2 points (open squares, dashed intervals) are fed by clearly non-Gaussian differences: their intervals are unreliable.</source>
         <translation>□ %1 з %2 точок (порожні квадрати, пунктирні інтервали) обчислено з явно негаусових різниць: їхні інтервали ненадійні.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="508"/>
+        <location filename="../ui/export/report_writer.cpp" line="538"/>
         <source>Term</source>
         <translation>Складова</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="508"/>
+        <location filename="../ui/export/report_writer.cpp" line="538"/>
         <source>Coefficient ± 1σ</source>
         <translation>Коефіцієнт ± 1σ</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="508"/>
+        <location filename="../ui/export/report_writer.cpp" line="538"/>
         <source>Region (s)</source>
         <translation>Область (с)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="508"/>
+        <location filename="../ui/export/report_writer.cpp" line="538"/>
         <source>Datasheet units</source>
         <translation>Одиниці довідкових даних</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="514"/>
-        <location filename="../ui/export/report_writer.cpp" line="519"/>
+        <location filename="../ui/export/report_writer.cpp" line="544"/>
+        <location filename="../ui/export/report_writer.cpp" line="549"/>
         <source>whole curve</source>
         <translation>уся крива</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="517"/>
+        <location filename="../ui/export/report_writer.cpp" line="547"/>
         <source>Gauss–Markov σ, T</source>
         <translation>Гаусса–Маркова σ, T</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="521"/>
+        <location filename="../ui/export/report_writer.cpp" line="551"/>
         <source>Fit residuals (σ − model)/model, χ²/dof = %1</source>
         <translation>Залишки підгонки (σ − модель)/модель, χ²/ст. св. = %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="525"/>
+        <location filename="../ui/export/report_writer.cpp" line="555"/>
         <source>No noise model was fitted to this axis.</source>
         <translation>Для цієї осі модель шуму не підбиралася.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="530"/>
+        <location filename="../ui/export/report_writer.cpp" line="560"/>
         <source>Notes</source>
         <translation>Примітки</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="609"/>
+        <location filename="../ui/export/report_writer.cpp" line="639"/>
         <source>Generated by %1 on %2.</source>
         <translation>Створено %1 %2.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="654"/>
-        <location filename="../ui/export/report_writer.cpp" line="662"/>
-        <location filename="../ui/export/report_writer.cpp" line="722"/>
+        <location filename="../ui/export/report_writer.cpp" line="684"/>
+        <location filename="../ui/export/report_writer.cpp" line="692"/>
+        <location filename="../ui/export/report_writer.cpp" line="752"/>
         <source>cannot write the report: %1</source>
         <translation>не вдалося записати звіт: %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="675"/>
+        <location filename="../ui/export/report_writer.cpp" line="705"/>
         <source>cannot start the PDF writer</source>
         <translation>не вдалося запустити запис PDF</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="646"/>
+        <location filename="../ui/export/report_writer.cpp" line="676"/>
         <source>the report file must end in .pdf or .html: %1</source>
         <translation>файл звіту має закінчуватися на .pdf або .html: %1</translation>
     </message>
@@ -683,72 +734,72 @@
 <context>
     <name>allanite::ui::BiasPanel</name>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="54"/>
+        <location filename="../ui/widgets/bias_panel.cpp" line="53"/>
         <source>Averaging time for a target accuracy ε:</source>
         <translation>Час усереднення для заданої точності ε:</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="55"/>
+        <location filename="../ui/widgets/bias_panel.cpp" line="54"/>
         <source>Target 1σ accuracy of the bias estimate, in the unit of the axis</source>
         <translation>Потрібна точність (1σ) оцінки зміщення, в одиницях осі</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="56"/>
+        <location filename="../ui/widgets/bias_panel.cpp" line="55"/>
         <source>Monte Carlo check</source>
         <translation>Перевірка Монте-Карло</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="57"/>
+        <location filename="../ui/widgets/bias_panel.cpp" line="56"/>
         <source>Simulate many realisations of the selected fitted model, estimate the bias by averaging over τ, and compare the variance of that estimate with σ²_A(τ) (the paper&apos;s claim)</source>
         <translation>Змоделювати багато реалізацій вибраної підібраної моделі, оцінити зміщення усередненням за τ і порівняти дисперсію цієї оцінки з σ²_A(τ) (твердження статті)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="82"/>
+        <location filename="../ui/widgets/bias_panel.cpp" line="80"/>
         <source>Run</source>
         <translation>Запис</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="82"/>
+        <location filename="../ui/widgets/bias_panel.cpp" line="80"/>
         <source>Axis</source>
         <translation>Вісь</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="82"/>
+        <location filename="../ui/widgets/bias_panel.cpp" line="80"/>
         <source>τ_opt (s)</source>
         <translation>τ_opt (с)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="82"/>
+        <location filename="../ui/widgets/bias_panel.cpp" line="80"/>
         <source>σ²_min ((%1)²)</source>
         <translation>σ²_min ((%1)²)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="83"/>
+        <location filename="../ui/widgets/bias_panel.cpp" line="81"/>
         <source>σ_min (%1)</source>
         <translation>σ_min (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="83"/>
+        <location filename="../ui/widgets/bias_panel.cpp" line="81"/>
         <source>Note</source>
         <translation>Примітка</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="103"/>
+        <location filename="../ui/widgets/bias_panel.cpp" line="101"/>
         <source>τ (s)</source>
         <translation>τ (с)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="103"/>
+        <location filename="../ui/widgets/bias_panel.cpp" line="101"/>
         <source>Var. of the bias estimate</source>
         <translation>Дисп. оцінки зміщення</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="103"/>
+        <location filename="../ui/widgets/bias_panel.cpp" line="101"/>
         <source>σ²_A(τ) of the model</source>
         <translation>σ²_A(τ) моделі</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/bias_panel.cpp" line="103"/>
+        <location filename="../ui/widgets/bias_panel.cpp" line="101"/>
         <source>Ratio</source>
         <translation>Відношення</translation>
     </message>
@@ -756,22 +807,22 @@
 <context>
     <name>allanite::ui::DataPanel</name>
     <message>
-        <location filename="../ui/widgets/data_panel.cpp" line="67"/>
+        <location filename="../ui/widgets/data_panel.cpp" line="66"/>
         <source>Run / axis</source>
         <translation>Запис / вісь</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/data_panel.cpp" line="67"/>
+        <location filename="../ui/widgets/data_panel.cpp" line="66"/>
         <source>Samples</source>
         <translation>Відліки</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/data_panel.cpp" line="67"/>
+        <location filename="../ui/widgets/data_panel.cpp" line="66"/>
         <source>Rate · duration</source>
         <translation>Частота · тривалість</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/data_panel.cpp" line="68"/>
+        <location filename="../ui/widgets/data_panel.cpp" line="67"/>
         <source>Tick runs and axes to show them on the plots; select a run to draw its fit components</source>
         <translation>Позначте записи й осі, щоб показати їх на графіках; виберіть запис, щоб побачити складові його моделі</translation>
     </message>
@@ -879,32 +930,32 @@
         <translation>немає хешу завантаженого файлу</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="193"/>
+        <location filename="../ui/export/export_controller.cpp" line="199"/>
         <source>Writing the report</source>
         <translation>Запис звіту</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="223"/>
+        <location filename="../ui/export/export_controller.cpp" line="229"/>
         <source>Kalibr needs gyroscope axes in rad/s and accelerometer axes in m/s² (import with SI units)</source>
         <translation>Kalibr потребує осей гіроскопа в рад/с і осей акселерометра в м/с² (імпортуйте з одиницями SI)</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="257"/>
+        <location filename="../ui/export/export_controller.cpp" line="263"/>
         <source>The data file %1 of the project was not found.</source>
         <translation>Файл даних %1 проєкту не знайдено.</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="258"/>
+        <location filename="../ui/export/export_controller.cpp" line="264"/>
         <source>The data file %1 changed since the project was saved (its SHA-256 differs).</source>
         <translation>Файл даних %1 змінився після збереження проєкту (його SHA-256 інший).</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="263"/>
+        <location filename="../ui/export/export_controller.cpp" line="269"/>
         <source>the project has no stored results</source>
         <translation>у проєкті немає збережених результатів</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="271"/>
+        <location filename="../ui/export/export_controller.cpp" line="277"/>
         <source>Locate %1</source>
         <translation>Знайти %1</translation>
     </message>
@@ -912,7 +963,7 @@
 <context>
     <name>allanite::ui::ImportDialog</name>
     <message numerus="yes">
-        <location filename="../ui/dialogs/import_dialog.cpp" line="87"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="88"/>
         <source>Import %n log(s)</source>
         <translation>
             <numerusform>Імпорт %n журналу</numerusform>
@@ -921,178 +972,178 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="93"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="94"/>
         <source>Each file becomes a run: %1</source>
         <translation>Кожен файл стає окремим записом: %1</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="113"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="114"/>
         <source>Reading</source>
         <translation>Читання</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="116"/>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="386"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="117"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="399"/>
         <source>Auto-detect</source>
         <translation>Автовизначення</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="117"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="118"/>
         <source>Comma</source>
         <translation>Кома</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="118"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="119"/>
         <source>Semicolon</source>
         <translation>Крапка з комою</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="119"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="120"/>
         <source>Tab</source>
         <translation>Табуляція</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="120"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="121"/>
         <source>Whitespace</source>
         <translation>Пробіли</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="121"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="122"/>
         <source>Delimiter:</source>
         <translation>Роздільник:</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="122"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="123"/>
         <source>Decimal comma (1,5 = 1.5)</source>
         <translation>Десяткова кома (1,5 = 1.5)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="125"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="126"/>
         <source>Rate (sensor output, e.g. m/s² or °/s)</source>
         <translation>Швидкість (вихід датчика, напр. м/с² або °/с)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="126"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="127"/>
         <source>Increment (Δv, Δθ per sample)</source>
         <translation>Приріст (Δv, Δθ за відлік)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="127"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="128"/>
         <source>Phase (integrated: velocity, angle)</source>
         <translation>Фаза (інтегрована: швидкість, кут)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="128"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="129"/>
         <source>Data kind:</source>
         <translation>Тип даних:</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="132"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="133"/>
         <source>The column that holds the time stamps; none: the samples are equally spaced at the nominal rate</source>
         <translation>Стовпець із мітками часу; немає: відліки рівномірні з номінальною частотою</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="134"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="135"/>
         <source>Unit from the name (else s)</source>
         <translation>Одиниця з назви (інакше с)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="135"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="136"/>
         <source>s</source>
         <translation>с</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="136"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="137"/>
         <source>ms</source>
         <translation>мс</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="137"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="138"/>
         <source>µs</source>
         <translation>мкс</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="138"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="139"/>
         <source>ns</source>
         <translation>нс</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="141"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="142"/>
         <source>Time column:</source>
         <translation>Стовпець часу:</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="144"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="145"/>
         <source>Nominal rate</source>
         <translation>Номінальна частота</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="145"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="146"/>
         <source>Take the sample period from a nominal rate; a time column, if any, is still checked for gaps</source>
         <translation>Брати період дискретизації з номінальної частоти; стовпець часу, якщо є, однаково перевіряється на пропуски</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="167"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="168"/>
         <source>Keep them (warn only)</source>
         <translation>Залишити (лише попередити)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="168"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="169"/>
         <source>Replace each by the running median</source>
         <translation>Замінити кожен ковзною медіаною</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="169"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="170"/>
         <source>Split into runs at each spike cluster</source>
         <translation>Розділити на прогони в кожному скупченні викидів</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="170"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="171"/>
         <source>A spike is a sample beyond k robust SD of the running median; every sample replaced or dropped is listed in the import log</source>
         <translation>Викид — відлік, що відхиляється від ковзної медіани більш ніж на k робастних СКВ; кожен замінений або вилучений відлік наведено в журналі імпорту</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="178"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="179"/>
         <source>k = </source>
         <translation>k = </translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="179"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="180"/>
         <source> robust SD</source>
         <translation> робастних СКВ</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="180"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="181"/>
         <source>Spike threshold in robust standard deviations (1.4826 × MAD); at least 3</source>
         <translation>Поріг викиду в робастних стандартних відхиленнях (1.4826 × MAD); щонайменше 3</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="183"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="193"/>
         <source>Spikes:</source>
         <translation>Викиди:</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="190"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="200"/>
         <source>Note</source>
         <translation>Примітка</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="192"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="202"/>
         <source>Tick the columns to import as axes; SI value = raw × scale × unit factor (e.g. g → 9.80665 m/s²). An empty unit keeps the values as they are.</source>
         <translation>Позначте стовпці, які імпортувати як осі; значення в SI = сире × масштаб × множник одиниці (напр., g → 9,80665 м/с²). Порожня одиниця залишає значення як є.</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="339"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="352"/>
         <source>. Pick the time column above, or tick “Nominal rate” and give the sample rate.</source>
         <translation>. Виберіть стовпець часу вище або позначте «Номінальна частота» і задайте частоту дискретизації.</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="340"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="353"/>
         <source>&lt;b&gt;The importer cannot read the preview&lt;/b&gt; (line %1): %2</source>
         <translation>&lt;b&gt;Імпортер не може прочитати попередній перегляд&lt;/b&gt; (рядок %1): %2</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/dialogs/import_dialog.cpp" line="359"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="372"/>
         <source>Detected: &lt;b&gt;%1&lt;/b&gt;, %2, time “%3”, rate %4 Hz (from the first %n sample(s))</source>
         <translation>
             <numerusform>Виявлено: &lt;b&gt;%1&lt;/b&gt;, %2, час «%3», частота %4 Гц (з першого %n відліку)</numerusform>
@@ -1101,137 +1152,137 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="385"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="398"/>
         <source>Auto-detect (found “%1”)</source>
         <translation>Автовизначення (знайдено «%1»)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="388"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="401"/>
         <source>None: equally spaced at the nominal rate</source>
         <translation>Немає: рівномірно з номінальною частотою</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="439"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="452"/>
         <source>guessed from the name: check</source>
         <translation>вгадано з назви: перевірте</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="440"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="453"/>
         <source>as last time for this header</source>
         <translation>як минулого разу для цього заголовка</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="479"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="491"/>
         <source>as is</source>
         <translation>як є</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="480"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="492"/>
         <source>The unit of the values in the file; empty: keep them as they are</source>
         <translation>Одиниця значень у файлі; порожня: залишити їх як є</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="511"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="523"/>
         <source>The preview cannot be read with these settings (see above).</source>
         <translation>З цими параметрами попередній перегляд не читається (див. вище).</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="526"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="538"/>
         <source>“%1” is not a unit Allanite knows for %2 data (column %3).</source>
         <translation>«%1» — невідома Allanite одиниця для даних типу «%2» (стовпець %3).</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="538"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="550"/>
         <source>No column is ticked for import.</source>
         <translation>Жоден стовпець не позначено для імпорту.</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="545"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="557"/>
         <source>With these units the accelerometers read |a| = %1 g at rest; a static accelerometer reads about 1 g. Check the units.</source>
         <translation>З цими одиницями акселерометри у спокої показують |a| = %1 g; нерухомий акселерометр показує близько 1 g. Перевірте одиниці.</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="154"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="155"/>
         <source>Rate:</source>
         <translation>Частота:</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="156"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="157"/>
         <source>Stop at the first gap</source>
         <translation>Зупинитися на першому пропуску</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="157"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="158"/>
         <source>Split into gap-free runs</source>
         <translation>Розбити на записи без пропусків</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="158"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="159"/>
         <source>Ignore gaps (treat as equally spaced)</source>
         <translation>Ігнорувати пропуски (вважати рівномірними)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="159"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="160"/>
         <source>Gaps are time steps longer than 1.5 τ0; Allanite never interpolates</source>
         <translation>Пропуски — це кроки часу, довші за 1,5 τ0; Allanite ніколи не інтерполює</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="160"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="161"/>
         <source>Gaps:</source>
         <translation>Пропуски:</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="161"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="162"/>
         <source>Analyse only the longest static stretch of each run</source>
         <translation>Аналізувати лише найдовшу нерухому ділянку кожного запуску</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="162"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="163"/>
         <source>Every run is checked for motion, level changes and handling; this cuts each run to its longest static stretch (the import log says what was left out)</source>
         <translation>Кожен запуск перевіряється на рух, зміни рівня та торкання; це обрізає кожен запуск до найдовшої нерухомої ділянки (журнал імпорту каже, що відкинуто)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="164"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="165"/>
         <source>Motion:</source>
         <translation>Рух:</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="186"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="196"/>
         <source>Axes</source>
         <translation>Осі</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="190"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="200"/>
         <source>Column (import?)</source>
         <translation>Стовпець (імпортувати?)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="190"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="200"/>
         <source>Input unit</source>
         <translation>Вхідна одиниця</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="190"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="200"/>
         <source>Scale</source>
         <translation>Масштаб</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="201"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="211"/>
         <source>No import warnings in the preview</source>
         <translation>У попередньому перегляді немає попереджень імпорту</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="355"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="368"/>
         <source>time column “%1” (%2)</source>
         <translation>стовпець часу «%1» (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="357"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="370"/>
         <source>no time column</source>
         <translation>без стовпця часу</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/dialogs/import_dialog.cpp" line="364"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="377"/>
         <source>Detected: &lt;b&gt;%1&lt;/b&gt; delimiter, %2, %3, rate %4 Hz (from the first %n line(s))</source>
         <translation>
             <numerusform>Визначено: роздільник &lt;b&gt;%1&lt;/b&gt;, %2, %3, частота %4 Гц (за першим %n рядком)</numerusform>
@@ -1240,17 +1291,17 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="367"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="380"/>
         <source>header on line %1</source>
         <translation>заголовок у рядку %1</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="367"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="380"/>
         <source>no header</source>
         <translation>без заголовка</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/import_dialog.cpp" line="375"/>
+        <location filename="../ui/dialogs/import_dialog.cpp" line="388"/>
         <source>line %1: %2</source>
         <translation>рядок %1: %2</translation>
     </message>
@@ -1301,22 +1352,22 @@
         <translation>Перші відліки вибраного, в одиницях СІ</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/log_source_picker.cpp" line="44"/>
+        <location filename="../ui/dialogs/log_source_picker.cpp" line="43"/>
         <source>&lt;b&gt;The log cannot be read:&lt;/b&gt; %1</source>
         <translation>&lt;b&gt;Журнал неможливо прочитати:&lt;/b&gt; %1</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/log_source_picker.cpp" line="47"/>
+        <location filename="../ui/dialogs/log_source_picker.cpp" line="46"/>
         <source>%1: tick the topic to read (sensor_msgs/Imu gives gyro and accel axes in SI units)</source>
         <translation>%1: позначте топік для читання (sensor_msgs/Imu дає осі гіроскопа й акселерометра в одиницях СІ)</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/log_source_picker.cpp" line="49"/>
+        <location filename="../ui/dialogs/log_source_picker.cpp" line="48"/>
         <source>%1: tick the arrays to read; the time vector sets the stamps</source>
         <translation>%1: позначте масиви для читання; вектор часу задає мітки часу</translation>
     </message>
     <message>
-        <location filename="../ui/dialogs/log_source_picker.cpp" line="63"/>
+        <location filename="../ui/dialogs/log_source_picker.cpp" line="62"/>
         <source>%1 (time)</source>
         <translation>%1 (час)</translation>
     </message>
@@ -1324,43 +1375,43 @@
 <context>
     <name>allanite::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="61"/>
+        <location filename="../ui/main_window.cpp" line="63"/>
         <source>Q — quantization noise: σ falls with slope −1 (σ² = 3Q²/τ²)</source>
         <translation>Q — шум квантування: σ спадає з нахилом −1 (σ² = 3Q²/τ²)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="62"/>
+        <location filename="../ui/main_window.cpp" line="64"/>
         <source>N — velocity/angle random walk (white rate noise): slope −½ (σ² = N²/τ); read at τ = 1 s</source>
         <translation>N — випадкове блукання швидкості/кута (білий шум): нахил −½ (σ² = N²/τ); зчитується при τ = 1 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="63"/>
+        <location filename="../ui/main_window.cpp" line="65"/>
         <source>B — bias instability (flicker noise): flat part, slope 0 (σ² = (2 ln2/π)·B²)</source>
         <translation>B — нестабільність зміщення (фліккер-шум): пласка ділянка, нахил 0 (σ² = (2 ln2/π)·B²)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="64"/>
+        <location filename="../ui/main_window.cpp" line="66"/>
         <source>K — acceleration/rate random walk: slope +½ (σ² = K²τ/3); read at τ = 3 s</source>
         <translation>K — випадкове блукання прискорення/кутової швидкості: нахил +½ (σ² = K²τ/3); зчитується при τ = 3 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="65"/>
+        <location filename="../ui/main_window.cpp" line="67"/>
         <source>R — rate ramp (drift): slope +1 (σ² = R²τ²/2)</source>
         <translation>R — лінійний дрейф: нахил +1 (σ² = R²τ²/2)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="82"/>
+        <location filename="../ui/main_window.cpp" line="84"/>
         <source>&lt; %1 (n.i.)</source>
         <translation>&lt; %1 (не визн.)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="122"/>
-        <location filename="../ui/main_window.cpp" line="686"/>
+        <location filename="../ui/main_window.cpp" line="124"/>
+        <location filename="../ui/main_window.cpp" line="776"/>
         <source>Open logs</source>
         <translation>Відкрити журнали</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="123"/>
+        <location filename="../ui/main_window.cpp" line="125"/>
         <source>A session with %n run(s) is open. Add the %1 file(s) as runs, or replace the session?</source>
         <translation>
             <numerusform>Відкрито сеанс із %n записом. Додати файли (%1) як записи чи замінити сеанс?</numerusform>
@@ -1369,38 +1420,38 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="127"/>
+        <location filename="../ui/main_window.cpp" line="129"/>
         <source>Add as runs</source>
         <translation>Додати як записи</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="128"/>
+        <location filename="../ui/main_window.cpp" line="130"/>
         <source>Replace</source>
         <translation>Замінити</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="169"/>
-        <location filename="../ui/main_window.cpp" line="547"/>
+        <location filename="../ui/main_window.cpp" line="181"/>
+        <location filename="../ui/main_window.cpp" line="582"/>
         <source>%1 — Allanite</source>
         <translation>%1 — Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="287"/>
+        <location filename="../ui/main_window.cpp" line="313"/>
         <source>Set %1 region</source>
         <translation>Задати область %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="196"/>
+        <location filename="../ui/main_window.cpp" line="211"/>
         <source>%1 failed (%2): %3</source>
         <translation>%1: помилка (%2): %3</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="83"/>
+        <location filename="../ui/main_window.cpp" line="85"/>
         <source>n.i.</source>
         <translation>не визн.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="198"/>
+        <location filename="../ui/main_window.cpp" line="213"/>
         <source>%1
 
 (error: %2)</source>
@@ -1409,432 +1460,452 @@
 (помилка: %2)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="201"/>
+        <location filename="../ui/main_window.cpp" line="216"/>
         <source>%1 cancelled; the previous results are kept</source>
         <translation>%1: скасовано; попередні результати збережено</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="217"/>
+        <location filename="../ui/main_window.cpp" line="233"/>
         <source>no fit</source>
         <translation>немає підгонки</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="223"/>
+        <location filename="../ui/main_window.cpp" line="239"/>
         <source>unreachable: the floor is σ_min = %1 %2</source>
         <translation>недосяжно: нижня межа σ_min = %1 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="224"/>
+        <location filename="../ui/main_window.cpp" line="240"/>
         <source>average for τ ≥ %1 s</source>
         <translation>усереднюйте τ ≥ %1 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="356"/>
+        <location filename="../ui/main_window.cpp" line="384"/>
         <source>Weighted fit</source>
         <translation>Зважена підгонка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="356"/>
+        <location filename="../ui/main_window.cpp" line="384"/>
         <source>Paper&apos;s fit</source>
         <translation>Підгонка за статтею</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="410"/>
+        <location filename="../ui/main_window.cpp" line="441"/>
         <source>Fit %1</source>
         <translation>Підбирати %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="411"/>
+        <location filename="../ui/main_window.cpp" line="442"/>
         <source>Do not fit %1</source>
         <translation>Не підбирати %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="548"/>
+        <location filename="../ui/main_window.cpp" line="583"/>
         <source>Allanite</source>
         <translation>Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="549"/>
+        <location filename="../ui/main_window.cpp" line="584"/>
         <source>Allan deviation</source>
         <translation>Девіація Аллана</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="550"/>
+        <location filename="../ui/main_window.cpp" line="585"/>
         <source>Time series</source>
         <translation>Часовий ряд</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="551"/>
+        <location filename="../ui/main_window.cpp" line="586"/>
         <source>&amp;Open logs…</source>
         <translation>&amp;Відкрити журнали…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="552"/>
+        <location filename="../ui/main_window.cpp" line="587"/>
         <source>Open one or more sensor logs; each file becomes a run (Ctrl+O)</source>
         <translation>Відкрити один або кілька журналів датчика; кожен файл стає записом (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="553"/>
+        <location filename="../ui/main_window.cpp" line="588"/>
         <source>Open &amp;demo session</source>
         <translation>Відкрити &amp;демонстраційний сеанс</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="554"/>
+        <location filename="../ui/main_window.cpp" line="589"/>
         <source>Three simulated 3-hour runs of a 3-axis MEMS accelerometer (Ctrl+D)</source>
         <translation>Три змодельовані 3-годинні записи 3-осьового МЕМС-акселерометра (Ctrl+D)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="555"/>
+        <location filename="../ui/main_window.cpp" line="590"/>
         <source>&amp;Export plot…</source>
         <translation>&amp;Експортувати графік…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="556"/>
+        <location filename="../ui/main_window.cpp" line="591"/>
         <source>Save the Allan plot as PNG, SVG or PDF (Ctrl+E)</source>
         <translation>Зберегти графік Аллана як PNG, SVG або PDF (Ctrl+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="557"/>
+        <location filename="../ui/main_window.cpp" line="592"/>
         <source>&amp;Quit</source>
         <translation>Ви&amp;йти</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="558"/>
+        <location filename="../ui/main_window.cpp" line="593"/>
         <source>&amp;Copy table</source>
         <translation>&amp;Копіювати таблицю</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="559"/>
+        <location filename="../ui/main_window.cpp" line="594"/>
         <source>Copy the visible results table as TSV and HTML (Ctrl+Shift+C)</source>
         <translation>Копіювати видиму таблицю результатів як TSV і HTML (Ctrl+Shift+C)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="560"/>
+        <location filename="../ui/main_window.cpp" line="595"/>
         <source>Show &amp;classic curve beside robust</source>
         <translation>Показувати &amp;класичну криву поруч із робастною</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="561"/>
+        <location filename="../ui/main_window.cpp" line="596"/>
         <source>With robust curves, draw the classic curve lighter behind each robust one (never fitted)</source>
         <translation>За робастних кривих малювати світлішу класичну криву позаду кожної робастної (не апроксимується)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="562"/>
+        <location filename="../ui/main_window.cpp" line="597"/>
         <source>Slope &amp;guides</source>
         <translation>Лінії &amp;нахилу</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="563"/>
+        <location filename="../ui/main_window.cpp" line="598"/>
         <source>Show the −1, −½, 0, +½, +1 slope lines with their IEEE read-offs; drag a line to move it (G)</source>
         <translation>Показати лінії нахилу −1, −½, 0, +½, +1 зі зчитуванням за IEEE; перетягніть лінію, щоб її пересунути (G)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="564"/>
+        <location filename="../ui/main_window.cpp" line="599"/>
         <source>Model &amp;components</source>
         <translation>&amp;Складові моделі</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="565"/>
+        <location filename="../ui/main_window.cpp" line="600"/>
         <source>Draw each noise term of the selected run&apos;s fit as a dashed line (C)</source>
         <translation>Показати кожну складову шуму моделі вибраного запису штриховою лінією (C)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="566"/>
+        <location filename="../ui/main_window.cpp" line="601"/>
         <source>&amp;Fitted model</source>
         <translation>&amp;Підібрана модель</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="567"/>
+        <location filename="../ui/main_window.cpp" line="602"/>
         <source>Draw the fitted noise model over each curve (F)</source>
         <translation>Показати підібрану модель шуму над кожною кривою (F)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="568"/>
+        <location filename="../ui/main_window.cpp" line="603"/>
         <source>&amp;Weighted fit (Ceres)</source>
         <translation>&amp;Зважена підгонка (Ceres)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="569"/>
+        <location filename="../ui/main_window.cpp" line="604"/>
         <source>Weights from each point&apos;s confidence interval instead of the paper&apos;s iterative least squares</source>
         <translation>Ваги з довірчого інтервалу кожної точки замість ітеративних найменших квадратів зі статті</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="570"/>
+        <location filename="../ui/main_window.cpp" line="605"/>
         <source>&amp;Robust Allan variance</source>
         <translation>&amp;Робастна дисперсія Аллана</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="571"/>
+        <location filename="../ui/main_window.cpp" line="606"/>
         <source>ADEV/OADEV by a robust M-estimator that resists spikes and heavy tails, with its own intervals; the fit uses it</source>
         <translation>ADEV/OADEV робастним M-оцінювачем, стійким до викидів і важких хвостів, з власними інтервалами; підгонка використовує її</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="572"/>
+        <location filename="../ui/main_window.cpp" line="607"/>
         <source>&amp;Datasheet units</source>
         <translation>Одиниці &amp;довідника</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="573"/>
+        <location filename="../ui/main_window.cpp" line="608"/>
         <source>Show the tables in datasheet units (µg/√Hz, °/√h, ...) instead of SI (U)</source>
         <translation>Показувати таблиці в одиницях довідкових даних (µg/√Гц, °/√год, ...) замість SI (U)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="574"/>
+        <location filename="../ui/main_window.cpp" line="609"/>
         <source>&amp;Reset zoom</source>
         <translation>&amp;Скинути масштаб</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="575"/>
+        <location filename="../ui/main_window.cpp" line="610"/>
         <source>Fit the axes to the data (Home)</source>
         <translation>Підлаштувати осі під дані (Home)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="576"/>
+        <location filename="../ui/main_window.cpp" line="611"/>
+        <source>Analyse &amp;static segment only</source>
+        <translation>Аналізувати лише &amp;нерухому ділянку</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="612"/>
+        <source>The motion check found the sensor moving: import the files again with each run cut to its longest static stretch</source>
+        <translation>Перевірка руху виявила, що датчик рухався: імпортувати файли знову, обрізавши кожен запуск до найдовшої нерухомої ділянки</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="614"/>
+        <source>Analyse static segment only</source>
+        <translation>Аналізувати лише нерухому ділянку</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="616"/>
         <source>&amp;About Allanite</source>
         <translation>&amp;Про Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="577"/>
+        <location filename="../ui/main_window.cpp" line="617"/>
         <source>&amp;Preferences…</source>
         <translation>&amp;Параметри…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="578"/>
+        <location filename="../ui/main_window.cpp" line="618"/>
         <source>About &amp;Qt</source>
         <translation>Про &amp;Qt</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="579"/>
+        <location filename="../ui/main_window.cpp" line="619"/>
         <source>&amp;Undo</source>
         <translation>&amp;Скасувати</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="580"/>
+        <location filename="../ui/main_window.cpp" line="620"/>
         <source>&amp;Redo</source>
         <translation>&amp;Повторити</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="581"/>
+        <location filename="../ui/main_window.cpp" line="621"/>
         <source>&amp;File</source>
         <translation>&amp;Файл</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="582"/>
+        <location filename="../ui/main_window.cpp" line="622"/>
         <source>Open &amp;recent</source>
         <translation>&amp;Недавні</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="583"/>
+        <location filename="../ui/main_window.cpp" line="623"/>
         <source>&amp;Edit</source>
         <translation>&amp;Редагування</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="584"/>
+        <location filename="../ui/main_window.cpp" line="624"/>
         <source>&amp;View</source>
         <translation>&amp;Вигляд</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="585"/>
+        <location filename="../ui/main_window.cpp" line="625"/>
         <source>&amp;Theme</source>
         <translation>&amp;Тема</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="586"/>
+        <location filename="../ui/main_window.cpp" line="626"/>
         <source>&amp;Language</source>
         <translation>&amp;Мова</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="587"/>
+        <location filename="../ui/main_window.cpp" line="627"/>
         <source>&amp;Analysis</source>
         <translation>&amp;Аналіз</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="588"/>
+        <location filename="../ui/main_window.cpp" line="628"/>
         <source>&amp;Help</source>
         <translation>&amp;Довідка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="589"/>
+        <location filename="../ui/main_window.cpp" line="629"/>
         <source>System</source>
         <translation>Системна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="589"/>
+        <location filename="../ui/main_window.cpp" line="629"/>
         <source>Light</source>
         <translation>Світла</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="589"/>
+        <location filename="../ui/main_window.cpp" line="629"/>
         <source>Dark</source>
         <translation>Темна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="591"/>
+        <location filename="../ui/main_window.cpp" line="631"/>
         <source>System language</source>
         <translation>Мова системи</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="593"/>
+        <location filename="../ui/main_window.cpp" line="633"/>
         <source>Main toolbar</source>
         <translation>Головна панель інструментів</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="594"/>
+        <location filename="../ui/main_window.cpp" line="634"/>
+        <source>Plot tools</source>
+        <translation>Інструменти графіка</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="635"/>
         <source>Data</source>
         <translation>Дані</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="595"/>
+        <location filename="../ui/main_window.cpp" line="636"/>
         <source>Results</source>
         <translation>Результати</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="596"/>
+        <location filename="../ui/main_window.cpp" line="637"/>
         <source>Table 2 (run to run)</source>
         <translation>Таблиця 2 (між записами)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="597"/>
+        <location filename="../ui/main_window.cpp" line="638"/>
         <source>Bias accuracy</source>
         <translation>Точність зміщення</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="598"/>
+        <location filename="../ui/main_window.cpp" line="639"/>
         <source>Regions</source>
         <translation>Області</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="599"/>
+        <location filename="../ui/main_window.cpp" line="640"/>
         <source>Import log</source>
         <translation>Журнал імпорту</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="600"/>
+        <location filename="../ui/main_window.cpp" line="641"/>
         <source>What the importer reported about the opened files appears here</source>
         <translation>Тут з’являється те, що імпортер повідомив про відкриті файли</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="601"/>
+        <location filename="../ui/main_window.cpp" line="642"/>
         <source>Statistic: ADEV non-overlapping, OADEV overlapping Allan, MDEV modified, TDEV time, HDEV/OHDEV Hadamard, TOTDEV total</source>
         <translation>Статистика: ADEV без перекриття, OADEV Аллана з перекриттям, MDEV модифікована, TDEV часова, HDEV/OHDEV Адамара, TOTDEV повна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="602"/>
+        <location filename="../ui/main_window.cpp" line="643"/>
         <source>Octave τ</source>
         <translation>τ за октавами</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="996"/>
+        <location filename="../ui/main_window.cpp" line="1107"/>
         <source> — non-Gaussian differences: its interval is unreliable</source>
         <translation> — негаусові різниці: її інтервал ненадійний</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1049"/>
+        <location filename="../ui/main_window.cpp" line="1160"/>
         <source>Logs (*.csv *.txt *.tsv *.dat *.log *.gz *.bag *.db3 *.mcap *.h5 *.hdf5 *.mat);;All files (*)</source>
         <translation>Журнали (*.csv *.txt *.tsv *.dat *.log *.gz *.bag *.db3 *.mcap *.h5 *.hdf5 *.mat);;Усі файли (*)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="602"/>
+        <location filename="../ui/main_window.cpp" line="643"/>
         <source>Many τ (~20/decade)</source>
         <translation>Багато τ (~20 на декаду)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="602"/>
+        <location filename="../ui/main_window.cpp" line="643"/>
         <source>All τ</source>
         <translation>Усі τ</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="602"/>
+        <location filename="../ui/main_window.cpp" line="643"/>
         <source>Decade τ (1-2-4)</source>
         <translation>τ за декадами (1-2-4)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="604"/>
+        <location filename="../ui/main_window.cpp" line="645"/>
         <source>Which averaging times τ = m·τ0 to evaluate</source>
         <translation>Для яких часів усереднення τ = m·τ0 обчислювати</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="605"/>
+        <location filename="../ui/main_window.cpp" line="646"/>
         <source>CI 68.3 %</source>
         <translation>ДІ 68,3 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="605"/>
+        <location filename="../ui/main_window.cpp" line="646"/>
         <source>CI 90 %</source>
         <translation>ДІ 90 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="605"/>
+        <location filename="../ui/main_window.cpp" line="646"/>
         <source>CI 95 %</source>
         <translation>ДІ 95 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="605"/>
+        <location filename="../ui/main_window.cpp" line="646"/>
         <source>CI 99 %</source>
         <translation>ДІ 99 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="607"/>
+        <location filename="../ui/main_window.cpp" line="648"/>
         <source>Two-sided χ² confidence level of each point (EDF after Greenhall &amp; Riley)</source>
         <translation>Двобічний довірчий рівень χ² кожної точки (EDF за Greenhall і Riley)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="608"/>
+        <location filename="../ui/main_window.cpp" line="649"/>
         <source>Hide CIs</source>
         <translation>Сховати ДІ</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="608"/>
+        <location filename="../ui/main_window.cpp" line="649"/>
         <source>Error bars</source>
         <translation>Планки похибок</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="608"/>
+        <location filename="../ui/main_window.cpp" line="649"/>
         <source>Band</source>
         <translation>Смуга</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="610"/>
+        <location filename="../ui/main_window.cpp" line="651"/>
         <source>How the confidence intervals are drawn</source>
         <translation>Як показувати довірчі інтервали</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="611"/>
+        <location filename="../ui/main_window.cpp" line="652"/>
         <source> Region: </source>
         <translation> Область: </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="612"/>
+        <location filename="../ui/main_window.cpp" line="653"/>
         <source>Pan</source>
         <translation>Зсув</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="613"/>
+        <location filename="../ui/main_window.cpp" line="654"/>
         <source>Drag to pan, wheel to zoom (Alt+0)</source>
         <translation>Перетягуйте для зсуву, коліщатко — масштаб (Alt+0)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="617"/>
+        <location filename="../ui/main_window.cpp" line="658"/>
         <source>Drag across the plot to set the τ band fitted by this term (Alt+%1). %2</source>
         <translation>Протягніть по графіку, щоб задати смугу τ для цієї складової (Alt+%1). %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="620"/>
+        <location filename="../ui/main_window.cpp" line="661"/>
         <source>Fit term %1</source>
         <translation>Підбирати складову %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="641"/>
+        <location filename="../ui/main_window.cpp" line="728"/>
         <source>Simulating the demo session</source>
         <translation>Моделювання демонстраційного сеансу</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="649"/>
+        <location filename="../ui/main_window.cpp" line="736"/>
         <source>Demo session ready in %1 s</source>
         <translation>Демонстраційний сеанс готовий за %1 с</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="672"/>
+        <location filename="../ui/main_window.cpp" line="762"/>
         <source>%n files</source>
         <translation>
             <numerusform>%n файл</numerusform>
@@ -1843,17 +1914,17 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="674"/>
+        <location filename="../ui/main_window.cpp" line="764"/>
         <source>Importing %1</source>
         <translation>Імпорт %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="685"/>
+        <location filename="../ui/main_window.cpp" line="775"/>
         <source>Not added: %1</source>
         <translation>Не додано: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="694"/>
+        <location filename="../ui/main_window.cpp" line="784"/>
         <source>Loaded %1 (%n import warning(s))</source>
         <translation>
             <numerusform>Завантажено %1 (%n попередження імпорту)</numerusform>
@@ -1862,7 +1933,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="702"/>
+        <location filename="../ui/main_window.cpp" line="815"/>
         <source>%1: %2 rows, %3 Hz, %4 delimiter, %n warning(s)</source>
         <translation>
             <numerusform>%1: %2 рядків, %3 Гц, роздільник %4, %n попередження</numerusform>
@@ -1871,138 +1942,138 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="707"/>
+        <location filename="../ui/main_window.cpp" line="820"/>
         <source>  line %1: %2</source>
         <translation>  рядок %1: %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="708"/>
+        <location filename="../ui/main_window.cpp" line="821"/>
         <source>  … and %1 more</source>
         <translation>  … і ще %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="711"/>
+        <location filename="../ui/main_window.cpp" line="824"/>
         <source>  line %1: axis &apos;%2&apos; spike %3 dropped</source>
         <translation>  рядок %1: вісь «%2», викид %3 відкинуто</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="712"/>
+        <location filename="../ui/main_window.cpp" line="825"/>
         <source>  line %1: axis &apos;%2&apos; spike %3 replaced by %4</source>
         <translation>  рядок %1: вісь «%2», викид %3 замінено на %4</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="731"/>
+        <location filename="../ui/main_window.cpp" line="844"/>
         <source>Computing %1</source>
         <translation>Обчислення %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="761"/>
+        <location filename="../ui/main_window.cpp" line="874"/>
         <source>%1 · %2: %3 realisations of the fitted model</source>
         <translation>%1 · %2: %3 реалізацій підібраної моделі</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="764"/>
+        <location filename="../ui/main_window.cpp" line="877"/>
         <source>Monte Carlo check</source>
         <translation>Перевірка Монте-Карло</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="805"/>
+        <location filename="../ui/main_window.cpp" line="918"/>
         <source>%1 of %2 curves fitted in %3 ms</source>
         <translation>Підібрано %1 з %2 кривих за %3 мс</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="868"/>
+        <location filename="../ui/main_window.cpp" line="979"/>
         <source>Run</source>
         <translation>Запис</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="871"/>
+        <location filename="../ui/main_window.cpp" line="982"/>
         <source>τ_opt (s)</source>
         <translation>τ_opt (с)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="871"/>
+        <location filename="../ui/main_window.cpp" line="982"/>
         <source>σ_min (%1)</source>
         <translation>σ_min (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="871"/>
+        <location filename="../ui/main_window.cpp" line="982"/>
         <source>χ²/dof</source>
         <translation>χ²/ст. св.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="893"/>
+        <location filename="../ui/main_window.cpp" line="1004"/>
         <source>eq. 11 (N, B, K)</source>
         <translation>рівн. 11 (N, B, K)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="896"/>
+        <location filename="../ui/main_window.cpp" line="1007"/>
         <source>no minimum: τ_opt ≥ %1 s</source>
         <translation>мінімуму немає: τ_opt ≥ %1 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="897"/>
+        <location filename="../ui/main_window.cpp" line="1008"/>
         <source>no minimum in the model</source>
         <translation>у моделі немає мінімуму</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="918"/>
+        <location filename="../ui/main_window.cpp" line="1029"/>
         <source>mean</source>
         <translation>середнє</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="918"/>
+        <location filename="../ui/main_window.cpp" line="1029"/>
         <source>CI low (%1 %)</source>
         <translation>ДІ нижня (%1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="919"/>
+        <location filename="../ui/main_window.cpp" line="1030"/>
         <source>CI high (%1 %)</source>
         <translation>ДІ верхня (%1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="919"/>
+        <location filename="../ui/main_window.cpp" line="1030"/>
         <source>SD (run to run)</source>
         <translation>СКВ (між записами)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="975"/>
+        <location filename="../ui/main_window.cpp" line="1086"/>
         <source>τ = %1 s   σ = %2</source>
         <translation>τ = %1 с   σ = %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="991"/>
+        <location filename="../ui/main_window.cpp" line="1102"/>
         <source>   %1 · %2: σ(%3 s) = %4, local slope %5</source>
         <translation>   %1 · %2: σ(%3 с) = %4, локальний нахил %5</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1008"/>
+        <location filename="../ui/main_window.cpp" line="1119"/>
         <source>Unknown image type: use .png, .svg or .pdf</source>
         <translation>Невідомий тип зображення: використовуйте .png, .svg або .pdf</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1036"/>
-        <location filename="../ui/main_window.cpp" line="1042"/>
+        <location filename="../ui/main_window.cpp" line="1147"/>
+        <location filename="../ui/main_window.cpp" line="1153"/>
         <source>Export plot</source>
         <translation>Експорт графіка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1037"/>
+        <location filename="../ui/main_window.cpp" line="1148"/>
         <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
         <translation>Зображення PNG (*.png);;Рисунок SVG (*.svg);;Документ PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1043"/>
+        <location filename="../ui/main_window.cpp" line="1154"/>
         <source>Saved %1</source>
         <translation>Збережено %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1048"/>
+        <location filename="../ui/main_window.cpp" line="1159"/>
         <source>Open sensor logs</source>
         <translation>Відкрити журнали датчиків</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="1084"/>
+        <location filename="../ui/main_window.cpp" line="1195"/>
         <source>%1 + %n more</source>
         <translation>
             <numerusform>%1 і ще %n</numerusform>
@@ -2011,12 +2082,12 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1107"/>
+        <location filename="../ui/main_window.cpp" line="1218"/>
         <source>About Allanite</source>
         <translation>Про Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1108"/>
+        <location filename="../ui/main_window.cpp" line="1219"/>
         <source>&lt;h3&gt;Allanite %1&lt;/h3&gt;&lt;p&gt;An Allan-variance workbench for inertial sensors: Allan-family statistics with confidence intervals, the five-term IEEE noise model, and the optimal bias-averaging time after A. V. Rudyk.&lt;/p&gt;&lt;p&gt;Licence: GNU General Public License, version 3 or later.&lt;/p&gt;&lt;p&gt;Built with Qt %2, QCustomPlot, Eigen, Ceres Solver, Boost.Math and FFTW.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Allanite %1&lt;/h3&gt;&lt;p&gt;Робоче місце аналізу варіації Аллана для інерціальних датчиків: статистики сімейства Аллана з довірчими інтервалами, п’ятискладова модель шуму IEEE та оптимальний час усереднення зміщення за О. В. Рудиком.&lt;/p&gt;&lt;p&gt;Ліцензія: GNU General Public License, версія 3 або новіша.&lt;/p&gt;&lt;p&gt;Зібрано з Qt %2, QCustomPlot, Eigen, Ceres Solver, Boost.Math і FFTW.&lt;/p&gt;</translation>
     </message>
@@ -2024,57 +2095,97 @@
 <context>
     <name>allanite::ui::RegionPanel</name>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="44"/>
+        <location filename="../ui/widgets/region_panel.cpp" line="67"/>
         <source>Remove %1 region</source>
         <translation>Вилучити область %1</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="49"/>
+        <location filename="../ui/widgets/region_panel.cpp" line="73"/>
         <source>Remove all regions</source>
         <translation>Вилучити всі області</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="54"/>
+        <location filename="../ui/widgets/region_panel.cpp" line="78"/>
         <source>Term</source>
         <translation>Складова</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="54"/>
+        <location filename="../ui/widgets/region_panel.cpp" line="78"/>
         <source>τ min (s)</source>
         <translation>τ мін (с)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="54"/>
+        <location filename="../ui/widgets/region_panel.cpp" line="78"/>
         <source>τ max (s)</source>
         <translation>τ макс (с)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="55"/>
+        <location filename="../ui/widgets/region_panel.cpp" line="78"/>
+        <source>Applies to</source>
+        <translation>Стосується</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/region_panel.cpp" line="78"/>
+        <source>Curves fitted with it</source>
+        <translation>Криві, що апроксимуються з нею</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/region_panel.cpp" line="79"/>
         <source>Remove</source>
         <translation>Вилучити</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="56"/>
+        <location filename="../ui/widgets/region_panel.cpp" line="80"/>
         <source>Remove the selected region: its term is fitted outside all regions again</source>
         <translation>Вилучити вибрану область: її складову знову підбиратимуть поза всіма областями</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="57"/>
+        <location filename="../ui/widgets/region_panel.cpp" line="81"/>
         <source>Remove all</source>
         <translation>Вилучити всі</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="58"/>
-        <source>Double-click a bound to edit it; drag on the plot with a term selected to draw a region</source>
-        <translation>Двічі клацніть межу, щоб її змінити; протягніть по графіку з вибраною складовою, щоб намалювати область</translation>
+        <location filename="../ui/widgets/region_panel.cpp" line="82"/>
+        <source>Double-click a bound to edit it; drag on a plot pane with a term selected to draw a region for that pane&apos;s quantity; “Applies to” narrows it to one axis (every run)</source>
+        <translation>Двічі клацніть межу, щоб змінити її; з вибраним членом протягніть на панелі графіка, щоб задати область для величини цієї панелі; «Стосується» звужує її до однієї осі (у кожному запуску)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="73"/>
+        <location filename="../ui/widgets/region_panel.cpp" line="94"/>
+        <source>Every curve</source>
+        <translation>Усі криві</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/region_panel.cpp" line="98"/>
+        <source>%1: all axes</source>
+        <translation>%1: усі осі</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/region_panel.cpp" line="103"/>
+        <source>%1 only (every run)</source>
+        <translation>лише %1 (кожен запуск)</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/region_panel.cpp" line="125"/>
         <source>%1 region</source>
         <translation>Область %1</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="97"/>
+        <location filename="../ui/widgets/region_panel.cpp" line="136"/>
+        <source>Which curves this band is fitted on</source>
+        <translation>На яких кривих апроксимується ця смуга</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/region_panel.cpp" line="145"/>
+        <source>none (narrower bands replace it)</source>
+        <translation>жодна (її замінюють вужчі смуги)</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/region_panel.cpp" line="164"/>
+        <source>Apply %1 region to other curves</source>
+        <translation>Застосувати область %1 до інших кривих</translation>
+    </message>
+    <message>
+        <location filename="../ui/widgets/region_panel.cpp" line="179"/>
         <source>Edit %1 region</source>
         <translation>Змінити область %1</translation>
     </message>
@@ -2153,18 +2264,18 @@
 <context>
     <name>allanite::ui::TimeSeriesView</name>
     <message>
-        <location filename="../ui/plot/time_series_view.cpp" line="55"/>
         <location filename="../ui/plot/time_series_view.cpp" line="88"/>
+        <location filename="../ui/plot/time_series_view.cpp" line="141"/>
         <source>Time (s)</source>
         <translation>Час (с)</translation>
     </message>
     <message>
-        <location filename="../ui/plot/time_series_view.cpp" line="56"/>
+        <location filename="../ui/plot/time_series_view.cpp" line="143"/>
         <source>Sample (SI)</source>
         <translation>Відлік (SI)</translation>
     </message>
     <message>
-        <location filename="../ui/plot/time_series_view.cpp" line="119"/>
+        <location filename="../ui/plot/time_series_view.cpp" line="148"/>
         <source>Sample (%1)</source>
         <translation>Відлік (%1)</translation>
     </message>
