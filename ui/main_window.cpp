@@ -27,6 +27,7 @@
 #include <QTableWidgetItem>
 #include <QToolBar>
 #include <QUndoStack>
+#include <algorithm>
 #include <cmath>
 
 #include "allanite/bias.hpp"
@@ -90,6 +91,30 @@ const TermRecord* termOf(const AxisRecord& a, int t) {
   for (const TermRecord& tr : a.terms)
     if (termIndex(tr.term) == t) return &tr;
   return nullptr;
+}
+
+// The chosen term set and whether it describes the curve: "N,B,K" or "N,B — not adequate".
+QString modelCell(const AxisRecord& a) {
+  const QString terms = QString::fromStdString(a.model_terms);
+  return a.fit_quality.adequate ? terms : MainWindow::tr("%1 — not adequate").arg(terms);
+}
+
+// Adequacy, misfit bands and fit range of one fit, for a tooltip.
+QString modelTooltip(const AxisRecord& a) {
+  const FitQuality& q = a.fit_quality;
+  QStringList lines;
+  lines << (q.adequate ? MainWindow::tr("The model describes the curve: χ²/dof %1, p = %2, %3 % of the points inside its 95 % band")
+                       : MainWindow::tr("The model does not describe the curve: χ²/dof %1, p = %2, %3 % of the points inside its 95 % band; σ inflated by √(χ²/dof)"))
+               .arg(formatValue(q.reduced_chi2, 3), formatValue(q.p_value, 2), formatValue(100.0 * q.fraction_inside, 3));
+  if (!q.misfit_bands.empty()) {
+    QStringList bands;
+    for (const TauRange& b : q.misfit_bands)
+      bands << MainWindow::tr("%1–%2 s").arg(formatValue(b.tau_min, 3), formatValue(b.tau_max, 3));
+    lines << MainWindow::tr("Misfit at τ: %1").arg(bands.join(QStringLiteral(", ")));
+  }
+  lines << MainWindow::tr("Fit range τ ≥ %1 s: %2").arg(formatValue(a.fit_range.tau_min, 3), QString::fromStdString(a.fit_range.reason));
+  if (a.fit_fallback) lines << MainWindow::tr("Refitted with the paper's relative weights: the GLS fit left the data");
+  return lines.join(QLatin1Char('\n'));
 }
 
 }  // namespace
@@ -979,10 +1004,15 @@ void MainWindow::refreshTables() {
     QStringList headers{tr("Run")};
     for (int t = 0; t < 5; ++t)
       if (terms[t]) headers << QStringLiteral("%1 (%2)").arg(QString::fromLatin1(kTerms[t]), units[t].label);
-    headers << tr("τ_opt (s)") << tr("σ_min (%1)").arg(rate_unit.label) << tr("χ²/dof");
+    headers << tr("τ_opt (s)") << tr("σ_min (%1)").arg(rate_unit.label) << tr("χ²/dof") << tr("Model");
     QVector<QStringList> rows;
+    QVector<QStringList> tips;  // per cell: why a "—" (or what a cell means), "" for none
+    const int n_terms = static_cast<int>(std::count(terms.begin(), terms.end(), true));
+    const int col_tau = 1 + n_terms, col_sigma = col_tau + 1, col_chi2 = col_sigma + 1, col_model = col_chi2 + 1;
+    auto blankTips = [&]() { return QStringList(col_model + 1, QString()); };
     for (int r = 0; r < doc_->runCount(); ++r) {
       QStringList row{qs(session->runs[r].name)};
+      QStringList tip = blankTips();
       const AxisRecord* f = doc_->axisRecord(r, a);
       BiasRow br;
       br.run = qs(session->runs[r].name);
@@ -1006,16 +1036,35 @@ void MainWindow::refreshTables() {
           br.note = b.tau_opt_lower_bound > 0.0
                         ? tr("no minimum: τ_opt ≥ %1 s").arg(formatValue(b.tau_opt_lower_bound, 3))
                         : tr("no minimum in the model");
+          if (!b.reason.empty()) br.note += QStringLiteral(": ") + qs(b.reason);
         }
+        if (!f->fit_quality.adequate) br.note += (br.note.isEmpty() ? QString() : QStringLiteral("; ")) + tr("model not adequate");
         row << (br.found ? withSigma(br.tau_opt, br.tau_opt_sigma) : QStringLiteral("—"))
             << (br.found ? withSigma(br.sigma_min, b.sigma_min_sigma * rate_unit.per_si) : QStringLiteral("—"))
-            << formatValue(f->fit_chi2, 3);
+            << formatValue(f->fit_chi2, 3) << modelCell(*f);
+        if (!br.found) {
+          const QString why = b.reason.empty() ? br.note : qs(b.reason);
+          tip[col_tau] = why;
+          tip[col_sigma] = why;
+        }
+        int c = 1;
+        for (int t = 0; t < 5; ++t) {
+          if (!terms[t]) continue;
+          if (const TermRecord* tr_ = termOf(*f, t); tr_ && !tr_->determined && !tr_->reason.empty())
+            tip[c] = qs(tr_->reason);
+          ++c;
+        }
+        tip[col_model] = modelTooltip(*f);
+        tip[col_chi2] = tip[col_model];
       } else {
         for (int t = 0; t < 5; ++t)
           if (terms[t]) row << QStringLiteral("—");
         row << QString() << QString() << (f ? qs(f->fit_error) : QString());
+        const QString why = f && !f->fit_error.empty() ? qs(f->fit_error) : tr("no fit for this run");
+        for (int c = 1; c < col_tau; ++c) tip[c] = why;
       }
       rows.push_back(row);
+      tips.push_back(tip);
       bias_rows.push_back(br);
     }
     // Table 2 summary: mean, Student-t CI of the mean (n − 1 dof), run-to-run SD.
@@ -1030,16 +1079,68 @@ void MainWindow::refreshTables() {
                                tr("CI high (%1 %)").arg(formatValue(100 * (1 - alpha), 3)), tr("SD (run to run)")};
       for (int k = 0; k < 4; ++k) {
         QStringList row{labels[k]};
+        QStringList tip = blankTips();
         for (const auto& [st, per_si] : columns) {
-          if (!st || st->n == 0) { row << QStringLiteral("—"); continue; }
+          const int c = static_cast<int>(row.size());
+          if (!st || st->n == 0) {
+            row << QStringLiteral("—");
+            tip[c] = st && !st->reason.empty() ? qs(st->reason) : tr("no run has a value");
+            continue;
+          }
           const double v = k == 0 ? st->mean : k == 1 ? st->ci_low : k == 2 ? st->ci_high : st->sd;
           row << (std::isfinite(v) ? formatValue(v * per_si, 5) : QStringLiteral("—"));
+          if (!std::isfinite(v)) tip[c] = k == 0 ? tr("no value") : tr("needs two runs or more with a value");
+          else if (k == 0 && st->n_identified >= 0)
+            tip[c] = tr("mean of every run's estimate; identified in %1 of %2 runs").arg(st->n_identified).arg(st->n);
         }
-        row << QString();
+        row << QString() << QString();
         rows.push_back(row);
+        tips.push_back(tip);
       }
+      // The pooled fit: common coefficients over the runs, and whether the runs agree with them.
+      const PooledRecord& pr = rr->pooled;
+      QStringList row{pr.found && std::isfinite(pr.p_value)
+                          ? tr("pooled (p = %1)").arg(formatValue(pr.p_value, 2))
+                          : tr("pooled")};
+      QStringList tip = blankTips();
+      tip[0] = pr.found ? (std::isfinite(pr.p_value) ? tr("%1: p = %2 (χ² %3, %4 dof)")
+                                                            .arg(qs(pr.test), formatValue(pr.p_value, 3),
+                                                                 formatValue(pr.chi2, 4))
+                                                            .arg(pr.dof)
+                                                      : qs(pr.test))
+                        : qs(pr.reason);
+      for (int t = 0; t < 5; ++t) {
+        if (!terms[t]) continue;
+        const TermRecord* found = nullptr;
+        for (const TermRecord& x : pr.terms)
+          if (termIndex(x.term) == t) found = &x;
+        if (!pr.found || !found) {
+          row << QStringLiteral("—");
+          tip[row.size() - 1] = pr.found ? tr("not in the pooled fit") : qs(pr.reason);
+          continue;
+        }
+        row << coefficientText(found, units[t].per_si);
+        if (!found->determined && !found->reason.empty()) tip[row.size() - 1] = qs(found->reason);
+      }
+      const BiasAccuracyRecord& pb = pr.bias;
+      row << (pr.found && pb.found ? withSigma(pb.tau_opt.value, pb.tau_opt_sigma) : QStringLiteral("—"))
+          << (pr.found && pb.found ? withSigma(pb.sigma_min.value * rate_unit.per_si, pb.sigma_min_sigma * rate_unit.per_si)
+                                   : QStringLiteral("—"))
+          << (pr.found ? formatValue(pr.quality.reduced_chi2, 3) : QString())
+          << (pr.found ? qs(pr.model_terms) : QString());
+      if (!(pr.found && pb.found)) {
+        const QString why = !pr.found ? qs(pr.reason) : !pb.reason.empty() ? qs(pb.reason) : tr("no minimum in the pooled model");
+        tip[col_tau] = why;
+        tip[col_sigma] = why;
+      }
+      rows.push_back(row);
+      tips.push_back(tip);
     }
     table2_[a]->setContent(headers, rows);
+    for (int r = 0; r < tips.size(); ++r)
+      for (int c = 0; c < tips[r].size(); ++c)
+        if (!tips[r][c].isEmpty())
+          if (QTableWidgetItem* item = table2_[a]->item(r, c)) item->setToolTip(tips[r][c]);
     int column = 1;
     for (int t = 0; t < 5; ++t)
       if (terms[t])

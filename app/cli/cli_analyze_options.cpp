@@ -20,6 +20,8 @@ const char* analyzeOptionsHelp(bool with_no_fit) {
       "  --terms LIST      terms to fit, comma list of Q,N,B,K,R (default N,B,K)\n"
       "  --gauss-markov    add a first-order Gauss-Markov term\n"
       "  --method M        weighted (default: edf weights, Ceres, covariance) or paper (Rudyk's IWLS)\n"
+      "  --fit-range R     auto (default: the band-limited short-tau end of each curve is left out), all,\n"
+      "                    or A:B in s (A may be 'start', B 'end')\n"
       "  --region T=A:B    fit term T to the taus in [A, B] s only; A may be 'start', B 'end' (repeatable)\n"
       "  --alpha A         confidence-interval level 1-A of the run-to-run mean (default 0.05)\n";
   static const std::string with = base + "  --no-fit          curves only\n";
@@ -65,6 +67,16 @@ Result<AnalysisSettings> takeAnalysisSettings(Args& args, bool allow_no_fit) {
     auto m = parseFitMethod(*v);
     if (!m) return Error::usage("--method must be paper or weighted (got '" + *v + "')");
     s.fit.method = *m;
+  }
+  if (auto v = args.value("--fit-range")) {
+    if (*v == "all") {
+      s.fit_range = TauRange{};
+    } else if (*v != "auto") {
+      // The region syntax without a term: "0.1:end".
+      auto reg = parseRegionSpec("N=" + *v);
+      if (!reg) return Error::usage("--fit-range must be auto, all or TAU_MIN:TAU_MAX in s with 0 <= TAU_MIN < TAU_MAX (got '" + *v + "')");
+      s.fit_range = reg->second;
+    }
   }
   for (const auto& r : args.values("--region")) {
     auto reg = parseRegionSpec(r);

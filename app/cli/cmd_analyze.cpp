@@ -21,7 +21,7 @@ namespace {
 
 const char* kHelp =
     "usage: allanite-cli analyze [import options] [--stat oadev] [--taus many] [--ci LEVEL|none]\n"
-    "                            [--terms Q,N,B,K,R]\n"
+    "                            [--terms Q,N,B,K,R] [--fit-range auto|all|A:B]\n"
     "                            [--gauss-markov] [--method paper|weighted]\n"
     "                            [--region TERM=TAU_MIN:TAU_MAX]... [--alpha 0.05] [--json FILE]\n"
     "                            FILE...|--demo\n"
@@ -32,7 +32,11 @@ const char* kHelp =
     "  --demo            analyse the built-in demo session (Gemini CAS211/291-like accelerometer)\n\n"
     "Coefficients are in SI units of the input U: N in U*sqrt(s), B in U, K in U/sqrt(s),\n"
     "Q in U*s, R in U/s; tau in s. A term the data cannot determine is shown as '< bound' (its\n"
-    "2-sigma upper bound) and left out of the run-to-run statistics.\n\n";
+    "2-sigma upper bound); the run-to-run statistics use every run's estimate, identified or not\n"
+    "('(k/n id.)': identified in k of n runs); tau_opt and sigma_min of the 'mean model' row come\n"
+    "from the model of the mean coefficients (the paper's way). A fit whose chi-square under the\n"
+    "covariance of the estimates across tau rejects the model is not adequate: a warning names the\n"
+    "misfit tau bands and its sigmas are inflated by sqrt(chi2/dof).\n\n";
 
 int usage(const std::string& message) {
   printUsageError(message);
@@ -59,24 +63,29 @@ struct Column {
   std::vector<std::string> cells;  // per-run text
 };
 
+std::string estimateCell(double value, double sigma, int digits) {
+  return num(value, digits) + " ± " + num(sigma, 2);
+}
+
+// which: 0 mean, 1 CI low, 2 CI high, 3 SD, 4 the mean model's value (tau_opt, sigma_min).
 std::string statRow(const std::string& label, const std::vector<Column>& cols, const AxisSummary* summary, int which) {
   std::string row = pad(label, 22);
   for (const auto& col : cols) {
     const RunToRunStat* s = summary ? summary->find(col.quantity) : nullptr;
     std::string cell = "-";
-    if (s && s->n > 0) {
+    if (s && which == 4) {
+      if (std::isfinite(s->model_value)) cell = estimateCell(s->model_value, s->model_sigma, 4);
+    } else if (s && s->n > 0) {
       const double v = which == 0 ? s->mean : which == 1 ? s->ci_low : which == 2 ? s->ci_high : s->sd;
       cell = std::isfinite(v) ? num(v) : "-";
-      if (which == 0 && s->n < static_cast<int>(s->values.size()))
+      if (which == 0 && s->n_identified >= 0 && s->n_identified < static_cast<int>(s->values.size()))
+        cell += " (" + std::to_string(s->n_identified) + "/" + std::to_string(s->values.size()) + " id.)";
+      else if (which == 0 && s->n < static_cast<int>(s->values.size()))
         cell += " (" + std::to_string(s->n) + "/" + std::to_string(s->values.size()) + ")";
     }
     row += pad(cell, kCell);
   }
   return row + "\n";
-}
-
-std::string estimateCell(double value, double sigma, int digits) {
-  return num(value, digits) + " ± " + num(sigma, 2);
 }
 
 std::string textReport(const std::string& title, const AnalysisRecord& rec) {
@@ -129,6 +138,45 @@ std::string textReport(const std::string& title, const AnalysisRecord& rec) {
     out += statRow("CI low (" + pct + " %)", cols, &summary, 1);
     out += statRow("CI high (" + pct + " %)", cols, &summary, 2);
     out += statRow("SD (1σ, run to run)", cols, &summary, 3);
+    out += statRow("mean model (paper)", cols, &summary, 4);
+    if (const PooledRecord& pr = summary.pooled; pr.found) {
+      std::string row = pad("pooled (" + std::to_string(pr.runs) + " runs)", 22);
+      for (const auto& t : pr.terms)
+        row += pad(t.determined ? estimateCell(t.coefficient.value, t.sigma, 5) : "< " + num(t.upper_bound, 3), kCell);
+      for (std::size_t k = pr.terms.size() + 2; k < cols.size(); ++k) row += pad("", kCell);
+      row += pad(pr.bias.found ? estimateCell(pr.bias.tau_opt.value, pr.bias.tau_opt_sigma, 4) : "none", kCell);
+      row += pad(pr.bias.found ? estimateCell(pr.bias.sigma_min.value, pr.bias.sigma_min_sigma, 5) : "none", kCell);
+      out += row + "\n";
+      out += "    pooled: " + (std::isfinite(pr.p_value) ? "runs agree p = " + num(pr.p_value, 3) + " (" + pr.test + ")" : pr.test) +
+             "; fit " + (pr.quality.adequate ? "adequate" : "NOT adequate") + " (χ²/dof " + num(pr.quality.reduced_chi2, 3) + ")\n";
+    } else if (!pr.reason.empty()) {
+      out += "    pooled: none (" + pr.reason + ")\n";
+    }
+    // What a reader needs beside the numbers: adequacy, the floor, and the reason for every "none".
+    for (const AxisRecord& a : rec.axes) {
+      if (a.axis != summary.axis || !a.has_fit) continue;
+      const FitQuality& q = a.fit_quality;
+      std::string line = "  " + a.run + ": fit " + (q.adequate ? "adequate" : "NOT adequate") + " (χ²/dof " +
+                         num(q.reduced_chi2, 3) + ", p " + num(q.p_value, 2) + ", " +
+                         num(100.0 * q.fraction_inside, 3) + " % of points inside the model's 95 % band";
+      if (!q.adequate) line += ", sigmas × " + num(q.sigma_inflation, 3);
+      line += ")";
+      if (!q.misfit_bands.empty()) {
+        line += "; misfit at τ";
+        for (std::size_t k = 0; k < q.misfit_bands.size() && k < 4; ++k)
+          line += std::string(k ? "," : "") + " " + num(q.misfit_bands[k].tau_min, 3) + "–" + num(q.misfit_bands[k].tau_max, 3) + " s";
+        if (q.misfit_bands.size() > 4) line += ", …";
+      }
+      out += line + "\n";
+      out += "    model " + (a.model_terms.empty() ? std::string("(no term)") : a.model_terms) + "; fit range τ " +
+             num(a.fit_range.tau_min, 3) + "–" + (std::isfinite(a.fit_range.tau_max) ? num(a.fit_range.tau_max, 3) + " s" : std::string("end")) +
+             " (" + a.fit_range.reason + ")\n";
+      if (a.bias.floor.found)
+        out += "    measured floor σ = " + num(a.bias.floor.dev, 4) + " [" + num(a.bias.floor.dev_lo, 3) + ", " +
+               num(a.bias.floor.dev_hi, 3) + "] (95 %) at τ = " + num(a.bias.floor.tau, 3) + " s; σ_min " +
+               (a.bias.agrees_with_floor ? "agrees" : "does not agree") + "\n";
+      if (!a.bias.found && !a.bias.reason.empty()) out += "    τ_opt none: " + a.bias.reason + "\n";
+    }
   }
   return out;
 }

@@ -74,6 +74,9 @@ Status AnalysisSettings::validate() const {
     if (key.empty()) return Error::usage("a scoped region set needs a quantity or axis key");
     if (auto st = checkRegions(regions, " for '" + key + "'"); !st) return st;
   }
+  if (fit_range && (!(fit_range->tau_min >= 0.0 && fit_range->tau_max > fit_range->tau_min) || std::isnan(fit_range->tau_max)))
+    return Error::usage("the fit range needs 0 <= tau_min < tau_max (got " + formatExact(fit_range->tau_min) + ":" +
+                        formatExact(fit_range->tau_max) + ")");
   if (fit.max_iterations < 1) return Error::usage("the fit needs at least one iteration");
   if (!(fit.tolerance > 0.0 && std::isfinite(fit.tolerance))) return Error::usage("the fit tolerance must be positive");
   if (!(fit.identify_sigmas > 0.0 && std::isfinite(fit.identify_sigmas)) || !(fit.bound_sigmas > 0.0 && std::isfinite(fit.bound_sigmas)))
@@ -119,6 +122,7 @@ bool AnalysisSettings::operator==(const AnalysisSettings& o) const {
     for (int i = 0; i < kNumTerms; ++i)
       if (!sameRange(regions[static_cast<std::size_t>(i)], it->second[static_cast<std::size_t>(i)])) return false;
   }
+  if (!sameRange(fit_range, o.fit_range)) return false;
   return fit.method == o.fit.method && fit.terms == o.fit.terms && fit.gauss_markov == o.fit.gauss_markov &&
          fit.max_iterations == o.fit.max_iterations && fit.tolerance == o.fit.tolerance &&
          fit.identify_sigmas == o.fit.identify_sigmas && fit.bound_sigmas == o.fit.bound_sigmas &&

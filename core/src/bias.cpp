@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "allanite/simulate.hpp"
+#include "allanite/text_format.hpp"
 #include "model_error.hpp"
 
 namespace allanite {
@@ -144,6 +145,22 @@ Result<BiasAccuracy> biasAccuracy(const NoiseModel& model, const Eigen::Matrix<d
     out.tau_opt_sigma = out.has_minimum ? std::sqrt(std::max(0.0, C(0, 0))) : 0.0;
     out.var_min_sigma = std::sqrt(std::max(0.0, C(1, 1)));
     out.sigma_min_sigma = out.sigma_min > 0.0 ? out.var_min_sigma / (2.0 * out.sigma_min) : 0.0;
+    // Positive quantities: +/- 2 sigma on the log scale (delta method), never below zero.
+    auto logInterval = [](double v, double sd, double& lo, double& hi) {
+      if (!(v > 0.0) || !std::isfinite(v)) return;
+      const double s = std::isfinite(sd) ? sd / v : 0.0;
+      lo = v * std::exp(-2.0 * s);
+      hi = v * std::exp(2.0 * s);
+    };
+    if (out.has_minimum) logInterval(out.tau_opt, out.tau_opt_sigma, out.tau_opt_lo, out.tau_opt_hi);
+    logInterval(out.var_min, out.var_min_sigma, out.var_min_lo, out.var_min_hi);
+    logInterval(out.sigma_min, out.sigma_min_sigma, out.sigma_min_lo, out.sigma_min_hi);
+  }
+  if (!out.has_minimum) {
+    const bool rising = p[3] > 0.0 || p[4] > 0.0 || (gm && p[kParamMarkovSigma] > 0.0);
+    out.reason = rising ? "no falling term (Q, N or Gauss-Markov): the model rises from the shortest tau"
+                        : "no rising term (K, R or Gauss-Markov): the model keeps falling, sigma_min is only the "
+                          "floor it approaches (a lower bound)";
   }
   return out;
 }
@@ -156,7 +173,29 @@ Result<BiasAccuracy> biasAccuracy(const FitResult& fit) {
     NoiseModel bound = fit.model;
     bound.set(Term::K, K.upper_bound);
     const Minimum mn = minimumOf(bound);
-    if (mn.found) r->tau_opt_lower_bound = mn.tau;  // a larger K can only shorten tau_opt
+    if (mn.found) {
+      r->tau_opt_lower_bound = mn.tau;  // a larger K can only shorten tau_opt
+      r->reason += "; K < " + formatNumber(K.upper_bound, 3) + " gives tau_opt > " + formatNumber(mn.tau, 3) + " s";
+    }
+  }
+  r->floor = fit.floor;
+  r->minimum_in_data = r->has_minimum && r->tau_opt >= fit.tau_first && r->tau_opt <= fit.tau_last;
+  if (fit.floor.found) {
+    // Without a minimum sigma_min is a lower bound: it agrees when it does not exceed the floor.
+    const double v = r->sigma_min;
+    r->agrees_with_floor = r->has_minimum ? (v >= fit.floor.dev_lo && v <= fit.floor.dev_hi) : v <= fit.floor.dev_hi;
+    const std::string empirical = "the data's own minimum sigma = " + formatNumber(fit.floor.dev, 3) + " [" +
+                                  formatNumber(fit.floor.dev_lo, 3) + ", " + formatNumber(fit.floor.dev_hi, 3) +
+                                  "] (95 %) at tau = " + formatNumber(fit.floor.tau, 3) + " s is the empirical answer";
+    if (!r->minimum_in_data)
+      r->note = (r->has_minimum ? "the model's minimum (tau_opt = " + formatNumber(r->tau_opt, 3) +
+                                      " s) lies outside the fitted data (" + formatNumber(fit.tau_first, 3) + "-" +
+                                      formatNumber(fit.tau_last, 3) + " s): "
+                                : "the model has no minimum within the data: ") +
+                empirical;
+    else if (!r->agrees_with_floor)
+      r->note = "sigma_min = " + formatNumber(r->sigma_min, 3) + " lies outside the 95 % interval of the measured floor; " +
+                empirical;
   }
   return r;
 }

@@ -7,7 +7,11 @@
 #include <cmath>
 #include <numbers>
 
+#include <boost/math/distributions/chi_squared.hpp>
+#include <boost/math/special_functions/gamma.hpp>
+
 #include "allanite/fit.hpp"
+#include "allanite/text_format.hpp"
 #include "fit_internal.hpp"
 #include "model_error.hpp"
 
@@ -191,30 +195,6 @@ std::optional<Eigen::VectorXd> solveUnconstrained(const Eigen::MatrixXd& A, cons
   return Eigen::VectorXd(s.scale.cwiseProduct(x));
 }
 
-std::optional<Eigen::MatrixXd> sandwichCovariance(const Eigen::MatrixXd& J, const Eigen::MatrixXd& W,
-                                                  const Eigen::VectorXd& v) {
-  const Eigen::Index p = J.cols();
-  if (p == 0) return Eigen::MatrixXd(0, 0);
-  Eigen::VectorXd scale(p);
-  for (Eigen::Index j = 0; j < p; ++j) {
-    const double d = (W.col(j).array() * J.col(j).array().square()).sum();
-    if (!std::isfinite(d) || d <= 0.0) return std::nullopt;
-    scale(j) = 1.0 / std::sqrt(d);
-  }
-  const Eigen::MatrixXd Js = J * scale.asDiagonal();
-  const Eigen::MatrixXd WJ = (W.array() * Js.array()).matrix();  // n x p
-  const Eigen::MatrixXd M = WJ.transpose() * Js;
-  const Eigen::MatrixXd S = WJ.transpose() * v.asDiagonal() * WJ;
-  Eigen::FullPivLU<Eigen::MatrixXd> lu(M);
-  lu.setThreshold(1e-15);
-  if (lu.rank() < p) return std::nullopt;
-  const Eigen::MatrixXd Minv = lu.inverse();
-  Eigen::MatrixXd cov = Minv * S * Minv.transpose();
-  cov = scale.asDiagonal() * cov * scale.asDiagonal();
-  if (!cov.allFinite()) return std::nullopt;
-  return cov;
-}
-
 Eigen::VectorXd markovTimeDerivative(const FitProblem& prob, double theta_gm, double gm_time) {
   const auto n = static_cast<Eigen::Index>(prob.tau.size());
   Eigen::VectorXd d(n);
@@ -236,6 +216,70 @@ std::vector<double> markovTimeGrid(const FitProblem& prob) {
   return grid;
 }
 
+Eigen::MatrixXd dataCovariance(const FitProblem& prob, const std::vector<int>& params, const Eigen::VectorXd& theta,
+                               double gm_time) {
+  const auto n = static_cast<Eigen::Index>(prob.tau.size());
+  NoiseModel model;
+  model.enabled.fill(false);
+  model.coef.fill(0.0);
+  Eigen::VectorXd p = Eigen::VectorXd::Zero(n);
+  for (std::size_t j = 0; j < params.size(); ++j) {
+    const double th = std::max(theta(static_cast<Eigen::Index>(j)), 0.0);
+    const int id = params[j];
+    if (id < kNumTerms)
+      model.set(static_cast<Term>(id), std::sqrt(th));
+    else if (id == kParamMarkovSigma && th > 0.0)
+      model.gauss_markov = GaussMarkov{std::sqrt(th), gm_time};
+    for (Eigen::Index i = 0; i < n; ++i) p(i) += th * basisValue(id, prob.tau[static_cast<std::size_t>(i)], gm_time);
+  }
+  // 2 p^2 / edf: the chi-square marginal of each point (with p floored at 1e-3 y so that a
+  // vanishing model cannot give a point infinite weight).
+  Eigen::VectorXd v(n), v_floor(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const double pm = std::max(p(i), 1e-3 * prob.y[k]);
+    v(i) = 2.0 * pm * pm / prob.edf[k];
+    v_floor(i) = 2.0 * std::pow(1e-3 * prob.y[k], 2) / prob.edf[k];
+  }
+  if (!prob.structure) return Eigen::MatrixXd(v.asDiagonal());
+  Eigen::MatrixXd C = prob.structure->covariance(model);
+  if (!prob.structure_rows.empty()) C = Eigen::MatrixXd(C(prob.structure_rows, prob.structure_rows));
+  Eigen::VectorXd target(n);
+  for (Eigen::Index i = 0; i < n; ++i) target(i) = prob.exact_structure ? std::max(C(i, i), v_floor(i)) : v(i);
+  // Rescale rows and columns to the target variances: keeps the correlations (and definiteness).
+  Eigen::VectorXd f(n);
+  for (Eigen::Index i = 0; i < n; ++i) f(i) = C(i, i) > 0.0 ? std::sqrt(target(i) / C(i, i)) : 0.0;
+  C = f.asDiagonal() * C * f.asDiagonal();
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (!(C(i, i) > 0.0)) C(i, i) = target(i);
+  return C;
+}
+
+std::optional<Eigen::MatrixXd> sandwichCovarianceFull(const Eigen::MatrixXd& J, const Eigen::MatrixXd& W,
+                                                      const Eigen::MatrixXd& C) {
+  const Eigen::Index p = J.cols();
+  if (p == 0) return Eigen::MatrixXd(0, 0);
+  Eigen::VectorXd scale(p);
+  for (Eigen::Index j = 0; j < p; ++j) {
+    const double d = (W.col(j).array() * J.col(j).array().square()).sum();
+    if (!std::isfinite(d) || d <= 0.0) return std::nullopt;
+    scale(j) = 1.0 / std::sqrt(d);
+  }
+  const Eigen::MatrixXd Js = J * scale.asDiagonal();
+  const Eigen::MatrixXd WJ = (W.array() * Js.array()).matrix();  // n x p
+  const Eigen::MatrixXd M = WJ.transpose() * Js;
+  const Eigen::MatrixXd S = WJ.transpose() * C * WJ;
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(M);
+  lu.setThreshold(1e-15);
+  if (lu.rank() < p) return std::nullopt;
+  const Eigen::MatrixXd Minv = lu.inverse();
+  Eigen::MatrixXd cov = Minv * S * Minv.transpose();
+  cov = scale.asDiagonal() * cov * scale.asDiagonal();
+  cov = 0.5 * (cov + cov.transpose());
+  if (!cov.allFinite()) return std::nullopt;
+  return cov;
+}
+
 }  // namespace detail
 
 namespace {
@@ -253,6 +297,9 @@ Status validateOptions(const FitOptions& o) {
       return detail::modelError(ErrorCode::Usage, "the region of " + std::string(termName(static_cast<Term>(j))) +
                                                       " must have 0 <= tau_min < tau_max");
   }
+  if (!(o.range.tau_min >= 0.0) || std::isnan(o.range.tau_max) || !(o.range.tau_max > o.range.tau_min))
+    return detail::modelError(ErrorCode::Usage, "the fit range must have 0 <= tau_min < tau_max");
+  if (o.reweight_steps < 0) return detail::modelError(ErrorCode::Usage, "reweight_steps must be >= 0");
   if (o.max_iterations < 1 || o.max_iterations > 100000)
     return detail::modelError(ErrorCode::Usage, "max_iterations must be in 1..100000");
   if (!(o.tolerance > 0.0) || !(o.identify_sigmas >= 0.0) || !(o.bound_sigmas >= 0.0) ||
@@ -325,16 +372,333 @@ Eigen::MatrixXd jacobianWeights(const FitSolution& s) {
 }
 
 std::optional<Eigen::MatrixXd> thetaCovariance(const FitProblem& prob, const FitSolution& s) {
-  Eigen::VectorXd v = s.variance;
-  for (Eigen::Index i = 0; i < v.size(); ++i) v(i) *= prob.kappa[static_cast<std::size_t>(i)];
-  if (s.solver_covariance && !detail::anyRegion(prob.options) && prob.options.method == FitMethod::Weighted) {
-    // Ceres's covariance assumes independent points; scale it by the mean points per octave.
-    double kbar = 0.0;
-    for (double k : prob.kappa) kbar += k;
-    kbar /= static_cast<double>(prob.kappa.size());
-    return Eigen::MatrixXd(*s.solver_covariance * kbar);
+  if (prob.options.method == FitMethod::Weighted) return s.solver_covariance;
+  // The paper's estimating equations, with the model's covariance of the points (sandwich).
+  return detail::sandwichCovarianceFull(jacobian(prob, s), jacobianWeights(s),
+                                        detail::dataCovariance(prob, s.params, s.theta, s.gm_time));
+}
+
+// r^T C^-1 r for the model (params, theta, gm_time) under its own covariance.
+double glsChi2(const FitProblem& prob, const std::vector<int>& params, const Eigen::VectorXd& theta, double gm_time,
+               const Eigen::MatrixXd& C) {
+  const Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(prob.y.data(), static_cast<Eigen::Index>(prob.y.size()));
+  const Eigen::VectorXd r = params.empty() ? y : Eigen::VectorXd(y - detail::basisMatrix(prob, params, gm_time) * theta);
+  const Eigen::VectorXd sd = C.diagonal().cwiseSqrt();
+  const Eigen::MatrixXd R = sd.cwiseInverse().asDiagonal() * C * sd.cwiseInverse().asDiagonal();
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(R);
+  const Eigen::VectorXd rs = r.cwiseQuotient(sd);
+  const double chi2 = rs.dot(ldlt.solve(rs));
+  return std::isfinite(chi2) ? std::max(chi2, 0.0) : std::numeric_limits<double>::max();
+}
+
+// -2 log L of the Gaussian approximation, r^T C^-1 r + log det C, with C the model's own
+// covariance: compares nested models whose covariances differ (chi-square alone favours the
+// model with the larger variances).
+double glsDeviance(const FitProblem& prob, const std::vector<int>& params, const Eigen::VectorXd& theta, double gm_time) {
+  const Eigen::MatrixXd C = detail::dataCovariance(prob, params, theta, gm_time);
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(C);
+  double logdet = 0.0;
+  for (Eigen::Index i = 0; i < C.rows(); ++i) logdet += std::log(std::max(ldlt.vectorD()(i), std::numeric_limits<double>::min()));
+  return glsChi2(prob, params, theta, gm_time, C) + logdet;
+}
+
+double chi2PValue(double chi2, int dof) {
+  if (dof <= 0) return 1.0;
+  if (!(chi2 < std::numeric_limits<double>::max())) return 0.0;
+  if (chi2 > dof + 60.0 * std::sqrt(2.0 * dof) + 200.0) return 0.0;  // far in the tail (and boost's series gives up)
+  try {
+    return boost::math::gamma_q(0.5 * dof, 0.5 * chi2);
+  } catch (const std::exception&) {
+    return chi2 > dof ? 0.0 : 1.0;
   }
-  return detail::sandwichCovariance(jacobian(prob, s), jacobianWeights(s), v);
+}
+
+// The 2.5 % / 97.5 % chi-square quantile (nu > 0; prob is one of the two), without exceptions.
+// Wilson & Hilferty (1931) from nu = 30 on (relative error < 1e-3 there, and far cheaper than
+// boost's inversion, which a fit calls twice per point) and when boost refuses.
+double chi2Quantile(double nu, double prob) {
+  auto wilsonHilferty = [&] {
+    const double z = prob < 0.5 ? -1.959964 : 1.959964;
+    const double a = 2.0 / (9.0 * nu);
+    return nu * std::pow(std::max(0.0, 1.0 - a + z * std::sqrt(a)), 3);
+  };
+  if (nu >= 30.0) return wilsonHilferty();
+  try {
+    return boost::math::quantile(boost::math::chi_squared(nu), prob);
+  } catch (const std::exception&) {
+    return wilsonHilferty();
+  }
+}
+
+// The factor on the parameter covariance when the model does not describe the data:
+// chi2 / dof (sigma times sqrt(chi2/dof)) when the p-value is below adequacy_alpha, else 1.
+double inflationOf(const FitOptions& o, double chi2, int dof) {
+  if (dof <= 0 || chi2PValue(chi2, dof) >= o.adequacy_alpha) return 1.0;
+  return std::max(1.0, chi2 / dof);
+}
+
+
+std::string formatRatio(double v) { return formatNumber(v, 3); }
+std::string formatP(double p) { return p < 1e-4 ? "< 1e-4" : formatNumber(p, 2); }
+
+std::string misfitText(const std::vector<TauRange>& bands) {
+  if (bands.empty()) return "";
+  std::string out = "; misfit at tau ";
+  for (std::size_t k = 0; k < bands.size() && k < 6; ++k) {
+    if (k) out += ", ";
+    out += formatNumber(bands[k].tau_min, 3);
+    if (bands[k].tau_max > bands[k].tau_min) out += "-" + formatNumber(bands[k].tau_max, 3);
+    out += " s";
+  }
+  if (bands.size() > 6) out += ", ...";
+  return out;
+}
+
+// The points a fit can use (finite, in range), in tau order; `skipped` counts the others.
+std::vector<std::size_t> usablePoints(std::span<const DevPoint> curve, int& skipped) {
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < curve.size(); ++i) {
+    const auto& p = curve[i];
+    // Beyond these the squares and basis functions (3/tau^2, tau^2/2) leave the double range.
+    if (std::isfinite(p.tau) && p.tau >= 1e-100 && p.tau <= 1e100 && std::isfinite(p.dev) && p.dev > 1e-150 &&
+        p.dev < 1e150)
+      order.push_back(i);
+    else
+      ++skipped;
+  }
+  std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return curve[a].tau < curve[b].tau; });
+  return order;
+}
+
+// The usable points inside the fitted range (in their tau order).
+std::vector<std::size_t> inRange(std::span<const DevPoint> curve, const std::vector<std::size_t>& order,
+                                 const TauRange& range) {
+  std::vector<std::size_t> out;
+  for (std::size_t i : order)
+    if (range.contains(curve[i].tau)) out.push_back(i);
+  return out;
+}
+
+// The log length the curve implies, T = max (n + 2m) tau0 (0 without cluster sizes).
+double impliedLength(std::span<const DevPoint> curve, const std::vector<std::size_t>& order) {
+  double total_time = 0.0;
+  for (std::size_t i : order) {
+    const auto& p = curve[i];
+    if (p.m > 0 && p.n > 0)
+      total_time = std::max(total_time, static_cast<double>(p.n + 2 * p.m) * p.tau / static_cast<double>(p.m));
+  }
+  return total_time;
+}
+
+// More points than this make the n x n covariance (and its n^2 x frequencies integrals) too
+// slow for a live refit; such grids ("all") are fitted with the diagonal.
+constexpr std::size_t kMaxStructurePoints = 600;
+
+// The structure is built for every usable point of the curve (`every`) and the fit uses the rows
+// of its points (`order`, a subsequence): one cached structure per curve, whatever the fit range.
+std::string setUpCovariance(FitProblem& prob, std::span<const DevPoint> curve, const std::vector<std::size_t>& every,
+                            const std::vector<std::size_t>& order, double total_time, std::vector<std::string>& warnings) {
+  const std::string diagonal = "diagonal 2 sigma^4/edf per point: correlations across tau ignored";
+  std::vector<std::int64_t> m;
+  std::vector<double> tau0s;
+  std::int64_t samples = 0;
+  if (order.empty()) return diagonal;
+  for (std::size_t i : every) {
+    const auto& p = curve[i];
+    if (p.m <= 0 || p.n <= 0) return diagonal + " (the curve has no cluster sizes)";
+    m.push_back(p.m);
+    tau0s.push_back(p.tau / static_cast<double>(p.m));
+    samples = std::max(samples, p.n + 2 * p.m - 1);  // overlapping AVAR: n = N - 2m + 1
+  }
+  std::vector<double> sorted = tau0s;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
+  const double tau0 = sorted[sorted.size() / 2];
+  for (double t : tau0s)
+    if (!(std::abs(t / tau0 - 1.0) < 1e-6)) return diagonal + " (tau is not m tau0 on every point)";
+  const bool exact = prob.options.statistic == Statistic::Oadev;
+  if (!exact) samples = static_cast<std::int64_t>(std::llround(total_time / tau0));
+  const std::int64_t max_m = *std::max_element(m.begin(), m.end());
+  if (samples < 2 * max_m) return diagonal + " (the record is shorter than 2 m tau0)";
+  if (every.size() > kMaxStructurePoints) {
+    warnings.push_back("more than " + std::to_string(kMaxStructurePoints) +
+                       " points: the covariance across tau is not computed and the sigmas are too small; use a "
+                       "sparser tau grid");
+    return diagonal + " (too many points)";
+  }
+  prob.structure = AvarCovariance::cached(m, samples, tau0);
+  prob.exact_structure = exact;
+  prob.structure_rows.clear();
+  if (order.size() != every.size()) {
+    std::size_t k = 0;
+    for (std::size_t e = 0; e < every.size() && k < order.size(); ++e)
+      if (every[e] == order[k]) {
+        prob.structure_rows.push_back(static_cast<Eigen::Index>(e));
+        ++k;
+      }
+  }
+  return exact ? "overlapping Allan variance: asymptotic covariance across tau from the model's spectrum"
+               : "variances from each point's edf, correlations of the overlapping Allan variance";
+}
+
+Eigen::VectorXd dataOf(const FitProblem& prob) {
+  return Eigen::Map<const Eigen::VectorXd>(prob.y.data(), static_cast<Eigen::Index>(prob.y.size()));
+}
+
+// The covariance of the points under the fitted model; without a model, the data's own diagonal.
+Eigen::MatrixXd finalCovariance(const FitProblem& prob, const FitSolution& sol) {
+  if (!sol.params.empty()) return detail::dataCovariance(prob, sol.params, sol.theta, sol.gm_time);
+  Eigen::VectorXd v(static_cast<Eigen::Index>(prob.y.size()));
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    v(i) = 2.0 * prob.y[static_cast<std::size_t>(i)] * prob.y[static_cast<std::size_t>(i)] / prob.edf[static_cast<std::size_t>(i)];
+  return Eigen::MatrixXd(v.asDiagonal());
+}
+
+// Requested but not identified terms: refit with the identified terms plus this one, without
+// the sign constraint, under the final model's covariance. The estimate is max(theta_hat, 0),
+// the upper bound sqrt(max(theta_hat, 0) + k sigma).
+void fillUpperBounds(const FitProblem& prob, const FitSolution& sol, const std::vector<int>& requested,
+                     const FitOptions& options, const std::array<std::string, kNumFitParams>& reasons,
+                     FitResult& result) {
+  const Eigen::VectorXd y = dataOf(prob);
+  const Eigen::MatrixXd C0 = finalCovariance(prob, sol);
+  const int dof0 = static_cast<int>(y.size()) - static_cast<int>(sol.params.size());
+  const double infl = inflationOf(options, glsChi2(prob, sol.params, sol.theta, sol.gm_time, C0), dof0);
+  const detail::Whitener w(C0);
+  const Eigen::VectorXd yw = w.apply(y);
+  const bool regions = detail::anyRegion(options);
+  for (int id : requested) {
+    if (std::find(sol.params.begin(), sol.params.end(), id) != sol.params.end()) continue;
+    std::vector<int> with = sol.params;
+    with.push_back(id);
+    const double gm_time = id == kParamMarkovSigma ? std::sqrt(prob.tau.front() * prob.tau.back()) : sol.gm_time;
+    const Eigen::MatrixXd A = detail::basisMatrix(prob, with, gm_time);
+    Eigen::MatrixXd mask = detail::regionMask(prob, with);
+    const Eigen::Index last = mask.cols() - 1;
+    if (mask.col(last).sum() == 0.0) mask.col(last).setOnes();  // empty region: judge on every point
+    double theta_hat = 0.0, sd = 0.0;
+    bool solved = false;
+    if (regions) {
+      // As in the fit: each equation sees its term's points, weighted by 1/var; sandwich under C.
+      Eigen::MatrixXd W = mask;
+      for (Eigen::Index i = 0; i < W.rows(); ++i) W.row(i) /= C0(i, i);
+      auto th = detail::solveUnconstrained(A, y, W);
+      auto cv = th ? detail::sandwichCovarianceFull(A, W, C0) : std::nullopt;
+      if (th && cv) {
+        theta_hat = (*th)(last);
+        sd = std::sqrt(std::max(0.0, (*cv)(last, last)));
+        solved = true;
+      }
+    }
+    const Eigen::MatrixXd Aw = w.apply(A);
+    Eigen::VectorXd scale(A.cols());
+    for (Eigen::Index j = 0; j < A.cols(); ++j) {
+      const double d = Aw.col(j).norm();
+      scale(j) = d > 0.0 && std::isfinite(d) ? 1.0 / d : 0.0;
+    }
+    const Eigen::MatrixXd As = Aw * scale.asDiagonal();
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(As.transpose() * As);
+    lu.setThreshold(1e-12);
+    if (solved) {
+    } else if ((scale.array() > 0.0).all() && lu.rank() == A.cols()) {
+      const Eigen::MatrixXd Minv = lu.inverse();
+      const Eigen::VectorXd x = Minv * (As.transpose() * yw);
+      theta_hat = x(last) * scale(last);
+      sd = std::sqrt(std::max(0.0, Minv(last, last))) * scale(last);
+    } else {
+      // Conditional on the others: one column against the residual.
+      const Eigen::VectorXd r = sol.params.empty() ? yw : Eigen::VectorXd(yw - Aw.leftCols(last) * sol.theta);
+      const Eigen::VectorXd a = Aw.col(last);
+      const double info = a.squaredNorm();
+      theta_hat = info > 0.0 ? a.dot(r) / info : 0.0;
+      sd = info > 0.0 ? 1.0 / std::sqrt(info) : 0.0;
+    }
+    sd *= std::sqrt(infl);
+    if (!std::isfinite(theta_hat) || !std::isfinite(sd)) theta_hat = sd = 0.0;
+    const double th = std::max(theta_hat, 0.0) * prob.scale;
+    sd *= prob.scale;
+    Coefficient& c = id < kNumTerms ? result.coefficients[static_cast<std::size_t>(id)] : result.markov_sigma;
+    c.identified = false;
+    c.value = 0.0;
+    c.sigma = 0.0;
+    c.estimate = std::sqrt(th);
+    c.upper_bound = std::sqrt(th + options.bound_sigmas * sd);
+    c.ci_low = 0.0;
+    c.ci_high = std::sqrt(th + options.interval_sigmas * sd);
+    c.reason = reasons[static_cast<std::size_t>(id)].empty() ? "not identified" : reasons[static_cast<std::size_t>(id)];
+    if (id == kParamMarkovSigma) {
+      result.markov_time.identified = false;
+      result.markov_time.reason = "the Gauss-Markov term is not identified";
+    }
+  }
+}
+
+// Chi-square, p-value, residuals and the misfit bands under the final model's covariance.
+void fillQuality(const FitProblem& prob, const FitSolution& sol, const FitOptions& options,
+                 const std::vector<std::size_t>& order, int nfit, FitResult& result) {
+  const Eigen::VectorXd y = dataOf(prob);
+  const Eigen::MatrixXd C = finalCovariance(prob, sol);
+  const Eigen::VectorXd pm = sol.params.empty() ? Eigen::VectorXd(Eigen::VectorXd::Zero(y.size()))
+                                                : Eigen::VectorXd(detail::basisMatrix(prob, sol.params, sol.gm_time) * sol.theta);
+  FitQuality& q = result.quality;
+  q.chi2 = glsChi2(prob, sol.params, sol.theta, sol.gm_time, C);
+  q.dof = static_cast<int>(y.size()) - nfit;
+  q.reduced_chi2 = q.dof > 0 ? q.chi2 / q.dof : 0.0;
+  q.p_value = chi2PValue(q.chi2, q.dof);
+  q.adequate = q.dof <= 0 || q.p_value >= options.adequacy_alpha;
+  q.sigma_inflation = std::sqrt(inflationOf(options, q.chi2, q.dof));
+  result.chi2 = q.chi2;
+  result.dof = q.dof;
+  result.reduced_chi2 = q.reduced_chi2;
+  int inside = 0;
+  std::optional<TauRange> band;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const auto i = static_cast<Eigen::Index>(k);
+    const double sd = std::sqrt(C(i, i));
+    const double r = std::clamp((y(i) - pm(i)) / sd, -1e100, 1e100);
+    result.residuals[order[k]] = std::isfinite(r) ? r : 0.0;
+    result.used[order[k]] = true;
+    // The model's 95 % interval of this estimate: chi-square with edf 2 p^2 / var.
+    bool in = false;
+    if (pm(i) > 0.0) {
+      const double nu = std::max(2.0 * pm(i) * pm(i) / C(i, i), 0.1);
+      const double lo = pm(i) * chi2Quantile(nu, 0.025) / nu;
+      const double hi = pm(i) * chi2Quantile(nu, 0.975) / nu;
+      in = y(i) >= lo && y(i) <= hi;
+    }
+    if (in) {
+      ++inside;
+      if (band) q.misfit_bands.push_back(*band);
+      band.reset();
+    } else if (band) {
+      band->tau_max = prob.tau[k];
+    } else {
+      band = TauRange{prob.tau[k], prob.tau[k]};
+    }
+  }
+  if (band) q.misfit_bands.push_back(*band);
+  result.points_used = static_cast<int>(order.size());
+  q.fraction_inside = order.empty() ? 0.0 : static_cast<double>(inside) / static_cast<double>(order.size());
+}
+
+// The curve's own minimum over tau <= T/8 with its 95 % chi-square interval.
+CurveFloor curveFloor(std::span<const DevPoint> curve, const std::vector<std::size_t>& order, double total_time) {
+  CurveFloor f;
+  const DevPoint* best = nullptr;
+  for (std::size_t i : order) {
+    const auto& p = curve[i];
+    if (total_time > 0.0 && p.tau > total_time / 8.0) continue;
+    if (!best || p.dev < best->dev) best = &p;
+  }
+  if (!best) return f;
+  const double nu = std::isfinite(best->edf) && best->edf > 0.0 ? best->edf
+                    : best->n > 0                              ? static_cast<double>(best->n)
+                                                               : 1.0;
+  f.found = true;
+  f.tau = best->tau;
+  f.dev = best->dev;
+  f.dev_lo = best->dev * std::sqrt(nu / chi2Quantile(nu, 0.975));
+  f.dev_hi = best->dev * std::sqrt(nu / chi2Quantile(nu, 0.025));
+  return f;
 }
 
 }  // namespace
@@ -387,6 +751,21 @@ SlopeReadoffs readOffSlopes(std::span<const DevPoint> curve) {
   return out;
 }
 
+void prepareFit(std::span<const DevPoint> curve, Statistic statistic, const TauRange& range) {
+  int skipped = 0;
+  const std::vector<std::size_t> every = usablePoints(curve, skipped);
+  const std::vector<std::size_t> order = inRange(curve, every, range);
+  FitProblem prob;
+  prob.options.statistic = statistic;
+  std::vector<std::string> warnings;
+  setUpCovariance(prob, curve, every, order, impliedLength(curve, every), warnings);
+  if (!prob.structure) return;
+  NoiseModel all_terms;  // every term with a spectrum: all pair integrals a fit may need
+  all_terms.enabled.fill(true);
+  all_terms.coef.fill(1.0);
+  (void)prob.structure->covariance(all_terms);
+}
+
 Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOptions& options, const ProgressFn& progress) {
   auto st = validateOptions(options);
   if (!st.ok()) return st.error();
@@ -396,30 +775,16 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
   result.used.assign(curve.size(), false);
 
   // Usable points, sorted by tau.
-  std::vector<std::size_t> order;
   int skipped = 0, no_edf = 0;
-  for (std::size_t i = 0; i < curve.size(); ++i) {
-    const auto& p = curve[i];
-    // Beyond these the squares and basis functions (3/tau^2, tau^2/2) leave the double range.
-    if (std::isfinite(p.tau) && p.tau >= 1e-100 && p.tau <= 1e100 && std::isfinite(p.dev) && p.dev > 1e-150 &&
-        p.dev < 1e150)
-      order.push_back(i);
-    else
-      ++skipped;
-  }
-  std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return curve[a].tau < curve[b].tau; });
+  const std::vector<std::size_t> every = usablePoints(curve, skipped);
   if (skipped > 0)
     result.warnings.push_back(std::to_string(skipped) + " point(s) with a non-finite, non-positive or out-of-range tau or deviation skipped");
+  const std::vector<std::size_t> order = inRange(curve, every, options.range);
 
   // The log length the curve implies, T = max (n + 2m) tau0. No estimate at tau can have more
   // than ~1.5 T/tau degrees of freedom (white noise, overlapping estimator); larger edf values
   // (e.g. a mis-identified noise type at the last tau) are capped so they cannot dominate.
-  double total_time = 0.0;
-  for (std::size_t i : order) {
-    const auto& p = curve[i];
-    if (p.m > 0 && p.n > 0)
-      total_time = std::max(total_time, static_cast<double>(p.n + 2 * p.m) * p.tau / static_cast<double>(p.m));
-  }
+  const double total_time = impliedLength(curve, every);
   int capped = 0;
 
   FitProblem prob;
@@ -445,7 +810,17 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
   }
   if (capped > 0)
     result.warnings.push_back(std::to_string(capped) + " point(s) had an edf above 1.5 T/tau; capped");
-  if (no_edf > 0)
+  {
+    // Work in units of the median sigma^2: the covariance (~ sigma^4) of any curve stays in range.
+    std::vector<double> ys = prob.y;
+    if (!ys.empty()) {
+      std::nth_element(ys.begin(), ys.begin() + static_cast<std::ptrdiff_t>(ys.size() / 2), ys.end());
+      prob.scale = ys[ys.size() / 2];
+      for (double& v : prob.y) v /= prob.scale;
+    }
+  }
+  const std::string covariance_note = setUpCovariance(prob, curve, every, order, total_time, result.warnings);
+  if (no_edf > 0 && !prob.exact_structure)
     result.warnings.push_back(std::to_string(no_edf) + " point(s) without edf: their number of terms was used instead");
 
   std::vector<int> requested;
@@ -469,21 +844,40 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
   FitSolution sol;
   std::optional<Eigen::MatrixXd> cov;
   int total_iterations = 0;
+  std::array<std::string, kNumFitParams> reasons{};
+  std::optional<double> judge_inflation;
+  auto drop = [&](int id, std::string why) {
+    reasons[static_cast<std::size_t>(id)] = std::move(why);
+    active.erase(std::find(active.begin(), active.end(), id));
+  };
   for (int round = 0; round <= kNumFitParams; ++round) {
     if (!reportProgress(progress, 0.1 + 0.8 * round / (kNumFitParams + 1.0)))
       return detail::modelError(ErrorCode::Cancelled, "fit cancelled");
     sol = solve(prob, active);
     total_iterations += sol.iterations;
     if (sol.cancelled) return detail::modelError(ErrorCode::Cancelled, "fit cancelled");
-    std::vector<int> kept;
+    bool dropped = false;
     for (std::size_t j = 0; j < sol.params.size(); ++j)
-      if (sol.theta(static_cast<Eigen::Index>(j)) > 0.0) kept.push_back(sol.params[j]);
-    if (kept.size() != sol.params.size()) {
-      active = kept;
+      if (!(sol.theta(static_cast<Eigen::Index>(j)) > 0.0)) {
+        drop(sol.params[j], "the non-negative fit puts it at 0");
+        dropped = true;
+      }
+    if (dropped) {
       if (active.empty()) break;
       continue;
     }
     cov = thetaCovariance(prob, sol);
+    if (cov) {
+      // Not adequate: every sigma grows by sqrt(chi2/dof) before terms are judged. The factor
+      // is the one of the largest model (the first that solves): dropping a needed term raises
+      // chi2, and that must not make the remaining terms look insignificant in turn.
+      if (!judge_inflation) {
+        const int dof = static_cast<int>(prob.tau.size()) - static_cast<int>(cov->rows());
+        const Eigen::MatrixXd C = detail::dataCovariance(prob, sol.params, sol.theta, sol.gm_time);
+        judge_inflation = inflationOf(options, glsChi2(prob, sol.params, sol.theta, sol.gm_time, C), dof);
+      }
+      *cov *= *judge_inflation;
+    }
     if (!cov) {
       // Singular: drop the smallest contribution and try again.
       const Eigen::MatrixXd A = detail::basisMatrix(prob, sol.params, sol.gm_time);
@@ -496,7 +890,7 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
           worst = j;
         }
       }
-      active.erase(std::find(active.begin(), active.end(), sol.params[worst]));
+      drop(sol.params[worst], "not separable from the other terms (singular covariance)");
       if (active.empty()) break;
       continue;
     }
@@ -521,7 +915,23 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
       }
     }
     if (worst_ratio >= options.identify_sigmas) break;
-    active.erase(std::find(active.begin(), active.end(), sol.params[worst]));
+    if (options.method == FitMethod::Weighted && !detail::anyRegion(options) && worst_ratio > 0.0 && sol.params.size() > 1) {
+      // (Without per-term regions: their estimating equations are not a likelihood.)
+      // The Wald ratio uses the covariance of the model that contains the term, which grows with
+      // the term itself (a rising K widens the long-tau intervals that judge it). The likelihood
+      // ratio against the model without it decides as well: a term whose removal raises -2 log L
+      // by identify_sigmas^2 or more is kept (Wilks; the one-sided null has the same 2.3 % tail
+      // as the Wald test at 2 sigma).
+      std::vector<int> without = sol.params;
+      without.erase(without.begin() + static_cast<std::ptrdiff_t>(worst));
+      const FitSolution reduced = solve(prob, without);
+      if (reduced.cancelled) return detail::modelError(ErrorCode::Cancelled, "fit cancelled");
+      const double lr = glsDeviance(prob, without, reduced.theta, reduced.gm_time) -
+                        glsDeviance(prob, sol.params, sol.theta, sol.gm_time);
+      if (lr >= options.identify_sigmas * options.identify_sigmas * *judge_inflation) break;
+    }
+    drop(sol.params[worst], "not significant: " + formatRatio(worst_ratio) + " sigma < " +
+                                formatRatio(options.identify_sigmas) + " sigma");
     cov.reset();
     if (active.empty()) break;
   }
@@ -541,8 +951,19 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
   if (has_gm) ids.push_back(kParamMarkovTime);
   Eigen::VectorXd dcdtheta(static_cast<Eigen::Index>(ids.size()));
   Eigen::VectorXd values(static_cast<Eigen::Index>(ids.size()));
+  // The reported sigmas carry the final model's inflation; back to SI, where theta and its
+  // covariance scale with prob.scale.
+  const Eigen::VectorXd theta_si = sol.theta * prob.scale;
+  if (cov && cov->rows() > 0) {
+    const int dof = static_cast<int>(prob.tau.size()) - static_cast<int>(cov->rows());
+    const double final_inflation =
+        inflationOf(options, glsChi2(prob, sol.params, sol.theta, sol.gm_time, finalCovariance(prob, sol)), dof);
+    Eigen::VectorXd f = Eigen::VectorXd::Ones(cov->rows());
+    f.head(p).setConstant(prob.scale);
+    *cov = f.asDiagonal() * (*cov) * f.asDiagonal() * (final_inflation / judge_inflation.value_or(1.0));
+  }
   for (Eigen::Index j = 0; j < p; ++j) {
-    values(j) = std::sqrt(sol.theta(j));
+    values(j) = std::sqrt(theta_si(j));
     dcdtheta(j) = 0.5 / values(j);
   }
   if (has_gm) {
@@ -569,7 +990,18 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
                                        : (ids[a] == kParamMarkovSigma ? result.markov_sigma : result.markov_time);
     c.identified = true;
     c.value = values(a);
+    c.estimate = values(a);
     c.sigma = std::sqrt(std::max(0.0, cov_c(a, a)));
+    const double k = options.interval_sigmas;
+    if (ids[a] == kParamMarkovTime) {  // log T is the fitted parameter
+      const double sl = std::sqrt(std::max(0.0, (*cov)(a, a)));
+      c.ci_low = c.value * std::exp(-k * sl);
+      c.ci_high = c.value * std::exp(k * sl);
+    } else {
+      const double th = theta_si(a), sth = std::sqrt(std::max(0.0, (*cov)(a, a)));
+      c.ci_low = std::sqrt(std::max(0.0, th - k * sth));
+      c.ci_high = std::sqrt(th + k * sth);
+    }
     if (ids[a] < kNumTerms) {
       model.coef[static_cast<std::size_t>(ids[a])] = values(a);
       model.enabled[static_cast<std::size_t>(ids[a])] = true;
@@ -581,66 +1013,22 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
     model.gauss_markov = GaussMarkov{values(g), sol.gm_time};
   }
 
-  // Upper bounds of the requested but not identified terms: refit with the identified terms plus
-  // this one, without the sign constraint, and take max(theta_hat, 0) + k sigma.
-  {
-    const Eigen::MatrixXd A0 = detail::basisMatrix(prob, sol.params, sol.gm_time);
-    const Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(prob.y.data(), static_cast<Eigen::Index>(prob.y.size()));
-    Eigen::VectorXd pm = sol.params.empty() ? Eigen::VectorXd(y) : Eigen::VectorXd(A0 * sol.theta);
-    for (Eigen::Index i = 0; i < pm.size(); ++i) pm(i) = std::max(pm(i), 1e-3 * y(i));
-    Eigen::VectorXd v(pm.size());
-    for (Eigen::Index i = 0; i < v.size(); ++i) v(i) = 2.0 * pm(i) * pm(i) / prob.edf[static_cast<std::size_t>(i)];
-    Eigen::VectorXd vk = v;
-    for (Eigen::Index i = 0; i < v.size(); ++i) vk(i) *= prob.kappa[static_cast<std::size_t>(i)];
-    for (int id : requested) {
-      if (std::find(sol.params.begin(), sol.params.end(), id) != sol.params.end()) continue;
-      std::vector<int> with = sol.params;
-      with.push_back(id);
-      const double gm_time = id == kParamMarkovSigma ? std::sqrt(prob.tau.front() * prob.tau.back()) : sol.gm_time;
-      const Eigen::MatrixXd A = detail::basisMatrix(prob, with, gm_time);
-      Eigen::MatrixXd W = detail::regionMask(prob, with);
-      Eigen::Index last = W.cols() - 1;
-      if (W.col(last).sum() == 0.0) W.col(last).setOnes();  // empty region: judge on every point
-      for (Eigen::Index i = 0; i < W.rows(); ++i) W.row(i) /= v(i);
-      double theta_hat = 0.0, sd = 0.0;
-      auto th = detail::solveUnconstrained(A, y, W);
-      auto cv = th ? detail::sandwichCovariance(A, W, vk) : std::nullopt;
-      if (th && cv) {
-        theta_hat = (*th)(last);
-        sd = std::sqrt(std::max(0.0, (*cv)(last, last)));
-      } else {
-        // Conditional on the others: one column against the residual.
-        const Eigen::VectorXd r = sol.params.empty() ? Eigen::VectorXd(y) : Eigen::VectorXd(y - A0 * sol.theta);
-        const Eigen::VectorXd a = A.col(last);
-        const double info = (W.col(last).array() * a.array().square()).sum();
-        theta_hat = info > 0.0 ? (W.col(last).array() * a.array() * r.array()).sum() / info : 0.0;
-        sd = info > 0.0 ? std::sqrt((W.col(last).array().square() * a.array().square() * vk.array()).sum()) / info : 0.0;
-      }
-      const double ub2 = std::max(theta_hat, 0.0) + options.bound_sigmas * sd;
-      Coefficient& c = id < kNumTerms ? result.coefficients[static_cast<std::size_t>(id)] : result.markov_sigma;
-      c.identified = false;
-      c.value = 0.0;
-      c.sigma = 0.0;
-      c.upper_bound = std::isfinite(ub2) && ub2 > 0.0 ? std::sqrt(ub2) : 0.0;
-      if (id == kParamMarkovSigma) result.markov_time.identified = false;
-    }
+  fillUpperBounds(prob, sol, requested, options, reasons, result);
+  fillQuality(prob, sol, options, order, static_cast<int>(values.size()), result);
+  result.quality.covariance = covariance_note;
+  result.sigma_kind = options.method == FitMethod::Weighted
+                          ? "GLS: (J^T C^-1 J)^-1 with C the model's covariance of the estimates"
+                          : "paper's estimator; sandwich covariance of its estimating equations under the model's "
+                            "covariance of the estimates";
+  if (!result.quality.adequate) {
+    result.sigma_kind += "; inflated by sqrt(chi2/dof)";
+    result.warnings.push_back("the model does not describe the curve (chi2/dof " + formatRatio(result.reduced_chi2) +
+                              ", p " + formatP(result.quality.p_value) + "): sigmas inflated by sqrt(chi2/dof) = " +
+                              formatRatio(result.quality.sigma_inflation) + misfitText(result.quality.misfit_bands));
   }
-
-  // Residuals and chi-square against the final model.
-  double chi2 = 0.0;
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    // Against a model that is 0 there (no term identified) the scale is the data's own.
-    const double m = model.avar(prob.tau[k]);
-    const double sd = std::max(m, 1e-3 * prob.y[k]) * std::sqrt(2.0 / prob.edf[k]);
-    const double r = std::clamp((prob.y[k] - m) / sd, -1e100, 1e100);  // chi2 stays finite
-    result.residuals[order[k]] = r;
-    result.used[order[k]] = true;
-    chi2 += r * r;
-  }
-  result.points_used = static_cast<int>(order.size());
-  result.chi2 = chi2;
-  result.dof = result.points_used - static_cast<int>(values.size());
-  result.reduced_chi2 = result.dof > 0 ? chi2 / result.dof : 0.0;
+  result.floor = curveFloor(curve, every, total_time);
+  result.tau_first = prob.tau.front();
+  result.tau_last = prob.tau.back();
   result.ieee952 = readOffSlopes(curve);
   if (!reportProgress(progress, 1.0)) return detail::modelError(ErrorCode::Cancelled, "fit cancelled");
   return result;

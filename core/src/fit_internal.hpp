@@ -4,10 +4,13 @@
 
 #include <Eigen/Dense>
 
+#include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "allanite/avar_covariance.hpp"
 #include "allanite/fit.hpp"
 
 namespace allanite::detail {
@@ -15,10 +18,17 @@ namespace allanite::detail {
 // Linear parameters: theta_j = c_j^2 for the five terms (ids 0..4) and GM sigma^2 (id 5);
 // the GM correlation time (id 6) is the one nonlinear parameter.
 struct FitProblem {
-  std::vector<double> tau, y, edf, kappa;  // y = sigma^2; kappa = points per octave around tau
+  std::vector<double> tau, y, edf, kappa;  // y = sigma^2 / scale; kappa = points per octave around tau
+  double scale = 1.0;                      // U^2 per unit of y (and of theta): keeps C in range
   Eigen::MatrixXd region;                  // n x 6: 1 where point i drives linear parameter j
   FitOptions options;
   ProgressFn progress;
+  // The covariance structure of the points (cluster sizes, record length); null when the
+  // curve carries no cluster sizes (then a diagonal from the edf is used).
+  std::shared_ptr<const AvarCovariance> structure;
+  bool exact_structure = false;            // the statistic is the overlapping AVAR
+  // The structure's rows of the fitted points when the fit range leaves some out (empty: all).
+  std::vector<Eigen::Index> structure_rows;
 };
 
 // A solution for one active set of linear parameters.
@@ -31,7 +41,7 @@ struct FitSolution {
   int iterations = 0;
   bool converged = false;
   bool cancelled = false;
-  // Ceres covariance of (theta..., log T) when the solver produced one.
+  // Covariance of (theta..., log T) computed by the solver (GLS); none for the paper's method.
   std::optional<Eigen::MatrixXd> solver_covariance;
   std::vector<std::string> warnings;
 };
@@ -51,11 +61,6 @@ Eigen::VectorXd solveNonNegative(const Eigen::MatrixXd& A, const Eigen::VectorXd
 std::optional<Eigen::VectorXd> solveUnconstrained(const Eigen::MatrixXd& A, const Eigen::VectorXd& y,
                                                   const Eigen::MatrixXd& W);
 
-// Sandwich covariance M^-1 S M^-T of the estimating equations with Jacobian J (n x p),
-// weights W (n x p) and data variances v (n); nullopt when M is singular.
-std::optional<Eigen::MatrixXd> sandwichCovariance(const Eigen::MatrixXd& J, const Eigen::MatrixXd& W,
-                                                  const Eigen::VectorXd& v);
-
 // d model_i / d log T for the GM term with sigma^2 = theta_gm.
 Eigen::VectorXd markovTimeDerivative(const FitProblem& prob, double theta_gm, double gm_time);
 
@@ -69,6 +74,43 @@ bool anyRegion(const FitOptions& options);
 
 // max_j |a_j - b_j| / max(|a_j|, |b_j|) over the non-zero entries.
 double relativeChange(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
+
+// x -> L^-1 D^-1 x with C = D L L^T D (D the standard deviations): whitened, unit covariance.
+// A matrix that is not positive definite gets a growing ridge on its correlation diagonal.
+class Whitener {
+ public:
+  explicit Whitener(const Eigen::MatrixXd& C) {
+    const Eigen::Index n = C.rows();
+    inv_sd_ = C.diagonal().cwiseMax(std::numeric_limits<double>::min()).cwiseSqrt().cwiseInverse();
+    Eigen::MatrixXd R = inv_sd_.asDiagonal() * C * inv_sd_.asDiagonal();
+    for (double ridge : {0.0, 1e-12, 1e-9, 1e-6, 1e-3}) {
+      R.diagonal() = Eigen::VectorXd::Constant(n, 1.0 + ridge);
+      llt_.compute(R);
+      if (llt_.info() == Eigen::Success) break;
+    }
+  }
+  [[nodiscard]] Eigen::VectorXd inverseVariances() const { return inv_sd_.cwiseAbs2(); }
+  [[nodiscard]] Eigen::MatrixXd apply(const Eigen::MatrixXd& X) const {
+    Eigen::MatrixXd Y = inv_sd_.asDiagonal() * X;
+    llt_.matrixL().solveInPlace(Y);
+    return Y;
+  }
+
+ private:
+  Eigen::VectorXd inv_sd_;
+  Eigen::LLT<Eigen::MatrixXd> llt_;
+};
+
+// The covariance of the points (y = sigma^2) under the model (params, theta, gm_time): from the
+// spectrum when prob.structure is set, else diagonal 2 p^2 / edf; variances floored so that it
+// stays positive definite where the model vanishes.
+Eigen::MatrixXd dataCovariance(const FitProblem& prob, const std::vector<int>& params, const Eigen::VectorXd& theta,
+                               double gm_time);
+
+// M^-1 S M^-T with M = (W o J)^T J and S = (W o J)^T C (W o J): the covariance of the solution of
+// the estimating equations sum_i W_ij J_ij r_i = 0 when the data have covariance C.
+std::optional<Eigen::MatrixXd> sandwichCovarianceFull(const Eigen::MatrixXd& J, const Eigen::MatrixXd& W,
+                                                      const Eigen::MatrixXd& C);
 
 FitSolution solvePaper(const FitProblem& prob, const std::vector<int>& params);
 FitSolution solveWeighted(const FitProblem& prob, const std::vector<int>& params);

@@ -1,242 +1,203 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The statistically weighted fit: var(sigma^2_i) = 2 model_i^2 / edf_i (chi-square with edf
-// degrees of freedom), reweighted until the weights match the model; coefficients c = exp(q)
-// (never negative) solved with Ceres, whose Covariance gives the uncertainties.
-#include <ceres/ceres.h>
-#include <glog/logging.h>
+// The statistically weighted fit: generalised least squares on sigma^2 with the covariance of
+// the overlapping estimates across tau computed from the current model (avar_covariance.hpp),
+// re-evaluated at each new model until the coefficients settle (iteratively reweighted GLS,
+// fit-uncertainty method of GMWM: Guerrier et al. 2013, JASA 108(503), with the asymptotic
+// covariance of Percival 1995 as the weight matrix). Coefficient covariance (J^T C^-1 J)^-1.
+#include <Eigen/Dense>
 
 #include <algorithm>
 #include <cmath>
-#include <mutex>
+#include <limits>
+#include <vector>
 
 #include "fit_internal.hpp"
 
 namespace allanite::detail {
 namespace {
 
-constexpr double kMaxLog = 300.0;
-
-// Residuals r_i = (y_i - sum_j A_ij exp(2 q_j) - GM) / s_i; one parameter block of size 1 per
-// coefficient (q = log c), plus log T for the Gauss-Markov term.
-class ModelCost final : public ceres::CostFunction {
- public:
-  ModelCost(const FitProblem& prob, std::vector<int> params, Eigen::VectorXd sd, bool has_gm)
-      : prob_(prob), params_(std::move(params)), sd_(std::move(sd)), has_gm_(has_gm) {
-    set_num_residuals(static_cast<int>(prob.tau.size()));
-    for (std::size_t j = 0; j < params_.size() + (has_gm ? 1 : 0); ++j) mutable_parameter_block_sizes()->push_back(1);
-  }
-
-  bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
-    const std::size_t p = params_.size();
-    const double gm_time = has_gm_ ? std::exp(parameters[p][0]) : 1.0;
-    for (std::size_t i = 0; i < prob_.tau.size(); ++i) {
-      const double tau = prob_.tau[i];
-      double m = 0.0;
-      for (std::size_t j = 0; j < p; ++j) {
-        const double theta = std::exp(2.0 * parameters[j][0]);
-        const double a = basisValue(params_[j], tau, gm_time);
-        m += a * theta;
-        if (jacobians && jacobians[j]) jacobians[j][i] = -2.0 * a * theta / sd_(static_cast<Eigen::Index>(i));
-      }
-      if (has_gm_ && jacobians && jacobians[p]) {
-        const auto g = static_cast<std::size_t>(std::find(params_.begin(), params_.end(), 5) - params_.begin());
-        const double theta = std::exp(2.0 * parameters[g][0]);
-        const double h = 1e-5;
-        const double d = theta * (gaussMarkovAvar(1.0, gm_time * std::exp(h), tau) -
-                                  gaussMarkovAvar(1.0, gm_time * std::exp(-h), tau)) / (2.0 * h);
-        jacobians[p][i] = -d / sd_(static_cast<Eigen::Index>(i));
-      }
-      residuals[i] = (prob_.y[i] - m) / sd_(static_cast<Eigen::Index>(i));
-      if (!std::isfinite(residuals[i])) return false;
-    }
-    return true;
-  }
-
- private:
-  const FitProblem& prob_;
-  std::vector<int> params_;
-  Eigen::VectorXd sd_;
-  bool has_gm_;
-};
-
-class CancelCallback final : public ceres::IterationCallback {
- public:
-  explicit CancelCallback(const ProgressFn& fn) : fn_(fn) {}
-  ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
-    if (!reportProgress(fn_, 0.5)) {
-      cancelled = true;
-      return ceres::SOLVER_ABORT;
-    }
-    return ceres::SOLVER_CONTINUE;
-  }
-  bool cancelled = false;
-
- private:
-  const ProgressFn& fn_;
-};
-
-Eigen::VectorXd variances(const FitProblem& prob, const Eigen::VectorXd& model) {
-  Eigen::VectorXd v(model.size());
-  for (Eigen::Index i = 0; i < model.size(); ++i) {
-    const double y = prob.y[static_cast<std::size_t>(i)];
-    const double m = std::max(model(i), 1e-3 * y);
-    v(i) = 2.0 * m * m / prob.edf[static_cast<std::size_t>(i)];
-  }
-  return v;
+Eigen::VectorXd dataVector(const FitProblem& prob) {
+  return Eigen::Map<const Eigen::VectorXd>(prob.y.data(), static_cast<Eigen::Index>(prob.y.size()));
 }
 
-Eigen::MatrixXd equationWeights(const FitProblem& prob, const std::vector<int>& params, const Eigen::VectorXd& v) {
-  Eigen::MatrixXd W = regionMask(prob, params);
-  for (Eigen::Index i = 0; i < W.rows(); ++i) W.row(i) /= v(i);
-  return W;
-}
-
-// Reweighted linear solve at a fixed correlation time.
-struct LinearPass {
+struct Pass {
   Eigen::VectorXd theta;
-  Eigen::VectorXd variance;
-  int iterations = 0;
-  bool converged = false;
+  double cost = 0.0;
 };
 
-LinearPass linearPass(const FitProblem& prob, const std::vector<int>& params, double gm_time, int max_it) {
-  LinearPass out;
+Pass solveAt(const FitProblem& prob, const std::vector<int>& params, double gm_time, const Whitener& w,
+             const Eigen::VectorXd& yw, const Eigen::MatrixXd& mask, bool regions) {
   const Eigen::MatrixXd A = basisMatrix(prob, params, gm_time);
-  const Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(prob.y.data(), static_cast<Eigen::Index>(prob.y.size()));
-  out.variance = variances(prob, y);
-  out.theta = Eigen::VectorXd::Zero(A.cols());
-  for (int it = 0; it < max_it; ++it) {
-    const Eigen::MatrixXd W = equationWeights(prob, params, out.variance);
-    const Eigen::VectorXd next = solveNonNegative(A, y, W, out.variance.cwiseInverse());
-    ++out.iterations;
-    const double change = relativeChange(next, out.theta);
-    out.theta = next;
-    out.variance = variances(prob, A * out.theta);
-    if (change <= prob.options.tolerance) {
-      out.converged = true;
-      break;
-    }
+  const Eigen::MatrixXd Aw = w.apply(A);
+  if (regions) {
+    // Per-term regions: each coefficient's equation sees its own points only, weighted by
+    // 1/var_i (a full C^-1 would mix in the points outside the region); the covariance is the
+    // sandwich of these equations under the full C.
+    const Eigen::VectorXd iv = w.inverseVariances();
+    Eigen::MatrixXd W = mask;
+    for (Eigen::Index i = 0; i < W.rows(); ++i) W.row(i) *= iv(i);
+    Pass out;
+    out.theta = solveNonNegative(A, dataVector(prob), W, iv);
+    out.cost = (yw - Aw * out.theta).squaredNorm();
+    return out;
   }
+  Pass out;
+  out.theta = solveNonNegative(Aw, yw, Eigen::MatrixXd::Ones(Aw.rows(), Aw.cols()), Eigen::VectorXd::Ones(Aw.rows()));
+  out.cost = (yw - Aw * out.theta).squaredNorm();
   return out;
 }
 
-double weightedCost(const FitProblem& prob, const std::vector<int>& params, double gm_time, const LinearPass& lp) {
-  const Eigen::MatrixXd A = basisMatrix(prob, params, gm_time);
-  const Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(prob.y.data(), static_cast<Eigen::Index>(prob.y.size()));
-  return ((y - A * lp.theta).array().square() / lp.variance.array()).sum();
+// The correlation time minimising the GLS cost at a fixed covariance: a log grid (first pass)
+// or a bracket of 3x around the current value, then golden section in log T.
+double searchMarkovTime(const FitProblem& prob, const std::vector<int>& params, double current, bool grid,
+                        const Whitener& w, const Eigen::VectorXd& yw, const Eigen::MatrixXd& mask, bool regions) {
+  const double t_lo = prob.tau.front() / 10.0, t_hi = prob.tau.back() * 10.0;
+  auto f = [&](double lt) { return solveAt(prob, params, std::exp(lt), w, yw, mask, regions).cost; };
+  double lo = std::log(std::max(t_lo, current / 3.0)), hi = std::log(std::min(t_hi, current * 3.0));
+  if (grid) {
+    const auto g = markovTimeGrid(prob);
+    double best = std::numeric_limits<double>::infinity();
+    std::size_t k_best = 0;
+    for (std::size_t k = 0; k < g.size(); ++k)
+      if (const double c = f(std::log(g[k])); c < best) {
+        best = c;
+        k_best = k;
+      }
+    lo = std::log(g[k_best == 0 ? 0 : k_best - 1]);
+    hi = std::log(g[std::min(g.size() - 1, k_best + 1)]);
+  }
+  if (!(hi > lo)) return current;
+  const double gr = 0.5 * (std::sqrt(5.0) - 1.0);
+  double x1 = hi - gr * (hi - lo), x2 = lo + gr * (hi - lo), f1 = f(x1), f2 = f(x2);
+  for (int it = 0; it < 30; ++it) {
+    if (f1 < f2) {
+      hi = x2; x2 = x1; f2 = f1; x1 = hi - gr * (hi - lo); f1 = f(x1);
+    } else {
+      lo = x1; x1 = x2; f1 = f2; x2 = lo + gr * (hi - lo); f2 = f(x2);
+    }
+  }
+  return std::clamp(std::exp(0.5 * (lo + hi)), t_lo, t_hi);
+}
+
+// The running median of y over five neighbouring taus (y is in tau order): the start weights
+// 1/y^2 must not follow one low estimate (at long tau a chi-square with a few edf can be 0.1 of
+// its mean), which would pin the first model to it and start the reweighting from nothing.
+Eigen::VectorXd smoothedData(const Eigen::VectorXd& y) {
+  const Eigen::Index n = y.size();
+  Eigen::VectorXd out(n);
+  std::vector<double> w;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    w.clear();
+    for (Eigen::Index k = std::max<Eigen::Index>(0, i - 2); k <= std::min<Eigen::Index>(n - 1, i + 2); ++k) w.push_back(y(k));
+    std::nth_element(w.begin(), w.begin() + static_cast<std::ptrdiff_t>(w.size() / 2), w.end());
+    out(i) = std::max(y(i), w[w.size() / 2]);
+  }
+  return out;
 }
 
 }  // namespace
 
 FitSolution solveWeighted(const FitProblem& prob, const std::vector<int>& params) {
-  // Ceres reports solver trouble through glog on stderr; a fit reports it in its warnings instead.
-  static std::once_flag quiet;
-  std::call_once(quiet, [] { FLAGS_minloglevel = google::GLOG_FATAL; });
   FitSolution s;
   s.params = params;
-  const bool has_gm = std::find(params.begin(), params.end(), 5) != params.end();
-  double gm_time = 1.0;
-  if (has_gm) {  // start value of T: grid search on the weighted cost
-    double best = std::numeric_limits<double>::infinity();
-    for (double t : markovTimeGrid(prob)) {
-      const LinearPass lp = linearPass(prob, params, t, 3);
-      const double c = weightedCost(prob, params, t, lp);
-      if (c < best) {
-        best = c;
-        gm_time = t;
-      }
-    }
-  }
-  LinearPass lp = linearPass(prob, params, gm_time, prob.options.max_iterations);
-  s.theta = lp.theta;
-  s.gm_time = gm_time;
-  s.variance = lp.variance;
-  s.iterations = lp.iterations;
-  s.converged = lp.converged;
-
+  const auto p = static_cast<Eigen::Index>(params.size());
+  const bool has_gm = std::find(params.begin(), params.end(), kParamMarkovSigma) != params.end();
   const bool regions = anyRegion(prob.options);
-  const bool all_positive = (s.theta.array() > 0.0).all() && s.theta.size() > 0;
-  if (!regions && all_positive) {
-    // Ceres on q = log c with the converged weights; a second pass updates the weights.
-    std::vector<double> q(params.size() + (has_gm ? 1 : 0));
-    for (std::size_t j = 0; j < params.size(); ++j) q[j] = 0.5 * std::log(s.theta(static_cast<Eigen::Index>(j)));
-    if (has_gm) q.back() = std::log(gm_time);
+  const Eigen::VectorXd y = dataVector(prob);
+  const Eigen::MatrixXd mask = regionMask(prob, params);
+
+  // Start: relative weights 1/y^2 (the paper's first step) on the smoothed curve, T from the
+  // grid under them.
+  double gm_time = has_gm ? std::sqrt(prob.tau.front() * prob.tau.back()) : 1.0;
+  {
+    const Eigen::MatrixXd C0 = Eigen::MatrixXd((smoothedData(y).array().square()).matrix().asDiagonal());
+    const Whitener w0(C0);
+    const Eigen::VectorXd yw0 = w0.apply(y);
+    if (has_gm) gm_time = searchMarkovTime(prob, params, gm_time, true, w0, yw0, mask, regions);
+    s.theta = solveAt(prob, params, gm_time, w0, yw0, mask, regions).theta;
+  }
+  // Iterated GLS: the covariance follows the model.
+  int max_it = std::min(prob.options.max_iterations, 40);
+  if (prob.options.reweight_steps > 0) max_it = std::min(max_it, prob.options.reweight_steps);
+  // The covariance is an asymptotic approximation: a relative change of 1e-5 in c^2 (5e-6 in c)
+  // is far inside any sigma, and the fixed point converges only linearly.
+  const double tol = std::max(prob.options.tolerance, 1e-5);
+  double last_change = std::numeric_limits<double>::infinity();
+  for (int it = 0; it < max_it; ++it) {
+    if (!reportProgress(prob.progress, 0.5)) {
+      s.cancelled = true;
+      return s;
+    }
+    const Whitener w(dataCovariance(prob, params, s.theta, gm_time));
+    const Eigen::VectorXd yw = w.apply(y);
+    double next_time = gm_time;
+    if (has_gm) next_time = searchMarkovTime(prob, params, gm_time, it == 0, w, yw, mask, regions);
+    const Eigen::VectorXd next = solveAt(prob, params, next_time, w, yw, mask, regions).theta;
+    ++s.iterations;
+    double change = relativeChange(next, s.theta);
+    if (has_gm) change = std::max(change, std::abs(std::log(next_time / gm_time)));
+    if (change <= tol) {
+      s.theta = next;
+      gm_time = next_time;
+      s.converged = true;
+      break;
+    }
+    // A term at the edge of significance can make the map a 2-cycle (K = 0 -> small long-tau
+    // variances -> K > 0 -> larger ones -> K = 0): when a step does not contract, the next
+    // covariance is taken halfway between the two models (damped fixed-point iteration).
+    const bool damp = it >= 2 && change > 0.7 * last_change;
+    s.theta = damp ? Eigen::VectorXd(0.5 * (next + s.theta)) : next;
+    gm_time = damp ? std::sqrt(next_time * gm_time) : next_time;
+    last_change = change;
+  }
+  s.gm_time = gm_time;
+
+  // Covariance of (theta..., log T) at the solution, under the final model's covariance.
+  const Eigen::MatrixXd C = dataCovariance(prob, params, s.theta, gm_time);
+  s.variance = C.diagonal();
+  s.weights = mask;
+  const Whitener w(C);
+  Eigen::MatrixXd J = basisMatrix(prob, params, gm_time);
+  Eigen::MatrixXd Jmask = mask;
+  if (has_gm) {
+    const auto g = static_cast<Eigen::Index>(std::find(params.begin(), params.end(), kParamMarkovSigma) - params.begin());
+    J.conservativeResize(Eigen::NoChange, p + 1);
+    J.col(p) = markovTimeDerivative(prob, s.theta(g), gm_time);
+    Jmask.conservativeResize(Eigen::NoChange, p + 1);
+    Jmask.col(p) = mask.col(g);
+  }
+  const Eigen::MatrixXd Jw = w.apply(J);
+  const Eigen::Index q = J.cols();
+  if (regions && q > 0) {
+    Eigen::MatrixXd W = Jmask;
+    const Eigen::VectorXd iv = w.inverseVariances();
+    for (Eigen::Index i = 0; i < W.rows(); ++i) W.row(i) *= iv(i);
+    s.solver_covariance = sandwichCovarianceFull(J, W, C);
+  } else if (q > 0) {
+    const Eigen::MatrixXd& Zw = Jw;
+    Eigen::VectorXd scale(q);
     bool ok = true;
-    for (double v : q) ok = ok && std::isfinite(v) && std::abs(v) < kMaxLog;
-    const double tau_lo = prob.tau.front(), tau_hi = prob.tau.back();
-    for (int pass = 0; pass < 2 && ok; ++pass) {
-      ceres::Problem::Options po;
-      ceres::Problem problem(po);
-      std::vector<double*> blocks;
-      for (double& v : q) blocks.push_back(&v);
-      auto* cost = new ModelCost(prob, params, s.variance.cwiseSqrt(), has_gm);
-      problem.AddResidualBlock(cost, nullptr, blocks);
-      for (std::size_t j = 0; j < q.size(); ++j) {
-        problem.SetParameterLowerBound(blocks[j], 0, -kMaxLog);
-        problem.SetParameterUpperBound(blocks[j], 0, kMaxLog);
+    for (Eigen::Index j = 0; j < q; ++j) {
+      const double d = Jw.col(j).norm();
+      ok = ok && d > 0.0 && std::isfinite(d);
+      scale(j) = ok ? 1.0 / d : 0.0;
+    }
+    if (ok) {
+      const Eigen::MatrixXd Js = Jw * scale.asDiagonal(), Zs = Zw * scale.asDiagonal();
+      const Eigen::MatrixXd M = Zs.transpose() * Js;
+      Eigen::FullPivLU<Eigen::MatrixXd> lu(M);
+      lu.setThreshold(1e-13);
+      if (lu.rank() == q) {
+        const Eigen::MatrixXd Minv = lu.inverse();
+        Eigen::MatrixXd cov = Minv;
+        cov = scale.asDiagonal() * cov * scale.asDiagonal();
+        cov = 0.5 * (cov + cov.transpose());
+        if (cov.allFinite()) s.solver_covariance = cov;
       }
-      if (has_gm) {  // keep T where the curve can see it
-        problem.SetParameterLowerBound(blocks.back(), 0, std::log(tau_lo / 10.0));
-        problem.SetParameterUpperBound(blocks.back(), 0, std::log(tau_hi * 10.0));
-      }
-      ceres::Solver::Options so;
-      so.linear_solver_type = ceres::DENSE_QR;
-      so.max_num_iterations = 200;
-      so.function_tolerance = 1e-12;
-      so.gradient_tolerance = 1e-14;
-      so.parameter_tolerance = 1e-12;
-      so.logging_type = ceres::SILENT;
-      so.minimizer_progress_to_stdout = false;
-      so.num_threads = 1;
-      CancelCallback cancel(prob.progress);
-      so.callbacks.push_back(&cancel);
-      ceres::Solver::Summary summary;
-      ceres::Solve(so, &problem, &summary);
-      s.iterations += static_cast<int>(summary.iterations.size());
-      if (cancel.cancelled) {
-        s.cancelled = true;
-        return s;
-      }
-      if (!summary.IsSolutionUsable()) {
-        s.warnings.emplace_back("Ceres found no usable solution; the linear solution is reported");
-        break;
-      }
-      Eigen::VectorXd theta(static_cast<Eigen::Index>(params.size()));
-      for (std::size_t j = 0; j < params.size(); ++j) theta(static_cast<Eigen::Index>(j)) = std::exp(2.0 * q[j]);
-      const double t = has_gm ? std::exp(q.back()) : gm_time;
-      s.theta = theta;
-      s.gm_time = t;
-      const Eigen::VectorXd model = basisMatrix(prob, params, t) * theta;
-      if (pass == 1) {
-        // Covariance of q at the solution; converted to (theta, log T).
-        ceres::Covariance::Options co;
-        co.algorithm_type = ceres::DENSE_SVD;
-        co.null_space_rank = -1;
-        co.min_reciprocal_condition_number = 1e-14;
-        ceres::Covariance covariance(co);
-        std::vector<std::pair<const double*, const double*>> pairs;
-        for (auto* a : blocks)
-          for (auto* b : blocks) pairs.emplace_back(a, b);
-        if (covariance.Compute(pairs, &problem)) {
-          const auto k = static_cast<Eigen::Index>(blocks.size());
-          Eigen::MatrixXd c(k, k);
-          Eigen::VectorXd d(k);
-          for (Eigen::Index a = 0; a < k; ++a)
-            d(a) = a < static_cast<Eigen::Index>(params.size()) ? 2.0 * theta(a) : 1.0;
-          for (Eigen::Index a = 0; a < k; ++a)
-            for (Eigen::Index b = 0; b < k; ++b) {
-              double v = 0.0;
-              covariance.GetCovarianceBlock(blocks[a], blocks[b], &v);
-              c(a, b) = v * d(a) * d(b);
-            }
-          if (c.allFinite()) s.solver_covariance = c;
-        }
-      }
-      s.variance = variances(prob, model);
     }
   }
-  s.weights = equationWeights(prob, params, s.variance);
-  if (!s.converged) s.warnings.emplace_back("the reweighting did not converge within the iteration limit");
+  if (!s.converged && prob.options.reweight_steps == 0)
+    s.warnings.emplace_back("the GLS reweighting did not converge within the iteration limit");
   return s;
 }
 

@@ -63,6 +63,13 @@ double gaussMarkovAvar(double sigma, double correlation, double tau) {
   return 2.0 * s2 / x * bracket;
 }
 
+double sinusoidAvar(double amplitude, double frequency, double tau) {
+  if (!(amplitude > 0.0) || !(frequency > 0.0) || !(tau > 0.0)) return 0.0;
+  const double x = std::numbers::pi * frequency * tau;
+  const double s = std::sin(x);
+  return amplitude * amplitude * s * s * s * s / (x * x);
+}
+
 double NoiseModel::termAvar(Term t, double tau) const {
   const int i = static_cast<int>(t);
   if (!enabled[i]) return 0.0;
@@ -70,14 +77,27 @@ double NoiseModel::termAvar(Term t, double tau) const {
 }
 
 double NoiseModel::gaussMarkovAvar(double tau) const {
-  if (!gauss_markov) return 0.0;
-  return allanite::gaussMarkovAvar(gauss_markov->sigma, gauss_markov->correlation, tau);
+  double s = 0.0;
+  if (gauss_markov) s += allanite::gaussMarkovAvar(gauss_markov->sigma, gauss_markov->correlation, tau);
+  for (const auto& g : more_markov) s += allanite::gaussMarkovAvar(g.sigma, g.correlation, tau);
+  return s;
+}
+
+double NoiseModel::sinusoidAvar(double tau) const {
+  return sinusoid ? allanite::sinusoidAvar(sinusoid->amplitude, sinusoid->frequency, tau) : 0.0;
+}
+
+std::vector<GaussMarkov> NoiseModel::markovTerms() const {
+  std::vector<GaussMarkov> out;
+  if (gauss_markov) out.push_back(*gauss_markov);
+  out.insert(out.end(), more_markov.begin(), more_markov.end());
+  return out;
 }
 
 double NoiseModel::avar(double tau) const {
   double s = 0.0;
   for (Term t : kAllTerms) s += termAvar(t, tau);
-  return s + gaussMarkovAvar(tau);
+  return s + gaussMarkovAvar(tau) + sinusoidAvar(tau);
 }
 
 double NoiseModel::adev(double tau) const { return std::sqrt(avar(tau)); }

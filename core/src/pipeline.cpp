@@ -1,14 +1,159 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "allanite/pipeline.hpp"
 
+#include <Eigen/Dense>
+#include <boost/math/distributions/chi_squared.hpp>
+
 #include <algorithm>
+#include <optional>
+#include <cmath>
+#include <span>
+#include <string>
+#include <vector>
 
 #include "allanite/bias.hpp"
 #include "allanite/fit.hpp"
+#include "allanite/fit_range.hpp"
+#include "allanite/model_select.hpp"
 #include "allanite/record_builder.hpp"
 #include "allanite/robust_allan.hpp"
+#include "allanite/text_format.hpp"
 
 namespace allanite {
+namespace {
+
+// The tau range a curve is fitted over: the user's, or the detected one (the band-limited short
+// end left out).
+FitRange fitRangeOf(std::span<const DevPoint> curve, const AnalysisSettings& settings) {
+  FitRangeOptions o;
+  if (settings.fit_range) {
+    if (settings.fit_range->tau_min > 0.0) o.tau_min = settings.fit_range->tau_min;
+    if (std::isfinite(settings.fit_range->tau_max)) o.tau_max = settings.fit_range->tau_max;
+    if (!o.tau_min && !o.tau_max) {
+      FitRange every;
+      every.automatic = false;
+      every.reason = "every point (set by the user)";
+      return every;
+    }
+  }
+  return detectFitRange(curve, o);
+}
+
+// The fit's options for one curve of `axis`: the regions of its quantity or axis, the estimator
+// (the covariance across tau depends on it) and the tau range, also returned in *range.
+FitOptions curveFitOptions(std::span<const DevPoint> curve, const std::string& axis, const std::string& unit,
+                           const AnalysisSettings& s, FitRange* range) {
+  FitOptions fo = s.fitOptionsFor(axis, unit);
+  fo.statistic = s.curves.stat;
+  *range = fitRangeOf(curve, s);
+  fo.range = TauRange{range->tau_min, range->tau_max};
+  return fo;
+}
+
+// A GLS fit can land away from the data: with a strongly correlated covariance the cheapest
+// residual vector may be a model that runs parallel to the curve, above or below all of it (a
+// misspecified model, e.g. a hump the terms cannot follow). Then fewer than half the fitted
+// points lie inside the model's 95 % band. The paper's relative weights (1/sigma^4, no
+// correlations) follow the curve's shape instead; their fit is kept when it puts more points
+// inside the band. Either way the axis says so. Returns true when the fit was replaced.
+bool guardFit(std::span<const DevPoint> curve, const FitOptions& options, FitResult& fit) {
+  constexpr double kMinInside = 0.5;
+  if (options.method != FitMethod::Weighted || fit.quality.fraction_inside >= kMinInside) return false;
+  const std::string gls_inside = formatNumber(100.0 * fit.quality.fraction_inside, 2);
+  FitOptions paper = options;
+  paper.method = FitMethod::Paper;
+  auto alt = fitNoiseModel(curve, paper);
+  if (alt && alt->quality.fraction_inside > fit.quality.fraction_inside) {
+    const std::string alt_inside = formatNumber(100.0 * alt->quality.fraction_inside, 2);
+    fit = std::move(*alt);
+    fit.warnings.push_back("the GLS fit left " + gls_inside + " % of the fitted points inside the model's 95 % band: "
+                           "refitted with the paper's relative weights (" + alt_inside +
+                           " % inside); its sigmas are the paper estimator's");
+    return true;
+  }
+  fit.warnings.push_back("the fit lands outside the data: only " + gls_inside +
+                         " % of the fitted points lie inside the model's 95 % band");
+  return false;
+}
+
+// The runs' curves averaged point by point (the same m on every run): sigma^2 weighted by each
+// point's number of terms, n and edf summed, so that the fit's covariance is that of the mean.
+std::optional<std::vector<DevPoint>> pooledCurve(const std::vector<const AxisRecord*>& runs, std::string& why) {
+  const auto& first = runs.front()->curve;
+  for (const AxisRecord* a : runs) {
+    bool same = a->curve.size() == first.size() && a->tau0 == runs.front()->tau0;
+    for (std::size_t i = 0; same && i < first.size(); ++i) same = a->curve[i].m == first[i].m;
+    if (!same) {
+      why = "the runs' tau grids differ";
+      return std::nullopt;
+    }
+  }
+  std::vector<DevPoint> out = first;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    double sum = 0.0, edf = 0.0;
+    std::int64_t n = 0;
+    for (const AxisRecord* a : runs) {
+      const DevPoint& q = a->curve[i];
+      sum += static_cast<double>(q.n) * q.dev * q.dev;
+      n += q.n;
+      edf += q.edf;
+    }
+    out[i].n = n;
+    out[i].dev = n > 0 ? std::sqrt(sum / static_cast<double>(n)) : kNaN;
+    out[i].edf = edf;
+    out[i].dev_lo = out[i].dev_hi = kNaN;
+  }
+  return out;
+}
+
+// Wald homogeneity test of the runs' coefficients against the pooled ones (see PooledRecord).
+void homogeneityTest(const std::vector<const FitResult*>& fits, const FitResult& pooled, PooledRecord& out) {
+  std::vector<int> ids;
+  for (int j = 0; j < kNumTerms; ++j) {
+    bool every = pooled.coefficients[static_cast<std::size_t>(j)].identified;
+    for (const FitResult* f : fits) every = every && f->coefficients[static_cast<std::size_t>(j)].identified;
+    if (every) ids.push_back(j);
+  }
+  if (ids.empty()) {
+    out.test = "no term is identified in the pooled fit and in every run: no test";
+    return;
+  }
+  const auto p = static_cast<Eigen::Index>(ids.size());
+  double chi2 = 0.0;
+  int used = 0;
+  for (const FitResult* f : fits) {
+    Eigen::MatrixXd c(p, p);
+    Eigen::VectorXd d(p);
+    for (Eigen::Index a = 0; a < p; ++a) {
+      d(a) = f->coefficients[static_cast<std::size_t>(ids[a])].value - pooled.coefficients[static_cast<std::size_t>(ids[a])].value;
+      for (Eigen::Index b = 0; b < p; ++b) c(a, b) = f->covariance(ids[a], ids[b]);
+    }
+    Eigen::LDLT<Eigen::MatrixXd> ldlt(c);
+    if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 0.0)) continue;
+    chi2 += d.dot(ldlt.solve(d));
+    ++used;
+  }
+  std::string names;
+  for (int j : ids) names += (names.empty() ? "" : ",") + std::string(termName(static_cast<Term>(j)));
+  if (used < 2) {
+    out.test = "the runs' covariances of " + names + " are singular: no test";
+    return;
+  }
+  out.chi2 = chi2;
+  out.dof = (used - 1) * static_cast<int>(p);
+  boost::math::chi_squared_distribution<double> dist(out.dof);
+  out.p_value = boost::math::cdf(boost::math::complement(dist, std::min(chi2, 1e300)));
+  out.test = "Wald test that the " + std::to_string(used) + " runs share " + names +
+             " (each run's covariance, inflated where its fit is not adequate)";
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ",") + n;
+  return s;
+}
+
+}  // namespace
 
 Result<AnalysisRecord> computeCurves(const Session& session, const AnalysisSettings& settings,
                                      AnalysisProvenance provenance, const ProgressFn& progress) {
@@ -44,6 +189,11 @@ Result<AnalysisRecord> computeCurves(const Session& session, const AnalysisSetti
         if (e.message.find(axis.name) == std::string::npos) e.message = run.name + " / " + axis.name + ": " + e.message;
         return e;
       }
+      // The fit's covariance structure is built here, with the curves (fitRecord runs live).
+      if (settings.do_fit && settings.fits()) {
+        const FitRange range = fitRangeOf(*curve, settings);
+        prepareFit(*curve, stat.stat, TauRange{range.tau_min, range.tau_max});
+      }
       if (blank_intervals)
         for (auto& p : *curve) p.dev_lo = p.dev_hi = kNaN;
       rec.axes.push_back(makeAxisRecord(run, axis, std::move(*curve)));
@@ -54,6 +204,49 @@ Result<AnalysisRecord> computeCurves(const Session& session, const AnalysisSetti
   return rec;
 }
 
+namespace {
+
+// The pooled fit of one axis over its runs (two or more with a fit), into sm.pooled.
+void pooledFit(const AnalysisRecord& rec, const std::vector<std::optional<FitResult>>& fits, const AnalysisSettings& s,
+               AxisSummary& sm) {
+  std::vector<const AxisRecord*> runs;
+  std::vector<const FitResult*> run_fits;
+  for (std::size_t i = 0; i < rec.axes.size(); ++i)
+    if (rec.axes[i].axis == sm.axis && fits[i]) {
+      runs.push_back(&rec.axes[i]);
+      run_fits.push_back(&*fits[i]);
+    }
+  PooledRecord& out = sm.pooled;
+  out = PooledRecord{};
+  out.runs = static_cast<int>(runs.size());
+  if (runs.size() < 2) {
+    out.reason = "fewer than two runs with a fit";
+    return;
+  }
+  auto curve = pooledCurve(runs, out.reason);
+  if (!curve) return;
+  FitRange range;
+  const FitOptions fo = curveFitOptions(*curve, sm.axis, runs.front()->unit, s, &range);
+  auto fit = fitNoiseModel(*curve, fo);
+  if (!fit) {
+    out.reason = "the pooled fit failed: " + fit.error().message;
+    return;
+  }
+  guardFit(*curve, fo, *fit);
+  auto bias = biasAccuracy(*fit);
+  AxisRecord tmp;
+  tmp.curve = *curve;
+  setAxisFit(tmp, *fit, bias ? &*bias : nullptr, fo);
+  out.found = true;
+  out.terms = std::move(tmp.terms);
+  out.quality = tmp.fit_quality;
+  out.bias = tmp.bias;
+  out.model_terms = joined(modelTermNames(fit->model));
+  homogeneityTest(run_fits, *fit, out);
+}
+
+}  // namespace
+
 Status fitRecord(AnalysisRecord& rec, const AnalysisSettings& settings, const ProgressFn& progress) {
   AnalysisSettings s = settings;
   s.curves = rec.settings.curves;  // the curves were computed with these
@@ -63,6 +256,7 @@ Status fitRecord(AnalysisRecord& rec, const AnalysisSettings& settings, const Pr
   rec.summary.clear();
   rec.tables.clear();
   const std::size_t total = std::max<std::size_t>(1, rec.axes.size());
+  std::vector<std::optional<FitResult>> fits(rec.axes.size());  // for the pooled fits' test
   for (std::size_t i = 0; i < rec.axes.size(); ++i) {
     AxisRecord& a = rec.axes[i];
     clearAxisFit(a);
@@ -71,18 +265,32 @@ Status fitRecord(AnalysisRecord& rec, const AnalysisSettings& settings, const Pr
       continue;
     }
     const std::string who = a.run + " / " + a.axis + ": ";
-    const FitOptions fo = s.fitOptionsFor(a.axis, a.unit);  // with the regions of its quantity or axis
+    FitRange range;
+    FitOptions fo = curveFitOptions(a.curve, a.axis, a.unit, s, &range);
     auto fit = fitNoiseModel(a.curve, fo);
+    if (!fit && fit.error().code == ErrorCode::TooShort && range.tau_min > 0.0 && range.automatic) {
+      fo.range = TauRange{};  // the detected range leaves too few points: fit them all
+      fit = fitNoiseModel(a.curve, fo);
+    }
     if (!fit) {
       if (fit.error().code == ErrorCode::Cancelled) return fit.error();
       a.fit_error = fit.error().message;
       rec.notes.push_back(who + "fit failed: " + fit.error().message);
       continue;
     }
+    const bool fallback = guardFit(a.curve, fo, *fit);
     auto bias = biasAccuracy(*fit);
     if (!bias) rec.notes.push_back(who + "bias accuracy: " + bias.error().message);
     setAxisFit(a, *fit, bias ? &*bias : nullptr, fo);
-    for (const auto& w : fit->warnings) rec.notes.push_back(who + w);
+    a.fit_range = range;
+    if (fo.range.tau_min != range.tau_min) {
+      a.fit_range = FitRange{};
+      a.fit_range.reason = "the detected range left too few points: every point is used";
+    }
+    a.model_terms = joined(modelTermNames(fit->model));
+    a.fit_fallback = fallback;
+    fits[i] = std::move(*fit);
+    for (const auto& w : fits[i]->warnings) rec.notes.push_back(who + w);
     if (!reportProgress(progress, static_cast<double>(i + 1) / static_cast<double>(total))) return Error::cancelled();
   }
   if (!s.fits()) {
@@ -90,6 +298,7 @@ Status fitRecord(AnalysisRecord& rec, const AnalysisSettings& settings, const Pr
     return Ok{};
   }
   rec.summary = runToRunSummary(rec.axes, s.fit, s.alpha);
+  for (AxisSummary& sm : rec.summary) pooledFit(rec, fits, s, sm);
   // One run-to-run table per quantity: gyro and accel axes never share a row's unit.
   std::vector<std::string> units;
   for (const auto& sm : rec.summary)

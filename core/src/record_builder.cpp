@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "allanite/record_builder.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "allanite/multirun.hpp"
@@ -29,6 +30,46 @@ ParamRecord paramRecord(std::string name, const Coefficient& c) {
   return p;
 }
 
+// The paper's tau_opt and sigma^2_min of an axis summary: from the model of the mean
+// coefficients (summarizeRuns), uncertainty propagated from the covariance of the mean.
+void fillMeanModel(const std::vector<AxisRecord>& axes, AxisSummary& s, double alpha) {
+  std::vector<FitResult> fits;
+  for (const auto& a : axes) {
+    if (!a.has_fit || a.axis != s.axis) continue;
+    FitResult f;
+    for (const auto& t : a.terms) {
+      Coefficient& c = f.coefficients[static_cast<std::size_t>(termIndex(t.term))];
+      c.requested = true;
+      c.identified = t.determined;
+      c.value = t.determined ? t.coefficient.value : 0.0;
+      c.estimate = std::isfinite(t.estimate) ? t.estimate : c.value;
+      // One run: the fit's own (diagonal) covariance of the coefficients.
+      const auto j = termIndex(t.term);
+      f.covariance(j, j) = std::isfinite(t.sigma) ? t.sigma * t.sigma : 0.0;
+    }
+    fits.push_back(std::move(f));
+  }
+  if (fits.empty()) return;
+  std::vector<const FitResult*> ptrs;
+  for (const auto& f : fits) ptrs.push_back(&f);
+  auto summary = summarizeRuns(ptrs, alpha);
+  if (!summary) return;
+  const std::pair<const char*, const SummaryValue*> values[] = {
+      {"tau_opt", &summary->tau_opt}, {"bias_var_min", &summary->var_min}, {"bias_sigma_min", &summary->sigma_min}};
+  for (auto& st : s.stats)
+    for (const auto& [name, v] : values) {
+      if (st.quantity != name) continue;
+      st.reason = v->reason;
+      if (!v->known) continue;
+      st.model_value = v->value;
+      st.model_sigma = v->sigma;
+      if (v->lo > 0.0 && v->hi > v->lo) {
+        st.model_lo = v->lo;
+        st.model_hi = v->hi;
+      }
+    }
+}
+
 }  // namespace
 
 AxisRecord makeAxisRecord(const Run& run, const Axis& axis, std::vector<DevPoint> curve) {
@@ -52,6 +93,11 @@ void clearAxisFit(AxisRecord& a) {
   a.gauss_markov.reset();
   a.params.clear();
   a.fit_chi2 = kNaN;
+  a.fit_quality = FitQuality{};
+  a.fit_range = FitRange{};
+  a.model_terms.clear();
+  a.fit_fallback = false;
+  a.sigma_kind.clear();
   a.fit_points = 0;
   a.ieee952 = SlopeReadoffs{};
   a.fit_warnings.clear();
@@ -64,6 +110,8 @@ void setAxisFit(AxisRecord& a, const FitResult& fit, const BiasAccuracy* bias, c
   a.fit_method = std::string(fitMethodName(fit.method));
   a.fit_chi2 = fit.dof > 0 ? fit.reduced_chi2 : kNaN;
   a.fit_points = fit.points_used;
+  a.fit_quality = fit.quality;
+  a.sigma_kind = fit.sigma_kind;
   a.ieee952 = fit.ieee952;
   a.fit_warnings = fit.warnings;
   for (Term t : kAllTerms) {
@@ -79,6 +127,10 @@ void setAxisFit(AxisRecord& a, const FitResult& fit, const BiasAccuracy* bias, c
       tr.upper_bound = c.upper_bound > 0.0 ? c.upper_bound : kNaN;
       tr.coefficient = Estimate{kNaN, 0.0, tr.upper_bound};
     }
+    tr.estimate = c.estimate;
+    tr.ci_low = c.ci_low;
+    tr.ci_high = c.ci_high;
+    tr.reason = tr.determined ? std::string() : (c.reason.empty() ? std::string("not identified") : c.reason);
     if (const auto& reg = fit_options.regions[static_cast<std::size_t>(termIndex(t))]; reg)
       tr.region = std::make_pair(reg->tau_min, reg->tau_max);
     a.terms.push_back(tr);
@@ -91,10 +143,18 @@ void setAxisFit(AxisRecord& a, const FitResult& fit, const BiasAccuracy* bias, c
   if (!bias) return;
   a.bias.closed_form = bias->closed_form;
   a.bias.found = bias->has_minimum && std::isfinite(bias->tau_opt);
+  a.bias.reason = bias->reason;
+  a.bias.floor = bias->floor;
+  a.bias.minimum_in_data = bias->minimum_in_data;
+  a.bias.agrees_with_floor = bias->agrees_with_floor;
   if (a.bias.found) {
-    a.bias.tau_opt = plusMinus(bias->tau_opt, bias->tau_opt_sigma);
-    a.bias.avar_min = plusMinus(bias->var_min, bias->var_min_sigma);
-    a.bias.sigma_min = plusMinus(bias->sigma_min, bias->sigma_min_sigma);
+    // Positive quantities: the log-scale intervals of biasAccuracy (never below zero).
+    auto logInterval = [](double v, double lo, double hi) {
+      return lo > 0.0 && hi > lo ? Estimate{v, lo, hi} : Estimate{v, kNaN, kNaN};
+    };
+    a.bias.tau_opt = logInterval(bias->tau_opt, bias->tau_opt_lo, bias->tau_opt_hi);
+    a.bias.avar_min = logInterval(bias->var_min, bias->var_min_lo, bias->var_min_hi);
+    a.bias.sigma_min = logInterval(bias->sigma_min, bias->sigma_min_lo, bias->sigma_min_hi);
     a.bias.tau_opt_sigma = bias->tau_opt_sigma;
     a.bias.avar_min_sigma = bias->var_min_sigma;
     a.bias.sigma_min_sigma = bias->sigma_min_sigma;
@@ -113,6 +173,7 @@ void setAxisFit(AxisRecord& a, const FitResult& fit, const BiasAccuracy* bias, c
                             formatNumber(bias->tau_opt_lower_bound, 4) + " s"
                       : "no minimum: the model keeps falling over the measured range";
   }
+  if (!bias->note.empty()) a.bias.note += (a.bias.note.empty() ? "" : "; ") + bias->note;
 }
 
 SourceRecord makeSourceRecord(const ImportSummary& summary) {
@@ -147,9 +208,17 @@ std::vector<AxisSummary> runToRunSummary(const std::vector<AxisRecord>& axes, co
     if (q == "bias_sigma_min") return a.bias.found ? std::optional<double>(a.bias.sigma_min.value) : std::nullopt;
     for (const auto& p : a.params)
       if (p.name == q) return p.determined ? std::optional<double>(p.value.value) : std::nullopt;
+    // Table 2 without selection: every run's estimate of a term, identified or not.
     for (const auto& t : a.terms)
-      if (termName(t.term) == q) return t.determined ? std::optional<double>(t.coefficient.value) : std::nullopt;
+      if (termName(t.term) == q)
+        return std::isfinite(t.estimate) ? std::optional<double>(t.estimate)
+                                         : (t.determined ? std::optional<double>(t.coefficient.value) : std::nullopt);
     return std::nullopt;
+  };
+  auto termOf = [](const AxisRecord& a, const std::string& q) -> const TermRecord* {
+    for (const auto& t : a.terms)
+      if (termName(t.term) == q) return &t;
+    return nullptr;
   };
 
   std::vector<AxisSummary> out;
@@ -157,26 +226,36 @@ std::vector<AxisSummary> runToRunSummary(const std::vector<AxisRecord>& axes, co
     if (!a.has_fit) continue;
     bool seen = false;
     for (const auto& s : out) seen = seen || s.axis == a.axis;
-    if (!seen) out.push_back(AxisSummary{a.axis, a.unit, {}});
+    if (!seen) out.push_back(AxisSummary{a.axis, a.unit, {}, {}});
   }
   for (auto& s : out) {
     for (const auto& q : quantities) {
       RunToRunStat st;
       st.quantity = q;
-      for (const auto& a : axes)
-        if (a.has_fit && a.axis == s.axis) st.values.push_back(valueOf(a, q));
+      bool is_term = false;
+      for (const auto& a : axes) {
+        if (!a.has_fit || a.axis != s.axis) continue;
+        st.values.push_back(valueOf(a, q));
+        if (const TermRecord* t = termOf(a, q)) {
+          is_term = true;
+          st.identified.push_back(t->determined);
+        }
+      }
+      if (is_term) st.n_identified = static_cast<int>(std::count(st.identified.begin(), st.identified.end(), true));
       auto r = runStatistics(std::span<const std::optional<double>>(st.values), alpha);
       if (r) {
         st.n = r->n;
         st.mean = r->mean;
         if (r->has_interval) {
-          st.ci_low = r->ci_low;
+          // Every quantity here is non-negative: the clamped interval keeps its coverage.
+          st.ci_low = std::max(0.0, r->ci_low);
           st.ci_high = r->ci_high;
         }
         if (r->n >= 2) st.sd = r->sd;
       }
       s.stats.push_back(std::move(st));
     }
+    fillMeanModel(axes, s, alpha);
   }
   return out;
 }

@@ -73,6 +73,10 @@ Value settingsToJson(const AnalysisSettings& s) {
     }
     o.set("scoped_regions", std::move(scoped));
   }
+  if (s.fit_range)
+    o.set("fit_range", Value(Value::Array{regionBound(s.fit_range->tau_min, true), regionBound(s.fit_range->tau_max, false)}));
+  else
+    o.set("fit_range", "auto");
   o.set("fit", s.do_fit);
   o.set("alpha", s.alpha);
   o.set("fit_options", Value::object()
@@ -149,6 +153,21 @@ AnalysisSettings settingsFromJson(Reader& r, const Value& o, const std::string& 
       break;
     }
     readRegions(r, g.value, gp, s.scoped_regions[g.key]);
+  }
+  if (const Value* fr = o.find("fit_range"); fr && !(fr->isString() && fr->asString() == "auto")) {
+    const bool ok = fr->isArray() && fr->items().size() == 2;
+    TauRange range;
+    auto bound = [&](const Value& b, bool lower, double& out) {
+      if (b.isNumber()) out = b.asNumber();
+      else if (b.isString() && b.asString() == (lower ? "start" : "end")) out = lower ? 0.0 : kInf;
+      else return false;
+      return true;
+    };
+    if (!ok || !bound(fr->items()[0], true, range.tau_min) || !bound(fr->items()[1], false, range.tau_max) ||
+        !(range.tau_min >= 0.0 && range.tau_max > range.tau_min))
+      r.fail(child(p, "fit_range"), "expected \"auto\" or [tau_min, tau_max], 0 <= tau_min < tau_max");
+    else
+      s.fit_range = range;
   }
   s.do_fit = r.boolean(o, "fit", p, true, true);
   s.alpha = r.number(o, "alpha", p, true, AnalysisSettings{}.alpha);
@@ -308,6 +327,49 @@ void curveFromJson(Reader& r, const Value& ao, const std::string& ap, AxisRecord
 
 // ---- one axis: fit ------------------------------------------------------------------------------
 
+// fit_quality{reduced_chi2, dof, p_value, adequate, sigma_inflation, fraction_inside,
+// misfit_bands: [[tau_lo, tau_hi], ...], covariance}.
+Value qualityToJson(const FitQuality& q) {
+  Value bands = Value::array();
+  for (const auto& b : q.misfit_bands) bands.push(Value(Value::Array{b.tau_min, b.tau_max}));
+  return Value::object()
+      .set("chi2", q.chi2)
+      .set("dof", q.dof)
+      .set("reduced_chi2", q.reduced_chi2)
+      .set("p_value", q.p_value)
+      .set("adequate", q.adequate)
+      .set("sigma_inflation", q.sigma_inflation)
+      .set("fraction_inside", q.fraction_inside)
+      .set("misfit_bands", std::move(bands))
+      .set("covariance", q.covariance);
+}
+
+FitQuality qualityFromJson(Reader& r, const Value& o, const std::string& p) {
+  FitQuality q;
+  if (!o.isObject()) {
+    r.fail(p, "expected an object");
+    return q;
+  }
+  q.chi2 = r.number(o, "chi2", p, true, kNaN);
+  q.dof = static_cast<int>(r.integer(o, "dof", p, true));
+  q.reduced_chi2 = r.number(o, "reduced_chi2", p, true, kNaN);
+  q.p_value = r.number(o, "p_value", p, true, kNaN);
+  q.adequate = r.boolean(o, "adequate", p, true, true);
+  q.sigma_inflation = r.number(o, "sigma_inflation", p, true, 1.0);
+  q.fraction_inside = r.number(o, "fraction_inside", p, true, kNaN);
+  const Value& bands = r.array(o, "misfit_bands", p, true);
+  for (std::size_t k = 0; k < bands.items().size() && !r.failed(); ++k) {
+    const Value& b = bands.items()[k];
+    if (!b.isArray() || b.items().size() != 2 || !b.items()[0].isNumber() || !b.items()[1].isNumber()) {
+      r.fail(child(child(p, "misfit_bands"), k), "expected [tau_lo, tau_hi]");
+      break;
+    }
+    q.misfit_bands.push_back(TauRange{b.items()[0].asNumber(), b.items()[1].asNumber()});
+  }
+  q.covariance = r.string(o, "covariance", p, true);
+  return q;
+}
+
 Value coefficientToJson(const Estimate& e, double sigma, bool determined, double upper_bound) {
   Value c = Value::object().set("value", e.value).set("sigma", sigma).set("identified", determined);
   if (!determined) c.set("upper_bound", upper_bound);
@@ -332,14 +394,31 @@ void fitToJson(const AxisRecord& a, Value& ax) {
   Value coefs = Value::object();
   for (const auto& t : a.terms) {
     Value c = coefficientToJson(t.coefficient, t.sigma, t.determined, t.upper_bound);
+    c.set("estimate", t.estimate).set("ci_low", t.ci_low).set("ci_high", t.ci_high);
+    if (!t.determined) c.set("reason", t.reason);
     if (t.region) c.set("region", Value(Value::Array{regionBound(t.region->first, true), regionBound(t.region->second, false)}));
     coefs.set(termName(t.term), std::move(c));
   }
   for (const auto& p : a.params) coefs.set(p.name, coefficientToJson(p.value, p.sigma, p.determined, p.upper_bound));
   ax.set("coefficients", std::move(coefs));
-  if (a.gauss_markov)
+  if (a.gauss_markov) {
     ax.set("gauss_markov", Value::object().set("sigma", a.gauss_markov->sigma).set("correlation", a.gauss_markov->correlation));
+    ax.set("GM1", Value::object().set("sigma", a.gauss_markov->sigma).set("T", a.gauss_markov->correlation));  // issue 10 item 7
+  }
   ax.set("reduced_chi2", a.fit_chi2);
+  if (a.has_fit) {
+    ax.set("fit_quality", qualityToJson(a.fit_quality));
+    const FitRange& fr = a.fit_range;
+    ax.set("fit_range", Value::object()
+                            .set("tau_min", fr.tau_min)
+                            .set("tau_max", std::isfinite(fr.tau_max) ? Value(fr.tau_max) : Value())
+                            .set("reason", fr.reason)
+                            .set("automatic", fr.automatic)
+                            .set("points_left_out", fr.points_left_out));
+    ax.set("model_terms", a.model_terms);
+    ax.set("fit_fallback", a.fit_fallback);
+  }
+  ax.set("sigma_kind", a.sigma_kind);
   ax.set("points", a.fit_points);
   Value ieee = Value::object();
   for (Term t : kAllTerms) {
@@ -368,6 +447,10 @@ void fitFromJson(Reader& r, const Value& ao, const std::string& ap, AxisRecord& 
       TermRecord t;
       t.term = *term;
       coefficientFromJson(r, m.value, p, t.coefficient, t.sigma, t.determined, t.upper_bound);
+      t.estimate = r.number(m.value, "estimate", p, true, kNaN);
+      t.ci_low = r.number(m.value, "ci_low", p, true, kNaN);
+      t.ci_high = r.number(m.value, "ci_high", p, true, kNaN);
+      t.reason = r.string(m.value, "reason", p, true);
       if (const Value* reg = m.value.find("region")) {
         const bool ok = reg->isArray() && reg->items().size() == 2;
         double lo = 0.0, hi = kInf;
@@ -390,6 +473,20 @@ void fitFromJson(Reader& r, const Value& ao, const std::string& ap, AxisRecord& 
     a.gauss_markov = GaussMarkov{r.number(g, "sigma", gp), r.number(g, "correlation", gp)};
   }
   a.fit_chi2 = r.number(ao, "reduced_chi2", ap, true, kNaN);
+  if (const Value* q = ao.find("fit_quality"); q && !q->isNull()) a.fit_quality = qualityFromJson(r, *q, child(ap, "fit_quality"));
+  if (const Value* fr = ao.find("fit_range"); fr && !fr->isNull()) {
+    const std::string fp = child(ap, "fit_range");
+    const Value& o = r.object(ao, "fit_range", ap);
+    a.fit_range.tau_min = r.number(o, "tau_min", fp);
+    a.fit_range.tau_max = r.number(o, "tau_max", fp, true, kInf);
+    if (std::isnan(a.fit_range.tau_max)) a.fit_range.tau_max = kInf;  // written as null
+    a.fit_range.reason = r.string(o, "reason", fp, true);
+    a.fit_range.automatic = r.boolean(o, "automatic", fp, true, true);
+    a.fit_range.points_left_out = static_cast<int>(r.integer(o, "points_left_out", fp, true));
+  }
+  a.model_terms = r.string(ao, "model_terms", ap, true);
+  a.fit_fallback = r.boolean(ao, "fit_fallback", ap, true);
+  a.sigma_kind = r.string(ao, "sigma_kind", ap, true);
   a.fit_points = static_cast<int>(r.integer(ao, "points", ap, true));
   const Value& ieee = r.object(ao, "ieee952", ap, true);
   const std::string ip = child(ap, "ieee952");
@@ -426,6 +523,15 @@ void biasToJson(const BiasAccuracyRecord& b, Value& ax) {
   ax.set("bias_sigma_min_lower_bound", f || !(b.sigma_min.value > 0) ? Value() : Value(b.sigma_min.value));
   ax.set("closed_form", b.closed_form);
   ax.set("bias_note", b.note);
+  ax.set("bias_reason", b.reason);
+  ax.set("floor", b.floor.found ? Value::object()
+                                      .set("tau", b.floor.tau)
+                                      .set("sigma", b.floor.dev)
+                                      .set("lo", b.floor.dev_lo)
+                                      .set("hi", b.floor.dev_hi)
+                                : Value());
+  ax.set("minimum_in_data", b.minimum_in_data);
+  ax.set("agrees_with_floor", b.agrees_with_floor);
 }
 
 void biasFromJson(Reader& r, const Value& ao, const std::string& ap, BiasAccuracyRecord& b) {
@@ -442,6 +548,18 @@ void biasFromJson(Reader& r, const Value& ao, const std::string& ap, BiasAccurac
   b.tau_opt_lower_bound = r.number(ao, "tau_opt_lower_bound", ap, true, kNaN);
   b.closed_form = r.boolean(ao, "closed_form", ap, true);
   b.note = r.string(ao, "bias_note", ap, true);
+  b.reason = r.string(ao, "bias_reason", ap, true);
+  if (const Value* f = ao.find("floor"); f && !f->isNull()) {
+    const std::string fp = child(ap, "floor");
+    const Value& fo = r.object(ao, "floor", ap);
+    b.floor.found = true;
+    b.floor.tau = r.number(fo, "tau", fp);
+    b.floor.dev = r.number(fo, "sigma", fp);
+    b.floor.dev_lo = r.number(fo, "lo", fp);
+    b.floor.dev_hi = r.number(fo, "hi", fp);
+  }
+  b.minimum_in_data = r.boolean(ao, "minimum_in_data", ap, true);
+  b.agrees_with_floor = r.boolean(ao, "agrees_with_floor", ap, true);
 }
 
 // ---- one axis -------------------------------------------------------------------------------------
@@ -471,19 +589,96 @@ AxisRecord axisFromJson(Reader& r, const Value& ao, const std::string& ap) {
 
 // ---- summary (run-to-run statistics per axis) -----------------------------------------------------
 
+// pooled{found, runs, model_terms, coefficients{N{value, sigma, identified, ...}}, fit_quality,
+// tau_opt{value, sigma}, bias_sigma_min{value, sigma}, chi2, dof, p_value, test, reason}.
+Value pooledToJson(const PooledRecord& pr) {
+  Value o = Value::object().set("found", pr.found).set("runs", pr.runs);
+  if (!pr.found) return o.set("reason", pr.reason);
+  Value coefs = Value::object();
+  for (const auto& t : pr.terms) {
+    Value c = coefficientToJson(t.coefficient, t.sigma, t.determined, t.upper_bound);
+    c.set("estimate", t.estimate).set("ci_low", t.ci_low).set("ci_high", t.ci_high);
+    if (!t.determined) c.set("reason", t.reason);
+    coefs.set(termName(t.term), std::move(c));
+  }
+  const BiasAccuracyRecord& b = pr.bias;
+  o.set("model_terms", pr.model_terms)
+      .set("coefficients", std::move(coefs))
+      .set("fit_quality", qualityToJson(pr.quality))
+      .set("tau_opt", Value::object().set("value", b.found ? Value(b.tau_opt.value) : Value()).set("sigma", b.tau_opt_sigma))
+      .set("bias_sigma_min",
+           Value::object().set("value", b.found ? Value(b.sigma_min.value) : Value()).set("sigma", b.sigma_min_sigma))
+      .set("chi2", pr.chi2)
+      .set("dof", pr.dof)
+      .set("p_value", pr.p_value)
+      .set("test", pr.test);
+  return o;
+}
+
+PooledRecord pooledFromJson(Reader& r, const Value& o, const std::string& p) {
+  PooledRecord pr;
+  pr.found = r.boolean(o, "found", p);
+  pr.runs = static_cast<int>(r.integer(o, "runs", p, true));
+  pr.reason = r.string(o, "reason", p, true);
+  if (!pr.found) return pr;
+  pr.model_terms = r.string(o, "model_terms", p, true);
+  const Value& coefs = r.object(o, "coefficients", p);
+  for (const auto& m : coefs.members()) {
+    auto term = parseTerm(m.key);
+    if (!term || !m.value.isObject()) {
+      r.fail(child(child(p, "coefficients"), m.key), "expected a term's object");
+      break;
+    }
+    TermRecord t;
+    t.term = *term;
+    const std::string cp = child(child(p, "coefficients"), m.key);
+    coefficientFromJson(r, m.value, cp, t.coefficient, t.sigma, t.determined, t.upper_bound);
+    t.estimate = r.number(m.value, "estimate", cp, true, kNaN);
+    t.ci_low = r.number(m.value, "ci_low", cp, true, kNaN);
+    t.ci_high = r.number(m.value, "ci_high", cp, true, kNaN);
+    t.reason = r.string(m.value, "reason", cp, true);
+    pr.terms.push_back(t);
+  }
+  if (const Value* q = o.find("fit_quality"); q && !q->isNull()) pr.quality = qualityFromJson(r, *q, child(p, "fit_quality"));
+  const Value& to = r.object(o, "tau_opt", p, true);
+  pr.bias.tau_opt.value = r.number(to, "value", child(p, "tau_opt"), true, kNaN);
+  pr.bias.tau_opt_sigma = r.number(to, "sigma", child(p, "tau_opt"), true, kNaN);
+  const Value& sm = r.object(o, "bias_sigma_min", p, true);
+  pr.bias.sigma_min.value = r.number(sm, "value", child(p, "bias_sigma_min"), true, kNaN);
+  pr.bias.sigma_min_sigma = r.number(sm, "sigma", child(p, "bias_sigma_min"), true, kNaN);
+  pr.bias.found = std::isfinite(pr.bias.tau_opt.value);
+  pr.chi2 = r.number(o, "chi2", p, true, kNaN);
+  pr.dof = static_cast<int>(r.integer(o, "dof", p, true));
+  pr.p_value = r.number(o, "p_value", p, true, kNaN);
+  pr.test = r.string(o, "test", p, true);
+  return pr;
+}
+
 Value summaryToJson(const AxisSummary& s) {
   Value o = Value::object().set("axis", s.axis).set("unit", s.unit);
   for (const auto& st : s.stats) {
     Value values = Value::array();
     for (const auto& v : st.values) values.push(v ? Value(*v) : Value());
-    o.set(st.quantity, Value::object()
-                           .set("n", st.n)
-                           .set("mean", st.n > 0 ? Value(st.mean) : Value())
-                           .set("ci_low", st.ci_low)
-                           .set("ci_high", st.ci_high)
-                           .set("sd", st.sd)
-                           .set("values", std::move(values)));
+    Value q = Value::object()
+                  .set("n", st.n)
+                  .set("mean", st.n > 0 ? Value(st.mean) : Value())
+                  .set("ci_low", st.ci_low)
+                  .set("ci_high", st.ci_high)
+                  .set("sd", st.sd)
+                  .set("values", std::move(values));
+    if (st.n_identified >= 0) {
+      Value flags = Value::array();
+      for (bool f : st.identified) flags.push(f);
+      q.set("n_identified", st.n_identified).set("identified", std::move(flags));
+    }
+    if (std::isfinite(st.model_value) || !st.reason.empty()) {
+      // The paper's value: from the model of the mean coefficients.
+      q.set("value", st.model_value).set("sigma", st.model_sigma).set("lo", st.model_lo).set("hi", st.model_hi);
+      if (!st.reason.empty()) q.set("reason", st.reason);
+    }
+    o.set(st.quantity, std::move(q));
   }
+  o.set("pooled", pooledToJson(s.pooled));
   return o;
 }
 
@@ -493,6 +688,11 @@ AxisSummary summaryFromJson(Reader& r, const Value& o, const std::string& p) {
   s.unit = r.string(o, "unit", p, true);
   for (const auto& m : o.members()) {
     if (m.key == "axis" || m.key == "unit" || r.failed()) continue;
+    if (m.key == "pooled") {
+      if (m.value.isObject()) s.pooled = pooledFromJson(r, m.value, child(p, "pooled"));
+      else r.fail(child(p, "pooled"), "expected an object");
+      continue;
+    }
     const std::string q = child(p, m.key);
     if (!m.value.isObject()) {
       r.fail(q, "expected an object");
@@ -507,6 +707,16 @@ AxisSummary summaryFromJson(Reader& r, const Value& o, const std::string& p) {
     st.sd = r.number(m.value, "sd", q);
     const Value& values = r.array(m.value, "values", q, true);
     for (const auto& v : values.items()) st.values.push_back(v.isNumber() ? std::optional<double>(v.asNumber()) : std::nullopt);
+    if (m.value.find("n_identified")) {
+      st.n_identified = static_cast<int>(r.integer(m.value, "n_identified", q));
+      const Value& flags = r.array(m.value, "identified", q, true);
+      for (const auto& f : flags.items()) st.identified.push_back(f.isBool() && f.asBool());
+    }
+    st.model_value = r.number(m.value, "value", q, true, kNaN);
+    st.model_sigma = r.number(m.value, "sigma", q, true, kNaN);
+    st.model_lo = r.number(m.value, "lo", q, true, kNaN);
+    st.model_hi = r.number(m.value, "hi", q, true, kNaN);
+    st.reason = r.string(m.value, "reason", q, true);
     s.stats.push_back(std::move(st));
   }
   return s;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <atomic>
 #include <mutex>
+#include <numbers>
 #include <thread>
 
 #include "model_error.hpp"
@@ -113,19 +114,53 @@ std::uint64_t splitmix64(std::uint64_t& x) {
 
 // Independent streams per axis and per noise component, so that switching one term on or
 // off leaves the realisations of the others unchanged.
-enum Stream : std::uint64_t { kWhite = 1, kFlicker = 2, kWalk = 3, kQuant = 4, kMarkov = 5 };
+enum Stream : std::uint64_t { kWhite = 1, kFlicker = 2, kWalk = 3, kQuant = 4, kMarkov = 5, kSine = 6,
+                              kMoreMarkov = 16, kFlickerSum = 64 };
 std::uint64_t streamId(std::size_t axis, Stream s) { return (static_cast<std::uint64_t>(axis) << 8) | s; }
 
 bool validNoise(const AxisNoise& n) {
   for (double v : {n.Q, n.N, n.B, n.K, n.R})
     if (!std::isfinite(v) || v < 0.0) return false;
   if (!std::isfinite(n.offset)) return false;
-  if (n.gauss_markov) {
-    const auto& g = *n.gauss_markov;
-    if (!std::isfinite(g.sigma) || g.sigma < 0.0 || !std::isfinite(g.correlation) || g.correlation <= 0.0)
-      return false;
-  }
+  auto badMarkov = [](const GaussMarkov& g) {
+    return !std::isfinite(g.sigma) || g.sigma < 0.0 || !std::isfinite(g.correlation) || g.correlation <= 0.0;
+  };
+  if (n.gauss_markov && badMarkov(*n.gauss_markov)) return false;
+  if (n.more_markov.size() > 32) return false;
+  for (const auto& g : n.more_markov)
+    if (badMarkov(g)) return false;
+  if (n.sinusoid && (!std::isfinite(n.sinusoid->amplitude) || n.sinusoid->amplitude < 0.0 ||
+                     !std::isfinite(n.sinusoid->frequency) || n.sinusoid->frequency < 0.0))
+    return false;
+  for (double v : {n.sensor.lowpass_hz, n.sensor.lsb})
+    if (!std::isfinite(v) || v < 0.0) return false;
   return true;
+}
+
+// Adds a first-order Gauss-Markov process (exact AR(1) discretisation, stationary start).
+void addMarkov(const GaussMarkov& gm, double tau0, NormalGenerator& g, std::vector<double>& out) {
+  if (!(gm.sigma > 0.0)) return;
+  const double a = std::exp(-tau0 / gm.correlation);
+  const double drive = gm.sigma * std::sqrt(std::max(0.0, 1.0 - a * a));
+  double x = gm.sigma * g.next();
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    if (k > 0) x = a * x + drive * g.next();
+    out[k] += x;
+  }
+}
+
+// Flicker as a sum of Gauss-Markov processes with correlation times three per decade from tau0
+// to 10 T. A GM of variance s^2 has PSD 2 s^2 T / (1 + (2 pi f T)^2); summed over T_k = T_0 r^k
+// this approaches s^2 / (2 f ln r) (integral over log T), so s^2 = B^2 ln r / pi gives B^2/(2 pi f).
+void addFlickerSum(double B, double tau0, std::uint64_t seed, std::size_t axis_index, std::vector<double>& out) {
+  const double r = std::pow(10.0, 1.0 / 3.0);
+  const double s = B * std::sqrt(std::log(r) / std::numbers::pi);
+  const double t_max = 10.0 * tau0 * static_cast<double>(out.size());
+  int k = 0;
+  for (double t = tau0; t <= t_max * 1.0001; t *= r, ++k) {
+    NormalGenerator g(seed, streamId(axis_index, kFlickerSum) + (static_cast<std::uint64_t>(k) << 16));
+    addMarkov(GaussMarkov{s, t}, tau0, g, out);
+  }
 }
 
 // Work buffers shared by all axes of all runs of one call.
@@ -166,7 +201,9 @@ void simulateAxis(const AxisNoise& p, double tau0, std::uint64_t seed, std::size
     }
   }
   if (!go_on()) return;
-  if (p.B > 0.0) {  // flicker, PSD B^2/(2 pi f): Kasdin's filter with alpha = 1 on N(0, B^2)
+  if (p.B > 0.0 && p.flicker == FlickerGenerator::MarkovSum) {
+    addFlickerSum(p.B, tau0, seed, axis_index, out);
+  } else if (p.B > 0.0) {  // flicker, PSD B^2/(2 pi f): Kasdin's filter with alpha = 1 on N(0, B^2)
     NormalGenerator g(seed, streamId(axis_index, kFlicker));
     std::span<double> f(w.data(), n);
     g.fill(f);
@@ -176,14 +213,34 @@ void simulateAxis(const AxisNoise& p, double tau0, std::uint64_t seed, std::size
   if (!go_on()) return;
   if (p.gauss_markov && p.gauss_markov->sigma > 0.0) {
     NormalGenerator g(seed, streamId(axis_index, kMarkov));
-    const double a = std::exp(-tau0 / p.gauss_markov->correlation);
-    const double s = p.gauss_markov->sigma;
-    const double drive = s * std::sqrt(std::max(0.0, 1.0 - a * a));
-    double x = s * g.next();  // stationary start
+    addMarkov(*p.gauss_markov, tau0, g, out);
+  }
+  for (std::size_t j = 0; j < p.more_markov.size(); ++j) {
+    if (!go_on()) return;
+    NormalGenerator g(seed, streamId(axis_index, kMoreMarkov) + (static_cast<std::uint64_t>(j) << 16));
+    addMarkov(p.more_markov[j], tau0, g, out);
+  }
+  if (!go_on()) return;
+  if (p.sensor.lowpass_hz > 0.0) {
+    // y_k = y_{k-1} + b (x_k - y_{k-1}): the matched-pole first-order low-pass, unit DC gain,
+    // started at the first sample so that the bias causes no transient.
+    const double b = -std::expm1(-2.0 * std::numbers::pi * p.sensor.lowpass_hz * tau0);
+    double y = out.empty() ? 0.0 : out[0];
     for (std::size_t k = 0; k < n; ++k) {
-      if (k > 0) x = a * x + drive * g.next();
-      out[k] += x;
+      y += b * (out[k] - y);
+      out[k] = y;
     }
+  }
+  if (p.sinusoid && p.sinusoid->amplitude > 0.0) {
+    NormalGenerator g(seed, streamId(axis_index, kSine));
+    const double u = g.next(), v = g.next();
+    const double phase = std::atan2(v, u);  // uniform on (-pi, pi]
+    const double w = 2.0 * std::numbers::pi * p.sinusoid->frequency * tau0;
+    for (std::size_t k = 0; k < n; ++k) out[k] += p.sinusoid->amplitude * std::sin(w * static_cast<double>(k) + phase);
+  }
+  if (p.sensor.lsb > 0.0) {
+    const double q = p.sensor.lsb;
+    for (std::size_t k = 0; k < n; ++k) out[k] = q * std::nearbyint(out[k] / q);
   }
 }
 
@@ -285,7 +342,17 @@ Result<Session> simulateAll(std::string name, std::span<const SimulationSpec> ru
 NoiseModel AxisNoise::model() const {
   NoiseModel m = makeNoiseModel(Q, N, B, K, R);
   m.gauss_markov = gauss_markov;
+  m.more_markov = more_markov;
+  m.sinusoid = sinusoid;
+  if (!m.gauss_markov && !m.more_markov.empty()) {
+    m.gauss_markov = m.more_markov.front();
+    m.more_markov.erase(m.more_markov.begin());
+  }
   return m;
+}
+
+double quantisationWhite(double lsb, double tau0) {
+  return lsb > 0.0 && tau0 > 0.0 ? lsb * std::sqrt(tau0 / 12.0) : 0.0;
 }
 
 NormalGenerator::NormalGenerator(std::uint64_t seed, std::uint64_t stream) {

@@ -9,6 +9,7 @@
 #include <numbers>
 #include <string>
 
+#include "axis_noise.hpp"
 #include "allanite/simulate.hpp"
 #include "cli/cli_run.hpp"
 
@@ -24,7 +25,7 @@ std::string writeMovingLog() {
   allanite::SimulationSpec spec;
   spec.duration_s = 120.0;
   spec.axes = {"gyro_x", "gyro_y", "gyro_z"};
-  spec.noise = {allanite::AxisNoise{.N = 6e-4, .B = 7e-5, .gauss_markov = std::nullopt}};
+  spec.noise = {allanite::test::axisNoise(0.0, 6e-4, 7e-5, 0.0)};
   spec.unit = "rad/s";
   spec.seed = 5;
   allanite::Run run = *allanite::simulateRun(spec);

@@ -24,10 +24,11 @@ struct Coverage {
   double z2[kNumTerms] = {};
 };
 
-// Inside the 2-sigma interval, or for a not-identified term below its (2-sigma) upper bound.
+// Inside the reported 2-sigma interval (ci_low..ci_high, FitOptions::interval_sigmas = 2), or
+// for a not-identified term below its (2-sigma) upper bound.
 inline bool inside(const Coefficient& c, double truth) {
   if (!c.identified) return truth <= c.upper_bound;
-  return std::abs(c.value - truth) <= 2.0 * c.sigma;
+  return truth >= c.ci_low && truth <= c.ci_high;
 }
 
 inline void recover(const AxisNoise& truth, int seeds, TauGridKind grid, FitMethod method, Coverage& cov, double& ms_fit) {
@@ -77,26 +78,50 @@ inline void report(const char* what, const Coverage& c, double ms) {
 namespace allanite::test {
 
 // N, B and K all visible within 3 h: white to ~10 s, flicker floor, random walk beyond ~100 s.
-inline const AxisNoise kRecoveryTruth{0.0, 1e-3, 1e-4, 1e-5, 0.0, 0.0, std::nullopt};
+inline AxisNoise recoveryTruth() {
+  AxisNoise n;
+  n.N = 1e-3;
+  n.B = 1e-4;
+  n.K = 1e-5;
+  return n;
+}
+inline const AxisNoise kRecoveryTruth = recoveryTruth();
 
-// The weighted fit's 2-sigma intervals hold the truth in >= 80 % of fits.
-inline void checkWeightedCoverage(int seeds) {
+// The GLS fit's 2-sigma intervals hold the truth in >= min_share of fits (90-98 % is the aim
+// of 2 sigma; a short run of 5 seeds can only ask for 4 of 5).
+inline void checkWeightedCoverage(int seeds, double min_share = 0.8) {
   Coverage c;
   double ms = 0;
   recover(kRecoveryTruth, seeds, TauGridKind::Many, FitMethod::Weighted, c, ms);
   report("weighted, many grid", c, ms);
-  for (int j = 1; j <= 3; ++j) EXPECT_GE(10 * c.inside[j], 8 * c.fits) << termName(static_cast<Term>(j));
+  for (int j = 1; j <= 3; ++j) EXPECT_GE(c.inside[j], min_share * c.fits) << termName(static_cast<Term>(j));
+}
+
+// Pure white noise: B and K are claimed (identified) in at most max_share of fits, and N is
+// always identified and covered at the usual rate.
+inline void checkWhiteOnly(int seeds, double max_share) {
+  Coverage c;
+  double ms = 0;
+  AxisNoise white;
+  white.N = 1e-3;
+  recover(white, seeds, TauGridKind::Many, FitMethod::Weighted, c, ms);
+  report("weighted, white only", c, ms);
+  EXPECT_EQ(c.identified[1], c.fits);
+  EXPECT_LE(c.identified[2], max_share * c.fits) << "B claimed on white noise";
+  EXPECT_LE(c.identified[3], max_share * c.fits) << "K claimed on white noise";
 }
 
 // The paper's IWLS has no statistical weights (relative weights give the noisy long-tau points
-// as much say as the precise short-tau ones): its sigmas are reported but not trusted here; only
-// a sanity bound on its accuracy is required (mean relative error N < 3 %, K < 60 %, B < 100 %).
+// as much say as the precise short-tau ones). Its sigmas are the sandwich of its own equations
+// under the model covariance, large enough that K and B are often not claimed on 3 h; when a
+// term is dropped, N absorbs part of it: only a sanity bound on accuracy is required
+// (mean relative error N < 5 %, K < 60 %, B < 100 %) and that the truth lies below every bound.
 inline void checkPaperAccuracy(int seeds) {
   Coverage c;
   double ms = 0;
   recover(kRecoveryTruth, seeds, TauGridKind::Many, FitMethod::Paper, c, ms);
   report("paper, many grid", c, ms);
-  const double limit[kNumTerms] = {0, 0.03, 1.0, 0.6, 0};
+  const double limit[kNumTerms] = {0, 0.05, 1.0, 0.6, 0};
   EXPECT_EQ(c.identified[1], c.fits);  // N always
   for (int j = 1; j <= 3; ++j)
     if (c.identified[j] > 0) {

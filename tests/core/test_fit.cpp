@@ -3,11 +3,14 @@
 // validation, regions, identification, covariance and the IEEE 952 read-offs.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <random>
 
+#include <Eigen/Dense>
+
+#include "axis_noise.hpp"
+#include "allanite/avar_covariance.hpp"
 #include "allanite/bias.hpp"
 #include "allanite/fit.hpp"
 #include "allanite/simulate.hpp"
@@ -60,9 +63,11 @@ FitOptions allTerms(FitMethod method) {
 
 class FitBothMethods : public ::testing::TestWithParam<FitMethod> {};
 
+// A 300 h log (edf and n x 100): with honest sigmas the paper's estimator, which weighs every
+// point alike, needs more data than 3 h to claim K at 2 sigma.
 TEST_P(FitBothMethods, RecoversAnExactCurve) {
   const NoiseModel truth = nbk(1e-3, 1e-4, 1e-5);
-  const auto curve = analyticCurve(truth);
+  const auto curve = analyticCurve(truth, 20.0, 100.0);
   FitOptions o;
   o.method = GetParam();
   auto f = fitNoiseModel(curve, o);
@@ -82,7 +87,7 @@ TEST_P(FitBothMethods, RecoversAnExactCurve) {
 
 TEST_P(FitBothMethods, AbsentTermsAreNotIdentifiedButBounded) {
   const NoiseModel truth = nbk(1e-3, 1e-4, 1e-5);
-  const auto curve = analyticCurve(truth);
+  const auto curve = analyticCurve(truth, 20.0, 100.0);
   auto f = fitNoiseModel(curve, allTerms(GetParam()));
   ASSERT_TRUE(f.ok());
   for (Term t : {Term::Q, Term::R}) {
@@ -136,7 +141,14 @@ TEST_P(FitBothMethods, RegionsRestrictTheirTerm) {
     if (p.tau > 0.05 && p.tau < 0.5) p.dev *= 1.3;  // inside N's region only
   auto f = fitNoiseModel(bumped, o);
   ASSERT_TRUE(f.ok());
-  EXPECT_NEAR(f->coefficient(Term::K).value / 1e-5, 1.0, 0.15);  // only through N^2/tau at long tau
+  // only through N^2/tau at long tau; the bump makes the fit inadequate (sigmas inflated, so K
+  // may fall below 2 sigma): its estimate is what must not move, and the bump is named.
+  EXPECT_NEAR(f->coefficient(Term::K).estimate / 1e-5, 1.0, 0.15);
+  EXPECT_FALSE(f->quality.adequate);
+  ASSERT_FALSE(f->quality.misfit_bands.empty());
+  bool named = false;
+  for (const auto& b : f->quality.misfit_bands) named = named || (b.tau_min <= 0.1 && b.tau_max >= 0.3);
+  EXPECT_TRUE(named);
   FitOptions bad = o;
   bad.regions[termIndex(Term::K)] = TauRange{0.01, 0.1};
   auto g = fitNoiseModel(curve, bad);
@@ -147,26 +159,53 @@ TEST_P(FitBothMethods, RegionsRestrictTheirTerm) {
 INSTANTIATE_TEST_SUITE_P(Methods, FitBothMethods, ::testing::Values(FitMethod::Paper, FitMethod::Weighted),
                          [](const auto& info) { return std::string(fitMethodName(info.param)); });
 
-TEST(Fit, CeresAgreesWithTheLinearSolutionAndCovarianceIsSane) {
-  // Perturb the exact curve: the weighted fit must still be close and sigma must scale.
+// The exact curve plus noise drawn from the model's own covariance across tau (what an
+// overlapping estimator gives): the GLS fit recovers the truth within its sigmas and calls itself
+// adequate; the paper's fit stays close.
+TEST(Fit, GlsOnCorrelatedNoiseIsAccurateAndAdequate) {
   const NoiseModel truth = nbk(1e-3, 1e-4, 1e-5);
-  auto curve = analyticCurve(truth, 10.0);
-  for (std::size_t i = 0; i < curve.size(); ++i) curve[i].dev *= 1.0 + 0.5 / std::sqrt(curve[i].edf) * std::sin(3.7 * i);
-  auto f = fitNoiseModel(curve, FitOptions{});
-  auto p = fitNoiseModel(curve, FitOptions{FitMethod::Paper});
-  ASSERT_TRUE(f.ok() && p.ok());
-  for (Term t : {Term::N, Term::B, Term::K}) {
-    EXPECT_NEAR(f->coefficient(t).value / truth.coefficient(t), 1.0, 5 * f->coefficient(t).sigma / truth.coefficient(t))
-        << termName(t);
-    EXPECT_NEAR(p->coefficient(t).value / truth.coefficient(t), 1.0, 0.2) << termName(t);
+  const auto exact = analyticCurve(truth, 10.0);
+  std::vector<std::int64_t> m;
+  for (const auto& p : exact) m.push_back(p.m);
+  const AvarCovariance ac(m, 1080000, 0.01);
+  const Eigen::MatrixXd C = ac.covariance(truth);
+  const Eigen::LLT<Eigen::MatrixXd> llt(C);
+  ASSERT_EQ(llt.info(), Eigen::Success);
+  std::mt19937_64 rng(77);
+  std::normal_distribution<double> z;
+  int adequate = 0;
+  for (int rep = 0; rep < 5; ++rep) {
+    Eigen::VectorXd e(static_cast<Eigen::Index>(m.size()));
+    for (auto& v : e) v = z(rng);
+    const Eigen::VectorXd d = llt.matrixL() * e;
+    auto curve = exact;
+    for (std::size_t i = 0; i < curve.size(); ++i)
+      curve[i].dev = std::sqrt(std::max(1e-30, truth.avar(curve[i].tau) + d(static_cast<Eigen::Index>(i))));
+    auto f = fitNoiseModel(curve, FitOptions{});
+    auto p = fitNoiseModel(curve, FitOptions{FitMethod::Paper});
+    ASSERT_TRUE(f.ok() && p.ok());
+    for (Term t : {Term::N, Term::B, Term::K}) {
+      if (!f->coefficient(t).identified) {  // then the truth lies below the bound
+        EXPECT_LE(truth.coefficient(t), f->coefficient(t).upper_bound) << termName(t);
+        continue;
+      }
+      EXPECT_NEAR(f->coefficient(t).value, truth.coefficient(t), 4 * f->coefficient(t).sigma) << termName(t);
+      // The paper's sigmas are those of its own (less efficient) estimator.
+      if (p->coefficient(t).identified) {
+        EXPECT_NEAR(p->coefficient(t).value, truth.coefficient(t), 4 * p->coefficient(t).sigma) << termName(t);
+      }
+      EXPECT_LE(f->coefficient(t).ci_low, f->coefficient(t).value);
+      EXPECT_GE(f->coefficient(t).ci_high, f->coefficient(t).value);
+      EXPECT_GE(f->coefficient(t).ci_low, 0.0);
+    }
+    EXPECT_GT(f->dof, 0);
+    adequate += f->quality.adequate ? 1 : 0;
+    for (int a = 1; a <= 3; ++a) {
+      EXPECT_GT(f->covariance(a, a), 0.0);
+      for (int b = 1; b <= 3; ++b) EXPECT_DOUBLE_EQ(f->covariance(a, b), f->covariance(b, a));
+    }
   }
-  EXPECT_GT(f->reduced_chi2, 0.0);
-  EXPECT_GT(f->dof, 0);
-  // A symmetric covariance with positive diagonal.
-  for (int a = 1; a <= 3; ++a) {
-    EXPECT_GT(f->covariance(a, a), 0.0);
-    for (int b = 1; b <= 3; ++b) EXPECT_DOUBLE_EQ(f->covariance(a, b), f->covariance(b, a));
-  }
+  EXPECT_GE(adequate, 4);
 }
 
 TEST(Fit, GaussMarkovHump) {
@@ -237,16 +276,24 @@ TEST(Fit, BadInputNeverCrashes) {
   EXPECT_EQ(fitNoiseModel(curve, FitOptions{}, [](double) { return false; }).error().code, ErrorCode::Cancelled);
 }
 
-TEST(Fit, FastEnoughForLiveRefits) {
+TEST(Fit, LiveRefitWithOneGlsStepStaysNearTheFullFit) {
+  // The workbench's live refit (during a drag) takes one GLS step per solve (reweight_steps = 1);
+  // its speed is bench_fit's. Here: it fits, and lands within a few sigma of the iterated fit.
   const auto curve = analyticCurve(makeNoiseModel(1e-4, 1e-3, 1e-4, 1e-5, 1e-8));
   ASSERT_GE(curve.size(), 95u);
-  for (FitMethod m : {FitMethod::Paper, FitMethod::Weighted}) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const int reps = 10;
-    for (int r = 0; r < reps; ++r) ASSERT_TRUE(fitNoiseModel(curve, allTerms(m)).ok());
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / reps;
-    EXPECT_LT(ms, 30.0) << fitMethodName(m) << " " << curve.size() << " points";
-    std::printf("fit %s, %zu points, 5 terms: %.2f ms\n", std::string(fitMethodName(m)).c_str(), curve.size(), ms);
+  prepareFit(curve, Statistic::Oadev);
+  FitOptions full = allTerms(FitMethod::Weighted);
+  FitOptions live = full;
+  live.reweight_steps = 1;
+  const auto a = fitNoiseModel(curve, full);
+  const auto b = fitNoiseModel(curve, live);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_GE(a->iterations, b->iterations);
+  for (Term t : {Term::N, Term::K}) {
+    const Coefficient& ca = a->coefficient(t);
+    const Coefficient& cb = b->coefficient(t);
+    ASSERT_TRUE(ca.identified && cb.identified) << termName(t);
+    EXPECT_LT(std::abs(cb.value - ca.value), 3.0 * ca.sigma + 1e-3 * ca.value) << termName(t);
   }
 }
 
@@ -317,7 +364,7 @@ TEST(Fit, NegligibleTermIsNeverIdentified) {
   spec.rate_hz = 100.0;
   spec.duration_s = 300.0;
   spec.axes = {"x", "y", "z"};
-  spec.noise = {AxisNoise{.N = 1e-3, .B = 1e-4, .K = 2e-5, .gauss_markov = std::nullopt}};
+  spec.noise = {allanite::test::axisNoise(0.0, 1e-3, 1e-4, 2e-5)};
   spec.seed = 3;
   auto run = simulateRun(spec);
   ASSERT_TRUE(run.ok()) << run.error().message;

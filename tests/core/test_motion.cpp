@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "axis_noise.hpp"
 #include "allanite/import.hpp"
 #include "allanite/motion.hpp"
 #include "allanite/simulate.hpp"
@@ -39,7 +40,7 @@ Run staticLog(double duration_s, std::uint64_t seed) {
   an.N = 2e-3;
   an.B = 1e-4;
   an.K = 2e-5;
-  a.noise = {an, an, AxisNoise{.N = 2e-3, .B = 1e-4, .K = 2e-5, .offset = 9.80665, .gauss_markov = std::nullopt}};
+  a.noise = {an, an, allanite::test::axisNoise(0.0, 2e-3, 1e-4, 2e-5, 0.0, 9.80665)};
   a.unit = "m/s^2";
   a.seed = seed + 1000;
   Run accel = *simulateRun(a);

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <vector>
 
+#include "axis_noise.hpp"
 #include "allanite/simulate.hpp"
 
 using namespace allanite;
@@ -110,7 +111,7 @@ TEST(Simulate, DeterministicPerSeedAndIndependentStreams) {
   s.rate_hz = 50.0;
   s.duration_s = 10.0;
   s.axes = {"x", "y"};
-  s.noise = {AxisNoise{0, 1e-3, 1e-4, 1e-5, 0, 1.0, std::nullopt}};
+  s.noise = {allanite::test::axisNoise(0, 1e-3, 1e-4, 1e-5, 0, 1.0)};
   s.seed = 42;
   auto a = simulateRun(s), b = simulateRun(s);
   ASSERT_TRUE(a.ok() && b.ok());
@@ -142,9 +143,9 @@ TEST(Simulate, BadSpecsAreRefusedAndCancelWorks) {
   s.rate_hz = 0.0;
   EXPECT_EQ(simulateRun(s).error().code, ErrorCode::Usage);
   s.rate_hz = 10.0;
-  s.noise = {AxisNoise{0, -1.0, 0, 0, 0, 0, std::nullopt}};
+  s.noise = {allanite::test::axisNoise(0, -1.0, 0, 0)};
   EXPECT_FALSE(simulateRun(s).ok());
-  s.noise = {AxisNoise{0, NAN, 0, 0, 0, 0, std::nullopt}};
+  s.noise = {allanite::test::axisNoise(0, NAN, 0, 0)};
   EXPECT_FALSE(simulateRun(s).ok());
   s.noise = {AxisNoise{}, AxisNoise{}};  // two noises for one axis
   EXPECT_FALSE(simulateRun(s).ok());

@@ -3,5 +3,6 @@
 // the true N, B, K inside the weighted fit's reported 2 sigma in >= 80 % of fits.
 #include "core/fit_recovery.hpp"
 
-TEST(FitRecoverySoak, WeightedFitCoversTheTruthTwentySeeds) { allanite::test::checkWeightedCoverage(20); }
+TEST(FitRecoverySoak, WeightedFitCoversTheTruthFiftySeeds) { allanite::test::checkWeightedCoverage(50, 0.9); }
+TEST(FitRecoverySoak, WhiteNoiseClaimsNoBFiftySeeds) { allanite::test::checkWhiteOnly(50, 0.05); }
 TEST(FitRecoverySoak, PaperFitIsAccurateTwentySeeds) { allanite::test::checkPaperAccuracy(20); }

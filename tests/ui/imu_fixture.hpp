@@ -9,6 +9,7 @@
 #include <charconv>
 #include <string>
 
+#include "axis_noise.hpp"
 #include "allanite/import.hpp"
 #include "allanite/simulate.hpp"
 
@@ -21,14 +22,14 @@ inline void writeImuLog(const QString& path, std::uint64_t seed, double rate_hz 
   gyro.rate_hz = rate_hz;
   gyro.duration_s = duration_s;
   gyro.axes = {"gx", "gy", "gz"};
-  gyro.noise = {AxisNoise{0.0, 3e-3, 4e-4, 2e-5, 0.0, 0.05, std::nullopt}};
+  gyro.noise = {allanite::test::axisNoise(0.0, 3e-3, 4e-4, 2e-5, 0.0, 0.05)};
   gyro.seed = seed;
   gyro.unit = "deg/s";
   SimulationSpec accel = gyro;
   accel.axes = {"ax", "ay", "az"};
-  accel.noise = {AxisNoise{0.0, 1e-4, 2e-5, 1e-6, 0.0, 0.0, std::nullopt},
-                 AxisNoise{0.0, 1e-4, 2e-5, 1e-6, 0.0, 0.0, std::nullopt},
-                 AxisNoise{0.0, 1e-4, 2e-5, 1e-6, 0.0, 1.0, std::nullopt}};
+  accel.noise = {allanite::test::axisNoise(0.0, 1e-4, 2e-5, 1e-6),
+                 allanite::test::axisNoise(0.0, 1e-4, 2e-5, 1e-6),
+                 allanite::test::axisNoise(0.0, 1e-4, 2e-5, 1e-6, 0.0, 1.0)};
   accel.seed = seed + 1000;
   accel.unit = std::string(1, 'g');  // not = "g": GCC 12 warns falsely (-Wrestrict, PR 105329)
   auto g = simulateRun(gyro);

@@ -56,9 +56,17 @@ inline AnalysisRecord makeRecordFixture() {
     a.has_fit = true;
     a.fit_method = "weighted least squares";
     a.fit_chi2 = 1.07 + 0.1 * i;
-    a.terms = {TermRecord{Term::N, {n, n * 0.98, n * 1.02}, true, std::make_pair(0.01, 1.0)},
-               TermRecord{Term::B, {b, b * 0.9, b * 1.1}, true, std::nullopt},
-               TermRecord{Term::K, {k, k * 0.7, k * 1.3}, i != 2, std::make_pair(100.0, 5000.0)}};
+    auto term = [](Term t, Estimate e, bool determined, std::optional<std::pair<double, double>> region) {
+      TermRecord tr;
+      tr.term = t;
+      tr.coefficient = e;
+      tr.determined = determined;
+      tr.region = region;
+      return tr;
+    };
+    a.terms = {term(Term::N, {n, n * 0.98, n * 1.02}, true, std::make_pair(0.01, 1.0)),
+               term(Term::B, {b, b * 0.9, b * 1.1}, true, std::nullopt),
+               term(Term::K, {k, k * 0.7, k * 1.3}, i != 2, std::make_pair(100.0, 5000.0))};
     a.bias.found = true;
     a.bias.tau_opt = {200.0 * (1 + i), 150.0 * (1 + i), 260.0 * (1 + i)};
     a.bias.avar_min = {4e-10 * (1 + i), 3e-10 * (1 + i), 5e-10 * (1 + i)};

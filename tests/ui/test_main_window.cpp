@@ -24,6 +24,7 @@
 
 #include <qcustomplot.h>
 
+#include "axis_noise.hpp"
 #include "allanite/simulate.hpp"
 #include "dialogs/import_dialog.hpp"
 #include "jobs/job_runner.hpp"
@@ -46,13 +47,6 @@ namespace {
 
 using allanite::ui::test::waitIdle;
 
-// CPU time of the calling thread, ms.
-double threadCpuMs() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) / 1e6;
-}
-
 void appendNumber(std::string& out, double v) {
   char buf[32];
   auto r = std::to_chars(buf, buf + sizeof buf, v);
@@ -66,7 +60,7 @@ QString writeFixture(const QTemporaryDir& dir, const QString& name = QStringLite
   spec.rate_hz = 100.0;
   spec.duration_s = 600.0;
   spec.axes = {"ax", "ay", "az"};
-  spec.noise = {AxisNoise{0.0, 1e-3, 1e-4, 2e-5, 0.0, 0.1, std::nullopt}};
+  spec.noise = {allanite::test::axisNoise(0.0, 1e-3, 1e-4, 2e-5, 0.0, 0.1)};
   spec.seed = seed;
   auto run = simulateRun(spec);
   if (!run) qFatal("simulateRun failed: %s", run.error().message.c_str());
@@ -149,7 +143,15 @@ class TestMainWindow : public QObject {
     QCOMPARE(w_->table2Count(), 3);
     // Table 2: three runs, then mean, CI low, CI high, SD of the run-to-run statistics.
     ResultTable* t2 = w_->table2(0);
-    QCOMPARE(t2->rowCount(), 7);
+    QCOMPARE(t2->rowCount(), 8);  // 3 runs, mean, CI low, CI high, SD, pooled
+    // The pooled fit's row: its p-value in the label, what was tested in the tooltip, its N.
+    QVERIFY2(t2->cellText(7, 0).startsWith(QStringLiteral("pooled")), qPrintable(t2->cellText(7, 0)));
+    QVERIFY(!t2->item(7, 0)->toolTip().isEmpty());
+    QVERIFY(t2->cellText(7, 1).contains(QStringLiteral("±")));
+    // The model column names the chosen set, with the adequacy in its tooltip.
+    const int model_col = t2->columnCount() - 1;
+    QVERIFY2(t2->cellText(0, model_col).startsWith(QStringLiteral("N")), qPrintable(t2->cellText(0, model_col)));
+    QVERIFY(t2->item(0, model_col)->toolTip().contains(QStringLiteral("χ²/dof")));
     QVERIFY(t2->cellText(0, 1).contains(QStringLiteral("±")));
     QCOMPARE(t2->cellText(3, 0), QStringLiteral("mean"));
     const double mean_n = (coefficientN(*w_, 0, 0) + coefficientN(*w_, 1, 0) + coefficientN(*w_, 2, 0)) / 3.0;
@@ -171,8 +173,8 @@ class TestMainWindow : public QObject {
     QVERIFY2(w_->biasPanel()->calculatorText().contains(QStringLiteral("τ ≥")), qPrintable(w_->biasPanel()->calculatorText()));
     w_->biasPanel()->setTarget(0, 1e-5);  // far below the ~3e-4 m/s² floor
     QVERIFY2(w_->biasPanel()->calculatorText().contains(QStringLiteral("unreachable")), qPrintable(w_->biasPanel()->calculatorText()));
-    QVERIFY(w_->document()->lastRefitMs() < 100.0);
-    qInfo("refit of 9 curves: %.2f ms", w_->document()->lastRefitMs());
+    // Speed is bench_fit's business (tests/bench); here only that a refit happened and was timed.
+    QVERIFY(w_->document()->lastRefitMs() > 0.0);
   }
 
   void regionDragRefitsAndUndoRestores() {
@@ -186,17 +188,16 @@ class TestMainWindow : public QObject {
     const QPoint to(static_cast<int>(x->coordToPixel(2.0)), py);
     QWidget* plot = w_->plot();
     QTest::mousePress(plot, Qt::LeftButton, Qt::NoModifier, from);
-    QElapsedTimer live;
-    live.start();
-    const double cpu0 = threadCpuMs();
+    // Each move refits live (one GLS step per solve; its cost is bench_fit's "live" line): the
+    // coefficients follow the drag before the release.
+    QSignalSpy live(w_->document(), &AnalysisDocument::resultsChanged);
     for (int i = 1; i <= 5; ++i) QTest::mouseMove(plot, from + (to - from) * i / 5);
-    // Each move refits 9 curves, refreshes both tables and replots: the live update budget is 100 ms
-    // of GUI-thread work. Measured as this thread's CPU time: on a shared machine the wall time also
-    // counts the time other processes held the cores (it is printed too).
-    const double per_move_ms = (threadCpuMs() - cpu0) / 5.0;
-    qInfo("live region update (fit + tables + replot): %.1f ms CPU per mouse move (%.1f ms wall)", per_move_ms,
-          static_cast<double>(live.nsecsElapsed()) / 5e6);
-    QVERIFY(per_move_ms < 100.0);
+    QVERIFY(live.count() >= 1);
+    bool any_live = false;
+    for (const auto& args : live) any_live = any_live || args.at(0).toBool();
+    QVERIFY(any_live);
+    const double n_live = coefficientN(*w_, 0, 0);
+    QVERIFY2(n_live > 0.0 && n_live != n_before, qPrintable(QStringLiteral("%1 -> %2").arg(n_before).arg(n_live)));
     QTest::mouseRelease(plot, Qt::LeftButton, Qt::NoModifier, to);
     // The band belongs to the pane's quantity (the demo's accelerometers), not to every curve.
     QVERIFY(w_->document()->settings().regions.isEmpty());
@@ -210,7 +211,6 @@ class TestMainWindow : public QObject {
              qPrintable(QStringLiteral("%1 -> %2").arg(n_before).arg(n_after)));
     QVERIFY(w_->table2(0)->cellText(0, 1) != cell_before);
     QCOMPARE(w_->regionPanel()->table()->rowCount(), 1);
-    QVERIFY(w_->document()->lastRefitMs() < 100.0);
 
     QVERIFY(w_->undoAction()->isEnabled());
     w_->undoAction()->trigger();
@@ -485,7 +485,7 @@ class TestMainWindow : public QObject {
     QVERIFY(waitIdle(*w_));
     QCOMPARE(w_->document()->runCount(), 2);
     QCOMPARE(w_->plotItems().curve_graphs.size(), 6);
-    QCOMPARE(w_->table2(0)->rowCount(), 2 + 4);  // two runs, mean, CI low, CI high, SD
+    QCOMPARE(w_->table2(0)->rowCount(), 2 + 5);  // two runs, mean, CI low, CI high, SD, pooled
     QCOMPARE(w_->document()->provenance().summaries.size(), std::size_t{2});
   }
 

@@ -58,6 +58,8 @@ class TestPlotWidgets : public QObject {
     content.fits.back().tau_opt = 300.0;
     content.fits.back().sigma_min = 1e-4;
     content.regions << PlotRegion{QStringLiteral("N"), 0.01, 1.0};
+    // Misfit bands: a range and a single point (drawn with a width around it).
+    content.misfits << PlotMisfit{2.0, 20.0, QStringLiteral("misfit")} << PlotMisfit{300.0, 300.0, QString()};
     AllanPlotOptions options;
     options.ci = CiStyle::Band;
     options.title = QStringLiteral("Title");
@@ -65,6 +67,11 @@ class TestPlotWidgets : public QObject {
     QCOMPARE(items.curve_graphs.size(), 2);
     QCOMPARE(items.fit_graphs.size(), 1);
     QCOMPARE(items.region_rects.size(), 1);
+    QCOMPARE(items.misfit_rects.size(), 2);
+    QCOMPARE(items.misfit_rects[0]->topLeft->coords().x(), 2.0);
+    QCOMPARE(items.misfit_rects[0]->bottomRight->coords().x(), 20.0);
+    QVERIFY(items.misfit_rects[1]->topLeft->coords().x() < 300.0);
+    QVERIFY(items.misfit_rects[1]->bottomRight->coords().x() > 300.0);
     // 2 curves + 2 × 2 band graphs + fit + N and K components + τ_opt marker.
     QCOMPARE(plot.graphCount(), 2 + 4 + 1 + 2 + 1);
     QCOMPARE(content.fits.back().components.size(), 2);
@@ -107,7 +114,7 @@ class TestPlotWidgets : public QObject {
   void regionEditorCreatesMovesAndResizes() {
     QCustomPlot plot;
     plot.resize(800, 500);
-    fillAllanPlot(&plot, AllanPlotContent{{syntheticCurve(0, 0)}, {}, {}}, AllanPlotOptions{});
+    fillAllanPlot(&plot, AllanPlotContent{{syntheticCurve(0, 0)}, {}, {}, {}}, AllanPlotOptions{});
     plot.replot();
     RegionEditor editor(&plot);
     QSignalSpy committed(&editor, &RegionEditor::regionCommitted);

@@ -547,6 +547,20 @@ QVector<ReportBlock> ReportWriter::blocks(const AnalysisRecord& r, const ReportO
         out.back().rows.push_back({tr("Gauss–Markov σ, T"),
                                    QStringLiteral("%1, %2 s").arg(reportNumber(a.gauss_markov->sigma), reportNumber(a.gauss_markov->correlation)),
                                    unitOf(a.unit), QString(), tr("whole curve")});
+      add(K::Paragraph, tr("Model %1, fitted over τ from %2 s (%3).")
+                            .arg(qs(a.model_terms), reportNumber(a.fit_range.tau_min, 3), qs(a.fit_range.reason)));
+      if (!a.fit_quality.adequate) {
+        QStringList bands;
+        for (const TauRange& band : a.fit_quality.misfit_bands)
+          bands << tr("%1–%2 s").arg(reportNumber(band.tau_min, 3), reportNumber(band.tau_max, 3));
+        add(K::Paragraph, tr("The model does not describe this curve (χ²/dof %1, p = %2; %3 % of the fitted points inside "
+                             "its 95 % band): the curve has structure the model lacks, its σ are inflated by √(χ²/dof) = %4, "
+                             "and the numbers above are to be read with care. Misfit at τ: %5.")
+                              .arg(reportNumber(a.fit_quality.reduced_chi2, 3), reportNumber(a.fit_quality.p_value, 2),
+                                   reportNumber(100.0 * a.fit_quality.fraction_inside, 3),
+                                   reportNumber(a.fit_quality.sigma_inflation, 3),
+                                   bands.isEmpty() ? tr("none named") : bands.join(QStringLiteral(", "))));
+      }
       if (options.residuals) {
         add(K::Subheading, tr("Fit residuals (σ − model)/model, χ²/dof = %1").arg(reportNumber(a.fit_chi2, 3)));
         add(K::ResidualPlot)->axis = i;

@@ -345,7 +345,11 @@ void AnalysisDocument::refit(const AnalysisSettings& settings, bool live) {
   // The core pipeline's steps 2-4 (fit, bias accuracy, run-to-run summary and tables): the same
   // numbers as `allanite-cli analyze`. It fails only on invalid settings, which the controls
   // cannot produce; the record then keeps its curves and says why in its notes.
-  if (auto st = fitRecord(record_, coreSettings(settings)); !st) {
+  // During a drag (live): one GLS step under the covariance of each solve's start model; the
+  // full iterated fit runs when the region is committed (mouse release).
+  auto core = coreSettings(settings);
+  if (live) core.fit.reweight_steps = 1;
+  if (auto st = fitRecord(record_, core); !st) {
     for (AxisRecord& a : record_.axes) clearAxisFit(a);
     record_.summary.clear();
     record_.tables.clear();

@@ -49,9 +49,22 @@ AllanPlotContent buildPlotContent(const AnalysisDocument& doc, const QVector<int
       content.curves.push_back(c);
       const AxisRecord* rec = doc.axisRecord(r, a);
       if (rec && rec->has_fit && !points->empty()) {
-        PlotFit pf = fitFromModel(rec->model(), points->front().tau, points->back().tau, label, a, r);
+        // The fit's legend names the chosen term set.
+        const QString fit_label = rec->model_terms.empty()
+                                      ? label
+                                      : QCoreApplication::translate("PlotContent", "%1 fit (%2)")
+                                            .arg(label, QString::fromStdString(rec->model_terms));
+        PlotFit pf = fitFromModel(rec->model(), points->front().tau, points->back().tau, fit_label, a, r);
         pf.visible = c.visible;
-        pf.show_components = all_components || (r == doc.focusRun() && a == doc.focusAxis());
+        const bool focus = r == doc.focusRun() && a == doc.focusAxis();
+        pf.show_components = all_components || focus;
+        // Where the focus fit misses its data: the misfit bands, shaded.
+        if (focus && c.visible && !rec->fit_quality.adequate)
+          for (const TauRange& band : rec->fit_quality.misfit_bands)
+            content.misfits.push_back(
+                PlotMisfit{band.tau_min, band.tau_max,
+                           QCoreApplication::translate("PlotContent", "%1: the data leave the model's 95 % band here")
+                               .arg(label)});
         // τ_opt marker: the minimum of the fitted model (Rudyk eq. 10–11, core/bias.hpp).
         if (rec->bias.found) {
           pf.tau_opt = rec->bias.tau_opt.value;

@@ -267,6 +267,25 @@ AllanPlotItems fillAllanPlot(QCustomPlot* plot, const AllanPlotContent& content,
   const bool dark = options.theme == PlotTheme::Dark;
   Bounds bounds;
 
+  // Misfit bands: a light red hatch over the full height, on the region layer (behind the data).
+  for (const PlotMisfit& m : content.misfits) {
+    auto* rect = new QCPItemRect(plot);
+    rect->setLayer(regionLayer(plot));
+    for (QCPItemPosition* pos : {rect->topLeft, rect->bottomRight}) {
+      pos->setTypeX(QCPItemPosition::ptPlotCoords);
+      pos->setTypeY(QCPItemPosition::ptAxisRectRatio);
+    }
+    // A single-point band gets a visible width (a factor 1.06 either side on the log axis).
+    const bool point = !(m.tau_max > m.tau_min * 1.0001);
+    rect->topLeft->setCoords(point ? m.tau_min / 1.06 : m.tau_min, 0.0);
+    rect->bottomRight->setCoords(point ? m.tau_max * 1.06 : m.tau_max, 1.0);
+    QColor fill(220, 40, 40, options.theme == PlotTheme::Dark ? 55 : 35);
+    rect->setBrush(QBrush(fill, Qt::BDiagPattern));
+    rect->setPen(Qt::NoPen);
+    rect->setSelectable(false);
+    rect->setClipToAxisRect(true);
+    items.misfit_rects.push_back(rect);
+  }
   for (const PlotRegion& r : content.regions) {
     if (positive(r.tau_min) && positive(r.tau_max) && r.tau_max > r.tau_min)
       addRegionBand(plot, r, options.theme, &items);

@@ -60,10 +60,18 @@ struct PlotRegion {
   double tau_max = 0.0;
 };
 
+// A tau band where the focus fit's residuals leave the model's 95 % band (fit_quality.misfit_bands).
+struct PlotMisfit {
+  double tau_min = 0.0;
+  double tau_max = 0.0;
+  QString tooltip;               // who and why, for the readout
+};
+
 struct AllanPlotContent {
   QVector<PlotCurve> curves;
   QVector<PlotFit> fits;
   QVector<PlotRegion> regions;
+  QVector<PlotMisfit> misfits;   // shaded behind the curves
 };
 
 struct AllanPlotOptions {
@@ -91,6 +99,7 @@ struct AllanPlotItems {
   QVector<QCPGraph*> component_graphs;           // dashed per-term lines of the drawn fits
   QHash<QString, QCPItemRect*> region_rects;     // by term
   QHash<QString, QCPItemText*> region_labels;    // by term
+  QVector<QCPItemRect*> misfit_rects;            // parallel to content.misfits
 };
 
 // Legend text of the non-Gaussian markers ("non-Gaussian: interval unreliable").

@@ -15,6 +15,7 @@
 #include "allanite/analysis_settings.hpp"
 #include "allanite/export.hpp"
 #include "allanite/fit.hpp"
+#include "allanite/fit_range.hpp"
 #include "allanite/import.hpp"
 #include "allanite/noise_model.hpp"
 #include "allanite/statistics.hpp"
@@ -55,6 +56,12 @@ struct BiasAccuracyRecord {
   double avar_min_sigma = kNaN;
   double sigma_min_sigma = kNaN;
   double tau_opt_lower_bound = kNaN;  // no minimum, K not identified: tau_opt >= this, s
+  // The intervals of tau_opt, avar_min and sigma_min are +/- 2 sigma on the log scale (never
+  // below zero). Why tau_opt / sigma_min have no value ("" when they have one).
+  std::string reason;
+  CurveFloor floor;                 // the data's own minimum (tau <= T/8) with its 95 % interval
+  bool minimum_in_data = false;     // the model's minimum lies within the fitted tau range
+  bool agrees_with_floor = false;   // sigma_min (or its bound) inside the floor's interval
 };
 
 // One fitted term of the noise model.
@@ -65,6 +72,10 @@ struct TermRecord {
   std::optional<std::pair<double, double>> region;  // τ band used for this term, s (max inf: "end")
   double sigma = kNaN;              // 1 sigma (determined terms)
   double upper_bound = kNaN;        // largest value consistent with the data (not determined)
+  double estimate = kNaN;           // this run's estimate, determined or not (>= 0): Table 2's input
+  double ci_low = kNaN;             // profile interval of c^2 at FitOptions::interval_sigmas, >= 0
+  double ci_high = kNaN;
+  std::string reason;               // why it is not determined ("" when it is)
 };
 
 // A fitted parameter that is not one of the five terms (the Gauss-Markov sigma and time).
@@ -93,6 +104,13 @@ struct AxisRecord {
   std::optional<GaussMarkov> gauss_markov;  // the identified Gauss-Markov term of the model
   std::vector<ParamRecord> params;  // GM_sigma, GM_T when the term was asked for
   double fit_chi2 = kNaN;           // reduced χ², NaN when not computed
+  FitQuality fit_quality;           // GLS χ², p-value, adequate, misfit bands (meaningful with has_fit)
+  FitRange fit_range;               // the τ range fitted and why (detected or the user's)
+  std::string model_terms;          // the terms of the fitted model, "N,B,K" ("" without a fit)
+  // The fit first landed outside the data (most points outside the model's band, the model far
+  // from the curve's floor) and was redone with the paper's relative weights: said in fit_warnings.
+  bool fit_fallback = false;
+  std::string sigma_kind;           // what the coefficient sigmas are
   int fit_points = 0;               // curve points the fit used
   SlopeReadoffs ieee952;            // the IEEE Std 952 graphical read-offs of the curve
   std::vector<std::string> fit_warnings;
@@ -125,11 +143,42 @@ struct RunToRunStat {
   double ci_low = kNaN;             // Student-t interval of the mean (n >= 2)
   double ci_high = kNaN;
   double sd = kNaN;                 // run-to-run SD (n >= 2)
+  // Terms (Table 2 without selection): values hold every run's estimate; which runs identified it.
+  std::vector<bool> identified;
+  int n_identified = -1;            // -1: not a term
+  // tau_opt, bias_var_min, bias_sigma_min: the paper's value, from the model of the mean
+  // coefficients, with the propagated 1 sigma and a +/- 2 sigma log-scale interval.
+  double model_value = kNaN;
+  double model_sigma = kNaN;
+  double model_lo = kNaN;
+  double model_hi = kNaN;
+  std::string reason;               // why model_value is unknown
 };
+// One fit of common coefficients to every run of an axis (the runs' curves averaged on their
+// shared tau grid: independent runs, so the covariance of the mean is the runs' over R), and a
+// test of whether the runs agree with it.
+struct PooledRecord {
+  bool found = false;               // false: reason says why there is no pooled fit
+  int runs = 0;
+  std::vector<TermRecord> terms;    // as AxisRecord::terms
+  std::string model_terms;          // "N,B,K"
+  FitQuality quality;               // of the pooled fit on the averaged curve
+  BiasAccuracyRecord bias;          // tau_opt and sigma_min of the pooled model
+  // Wald test of homogeneity: sum over runs of (c_r - c_pooled)^T Cov_r^-1 (c_r - c_pooled) over
+  // the terms identified in the pooled fit and in every run, against chi-square((R - 1) p).
+  // A small p-value: the runs do not share these coefficients (or their sigmas are too small).
+  double chi2 = kNaN;
+  int dof = 0;
+  double p_value = kNaN;
+  std::string test;                 // what was tested, for people
+  std::string reason;
+};
+
 struct AxisSummary {
   std::string axis;
   std::string unit;
   std::vector<RunToRunStat> stats;
+  PooledRecord pooled;
   [[nodiscard]] const RunToRunStat* find(std::string_view quantity) const;
 };
 

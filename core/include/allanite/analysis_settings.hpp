@@ -32,6 +32,10 @@ struct AnalysisSettings {
   // (quantityKey(): "gyro", "accel", "unit:V") or by one axis of every run ("axis:" + name). Per
   // term, an axis takes its own axis key's region, else its quantity's, else fit.regions.
   std::map<std::string, RegionSet> scoped_regions;
+  // The tau range the noise model is fitted over: nullopt (default) detects it per curve, leaving
+  // out the band-limited short-tau end (detectFitRange, fit_range.hpp); a range is the user's
+  // (TauRange{} = every point).
+  std::optional<TauRange> fit_range;
   // ADEV / OADEV by the robust M-estimator (robust_allan.hpp), with its own intervals.
   bool robust = false;
   bool do_fit = true;       // false: curves only (no fit, bias accuracy or run-to-run table)

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "allanite/error.hpp"
@@ -28,6 +29,18 @@ struct BiasAccuracy {
   double sigma_min_sigma = 0.0;
   // Without a minimum but with a not-identified K: tau_opt is at least sqrt(3) N / K_upper (0 if unknown).
   double tau_opt_lower_bound = 0.0;
+  // Intervals of +/- 2 sigma on the log scale (never below zero); 0 when unknown.
+  double tau_opt_lo = 0.0, tau_opt_hi = 0.0;
+  double var_min_lo = 0.0, var_min_hi = 0.0;
+  double sigma_min_lo = 0.0, sigma_min_hi = 0.0;
+  // Why tau_opt or sigma_min has no value ("" when both have one); shown beside every "-".
+  std::string reason;
+  // From a fit only: the data's own minimum (tau <= T/8, 95 % interval), whether the model's
+  // minimum lies within the fitted tau range, and whether sigma_min lies inside the floor's interval.
+  CurveFloor floor;
+  bool minimum_in_data = false;
+  bool agrees_with_floor = false;
+  std::string note;  // e.g. "the model has no minimum within the data: ..."
 };
 
 // tau_opt and sigma^2_min of a model; 1-sigma uncertainties propagated from `covariance`

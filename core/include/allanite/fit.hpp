@@ -21,7 +21,8 @@ namespace allanite {
 
 enum class FitMethod {
   Paper,     // Rudyk: IWLS on sigma^2 with P = 1/sigma^4, then per-term refinement (eq. 13)
-  Weighted,  // weights from each point's edf (var sigma^2 = 2 sigma^4/edf), solved with Ceres
+  Weighted,  // generalised least squares with the model's covariance of the estimates across
+             // tau (avar_covariance.hpp), iterated until the covariance matches the model
 };
 std::string_view fitMethodName(FitMethod method);                 // "paper", "weighted"
 std::optional<FitMethod> parseFitMethod(std::string_view name);
@@ -50,6 +51,18 @@ struct FitOptions {
   double tolerance = 1e-9;        // relative change of the squared coefficients that ends the loop
   double identify_sigmas = 2.0;   // identified when the coefficient exceeds this many of its sigmas
   double bound_sigmas = 2.0;      // upper bound of a not-identified term: theta_hat+ + this many sigma
+  double interval_sigmas = 2.0;   // width of Coefficient::ci_low/ci_high in sigmas of c^2
+  double adequacy_alpha = 0.01;   // the fit is adequate when the GLS chi-square p-value >= this
+  // The fitted tau range (s): points outside it are left out of the fit (not of the floor or the
+  // IEEE 952 read-offs). The pipeline sets it from detectFitRange (fit_range.hpp) by default.
+  TauRange range{};
+  // At most this many GLS reweighting steps per solve (0: until converged). The workbench's live
+  // refit during a drag takes 1 (one GLS step under the covariance of the start model); the full
+  // fit runs on release.
+  int reweight_steps = 0;
+  // The statistic of the curve: the covariance across tau is exact for Oadev; for the others the
+  // variances come from each point's edf and the correlations from the overlapping estimator.
+  Statistic statistic = Statistic::Oadev;
 };
 
 // One fitted coefficient, SI units of the term (see noise_model.hpp).
@@ -59,8 +72,41 @@ struct Coefficient {
   bool requested = false;   // the term was asked for
   bool identified = false;  // the data determine it (significant at identify_sigmas)
   double value = 0.0;
-  double sigma = 0.0;       // 1-sigma, from the covariance
+  double sigma = 0.0;       // 1-sigma, from the covariance (inflated when the fit is not adequate)
   double upper_bound = 0.0; // largest value consistent with the data at bound_sigmas (not identified)
+  // The interval sqrt(max(0, c^2 -/+ interval_sigmas sigma(c^2))): c^2 is linear in the data, so
+  // this is the profile interval of the GLS cost; never below zero.
+  double ci_low = 0.0;
+  double ci_high = 0.0;
+  // This run's estimate whether identified or not (>= 0): for a term not identified, the value
+  // it takes beside the identified terms. What run-to-run means average, without selection.
+  double estimate = 0.0;
+  std::string reason;       // why the term is not identified ("" when it is)
+};
+
+// How well the model describes the curve under the covariance of the estimates.
+struct FitQuality {
+  double chi2 = 0.0;           // GLS chi-square (r^T C^-1 r)
+  int dof = 0;                 // points - fitted parameters
+  double reduced_chi2 = 0.0;   // chi2 / dof
+  double p_value = 1.0;        // P(chi2_dof >= chi2)
+  bool adequate = true;        // p_value >= FitOptions::adequacy_alpha
+  double sigma_inflation = 1.0;  // factor applied to every sigma: sqrt(reduced_chi2) when not adequate
+  // tau bands (s) where the data leave the model's 95 % interval (chi-square marginal with the
+  // model's edf), contiguous runs of points; and the share of fitted points inside.
+  std::vector<TauRange> misfit_bands;
+  double fraction_inside = 1.0;
+  std::string covariance;      // how the covariance of the estimates was obtained
+};
+
+// The data's own minimum of the curve over tau <= T/8 (model-free), with its 95 % chi-square
+// interval from the point's edf: the empirical answer when the model has no minimum there.
+struct CurveFloor {
+  bool found = false;
+  double tau = 0.0;       // s
+  double dev = 0.0;       // U
+  double dev_lo = 0.0;    // 95 %
+  double dev_hi = 0.0;
 };
 
 // IEEE Std 952 graphical read-offs: the tangent lines of the term's slope under the curve,
@@ -90,11 +136,15 @@ struct FitResult {
       Eigen::Matrix<double, kNumFitParams, kNumFitParams>::Zero();
   Eigen::Matrix<double, kNumFitParams, kNumFitParams> correlation =
       Eigen::Matrix<double, kNumFitParams, kNumFitParams>::Zero();
-  double chi2 = 0.0;            // sum of squared normalised residuals
+  double chi2 = 0.0;            // the GLS chi-square (= quality.chi2)
   int dof = 0;                  // points used - identified parameters
   double reduced_chi2 = 0.0;    // chi2 / dof (0 when dof == 0)
-  // Per input point: (sigma^2_i - model_i) / sd_i with sd_i = model_i sqrt(2/edf_i); 0 where
-  // the point was not used (see `used`).
+  FitQuality quality;
+  std::string sigma_kind;       // what the sigmas are (differs between the methods)
+  CurveFloor floor;
+  double tau_first = 0.0, tau_last = 0.0;  // the fitted tau range, s
+  // Per input point: (sigma^2_i - model_i) / sd_i with sd_i the model's standard deviation of
+  // the estimate (sqrt of the covariance diagonal); 0 where the point was not used (see `used`).
   std::vector<double> residuals;
   std::vector<bool> used;
   int points_used = 0;
@@ -113,6 +163,11 @@ struct FitResult {
 // implied by n and m). Fails with Usage (no term, bad options), TooShort (fewer usable points than
 // parameters + 1) or Cancelled; never crashes or hangs on any input. Synchronous and thread-safe:
 // a fit of ~150 points with N, B, K takes about a millisecond, with the Gauss-Markov term ~10 ms.
+// Builds and caches what fitNoiseModel needs for the covariance of this curve's estimates across
+// tau (statistic as FitOptions::statistic): called where the curve is computed (a job), so that
+// a later fit on the GUI thread (live region refit) does not pay for it. Never fails.
+void prepareFit(std::span<const DevPoint> curve, Statistic statistic, const TauRange& range = {});
+
 Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOptions& options = {},
                                 const ProgressFn& progress = {});
 

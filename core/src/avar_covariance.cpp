@@ -1,0 +1,205 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Asymptotic covariance of overlapping Allan variances across tau (see avar_covariance.hpp).
+#include "allanite/avar_covariance.hpp"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <numbers>
+
+namespace allanite {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+// Log step of the frequency cells. Inside a cell the sin^4(pi m u) factor is averaged exactly,
+// the envelope 1/sin^2(pi u) and the spectrum are taken at the cell centre; a product of two
+// cell averages equals the average of the product while at least one of the two factors is
+// resolved (the first ~1/(4 kStep) lobes of each filter), which holds where the integrals of
+// every power-law term but white phase get their weight.
+constexpr double kStep = 0.006;
+
+// Exact mean of cos(k x) over x in [xa, xb], stable when the interval is short.
+double meanCos(double k, double xa, double xb) {
+  const double h = 0.5 * k * (xb - xa);
+  if (h < 1e-8) return std::cos(0.5 * k * (xa + xb));
+  return std::cos(0.5 * k * (xa + xb)) * std::sin(h) / h;
+}
+
+int pairIndex(int k, int l) {
+  if (k > l) std::swap(k, l);
+  return k * kNumTerms - k * (k - 1) / 2 + (l - k);
+}
+
+// Per-sample two-sided spectrum (variance per cycle per sample) of each term with unit
+// coefficient, the discrete-time forms whose overlapping AVAR is the IEEE 952 basis:
+// Q white phase differenced (3/tau^2), N white (1/tau), B flicker, K random walk (tau/3),
+// R is the deterministic ramp R t (as simulated and in IEEE 952's tau^2/2): its estimate has no
+// variance of its own, so it has no spectrum here.
+double basisSpectrum(int term, double u, double tau0) {
+  const double s = std::sin(kPi * u);
+  switch (term) {
+    case 0: return 4.0 * s * s / (tau0 * tau0);
+    case 1: return 1.0 / tau0;
+    case 2: return 1.0 / (2.0 * s);
+    case 3: return tau0 / (4.0 * s * s);
+    default: return 0.0;
+  }
+}
+
+}  // namespace
+
+AvarCovariance::AvarCovariance(std::span<const std::int64_t> m, std::int64_t samples, double tau0)
+    : m_(m.begin(), m.end()), samples_(samples), tau0_(tau0) {
+  const auto n = static_cast<Eigen::Index>(m_.size());
+  const double u_lo = 1.0 / (16.0 * static_cast<double>(std::max<std::int64_t>(samples, 2)));
+  const auto cells = static_cast<Eigen::Index>(std::ceil(std::log(0.5 / u_lo) / kStep)) + 1;
+  u_.resize(cells);
+  du_.resize(cells);
+  Eigen::VectorXd lo(cells), hi(cells);
+  // One cell [0, u_lo], then log-spaced cells up to 1/2.
+  lo(0) = 0.0;
+  hi(0) = u_lo;
+  for (Eigen::Index c = 1; c < cells; ++c) {
+    lo(c) = u_lo * std::pow(0.5 / u_lo, static_cast<double>(c - 1) / static_cast<double>(cells - 1));
+    hi(c) = u_lo * std::pow(0.5 / u_lo, static_cast<double>(c) / static_cast<double>(cells - 1));
+  }
+  for (Eigen::Index c = 0; c < cells; ++c) {
+    u_(c) = c == 0 ? 0.5 * u_lo : std::sqrt(lo(c) * hi(c));
+    du_(c) = hi(c) - lo(c);
+  }
+  gain_.resize(cells, n);
+  gain2_.resize(cells, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double mi = static_cast<double>(std::max<std::int64_t>(m_[static_cast<std::size_t>(i)], 1));
+    for (Eigen::Index c = 0; c < cells; ++c) {
+      const double xa = kPi * mi * lo(c), xb = kPi * mi * hi(c);
+      double s4, s8;
+      if (xb - xa < 0.05) {
+        // Resolved: the value at the centre (the cosine expansion below would cancel to noise
+        // for small x).
+        const double sx = std::sin(kPi * mi * u_(c));
+        s4 = std::pow(sx, 4);
+        s8 = s4 * s4;
+      } else {
+        // sin^4 x = (3 - 4 cos 2x + cos 4x) / 8;
+        // sin^8 x = (35 - 56 cos 2x + 28 cos 4x - 8 cos 6x + cos 8x) / 128, averaged exactly.
+        s4 = (3.0 - 4.0 * meanCos(2, xa, xb) + meanCos(4, xa, xb)) / 8.0;
+        s8 = (35.0 - 56.0 * meanCos(2, xa, xb) + 28.0 * meanCos(4, xa, xb) - 8.0 * meanCos(6, xa, xb) +
+              meanCos(8, xa, xb)) / 128.0;
+      }
+      const double sp = std::sin(kPi * u_(c));
+      const double env = 2.0 / (mi * mi * sp * sp);
+      gain_(c, i) = env * std::max(s4, 0.0);
+      gain2_(c, i) = env * env * std::max(s8, 0.0);
+    }
+  }
+  inv_m_.resize(n, n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < n; ++j) {
+      // Of the M_i x M_j products only min(M) lag sums are complete: 1/max(M) (and a min-kernel,
+      // so the Schur product with the integrals stays positive definite).
+      const auto M = std::max<std::int64_t>(1, samples - 2 * std::min(m_[static_cast<std::size_t>(i)],
+                                                                       m_[static_cast<std::size_t>(j)]) + 1);
+      inv_m_(i, j) = 1.0 / static_cast<double>(M);
+    }
+  for (int k = 0; k < kNumTerms; ++k) {
+    basis_[static_cast<std::size_t>(k)].resize(cells);
+    for (Eigen::Index c = 0; c < cells; ++c) basis_[static_cast<std::size_t>(k)](c) = basisSpectrum(k, u_(c), tau0);
+  }
+}
+
+const Eigen::MatrixXd& AvarCovariance::pair(int k, int l) const {
+  // Built on first use (thread-safe): a fit of N, B, K needs 6 of the 15 pair integrals, and
+  // each costs F n^2 / 2 multiply-adds (~15 ms for 100 points of a 3 h log at 100 Hz).
+  const auto idx = static_cast<std::size_t>(pairIndex(k, l));
+  std::call_once(pair_once_[idx], [&] {
+    const Eigen::VectorXd w = (2.0 * du_.array() * basis_[static_cast<std::size_t>(std::min(k, l))].array() *
+                               basis_[static_cast<std::size_t>(std::max(k, l))].array()).matrix();
+    pair_[idx] = integrate(w);
+  });
+  return pair_[idx];
+}
+
+Eigen::MatrixXd AvarCovariance::integrate(const Eigen::VectorXd& weight) const {
+  const Eigen::MatrixXd gw = weight.cwiseMax(0.0).cwiseSqrt().asDiagonal() * gain_;
+  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(size(), size());
+  P.selfadjointView<Eigen::Lower>().rankUpdate(gw.transpose());
+  Eigen::MatrixXd full = P.selfadjointView<Eigen::Lower>();
+  full.diagonal() = gain2_.transpose() * weight.cwiseMax(0.0);
+  return full;
+}
+
+Eigen::VectorXd AvarCovariance::extraSpectrum(const NoiseModel& model) const {
+  Eigen::VectorXd s = Eigen::VectorXd::Zero(u_.size());
+  if (model.gauss_markov && model.gauss_markov->sigma > 0.0 && model.gauss_markov->correlation > 0.0) {
+    // First-order AR process of the samples: phi = exp(-tau0/T).
+    const double sig2 = model.gauss_markov->sigma * model.gauss_markov->sigma;
+    const double phi = std::exp(-tau0_ / model.gauss_markov->correlation);
+    for (Eigen::Index c = 0; c < u_.size(); ++c)
+      s(c) = sig2 * (1.0 - phi * phi) / (1.0 - 2.0 * phi * std::cos(2.0 * kPi * u_(c)) + phi * phi);
+  }
+  return s;
+}
+
+Eigen::MatrixXd AvarCovariance::covariance(const NoiseModel& model) const {
+  std::array<double, kNumTerms> c2{};
+  for (int k = 0; k < kNumTerms; ++k)
+    if (model.isEnabled(static_cast<Term>(k))) c2[static_cast<std::size_t>(k)] = model.coefficient(static_cast<Term>(k)) *
+                                                                                  model.coefficient(static_cast<Term>(k));
+  Eigen::MatrixXd I = Eigen::MatrixXd::Zero(size(), size());
+  for (int k = 0; k < kNumTerms; ++k)
+    for (int l = k; l < kNumTerms; ++l) {
+      const double f = c2[static_cast<std::size_t>(k)] * c2[static_cast<std::size_t>(l)] * (k == l ? 1.0 : 2.0);
+      // R (a deterministic ramp) has no spectrum: its pairs are zero.
+      if (f > 0.0 && k != termIndex(Term::R) && l != termIndex(Term::R)) I += f * pair(k, l);
+    }
+  const Eigen::VectorXd extra = extraSpectrum(model);
+  if (extra.any()) {
+    Eigen::VectorXd pl = Eigen::VectorXd::Zero(u_.size());
+    for (int k = 0; k < kNumTerms; ++k) pl += c2[static_cast<std::size_t>(k)] * basis_[static_cast<std::size_t>(k)];
+    I += integrate((2.0 * du_.array() * extra.array() * (2.0 * pl.array() + extra.array())).matrix());
+  }
+  return (2.0 * I.array() * inv_m_.array()).matrix();
+}
+
+Eigen::VectorXd AvarCovariance::avar(const NoiseModel& model) const {
+  Eigen::VectorXd s = extraSpectrum(model);
+  for (int k = 0; k < kNumTerms; ++k)
+    if (model.isEnabled(static_cast<Term>(k)))
+      s += model.coefficient(static_cast<Term>(k)) * model.coefficient(static_cast<Term>(k)) *
+           basis_[static_cast<std::size_t>(k)];
+  return gain_.transpose() * (2.0 * du_.array() * s.array()).matrix();
+}
+
+std::shared_ptr<const AvarCovariance> AvarCovariance::cached(std::span<const std::int64_t> m, std::int64_t samples,
+                                                             double tau0) {
+  struct Entry {
+    std::vector<std::int64_t> m;
+    std::int64_t samples;
+    double tau0;
+    std::shared_ptr<const AvarCovariance> value;
+  };
+  static std::mutex mutex;
+  static std::vector<Entry> entries;  // most recent last
+  constexpr std::size_t kKeep = 6;
+  {
+    std::lock_guard lock(mutex);
+    for (auto it = entries.begin(); it != entries.end(); ++it)
+      if (it->samples == samples && it->tau0 == tau0 && std::equal(it->m.begin(), it->m.end(), m.begin(), m.end())) {
+        Entry e = *it;
+        entries.erase(it);
+        entries.push_back(e);
+        return e.value;
+      }
+  }
+  // Built outside the lock: two threads may build the same structure once each, never block.
+  auto value = std::make_shared<const AvarCovariance>(m, samples, tau0);
+  std::lock_guard lock(mutex);
+  entries.push_back({std::vector<std::int64_t>(m.begin(), m.end()), samples, tau0, value});
+  if (entries.size() > kKeep) entries.erase(entries.begin());
+  return value;
+}
+
+}  // namespace allanite

@@ -1,0 +1,131 @@
+// The calibration study of the default analysis (band-limit detection + model selection + fit):
+// simulated 3 h logs at 100 Hz with known truth, flicker generated as a sum of Gauss-Markov
+// processes (not the fit's own B term). For every term it counts how often the term is identified,
+// how often the truth lies inside the reported 2 sigma when identified, and how often a term the
+// truth does not have is claimed. Used by test_calibration (a few seeds, default suite) and
+// test_soak_calibration (50 seeds per case, ctest label soak).
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "allanite/model_select.hpp"
+#include "allanite/simulate.hpp"
+#include "allanite/statistics.hpp"
+
+namespace allanite::test {
+
+struct CalibrationCase {
+  std::string name;
+  AxisNoise truth;
+};
+
+// The four cases of the study (SI units: m/s^2 data, Rudyk Table 2 X axis for N, B, K).
+inline std::vector<CalibrationCase> calibrationCases() {
+  std::vector<CalibrationCase> c;
+  AxisNoise paper;
+  paper.N = 1.0540e-3;
+  paper.B = 4.4749e-4;
+  paper.K = 6.5381e-6;
+  paper.flicker = FlickerGenerator::MarkovSum;
+  c.push_back({"N+B+K (paper)", paper});
+  AxisNoise qnr;
+  qnr.Q = 1.8e-4;   // dominates up to ~0.1 s
+  qnr.N = 1e-3;
+  qnr.R = 4.5e-8;   // dominates beyond ~1000 s
+  c.push_back({"Q+N+R", qnr});
+  AxisNoise white;
+  white.N = 1e-3;
+  c.push_back({"white only", white});
+  AxisNoise gm;
+  gm.N = 1e-3;
+  gm.B = 1e-4;
+  gm.K = 1e-5;
+  gm.flicker = FlickerGenerator::MarkovSum;
+  gm.gauss_markov = GaussMarkov{4e-4, 20.0};
+  c.push_back({"N+B+K+GM", gm});
+  return c;
+}
+
+struct TermTally {
+  int identified = 0;  // runs where the term was identified
+  int inside = 0;      // ... and the truth was inside value +- 2 sigma
+  double z2 = 0.0;     // sum of squared (value - truth) / sigma over identified runs
+};
+
+struct CaseTally {
+  int runs = 0;
+  std::map<std::string, TermTally> terms;  // "Q".."R", "GM_sigma", "GM_T"
+  std::map<std::string, int> chosen;       // model_terms -> count
+};
+
+inline void tallyTerm(CaseTally& t, const std::string& name, bool identified, double value, double sigma, double truth) {
+  TermTally& x = t.terms[name];
+  if (!identified) return;
+  ++x.identified;
+  if (truth > 0.0) {
+    x.inside += std::abs(value - truth) <= 2.0 * sigma ? 1 : 0;
+    if (sigma > 0.0) x.z2 += std::pow((value - truth) / sigma, 2);
+  }
+}
+
+inline void runCase(const CalibrationCase& c, int seeds, CaseTally& t) {
+  for (int s = 0; s < seeds; ++s) {
+    SimulationSpec spec;
+    spec.rate_hz = 100.0;
+    spec.duration_s = 3 * 3600.0;
+    spec.noise = {c.truth};
+    spec.seed = 4200 + static_cast<std::uint64_t>(s);
+    auto run = simulateRun(spec);
+    ASSERT_TRUE(run.ok());
+    StatOptions so;
+    so.grid.kind = TauGridKind::Many;
+    auto curve = computeStatistic(run->axes.front(), so);
+    ASSERT_TRUE(curve.ok()) << curve.error().message;
+    auto sel = selectNoiseModel(*curve);
+    ASSERT_TRUE(sel.ok()) << sel.error().message;
+    ++t.runs;
+    ++t.chosen[sel->terms.name()];
+    const double truth[kNumTerms] = {c.truth.Q, c.truth.N, c.truth.B, c.truth.K, c.truth.R};
+    for (Term term : kAllTerms) {
+      const Coefficient& k = sel->fit.coefficient(term);
+      tallyTerm(t, std::string(termName(term)), k.identified, k.value, k.sigma, truth[termIndex(term)]);
+    }
+    const bool gm = !sel->markov.empty() && sel->markov[0].sigma.identified;
+    const double gs = c.truth.gauss_markov ? c.truth.gauss_markov->sigma : 0.0;
+    const double gt = c.truth.gauss_markov ? c.truth.gauss_markov->correlation : 0.0;
+    tallyTerm(t, "GM_sigma", gm, gm ? sel->markov[0].sigma.value : 0.0, gm ? sel->markov[0].sigma.sigma : 0.0, gs);
+    tallyTerm(t, "GM_T", gm, gm ? sel->markov[0].correlation.value : 0.0, gm ? sel->markov[0].correlation.sigma : 0.0, gt);
+  }
+}
+
+inline bool present(const CalibrationCase& c, const std::string& term) {
+  if (term == "GM_sigma" || term == "GM_T") return c.truth.gauss_markov.has_value();
+  const double truth[kNumTerms] = {c.truth.Q, c.truth.N, c.truth.B, c.truth.K, c.truth.R};
+  return truth[termIndex(*parseTerm(term))] > 0.0;
+}
+
+// Prints one block of the study's table.
+inline void printCase(const CalibrationCase& c, const CaseTally& t) {
+  std::printf("case %s: %d runs; chosen sets:", c.name.c_str(), t.runs);
+  for (const auto& [k, v] : t.chosen) std::printf(" %s x%d", k.c_str(), v);
+  std::printf("\n  %-9s %-8s %-11s %-14s %s\n", "term", "truth", "identified", "inside 2sigma", "rms z");
+  for (const auto& [name, x] : t.terms) {
+    if (present(c, name))
+      std::printf("  %-9s %-8s %3d/%-7d %3d/%-3d %5.1f%%  %.2f\n", name.c_str(), "present", x.identified, t.runs, x.inside,
+                  x.identified, x.identified ? 100.0 * x.inside / x.identified : 0.0,
+                  x.identified ? std::sqrt(x.z2 / x.identified) : 0.0);
+    else
+      std::printf("  %-9s %-8s %3d/%-7d (claimed %.1f%%)\n", name.c_str(), "absent", x.identified, t.runs,
+                  100.0 * x.identified / std::max(1, t.runs));
+  }
+  std::fflush(stdout);
+}
+
+}  // namespace allanite::test

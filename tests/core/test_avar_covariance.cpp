@@ -1,0 +1,124 @@
+// The asymptotic covariance of overlapping Allan variances against Monte Carlo and the IEEE 952
+// basis functions.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <vector>
+
+#include "allanite/avar_covariance.hpp"
+#include "allanite/simulate.hpp"
+#include "allanite/statistics.hpp"
+
+namespace allanite {
+namespace {
+
+// The spectral integral reproduces each noise term's Allan variance (3/tau^2, 1/tau, 2 ln2/pi,
+// tau/3) away from the shortest tau, where the discrete filters differ from the continuous ones.
+// The ramp R is deterministic: no spectrum, no variance of its own.
+TEST(AvarCovariance, SpectraGiveTheIeeeBasis) {
+  const std::vector<std::int64_t> m{4, 16, 64, 256, 1024};
+  const double tau0 = 0.01;
+  const AvarCovariance cov(m, 1 << 20, tau0);
+  for (Term t : {Term::Q, Term::N, Term::B, Term::K}) {
+    NoiseModel model = makeNoiseModel(0, 0, 0, 0, 0);
+    model.set(t, 1.0);
+    const Eigen::VectorXd a = cov.avar(model);
+    for (std::size_t i = 0; i < m.size(); ++i) {
+      const double tau = static_cast<double>(m[i]) * tau0;
+      // White phase and flicker converge slowly in m (log terms); the rest within 2 %.
+      const double tol = t == Term::B ? 0.06 : (t == Term::K && m[i] < 16 ? 0.04 : 0.01);
+      EXPECT_NEAR(a(static_cast<Eigen::Index>(i)) / termBasis(t, tau), 1.0, tol) << termName(t) << " m " << m[i];
+    }
+  }
+  NoiseModel ramp = makeNoiseModel(0, 0, 0, 0, 1.0);
+  EXPECT_EQ(cov.covariance(ramp).norm(), 0.0);
+}
+
+struct MonteCarlo {
+  Eigen::MatrixXd cov;
+  Eigen::VectorXd mean;
+};
+
+// Sample covariance of the overlapping AVAR over `records` simulated series (alpha 0 white,
+// 2 random walk, 1 flicker; unit-variance innovations, tau0 = 1).
+MonteCarlo simulate(double alpha, const std::vector<std::int64_t>& m, std::int64_t samples, int records) {
+  const auto n = static_cast<Eigen::Index>(m.size());
+  Eigen::MatrixXd x(records, n);
+  StatOptions so;
+  so.stat = Statistic::Oadev;
+  so.grid.kind = TauGridKind::Explicit;
+  for (auto k : m) so.grid.taus.push_back(static_cast<double>(k));
+  so.ci_level = 0.0;
+  so.threads = 1;
+  NormalGenerator gen(4242, static_cast<std::uint64_t>(alpha * 10));
+  Axis axis;
+  axis.tau0 = 1.0;
+  axis.data.resize(static_cast<std::size_t>(samples));
+  for (int r = 0; r < records; ++r) {
+    gen.fill(axis.data);
+    if (alpha > 0.0) kasdinFilter(alpha, axis.data);
+    auto c = computeStatistic(axis, so);
+    EXPECT_TRUE(c.ok());
+    EXPECT_EQ(c->size(), m.size());
+    for (Eigen::Index i = 0; i < n; ++i) x(r, i) = (*c)[static_cast<std::size_t>(i)].dev * (*c)[static_cast<std::size_t>(i)].dev;
+  }
+  MonteCarlo out;
+  out.mean = x.colwise().mean();
+  const Eigen::MatrixXd d = x.rowwise() - out.mean.transpose();
+  out.cov = d.transpose() * d / (records - 1.0);
+  return out;
+}
+
+void compare(double alpha, Term term, double coef) {
+  const std::vector<std::int64_t> m{1, 4, 8, 10, 32, 100};
+  const std::int64_t samples = 20000;
+  const int records = 600;
+  const MonteCarlo mc = simulate(alpha, m, samples, records);
+  NoiseModel model = makeNoiseModel(0, 0, 0, 0, 0);
+  model.set(term, coef);
+  const AvarCovariance ac(m, samples, 1.0);
+  const Eigen::MatrixXd C = ac.covariance(model);
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    const auto a = static_cast<Eigen::Index>(i);
+    // The sample variance of a variance over 600 records is known to ~ sqrt(2/600) ~ 6 %
+    // (heavier tails at the longest tau: 25 %).
+    EXPECT_NEAR(C(a, a) / mc.cov(a, a), 1.0, m[i] >= 100 ? 0.25 : 0.15) << termName(term) << " var m " << m[i];
+    for (std::size_t j = i + 1; j < m.size(); ++j) {
+      const auto b = static_cast<Eigen::Index>(j);
+      const double rho = C(a, b) / std::sqrt(C(a, a) * C(b, b));
+      const double rho_mc = mc.cov(a, b) / std::sqrt(mc.cov(a, a) * mc.cov(b, b));
+      EXPECT_NEAR(rho, rho_mc, 0.08) << termName(term) << " corr m " << m[i] << "," << m[j];
+    }
+  }
+}
+
+TEST(AvarCovariance, WhiteNoiseMatchesMonteCarlo) { compare(0.0, Term::N, 1.0); }
+// A random walk with unit innovations has K^2 tau0 = 1.
+TEST(AvarCovariance, RandomWalkMatchesMonteCarlo) { compare(2.0, Term::K, 1.0); }
+// Kasdin flicker with unit innovations: two-sided PSD 1/(2 sin(pi u)) = B^2/(2 sin(pi u)), B = 1.
+TEST(AvarCovariance, FlickerMatchesMonteCarlo) { compare(1.0, Term::B, 1.0); }
+
+TEST(AvarCovariance, NeighboursOfADenseGridAreStronglyCorrelated) {
+  // fit-uncertainty.md: white noise, m = 8 and 10 correlate at 0.920.
+  const std::vector<std::int64_t> m{8, 10};
+  const AvarCovariance ac(m, 20000, 1.0);
+  const Eigen::MatrixXd C = ac.covariance(makeNoiseModel(0, 1, 0, 0, 0));
+  EXPECT_NEAR(C(0, 1) / std::sqrt(C(0, 0) * C(1, 1)), 0.920, 0.01);
+  const Eigen::LLT<Eigen::MatrixXd> llt(C);
+  EXPECT_EQ(llt.info(), Eigen::Success);
+}
+
+TEST(AvarCovariance, CachedInstancesAreShared) {
+  const std::vector<std::int64_t> m{1, 2, 4};
+  auto a = AvarCovariance::cached(m, 1000, 0.1);
+  auto b = AvarCovariance::cached(m, 1000, 0.1);
+  auto c = AvarCovariance::cached(m, 1001, 0.1);
+  EXPECT_EQ(a.get(), b.get());
+  EXPECT_NE(a.get(), c.get());
+}
+
+}  // namespace
+}  // namespace allanite

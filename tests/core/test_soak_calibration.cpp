@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The full calibration study: 50 seeds per case (ctest label soak; about 4 minutes on 2 cores).
+// For every identified term the truth must lie inside the reported 2 sigma in 90-98 % of the runs
+// where it is identified, and a term the truth does not have may be claimed in at most 5 %.
+#include "calibration_study.hpp"
+
+using namespace allanite;
+using namespace allanite::test;
+
+TEST(SoakCalibration, CoverageAndFalseClaims) {
+  for (const auto& c : calibrationCases()) {
+    CaseTally t;
+    runCase(c, 50, t);
+    printCase(c, t);
+    for (const auto& [name, x] : t.terms) {
+      if (present(c, name)) {
+        if (x.identified >= 10) {
+          const double cover = static_cast<double>(x.inside) / x.identified;
+          EXPECT_GE(cover, 0.90) << c.name << " " << name;
+          EXPECT_LE(cover, 0.98 + 1e-9) << c.name << " " << name;
+        }
+      } else {
+        EXPECT_LE(x.identified, t.runs * 5 / 100) << c.name << " " << name << " claimed though absent";
+      }
+    }
+  }
+}
