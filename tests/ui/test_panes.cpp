@@ -17,6 +17,7 @@
 #include "imu_fixture.hpp"
 #include "jobs/job_runner.hpp"
 #include "main_window.hpp"
+#include "wait_idle.hpp"
 #include "model/analysis_document.hpp"
 #include "plot/allan_plot.hpp"
 #include "plot/slope_guides.hpp"
@@ -26,15 +27,9 @@
 
 using namespace allanite;
 using namespace allanite::ui;
+using allanite::ui::test::waitIdle;
 
 namespace {
-
-bool waitIdle(MainWindow& w, int timeout_ms = 120000) {
-  QElapsedTimer t;
-  t.start();
-  while (w.jobs()->isBusy() && t.elapsed() < timeout_ms) QTest::qWait(50);
-  return !w.jobs()->isBusy();
-}
 
 // The legend entry of `graph` in its plot, or nullptr.
 QCPPlottableLegendItem* legendItem(QCustomPlot* plot, QCPGraph* graph) {
@@ -55,14 +50,14 @@ class TestPanes : public QObject {
     QStringList paths;
     for (int i = 1; i <= 3; ++i) {
       paths << dir_.filePath(QStringLiteral("imu_day%1.csv").arg(i));
-      test::writeImuLog(paths.back(), 40 + static_cast<std::uint64_t>(i));
+      allanite::test::writeImuLog(paths.back(), 40 + static_cast<std::uint64_t>(i));
     }
     w_ = new MainWindow;
     w_->setErrorPrompt([](const QString&, const QString& text) { QFAIL(qPrintable(text)); });
     w_->resize(1500, 950);
     w_->show();
     QVERIFY(QTest::qWaitForWindowExposed(w_));
-    w_->openFiles(paths, test::imuImportOptions());
+    w_->openFiles(paths, allanite::test::imuImportOptions());
     QVERIFY(waitIdle(*w_));
     QCOMPARE(w_->document()->runCount(), 3);
     QCOMPARE(w_->document()->axisCount(), 6);

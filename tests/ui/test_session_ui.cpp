@@ -12,23 +12,14 @@
 #include "imu_fixture.hpp"
 #include "jobs/job_runner.hpp"
 #include "main_window.hpp"
+#include "wait_idle.hpp"
 #include "model/analysis_document.hpp"
 #include "model/number_format.hpp"
 #include "plot/slope_guides.hpp"
 
 using namespace allanite;
 using namespace allanite::ui;
-
-namespace {
-
-bool waitIdle(MainWindow& w, int timeout_ms = 120000) {
-  QElapsedTimer t;
-  t.start();
-  while (w.jobs()->isBusy() && t.elapsed() < timeout_ms) QTest::qWait(50);
-  return !w.jobs()->isBusy();
-}
-
-}  // namespace
+using allanite::ui::test::waitIdle;
 
 class TestSessionUi : public QObject {
   Q_OBJECT
@@ -38,7 +29,7 @@ class TestSessionUi : public QObject {
     QVERIFY(dir_.isValid());
     for (int i = 1; i <= 3; ++i) {
       paths_ << dir_.filePath(QStringLiteral("day%1.csv").arg(i));
-      test::writeImuLog(paths_.back(), 70 + static_cast<std::uint64_t>(i), 20.0, 200.0);
+      allanite::test::writeImuLog(paths_.back(), 70 + static_cast<std::uint64_t>(i), 20.0, 200.0);
     }
     w_ = new MainWindow;
     w_->setErrorPrompt([this](const QString&, const QString& text) { errors_ << text; });
@@ -52,7 +43,7 @@ class TestSessionUi : public QObject {
   }
 
   void openingIntoASessionAsksAndCanAddRuns() {
-    w_->openFiles({paths_[0], paths_[1]}, test::imuImportOptions());
+    w_->openFiles({paths_[0], paths_[1]}, allanite::test::imuImportOptions());
     QVERIFY(waitIdle(*w_));
     QCOMPARE(asked_, 0);  // nothing loaded yet: no question
     QCOMPARE(w_->document()->runCount(), 2);
@@ -61,7 +52,7 @@ class TestSessionUi : public QObject {
     w_->document()->changeSettings(s, QStringLiteral("region"));
     // Today the session was replaced without a word. Now: asked; "add as runs" keeps runs and regions.
     answer_ = MainWindow::OpenChoice::AddRuns;
-    w_->openFiles({paths_[2]}, test::imuImportOptions());
+    w_->openFiles({paths_[2]}, allanite::test::imuImportOptions());
     QVERIFY(waitIdle(*w_));
     QCOMPARE(asked_, 1);
     QCOMPARE(w_->document()->runCount(), 3);
@@ -70,7 +61,7 @@ class TestSessionUi : public QObject {
     QCOMPARE(w_->document()->provenance().summaries.size(), std::size_t{3});
     QCOMPARE(w_->document()->provenance().sha256.size(), 3);
     // Other options than the session's: refused with a message, nothing changes.
-    ImportOptions other = test::imuImportOptions();
+    ImportOptions other = allanite::test::imuImportOptions();
     other.units.clear();
     w_->openFiles({paths_[0]}, other);
     QVERIFY(waitIdle(*w_));
@@ -78,7 +69,7 @@ class TestSessionUi : public QObject {
     QVERIFY(!errors_.isEmpty());
     // Cancel leaves everything as it is.
     answer_ = MainWindow::OpenChoice::Cancel;
-    w_->openFiles({paths_[0]}, test::imuImportOptions());
+    w_->openFiles({paths_[0]}, allanite::test::imuImportOptions());
     QVERIFY(!w_->jobs()->isBusy());
     QCOMPARE(w_->document()->runCount(), 3);
   }
@@ -88,12 +79,12 @@ class TestSessionUi : public QObject {
     answer_ = MainWindow::OpenChoice::Replace;
     // Different data (one 1-axis-group file with other noise): the anchors follow it.
     const QString other = dir_.filePath(QStringLiteral("quiet.csv"));
-    test::writeImuLog(other, 99, 20.0, 200.0);
+    allanite::test::writeImuLog(other, 99, 20.0, 200.0);
     QFile f(other);
     QVERIFY(f.open(QIODevice::ReadOnly));
     QByteArray text = f.readAll();
     f.close();
-    w_->openFiles({other}, test::imuImportOptions());
+    w_->openFiles({other}, allanite::test::imuImportOptions());
     QVERIFY(waitIdle(*w_));
     QCOMPARE(w_->document()->runCount(), 1);
     QVERIFY(w_->document()->settings().regions.isEmpty());

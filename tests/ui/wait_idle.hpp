@@ -11,7 +11,7 @@
 namespace allanite::ui::test {
 
 // Waits until the window's job ended (true) or the timeout passed.
-inline bool waitIdle(MainWindow& w, int timeout_ms = 60000) {
+inline bool waitIdle(MainWindow& w, int timeout_ms = 120000) {
   if (!w.jobs()->isBusy()) return true;
   QSignalSpy spy(w.jobs(), &JobRunner::busyChanged);
   QElapsedTimer t;
