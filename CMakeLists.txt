@@ -16,7 +16,6 @@ option(ALLANITE_BUILD_TESTS "Build the test suite" ON)
 option(ALLANITE_FUZZ "Build the libFuzzer harnesses (clang, ASan+UBSan)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(Ceres REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)

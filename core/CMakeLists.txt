@@ -9,7 +9,7 @@ target_include_directories(allanite_core
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(allanite_core
   PUBLIC Eigen3::Eigen
-  PRIVATE Ceres::ceres Boost::headers ZLIB::ZLIB PkgConfig::FFTW3 PkgConfig::FFTW3L Threads::Threads
+  PRIVATE Boost::headers ZLIB::ZLIB PkgConfig::FFTW3 PkgConfig::FFTW3L Threads::Threads
           SQLite::SQLite3 BZip2::BZip2 PkgConfig::HDF5 PkgConfig::ZSTD PkgConfig::LZ4 PkgConfig::MATIO)
 target_compile_definitions(allanite_core PUBLIC ALLANITE_VERSION="${PROJECT_VERSION}")
 target_compile_options(allanite_core PRIVATE -Wall -Wextra)

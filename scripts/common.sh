@@ -8,7 +8,7 @@ ALLANITE_BUILD="${ALLANITE_BUILD:-$ALLANITE_ROOT/build}"
 ALLANITE_PACKAGES=(
   build-essential cmake pkg-config
   qt6-base-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools qt6-svg-dev qt6-translations-l10n
-  libqcustomplot-dev libeigen3-dev libceres-dev libboost-math-dev libgtest-dev libgmock-dev libfftw3-dev zlib1g-dev
+  libqcustomplot-dev libeigen3-dev libboost-math-dev libgtest-dev libgmock-dev libfftw3-dev zlib1g-dev
   fonts-dejavu-core locales xvfb xauth poppler-utils
   libsqlite3-dev libzstd-dev liblz4-dev libbz2-dev libhdf5-dev libmatio-dev
   python3-rosbag python3-sensor-msgs python3-geometry-msgs python3-h5py python3-scipy python3-numpy

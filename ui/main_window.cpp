@@ -625,7 +625,7 @@ void MainWindow::retranslate() {
   act_components_->setToolTip(tr("Draw each noise term of the selected run's fit as a dashed line (C)"));
   act_fit_->setText(tr("&Fitted model"));
   act_fit_->setToolTip(tr("Draw the fitted noise model over each curve (F)"));
-  act_weighted_->setText(tr("&Weighted fit (Ceres)"));
+  act_weighted_->setText(tr("&Weighted fit (GLS)"));
   act_weighted_->setToolTip(tr("Weights from each point's confidence interval instead of the paper's iterative least squares"));
   act_robust_->setText(tr("&Robust Allan variance"));
   act_robust_->setToolTip(tr("ADEV/OADEV by a robust M-estimator that resists spikes and heavy tails, with its own intervals; the fit uses it"));
@@ -1321,7 +1321,7 @@ void MainWindow::showAbout() {
          "<p>An Allan-variance workbench for inertial sensors: Allan-family statistics with confidence "
          "intervals, the five-term IEEE noise model, and the optimal bias-averaging time after A. V. Rudyk.</p>"
          "<p>Licence: GNU General Public License, version 3 or later.</p>"
-         "<p>Built with Qt %2, QCustomPlot, Eigen, Ceres Solver, Boost.Math and FFTW.</p>")
+         "<p>Built with Qt %2, QCustomPlot, Eigen, Boost.Math and FFTW.</p>")
           .arg(QStringLiteral(ALLANITE_VERSION), QString::fromLatin1(qVersion())));
 }
 

@@ -22,7 +22,7 @@ namespace {
 const char* kHelp =
     "usage: allanite-cli analyze [import options] [--stat oadev] [--taus many] [--ci LEVEL|none]\n"
     "                            [--terms Q,N,B,K,R] [--fit-range auto|all|A:B]\n"
-    "                            [--gauss-markov] [--method paper|weighted]\n"
+    "                            [--gauss-markov] [--method paper|weighted] [--fit-range R]\n"
     "                            [--region TERM=TAU_MIN:TAU_MAX]... [--alpha 0.05] [--json FILE]\n"
     "                            FILE...|--demo\n"
     "Fits the noise model to each axis of each run (each FILE is one run), derives the optimal\n"

@@ -132,13 +132,15 @@ Eigen::MatrixXd AvarCovariance::integrate(const Eigen::VectorXd& weight) const {
 }
 
 Eigen::VectorXd AvarCovariance::extraSpectrum(const NoiseModel& model) const {
+  // Every Gauss-Markov term (GM1..GM3), each a first-order AR process of the samples with
+  // phi = exp(-tau0/T). A sinusoid is a line, not a density: it adds no estimation noise here.
   Eigen::VectorXd s = Eigen::VectorXd::Zero(u_.size());
-  if (model.gauss_markov && model.gauss_markov->sigma > 0.0 && model.gauss_markov->correlation > 0.0) {
-    // First-order AR process of the samples: phi = exp(-tau0/T).
-    const double sig2 = model.gauss_markov->sigma * model.gauss_markov->sigma;
-    const double phi = std::exp(-tau0_ / model.gauss_markov->correlation);
+  for (const GaussMarkov& gm : model.markovTerms()) {
+    if (!(gm.sigma > 0.0 && gm.correlation > 0.0)) continue;
+    const double sig2 = gm.sigma * gm.sigma;
+    const double phi = std::exp(-tau0_ / gm.correlation);
     for (Eigen::Index c = 0; c < u_.size(); ++c)
-      s(c) = sig2 * (1.0 - phi * phi) / (1.0 - 2.0 * phi * std::cos(2.0 * kPi * u_(c)) + phi * phi);
+      s(c) += sig2 * (1.0 - phi * phi) / (1.0 - 2.0 * phi * std::cos(2.0 * kPi * u_(c)) + phi * phi);
   }
   return s;
 }

@@ -10,6 +10,7 @@
 #include <boost/math/distributions/chi_squared.hpp>
 #include <boost/math/special_functions/gamma.hpp>
 
+#include "allanite/confidence.hpp"
 #include "allanite/fit.hpp"
 #include "allanite/text_format.hpp"
 #include "fit_internal.hpp"
@@ -330,19 +331,6 @@ Eigen::MatrixXd buildRegions(const std::vector<double>& tau, const FitOptions& o
     for (Eigen::Index i = 0; i < n; ++i) R(i, j) = free_points ? 1.0 - claimed(i) : 1.0;
   }
   return R;
-}
-
-// Local density of the curve: points within a factor sqrt(2) either side. Overlapping estimates
-// that close in tau share most of their data, so their errors are strongly correlated.
-std::vector<double> pointsPerOctave(const std::vector<double>& tau) {
-  std::vector<double> k(tau.size(), 1.0);
-  for (std::size_t i = 0; i < tau.size(); ++i) {
-    int c = 0;
-    for (double t : tau)
-      if (t >= tau[i] / std::numbers::sqrt2 && t < tau[i] * std::numbers::sqrt2) ++c;
-    k[i] = std::max(1, c);
-  }
-  return k;
 }
 
 FitSolution solve(const FitProblem& prob, const std::vector<int>& params) {
@@ -696,8 +684,9 @@ CurveFloor curveFloor(std::span<const DevPoint> curve, const std::vector<std::si
   f.found = true;
   f.tau = best->tau;
   f.dev = best->dev;
-  f.dev_lo = best->dev * std::sqrt(nu / chi2Quantile(nu, 0.975));
-  f.dev_hi = best->dev * std::sqrt(nu / chi2Quantile(nu, 0.025));
+  const DevInterval ci = chiSquareInterval(best->dev, nu, 0.95);
+  f.dev_lo = ci.lo;
+  f.dev_hi = ci.hi;
   return f;
 }
 
@@ -751,14 +740,13 @@ SlopeReadoffs readOffSlopes(std::span<const DevPoint> curve) {
   return out;
 }
 
-void prepareFit(std::span<const DevPoint> curve, Statistic statistic, const TauRange& range) {
+void prepareFit(std::span<const DevPoint> curve, Statistic statistic) {
   int skipped = 0;
   const std::vector<std::size_t> every = usablePoints(curve, skipped);
-  const std::vector<std::size_t> order = inRange(curve, every, range);
   FitProblem prob;
   prob.options.statistic = statistic;
   std::vector<std::string> warnings;
-  setUpCovariance(prob, curve, every, order, impliedLength(curve, every), warnings);
+  setUpCovariance(prob, curve, every, every, impliedLength(curve, every), warnings);
   if (!prob.structure) return;
   NoiseModel all_terms;  // every term with a spectrum: all pair integrals a fit may need
   all_terms.enabled.fill(true);
@@ -832,7 +820,6 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
     return detail::modelError(ErrorCode::TooShort, "the curve has " + std::to_string(prob.tau.size()) +
                                                        " usable point(s); the fit needs at least " +
                                                        std::to_string(nparams + 1));
-  prob.kappa = pointsPerOctave(prob.tau);
   prob.region = buildRegions(prob.tau, options, result.warnings);
   for (int j : requested) {
     if (prob.region.col(j).sum() == 0.0)

@@ -18,7 +18,7 @@ namespace allanite::detail {
 // Linear parameters: theta_j = c_j^2 for the five terms (ids 0..4) and GM sigma^2 (id 5);
 // the GM correlation time (id 6) is the one nonlinear parameter.
 struct FitProblem {
-  std::vector<double> tau, y, edf, kappa;  // y = sigma^2 / scale; kappa = points per octave around tau
+  std::vector<double> tau, y, edf;  // y = sigma^2 / scale
   double scale = 1.0;                      // U^2 per unit of y (and of theta): keeps C in range
   Eigen::MatrixXd region;                  // n x 6: 1 where point i drives linear parameter j
   FitOptions options;
@@ -37,7 +37,6 @@ struct FitSolution {
   Eigen::VectorXd theta;         // >= 0, one per param
   double gm_time = 0.0;          // s, when id 5 is active
   Eigen::MatrixXd weights;       // n x params: the per-equation weights W_ij of the final step
-  Eigen::VectorXd variance;      // n: var(sigma^2_i) used for the covariance (2 p_i^2 / edf_i)
   int iterations = 0;
   bool converged = false;
   bool cancelled = false;

@@ -105,12 +105,6 @@ FitSolution solvePaper(const FitProblem& prob, const std::vector<int>& params) {
   s.cancelled = core.cancelled;
   if (!core.converged && !core.cancelled)
     s.warnings.emplace_back("the per-term refinement did not converge within the iteration limit");
-  const Eigen::VectorXd p = basisMatrix(prob, params, gm_time) * s.theta;
-  s.variance.resize(p.size());
-  for (Eigen::Index i = 0; i < p.size(); ++i) {
-    const double m = std::max(p(i), 1e-3 * prob.y[static_cast<std::size_t>(i)]);
-    s.variance(i) = 2.0 * m * m / prob.edf[static_cast<std::size_t>(i)];
-  }
   return s;
 }
 

@@ -154,7 +154,6 @@ FitSolution solveWeighted(const FitProblem& prob, const std::vector<int>& params
 
   // Covariance of (theta..., log T) at the solution, under the final model's covariance.
   const Eigen::MatrixXd C = dataCovariance(prob, params, s.theta, gm_time);
-  s.variance = C.diagonal();
   s.weights = mask;
   const Whitener w(C);
   Eigen::MatrixXd J = basisMatrix(prob, params, gm_time);

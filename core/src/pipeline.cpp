@@ -190,10 +190,8 @@ Result<AnalysisRecord> computeCurves(const Session& session, const AnalysisSetti
         return e;
       }
       // The fit's covariance structure is built here, with the curves (fitRecord runs live).
-      if (settings.do_fit && settings.fits()) {
-        const FitRange range = fitRangeOf(*curve, settings);
-        prepareFit(*curve, stat.stat, TauRange{range.tau_min, range.tau_max});
-      }
+      // It spans the whole curve, so any fit range or region takes its rows.
+      if (settings.do_fit && settings.fits()) prepareFit(*curve, stat.stat);
       if (blank_intervals)
         for (auto& p : *curve) p.dev_lo = p.dev_hi = kNaN;
       rec.axes.push_back(makeAxisRecord(run, axis, std::move(*curve)));

@@ -111,6 +111,32 @@ TEST(AvarCovariance, NeighboursOfADenseGridAreStronglyCorrelated) {
   EXPECT_EQ(llt.info(), Eigen::Success);
 }
 
+// The covariance sees every Gauss-Markov term: GM2 and GM3 (more_markov) add to it as GM1 does, and
+// a model with GM1 and GM2 equals the one with the same two processes in the other order.
+TEST(AvarCovariance, EveryGaussMarkovTermAddsToTheCovariance) {
+  const std::vector<std::int64_t> m{1, 4, 16, 64};
+  const AvarCovariance ac(m, 20000, 0.01);
+  const NoiseModel white = makeNoiseModel(0, 1e-3, 0, 0, 0);
+  NoiseModel gm1 = white, gm2 = white, both = white, swapped = white;
+  // A Gauss-Markov term as strong as the white noise per sample (sigma^2 = N^2 / tau0).
+  gm1.gauss_markov = GaussMarkov{1e-2, 0.1};
+  gm2.more_markov = {GaussMarkov{1e-2, 0.1}};
+  both.gauss_markov = GaussMarkov{1e-2, 0.1};
+  both.more_markov = {GaussMarkov{1e-3, 2.0}};
+  swapped.gauss_markov = GaussMarkov{1e-3, 2.0};
+  swapped.more_markov = {GaussMarkov{1e-2, 0.1}};
+  const Eigen::MatrixXd c0 = ac.covariance(white), c1 = ac.covariance(gm1), c2 = ac.covariance(gm2);
+  EXPECT_GT((c2 - c0).norm(), 0.5 * c0.norm()) << "GM2 left out of the covariance";
+  // The discrete AR(1) spectrum against the continuous-time formula: a few % apart at m = 1.
+  const Eigen::VectorXd a2 = ac.avar(gm2);
+  for (std::size_t i = 0; i < m.size(); ++i)
+    EXPECT_NEAR(a2(static_cast<Eigen::Index>(i)), gm2.avar(0.01 * static_cast<double>(m[i])),
+                0.05 * gm2.avar(0.01 * static_cast<double>(m[i])))
+        << "m=" << m[i];
+  EXPECT_LT((c2 - c1).norm(), 1e-12 * c1.norm());
+  EXPECT_LT((ac.covariance(both) - ac.covariance(swapped)).norm(), 1e-12 * ac.covariance(both).norm());
+}
+
 TEST(AvarCovariance, CachedInstancesAreShared) {
   const std::vector<std::int64_t> m{1, 2, 4};
   auto a = AvarCovariance::cached(m, 1000, 0.1);

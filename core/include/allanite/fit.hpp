@@ -1,4 +1,4 @@
-// Fitting the noise model to an Allan-variance curve: the paper's IWLS and a Ceres weighted fit.
+// Fitting the noise model to an Allan-variance curve: the paper's IWLS and a generalised least-squares fit with the model's covariance across tau.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
@@ -165,8 +165,9 @@ struct FitResult {
 // a fit of ~150 points with N, B, K takes about a millisecond, with the Gauss-Markov term ~10 ms.
 // Builds and caches what fitNoiseModel needs for the covariance of this curve's estimates across
 // tau (statistic as FitOptions::statistic): called where the curve is computed (a job), so that
-// a later fit on the GUI thread (live region refit) does not pay for it. Never fails.
-void prepareFit(std::span<const DevPoint> curve, Statistic statistic, const TauRange& range = {});
+// a later fit on the GUI thread (live region refit) does not pay for it; it spans every usable
+// point, so a fit over any range or region takes its rows. Never fails.
+void prepareFit(std::span<const DevPoint> curve, Statistic statistic);
 
 Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOptions& options = {},
                                 const ProgressFn& progress = {});
