@@ -46,9 +46,12 @@ seed() {
         done
       done ;;
     fuzz_logs | fuzz_log_files)
-      "$BUILD/fuzz/fuzz_log_seeds" "$BUILD/corpus-logs" "$BUILD/corpus-files" ;;
+      # one run writes the seeds of both corpora
+      [ -n "$LOG_SEEDS_WRITTEN" ] || "$BUILD/fuzz/fuzz_log_seeds" "$BUILD/corpus-logs" "$BUILD/corpus-files"
+      LOG_SEEDS_WRITTEN=1 ;;
   esac
 }
+LOG_SEEDS_WRITTEN=
 
 max_len_of() {
   case "$1" in
@@ -63,11 +66,16 @@ for t in "${TARGETS[@]}"; do
   corpus="$(corpus_of "$t")"
   echo "allanite: $t for ${SECONDS_TO_RUN}s on $corpus"
   status=0
+  before="$(ls "$BUILD/artifacts" | grep -c "^$t-" || true)"
   "$BUILD/fuzz/$t" -max_total_time="$SECONDS_TO_RUN" -max_len="$(max_len_of "$t")" -timeout=10 \
     -rss_limit_mb=2048 -artifact_prefix="$BUILD/artifacts/$t-" -print_final_stats=1 "$corpus" \
     > "$BUILD/$t.log" 2>&1 || status=$?
   tail -n 12 "$BUILD/$t.log"
   [ "$status" -eq 0 ] || { echo "allanite: $t stopped with status $status (see $BUILD/$t.log)"; exit "$status"; }
+  # HDF5 and MAT are read in child processes (core/src/log_child.cpp): a sanitizer report in a child
+  # writes its artifact there while the run goes on, so new artifacts fail the run too
+  after="$(ls "$BUILD/artifacts" | grep -c "^$t-" || true)"
+  [ "$after" -eq "$before" ] || { echo "allanite: $t wrote $((after - before)) artifact(s) in $BUILD/artifacts (see $BUILD/$t.log)"; exit 1; }
 done
 for t in "${TARGETS[@]}"; do
   last="$(grep -E '^#[0-9]+' "$BUILD/$t.log" | tail -n 1)"

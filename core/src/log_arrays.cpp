@@ -163,15 +163,23 @@ class ArrayReader final : public LogReader {
   }
 
   Status read(const SampleFn& fn, const ProgressFn& progress) override {
+    // loading the arrays takes the first half of the progress, handing on the samples the rest
+    const double parts = static_cast<double>(chosen_.size() + (time_ >= 0 ? 1 : 0));
+    double done = 0.0;
+    auto part = [&](const ProgressFn& p) -> ProgressFn {
+      if (!p) return {};
+      return [&p, &done, parts](double f) { return p(0.5 * (done + f) / parts); };
+    };
     std::vector<std::int64_t> t;
     if (time_ >= 0) {
-      if (auto st = loadTime(t); !st) return st;
+      if (auto st = loadTime(t, part(progress)); !st) return st;
+      done += 1.0;
     } else {
       t.resize(static_cast<std::size_t>(n_));
       for (std::int64_t i = 0; i < n_; ++i) t[static_cast<std::size_t>(i)] = std::llround(static_cast<double>(i) * 1e9 / rate_);
     }
     // columns: pointer + stride per axis
-    std::vector<std::vector<double>> store(chosen_.size());
+    std::vector<ArrayValues<double>> store(chosen_.size());
     struct Col {
       const double* p;
       std::int64_t stride;
@@ -179,23 +187,25 @@ class ArrayReader final : public LogReader {
     std::vector<Col> cols;
     for (std::size_t c = 0; c < chosen_.size(); ++c) {
       const auto& a = arrays_[chosen_[c]];
-      if (auto st = a.load(store[c]); !st) return st;
-      if (static_cast<std::int64_t>(store[c].size()) != a.d0 * a.d1)
-        return Error::format(what_ + " " + a.name + ": read " + std::to_string(store[c].size()) +
+      if (auto st = a.load(store[c], part(progress)); !st) return st;
+      done += 1.0;
+      if (static_cast<std::int64_t>(store[c].values.size()) != a.d0 * a.d1)
+        return Error::format(what_ + " " + a.name + ": read " + std::to_string(store[c].values.size()) +
                                  " values instead of " + std::to_string(a.d0 * a.d1), path_);
       const bool rows_are_samples = a.d0 == n_;
       const std::int64_t ncol = rows_are_samples ? a.d1 : a.d0;
+      const double* data = store[c].values.data();
       for (std::int64_t k = 0; k < ncol; ++k) {
         // row-major d0 x d1: element (i, j) at i * d1 + j
-        if (rows_are_samples) cols.push_back({store[c].data() + k, a.d1});
-        else cols.push_back({store[c].data() + k * a.d1, 1});
+        if (rows_are_samples) cols.push_back({data + k, a.d1});
+        else cols.push_back({data + k * a.d1, 1});
       }
     }
     std::vector<double> v(cols.size());
     for (std::int64_t i = 0; i < n_; ++i) {
       for (std::size_t k = 0; k < cols.size(); ++k) v[k] = cols[k].p[i * cols[k].stride];
       if (!fn(t[static_cast<std::size_t>(i)], v.data())) return Error::cancelled(path_);
-      if ((i & 65535) == 0 && !reportProgress(progress, static_cast<double>(i) / static_cast<double>(n_)))
+      if ((i & 65535) == 0 && !reportProgress(progress, 0.5 + 0.5 * static_cast<double>(i) / static_cast<double>(n_)))
         return Error::cancelled(path_);
     }
     return Ok{};
@@ -217,19 +227,21 @@ class ArrayReader final : public LogReader {
     return only;
   }
 
-  Status loadTime(std::vector<std::int64_t>& t) {
+  Status loadTime(std::vector<std::int64_t>& t, const ProgressFn& progress = {}) {
     const auto& a = arrays_[static_cast<std::size_t>(time_)];
     if (a.integer && a.load_int) {
-      if (auto st = a.load_int(t); !st) return st;
+      ArrayValues<std::int64_t> raw;
+      if (auto st = a.load_int(raw, progress); !st) return st;
+      t.assign(raw.values.begin(), raw.values.end());
       if (time_ns_ != 1.0)
         for (auto& x : t) x = static_cast<std::int64_t>(static_cast<double>(x) * time_ns_);
       return Ok{};
     }
-    std::vector<double> d;
-    if (auto st = a.load(d); !st) return st;
-    t.resize(d.size());
-    for (std::size_t i = 0; i < d.size(); ++i) {
-      const double ns = d[i] * time_ns_;
+    ArrayValues<double> d;
+    if (auto st = a.load(d, progress); !st) return st;
+    t.resize(d.values.size());
+    for (std::size_t i = 0; i < d.values.size(); ++i) {
+      const double ns = d.values[i] * time_ns_;
       if (!std::isfinite(ns) || std::abs(ns) > 9.2e18)
         return Error::number("time " + what_ + " " + a.name + ", sample " + std::to_string(i + 1) +
                                  ": not a finite time stamp", path_);

@@ -526,13 +526,22 @@ Status runLog(const std::string& path, LogFormat format, const ImportOptions& op
   }
 }
 
+
+// The format of a log named without one (listLog, previewLog): an error for anything else.
+Result<LogFormat> detectedLog(const std::string& path) {
+  const LogFormat f = detectLogFormat(path);
+  if (f == LogFormat::Text) return Error::format("not a ROS bag, MCAP, HDF5 or MAT file", path);
+  return f;
+}
+
 }  // namespace
 
 Result<LogContents> listLog(const std::string& path, const ImportOptions& options) {
   (void)options;
   try {
-    LogFormat f = detectLogFormat(path);
-    if (f == LogFormat::Text) return Error::format("not a ROS bag, MCAP, HDF5 or MAT file", path);
+    auto format = detectedLog(path);
+    if (!format) return format.error();
+    const LogFormat f = *format;
     auto reader = detail::openLogReader(path, f);
     if (!reader) return reader.error();
     auto r = (*reader)->list();
@@ -589,9 +598,9 @@ Result<ImportResult> importLog(const std::string& path, LogFormat format, const 
 }
 
 Result<ImportResult> previewLog(const std::string& path, const ImportOptions& options, std::int64_t max_rows) {
-  LogFormat f = detectLogFormat(path);
-  if (f == LogFormat::Text) return Error::format("not a ROS bag, MCAP, HDF5 or MAT file", path);
-  return importLogImpl(path, f, options, {}, max_rows);
+  auto format = detectedLog(path);
+  if (!format) return format.error();
+  return importLogImpl(path, *format, options, {}, max_rows);
 }
 
 Status streamLog(const std::string& path, LogFormat format, const ImportOptions& options,

@@ -2,13 +2,13 @@
 // variable of rank 1 or 2 (double, single, integer classes), columns converted from MATLAB's
 // column-major order.
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <hdf5.h>
 #include <matio.h>
 #include <zlib.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
-#include <map>
 #include <memory>
 #include <optional>
 #include <span>
@@ -47,35 +47,33 @@ const char* className(matio_classes c) {
   }
 }
 
-// What a MAT v5 file's numeric variables hold (matio fills a variable whose dimensions claim more
-// values than its data element holds with whatever memory held): by name, the values of the real
-// part's data element. Uncompressed and zlib-compressed (v7) elements; other variables are left out.
-class Mat5Sizes {
+// How many values a MAT v5 file's numeric variable `want` holds (matio fills a variable whose
+// dimensions claim more values than its data element holds with whatever memory held): the values
+// of the real part's data element, uncompressed or zlib-compressed (v7). Only the variable asked
+// for is inflated to its end; the others are skipped after their name. nullopt when not found.
+class Mat5Held {
  public:
-  explicit Mat5Sizes(const std::string& path) {
+  static std::optional<std::uint64_t> of(const std::string& path, const std::string& want) {
     std::FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f) return;
+    if (!f) return std::nullopt;
+    Mat5Held h(want);
     std::uint8_t header[128];
     if (std::fread(header, 1, 128, f) == 128) {
-      swap_ = header[126] == 'M' && header[127] == 'I';
-      scan(f);
+      h.swap_ = header[126] == 'M' && header[127] == 'I';
+      h.scan(f);
     }
     std::fclose(f);
-  }
-  // The values variable `name` holds, or nullopt when it was not seen.
-  [[nodiscard]] std::optional<std::uint64_t> values(const std::string& name) const {
-    auto it = values_.find(name);
-    if (it == values_.end()) return std::nullopt;
-    return it->second;
+    return h.found_;
   }
 
  private:
+  explicit Mat5Held(const std::string& want) : want_(want) {}
   static constexpr std::uint32_t kMiMatrix = 14, kMiCompressed = 15;
   static constexpr std::size_t kHead = 65536;  // a matrix's sub-elements before its data fit here
 
   void scan(std::FILE* f) {
     std::vector<std::uint8_t> buf(kHead);
-    for (;;) {
+    while (!found_) {
       std::uint8_t tag[8];
       if (std::fread(tag, 1, 8, f) != 8) return;
       const std::uint32_t type = u32(tag), bytes = u32(tag + 4);
@@ -128,21 +126,28 @@ class Mat5Sizes {
     p += 8 + (n + 7) / 8 * 8;
     return true;
   }
+  // Whether a matrix element whose first bytes are `head` is the numeric variable asked for; p is
+  // then at its real part.
+  bool wanted(std::span<const std::uint8_t> head, std::size_t& p) const {
+    p = 0;
+    std::uint32_t type = 0;
+    std::span<const std::uint8_t> flags, dims, name;
+    if (!element(head, p, type, flags) || flags.size() < 4) return false;
+    const std::uint32_t cls = u32(flags.data()) & 0xFF;
+    if (cls < 6 || cls > 15) return false;  // mxDOUBLE_CLASS .. mxUINT64_CLASS
+    if (!element(head, p, type, dims) || !element(head, p, type, name)) return false;
+    return std::string_view(reinterpret_cast<const char*>(name.data()), name.size()) == want_;
+  }
   // A matrix element whose first bytes are `head` and whose payload is `body` bytes in all.
   void matrix(std::span<const std::uint8_t> head, std::uint64_t body) {
     std::size_t p = 0;
-    std::uint32_t type = 0;
-    std::span<const std::uint8_t> flags, dims, name;
-    if (!element(head, p, type, flags) || flags.size() < 4) return;
-    const std::uint32_t cls = u32(flags.data()) & 0xFF;
-    if (cls < 6 || cls > 15) return;  // mxDOUBLE_CLASS .. mxUINT64_CLASS
-    if (!element(head, p, type, dims) || !element(head, p, type, name)) return;
-    const std::string key(name.begin(), name.end());
+    if (!wanted(head, p)) return;
     if (p > head.size() || head.size() - p < 8) {
-      values_[key] = 0;
+      found_ = 0;
       return;
     }
     const std::uint32_t tag = u32(&head[p]);
+    std::uint32_t type = 0;
     std::uint64_t n = 0;
     if (tag >> 16) {
       type = tag & 0xFFFF;
@@ -152,10 +157,10 @@ class Mat5Sizes {
       n = std::min<std::uint64_t>(u32(&head[p + 4]), body > p + 8 ? body - p - 8 : 0);
     }
     const std::size_t size = typeSize(type);
-    values_[key] = size ? n / size : 0;
+    found_ = size ? n / size : 0;
   }
-  // A compressed element of `bytes` at the file position: inflated in pieces (only the first is
-  // kept), so that what it holds is bounded by what inflates.
+  // A compressed element of `bytes` at the file position: its head is inflated, and only when it is
+  // the variable asked for the rest (into a sink), so that what it holds is bounded by what inflates.
   void compressed(std::FILE* f, std::uint32_t bytes) {
     z_stream s{};
     if (inflateInit(&s) != Z_OK) return;
@@ -163,6 +168,7 @@ class Mat5Sizes {
     std::size_t head_len = 0;
     std::uint64_t left = bytes;
     int rc = Z_OK;
+    bool checked = false, is_wanted = false;
     while (rc == Z_OK) {
       if (s.avail_in == 0) {
         const std::size_t got = left ? std::fread(in.data(), 1, std::min<std::uint64_t>(left, in.size()), f) : 0;
@@ -172,6 +178,13 @@ class Mat5Sizes {
         s.avail_in = static_cast<uInt>(got);
       }
       const bool keep = head_len < head.size();
+      if (!keep && !checked) {
+        checked = true;
+        std::size_t p = 0;
+        is_wanted = head_len >= 8 && u32(head.data()) == kMiMatrix &&
+                    wanted(std::span<const std::uint8_t>(head.data() + 8, head_len - 8), p);
+        if (!is_wanted) break;  // another variable: not inflated further
+      }
       const std::size_t room = keep ? head.size() - head_len : sink.size();
       s.next_out = keep ? head.data() + head_len : sink.data();
       s.avail_out = static_cast<uInt>(room);
@@ -180,27 +193,29 @@ class Mat5Sizes {
     }
     const std::uint64_t total = s.total_out;
     inflateEnd(&s);
+    if (checked && !is_wanted) return;
     if (head_len < 8 || u32(head.data()) != kMiMatrix) return;
     const std::uint64_t body = std::min<std::uint64_t>(u32(&head[4]), total - 8);
     matrix(std::span<const std::uint8_t>(head.data() + 8, head_len - 8), body);
   }
 
+  std::string want_;
   bool swap_ = false;
-  std::map<std::string, std::uint64_t> values_;
+  std::optional<std::uint64_t> found_;
 };
 
 template <class T, class Out>
-void convert(const void* data, std::size_t n, std::size_t d0, std::size_t d1, std::vector<Out>& out) {
+void convert(const void* data, std::size_t d0, std::size_t d1, Out* out) {
   const T* p = static_cast<const T*>(data);
-  out.resize(n);
   for (std::size_t j = 0; j < d1; ++j)
     for (std::size_t i = 0; i < d0; ++i) out[i * d1 + j] = static_cast<Out>(p[i + j * d0]);
 }
 
-// Reads variable `name` whole into row-major `out`.
+// Reads variable a (as listed) whole into row-major `out` (a.d0 * a.d1 values).
 template <class Out>
-Status readVar(const std::string& path, const std::string& name, const std::shared_ptr<const Mat5Sizes>& held_by,
-               std::vector<Out>& out) {
+Status readVar(const std::string& path, const NamedArray& a, Out* out) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // v7.3: libhdf5's errors come back through matio, unprinted
+  const std::string& name = a.name;
   Mat mat{Mat_Open(path.c_str(), MAT_ACC_RDONLY)};
   if (!mat.m) return Error::format("not a readable MAT file", path);
   Var var{Mat_VarRead(mat.m, name.c_str())};
@@ -208,14 +223,19 @@ Status readVar(const std::string& path, const std::string& name, const std::shar
     return Error::format("variable " + name + " cannot be read (corrupt or truncated?)", path);
   const std::size_t d0 = var.v->dims[0], d1 = var.v->rank >= 2 ? var.v->dims[1] : 1;
   if (!className(var.v->class_type)) return Error::format("variable " + name + " is not numeric", path);
+  if (static_cast<std::int64_t>(d0) != a.d0 || static_cast<std::int64_t>(d1) != a.d1)
+    return Error::format("variable " + name + " is " + std::to_string(d0) + "x" + std::to_string(d1) +
+                             " when read but was listed as " + std::to_string(a.d0) + "x" + std::to_string(a.d1) +
+                             " (corrupt?)", path);
   std::size_t n = 0, bytes = 0;
   const std::size_t size = Mat_SizeOfClass(var.v->class_type);
   // A corrupt file may claim more values than it holds: check before reading any of them.
   if (__builtin_mul_overflow(d0, d1, &n) || size == 0 || __builtin_mul_overflow(n, size, &bytes) ||
       var.v->nbytes < bytes)
     return Error::format("variable " + name + " holds fewer values than its size", path);
-  if (held_by) {
-    const auto held = held_by->values(name);
+  // v5/v7: what the variable's data element holds (v7.3 is HDF5, which checks its own sizes)
+  if (Mat_GetVersion(mat.m) != MAT_FT_MAT73) {
+    const auto held = Mat5Held::of(path, name);
     if (held && *held < n)
       return Error::format("variable " + name + " is " + std::to_string(d0) + "x" + std::to_string(d1) + " but holds " +
                                std::to_string(*held) + " values (corrupt or truncated?)",
@@ -223,28 +243,26 @@ Status readVar(const std::string& path, const std::string& name, const std::shar
   }
   const void* p = var.v->data;
   switch (var.v->class_type) {
-    case MAT_C_DOUBLE: convert<double>(p, n, d0, d1, out); break;
-    case MAT_C_SINGLE: convert<float>(p, n, d0, d1, out); break;
-    case MAT_C_INT8: convert<std::int8_t>(p, n, d0, d1, out); break;
-    case MAT_C_UINT8: convert<std::uint8_t>(p, n, d0, d1, out); break;
-    case MAT_C_INT16: convert<std::int16_t>(p, n, d0, d1, out); break;
-    case MAT_C_UINT16: convert<std::uint16_t>(p, n, d0, d1, out); break;
-    case MAT_C_INT32: convert<std::int32_t>(p, n, d0, d1, out); break;
-    case MAT_C_UINT32: convert<std::uint32_t>(p, n, d0, d1, out); break;
-    case MAT_C_INT64: convert<std::int64_t>(p, n, d0, d1, out); break;
-    case MAT_C_UINT64: convert<std::uint64_t>(p, n, d0, d1, out); break;
+    case MAT_C_DOUBLE: convert<double>(p, d0, d1, out); break;
+    case MAT_C_SINGLE: convert<float>(p, d0, d1, out); break;
+    case MAT_C_INT8: convert<std::int8_t>(p, d0, d1, out); break;
+    case MAT_C_UINT8: convert<std::uint8_t>(p, d0, d1, out); break;
+    case MAT_C_INT16: convert<std::int16_t>(p, d0, d1, out); break;
+    case MAT_C_UINT16: convert<std::uint16_t>(p, d0, d1, out); break;
+    case MAT_C_INT32: convert<std::int32_t>(p, d0, d1, out); break;
+    case MAT_C_UINT32: convert<std::uint32_t>(p, d0, d1, out); break;
+    case MAT_C_INT64: convert<std::int64_t>(p, d0, d1, out); break;
+    case MAT_C_UINT64: convert<std::uint64_t>(p, d0, d1, out); break;
     default: return Error::format("variable " + name + " is not numeric", path);
   }
   return Ok{};
 }
 
-Result<std::unique_ptr<LogReader>> openMat(const std::string& path) {
+Result<std::vector<NamedArray>> listMat(const std::string& path) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   Mat mat{Mat_Open(path.c_str(), MAT_ACC_RDONLY)};
   if (!mat.m) return Error::format("not a readable MAT file (corrupt or truncated?)", path);
   std::vector<NamedArray> arrays;
-  // v5/v7: what each variable's data element holds (v7.3 is HDF5, which checks its own sizes)
-  std::shared_ptr<const Mat5Sizes> held;
-  if (Mat_GetVersion(mat.m) != MAT_FT_MAT73) held = std::make_shared<const Mat5Sizes>(path);
   for (;;) {
     Var info{Mat_VarReadNextInfo(mat.m)};
     if (!info.v) break;
@@ -256,19 +274,26 @@ Result<std::unique_ptr<LogReader>> openMat(const std::string& path) {
     a.d0 = static_cast<std::int64_t>(info.v->dims[0]);
     a.d1 = info.v->rank == 2 ? static_cast<std::int64_t>(info.v->dims[1]) : 1;
     a.integer = info.v->class_type != MAT_C_DOUBLE && info.v->class_type != MAT_C_SINGLE;
-    const std::string name = a.name;
-    a.load = [path, name, held](std::vector<double>& out) { return readVar(path, name, held, out); };
-    if (a.integer)
-      a.load_int = [path, name, held](std::vector<std::int64_t>& out) { return readVar(path, name, held, out); };
     arrays.push_back(std::move(a));
   }
-  return arrayReader(std::move(arrays), path, "variable");
+  return arrays;
 }
 
 }  // namespace
 
+// libmatio reads v7.3 files through libhdf5, and either can crash on a corrupt file: every call
+// runs in a child process (isolatedArrayReader, log_child.cpp).
 std::unique_ptr<LogReader> matReader(const std::string& path) {
-  return lazyReader([path] { return openMat(path); });
+  ArrayLibrary lib;
+  lib.name = "libmatio";
+  lib.list = listMat;
+  lib.read = [](const std::string& p, const NamedArray& a, double* out, const ChildProgress&) {
+    return readVar(p, a, out);
+  };
+  lib.read_int = [](const std::string& p, const NamedArray& a, std::int64_t* out, const ChildProgress&) {
+    return readVar(p, a, out);
+  };
+  return isolatedArrayReader(path, "variable", std::move(lib));
 }
 
 }  // namespace allanite::detail

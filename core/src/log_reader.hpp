@@ -121,15 +121,51 @@ bool decompressChunk(std::string_view compression, std::span<const std::uint8_t>
 
 namespace allanite::detail {
 
+// The values of one array (row-major), in memory `owner` keeps alive: a vector, or the shared
+// mapping a child process filled.
+template <class T>
+struct ArrayValues {
+  std::span<const T> values;
+  std::shared_ptr<const void> owner;
+};
+
 // A numeric array of an HDF5 or MAT file, loaded on demand (row-major d0 x d1; d1 = 1 for vectors).
 struct NamedArray {
   std::string name;            // "/imu/gyro" (HDF5 path) or "gyro" (MAT variable)
   std::string type;            // "float64", "int64", ...
   std::int64_t d0 = 0, d1 = 1;
   bool integer = false;        // stored as integers: time stamps are then read exactly
-  std::function<Status(std::vector<double>&)> load;
-  std::function<Status(std::vector<std::int64_t>&)> load_int;  // set when integer
+  std::function<Status(ArrayValues<double>&, const ProgressFn&)> load;
+  std::function<Status(ArrayValues<std::int64_t>&, const ProgressFn&)> load_int;  // set when integer
 };
+
+// In a child process: reports the fraction done in [0, 1] to the parent.
+using ChildProgress = std::function<void(double)>;
+
+// One library's access to the numeric arrays of a file, called only in a child process
+// (isolatedArrayReader): list gives the arrays without loaders; read / read_int fill `out` with
+// the a.d0 * a.d1 values of array `a` (row-major), or fail when the file no longer matches.
+struct ArrayLibrary {
+  std::string name;  // "libhdf5", "libmatio": named when it crashes
+  std::function<Result<std::vector<NamedArray>>(const std::string& path)> list;
+  std::function<Status(const std::string& path, const NamedArray& a, double* out, const ChildProgress&)> read;
+  std::function<Status(const std::string& path, const NamedArray& a, std::int64_t* out, const ChildProgress&)> read_int;
+};
+
+// An array reader over `library` whose every call into the library runs in a forked child
+// process (log_child.cpp), opened at the first list() or select(): a crash, an abnormal exit or
+// silence past the timeout inside the library is an Error (Format) naming the file and the library.
+std::unique_ptr<LogReader> isolatedArrayReader(std::string path, std::string what, ArrayLibrary library);
+
+// Runs work in a forked child and returns its answer (or its Error, given `path`). Progress the
+// child reports reaches `progress`, which may cancel (the child is killed: Cancelled). The child's
+// death by a signal, a non-zero exit, no answer, or no word from it for the timeout: Format errors
+// that name `library`.
+constexpr int kChildTimeoutMs = 120000;
+Result<std::string> runInChild(const std::string& library, const std::string& path,
+                               const std::function<Result<std::string>(const ChildProgress&)>& work,
+                               const ProgressFn& progress);
+void setChildTimeoutMs(int ms);  // for tests; 0 restores kChildTimeoutMs
 
 // The shared HDF5/MAT logic: time vector by name, selection, orientation, sample delivery.
 // `what` is "dataset" or "variable".

@@ -16,8 +16,8 @@ namespace allanite::detail {
 namespace {
 
 constexpr std::string_view kMagic = "#ROSBAG V2.0\n";
-constexpr std::uint8_t kOpMessage = 0x02, kOpBagHeader = 0x03, kOpIndex = 0x04, kOpChunk = 0x05,
-                       kOpChunkInfo = 0x06, kOpConnection = 0x07;
+// the record ops read here (the bag header 0x03 and chunk info 0x06 records are skipped)
+constexpr std::uint8_t kOpMessage = 0x02, kOpIndex = 0x04, kOpChunk = 0x05, kOpConnection = 0x07;
 // The standard definitions' MD5 sums (genmsg), so that a changed definition is not misread.
 constexpr std::string_view kImuMd5 = "6a62c6daae103f4ff57a132d6f95cec2";
 constexpr std::string_view kVector3StampedMd5 = "7b324c7325e683bf02a9b14b01090ec7";

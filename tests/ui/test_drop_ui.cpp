@@ -1,9 +1,10 @@
 // Drag and drop on the real window (issue 12): CSV and binary logs dropped as file URLs go through the
 // import dialog (injected: the test reads the real dialog and accepts it, nothing is exec'd), load as
 // runs, ask the add/replace question once a session is open, and a bad file ends in an error that
-// names the file and the line.
+// names the file and the line; a corrupt HDF5 file that crashes libhdf5 leaves the workbench running.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <QDropEvent>
+#include <QLabel>
 #include <QPushButton>
 #include <QMimeData>
 #include <QTemporaryDir>
@@ -58,6 +59,8 @@ class TestDropUi : public QObject {
       ++dialogs_;
       dialog_ok_ = dialog.previewOk();
       dialog_logs_ = dialog.logPicker() != nullptr;
+      dialog_text_.clear();
+      for (const QLabel* label : dialog.findChildren<QLabel*>()) dialog_text_ += label->text() + QLatin1Char('\n');
       if (!dialog.okButton()->isEnabled()) return false;  // a user could not press OK either
       dialog.accept();
       return true;
@@ -146,6 +149,27 @@ class TestDropUi : public QObject {
     QCOMPARE(w_->document()->runCount(), runs);  // the loaded session is kept
   }
 
+  void droppingAnHdf5FileThatCrashesLibhdf5KeepsTheWorkbench() {
+    // tests/data/corrupt_hdf5_null_read.h5 makes libhdf5 1.10.8 read through a null pointer
+    const QString corrupt = dir_.filePath(QStringLiteral("corrupt.h5"));
+    QVERIFY(QFile::copy(QStringLiteral(ALLANITE_TEST_DATA_DIR "/corrupt_hdf5_null_read.h5"), corrupt));
+    answer_ = MainWindow::OpenChoice::Replace;
+    const int runs = w_->document()->runCount();
+    const int dialogs = dialogs_;
+    const qsizetype errors = errors_.size();
+    drop({QUrl::fromLocalFile(corrupt)});
+    QCOMPARE(dialogs_, dialogs + 1);
+    QVERIFY(ui::test::waitIdle(*w_));
+    // the dialog says so (and an import, if one was started, fails with the same words)
+    const QString said = dialog_text_ + errors_.mid(errors).join(QLatin1Char('\n'));
+    QVERIFY2(said.contains(QStringLiteral("libhdf5 crashed reading the file")), qPrintable(said));
+    QVERIFY2(said.contains(QStringLiteral("corrupt.h5")), qPrintable(said));
+    QCOMPARE(w_->document()->runCount(), runs);  // we are still here, the session is kept
+    drop({QUrl::fromLocalFile(csv_[0])});
+    QVERIFY(ui::test::waitIdle(*w_));
+    QCOMPARE(w_->document()->runCount(), 1);  // and the window still imports
+  }
+
  private:
   // Sends a drop of `urls` at the window's centre, as the platform's drag manager delivers it.
   void drop(const QList<QUrl>& urls) {
@@ -169,6 +193,7 @@ class TestDropUi : public QObject {
   int dialogs_ = 0;
   bool dialog_ok_ = false;
   bool dialog_logs_ = false;
+  QString dialog_text_;
 };
 
 ALLANITE_UI_TEST_MAIN(TestDropUi)

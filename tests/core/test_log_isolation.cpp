@@ -1,0 +1,258 @@
+// libhdf5 and libmatio run in a child process (core/src/log_child.cpp): a corrupt file that crashes
+// the library inside must end in a clear error naming the file, and the process that asked goes
+// on. The reproducer tests/data/corrupt_hdf5_null_read.h5 was found by fuzz_log_files from our own
+// seeds: libhdf5 1.10.8 reads through a null pointer in H5Lvisit -> ... -> H5F__accum_read.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "allanite/import.hpp"
+#include "allanite/log_import.hpp"
+#include "log_reader.hpp"
+#include "log_writers.hpp"
+
+using namespace allanite;
+namespace fs = std::filesystem;
+
+namespace {
+
+using Bytes = std::vector<std::uint8_t>;
+
+const std::string kCrashH5 = std::string(ALLANITE_TEST_DATA_DIR) + "/corrupt_hdf5_null_read.h5";
+
+Bytes readAll(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return Bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+// The samples of the axis named `name` of the first run (empty when there is none).
+const std::vector<double>& axis(const ImportResult& r, const std::string& name) {
+  static const std::vector<double> none;
+  for (const auto& ax : r.runs.at(0).axes)
+    if (ax.name == name) return ax.data;
+  return none;
+}
+
+class LogIsolation : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("allanite-log-isolation-" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    detail::setChildTimeoutMs(0);
+    fs::remove_all(dir_);
+  }
+  std::string write(const std::string& name, const Bytes& b) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p, std::ios::binary).write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
+    return p.string();
+  }
+  // A good file of each kind still reads exactly after a crash (this process survived it).
+  void expectGoodHdf5Imports() {
+    const auto log = test::makeImuLog(300);
+    const std::string path = (dir_ / "good.h5").string();
+    ASSERT_TRUE(test::writeHdf5(path, log));
+    auto r = importLog(path, LogFormat::Hdf5, {});
+    ASSERT_TRUE(r.ok()) << r.error().toString();
+    ASSERT_EQ(r->runs.size(), 1u);
+    ASSERT_EQ(r->runs[0].axes.size(), 6u);
+    const auto& gx = axis(*r, "gyro_x");
+    const auto& az = axis(*r, "accel_z");
+    ASSERT_EQ(gx.size(), 300u);
+    ASSERT_EQ(az.size(), 300u);
+    for (std::size_t i = 0; i < 300; ++i) {
+      ASSERT_EQ(gx[i], log.v[i][0]);
+      ASSERT_EQ(az[i], log.v[i][5]);
+    }
+  }
+  fs::path dir_;
+};
+
+void expectCrashError(const Error& e, const std::string& path, const std::string& library) {
+  EXPECT_EQ(e.code, ErrorCode::Format) << e.toString();
+  EXPECT_EQ(e.path, path);
+  EXPECT_TRUE(contains(e.message, library + " crashed reading the file")) << e.message;
+  EXPECT_TRUE(contains(e.message, "the file is corrupt")) << e.message;
+}
+
+TEST_F(LogIsolation, CorruptHdf5CrashesTheChildNotUs) {
+  ASSERT_EQ(fs::file_size(kCrashH5), 2868u);
+  // every entry point: list (info, the picker), import, stream, preview, the generic importer
+  auto listing = listLog(kCrashH5);
+  ASSERT_FALSE(listing.ok());
+  expectCrashError(listing.error(), kCrashH5, "libhdf5");
+  EXPECT_EQ(listing.error().toString().rfind(kCrashH5 + ": libhdf5 crashed", 0), 0u) << listing.error().toString();
+
+  auto imported = importLog(kCrashH5, LogFormat::Hdf5, {});
+  ASSERT_FALSE(imported.ok());
+  expectCrashError(imported.error(), kCrashH5, "libhdf5");
+
+  auto streamed = streamLog(kCrashH5, LogFormat::Hdf5, {}, [](const StreamChunk&) { return true; });
+  ASSERT_FALSE(streamed.ok());
+  expectCrashError(streamed.error(), kCrashH5, "libhdf5");
+
+  auto preview = previewLog(kCrashH5, {}, 200);
+  ASSERT_FALSE(preview.ok());
+  expectCrashError(preview.error(), kCrashH5, "libhdf5");
+
+  auto file = importFile(kCrashH5, {});
+  ASSERT_FALSE(file.ok());
+  expectCrashError(file.error(), kCrashH5, "libhdf5");
+
+  expectGoodHdf5Imports();
+}
+
+TEST_F(LogIsolation, CorruptMat73CrashesTheChildNotUs) {
+  // MAT v7.3 is HDF5 behind a 512-byte MATLAB header: matio reads it through libhdf5
+  Bytes b(512, 0);
+  const char text[] = "MATLAB 7.3 MAT-file, Platform: GLNXA64, written by test_log_isolation";
+  std::memcpy(b.data(), text, sizeof text - 1);
+  for (std::size_t i = sizeof text - 1; i < 116; ++i) b[i] = ' ';
+  b[124] = 0x00;
+  b[125] = 0x02;
+  b[126] = 'I';
+  b[127] = 'M';
+  const Bytes h5 = readAll(kCrashH5);
+  b.insert(b.end(), h5.begin(), h5.end());
+  const std::string path = write("corrupt73.mat", b);
+  ASSERT_EQ(detectLogFormat(path), LogFormat::Mat);
+  auto r = importLog(path, LogFormat::Mat, {});
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().path, path);
+  EXPECT_EQ(r.error().code, ErrorCode::Format) << r.error().toString();
+  // matio either crashes in libhdf5 (the child's death) or refuses the file itself
+  EXPECT_TRUE(contains(r.error().message, "libmatio crashed reading the file") ||
+              contains(r.error().message, "not a readable MAT file"))
+      << r.error().message;
+  auto listing = listLog(path);
+  ASSERT_FALSE(listing.ok());
+  EXPECT_EQ(listing.error().path, path);
+  expectGoodHdf5Imports();
+}
+
+TEST_F(LogIsolation, ChildDeathAndExitBecomeErrorsNamingTheLibraryAndFile) {
+  auto crashed = detail::runInChild("libfoo", "x.h5", [](const detail::ChildProgress&) -> Result<std::string> {
+    ::raise(SIGSEGV);
+    return std::string("unreachable");
+  }, {});
+  ASSERT_FALSE(crashed.ok());
+  EXPECT_EQ(crashed.error().toString(), "x.h5: libfoo crashed reading the file (SIGSEGV): the file is corrupt");
+
+  auto aborted = detail::runInChild("libfoo", "x.h5", [](const detail::ChildProgress&) -> Result<std::string> {
+    ::abort();
+  }, {});
+  ASSERT_FALSE(aborted.ok());
+  EXPECT_TRUE(contains(aborted.error().message, "crashed reading the file (SIGABRT)")) << aborted.error().message;
+
+  auto exited = detail::runInChild("libfoo", "x.h5", [](const detail::ChildProgress&) -> Result<std::string> {
+    ::_exit(7);
+  }, {});
+  ASSERT_FALSE(exited.ok());
+  EXPECT_EQ(exited.error().toString(), "x.h5: libfoo stopped abnormally reading the file (exit status 7): the file is corrupt");
+}
+
+TEST_F(LogIsolation, ChildAnswersErrorsAndProgressPassThrough) {
+  std::vector<double> seen;
+  auto ok = detail::runInChild("libfoo", "x.h5", [](const detail::ChildProgress& p) -> Result<std::string> {
+    for (int i = 1; i <= 4; ++i) p(0.25 * i);
+    return std::string("a\0b", 3) + std::string(200000, 'z');  // more than a pipe holds
+  }, [&](double f) {
+    seen.push_back(f);
+    return true;
+  });
+  ASSERT_TRUE(ok.ok()) << ok.error().toString();
+  EXPECT_EQ(ok->size(), 200003u);
+  EXPECT_EQ(ok->substr(0, 3), std::string("a\0b", 3));
+  ASSERT_GE(seen.size(), 4u);
+  EXPECT_EQ(seen[0], 0.25);
+  EXPECT_EQ(seen[3], 1.0);
+
+  auto err = detail::runInChild("libfoo", "x.h5", [](const detail::ChildProgress&) -> Result<std::string> {
+    return Error::number("dataset /t, sample 3: not finite", "ignored", 3, 2);
+  }, {});
+  ASSERT_FALSE(err.ok());
+  EXPECT_EQ(err.error().code, ErrorCode::Number);
+  EXPECT_EQ(err.error().toString(), "x.h5:3:2: dataset /t, sample 3: not finite");
+}
+
+TEST_F(LogIsolation, SilentChildIsStoppedAtTheTimeout) {
+  detail::setChildTimeoutMs(1000);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto r = detail::runInChild("libfoo", "x.h5", [](const detail::ChildProgress&) -> Result<std::string> {
+    for (;;) ::pause();
+  }, {});
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::Format);
+  EXPECT_TRUE(contains(r.error().message, "libfoo did not finish reading the file within 1 s and was stopped"))
+      << r.error().message;
+  EXPECT_LT(s, 30.0);
+}
+
+TEST_F(LogIsolation, CancelKillsTheChild) {
+  const auto t0 = std::chrono::steady_clock::now();
+  int calls = 0;
+  auto r = detail::runInChild("libfoo", "x.h5", [](const detail::ChildProgress& p) -> Result<std::string> {
+    p(0.1);
+    for (;;) ::pause();
+  }, [&](double) { return ++calls < 3; });
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().code, ErrorCode::Cancelled);
+  EXPECT_EQ(r.error().path, "x.h5");
+  EXPECT_LT(s, 30.0);
+}
+
+TEST_F(LogIsolation, BigHdf5DatasetReadsExactlyInSlabsWithProgressAndCancel) {
+  // 400 000 samples x 3: the 1.2 M values of /gyro take two slabs; progress rises to 1
+  const auto log = test::makeImuLog(400000);
+  const std::string path = (dir_ / "big.h5").string();
+  ASSERT_TRUE(test::writeHdf5(path, log));
+  std::vector<double> seen;
+  auto r = importLog(path, LogFormat::Hdf5, {}, [&](double f) {
+    seen.push_back(f);
+    return true;
+  });
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  const auto& gz = axis(*r, "gyro_z");
+  ASSERT_EQ(gz.size(), 400000u);
+  for (std::size_t i = 0; i < 400000; i += 997) ASSERT_EQ(gz[i], log.v[i][2]);
+  EXPECT_EQ(gz.back(), log.v.back()[2]);
+  ASSERT_GT(seen.size(), 4u);
+  for (std::size_t i = 1; i < seen.size(); ++i) EXPECT_GE(seen[i], seen[i - 1]);
+  EXPECT_EQ(seen.back(), 1.0);
+
+  int calls = 0;
+  auto cancelled = importLog(path, LogFormat::Hdf5, {}, [&](double) { return ++calls < 2; });
+  ASSERT_FALSE(cancelled.ok());
+  EXPECT_EQ(cancelled.error().code, ErrorCode::Cancelled);
+}
+
+TEST_F(LogIsolation, Mat73AndMat5StillReadExactly) {
+  const auto log = test::makeImuLog(500);
+  for (mat_ft version : {MAT_FT_MAT73, MAT_FT_MAT5}) {
+    const std::string path = (dir_ / (version == MAT_FT_MAT73 ? "v73.mat" : "v5.mat")).string();
+    ASSERT_TRUE(test::writeMat(path, log, version));
+    auto r = importLog(path, LogFormat::Mat, {});
+    ASSERT_TRUE(r.ok()) << r.error().toString();
+    ASSERT_EQ(r->runs[0].axes.size(), 6u);
+    const auto& ay = axis(*r, "accel_y");
+    ASSERT_EQ(ay.size(), 500u);
+    for (std::size_t i = 0; i < 500; ++i) ASSERT_EQ(ay[i], log.v[i][4]);
+  }
+}
+
+}  // namespace
