@@ -1,7 +1,8 @@
-// Drag and drop on the real window (issue 12): CSV and binary logs dropped as file URLs go through the
-// import dialog (injected: the test reads the real dialog and accepts it, nothing is exec'd), load as
-// runs, ask the add/replace question once a session is open, and a bad file ends in an error that
-// names the file and the line; a corrupt HDF5 file that crashes libhdf5 leaves the workbench running.
+// Drag and drop on the real window (issue 12): CSV files and binary logs of every format dropped as
+// file URLs go through the import dialog (injected: the test reads the real dialog and accepts it,
+// nothing is exec'd), load as runs, ask the add/replace question once a session is open, and a bad
+// file ends in an error that names the file and the line; a corrupt HDF5 file that crashes libhdf5
+// leaves the workbench running.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <QDropEvent>
 #include <QLabel>
@@ -36,6 +37,12 @@ class TestDropUi : public QObject {
     const std::filesystem::path d = dir_.path().toStdString();
     log_ = allanite::test::makeImuLog(3000);
     allanite::test::writeMcap(d / "imu.mcap", log_, "lz4");
+    // one file of every other log format, for the drop of each
+    allanite::test::writeRos1Bag(d / "imu.bag", log_, "bz2");
+    allanite::test::writeDb3(d / "imu.db3", {{"/imu0", "sensor_msgs/msg/Imu", &log_}});
+    QVERIFY(allanite::test::writeHdf5(d / "imu.h5", log_));
+    QVERIFY(allanite::test::writeMat(d / "imu_v73.mat", log_));
+    QVERIFY(allanite::test::writeMat(d / "imu_v5.mat", log_, MAT_FT_MAT5));
     // 6000 good rows (past the dialog's 200-line preview), then a text cell on line 4502.
     bad_ = dir_.filePath(QStringLiteral("bad.csv"));
     std::string text = "time,gx\n";
@@ -133,6 +140,30 @@ class TestDropUi : public QObject {
     QCOMPARE(s->runs[0].axes[0].data.size(), log_.v.size());
     QCOMPARE(s->runs[0].axes[0].data[0], log_.v[0][0]);
     QCOMPARE(s->runs[0].axes[0].data.back(), log_.v.back()[0]);
+  }
+
+  void droppingEachLogFormatLoadsIt_data() {
+    QTest::addColumn<QString>("file");
+    for (const char* f : {"imu.bag", "imu.db3", "imu.h5", "imu_v73.mat", "imu_v5.mat"})
+      QTest::newRow(f) << QString::fromLatin1(f);
+  }
+  void droppingEachLogFormatLoadsIt() {
+    QFETCH(QString, file);
+    answer_ = MainWindow::OpenChoice::Replace;
+    drop({QUrl::fromLocalFile(dir_.filePath(file))});
+    QVERIFY(dialog_logs_);  // the topic or array picker
+    QVERIFY(ui::test::waitIdle(*w_));
+    QVERIFY2(errors_.isEmpty(), qPrintable(errors_.join(QLatin1Char('\n'))));
+    QCOMPARE(w_->document()->runCount(), 1);
+    QCOMPARE(w_->document()->axisCount(), 6);
+    const Session* s = w_->document()->session();
+    QVERIFY(s);
+    const Axis* gx = nullptr;
+    for (const Axis& ax : s->runs[0].axes)
+      if (ax.name == "gyro_x") gx = &ax;
+    QVERIFY(gx);
+    QCOMPARE(gx->data.size(), log_.v.size());
+    for (std::size_t i = 0; i < log_.v.size(); ++i) QCOMPARE(gx->data[i], log_.v[i][0]);
   }
 
   void droppingABadFileNamesFileAndLine() {
