@@ -13,6 +13,7 @@
 #include <poll.h>
 #include <signal.h>
 #include <sys/mman.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -311,7 +312,13 @@ Status loadInChild(const std::shared_ptr<const ArrayLibrary>& lib, const std::st
   auto map = std::make_shared<SharedMapping>();
   T* dst = nullptr;
   if (bytes > 0) {
-    map->p = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+    // Pages made present before the fork are written by the child and read here without a page
+    // fault on either side; a size far beyond what the file could hold (a corrupt claim) is left
+    // to be touched only as far as the child gets.
+    struct stat sb {};
+    const bool plausible = ::stat(path.c_str(), &sb) == 0 && bytes / 64 <= static_cast<std::size_t>(sb.st_size);
+    map->p = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE,
+                    MAP_SHARED | MAP_ANONYMOUS | MAP_NORESERVE | (plausible ? MAP_POPULATE : 0), -1, 0);
     if (map->p == MAP_FAILED)
       return Error::io("no memory for the " + std::to_string(bytes) + " bytes of " + what + " " + a.name, path);
     map->bytes = bytes;

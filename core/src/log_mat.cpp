@@ -204,6 +204,19 @@ class Mat5Held {
   std::optional<std::uint64_t> found_;
 };
 
+// A MAT v5/v7/v7.3 file starts with a 128-byte header: text from "MATLAB", the version, the
+// endian indicator. matio would read anything else as a MAT v4 file (unsupported here), taking
+// its garbage for sizes.
+bool hasMatHeader(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return false;
+  char h[128];
+  const bool full = std::fread(h, 1, sizeof h, f) == sizeof h;
+  std::fclose(f);
+  return full && std::memcmp(h, "MATLAB", 6) == 0 &&
+         ((h[126] == 'I' && h[127] == 'M') || (h[126] == 'M' && h[127] == 'I'));
+}
+
 template <class T, class Out>
 void convert(const void* data, std::size_t d0, std::size_t d1, Out* out) {
   const T* p = static_cast<const T*>(data);
@@ -216,6 +229,8 @@ template <class Out>
 Status readVar(const std::string& path, const NamedArray& a, Out* out) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // v7.3: libhdf5's errors come back through matio, unprinted
   const std::string& name = a.name;
+  if (!hasMatHeader(path))
+    return Error::format("not a MAT v5, v7 or v7.3 file (no MATLAB header of 128 bytes)", path);
   Mat mat{Mat_Open(path.c_str(), MAT_ACC_RDONLY)};
   if (!mat.m) return Error::format("not a readable MAT file", path);
   Var var{Mat_VarRead(mat.m, name.c_str())};
@@ -260,6 +275,8 @@ Status readVar(const std::string& path, const NamedArray& a, Out* out) {
 
 Result<std::vector<NamedArray>> listMat(const std::string& path) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  if (!hasMatHeader(path))
+    return Error::format("not a MAT v5, v7 or v7.3 file (no MATLAB header of 128 bytes)", path);
   Mat mat{Mat_Open(path.c_str(), MAT_ACC_RDONLY)};
   if (!mat.m) return Error::format("not a readable MAT file (corrupt or truncated?)", path);
   std::vector<NamedArray> arrays;

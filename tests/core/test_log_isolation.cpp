@@ -143,6 +143,36 @@ TEST_F(LogIsolation, CorruptMat73CrashesTheChildNotUs) {
   expectGoodHdf5Imports();
 }
 
+TEST_F(LogIsolation, MatWithoutMatlabHeaderIsRefusedBeforeMatio) {
+  // found by fuzz_log_files: 93 bytes read as MAT (no "MATLAB" header), which matio takes for a MAT
+  // v4 file and spends seconds on its garbage sizes; and a real MAT v4 file (not supported)
+  const Bytes junk = {
+      0x00, 0x00, 0x00, 0x00, 0x4d, 0x49, 0x54, 0x4c, 0x41, 0x42, 0x20, 0x35, 0x2e, 0x30, 0x20, 0x4d,
+      0x30, 0x20, 0x32, 0x30, 0x3a, 0x33, 0x37, 0x3a, 0x35, 0x32, 0x20, 0x32, 0x30, 0x32, 0x36, 0x0a,
+      0x00, 0x20, 0x20, 0x20, 0x20, 0x20, 0x20, 0x20, 0x20, 0x20, 0x20, 0x20, 0x91, 0xfb, 0x56, 0xef,
+      0x67, 0x4c, 0xe0, 0xb9, 0x20, 0xa2, 0x30, 0xc9, 0x3e, 0x23, 0x40, 0x08, 0xc7, 0xdb, 0xc8, 0xd9,
+      0xef, 0x7b, 0xae, 0x32, 0xab, 0xfc, 0x93, 0xd1, 0xfe, 0xb2, 0x73, 0x93, 0xb0, 0xbc, 0x9d, 0x23,
+      0x40, 0x29, 0xec, 0x06, 0x76, 0x32, 0xff, 0x31, 0x8b, 0x8a, 0x23, 0x2a, 0x40};
+  Bytes v4;
+  for (std::uint32_t word : {0u, 3u, 1u, 0u, 5u}) {  // type double, 3x1, real, name length 5
+    for (int i = 0; i < 4; ++i) v4.push_back(static_cast<std::uint8_t>(word >> (8 * i)));
+  }
+  for (char c : std::string("time", 5)) v4.push_back(static_cast<std::uint8_t>(c));
+  for (double x : {0.0, 0.01, 0.02}) {
+    std::uint8_t b[8];
+    std::memcpy(b, &x, 8);
+    v4.insert(v4.end(), b, b + 8);
+  }
+  for (const auto& [name, bytes] : {std::pair{"junk.mat", junk}, std::pair{"v4.mat", v4}}) {
+    const std::string path = write(name, bytes);
+    auto r = importLog(path, LogFormat::Mat, {});
+    ASSERT_FALSE(r.ok()) << name;
+    EXPECT_EQ(r.error().toString(), path + ": not a MAT v5, v7 or v7.3 file (no MATLAB header of 128 bytes)");
+    auto l = listLog(path);  // not recognised as a log at all
+    ASSERT_FALSE(l.ok());
+  }
+}
+
 TEST_F(LogIsolation, ChildDeathAndExitBecomeErrorsNamingTheLibraryAndFile) {
   auto crashed = detail::runInChild("libfoo", "x.h5", [](const detail::ChildProgress&) -> Result<std::string> {
     ::raise(SIGSEGV);
