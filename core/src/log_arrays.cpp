@@ -233,8 +233,13 @@ class ArrayReader final : public LogReader {
       ArrayValues<std::int64_t> raw;
       if (auto st = a.load_int(raw, progress); !st) return st;
       t.assign(raw.values.begin(), raw.values.end());
-      if (time_ns_ != 1.0)
-        for (auto& x : t) x = static_cast<std::int64_t>(static_cast<double>(x) * time_ns_);
+      // the factors (1, 1e3, 1e6, 1e9 ns per unit) are integers: exact, with overflow checked
+      const auto factor = static_cast<std::int64_t>(time_ns_);
+      if (factor != 1)
+        for (std::size_t i = 0; i < t.size(); ++i)
+          if (__builtin_mul_overflow(t[i], factor, &t[i]))
+            return Error::number("time " + what_ + " " + a.name + ", sample " + std::to_string(i + 1) + ": " +
+                                     std::to_string(raw.values[i]) + " does not fit in 64-bit nanoseconds", path_);
       return Ok{};
     }
     ArrayValues<double> d;

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "allanite/log_import.hpp"
@@ -229,3 +230,48 @@ TEST_F(LogBadFiles, CompressedChunksStillReadExactly) {
 }
 
 }  // namespace
+
+namespace {
+
+// An HDF5 file with an int64 time dataset `time_name` and a 1-D double dataset /gx.
+std::string writeIntTimeHdf5(const std::string& path, const char* time_name, const std::vector<std::int64_t>& t) {
+  const hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  const hsize_t n = t.size();
+  std::vector<double> gx(t.size());
+  for (std::size_t i = 0; i < gx.size(); ++i) gx[i] = 1e-3 * static_cast<double>(i % 7);
+  for (const auto& [name, type, data] : {std::tuple{time_name, H5T_NATIVE_INT64, static_cast<const void*>(t.data())},
+                                         std::tuple{"gx", H5T_NATIVE_DOUBLE, static_cast<const void*>(gx.data())}}) {
+    const hid_t space = H5Screate_simple(1, &n, nullptr);
+    const hid_t d = H5Dcreate2(f, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+    H5Dclose(d);
+    H5Sclose(space);
+  }
+  H5Fclose(f);
+  return path;
+}
+
+}  // namespace
+
+TEST_F(LogBadFiles, IntegerTimeStampsScaleExactlyOrFailOnOverflow) {
+  // found by fuzz_log_files (UBSan: a float-to-int64 conversion out of range)
+  std::vector<std::int64_t> us(400);
+  for (std::size_t i = 0; i < us.size(); ++i) us[i] = 1700000000000001LL + 5000 * static_cast<std::int64_t>(i);
+  const std::string exact = writeIntTimeHdf5((dir_ / "time_us.h5").string(), "time_us", us);
+  auto r = importLog(exact, LogFormat::Hdf5, {});
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  // 1.7e18 ns is beyond a double's exact integers: scaled through a double the 5 ms steps would vary
+  EXPECT_EQ(r->summary.time.min_dt, r->summary.time.max_dt);
+  EXPECT_EQ(r->summary.time.jitter_sd, 0.0);
+  EXPECT_EQ(r->summary.time.median_dt, 0.005);
+
+  std::vector<std::int64_t> s(50);
+  for (std::size_t i = 0; i < s.size(); ++i) s[i] = static_cast<std::int64_t>(i);
+  s[31] = 10000000000000LL;  // 1e13 s: 1e22 ns
+  const std::string big = writeIntTimeHdf5((dir_ / "time_s.h5").string(), "time", s);
+  auto o = importLog(big, LogFormat::Hdf5, {});
+  ASSERT_FALSE(o.ok());
+  EXPECT_EQ(o.error().code, ErrorCode::Number);
+  EXPECT_EQ(o.error().toString(),
+            big + ": time dataset /time, sample 32: 10000000000000 does not fit in 64-bit nanoseconds");
+}
