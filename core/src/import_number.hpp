@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <system_error>
 
 namespace allanite::detail {
@@ -109,8 +110,8 @@ inline NumScan scanNumberBytes(const char* p, const char* end, char point) {
 
 // The leading decimal digits of the 8 bytes at p (0..8 of them) and their value: SWAR, a byte
 // is a digit when (c ^ '0') < 10, and the digits are combined pairwise in three multiplies
-// (as in Lemire, "Fast number parsing", 2021).
-inline int eightDigits(const char* p, std::uint64_t& value) {
+// (as in Lemire, "Fast number parsing", 2021). *zeros: how many of them are leading '0's.
+[[gnu::always_inline]] inline int eightDigits(const char* p, std::uint64_t& value, int* zeros = nullptr) {
   std::uint64_t v;
   std::memcpy(&v, p, 8);
   const std::uint64_t x = v ^ 0x3030303030303030ull;
@@ -118,9 +119,11 @@ inline int eightDigits(const char* p, std::uint64_t& value) {
   const int k = non_digit ? std::countr_zero(non_digit) >> 3 : 8;
   if (k == 0) {
     value = 0;
+    if (zeros) *zeros = 0;
     return 0;
   }
   std::uint64_t d = x << (8 * (8 - k));  // the k digits, left-padded with zeros
+  if (zeros) *zeros = d ? (std::countr_zero(d) >> 3) - (8 - k) : k;  // the first digit is byte 8 - k of d
   d = (d * 10 + (d >> 8)) & 0x00FF00FF00FF00FFull;
   d = (d * 100 + (d >> 16)) & 0x0000FFFF0000FFFFull;
   d = (d * 10000 + (d >> 32)) & 0xFFFFFFFFull;
@@ -129,9 +132,10 @@ inline int eightDigits(const char* p, std::uint64_t& value) {
 }
 
 // scanNumberBytes with the digits read eight at a time: the same result (the mantissa may keep
-// leading zeros, which do not change its value). Needs 40 readable bytes from p; numbers of
-// more than 19 digits and the last bytes of a buffer take the byte-wise scan.
-inline NumScan scanNumber(const char* p, const char* end, char point) {
+// leading zeros, which do not change its value; sig_digits does not count them). Needs 40
+// readable bytes from p; numbers of more than 19 significant digits (or 25 digits with the
+// leading zeros) and the last bytes of a buffer take the byte-wise scan.
+[[gnu::always_inline]] inline NumScan scanNumberInline(const char* p, const char* end, char point) {
   if (end - p < 40) return scanNumberBytes(p, end, point);
   static constexpr std::uint64_t kScale[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000};
   NumScan s;
@@ -141,27 +145,30 @@ inline NumScan scanNumber(const char* p, const char* end, char point) {
     ++q;
   }
   std::uint64_t m = 0, v = 0;
-  int k = 0, total = 0;
+  int k = 0, total = 0, lead = 0, z = 0;
   const char* int_begin = q;
   do {
-    k = eightDigits(q, v);
+    k = eightDigits(q, v, &z);
+    if (m == 0) lead += z;
     m = m * kScale[k] + v;
     q += k;
     total += k;
   } while (k == 8 && total <= 19);
   const bool have_int = q != int_begin;
   int frac = 0;
-  if (*q == point) {
+  if (k < 8 && *q == point) {
     ++q;
     do {
-      k = eightDigits(q, v);
+      k = eightDigits(q, v, &z);
+      if (m == 0) lead += z;
       m = m * kScale[k] + v;
       q += k;
       total += k;
       frac += k;
     } while (k == 8 && total <= 19);
   }
-  if (total > 19) return scanNumberBytes(p, end, point);
+  // digits left unread, or more than a uint64 holds exactly
+  if (k == 8 || total - lead > 19) return scanNumberBytes(p, end, point);
   if (!have_int && frac == 0) {
     s.end = p;
     return s;
@@ -172,10 +179,13 @@ inline NumScan scanNumber(const char* p, const char* end, char point) {
   s.end = q;
   s.ok = true;
   s.mant = m;
-  s.sig_digits = total;
+  s.sig_digits = total - lead;
   s.exp10 = e10 - frac;
   return s;
 }
+
+// The same, not forced inline (the cold call sites).
+inline NumScan scanNumber(const char* p, const char* end, char point) { return scanNumberInline(p, end, point); }
 
 // Converts a scanned number [p, end) to double. Handles '+' and a decimal comma.
 inline NumStatus convertNumber(const char* p, const char* end, bool decimal_comma, double& out) {
@@ -210,6 +220,28 @@ inline NumStatus convertNumber(const NumScan& s, const char* p, const char* end,
     out = s.negative ? -v : v;
     return NumStatus::Ok;
   }
+#if defined(__x86_64__) || defined(__i386__)
+  // 17-19 digits (the round-trip form of a double) and powers up to 1e27: the same in x87
+  // extended precision, where the mantissa (< 10^19 < 2^64) and 10^k (5^27 < 2^64) are exact,
+  // so the product or quotient is rounded once to 64 bits. Rounding that to 53 bits gives the
+  // correctly rounded double unless the 64-bit result lies exactly on a midpoint between two
+  // doubles (its 11 low bits 10000000000): only then std::from_chars decides.
+  if (s.sig_digits <= 19 && s.exp10 >= -27 && s.exp10 <= 27 && s.mant != 0) {
+    static constexpr long double kPow10L[] = {1e0L,  1e1L,  1e2L,  1e3L,  1e4L,  1e5L,  1e6L,  1e7L,  1e8L,  1e9L,
+                                              1e10L, 1e11L, 1e12L, 1e13L, 1e14L, 1e15L, 1e16L, 1e17L, 1e18L, 1e19L,
+                                              1e20L, 1e21L, 1e22L, 1e23L, 1e24L, 1e25L, 1e26L, 1e27L};
+    static_assert(std::numeric_limits<long double>::digits == 64);
+    long double r = static_cast<long double>(s.mant);
+    r = s.exp10 >= 0 ? r * kPow10L[s.exp10] : r / kPow10L[-s.exp10];
+    std::uint64_t significand;
+    std::memcpy(&significand, &r, sizeof significand);  // x87: the 64-bit significand comes first
+    if ((significand & 0x7FF) != 0x400) {
+      const double v = static_cast<double>(r);
+      out = s.negative ? -v : v;
+      return NumStatus::Ok;
+    }
+  }
+#endif
   return convertNumber(p, end, decimal_comma, out);
 }
 

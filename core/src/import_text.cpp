@@ -756,6 +756,8 @@ const char* parseLines(const Layout& L, const char* p, const char* end, bool at_
     vals = values_big.data();
   }
   const bool has_time = L.time_col >= 0;
+  bool fast = nfields > 0;
+  int fast_misses = 0;
 
   auto fail = [&](ErrorCode code, std::string msg, std::int64_t line, std::int64_t col) -> const char* {
     st.error = Error{code, std::move(msg), path, line, col};
@@ -800,6 +802,53 @@ const char* parseLines(const Layout& L, const char* p, const char* end, bool at_
     int f = 0;
     bool have_t = false;
     TimeFixed t = 0;
+    // The plain row first: numbers only, each directly followed by the delimiter (whitespace
+    // mode: a blank run) and the last by the line end. Anything else (blanks around a field,
+    // quotes, text, a bad number, a trailing delimiter, the buffer's last bytes) is left to the
+    // general loop below, which parses the line again from its start with the same result.
+    const char* eol = nullptr;
+    if (fast && q == line_start) {
+      const char* c = line_start;
+      bool integral = true;
+      for (; f < nfields; ++f) {
+        const NumScan s = scanNumberInline(c, end, point);
+        const char* e = s.end;
+        if (!s.ok || e >= end) break;
+        const int r = role[f];
+        if (r >= 0) {
+          double v = 0;
+          if (convertNumber(s, c, e, dcomma, v) != NumStatus::Ok) break;
+          vals[r] = v * factors[r];
+          int& fd = st.frac_digits[static_cast<std::size_t>(r)];
+          if (s.frac_digits > fd) fd = s.frac_digits;
+          if (s.exponent) st.exponent[static_cast<std::size_t>(r)] = 1;
+        } else if (r == -2) {
+          if (!toTimeFixed(c, e, point, t, integral)) break;
+          have_t = true;
+        }
+        if (f + 1 == nfields) {
+          if ((*e != '\n' && *e != '\r') || e - line_start > kMaxLineLength) break;
+          eol = e;
+          break;
+        }
+        if (ws) {
+          if (*e != ' ' && *e != '\t') break;
+          c = e + 1;
+          while (c < end && (*c == ' ' || *c == '\t')) ++c;
+        } else {
+          if (*e != delim) break;
+          c = e + 1;
+        }
+      }
+      if (eol) {
+        st.time_integral = st.time_integral && integral;
+      } else {
+        f = 0;
+        have_t = false;
+        if (++fast_misses > 64) fast = false;  // rows of another shape: the general loop only
+      }
+    }
+    if (!eol) {
     const char* pos = ws ? q : line_start;
     bool row_error = false;
     ErrorCode err_code = ErrorCode::Number;
@@ -937,7 +986,7 @@ const char* parseLines(const Layout& L, const char* p, const char* end, bool at_
       if (pos - line_start > kMaxLineLength) break;
     }
     // end of the line
-    const char* eol = pos;
+    eol = pos;
     while (!isEol(eol)) ++eol;  // only reached after a number error
     const bool last_unterminated = eol >= end && at_eof;
     if (eol - line_start > kMaxLineLength)
@@ -970,6 +1019,7 @@ const char* parseLines(const Layout& L, const char* p, const char* end, bool at_
       return fail(ErrorCode::Layout,
                   "too many fields: " + std::to_string(f) + " instead of " + std::to_string(nfields), line, 0);
     }
+    }  // the general loop
     // store the row
     const std::int64_t row = st.rows;
     for (int k = 0, na = L.axes(); k < na; ++k) out.axes[k][row] = vals[k];

@@ -8,6 +8,9 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <thread>
+
+#include "select_rank.hpp"
 
 namespace allanite {
 namespace {
@@ -32,25 +35,41 @@ double robustScale(const std::vector<double>& values, std::vector<double>& scrat
   return 1.4826 * medianOf(scratch);
 }
 
+// Median and IQR of windows [first, last) into w; buf is scratch.
+void windowRange(const std::vector<double>& x, std::int64_t n_w, std::int64_t first, std::int64_t last, double scale,
+                 WindowStats& w, std::vector<double>& buf) {
+  buf.resize(static_cast<std::size_t>(n_w));
+  const auto n = static_cast<std::size_t>(n_w);
+  for (std::int64_t i = first; i < last; ++i) {
+    const auto begin = x.begin() + i * n_w;
+    std::transform(begin, begin + n_w, buf.begin(), [scale](double v) { return v * scale; });
+    // ranks n/2, n/4 and 3n/4: after the median's selection the halves hold the other two
+    double* b = buf.data();
+    const std::size_t mid = n / 2, q1 = n / 4, q3 = (3 * n) / 4;
+    const double med = detail::selectRank(b, n, mid);  // leaves b partitioned at mid
+    const double lo = detail::selectRank(b, mid, q1);
+    const double hi = detail::selectRank(b + mid, n - mid, q3 - mid);
+    w.median[static_cast<std::size_t>(i)] = med;
+    w.spread[static_cast<std::size_t>(i)] = (hi - lo) / 1.349;
+  }
+}
+
 WindowStats windowStats(const std::vector<double>& x, std::int64_t n_w, std::int64_t windows, double scale,
                         std::vector<double>& buf) {
   WindowStats w;
   w.median.resize(static_cast<std::size_t>(windows));
   w.spread.resize(static_cast<std::size_t>(windows));
-  buf.resize(static_cast<std::size_t>(n_w));
-  for (std::int64_t i = 0; i < windows; ++i) {
-    const auto first = x.begin() + i * n_w;
-    std::transform(first, first + n_w, buf.begin(), [scale](double v) { return v * scale; });
-    const auto mid = buf.begin() + n_w / 2;
-    std::nth_element(buf.begin(), mid, buf.end());
-    const double med = *mid;
-    const auto q1 = buf.begin() + n_w / 4;
-    std::nth_element(buf.begin(), q1, mid);
-    const auto q3 = buf.begin() + (3 * n_w) / 4;
-    std::nth_element(mid, q3, buf.end());
-    w.median[static_cast<std::size_t>(i)] = med;
-    w.spread[static_cast<std::size_t>(i)] = (*q3 - *q1) / 1.349;
+  // long records: the second half of the windows on a second thread
+  const bool two = windows * n_w >= (std::int64_t{1} << 20) && std::thread::hardware_concurrency() >= 2;
+  if (!two) {
+    windowRange(x, n_w, 0, windows, scale, w, buf);
+    return w;
   }
+  const std::int64_t half = windows / 2;
+  std::vector<double> buf2;
+  std::thread t([&] { windowRange(x, n_w, half, windows, scale, w, buf2); });
+  windowRange(x, n_w, 0, half, scale, w, buf);
+  t.join();
   return w;
 }
 

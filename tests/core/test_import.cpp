@@ -999,6 +999,56 @@ TEST(ImportNumbers, FastConversionEqualsFromChars) {
   }
 }
 
+// The 17-19 digit path (x87 extended precision, std::from_chars only on a 64-bit midpoint) and the
+// eight-at-a-time scan behind it give std::from_chars's double, bit for bit, on four million
+// strings as the parser sees them (followed by a line end and padding): doubles printed with
+// 15-19 significant digits from 1e-30 to 1e30, random 1-19 digit mantissas with leading zeros,
+// fractions and exponents from -45 to 45, and random 19-digit mantissas (of which ~450 would
+// round wrongly without the midpoint fallback).
+TEST(ImportNumbers, SeventeenDigitPathEqualsFromCharsOnMillionsOfStrings) {
+  std::mt19937_64 rng(2026);
+  std::uniform_real_distribution<double> mag(-30.0, 30.0);
+  std::uniform_int_distribution<int> prec(15, 19), ndig(1, 19), lead(0, 6), expo(-45, 45);
+  std::string buf;
+  long long mismatches = 0;
+  for (int i = 0; i < 4000000; ++i) {
+    char text[96];
+    int n = 0;
+    if (i % 4 == 3) {  // 19 digits d.dddddddddddddddddde-10..9: ~1 in 2000 is a 64-bit midpoint
+      const std::string d = std::to_string(1000000000000000000ull + rng() % 9000000000000000000ull);
+      n = std::snprintf(text, sizeof text, "%c.%se%d", d[0], d.c_str() + 1, static_cast<int>(rng() % 20) - 10);
+    } else if (i % 2 == 0) {
+      const double v = (rng() & 1 ? -1.0 : 1.0) * std::pow(10.0, mag(rng)) * (1.0 + static_cast<double>(rng() % 100000) / 1e5);
+      n = std::snprintf(text, sizeof text, "%.*g", prec(rng), v);
+    } else {
+      std::string t;
+      if (rng() & 1) t += '-';
+      const int nd = ndig(rng), point = static_cast<int>(rng() % (nd + 1));
+      if (point == 0) t += "0.";
+      for (int z = lead(rng); point == 0 && z > 0; --z) t += '0';
+      for (int d = 0; d < nd; ++d) {
+        if (d == point && point > 0) t += '.';
+        t += static_cast<char>('0' + (d == 0 ? 1 + rng() % 9 : rng() % 10));
+      }
+      if (rng() % 3 == 0) t += "e" + std::to_string(expo(rng));
+      n = std::snprintf(text, sizeof text, "%s", t.c_str());
+    }
+    buf.assign(text, static_cast<std::size_t>(n));
+    buf += '\n';
+    buf.append(48, ' ');
+    const char* b = buf.data();
+    const auto scan = detail::scanNumber(b, b + buf.size(), '.');
+    ASSERT_TRUE(scan.ok) << text;
+    ASSERT_EQ(scan.end, b + n) << text;
+    double fast = 0, ref = 0;
+    ASSERT_EQ(detail::convertNumber(scan, b, scan.end, false, fast), detail::NumStatus::Ok) << text;
+    std::from_chars(b, b + n, ref);
+    if (std::memcmp(&fast, &ref, sizeof fast) != 0 && ++mismatches < 10)
+      ADD_FAILURE() << text << ": " << fast << " instead of " << ref;
+  }
+  EXPECT_EQ(mismatches, 0);
+}
+
 // The eight-digits-at-a-time scan equals the byte-wise one on every shape a logger prints (and
 // on broken ones): the same end, flags and fraction digits, and the same double.
 TEST(ImportNumbers, WordScanEqualsByteScan) {

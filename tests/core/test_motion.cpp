@@ -6,11 +6,14 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <random>
+#include <vector>
 
 #include "axis_noise.hpp"
 #include "allanite/import.hpp"
 #include "allanite/motion.hpp"
 #include "allanite/simulate.hpp"
+#include "select_rank.hpp"
 
 namespace allanite {
 namespace {
@@ -205,6 +208,32 @@ TEST(MotionImport, WarnsWithLineAndCutsOnRequest) {
   for (const ImportWarning& w : cut->summary.warnings) said = said || w.code == WarningCode::StaticOnly;
   EXPECT_TRUE(said);
   EXPECT_TRUE(detectMotion(run).isStatic());
+}
+
+// The window quantiles' selection gives exactly std::nth_element's element, and leaves the array
+// partitioned at the rank, on random, quantised (many ties), sorted, reversed and constant data.
+TEST(Motion, SelectRankEqualsNthElement) {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> g(0.0, 1.0);
+  for (int trial = 0; trial < 4000; ++trial) {
+    const std::size_t n = 1 + rng() % 1200;
+    std::vector<double> v(n);
+    const int shape = trial % 5;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double r = g(rng);
+      v[i] = shape == 0 ? r : shape == 1 ? std::round(2.0 * r) : shape == 2 ? static_cast<double>(i)
+           : shape == 3 ? -static_cast<double>(i) : 0.5;
+    }
+    for (std::size_t k : {std::size_t{0}, n / 4, n / 2, (3 * n) / 4, n - 1}) {
+      std::vector<double> a = v, b = v;
+      std::nth_element(b.begin(), b.begin() + static_cast<std::ptrdiff_t>(k), b.end());
+      const double got = detail::selectRank(a.data(), n, k);
+      ASSERT_EQ(got, b[k]) << "n " << n << " k " << k << " shape " << shape;
+      ASSERT_EQ(a[k], got);
+      for (std::size_t i = 0; i < k; ++i) ASSERT_LE(a[i], got);
+      for (std::size_t i = k + 1; i < n; ++i) ASSERT_GE(a[i], got);
+    }
+  }
 }
 
 }  // namespace
