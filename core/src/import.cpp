@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <memory>
 #include <numbers>
+#include <system_error>
 #include <thread>
 
 #include "import_internal.hpp"
@@ -308,14 +309,29 @@ template <class T>
 void allocateColumn(std::vector<T>& v, std::size_t n) {
   v.clear();
   v.reserve(n);
-#ifdef MADV_HUGEPAGE
   const std::size_t bytes = n * sizeof(T);
+#ifdef MADV_HUGEPAGE
   if (bytes >= (std::size_t{4} << 20)) {
     auto b = (reinterpret_cast<std::uintptr_t>(v.data()) + 4095) & ~std::uintptr_t{4095};
     auto e = reinterpret_cast<std::uintptr_t>(v.data() + n) & ~std::uintptr_t{4095};
     if (e > b) ::madvise(reinterpret_cast<void*>(b), e - b, MADV_HUGEPAGE);
   }
 #endif
+  // The first touch (a fault and the kernel's zeroing per page, slow on small VMs) of a large
+  // column's second half on a second thread, so that the value-initialisation below runs over
+  // pages that are mostly there already.
+  if (bytes >= (std::size_t{16} << 20) && std::thread::hardware_concurrency() >= 2) {
+    unsigned char* raw = reinterpret_cast<unsigned char*>(v.data());
+    auto touch = [raw](std::size_t from, std::size_t to) {
+      for (std::size_t i = from; i < to; i += 4096) reinterpret_cast<volatile unsigned char*>(raw)[i] = 0;
+    };
+    try {
+      std::thread other(touch, bytes / 2, bytes);
+      touch(0, bytes / 2);
+      other.join();
+    } catch (const std::system_error&) {  // no thread: resize touches every page itself
+    }
+  }
   v.resize(n);
 }
 

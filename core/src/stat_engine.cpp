@@ -4,7 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <system_error>
 #include <thread>
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
 
 #ifdef __linux__
 #include <sys/mman.h>
@@ -40,6 +45,44 @@ long double blockedSquares(std::int64_t begin, std::int64_t end, Term term) {
   }
   return total;
 }
+
+#if defined(__x86_64__) && defined(__GNUC__)
+// blockedSquares for the OADEV term x[j+2m] - 2 x[j+m] + x[j] in AVX2: lane k of the one vector
+// accumulator is a_k of blockedSquares (terms j + k, j + 4 + k, ...), the same operations in the
+// same order and the same tail, so the result is bit-identical to the portable version; only
+// the loop carries four terms per instruction instead of two. (No FMA: a fused multiply-add
+// would round differently.)
+__attribute__((target("avx2"))) long double oadevSquaresAvx2(const double* x, std::int64_t m, std::int64_t begin,
+                                                             std::int64_t end) {
+  long double total = 0.0L;
+  const __m256d two = _mm256_set1_pd(2.0);
+  for (std::int64_t b = begin; b < end; b += kBlock) {
+    const std::int64_t e = std::min(end, b + kBlock);
+    __m256d acc = _mm256_setzero_pd();
+    std::int64_t j = b;
+    for (; j + 4 <= e; j += 4) {
+      const __m256d x0 = _mm256_loadu_pd(x + j);
+      const __m256d x1 = _mm256_loadu_pd(x + j + m);
+      const __m256d x2 = _mm256_loadu_pd(x + j + 2 * m);
+      const __m256d t = _mm256_add_pd(_mm256_sub_pd(x2, _mm256_mul_pd(two, x1)), x0);
+      acc = _mm256_add_pd(acc, _mm256_mul_pd(t, t));
+    }
+    alignas(32) double a[4];
+    _mm256_store_pd(a, acc);
+    for (; j < e; ++j) {
+      const double t = x[j + 2 * m] - 2.0 * x[j + m] + x[j];
+      a[0] += t * t;
+    }
+    total += static_cast<long double>(a[0]) + a[1] + a[2] + a[3];
+  }
+  return total;
+}
+
+bool haveAvx2() {
+  static const bool yes = __builtin_cpu_supports("avx2");
+  return yes;
+}
+#endif
 
 // Knuth's TwoSum accumulator: s + c carries about twice the precision of a double.
 struct Compensated {
@@ -150,18 +193,38 @@ bool buildPhaseInto(std::span<const double> samples, DataKind kind, double tau0,
     }
     return 0.0L;
   };
+  // A fresh buffer's first touch costs a page fault and the zeroing of each page (on small VMs
+  // as much as the integration itself): a second thread takes the faults of the second half
+  // while this one sums the increments and integrates the first half.
+  std::thread toucher;
+  const std::int64_t half = np / 2;
+  if (np * static_cast<std::int64_t>(sizeof(double)) >= (std::int64_t{16} << 20) &&
+      std::thread::hardware_concurrency() >= 2) {
+    try {
+      toucher = std::thread([p = x.data(), half, np] {
+        constexpr std::int64_t kStride = 4096 / sizeof(double);
+        for (std::int64_t i = half; i < np; i += kStride) reinterpret_cast<volatile double*>(p)[i] = 0.0;
+      });
+    } catch (const std::system_error&) {  // no thread: the faults on this one
+    }
+  }
   long double total = 0.0L;
   for (std::int64_t i = 0; i < increments; ++i) total += inc(i);
   const long double mean = increments > 0 ? total / static_cast<long double>(increments) : 0.0L;
   long double acc = 0.0L;
   x[0] = 0.0;
+  bool ok = true;
   for (std::int64_t i = 0; i < increments; ++i) {
     acc += inc(i) - mean;
+    if (i + 1 == half && toucher.joinable()) toucher.join();  // done with the second half's pages
     x[i + 1] = static_cast<double>(acc);
-    if (progress && (i & 0xFFFFF) == 0xFFFFF && !progress->report(static_cast<double>(i) / increments))
-      return false;
+    if (progress && (i & 0xFFFFF) == 0xFFFFF && !progress->report(static_cast<double>(i) / increments)) {
+      ok = false;
+      break;
+    }
   }
-  return true;
+  if (toucher.joinable()) toucher.join();
+  return ok;
 }
 
 HugeBuffer::HugeBuffer(std::size_t n) : n_(n) {
@@ -196,6 +259,14 @@ std::int64_t sumTerms(SumKind kind, std::int64_t n, std::int64_t m) {
 
 long double partialSum(SumKind kind, const double* x, std::int64_t n, std::int64_t m,
                        std::int64_t begin, std::int64_t end) {
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (kind == SumKind::Oadev && end > begin && haveAvx2()) return oadevSquaresAvx2(x, m, begin, end);
+#endif
+  return partialSumPortable(kind, x, n, m, begin, end);
+}
+
+long double partialSumPortable(SumKind kind, const double* x, std::int64_t n, std::int64_t m,
+                               std::int64_t begin, std::int64_t end) {
   if (end <= begin) return 0.0L;
   switch (kind) {
     case SumKind::Adev:

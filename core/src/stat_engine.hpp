@@ -61,6 +61,10 @@ std::int64_t sumTerms(SumKind kind, std::int64_t n_phase, std::int64_t m);
 // Numerator of the estimator over the term indices [begin, end) of 0..sumTerms-1.
 long double partialSum(SumKind kind, const double* x, std::int64_t n_phase, std::int64_t m,
                        std::int64_t begin, std::int64_t end);
+// The same without the vector (AVX2) loops that partialSum picks when the processor has them;
+// the two are bit-identical (tested).
+long double partialSumPortable(SumKind kind, const double* x, std::int64_t n_phase, std::int64_t m,
+                               std::int64_t begin, std::int64_t end);
 
 // Variance from the full numerator (SP 1065 normalisations), for the statistic itself
 // (tdev: the time variance tau^2/3 * mvar).

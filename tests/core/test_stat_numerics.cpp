@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <thread>
 #include <vector>
 
@@ -513,4 +514,38 @@ TEST(StatNumerics, TauGridKindNamesRoundTrip) {
     EXPECT_EQ(g->kind, k);
   }
   EXPECT_EQ(tauGridKindName(TauGridKind::Explicit), "explicit");
+}
+
+// The OADEV numerator's vector loop (AVX2, when the processor has it) is bit-identical to the
+// portable one over every alignment, tail length and averaging factor tried, on a random walk
+// with a large offset; and both equal the direct sum to 1e-13.
+TEST(StatNumerics, OadevVectorSumIsBitIdenticalToPortable) {
+  const std::int64_t n = 300007;
+  std::vector<double> x(static_cast<std::size_t>(n));
+  std::uint64_t s = 99;
+  double acc = 1e3;
+  for (auto& v : x) {
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    acc += static_cast<double>(static_cast<std::int64_t>(s >> 11) - (std::int64_t{1} << 52)) * 1e-16;
+    v = acc;
+  }
+  for (std::int64_t m : {1, 2, 3, 7, 64, 1000, 4097, 65536, 100003}) {
+    const std::int64_t terms = n - 2 * m;
+    for (std::int64_t b : {std::int64_t{0}, std::int64_t{1}, std::int64_t{3}, std::int64_t{4095}}) {
+      for (std::int64_t e : {terms, terms - 1, terms - 5, b + 4100, b + 3}) {
+        if (e <= b || e > terms) continue;
+        const long double fast = detail::partialSum(detail::SumKind::Oadev, x.data(), n, m, b, e);
+        const long double port = detail::partialSumPortable(detail::SumKind::Oadev, x.data(), n, m, b, e);
+        ASSERT_EQ(std::memcmp(&fast, &port, 10), 0) << "m " << m << " [" << b << ", " << e << ")";
+      }
+    }
+    long double direct = 0.0L;
+    for (std::int64_t j = 0; j < terms; ++j) {
+      const long double t = static_cast<long double>(x[static_cast<std::size_t>(j + 2 * m)]) -
+                            2.0L * x[static_cast<std::size_t>(j + m)] + x[static_cast<std::size_t>(j)];
+      direct += t * t;
+    }
+    const long double fast = detail::partialSum(detail::SumKind::Oadev, x.data(), n, m, 0, terms);
+    EXPECT_LE(std::abs(static_cast<double>((fast - direct) / direct)), 1e-13) << "m " << m;
+  }
 }
