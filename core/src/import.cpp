@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <memory>
 #include <numbers>
+#include <exception>
 #include <system_error>
 #include <thread>
 
@@ -635,13 +636,39 @@ Result<ImportResult> finish(const Layout& L, Parsed& P, const ImportOptions& opt
   s.rate_from_option = opt.rate_hz.has_value();
   s.duration = static_cast<double>(rows) * tau0;
 
+  // The spike scan of every axis only reads the samples, as the level checks do: on a second
+  // thread beside them for long records.
+  std::vector<SignalShape> shapes;
+  std::exception_ptr shape_error;
+  std::thread shaper;
+  if (rows >= (std::int64_t{1} << 20) && std::thread::hardware_concurrency() >= 2) {
+    try {
+      shaper = std::thread([&] {
+        try {
+          shapes = detail::scanSignals(P.axes, opt.spikes);
+        } catch (...) {
+          shape_error = std::current_exception();
+        }
+      });
+    } catch (const std::system_error&) {  // no thread: signalShapeQa scans
+    }
+  }
+  struct Joiner {
+    std::thread& t;
+    ~Joiner() {
+      if (t.joinable()) t.join();
+    }
+  } joiner{shaper};
   for (std::size_t k = 0; k < P.axes.size(); ++k)
     detail::signalQa(P.axes[k].data(), static_cast<std::int64_t>(P.axes[k].size()), axisQaInfo(L, st, k, tau0, opt), opt,
                      s);
+  const bool scanned = shaper.joinable();
+  if (scanned) shaper.join();
+  if (shape_error) std::rethrow_exception(shape_error);
   // spikes and heavy tails (spike_qa.hpp): warnings, and --spikes remove|split
   const auto spike_drops = detail::signalShapeQa(
       P.axes, s.axis_names, opt.spikes, [&st](std::int64_t r) { return st.lineOfRow(r); },
-      [&s](ImportWarning w) { addWarning(s, std::move(w)); }, s);
+      [&s](ImportWarning w) { addWarning(s, std::move(w)); }, s, scanned ? &shapes : nullptr);
 
   // runs: the gap-free segments, less the spike clusters under --spikes split
   ImportResult result;

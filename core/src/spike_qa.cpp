@@ -5,8 +5,11 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <string>
+#include <system_error>
+#include <thread>
 
 namespace allanite::detail {
 
@@ -35,11 +38,13 @@ std::vector<RowRange> mergeRanges(std::vector<RowRange> r) {
 std::vector<RowRange> signalShapeQa(std::vector<std::vector<double>>& axes, const std::vector<std::string>& names,
                                     const SpikeOptions& options,
                                     const std::function<std::int64_t(std::int64_t)>& line_of_row,
-                                    const std::function<void(ImportWarning)>& warn, ImportSummary& s) {
+                                    const std::function<void(ImportWarning)>& warn, ImportSummary& s,
+                                    std::vector<SignalShape>* scanned) {
   std::vector<RowRange> drops;
   std::vector<std::vector<SpikeSample>> found(axes.size());
+  const bool have = scanned && scanned->size() == axes.size();
   for (std::size_t k = 0; k < axes.size(); ++k) {
-    SignalShape shape = scanSignal(axes[k], options);
+    SignalShape shape = have ? std::move((*scanned)[k]) : scanSignal(axes[k], options);
     AxisSignalShape a;
     a.axis = k < names.size() ? names[k] : std::to_string(k + 1);
     a.spikes = static_cast<std::int64_t>(shape.spikes.size());
@@ -90,6 +95,42 @@ std::vector<RowRange> signalShapeQa(std::vector<std::vector<double>>& axes, cons
           s.spike_changes.push_back({s.signal_shape[k].axis, line_of_row(r), axes[k][static_cast<std::size_t>(r)], nan});
   }
   return drops;
+}
+
+std::vector<SignalShape> scanSignals(const std::vector<std::vector<double>>& axes, const SpikeOptions& options) {
+  std::vector<SignalShape> shapes(axes.size());
+  std::int64_t rows = 0;
+  for (const auto& a : axes) rows += static_cast<std::int64_t>(a.size());
+  auto scan = [&](std::size_t first, std::size_t step) {
+    for (std::size_t k = first; k < axes.size(); k += step) shapes[k] = scanSignal(axes[k], options);
+  };
+  if (axes.size() < 2 || rows < (std::int64_t{1} << 20) || std::thread::hardware_concurrency() < 2) {
+    scan(0, 1);
+    return shapes;
+  }
+  std::exception_ptr failed;
+  std::thread other;
+  try {
+    other = std::thread([&] {
+      try {
+        scan(1, 2);
+      } catch (...) {
+        failed = std::current_exception();
+      }
+    });
+  } catch (const std::system_error&) {
+    scan(0, 1);
+    return shapes;
+  }
+  try {
+    scan(0, 2);
+  } catch (...) {
+    other.join();
+    throw;
+  }
+  other.join();
+  if (failed) std::rethrow_exception(failed);
+  return shapes;
 }
 
 std::vector<RowRange> cutSegments(const std::vector<RowRange>& segments, const std::vector<RowRange>& drops) {

@@ -19,11 +19,16 @@ using RowRange = std::pair<std::int64_t, std::int64_t>;
 // non-Gaussian axis, fills s.signal_shape, and applies options.policy: Remove replaces the spikes
 // in `axes` by the running median, Split returns the row clusters [first, last] to drop (merged
 // over the axes, which share rows). Every changed or dropped sample goes to s.spike_changes.
-// line_of_row maps a 0-based row to its source line (or message index).
+// line_of_row maps a 0-based row to its source line (or message index). `scanned`: the axes'
+// scanSignal results when the caller has them already (taken over), else they are computed here.
 std::vector<RowRange> signalShapeQa(std::vector<std::vector<double>>& axes, const std::vector<std::string>& names,
                                     const SpikeOptions& options,
                                     const std::function<std::int64_t(std::int64_t)>& line_of_row,
-                                    const std::function<void(ImportWarning)>& warn, ImportSummary& s);
+                                    const std::function<void(ImportWarning)>& warn, ImportSummary& s,
+                                    std::vector<SignalShape>* scanned = nullptr);
+// The scanSignal of every axis (what signalShapeQa takes as `scanned`), the axes of long records
+// split over two threads.
+std::vector<SignalShape> scanSignals(const std::vector<std::vector<double>>& axes, const SpikeOptions& options);
 
 // The half-open row segments [begin, end) minus the dropped clusters [first, last] (sorted);
 // empty pieces vanish.
