@@ -4,43 +4,43 @@
 <context>
     <name>AllanPlot</name>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="181"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="175"/>
         <source>%1 region</source>
         <translation>Область %1</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="182"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="176"/>
         <source>%1 region · %2</source>
         <translation>Область %1 · %2</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="193"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="187"/>
         <source>non-Gaussian: interval unreliable</source>
         <translation>негаусові: інтервал ненадійний</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="255"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="249"/>
         <source>Averaging time τ (s)</source>
         <translation>Час усереднення τ (с)</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="256"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="250"/>
         <source>Allan deviation σ(τ)</source>
         <translation>Девіація Аллана σ(τ)</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="438"/>
-        <location filename="../ui/plot/allan_plot.cpp" line="450"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="432"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="444"/>
         <source>fitted model</source>
         <translation>підібрана модель</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="469"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="463"/>
         <source>%1 term</source>
         <translation>складова %1</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="481"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="475"/>
         <source>τ_opt (minimum)</source>
         <translation>τ_opt (мінімум)</translation>
     </message>
@@ -48,17 +48,17 @@
 <context>
     <name>AnalysisDocument</name>
     <message>
-        <location filename="../ui/model/analysis_document.cpp" line="171"/>
+        <location filename="../ui/model/analysis_document.cpp" line="170"/>
         <source>the added runs&apos; axes (%1) differ from the session&apos;s (%2)</source>
         <translation>осі доданих записів (%1) відрізняються від осей сеансу (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/model/analysis_document.cpp" line="184"/>
+        <location filename="../ui/model/analysis_document.cpp" line="183"/>
         <source>added runs must be imported with the session&apos;s import options</source>
         <translation>додані записи слід імпортувати з параметрами імпорту сеансу</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/model/analysis_document.cpp" line="201"/>
+        <location filename="../ui/model/analysis_document.cpp" line="200"/>
         <source>%n run(s)</source>
         <translation>
             <numerusform>%n запис</numerusform>
@@ -960,32 +960,32 @@
         <translation>немає хешу завантаженого файлу</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="199"/>
+        <location filename="../ui/export/export_controller.cpp" line="195"/>
         <source>Writing the report</source>
         <translation>Запис звіту</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="229"/>
+        <location filename="../ui/export/export_controller.cpp" line="225"/>
         <source>Kalibr needs gyroscope axes in rad/s and accelerometer axes in m/s² (import with SI units)</source>
         <translation>Kalibr потребує осей гіроскопа в рад/с і осей акселерометра в м/с² (імпортуйте з одиницями SI)</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="263"/>
+        <location filename="../ui/export/export_controller.cpp" line="259"/>
         <source>The data file %1 of the project was not found.</source>
         <translation>Файл даних %1 проєкту не знайдено.</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="264"/>
+        <location filename="../ui/export/export_controller.cpp" line="260"/>
         <source>The data file %1 changed since the project was saved (its SHA-256 differs).</source>
         <translation>Файл даних %1 змінився після збереження проєкту (його SHA-256 інший).</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="269"/>
+        <location filename="../ui/export/export_controller.cpp" line="265"/>
         <source>the project has no stored results</source>
         <translation>у проєкті немає збережених результатів</translation>
     </message>
     <message>
-        <location filename="../ui/export/export_controller.cpp" line="277"/>
+        <location filename="../ui/export/export_controller.cpp" line="273"/>
         <source>Locate %1</source>
         <translation>Знайти %1</translation>
     </message>
@@ -1436,7 +1436,7 @@
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="149"/>
-        <location filename="../ui/main_window.cpp" line="801"/>
+        <location filename="../ui/main_window.cpp" line="795"/>
         <source>Open logs</source>
         <translation>Відкрити журнали</translation>
     </message>
@@ -1466,7 +1466,7 @@
         <translation>%1 — Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="338"/>
+        <location filename="../ui/main_window.cpp" line="335"/>
         <source>Set %1 region</source>
         <translation>Задати область %1</translation>
     </message>
@@ -1545,22 +1545,22 @@
         <translation>усереднюйте τ ≥ %1 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="409"/>
+        <location filename="../ui/main_window.cpp" line="406"/>
         <source>Weighted fit</source>
         <translation>Зважена підгонка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="409"/>
+        <location filename="../ui/main_window.cpp" line="406"/>
         <source>Paper&apos;s fit</source>
         <translation>Підгонка за статтею</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="466"/>
+        <location filename="../ui/main_window.cpp" line="463"/>
         <source>Fit %1</source>
         <translation>Підбирати %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="467"/>
+        <location filename="../ui/main_window.cpp" line="464"/>
         <source>Do not fit %1</source>
         <translation>Не підбирати %1</translation>
     </message>
@@ -1860,72 +1860,72 @@
         <translation>τ за октавами</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1007"/>
+        <location filename="../ui/main_window.cpp" line="1002"/>
         <source>Model</source>
         <translation>Модель</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1041"/>
+        <location filename="../ui/main_window.cpp" line="1036"/>
         <source>model not adequate</source>
         <translation>модель неадекватна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1063"/>
+        <location filename="../ui/main_window.cpp" line="1058"/>
         <source>no fit for this run</source>
         <translation>для цього запису немає підгонки</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1087"/>
+        <location filename="../ui/main_window.cpp" line="1082"/>
         <source>no run has a value</source>
         <translation>жоден запис не має значення</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1092"/>
+        <location filename="../ui/main_window.cpp" line="1087"/>
         <source>no value</source>
         <translation>немає значення</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1092"/>
+        <location filename="../ui/main_window.cpp" line="1087"/>
         <source>needs two runs or more with a value</source>
         <translation>потрібно щонайменше два записи зі значенням</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1094"/>
+        <location filename="../ui/main_window.cpp" line="1089"/>
         <source>mean of every run&apos;s estimate; identified in %1 of %2 runs</source>
         <translation>середнє оцінок усіх записів; визначено в %1 з %2 записів</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1103"/>
+        <location filename="../ui/main_window.cpp" line="1098"/>
         <source>pooled (p = %1)</source>
         <translation>об’єднана (p = %1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1104"/>
+        <location filename="../ui/main_window.cpp" line="1099"/>
         <source>pooled</source>
         <translation>об’єднана</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1106"/>
+        <location filename="../ui/main_window.cpp" line="1101"/>
         <source>%1: p = %2 (χ² %3, %4 dof)</source>
         <translation>%1: p = %2 (χ² %3, %4 ст. св.)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1119"/>
+        <location filename="../ui/main_window.cpp" line="1114"/>
         <source>not in the pooled fit</source>
         <translation>немає в об’єднаній підгонці</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1132"/>
+        <location filename="../ui/main_window.cpp" line="1127"/>
         <source>no minimum in the pooled model</source>
         <translation>об’єднана модель не має мінімуму</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1208"/>
+        <location filename="../ui/main_window.cpp" line="1204"/>
         <source> — non-Gaussian differences: its interval is unreliable</source>
         <translation> — негаусові різниці: її інтервал ненадійний</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1261"/>
+        <location filename="../ui/main_window.cpp" line="1255"/>
         <source>Logs (*.csv *.txt *.tsv *.dat *.log *.gz *.bag *.db3 *.mcap *.h5 *.hdf5 *.mat);;All files (*)</source>
         <translation>Журнали (*.csv *.txt *.tsv *.dat *.log *.gz *.bag *.db3 *.mcap *.h5 *.hdf5 *.mat);;Усі файли (*)</translation>
     </message>
@@ -2020,17 +2020,17 @@
         <translation>Підбирати складову %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="753"/>
+        <location filename="../ui/main_window.cpp" line="750"/>
         <source>Simulating the demo session</source>
         <translation>Моделювання демонстраційного сеансу</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="761"/>
+        <location filename="../ui/main_window.cpp" line="758"/>
         <source>Demo session ready in %1 s</source>
         <translation>Демонстраційний сеанс готовий за %1 с</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="787"/>
+        <location filename="../ui/main_window.cpp" line="781"/>
         <source>%n files</source>
         <translation>
             <numerusform>%n файл</numerusform>
@@ -2039,17 +2039,17 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="789"/>
+        <location filename="../ui/main_window.cpp" line="783"/>
         <source>Importing %1</source>
         <translation>Імпорт %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="800"/>
+        <location filename="../ui/main_window.cpp" line="794"/>
         <source>Not added: %1</source>
         <translation>Не додано: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="809"/>
+        <location filename="../ui/main_window.cpp" line="803"/>
         <source>Loaded %1 (%n import warning(s))</source>
         <translation>
             <numerusform>Завантажено %1 (%n попередження імпорту)</numerusform>
@@ -2058,7 +2058,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="840"/>
+        <location filename="../ui/main_window.cpp" line="833"/>
         <source>%1: %2 rows, %3 Hz, %4 delimiter, %n warning(s)</source>
         <translation>
             <numerusform>%1: %2 рядків, %3 Гц, роздільник %4, %n попередження</numerusform>
@@ -2067,138 +2067,138 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="845"/>
+        <location filename="../ui/main_window.cpp" line="838"/>
         <source>  line %1: %2</source>
         <translation>  рядок %1: %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="846"/>
+        <location filename="../ui/main_window.cpp" line="839"/>
         <source>  … and %1 more</source>
         <translation>  … і ще %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="849"/>
+        <location filename="../ui/main_window.cpp" line="842"/>
         <source>  line %1: axis &apos;%2&apos; spike %3 dropped</source>
         <translation>  рядок %1: вісь «%2», викид %3 відкинуто</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="850"/>
+        <location filename="../ui/main_window.cpp" line="843"/>
         <source>  line %1: axis &apos;%2&apos; spike %3 replaced by %4</source>
         <translation>  рядок %1: вісь «%2», викид %3 замінено на %4</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="869"/>
+        <location filename="../ui/main_window.cpp" line="862"/>
         <source>Computing %1</source>
         <translation>Обчислення %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="899"/>
+        <location filename="../ui/main_window.cpp" line="892"/>
         <source>%1 · %2: %3 realisations of the fitted model</source>
         <translation>%1 · %2: %3 реалізацій підібраної моделі</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="902"/>
+        <location filename="../ui/main_window.cpp" line="895"/>
         <source>Monte Carlo check</source>
         <translation>Перевірка Монте-Карло</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="943"/>
+        <location filename="../ui/main_window.cpp" line="938"/>
         <source>%1 of %2 curves fitted in %3 ms</source>
         <translation>Підібрано %1 з %2 кривих за %3 мс</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1004"/>
+        <location filename="../ui/main_window.cpp" line="999"/>
         <source>Run</source>
         <translation>Запис</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1007"/>
+        <location filename="../ui/main_window.cpp" line="1002"/>
         <source>τ_opt (s)</source>
         <translation>τ_opt (с)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1007"/>
+        <location filename="../ui/main_window.cpp" line="1002"/>
         <source>σ_min (%1)</source>
         <translation>σ_min (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1007"/>
+        <location filename="../ui/main_window.cpp" line="1002"/>
         <source>χ²/dof</source>
         <translation>χ²/ст. св.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1034"/>
+        <location filename="../ui/main_window.cpp" line="1029"/>
         <source>eq. 11 (N, B, K)</source>
         <translation>рівн. 11 (N, B, K)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1037"/>
+        <location filename="../ui/main_window.cpp" line="1032"/>
         <source>no minimum: τ_opt ≥ %1 s</source>
         <translation>мінімуму немає: τ_opt ≥ %1 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1038"/>
+        <location filename="../ui/main_window.cpp" line="1033"/>
         <source>no minimum in the model</source>
         <translation>у моделі немає мінімуму</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1078"/>
+        <location filename="../ui/main_window.cpp" line="1073"/>
         <source>mean</source>
         <translation>середнє</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1078"/>
+        <location filename="../ui/main_window.cpp" line="1073"/>
         <source>CI low (%1 %)</source>
         <translation>ДІ нижня (%1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1079"/>
+        <location filename="../ui/main_window.cpp" line="1074"/>
         <source>CI high (%1 %)</source>
         <translation>ДІ верхня (%1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1079"/>
+        <location filename="../ui/main_window.cpp" line="1074"/>
         <source>SD (run to run)</source>
         <translation>СКВ (між записами)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1187"/>
+        <location filename="../ui/main_window.cpp" line="1183"/>
         <source>τ = %1 s   σ = %2</source>
         <translation>τ = %1 с   σ = %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1203"/>
+        <location filename="../ui/main_window.cpp" line="1199"/>
         <source>   %1 · %2: σ(%3 s) = %4, local slope %5</source>
         <translation>   %1 · %2: σ(%3 с) = %4, локальний нахил %5</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1220"/>
+        <location filename="../ui/main_window.cpp" line="1216"/>
         <source>Unknown image type: use .png, .svg or .pdf</source>
         <translation>Невідомий тип зображення: використовуйте .png, .svg або .pdf</translation>
     </message>
     <message>
+        <location filename="../ui/main_window.cpp" line="1242"/>
         <location filename="../ui/main_window.cpp" line="1248"/>
-        <location filename="../ui/main_window.cpp" line="1254"/>
         <source>Export plot</source>
         <translation>Експорт графіка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1249"/>
+        <location filename="../ui/main_window.cpp" line="1243"/>
         <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
         <translation>Зображення PNG (*.png);;Рисунок SVG (*.svg);;Документ PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1255"/>
+        <location filename="../ui/main_window.cpp" line="1249"/>
         <source>Saved %1</source>
         <translation>Збережено %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1260"/>
+        <location filename="../ui/main_window.cpp" line="1254"/>
         <source>Open sensor logs</source>
         <translation>Відкрити журнали датчиків</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="1296"/>
+        <location filename="../ui/main_window.cpp" line="1290"/>
         <source>%1 + %n more</source>
         <translation>
             <numerusform>%1 і ще %n</numerusform>
@@ -2207,12 +2207,12 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1319"/>
+        <location filename="../ui/main_window.cpp" line="1313"/>
         <source>About Allanite</source>
         <translation>Про Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1320"/>
+        <location filename="../ui/main_window.cpp" line="1314"/>
         <source>&lt;h3&gt;Allanite %1&lt;/h3&gt;&lt;p&gt;An Allan-variance workbench for inertial sensors: Allan-family statistics with confidence intervals, the five-term IEEE noise model, and the optimal bias-averaging time after A. V. Rudyk.&lt;/p&gt;&lt;p&gt;Licence: GNU General Public License, version 3 or later.&lt;/p&gt;&lt;p&gt;Built with Qt %2, QCustomPlot, Eigen, Boost.Math and FFTW.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Allanite %1&lt;/h3&gt;&lt;p&gt;Робоче місце аналізу варіації Аллана для інерціальних датчиків: статистики сімейства Аллана з довірчими інтервалами, п’ятискладова модель шуму IEEE та оптимальний час усереднення зміщення за О. В. Рудиком.&lt;/p&gt;&lt;p&gt;Ліцензія: GNU General Public License, версія 3 або новіша.&lt;/p&gt;&lt;p&gt;Зібрано з Qt %2, QCustomPlot, Eigen, Boost.Math і FFTW.&lt;/p&gt;</translation>
     </message>
@@ -2220,97 +2220,97 @@
 <context>
     <name>allanite::ui::RegionPanel</name>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="67"/>
+        <location filename="../ui/widgets/region_panel.cpp" line="56"/>
         <source>Remove %1 region</source>
         <translation>Вилучити область %1</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="73"/>
+        <location filename="../ui/widgets/region_panel.cpp" line="61"/>
         <source>Remove all regions</source>
         <translation>Вилучити всі області</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="78"/>
+        <location filename="../ui/widgets/region_panel.cpp" line="66"/>
         <source>Term</source>
         <translation>Складова</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="78"/>
+        <location filename="../ui/widgets/region_panel.cpp" line="66"/>
         <source>τ min (s)</source>
         <translation>τ мін (с)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="78"/>
+        <location filename="../ui/widgets/region_panel.cpp" line="66"/>
         <source>τ max (s)</source>
         <translation>τ макс (с)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="78"/>
+        <location filename="../ui/widgets/region_panel.cpp" line="66"/>
         <source>Applies to</source>
         <translation>Стосується</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="78"/>
+        <location filename="../ui/widgets/region_panel.cpp" line="66"/>
         <source>Curves fitted with it</source>
         <translation>Криві, що апроксимуються з нею</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="79"/>
+        <location filename="../ui/widgets/region_panel.cpp" line="67"/>
         <source>Remove</source>
         <translation>Вилучити</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="80"/>
+        <location filename="../ui/widgets/region_panel.cpp" line="68"/>
         <source>Remove the selected region: its term is fitted outside all regions again</source>
         <translation>Вилучити вибрану область: її складову знову підбиратимуть поза всіма областями</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="81"/>
+        <location filename="../ui/widgets/region_panel.cpp" line="69"/>
         <source>Remove all</source>
         <translation>Вилучити всі</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="82"/>
+        <location filename="../ui/widgets/region_panel.cpp" line="70"/>
         <source>Double-click a bound to edit it; drag on a plot pane with a term selected to draw a region for that pane&apos;s quantity; “Applies to” narrows it to one axis (every run)</source>
         <translation>Двічі клацніть межу, щоб змінити її; з вибраним членом протягніть на панелі графіка, щоб задати область для величини цієї панелі; «Стосується» звужує її до однієї осі (у кожному запуску)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="94"/>
+        <location filename="../ui/widgets/region_panel.cpp" line="82"/>
         <source>Every curve</source>
         <translation>Усі криві</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="98"/>
+        <location filename="../ui/widgets/region_panel.cpp" line="86"/>
         <source>%1: all axes</source>
         <translation>%1: усі осі</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="103"/>
+        <location filename="../ui/widgets/region_panel.cpp" line="91"/>
         <source>%1 only (every run)</source>
         <translation>лише %1 (кожен запуск)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="125"/>
+        <location filename="../ui/widgets/region_panel.cpp" line="121"/>
         <source>%1 region</source>
         <translation>Область %1</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="136"/>
+        <location filename="../ui/widgets/region_panel.cpp" line="132"/>
         <source>Which curves this band is fitted on</source>
         <translation>На яких кривих апроксимується ця смуга</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="145"/>
+        <location filename="../ui/widgets/region_panel.cpp" line="141"/>
         <source>none (narrower bands replace it)</source>
         <translation>жодна (її замінюють вужчі смуги)</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="164"/>
+        <location filename="../ui/widgets/region_panel.cpp" line="159"/>
         <source>Apply %1 region to other curves</source>
         <translation>Застосувати область %1 до інших кривих</translation>
     </message>
     <message>
-        <location filename="../ui/widgets/region_panel.cpp" line="179"/>
+        <location filename="../ui/widgets/region_panel.cpp" line="174"/>
         <source>Edit %1 region</source>
         <translation>Змінити область %1</translation>
     </message>

@@ -322,24 +322,21 @@ void MainWindow::addPane() {
   p.regions->setActiveTerm(region_term_);
   p.plot->setInteraction(QCP::iRangeDrag, region_term_.isEmpty());
   // A band drawn on a pane belongs to the pane's quantity ("N"), or to one of its axes ("N@gx").
-  const auto scopeOf = [this, index](const QString& key) {
-    const QString only = key.section(QLatin1Char('@'), 1);
-    if (!only.isEmpty()) return QString::fromStdString(axisRegionKey(only.toStdString()));
-    return index < doc_->groups().size() ? doc_->groups()[index].key : QString();
-  };
-  connect(p.regions, &RegionEditor::regionEdited, this, [this, scopeOf](const QString& key, double lo, double hi) {
-    doc_->refitLive(scopeOf(key), key.section(QLatin1Char('@'), 0, 0), lo, hi);
+  connect(p.regions, &RegionEditor::regionEdited, this, [this, index](const QString& key, double lo, double hi) {
+    if (const auto band = parseBandKey(key)) doc_->refitLive(doc_->bandScope(index, *band), band->term, lo, hi);
   });
   connect(p.regions, &RegionEditor::regionCommitted, this,
-          [this, scopeOf](const QString& key, double lo, double hi, double, double) {
-            const QString scope = scopeOf(key), term = key.section(QLatin1Char('@'), 0, 0);
+          [this, index](const QString& key, double lo, double hi, double, double) {
+            const auto band = parseBandKey(key);
+            if (!band) return;
+            const QString scope = doc_->bandScope(index, *band);
             AnalysisSettings s = doc_->settings();
-            (scope.isEmpty() ? s.regions : s.scoped_regions[scope])[term] = {lo, hi};
-            doc_->changeSettings(s, tr("Set %1 region").arg(term));
+            setBand(s, scope, band->term, TauRange{lo, hi});
+            doc_->changeSettings(s, tr("Set %1 region").arg(termText(band->term)));
             // The live fits used [lo, hi]; when the document did not take it, refit to its settings.
             const AnalysisSettings& now = doc_->settings();
-            if ((scope.isEmpty() ? now.regions : now.scoped_regions.value(scope)).value(term) != qMakePair(lo, hi))
-              doc_->applySettings(now);
+            const auto kept = bandOf(now, scope, band->term);
+            if (!kept || kept->tau_min != lo || kept->tau_max != hi) doc_->applySettings(now);
           });
   QCustomPlot* plot = p.plot;
   connect(plot, &QCustomPlot::mouseMove, this, [this, plot](QMouseEvent* e) { updateReadout(plot, e); });
@@ -405,7 +402,7 @@ void MainWindow::createActions() {
   act_weighted_->setCheckable(true);
   connect(act_weighted_, &QAction::toggled, this, [this](bool on) {
     AnalysisSettings s = doc_->settings();
-    s.weighted_fit = on;
+    s.fit.method = on ? FitMethod::Weighted : FitMethod::Paper;
     doc_->changeSettings(s, on ? tr("Weighted fit") : tr("Paper's fit"));
   });
   act_robust_ = new QAction(this);
@@ -459,10 +456,10 @@ void MainWindow::createActions() {
   for (int i = 0; i < 5; ++i) {
     auto* a = new QAction(QString::fromLatin1(kTerms[i]), this);
     a->setCheckable(true);
-    a->setChecked(doc_->settings().terms[i]);
+    a->setChecked(doc_->settings().fit.terms[static_cast<std::size_t>(i)]);
     connect(a, &QAction::toggled, this, [this, i](bool on) {
       AnalysisSettings s = doc_->settings();
-      s.terms[i] = on;
+      s.fit.terms[static_cast<std::size_t>(i)] = on;
       doc_->changeSettings(s, on ? tr("Fit %1").arg(QString::fromLatin1(kTerms[i]))
                                  : tr("Do not fit %1").arg(QString::fromLatin1(kTerms[i])));
     });
@@ -549,6 +546,9 @@ void MainWindow::createToolBar() {
   ci_style_box_ = new QComboBox(toolbar_);
   for (int i = 0; i < 3; ++i) ci_style_box_->addItem(QString(), i);
   ci_style_box_->setCurrentIndex(1);
+  // Each as wide as its longest item in the current language (QComboBox's default sizes once, at
+  // the first show, so a language switch cut "Багато τ (~20 на декаду)" short).
+  for (QComboBox* box : {stat_box_, grid_box_, ci_box_, ci_style_box_}) box->setSizeAdjustPolicy(QComboBox::AdjustToContents);
   toolbar_->addWidget(stat_box_);
   toolbar_->addWidget(grid_box_);
   toolbar_->addWidget(ci_box_);
@@ -743,10 +743,7 @@ void MainWindow::styleToolBars() {
 
 void MainWindow::loadDemo(const std::optional<AnalysisSettings>& given) {
   AnalysisSettings settings = given ? *given : doc_->settings();
-  if (!given) {  // regions belong to the data they were drawn on
-    settings.regions.clear();
-    settings.scoped_regions.clear();
-  }
+  if (!given) clearRegions(settings);  // regions belong to the data they were drawn on
   auto timer = std::make_shared<QElapsedTimer>();
   timer->start();
   const QString source = QString::fromLatin1(kDemoSessionName.data());
@@ -768,10 +765,7 @@ void MainWindow::openFiles(const QStringList& paths, const ImportOptions& option
   if (paths.isEmpty()) return;
   const bool keep_regions = given.has_value();
   AnalysisSettings settings = given ? *given : doc_->settings();
-  if (!keep_regions) {  // regions belong to the data they were drawn on
-    settings.regions.clear();
-    settings.scoped_regions.clear();
-  }
+  if (!keep_regions) clearRegions(settings);  // regions belong to the data they were drawn on
   // With a session loaded, ask: add the files as runs (regions stay) or replace it.
   bool add = false;
   if (doc_->session() && !doc_->provenance().demo && !keep_regions && open_prompt_) {
@@ -829,8 +823,7 @@ void MainWindow::analyseStaticOnly() {
   ImportOptions options = p.options;
   options.static_only = true;  // the importer cuts each run (and says so in a "static-only" warning)
   AnalysisSettings settings = doc_->settings();
-  settings.regions.clear();  // they were drawn on the moving data
-  settings.scoped_regions.clear();
+  clearRegions(settings);  // they were drawn on the moving data
   openFiles(paths, options, settings);
 }
 
@@ -866,7 +859,7 @@ void MainWindow::startRecompute(const AnalysisSettings& settings) {
     return;
   }
   const ImportProvenance provenance = doc_->provenance();
-  jobs_->start(tr("Computing %1").arg(statisticShortName(settings.stat)), [this, session, settings, provenance](const ProgressFn& progress) -> Result<JobApply> {
+  jobs_->start(tr("Computing %1").arg(statisticShortName(settings.curves.stat)), [this, session, settings, provenance](const ProgressFn& progress) -> Result<JobApply> {
     // With robust curves the classic ones follow in the same job (the last tenth of its progress).
     const double split = settings.robust ? 0.9 : 1.0;
     auto curves = computeSessionCurves(*session, settings, provenance, [&](double f) { return reportProgress(progress, split * f); });
@@ -915,19 +908,21 @@ void MainWindow::runMonteCarlo(int row) {
 
 void MainWindow::setStatistic(Statistic stat) {
   AnalysisSettings s = doc_->settings();
-  s.stat = stat;
+  s.curves.stat = stat;
+  // The robust M-estimator exists for ADEV and OADEV only.
+  if (stat != Statistic::Adev && stat != Statistic::Oadev) s.robust = false;
   startRecompute(s);
 }
 
 void MainWindow::setTauGrid(TauGridKind grid) {
   AnalysisSettings s = doc_->settings();
-  s.grid = grid;
+  if (s.curves.grid.kind != grid) s.curves.grid = TauGrid{grid, TauGrid{}.per_decade, {}};
   startRecompute(s);
 }
 
 void MainWindow::setCiLevel(double level) {
   AnalysisSettings s = doc_->settings();
-  s.ci_level = level;
+  s.curves.ci_level = level;
   startRecompute(s);
 }
 
@@ -958,7 +953,7 @@ AllanPlotOptions MainWindow::plotOptions(int pane, PlotTheme theme, bool rescale
   options.rescale = rescale;
   const auto& groups = doc_->groups();
   const QString unit = pane < groups.size() ? prettyUnit(groups[pane].unit) : QString();
-  options.y_label = statisticAxisLabel(doc_->settings().stat, unit);
+  options.y_label = statisticAxisLabel(doc_->settings().curves.stat, unit);
   if (groups.size() > 1) options.title = groupTitle(groups[pane]);
   return options;
 }
@@ -992,7 +987,7 @@ void MainWindow::refreshTables() {
     table2_tabs_->addTab(t, QString());
   }
   const bool datasheet = act_units_ && act_units_->isChecked();
-  const std::array<bool, 5>& terms = doc_->settings().terms;
+  const std::array<bool, 5>& terms = doc_->settings().fit.terms;
   const double alpha = doc_->runToRunAlpha();
   QVector<BiasRow> bias_rows;
   for (int a = 0; a < axes; ++a) {
@@ -1152,19 +1147,20 @@ void MainWindow::refreshTables() {
 void MainWindow::syncToolbar() {
   const AnalysisSettings& s = doc_->settings();
   const QSignalBlocker b1(stat_box_), b2(grid_box_), b3(ci_box_);
-  stat_box_->setCurrentIndex(stat_box_->findData(static_cast<int>(s.stat)));
-  grid_box_->setCurrentIndex(grid_box_->findData(static_cast<int>(s.grid)));
+  stat_box_->setCurrentIndex(stat_box_->findData(static_cast<int>(s.curves.stat)));
+  grid_box_->setCurrentIndex(grid_box_->findData(static_cast<int>(s.curves.grid.kind)));
   int ci = 0;
   for (int i = 0; i < ci_box_->count(); ++i)
-    if (std::abs(ci_box_->itemData(i).toDouble() - s.ci_level) < 1e-9) ci = i;
+    if (std::abs(ci_box_->itemData(i).toDouble() - s.curves.ci_level) < 1e-9) ci = i;
   ci_box_->setCurrentIndex(ci);
   for (int i = 0; i < 5; ++i) {
     const QSignalBlocker block(term_actions_[i]);
-    term_actions_[i]->setChecked(s.terms[i]);
+    term_actions_[i]->setChecked(s.fit.terms[static_cast<std::size_t>(i)]);
   }
   const QSignalBlocker block(act_weighted_), block_robust(act_robust_);
-  act_weighted_->setChecked(s.weighted_fit);
+  act_weighted_->setChecked(s.fit.method == FitMethod::Weighted);
   act_robust_->setChecked(s.robust);
+  act_robust_->setEnabled(s.curves.stat == Statistic::Adev || s.curves.stat == Statistic::Oadev);
 }
 
 void MainWindow::setRegionTerm(const QString& term) {
@@ -1231,9 +1227,7 @@ bool MainWindow::exportPlotTo(const QString& path, QSize size, double scale, QSt
     fillAllanPlot(offscreen.get(), buildPlotContent(*doc_, paneAxes(i)), options);
     offscreen->xAxis->setRange(panes_[i].plot->xAxis->range());
     offscreen->yAxis->setRange(panes_[i].plot->yAxis->range());
-    RegionEditor regions(offscreen.get());
-    regions.setRegions(doc_->groupBands(i));
-    offscreen->replot();
+    offscreen->replot();  // the content draws the pane's bands (once)
     raw.push_back(offscreen.get());
     plots.push_back(std::move(offscreen));
   }

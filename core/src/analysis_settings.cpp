@@ -86,14 +86,22 @@ Status AnalysisSettings::validate() const {
 
 FitOptions AnalysisSettings::fitOptionsFor(const std::string& axis, const std::string& unit) const {
   FitOptions o = fit;
-  // The broader scope first, so that the axis's own regions win.
-  for (const std::string& key : {quantityKey(unit), axisRegionKey(axis)}) {
-    const auto it = scoped_regions.find(key);
-    if (it == scoped_regions.end()) continue;
-    for (std::size_t i = 0; i < it->second.size(); ++i)
-      if (it->second[i]) o.regions[i] = it->second[i];
+  for (Term t : kAllTerms) {
+    const auto i = static_cast<std::size_t>(termIndex(t));
+    if (const auto scope = regionScopeFor(axis, unit, t); scope && !scope->empty()) o.regions[i] = scoped_regions.at(*scope)[i];
   }
   return o;
+}
+
+std::optional<std::string> AnalysisSettings::regionScopeFor(const std::string& axis, const std::string& unit, Term term) const {
+  const auto i = static_cast<std::size_t>(termIndex(term));
+  // The narrowest scope first: the axis's own, then its quantity's, then every curve's.
+  for (const std::string& key : {axisRegionKey(axis), quantityKey(unit)}) {
+    const auto it = scoped_regions.find(key);
+    if (it != scoped_regions.end() && it->second[i]) return key;
+  }
+  if (fit.regions[i]) return std::string();
+  return std::nullopt;
 }
 
 std::string quantityKey(const std::string& si_unit) {

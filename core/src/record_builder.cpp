@@ -186,6 +186,7 @@ SourceRecord makeSourceRecord(const ImportSummary& summary) {
   for (const auto& w : summary.warnings)
     s.warnings.push_back((w.line > 0 ? "line " + std::to_string(w.line) + ": " : std::string()) + w.message);
   if (summary.warnings_dropped > 0) s.warnings.push_back(std::to_string(summary.warnings_dropped) + " more warnings");
+  s.signal_shape = summary.signal_shape;
   for (const auto& c : summary.spike_changes)  // --spikes remove|split: every touched sample
     s.warnings.push_back("line " + std::to_string(c.line) + ": axis '" + c.axis + "' spike " +
                          formatNumber(c.old_value, 8) +

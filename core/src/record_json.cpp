@@ -268,6 +268,19 @@ namespace {
 // ---- sources ----------------------------------------------------------------------------------
 
 Value sourceToJson(const SourceRecord& s) {
+  Value shapes = Value::array();
+  for (const AxisSignalShape& a : s.signal_shape) {
+    Value lines = Value::array();
+    for (std::int64_t l : a.spike_lines) lines.push(Value(l));
+    shapes.push(Value::object()
+                    .set("axis", a.axis)
+                    .set("spikes", a.spikes)
+                    .set("spike_lines", std::move(lines))
+                    .set("robust_sd", a.robust_sd)
+                    .set("excess_kurtosis", a.excess_kurtosis)
+                    .set("tail_fraction", a.tail_fraction)
+                    .set("non_gaussian", a.non_gaussian));
+  }
   return Value::object()
       .set("path", s.path)
       .set("sha256", s.sha256)
@@ -275,7 +288,8 @@ Value sourceToJson(const SourceRecord& s) {
       .set("rows", s.rows)
       .set("rate_hz", s.rate_hz)
       .set("duration_s", s.duration_s)
-      .set("warnings", strings(s.warnings));
+      .set("warnings", strings(s.warnings))
+      .set("signal_shape", std::move(shapes));
 }
 
 SourceRecord sourceFromJson(Reader& r, const Value& o, const std::string& p) {
@@ -287,6 +301,21 @@ SourceRecord sourceFromJson(Reader& r, const Value& o, const std::string& p) {
   s.rate_hz = r.number(o, "rate_hz", p);
   s.duration_s = r.number(o, "duration_s", p);
   s.warnings = r.strings(o, "warnings", p, true);
+  // Results written before it have none.
+  const Value& shapes = r.array(o, "signal_shape", p, true);
+  for (std::size_t i = 0; i < shapes.items().size() && !r.failed(); ++i) {
+    const Value& v = shapes.items()[i];
+    const std::string ip = child(child(p, "signal_shape"), i);
+    AxisSignalShape a;
+    a.axis = r.string(v, "axis", ip);
+    a.spikes = r.integer(v, "spikes", ip);
+    for (double l : r.numbers(v, "spike_lines", ip, true)) a.spike_lines.push_back(static_cast<std::int64_t>(l));
+    a.robust_sd = r.number(v, "robust_sd", ip, true);
+    a.excess_kurtosis = r.number(v, "excess_kurtosis", ip, true, kNaN);
+    a.tail_fraction = r.number(v, "tail_fraction", ip, true);
+    a.non_gaussian = r.boolean(v, "non_gaussian", ip, true);
+    s.signal_shape.push_back(std::move(a));
+  }
   return s;
 }
 

@@ -118,6 +118,28 @@ TEST_F(CliReport, LogToPdfHtmlPlotsAndJson) {
   EXPECT_NE(slurp(coefs).find("\"term\":\"K\""), std::string::npos);
 }
 
+TEST_F(CliReport, ReportAndRunWriteTheSpikeAndTailTable) {
+  // The per-axis spike / tail QA travels in the record's sources: before, only the workbench
+  // handed its import summaries to the report, and `report` / `run` had no such section.
+  const fs::path data = dir() / "qa.csv", proj = dir() / "qa.allanite", html = dir() / "qa.html",
+                 replayed = dir() / "qa-run.html", json = dir() / "qa.json";
+  fs::copy_file(imuLog(), data, fs::copy_options::overwrite_existing);
+  auto r = runCli({"report", "--unit", "rad/s,rad/s,rad/s,m/s^2,m/s^2,m/s^2", "--taus", "octave", "--html", html.string(),
+                   "--json", json.string(), "--project", proj.string(), data.string()},
+                  kNoDisplay);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto run = runCli({"run", proj.string(), "--report", replayed.string()}, kNoDisplay);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  for (const fs::path& p : {html, replayed}) {
+    const std::string h = slurp(p);
+    const auto at = h.find("Spikes and heavy tails (per axis)");
+    ASSERT_NE(at, std::string::npos) << p;
+    for (const char* axis : {"gx", "gy", "gz", "ax", "ay", "az"}) EXPECT_NE(h.find(std::string(">") + axis + "<", at), std::string::npos) << p << ": " << axis;
+    EXPECT_NE(h.find("close to Gaussian", at), std::string::npos) << p;
+  }
+  EXPECT_NE(slurp(json).find("\"signal_shape\""), std::string::npos);
+}
+
 TEST_F(CliReport, ProjectReplaysWithIdenticalNumbers) {
   const fs::path data = dir() / "replay.csv";
   fs::copy_file(imuLog(), data, fs::copy_options::overwrite_existing);

@@ -143,6 +143,11 @@ TEST(AnalysisSettings, ScopedRegionsResolvePerAxis) {
   const FitOptions ax = s.fitOptionsFor("ax", "m/s^2");
   EXPECT_EQ(ax.regions[n]->tau_min, 0.01);   // only the region of every curve
   EXPECT_FALSE(ax.regions[k].has_value());
+  // Which scope each came from, in the same order.
+  EXPECT_EQ(s.regionScopeFor("gz", "rad/s", Term::K), std::optional<std::string>(axisRegionKey("gz")));
+  EXPECT_EQ(s.regionScopeFor("gx", "rad/s", Term::K), std::optional<std::string>("gyro"));
+  EXPECT_EQ(s.regionScopeFor("ax", "m/s^2", Term::N), std::optional<std::string>(""));
+  EXPECT_FALSE(s.regionScopeFor("ax", "m/s^2", Term::K).has_value());
   EXPECT_TRUE(s.validate().ok());
   s.scoped_regions["gyro"][static_cast<std::size_t>(termIndex(Term::Q))] = TauRange{1.0, 2.0};  // Q is not fitted
   const Status bad = s.validate();

@@ -126,7 +126,10 @@ TEST(RecordJson, AnalysedRecordRoundTripsExactly) {
   imp.time_unit = TimeUnit::Microseconds;
   imp.scales = {1.0, 0.5};
   rec->import = imp;
-  rec->sources.push_back(SourceRecord{"/data/a \"quoted\".csv", std::string(64, 'a'), 1234, 100000, 50.0, 2000.0, {"line 3: ü"}});
+  rec->sources.push_back(SourceRecord{"/data/a \"quoted\".csv", std::string(64, 'a'), 1234, 100000, 50.0, 2000.0, {"line 3: ü"}, {}});
+  // The per-axis spike / tail QA the reports' table shows (a NaN kurtosis: too short to tell).
+  rec->sources[0].signal_shape = {AxisSignalShape{"gx", 3, {10, 20, 30}, 0.5, 4.25, 0.01, true},
+                                  AxisSignalShape{"gy", 0, {}, 0.25, kNaN, 0.0, false}};
   ASSERT_EQ(rec->axes.size(), 6u);
   ASSERT_FALSE(rec->summary.empty());
   ASSERT_EQ(rec->tables.size(), 1u);
@@ -140,6 +143,12 @@ TEST(RecordJson, AnalysedRecordRoundTripsExactly) {
   EXPECT_EQ(back->import->scales, imp.scales);
   EXPECT_EQ(back->sources[0].path, rec->sources[0].path);
   EXPECT_EQ(back->sources[0].warnings, rec->sources[0].warnings);
+  ASSERT_EQ(back->sources[0].signal_shape.size(), 2u);
+  EXPECT_EQ(back->sources[0].signal_shape[0].axis, "gx");
+  EXPECT_EQ(back->sources[0].signal_shape[0].spike_lines, (std::vector<std::int64_t>{10, 20, 30}));
+  EXPECT_EQ(back->sources[0].signal_shape[0].excess_kurtosis, 4.25);
+  EXPECT_TRUE(back->sources[0].signal_shape[0].non_gaussian);
+  EXPECT_TRUE(std::isnan(back->sources[0].signal_shape[1].excess_kurtosis));
   EXPECT_EQ(back->axes[3].run, "run 2");
   EXPECT_EQ(back->axes[3].params.size(), 2u);  // GM_sigma, GM_T
   EXPECT_EQ(back->notes, rec->notes);

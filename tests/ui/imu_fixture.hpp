@@ -3,13 +3,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include <QFile>
 #include <QString>
 #include <QtGlobal>
-#include <charconv>
 #include <string>
 
 #include "axis_noise.hpp"
+#include "csv_text.hpp"
 #include "allanite/import.hpp"
 #include "allanite/simulate.hpp"
 
@@ -35,21 +34,14 @@ inline void writeImuLog(const QString& path, std::uint64_t seed, double rate_hz 
   auto g = simulateRun(gyro);
   auto a = simulateRun(accel);
   if (!g || !a) qFatal("simulateRun failed");
-  std::string text = "time,gx,gy,gz,ax,ay,az\n";
-  char buf[32];
-  auto put = [&](double v) { text.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr); };
+  CsvText csv("time,gx,gy,gz,ax,ay,az");
   for (std::int64_t i = 0; i < g->axes[0].size(); ++i) {
-    put(static_cast<double>(i) / rate_hz);
+    csv.put(static_cast<double>(i) / rate_hz);
     for (const Axis* axes : {g->axes.data(), a->axes.data()})
-      for (int k = 0; k < 3; ++k) {
-        text += ',';
-        put(axes[k].data[static_cast<std::size_t>(i)]);
-      }
-    text += '\n';
+      for (int k = 0; k < 3; ++k) csv.put(axes[k].data[static_cast<std::size_t>(i)]);
+    csv.endRow();
   }
-  QFile f(path);
-  if (!f.open(QIODevice::WriteOnly)) qFatal("cannot write the IMU fixture");
-  f.write(text.data(), static_cast<qint64>(text.size()));
+  if (!csv.save(path)) qFatal("cannot write the IMU fixture");
 }
 
 // The import options of writeImuLog's columns: deg/s and g, converted to rad/s and m/s².

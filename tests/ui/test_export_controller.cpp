@@ -36,8 +36,8 @@ class TestExportController : public QObject {
     QMenu* file = window_->menuBar()->actions().first()->menu();
     QVERIFY(file);
     ctl_ = new ExportController(window_->document(), file, window_);
-    ctl_->setLoader({[this](const ui::AnalysisSettings& s) { window_->loadDemo(s); },
-                     [this](const QStringList& p, const ImportOptions& o, const ui::AnalysisSettings& s) { window_->openFiles(p, o, s); }});
+    ctl_->setLoader({[this](const allanite::AnalysisSettings& s) { window_->loadDemo(s); },
+                     [this](const QStringList& p, const ImportOptions& o, const allanite::AnalysisSettings& s) { window_->openFiles(p, o, s); }});
     ctl_->setErrorSink([this](const QString& m) { errors_ << m; });
     QVERIFY(!ctl_->reportAction()->isEnabled());  // nothing loaded yet
     QVERIFY(file->actions().contains(ctl_->reportAction()));
@@ -134,7 +134,7 @@ class TestExportController : public QObject {
     auto p = loadProject(path);
     QVERIFY(p.ok());
     QVERIFY(p->demo);
-    QVERIFY(p->analysis == coreSettings(window_->document()->settings()));
+    QVERIFY(p->analysis == window_->document()->settings());
     QCOMPARE(p->results->axes.size(), 9u);
     QCOMPARE(p->results->axes[4].curve[3].dev, ctl_->record().axes[4].curve[3].dev);
     // Headless replay (what `allanite-cli run` does) gives the workbench's numbers exactly.

@@ -87,7 +87,7 @@ class TestGuiPipeline : public QObject {
     QVERIFY(reference.ok());
 
     // The window, loading the files with those settings (as a project does).
-    w_->openFiles(paths_, allanite::test::imuImportOptions(), workbenchSettings(settings));
+    w_->openFiles(paths_, allanite::test::imuImportOptions(), settings);
     QVERIFY(waitIdle(*w_));
     const AnalysisRecord& shown = w_->document()->record();
     QVERIFY(shown.settings == settings);
@@ -102,7 +102,7 @@ class TestGuiPipeline : public QObject {
   void aProjectSavedFromTheWindowReloadsEverySetting() {
     QFETCH(int, which);
     const allanite::AnalysisSettings settings = caseSettings(which);
-    w_->openFiles(paths_, allanite::test::imuImportOptions(), workbenchSettings(settings));
+    w_->openFiles(paths_, allanite::test::imuImportOptions(), settings);
     QVERIFY(waitIdle(*w_));
     const AnalysisRecord before = w_->document()->record();
     const QString project = dir_.filePath(QStringLiteral("case%1.allanite").arg(which));
@@ -117,7 +117,7 @@ class TestGuiPipeline : public QObject {
     QVERIFY(w_->exportController()->openProject(project));
     QVERIFY(waitIdle(*w_));
     QVERIFY(w_->document()->record().settings == settings);
-    QVERIFY(coreSettings(w_->document()->settings()) == settings);
+    QVERIFY(w_->document()->settings() == settings);
     const auto diffs = allanite::compareRecords(before, w_->document()->record());
     QVERIFY2(diffs.empty(), diffs.empty() ? "" : diffs.front().c_str());
   }

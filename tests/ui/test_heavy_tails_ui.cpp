@@ -24,7 +24,7 @@
 #include "model/analysis_document.hpp"
 #include "plot/allan_plot.hpp"
 #include "ui_test_main.hpp"
-#include "wait_idle.hpp"
+#include "ui_fixture.hpp"
 
 using namespace allanite;
 using namespace allanite::ui;
@@ -37,18 +37,12 @@ void writeContaminatedLog(const QString& path) {
   std::mt19937_64 rng(15);
   std::normal_distribution<double> clean(0.0, 1.0), outlier(0.0, 12.0);
   std::bernoulli_distribution hit(0.05);
-  std::string text = "time,gx\n";
-  char buf[32];
-  auto put = [&](double v) { text.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr); };
+  allanite::test::CsvText csv("time,gx");
   for (int i = 0; i < 20000; ++i) {
-    put(i / 50.0);
-    text += ',';
-    put(hit(rng) ? outlier(rng) : clean(rng));
-    text += '\n';
+    csv.put(i / 50.0).put(hit(rng) ? outlier(rng) : clean(rng));
+    csv.endRow();
   }
-  QFile f(path);
-  if (!f.open(QIODevice::WriteOnly)) qFatal("cannot write the contaminated log");
-  f.write(text.data(), static_cast<qint64>(text.size()));
+  if (!csv.save(path)) qFatal("cannot write the contaminated log");
 }
 
 const ReportBlock* findParagraph(const QVector<ReportBlock>& blocks, const QString& start) {
@@ -75,10 +69,8 @@ class TestHeavyTailsUi : public QObject {
     QVERIFY(dir_.isValid());
     path_ = dir_.filePath(QStringLiteral("heavy.csv"));
     writeContaminatedLog(path_);
-    w_ = new MainWindow;
-    w_->setOpenPrompt([](const QStringList&) { return MainWindow::OpenChoice::Replace; });
-    w_->resize(1200, 800);
-    w_->show();
+    w_ = openTestWindow(QSize(1200, 800));
+    QVERIFY(w_);
     w_->openFiles({path_});
     QVERIFY(waitIdle(*w_));
     QVERIFY(w_->document()->curve(0, 0));
@@ -139,9 +131,8 @@ class TestHeavyTailsUi : public QObject {
     QVERIFY(f.open(QIODevice::ReadOnly));
     const QString html = QString::fromUtf8(f.readAll());
     QVERIFY(html.contains(ReportWriter::tr("Spikes and heavy tails (per axis)")));
-    ReportOptions options;
-    options.imports = w_->document()->provenance().summaries;
-    const QVector<ReportBlock> blocks = ReportWriter::blocks(w_->document()->record(), options);
+    // From the record alone (what `report` and `run` have too).
+    const QVector<ReportBlock> blocks = ReportWriter::blocks(w_->document()->record(), {});
     const ReportBlock* table = nullptr;
     for (int i = 0; i + 1 < blocks.size(); ++i)
       if (blocks[i].kind == ReportBlock::Kind::Subheading && blocks[i].text == ReportWriter::tr("Spikes and heavy tails (per axis)"))
@@ -156,7 +147,7 @@ class TestHeavyTailsUi : public QObject {
     QCOMPARE(row[4], reportNumber(shape.excess_kurtosis, 3));
     QVERIFY(shape.non_gaussian);
     QCOMPARE(row[6], ReportWriter::tr("heavy-tailed: χ² intervals unreliable"));
-    QVERIFY(ReportWriter::writePdf(w_->document()->record(), dir_.filePath(QStringLiteral("qa.pdf")), options).ok());
+    QVERIFY(ReportWriter::writePdf(w_->document()->record(), dir_.filePath(QStringLiteral("qa.pdf")), {}).ok());
   }
 
   void theBandIsHatchedOverNonGaussianPoints() {
@@ -220,7 +211,7 @@ class TestHeavyTailsUi : public QObject {
     QVERIFY(robust && classic);
     QCOMPARE(classic->size(), robust->size());
     auto reference = computeStatistic(w_->document()->session()->runs[0].axes[0],
-                                      coreSettings(w_->document()->settings()).statOptionsForFit());
+                                      w_->document()->settings().statOptionsForFit());
     QVERIFY(reference.ok());
     for (std::size_t i = 0; i < classic->size(); ++i) QCOMPARE((*classic)[i].dev, (*reference)[i].dev);
     // 5 % outliers of 12 SD inflate the classic deviation at τ0; the robust one stays near 1.

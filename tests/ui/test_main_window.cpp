@@ -30,7 +30,7 @@
 #include "jobs/job_runner.hpp"
 #include "export/export_controller.hpp"
 #include "main_window.hpp"
-#include "wait_idle.hpp"
+#include "ui_fixture.hpp"
 #include "model/analysis_document.hpp"
 #include "plot/region_editor.hpp"
 #include "plot/slope_guides.hpp"
@@ -45,6 +45,7 @@ using namespace allanite::ui;
 
 namespace {
 
+using allanite::ui::test::openTestWindow;
 using allanite::ui::test::waitIdle;
 
 void appendNumber(std::string& out, double v) {
@@ -96,13 +97,9 @@ class TestMainWindow : public QObject {
  private slots:
   void initTestCase() {
     QVERIFY(QStandardPaths::isTestModeEnabled());  // ALLANITE_UI_TEST_MAIN: QSettings in a test location
-    w_ = new MainWindow;
     // Opening into a loaded session replaces it here (test_session_ui covers the question).
-    w_->setOpenPrompt([](const QStringList&) { return MainWindow::OpenChoice::Replace; });
-    w_->setErrorPrompt([this](const QString&, const QString& text) { prompts_ << text; });
-    w_->resize(1400, 900);
-    w_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(w_));
+    w_ = openTestWindow(QSize(1400, 900), [this](const QString&, const QString& text) { prompts_ << text; });
+    QVERIFY(w_);
     QElapsedTimer t;
     t.start();
     w_->loadDemo();
@@ -200,12 +197,11 @@ class TestMainWindow : public QObject {
     QVERIFY2(n_live > 0.0 && n_live != n_before, qPrintable(QStringLiteral("%1 -> %2").arg(n_before).arg(n_live)));
     QTest::mouseRelease(plot, Qt::LeftButton, Qt::NoModifier, to);
     // The band belongs to the pane's quantity (the demo's accelerometers), not to every curve.
-    QVERIFY(w_->document()->settings().regions.isEmpty());
-    const RegionMap regions = w_->document()->settings().scoped_regions.value(QStringLiteral("accel"));
-    QVERIFY(regions.contains(QStringLiteral("N")));
-    const auto band = regions.value(QStringLiteral("N"));
-    QVERIFY2(band.first > 0.03 && band.first < 0.08, qPrintable(QString::number(band.first)));
-    QVERIFY2(band.second > 1.5 && band.second < 2.7, qPrintable(QString::number(band.second)));
+    QVERIFY(!bandOf(w_->document()->settings(), QString(), Term::N).has_value());
+    const auto band = bandOf(w_->document()->settings(), QStringLiteral("accel"), Term::N);
+    QVERIFY(band.has_value());
+    QVERIFY2(band->tau_min > 0.03 && band->tau_min < 0.08, qPrintable(QString::number(band->tau_min)));
+    QVERIFY2(band->tau_max > 1.5 && band->tau_max < 2.7, qPrintable(QString::number(band->tau_max)));
     const double n_after = coefficientN(*w_, 0, 0);
     QVERIFY2(n_after > 0.0 && n_after != n_before,
              qPrintable(QStringLiteral("%1 -> %2").arg(n_before).arg(n_after)));
@@ -214,7 +210,7 @@ class TestMainWindow : public QObject {
 
     QVERIFY(w_->undoAction()->isEnabled());
     w_->undoAction()->trigger();
-    QVERIFY(w_->document()->settings().scoped_regions.isEmpty());
+    QVERIFY(w_->document()->settings().scoped_regions.empty());
     QCOMPARE(coefficientN(*w_, 0, 0), n_before);
     QCOMPARE(w_->table2(0)->cellText(0, 1), cell_before);
     w_->redoAction()->trigger();
@@ -264,18 +260,18 @@ class TestMainWindow : public QObject {
 
   void regionBoundsEditNumerically() {
     w_->regionEditor()->setActiveTerm(QString());
-    ui::AnalysisSettings s = w_->document()->settings();
-    s.regions[QStringLiteral("K")] = {100.0, 3000.0};
+    allanite::AnalysisSettings s = w_->document()->settings();
+    setBand(s, QString(), Term::K, TauRange{100.0, 3000.0});
     w_->document()->changeSettings(s, QStringLiteral("test"));
     QTableWidget* t = w_->regionPanel()->table();
     QCOMPARE(t->rowCount(), 1);
     t->item(0, 1)->setText(QLocale().toString(200.0));  // as if typed
-    QCOMPARE(w_->document()->settings().regions.value(QStringLiteral("K")).first, 200.0);
+    QCOMPARE(bandOf(w_->document()->settings(), QString(), Term::K)->tau_min, 200.0);
     t->item(0, 2)->setText(QStringLiteral("not a number"));  // refused, the bound stays
-    QCOMPARE(w_->document()->settings().regions.value(QStringLiteral("K")).second, 3000.0);
+    QCOMPARE(bandOf(w_->document()->settings(), QString(), Term::K)->tau_max, 3000.0);
     w_->undoAction()->trigger();
     w_->undoAction()->trigger();
-    QVERIFY(w_->document()->settings().regions.isEmpty());
+    QVERIFY(!bandOf(w_->document()->settings(), QString(), Term::K).has_value());
   }
 
   void timeSeriesViewIsDecimated() {
@@ -308,7 +304,7 @@ class TestMainWindow : public QObject {
   }
 
   void cancellingARecomputeKeepsThePreviousState() {
-    const ui::AnalysisSettings before = w_->document()->settings();
+    const allanite::AnalysisSettings before = w_->document()->settings();
     const auto curve_before = *w_->document()->curve(1, 2);
     const double n_before = coefficientN(*w_, 1, 2);
     QSignalSpy cancelled(w_->jobs(), &JobRunner::cancelled);
@@ -326,7 +322,7 @@ class TestMainWindow : public QObject {
     QCOMPARE(curve_after.size(), curve_before.size());
     QCOMPARE(curve_after.back().dev, curve_before.back().dev);
     QCOMPARE(coefficientN(*w_, 1, 2), n_before);
-    QCOMPARE(w_->tauGridBox()->currentData().toInt(), static_cast<int>(before.grid));
+    QCOMPARE(w_->tauGridBox()->currentData().toInt(), static_cast<int>(before.curves.grid.kind));
   }
 
   void monteCarloCheckFillsTheBiasPanel() {
@@ -342,7 +338,7 @@ class TestMainWindow : public QObject {
   void changingTheStatisticRecomputes() {
     w_->setStatistic(Statistic::Adev);
     QVERIFY(waitIdle(*w_));
-    QCOMPARE(w_->document()->settings().stat, Statistic::Adev);
+    QCOMPARE(w_->document()->settings().curves.stat, Statistic::Adev);
     QCOMPARE(w_->statisticBox()->currentData().toInt(), static_cast<int>(Statistic::Adev));
     QVERIFY(w_->document()->axisRecord(0, 0) && w_->document()->axisRecord(0, 0)->has_fit);
     w_->setStatistic(Statistic::Oadev);

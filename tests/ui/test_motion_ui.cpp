@@ -18,7 +18,7 @@
 #include "imu_fixture.hpp"
 #include "main_window.hpp"
 #include "model/analysis_document.hpp"
-#include "wait_idle.hpp"
+#include "ui_fixture.hpp"
 
 using namespace allanite;
 using namespace allanite::ui;
@@ -32,28 +32,18 @@ constexpr double kRate = 20.0, kDuration = 300.0;
 void writeMovingLog(const QString& path) {
   std::mt19937_64 rng(7);
   std::normal_distribution<double> gyro(0.0, 0.05), accel(0.0, 1e-3);
-  std::string text = "time,gx,gy,gz,ax,ay,az\n";
-  char buf[32];
-  auto put = [&](double v) { text.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr); };
+  allanite::test::CsvText csv("time,gx,gy,gz,ax,ay,az");
   const int n = static_cast<int>(kRate * kDuration);
   for (int i = 0; i < n; ++i) {
     const double t = i / kRate;
     const bool turning = t >= 51.0 && t < 63.0, tilted = t >= 51.0;
-    put(t);
-    for (int k = 0; k < 3; ++k) {
-      text += ',';
-      put(gyro(rng) + (k == 2 && turning ? 30.0 : 0.0));
-    }
+    csv.put(t);
+    for (int k = 0; k < 3; ++k) csv.put(gyro(rng) + (k == 2 && turning ? 30.0 : 0.0));
     const double level[3] = {tilted ? 0.5 : 0.0, 0.0, tilted ? 0.866 : 1.0};
-    for (double l : level) {
-      text += ',';
-      put(l + accel(rng));
-    }
-    text += '\n';
+    for (double l : level) csv.put(l + accel(rng));
+    csv.endRow();
   }
-  QFile f(path);
-  QVERIFY(f.open(QIODevice::WriteOnly));
-  f.write(text.data(), static_cast<qint64>(text.size()));
+  QVERIFY(csv.save(path));
 }
 
 }  // namespace
@@ -66,12 +56,8 @@ class TestMotionUi : public QObject {
     QVERIFY(dir_.isValid());
     moving_ = dir_.filePath(QStringLiteral("turned.csv"));
     writeMovingLog(moving_);
-    w_ = new MainWindow;
-    w_->setErrorPrompt([](const QString&, const QString& text) { QFAIL(qPrintable(text)); });
-    w_->setOpenPrompt([](const QStringList&) { return MainWindow::OpenChoice::Replace; });
-    w_->resize(1400, 900);
-    w_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(w_));
+    w_ = ui::test::openTestWindow();
+    QVERIFY(w_);
   }
 
   void aStaticLogOffersNothing() {
@@ -98,8 +84,7 @@ class TestMotionUi : public QObject {
     QVERIFY(button && button->isVisible());
     QCOMPARE(button->text(), w_->staticOnlyAction()->text().remove(QLatin1Char('&')));
 
-    if (const QString shots = qEnvironmentVariable("ALLANITE_SCREENSHOT_DIR"); !shots.isEmpty())
-      QVERIFY(w_->grab().save(QDir(shots).filePath(QStringLiteral("motion-warning.png"))));
+    QVERIFY(ui::test::saveScreenshot(w_, QStringLiteral("motion-warning.png")));
 
     QTest::mouseClick(button, Qt::LeftButton);
     QVERIFY(ui::test::waitIdle(*w_));

@@ -17,7 +17,7 @@
 #include "imu_fixture.hpp"
 #include "jobs/job_runner.hpp"
 #include "main_window.hpp"
-#include "wait_idle.hpp"
+#include "ui_fixture.hpp"
 #include "model/analysis_document.hpp"
 #include "plot/allan_plot.hpp"
 #include "plot/slope_guides.hpp"
@@ -52,11 +52,8 @@ class TestPanes : public QObject {
       paths << dir_.filePath(QStringLiteral("imu_day%1.csv").arg(i));
       allanite::test::writeImuLog(paths.back(), 40 + static_cast<std::uint64_t>(i));
     }
-    w_ = new MainWindow;
-    w_->setErrorPrompt([](const QString&, const QString& text) { QFAIL(qPrintable(text)); });
-    w_->resize(1500, 950);
-    w_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(w_));
+    w_ = allanite::ui::test::openTestWindow(QSize(1500, 950));
+    QVERIFY(w_);
     w_->openFiles(paths, allanite::test::imuImportOptions());
     QVERIFY(waitIdle(*w_));
     QCOMPARE(w_->document()->runCount(), 3);
@@ -105,7 +102,7 @@ class TestPanes : public QObject {
     gyro->replot();
     QTest::mouseClick(gyro, Qt::LeftButton, Qt::NoModifier, item->outerRect().center());
     QTRY_VERIFY(!w_->document()->isShown(0, 0));
-    QVERIFY(w_->document()->settings().regions.isEmpty());  // the click drew no region
+    QVERIFY(!ui::hasRegions(w_->document()->settings()));  // the click drew no region
     w_->setRegionTerm(QString());
     const auto& after = w_->paneItems(0);
     QVERIFY(!after.curve_graphs.front()->visible());
@@ -246,8 +243,7 @@ class TestPanes : public QObject {
     QTest::qWait(50);
     const QImage shot = w_->grab().toImage();
     QVERIFY(!shot.isNull() && shot.width() >= 1000);
-    const QString dir = qEnvironmentVariable("ALLANITE_SCREENSHOT_DIR");
-    if (!dir.isEmpty()) QVERIFY(shot.save(QDir(dir).filePath(QStringLiteral("screenshot-imu.png"))));
+    QVERIFY(allanite::ui::test::saveScreenshot(w_, QStringLiteral("screenshot-imu.png")));
   }
 
   void cleanupTestCase() { delete w_; }

@@ -87,6 +87,12 @@ class TestPlotWidgets : public QObject {
     fillAllanPlot(&plot, content, options);
     QCOMPARE(plot.graphCount(), 10);
     QCOMPARE(plot.plotLayout()->rowCount(), 2);  // one title row
+    // A few entries too: the legend in its own column right of the axes, never over the data
+    // (what screen, exports and the report draw).
+    plot.replot();
+    QVERIFY(plot.legend->visible());
+    QCOMPARE(plot.legend->layout(), static_cast<QCPLayout*>(plot.plotLayout()));
+    QVERIFY(!plot.axisRect()->rect().intersects(plot.legend->outerRect()));
   }
 
   void exportsHeadlessInLightTheme() {

@@ -17,7 +17,7 @@
 #include "main_window.hpp"
 #include "model/analysis_document.hpp"
 #include "plot/region_editor.hpp"
-#include "wait_idle.hpp"
+#include "ui_fixture.hpp"
 #include "widgets/region_panel.hpp"
 
 using namespace allanite;
@@ -47,11 +47,8 @@ class TestRegionsUi : public QObject {
       paths << dir_.filePath(QStringLiteral("imu%1.csv").arg(i));
       allanite::test::writeImuLog(paths.back(), 90 + static_cast<std::uint64_t>(i), 20.0, 300.0);
     }
-    w_ = new MainWindow;
-    w_->setErrorPrompt([](const QString&, const QString& text) { QFAIL(qPrintable(text)); });
-    w_->resize(1500, 950);
-    w_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(w_));
+    w_ = ui::test::openTestWindow(QSize(1500, 950));
+    QVERIFY(w_);
     w_->openFiles(paths, allanite::test::imuImportOptions());
     QVERIFY(ui::test::waitIdle(*w_));
     QCOMPARE(w_->paneCount(), 2);
@@ -70,21 +67,21 @@ class TestRegionsUi : public QObject {
     QTest::mouseRelease(gyro, Qt::LeftButton, Qt::NoModifier, to);
     w_->setRegionTerm(QString());
 
-    const ui::AnalysisSettings& s = w_->document()->settings();
-    QVERIFY(s.regions.isEmpty());
-    QVERIFY(s.scoped_regions.value(QStringLiteral("gyro")).contains(QStringLiteral("N")));
-    QVERIFY(!s.scoped_regions.contains(QStringLiteral("accel")));
+    const allanite::AnalysisSettings& s = w_->document()->settings();
+    QVERIFY(!bandOf(s, QString(), Term::N).has_value());
+    QVERIFY(bandOf(s, QStringLiteral("gyro"), Term::N).has_value());
+    QVERIFY(!s.scoped_regions.count("accel"));
     // Each pane draws its own bands.
     QVERIFY(w_->paneRegions(0)->regions().contains(QStringLiteral("N")));
     QVERIFY(w_->paneRegions(1)->regions().isEmpty());
     // The fit: every gyro curve with the band, no accel curve.
-    const auto band = s.scoped_regions.value(QStringLiteral("gyro")).value(QStringLiteral("N"));
+    const TauRange band = *bandOf(s, QStringLiteral("gyro"), Term::N);
     for (int r = 0; r < 2; ++r) {
       for (int a = 0; a < 3; ++a) {
         const auto used = regionOfN(*w_, r, a);
         QVERIFY(used.has_value());
-        QCOMPARE(used->first, band.first);
-        QCOMPARE(used->second, band.second);
+        QCOMPARE(used->first, band.tau_min);
+        QCOMPARE(used->second, band.tau_max);
       }
       for (int a = 3; a < 6; ++a) QVERIFY2(!regionOfN(*w_, r, a).has_value(), qPrintable(QString::number(a)));
     }
@@ -107,9 +104,9 @@ class TestRegionsUi : public QObject {
     QVERIFY(gx >= 0);
     scope->setCurrentIndex(gx);
     emit scope->activated(gx);  // as chosen by the user
-    const ui::AnalysisSettings& s = w_->document()->settings();
-    QVERIFY(!s.scoped_regions.contains(QStringLiteral("gyro")));
-    QVERIFY(s.scoped_regions.value(QStringLiteral("axis:gx")).contains(QStringLiteral("N")));
+    const allanite::AnalysisSettings& s = w_->document()->settings();
+    QVERIFY(!s.scoped_regions.count("gyro"));
+    QVERIFY(bandOf(s, QStringLiteral("axis:gx"), Term::N).has_value());
     for (int r = 0; r < 2; ++r) {
       QVERIFY(regionOfN(*w_, r, 0).has_value());   // gx
       QVERIFY(!regionOfN(*w_, r, 1).has_value());  // gy
@@ -121,15 +118,14 @@ class TestRegionsUi : public QObject {
     QVERIFY(w_->paneRegions(0)->regions().contains(QStringLiteral("N@gx")));
     // Undo brings the quantity's band back.
     w_->undoAction()->trigger();
-    QVERIFY(w_->document()->settings().scoped_regions.value(QStringLiteral("gyro")).contains(QStringLiteral("N")));
+    QVERIFY(bandOf(w_->document()->settings(), QStringLiteral("gyro"), Term::N).has_value());
   }
 
-  void theSettingsOfAScopedBandSurviveTheCoreBridge() {
-    // What projects and reports store: the core settings, and back.
-    const ui::AnalysisSettings& s = w_->document()->settings();
-    QVERIFY(!s.scoped_regions.isEmpty());
-    QCOMPARE(workbenchSettings(coreSettings(s)).scoped_regions, s.scoped_regions);
-    const allanite::AnalysisSettings core = coreSettings(s);
+  void theWindowsSettingsAreTheCoreSettings() {
+    // What projects and reports store is what the window edits: one settings type.
+    const allanite::AnalysisSettings& core = w_->document()->settings();
+    QVERIFY(!core.scoped_regions.empty());
+    QVERIFY(core == w_->document()->record().settings);
     QVERIFY(core.scoped_regions.count("gyro") == 1);
     QVERIFY(core.fitOptionsFor("gy", "rad/s").regions[static_cast<std::size_t>(termIndex(Term::N))].has_value());
     QVERIFY(!core.fitOptionsFor("ay", "m/s^2").regions[static_cast<std::size_t>(termIndex(Term::N))].has_value());

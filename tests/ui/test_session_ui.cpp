@@ -12,13 +12,14 @@
 #include "imu_fixture.hpp"
 #include "jobs/job_runner.hpp"
 #include "main_window.hpp"
-#include "wait_idle.hpp"
+#include "ui_fixture.hpp"
 #include "model/analysis_document.hpp"
 #include "model/number_format.hpp"
 #include "plot/slope_guides.hpp"
 
 using namespace allanite;
 using namespace allanite::ui;
+using allanite::ui::test::openTestWindow;
 using allanite::ui::test::waitIdle;
 
 class TestSessionUi : public QObject {
@@ -31,15 +32,12 @@ class TestSessionUi : public QObject {
       paths_ << dir_.filePath(QStringLiteral("day%1.csv").arg(i));
       allanite::test::writeImuLog(paths_.back(), 70 + static_cast<std::uint64_t>(i), 20.0, 200.0);
     }
-    w_ = new MainWindow;
-    w_->setErrorPrompt([this](const QString&, const QString& text) { errors_ << text; });
+    w_ = openTestWindow(QSize(1400, 900), [this](const QString&, const QString& text) { errors_ << text; });
+    QVERIFY(w_);
     w_->setOpenPrompt([this](const QStringList&) {
       ++asked_;
       return answer_;
     });
-    w_->resize(1400, 900);
-    w_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(w_));
   }
 
   void openingIntoASessionAsksAndCanAddRuns() {
@@ -47,8 +45,8 @@ class TestSessionUi : public QObject {
     QVERIFY(waitIdle(*w_));
     QCOMPARE(asked_, 0);  // nothing loaded yet: no question
     QCOMPARE(w_->document()->runCount(), 2);
-    ui::AnalysisSettings s = w_->document()->settings();
-    s.regions[QStringLiteral("N")] = {0.1, 2.0};
+    allanite::AnalysisSettings s = w_->document()->settings();
+    ui::setBand(s, QString(), Term::N, TauRange{0.1, 2.0});
     w_->document()->changeSettings(s, QStringLiteral("region"));
     // Today the session was replaced without a word. Now: asked; "add as runs" keeps runs and regions.
     answer_ = MainWindow::OpenChoice::AddRuns;
@@ -56,7 +54,7 @@ class TestSessionUi : public QObject {
     QVERIFY(waitIdle(*w_));
     QCOMPARE(asked_, 1);
     QCOMPARE(w_->document()->runCount(), 3);
-    QVERIFY(w_->document()->settings().regions.contains(QStringLiteral("N")));
+    QVERIFY(ui::bandOf(w_->document()->settings(), QString(), Term::N).has_value());
     QCOMPARE(w_->document()->record().axes.size(), std::size_t{3} * static_cast<std::size_t>(w_->document()->axisCount()));
     QCOMPARE(w_->document()->provenance().summaries.size(), std::size_t{3});
     QCOMPARE(w_->document()->provenance().sha256.size(), 3);
@@ -87,7 +85,7 @@ class TestSessionUi : public QObject {
     w_->openFiles({other}, allanite::test::imuImportOptions());
     QVERIFY(waitIdle(*w_));
     QCOMPARE(w_->document()->runCount(), 1);
-    QVERIFY(w_->document()->settings().regions.isEmpty());
+    QVERIFY(!ui::hasRegions(w_->document()->settings()));
     const QPointF after = w_->slopeGuides()->anchor(1);
     QVERIFY2(after != before, "the slope guides kept the old data's anchors");
     // The N guide (slope −½) touches the new first curve from below.

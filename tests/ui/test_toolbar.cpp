@@ -3,10 +3,12 @@
 // wrap onto a second row instead of falling behind the overflow chevron); every number the window
 // shows after a switch to Ukrainian uses one format (its decimal comma, never digit grouping).
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <QComboBox>
 #include <QDir>
 #include <QImage>
 #include <QLabel>
 #include <QRegularExpression>
+#include <QStyleOptionComboBox>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QToolBar>
@@ -22,7 +24,7 @@
 #include "main_window.hpp"
 #include "model/analysis_document.hpp"
 #include "plot/time_series_view.hpp"
-#include "wait_idle.hpp"
+#include "ui_fixture.hpp"
 #include "widgets/data_panel.hpp"
 #include "widgets/result_table.hpp"
 
@@ -78,11 +80,8 @@ class TestToolbar : public QObject {
     QVERIFY(dir_.isValid());
     path_ = dir_.filePath(QStringLiteral("imu.csv"));
     allanite::test::writeImuLog(path_, 5, 20.0, 200.0);  // 4000 samples: "4 000" when grouped
-    w_ = new MainWindow;
-    w_->setErrorPrompt([](const QString&, const QString& text) { QFAIL(qPrintable(text)); });
-    w_->resize(1400, 900);
-    w_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(w_));
+    w_ = ui::test::openTestWindow();
+    QVERIFY(w_);
     w_->openFiles({path_}, allanite::test::imuImportOptions());
     QVERIFY(ui::test::waitIdle(*w_));
     QCOMPARE(w_->document()->axisCount(), 6);
@@ -137,6 +136,63 @@ class TestToolbar : public QObject {
       if (a->shortcut() == QKeySequence(Qt::Key_Home)) reset = a;
     QVERIFY(reset);
     QVERIFY(w_->plotToolBar()->widgetForAction(reset)->isVisible());
+  }
+
+  void ukrainianComboBoxesShowTheirLongestItemWhole() {
+    // Before: sized once at the first show (in English), "Багато τ (~20 на декаду)" was cut short.
+    QVERIFY(w_->setLanguage(QStringLiteral("uk")));
+    w_->resize(1900, 900);
+    QApplication::processEvents();
+    QApplication::processEvents();
+    const QList<QComboBox*> boxes = w_->mainToolBar()->findChildren<QComboBox*>();
+    QCOMPARE(boxes.size(), 4);
+    for (QComboBox* box : boxes) {
+      // The text field the style leaves inside the box (where the current item is drawn, clipped).
+      const auto field = [box](QSize size) {
+        QStyleOptionComboBox option;
+        option.initFrom(box);
+        option.rect = QRect(QPoint(0, 0), size);
+        option.frame = true;
+        option.subControls = QStyle::SC_All;
+        return box->style()->subControlRect(QStyle::CC_ComboBox, &option, QStyle::SC_ComboBoxEditField, box).width();
+      };
+      for (int i = 0; i < box->count(); ++i) {
+        const QString text = box->itemText(i);
+        const int need = box->fontMetrics().horizontalAdvance(text);
+        QVERIFY2(field(box->sizeHint()) >= need,
+                 qPrintable(QStringLiteral("“%1”: its hint leaves %2 px for %3").arg(text).arg(field(box->sizeHint())).arg(need)));
+        QVERIFY2(field(box->size()) >= need,
+                 qPrintable(QStringLiteral("“%1”: %2 px shown of %3").arg(text).arg(field(box->size())).arg(need)));
+      }
+    }
+    QVERIFY(w_->setLanguage(QStringLiteral("en")));
+  }
+
+  void aFewCurvesKeepTheLegendOffTheDataToo() {
+    // One run: 3 curves per pane. Before: the legend sat inside the axes (a corner of the data).
+    QApplication::processEvents();
+    QCOMPARE(w_->paneCount(), 2);
+    for (int i = 0; i < w_->paneCount(); ++i) {
+      QCustomPlot* plot = w_->panePlot(i);
+      plot->replot();
+      QVERIFY(plot->legend->visible());
+      QVERIFY(plot->legend->itemCount() <= 8);
+      QVERIFY2(!plot->axisRect()->rect().intersects(plot->legend->outerRect()), qPrintable(QString::number(i)));
+    }
+    // A hidden curve is not listed.
+    const auto names = [this]() {
+      QStringList out;
+      QCPLegend* legend = w_->panePlot(0)->legend;
+      for (int k = 0; k < legend->itemCount(); ++k)
+        if (auto* item = qobject_cast<QCPPlottableLegendItem*>(legend->item(k))) out << item->plottable()->name();
+      return out;
+    };
+    QVERIFY(names().filter(QStringLiteral(" · gx")).size() == 1);
+    w_->document()->setShown(0, 0, false);
+    w_->panePlot(0)->replot();
+    QVERIFY2(names().filter(QStringLiteral(" · gx")).isEmpty(), qPrintable(names().join(QStringLiteral(", "))));
+    QVERIFY(!w_->panePlot(0)->axisRect()->rect().intersects(w_->panePlot(0)->legend->outerRect()));
+    w_->document()->setShown(0, 0, true);
   }
 
   void oneNumberFormatThroughoutTheWindowInUkrainian() {

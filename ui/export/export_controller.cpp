@@ -159,7 +159,7 @@ Result<Project> ExportController::project() const {
   const AnalysisDocument* doc = doc_;
   p.name = doc->sourceName();
   p.import = doc->provenance().options;
-  p.analysis = coreSettings(doc->settings());
+  p.analysis = doc->settings();
   p.results = record();
   if (const Session* s = doc->session()) {
     std::set<std::string> seen;
@@ -182,15 +182,11 @@ Result<Project> ExportController::project() const {
 }
 
 Status ExportController::exportReport(const QString& path) const {
-  ReportOptions options;
-  options.imports = doc_->provenance().summaries;  // the per-axis spike QA
-  return ReportWriter::write(record(), path, options);
+  return ReportWriter::write(record(), path, {});
 }
 
 void ExportController::exportReportInBackground(const QString& path) {
-  ReportOptions options;
-  options.imports = doc_->provenance().summaries;  // the per-axis spike QA
-  auto prepared = ReportWriter::prepare(record(), path, options);
+  auto prepared = ReportWriter::prepare(record(), path, {});
   if (!prepared) {
     report(prepared.error());
     return;
@@ -270,7 +266,7 @@ bool ExportController::openProject(const QString& path) {
             return false;
           }
           stored_ = p.results;
-          doc_->applySettings(workbenchSettings(p.analysis));
+          doc_->applySettings(p.analysis);
           updateEnabled();
           return true;
         }
@@ -287,7 +283,7 @@ bool ExportController::openProject(const QString& path) {
     for (const auto& c : checks) project_files_ << c.resolved_path;
   }
   // Loading computes the curves with the project's settings and adopts all of them.
-  const AnalysisSettings settings = workbenchSettings(p.analysis);
+  const AnalysisSettings settings = p.analysis;
   stored_.reset();
   if (p.demo) {
     if (loader_.demo) loader_.demo(settings);

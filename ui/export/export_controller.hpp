@@ -42,8 +42,8 @@ class ExportController : public QObject {
   // How a project's data is loaded into the document (the window runs these as jobs) with the
   // project's settings (every one: curves, fit choices, regions, the options without a control).
   struct Loader {
-    std::function<void(const ui::AnalysisSettings& settings)> demo;
-    std::function<void(const QStringList& paths, const ImportOptions& options, const ui::AnalysisSettings& settings)> files;
+    std::function<void(const AnalysisSettings& settings)> demo;
+    std::function<void(const QStringList& paths, const ImportOptions& options, const AnalysisSettings& settings)> files;
   };
 
   // Adds the actions to `file_menu` (before its last separator, if any). The defaults use

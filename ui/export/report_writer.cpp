@@ -337,12 +337,12 @@ QString reportEstimate(const Estimate& e, int digits) {
   return QStringLiteral("%1 [%2, %3]").arg(reportNumber(e.value, digits), reportNumber(e.lo, digits), reportNumber(e.hi, digits));
 }
 
-void ReportWriter::addSpikeQa(const std::vector<ImportSummary>& imports, QVector<ReportBlock>& out) {
+void ReportWriter::addSpikeQa(const std::vector<SourceRecord>& sources, QVector<ReportBlock>& out) {
   // Per axis, not the general warnings list (which stops at 20 per file): every axis's spike count,
   // its first lines and the excess kurtosis, whether or not anything was found.
   constexpr std::size_t kLinesShown = 8;
   QVector<QStringList> rows;
-  for (const ImportSummary& s : imports)
+  for (const SourceRecord& s : sources)
     for (const AxisSignalShape& a : s.signal_shape) {
       QStringList lines;
       for (std::size_t i = 0; i < a.spike_lines.size() && i < kLinesShown; ++i) lines << QString::number(a.spike_lines[i]);
@@ -410,7 +410,7 @@ QVector<ReportBlock> ReportWriter::blocks(const AnalysisRecord& r, const ReportO
       add(K::Paragraph, tr("The importer reported no warnings."));
     }
   }
-  addSpikeQa(options.imports, out);
+  addSpikeQa(r.sources, out);
 
   // Settings.
   add(K::Heading, tr("Settings"));

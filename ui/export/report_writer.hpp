@@ -22,9 +22,8 @@ enum class ReportPageSize { A4, Letter };
 struct ReportOptions {
   ReportPageSize page = ReportPageSize::A4;
   bool residuals = true;   // include the fit-residual plots
-  // What the importer said about each file: its per-axis spike and tail QA (signal_shape) becomes
-  // the report's "Spikes and heavy tails" section. Empty: no such section (demo, CLI).
-  std::vector<ImportSummary> imports;
+  // (The "Spikes and heavy tails" section comes from the record's sources, SourceRecord::
+  // signal_shape, so the workbench, `report` and `run` write the same one.)
 };
 
 // One piece of a report, in reading order.
@@ -74,7 +73,7 @@ class ReportWriter {
   static Status writePrepared(const PreparedReport& report, const ProgressFn& progress = {});
 
  private:
-  static void addSpikeQa(const std::vector<ImportSummary>& imports, QVector<ReportBlock>& out);
+  static void addSpikeQa(const std::vector<SourceRecord>& sources, QVector<ReportBlock>& out);
 };
 
 // Number formatting shared by the report tables: 4 significant digits, "—" for NaN.

@@ -75,15 +75,14 @@ Result<AnalysisRecord> computeSessionCurves(const Session& session, const Analys
   }
   // Only the curves: the document fits them (fitRecord) on the GUI thread with the settings of the
   // moment. With a fit ahead the engine computes every point's edf even when no interval is shown.
-  return allanite::computeCurves(session, coreSettings(settings), std::move(p), progress);
+  return allanite::computeCurves(session, settings, std::move(p), progress);
 }
 
 Result<ClassicCurves> computeClassicCurves(const Session& session, const AnalysisSettings& settings,
                                            const ProgressFn& progress) {
   ClassicCurves out;
   if (!settings.robust) return out;
-  const allanite::AnalysisSettings core = coreSettings(settings);
-  const StatOptions stat = core.statOptionsForFit();
+  const StatOptions stat = settings.statOptionsForFit();
   std::size_t total = 0, done = 0;
   for (const Run& run : session.runs) total += run.axes.size();
   const double span = 1.0 / static_cast<double>(std::max<std::size_t>(1, total));
@@ -93,7 +92,7 @@ Result<ClassicCurves> computeClassicCurves(const Session& session, const Analysi
       auto curve = computeStatistic(axis, stat, [&](double f) { return reportProgress(progress, base + span * f); });
       if (!curve) return curve.error();
       flagNonGaussianPoints(axis.data, axis.kind, axis.tau0, stat.stat, *curve);
-      if (!core.showsIntervals())
+      if (!settings.showsIntervals())
         for (DevPoint& p : *curve) p.dev_lo = p.dev_hi = kNaN;
       out.push_back(std::move(*curve));
     }
@@ -251,11 +250,8 @@ void AnalysisDocument::setShowClassic(bool on) {
 }
 
 void AnalysisDocument::setCurves(AnalysisRecord curves, const AnalysisSettings& computed_with, ClassicCurves classic) {
-  settings_.stat = computed_with.stat;
-  settings_.grid = computed_with.grid;
-  settings_.ci_level = computed_with.ci_level;
+  settings_.curves = computed_with.curves;
   settings_.robust = computed_with.robust;
-  settings_.base.curves = computed_with.base.curves;
   const std::string name = record_.session;
   record_ = std::move(curves);
   record_.session = name;
@@ -265,68 +261,67 @@ void AnalysisDocument::setCurves(AnalysisRecord curves, const AnalysisSettings& 
 }
 
 void AnalysisDocument::changeSettings(const AnalysisSettings& settings, const QString& description) {
-  AnalysisSettings fit_only = settings_;
-  fit_only.terms = settings.terms;
-  fit_only.weighted_fit = settings.weighted_fit;
-  fit_only.regions = settings.regions;
-  fit_only.scoped_regions = settings.scoped_regions;
-  fit_only.base = settings.base;
-  fit_only.base.curves = settings_.base.curves;
-  fit_only.base.robust = settings_.base.robust;
+  // Everything but the curves' choices (statistic, grid, level, robust), which follow setCurves.
+  AnalysisSettings fit_only = settings;
+  fit_only.curves = settings_.curves;
+  fit_only.robust = settings_.robust;
   if (fit_only == settings_) return;
   undo_->push(new SettingsCommand(this, settings_, fit_only, description));
 }
 
 void AnalysisDocument::applySettings(const AnalysisSettings& settings) {
   const AnalysisSettings previous = settings_;
-  // Statistic, grid and level follow the curves (set by setCurves); undo covers the fit choices.
-  settings_.terms = settings.terms;
-  settings_.weighted_fit = settings.weighted_fit;
-  settings_.regions = settings.regions;
-  settings_.scoped_regions = settings.scoped_regions;
-  // The fit's hidden options too (Gauss-Markov, alpha, iterations); curves follow setCurves.
-  const StatOptions curves = settings_.base.curves;
-  const bool robust = settings_.base.robust;
-  settings_.base = settings.base;
-  settings_.base.curves = curves;
-  settings_.base.robust = robust;
+  // Statistic, grid, level and robust follow the curves (set by setCurves); undo covers the rest
+  // (terms, method, regions, Gauss-Markov, alpha, iterations, display units).
+  const StatOptions curves = settings_.curves;
+  const bool robust = settings_.robust;
+  settings_ = settings;
+  settings_.curves = curves;
+  settings_.robust = robust;
   refit(settings_, false);
   emit settingsChanged(previous);
 }
 
-void AnalysisDocument::refitLive(const QString& scope, const QString& term, double tau_min, double tau_max) {
+void AnalysisDocument::refitLive(const QString& scope, Term term, double tau_min, double tau_max) {
   AnalysisSettings s = settings_;
-  (scope.isEmpty() ? s.regions : s.scoped_regions[scope])[term] = {tau_min, tau_max};
+  setBand(s, scope, term, TauRange{tau_min, tau_max});
   refit(s, true);
 }
 
+QString AnalysisDocument::bandScope(int group, const BandKey& key) const {
+  if (!key.axis.isEmpty()) return QString::fromStdString(axisRegionKey(key.axis.toStdString()));
+  return group >= 0 && group < groups_.size() ? groups_[group].key : QString();
+}
+
 RegionMap AnalysisDocument::groupBands(int group) const {
-  RegionMap bands = settings_.regions;
+  RegionMap bands;
+  const auto add = [&](const QString& scope, const QString& axis) {
+    if (const RegionSet* set = regionsOf(settings_, scope))
+      for (Term t : kAllTerms)
+        if (const auto& r = (*set)[static_cast<std::size_t>(termIndex(t))]) bands[bandKeyText(t, axis)] = {r->tau_min, r->tau_max};
+  };
+  add(QString(), QString());
   if (group < 0 || group >= groups_.size()) return bands;
   const CurveGroup& g = groups_[group];
-  const RegionMap own = settings_.scoped_regions.value(g.key);
-  for (auto it = own.cbegin(); it != own.cend(); ++it) bands[it.key()] = it.value();
+  add(g.key, QString());  // the group's own replace every curve's
   if (!session_ || session_->runs.empty()) return bands;
   for (int a : g.axes) {
-    const QString name = QString::fromStdString(session_->runs.front().axes[static_cast<std::size_t>(a)].name);
-    const RegionMap axis = settings_.scoped_regions.value(QString::fromStdString(axisRegionKey(name.toStdString())));
-    for (auto it = axis.cbegin(); it != axis.cend(); ++it) bands[it.key() + QLatin1Char('@') + name] = it.value();
+    const std::string& name = session_->runs.front().axes[static_cast<std::size_t>(a)].name;
+    add(bandScope(group, BandKey{Term::N, QString::fromStdString(name)}), QString::fromStdString(name));
   }
   return bands;
 }
 
-QString AnalysisDocument::regionScopeOf(int axis, const QString& term) const {
+QString AnalysisDocument::regionScopeOf(int axis, Term term) const {
   if (!session_ || session_->runs.empty() || axis < 0 || axis >= axisCount()) return {};
   const Axis& a = session_->runs.front().axes[static_cast<std::size_t>(axis)];
-  const QString own = QString::fromStdString(axisRegionKey(a.name));
-  if (settings_.scoped_regions.value(own).contains(term)) return own;
-  const QString quantity = QString::fromStdString(quantityKey(a.unit));
-  if (settings_.scoped_regions.value(quantity).contains(term)) return quantity;
-  if (settings_.regions.contains(term)) return QStringLiteral("");
-  return {};
+  // Core's order (an axis's own, its quantity's, every curve's): the one the fit uses.
+  const auto scope = settings_.regionScopeFor(a.name, a.unit, term);
+  if (!scope) return {};
+  return scope->empty() ? QStringLiteral("") : QString::fromStdString(*scope);  // "" (not null): every curve's
 }
 
-QStringList AnalysisDocument::curvesOfBand(const QString& scope, const QString& term) const {
+QStringList AnalysisDocument::curvesOfBand(const QString& scope, Term term) const {
   QStringList out;
   if (!session_) return out;
   for (int a = 0; a < axisCount(); ++a) {
@@ -347,7 +342,7 @@ void AnalysisDocument::refit(const AnalysisSettings& settings, bool live) {
   // cannot produce; the record then keeps its curves and says why in its notes.
   // During a drag (live): one GLS step under the covariance of each solve's start model; the
   // full iterated fit runs when the region is committed (mouse release).
-  auto core = coreSettings(settings);
+  AnalysisSettings core = settings;
   if (live) core.fit.reweight_steps = 1;
   if (auto st = fitRecord(record_, core); !st) {
     for (AxisRecord& a : record_.axes) clearAxisFit(a);

@@ -116,15 +116,17 @@ class AnalysisDocument : public QObject {
   [[nodiscard]] double lastRefitMs() const { return last_refit_ms_; }
   // Refits with one region changed but without an undo entry (while a band is dragged); `scope`
   // as in AnalysisSettings::scoped_regions, "" for every curve's.
-  void refitLive(const QString& scope, const QString& term, double tau_min, double tau_max);
+  void refitLive(const QString& scope, Term term, double tau_min, double tau_max);
+  // The scope of a band drawn on a group's pane: an axis's ("axis:gx") for "N@gx", else the group's.
+  [[nodiscard]] QString bandScope(int group, const BandKey& key) const;
   // The bands a quantity group's pane shows, keyed for its region editor: "N" (the group's own, else
   // every curve's) and "N@gx" (one axis of the group, every run).
   [[nodiscard]] RegionMap groupBands(int group) const;
   // Where an axis's band of `term` comes from: "axis:NAME", the group key, "" (every curve's), or
   // a null string when the axis has none.
-  [[nodiscard]] QString regionScopeOf(int axis, const QString& term) const;
+  [[nodiscard]] QString regionScopeOf(int axis, Term term) const;
   // "run 1 · gx" for every run × axis whose fit uses the band (scope, term).
-  [[nodiscard]] QStringList curvesOfBand(const QString& scope, const QString& term) const;
+  [[nodiscard]] QStringList curvesOfBand(const QString& scope, Term term) const;
 
   [[nodiscard]] bool isShown(int run, int axis) const;
   void setShown(int run, int axis, bool shown);
@@ -137,7 +139,7 @@ class AnalysisDocument : public QObject {
   void sessionChanged();
   void curvesChanged();
   // `previous` lets observers decide between a recomputation (statistic, grid, CI) and a refit.
-  void settingsChanged(const allanite::ui::AnalysisSettings& previous);
+  void settingsChanged(const allanite::AnalysisSettings& previous);
   // After every refit (fits, bias accuracy and run-to-run statistics are new). `live`: a dragged
   // region, the settings are unchanged.
   void resultsChanged(bool live);

@@ -4,49 +4,71 @@
 #include <algorithm>
 
 namespace allanite::ui {
+namespace {
 
-allanite::AnalysisSettings coreSettings(const AnalysisSettings& w) {
-  allanite::AnalysisSettings s = w.base;
-  s.curves.stat = w.stat;
-  if (s.curves.grid.kind != w.grid) s.curves.grid = TauGrid{w.grid, TauGrid{}.per_decade, {}};
-  s.curves.ci_level = w.ci_level > 0.0 ? w.ci_level : 0.0;
-  s.robust = w.robust && (w.stat == Statistic::Adev || w.stat == Statistic::Oadev);
-  s.fit.terms = w.terms;
-  s.fit.method = w.weighted_fit ? FitMethod::Weighted : FitMethod::Paper;
-  for (auto& r : s.fit.regions) r.reset();
-  for (auto it = w.regions.cbegin(); it != w.regions.cend(); ++it)
-    if (const auto term = parseTerm(it.key().toStdString()))
-      s.fit.regions[static_cast<std::size_t>(termIndex(*term))] = TauRange{it.value().first, it.value().second};
-  s.scoped_regions.clear();
-  for (auto scope = w.scoped_regions.cbegin(); scope != w.scoped_regions.cend(); ++scope) {
-    RegionSet set{};
-    for (auto it = scope.value().cbegin(); it != scope.value().cend(); ++it)
-      if (const auto term = parseTerm(it.key().toStdString()))
-        set[static_cast<std::size_t>(termIndex(*term))] = TauRange{it.value().first, it.value().second};
-    if (std::any_of(set.begin(), set.end(), [](const auto& r) { return r.has_value(); }))
-      s.scoped_regions[scope.key().toStdString()] = set;
-  }
-  return s;
+std::size_t slot(Term term) { return static_cast<std::size_t>(termIndex(term)); }
+
+}  // namespace
+
+std::optional<BandKey> parseBandKey(const QString& key) {
+  const QString term = key.section(QLatin1Char('@'), 0, 0);
+  const auto t = parseTerm(term.toStdString());
+  if (!t || term.isEmpty()) return std::nullopt;
+  BandKey out;
+  out.term = *t;
+  out.axis = key.section(QLatin1Char('@'), 1);
+  if (key.contains(QLatin1Char('@')) && out.axis.isEmpty()) return std::nullopt;
+  return out;
 }
 
-AnalysisSettings workbenchSettings(const allanite::AnalysisSettings& s) {
-  AnalysisSettings w;
-  w.base = s;
-  w.stat = s.curves.stat;
-  w.grid = s.curves.grid.kind;
-  w.ci_level = s.curves.ci_level;
-  w.robust = s.robust;
-  w.terms = s.fit.terms;
-  w.weighted_fit = s.fit.method == FitMethod::Weighted;
-  for (Term t : kAllTerms)
-    if (const auto& r = s.fit.regions[static_cast<std::size_t>(termIndex(t))])
-      w.regions.insert(QString::fromStdString(std::string(termName(t))), qMakePair(r->tau_min, r->tau_max));
-  for (const auto& [key, set] : s.scoped_regions)
-    for (Term t : kAllTerms)
-      if (const auto& r = set[static_cast<std::size_t>(termIndex(t))])
-        w.scoped_regions[QString::fromStdString(key)].insert(QString::fromStdString(std::string(termName(t))),
-                                                             qMakePair(r->tau_min, r->tau_max));
-  return w;
+QString bandKeyText(Term term, const QString& axis) {
+  return axis.isEmpty() ? termText(term) : termText(term) + QLatin1Char('@') + axis;
+}
+
+QString termText(Term term) {
+  const std::string_view name = termName(term);
+  return QString::fromLatin1(name.data(), static_cast<qsizetype>(name.size()));
+}
+
+RegionSet& regionsOf(AnalysisSettings& s, const QString& scope) {
+  return scope.isEmpty() ? s.fit.regions : s.scoped_regions[scope.toStdString()];
+}
+
+const RegionSet* regionsOf(const AnalysisSettings& s, const QString& scope) {
+  if (scope.isEmpty()) return &s.fit.regions;
+  const auto it = s.scoped_regions.find(scope.toStdString());
+  return it == s.scoped_regions.end() ? nullptr : &it->second;
+}
+
+std::optional<TauRange> bandOf(const AnalysisSettings& s, const QString& scope, Term term) {
+  const RegionSet* set = regionsOf(s, scope);
+  return set ? (*set)[slot(term)] : std::nullopt;
+}
+
+void setBand(AnalysisSettings& s, const QString& scope, Term term, const TauRange& range) {
+  regionsOf(s, scope)[slot(term)] = range;
+}
+
+void removeBand(AnalysisSettings& s, const QString& scope, Term term) {
+  if (scope.isEmpty()) {
+    s.fit.regions[slot(term)].reset();
+    return;
+  }
+  const auto it = s.scoped_regions.find(scope.toStdString());
+  if (it == s.scoped_regions.end()) return;
+  it->second[slot(term)].reset();
+  if (std::none_of(it->second.begin(), it->second.end(), [](const auto& r) { return r.has_value(); }))
+    s.scoped_regions.erase(it);
+}
+
+bool hasRegions(const AnalysisSettings& s) {
+  const auto any = [](const RegionSet& set) { return std::any_of(set.begin(), set.end(), [](const auto& r) { return r.has_value(); }); };
+  return any(s.fit.regions) || std::any_of(s.scoped_regions.begin(), s.scoped_regions.end(), [&](const auto& kv) { return any(kv.second); });
+}
+
+void clearRegions(AnalysisSettings& s) {
+  for (auto& r : s.fit.regions) r.reset();
+  s.scoped_regions.clear();
 }
 
 }  // namespace allanite::ui

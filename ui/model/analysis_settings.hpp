@@ -1,45 +1,49 @@
-// The analysis choices of a session as the workbench's controls show them: statistic, τ grid,
-// confidence level, fitted terms, fit method, robust curves, regions.
+// The workbench edits the core settings (allanite::AnalysisSettings, analysis_settings.hpp)
+// directly: one settings type for the GUI, the CLI and projects. What is here is the workbench's
+// view of the regions in them: a band is (scope, term), with the scope "" for every curve's
+// (fit.regions), a quantity key ("gyro", "accel", "unit:V") or an axis key ("axis:gx") of
+// scoped_regions; and a pane's region editor names its bands "N" (the pane's quantity's or every
+// curve's) or "N@gx" (one axis of the pane, every run).
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
 #include <QMap>
 #include <QPair>
 #include <QString>
-#include <array>
+#include <optional>
 
 #include "allanite/analysis_settings.hpp"
 #include "allanite/statistics.hpp"
 
 namespace allanite::ui {
 
-using RegionMap = QMap<QString, QPair<double, double>>;  // term ("Q".."R") -> [τ_min, τ_max], s
-// Bands of some curves only: scope key (core quantityKey "gyro", "accel", "unit:V", or core
-// axisRegionKey "axis:gx") -> its bands. Per term, an axis's own scope beats its quantity's, which
-// beats `regions` (every curve).
-using ScopedRegions = QMap<QString, RegionMap>;
+// The bands of one pane's region editor: key ("N" or "N@gx") -> [τ_min, τ_max], s.
+using RegionMap = QMap<QString, QPair<double, double>>;
 
-struct AnalysisSettings {
-  Statistic stat = Statistic::Oadev;
-  TauGridKind grid = TauGridKind::Many;
-  double ci_level = 0.683;                                   // <= 0: no intervals
-  std::array<bool, 5> terms{false, true, true, true, false};  // Q, N, B, K, R fitted
-  bool weighted_fit = true;                                  // false: the paper's IWLS (the CLI default is weighted too)
-  bool robust = false;                                       // adev/oadev: the robust M-estimator (robust_allan.hpp)
-  RegionMap regions;              // every curve's (the CLI's --region, older projects)
-  ScopedRegions scoped_regions;   // the bands drawn on a pane: its quantity's, or one axis's
-  // Every core setting the workbench has no control for (Gauss-Markov, run-to-run alpha, fit
-  // iteration options, display units, an explicit or many:N τ grid while the grid stays this
-  // kind): kept as loaded from a project so that saving it again loses nothing.
-  allanite::AnalysisSettings base;
-
-  bool operator==(const AnalysisSettings&) const = default;
+// A region editor key: the term, and the axis of an axis's own band ("" for the pane's).
+struct BandKey {
+  Term term = Term::N;
+  QString axis;
 };
+// "N" -> {N, ""}, "N@gx" -> {N, "gx"}; nullopt for anything else.
+std::optional<BandKey> parseBandKey(const QString& key);
+// The inverse of parseBandKey.
+QString bandKeyText(Term term, const QString& axis = {});
+// "Q", "N", ... as a QString.
+QString termText(Term term);
 
-// The one bridge to the core settings (pipeline.hpp): the workbench's controls over `base`.
-// workbenchSettings(coreSettings(w)) == w, and coreSettings(workbenchSettings(s)) == s for every
-// valid s.
-allanite::AnalysisSettings coreSettings(const AnalysisSettings& workbench);
-AnalysisSettings workbenchSettings(const allanite::AnalysisSettings& settings);
+// The region set of a scope ("" = fit.regions); the non-const one creates a missing scope.
+RegionSet& regionsOf(AnalysisSettings& s, const QString& scope);
+// nullptr when the settings have no such scope.
+const RegionSet* regionsOf(const AnalysisSettings& s, const QString& scope);
+// The band (scope, term), or nullopt.
+std::optional<TauRange> bandOf(const AnalysisSettings& s, const QString& scope, Term term);
+void setBand(AnalysisSettings& s, const QString& scope, Term term, const TauRange& range);
+// Removes the band; a scope left without bands goes too.
+void removeBand(AnalysisSettings& s, const QString& scope, Term term);
+// Every band of every scope.
+void clearRegions(AnalysisSettings& s);
+// Whether any scope has a band.
+bool hasRegions(const AnalysisSettings& s);
 
 }  // namespace allanite::ui

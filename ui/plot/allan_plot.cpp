@@ -6,6 +6,7 @@
 #include <QCoreApplication>
 #include <cmath>
 
+#include "model/analysis_settings.hpp"
 #include "model/number_format.hpp"
 #include <limits>
 
@@ -42,26 +43,18 @@ struct Bounds {
   [[nodiscard]] bool valid() const { return x_hi > 0.0 && y_hi > 0.0; }
 };
 
-enum class LegendPlace { Inset, Outside };
-constexpr int kInsetLegendMax = 8;
-
-void placeLegend(QCustomPlot* plot, LegendPlace place, Qt::Alignment inset_alignment) {
+// The legend in its own column right of the axis rect (beside the title row's axis row), never
+// over the data: with a few curves an inset covered a corner, with 18 it covered the plot.
+void placeLegendOutside(QCustomPlot* plot) {
   QCPLegend* legend = plot->legend;
-  QCPLayoutInset* inset = plot->axisRect()->insetLayout();
   QCPLayoutGrid* grid = plot->plotLayout();
-  const bool outside = legend->layout() == grid;
-  if (place == LegendPlace::Outside && !outside) {
-    inset->take(legend);
+  if (legend->layout() != grid) {
+    if (QCPLayout* inset = legend->layout()) inset->take(legend);
     const int row = grid->rowCount() - 1;  // the axis rect's row (a title row may sit above)
     grid->addElement(row, 1, legend);
     grid->setColumnStretchFactor(1, 0.001);  // as narrow as its entries
     legend->setMargins(QMargins(4, 4, 4, 4));
-  } else if (place == LegendPlace::Inset && outside) {
-    grid->take(legend);
-    grid->simplify();
-    inset->addElement(legend, inset_alignment);
   }
-  if (place == LegendPlace::Inset) inset->setInsetAlignment(0, inset_alignment);
 }
 
 }  // namespace
@@ -152,8 +145,9 @@ void applyPlotTheme(QCustomPlot* plot, PlotTheme theme) {
 void addRegionBand(QCustomPlot* plot, const PlotRegion& region, PlotTheme theme, AllanPlotItems* items) {
   QCPLayer* layer = regionLayer(plot);
   // "N@gx": the N band of axis gx only.
-  const QString term = region.term.section(QLatin1Char('@'), 0, 0);
-  const QString only = region.term.section(QLatin1Char('@'), 1);
+  const auto key = parseBandKey(region.term);
+  const QString term = key ? termText(key->term) : region.term;
+  const QString only = key ? key->axis : QString();
   const QColor c = termColor(term);
   auto* rect = new QCPItemRect(plot);
   rect->setLayer(layer);
@@ -487,10 +481,7 @@ AllanPlotItems fillAllanPlot(QCustomPlot* plot, const AllanPlotContent& content,
   }
 
   plot->legend->setVisible(options.show_legend && plot->legend->itemCount() > 0);
-  // Many entries (e.g. 3 runs × 3 axes plus the model) would cover the data: the legend then sits
-  // in its own column right of the plot; a few stay inside, in a corner the curves leave free.
-  placeLegend(plot, plot->legend->itemCount() > kInsetLegendMax ? LegendPlace::Outside : LegendPlace::Inset,
-              options.legend_alignment);
+  placeLegendOutside(plot);
   plot->legend->setFont(QFont(plot->font().family(), 8));
   plot->legend->setRowSpacing(-2);
   applyPlotTheme(plot, options.theme);

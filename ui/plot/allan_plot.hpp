@@ -80,8 +80,7 @@ struct AllanPlotOptions {
   bool show_fits = true;
   bool show_components = true;
   bool show_tau_opt = true;
-  bool show_legend = true;
-  Qt::Alignment legend_alignment = Qt::AlignBottom | Qt::AlignLeft;  // falling curves leave it free
+  bool show_legend = true;       // in its own column right of the axes, never over the data
   bool rescale = true;           // fit the axis ranges to the content
   QString title;                 // empty: no title row
   QString x_label;               // empty: the default "Averaging time τ (s)"

@@ -64,7 +64,8 @@ bool RegionEditor::eventFilter(QObject* watched, QEvent* event) {
       const double x1 = plot_->xAxis->coordToPixel(it.value().second);
       if (std::abs(x - x0) <= 5.0) { mode_ = Mode::ResizeMin; drag_term_ = it.key(); break; }
       if (std::abs(x - x1) <= 5.0) { mode_ = Mode::ResizeMax; drag_term_ = it.key(); break; }
-      if (it.key().section(QLatin1Char('@'), 0, 0) == active_term_ && x > x0 && x < x1) {
+      const auto key = parseBandKey(it.key());
+      if (key && termText(key->term) == active_term_ && x > x0 && x < x1) {
         mode_ = Mode::Move;
         drag_term_ = it.key();
       }

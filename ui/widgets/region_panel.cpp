@@ -18,20 +18,9 @@ namespace {
 
 constexpr int kScopeRole = Qt::UserRole + 1;  // on column 0: the band's scope key ("" = every curve)
 
-// The band (scope, term) of the settings, or nullptr.
-QPair<double, double>* bandOf(AnalysisSettings& s, const QString& scope, const QString& term) {
-  RegionMap& map = scope.isEmpty() ? s.regions : s.scoped_regions[scope];
-  auto it = map.find(term);
-  return it == map.end() ? nullptr : &it.value();
-}
-
-void removeBand(AnalysisSettings& s, const QString& scope, const QString& term) {
-  if (scope.isEmpty()) {
-    s.regions.remove(term);
-    return;
-  }
-  s.scoped_regions[scope].remove(term);
-  if (s.scoped_regions[scope].isEmpty()) s.scoped_regions.remove(scope);
+// The term of a row (column 0 keeps its name).
+Term rowTerm(const QTableWidget* table, int row) {
+  return parseTerm(table->item(row, 0)->data(Qt::UserRole).toString().toStdString()).value_or(Term::N);
 }
 
 }  // namespace
@@ -62,14 +51,13 @@ RegionPanel::RegionPanel(AnalysisDocument* doc, QWidget* parent) : QWidget(paren
     const int row = table_->currentRow();
     if (row < 0) return;
     AnalysisSettings s = doc_->settings();
-    const QString term = table_->item(row, 0)->data(Qt::UserRole).toString();
+    const Term term = rowTerm(table_, row);
     removeBand(s, table_->item(row, 0)->data(kScopeRole).toString(), term);
-    doc_->changeSettings(s, tr("Remove %1 region").arg(term));
+    doc_->changeSettings(s, tr("Remove %1 region").arg(termText(term)));
   });
   connect(clear_, &QPushButton::clicked, this, [this]() {
     AnalysisSettings s = doc_->settings();
-    s.regions.clear();
-    s.scoped_regions.clear();
+    clearRegions(s);
     doc_->changeSettings(s, tr("Remove all regions"));
   });
 }
@@ -114,14 +102,22 @@ QStringList RegionPanel::scopeChoices(const QString& scope, QStringList* keys) c
 void RegionPanel::rebuild() {
   building_ = true;
   const AnalysisSettings& s = doc_->settings();
-  QVector<QPair<QString, QString>> bands;  // (scope, term)
-  for (auto it = s.regions.cbegin(); it != s.regions.cend(); ++it) bands.push_back({QString(), it.key()});
-  for (auto scope = s.scoped_regions.cbegin(); scope != s.scoped_regions.cend(); ++scope)
-    for (auto it = scope.value().cbegin(); it != scope.value().cend(); ++it) bands.push_back({scope.key(), it.key()});
+  struct Band {
+    QString scope;
+    Term term;
+    TauRange range;
+  };
+  QVector<Band> bands;  // every curve's, then each scope's (key order), in term order
+  const auto add = [&](const QString& scope, const RegionSet& set) {
+    for (Term t : kAllTerms)
+      if (const auto& r = set[static_cast<std::size_t>(termIndex(t))]) bands.push_back({scope, t, *r});
+  };
+  add(QString(), s.fit.regions);
+  for (const auto& [scope, set] : s.scoped_regions) add(QString::fromStdString(scope), set);
   table_->setRowCount(static_cast<int>(bands.size()));
   for (int row = 0; row < bands.size(); ++row) {
-    const auto& [scope, key] = bands[row];
-    const auto range = (scope.isEmpty() ? s.regions : s.scoped_regions.value(scope)).value(key);
+    const auto& [scope, t, range] = bands[row];
+    const QString key = termText(t);
     auto* term = new QTableWidgetItem(tr("%1 region").arg(key));
     term->setData(Qt::UserRole, key);
     term->setData(kScopeRole, scope);
@@ -134,14 +130,14 @@ void RegionPanel::rebuild() {
     for (int i = 0; i < keys.size(); ++i) box->setItemData(i, keys[i]);
     box->setCurrentIndex(static_cast<int>(keys.indexOf(scope)));
     box->setToolTip(tr("Which curves this band is fitted on"));
-    connect(box, &QComboBox::activated, this, [this, scope, key, box](int) { moveBand(scope, key, box->currentData().toString()); });
+    connect(box, &QComboBox::activated, this, [this, scope, t, box](int) { moveBand(scope, t, box->currentData().toString()); });
     table_->setCellWidget(row, 3, box);
     auto* hidden = new QTableWidgetItem(labels.value(static_cast<int>(keys.indexOf(scope))));
     hidden->setFlags(hidden->flags() & ~Qt::ItemIsEditable);
     table_->setItem(row, 3, hidden);  // the scope as text too (copy, tests)
-    table_->setItem(row, 1, new QTableWidgetItem(formatValue(range.first, 4)));
-    table_->setItem(row, 2, new QTableWidgetItem(formatValue(range.second, 4)));
-    const QStringList curves = doc_->curvesOfBand(scope, key);
+    table_->setItem(row, 1, new QTableWidgetItem(formatValue(range.tau_min, 4)));
+    table_->setItem(row, 2, new QTableWidgetItem(formatValue(range.tau_max, 4)));
+    const QStringList curves = doc_->curvesOfBand(scope, t);
     auto* applies = new QTableWidgetItem(curves.isEmpty() ? tr("none (narrower bands replace it)") : curves.join(QStringLiteral(", ")));
     applies->setToolTip(curves.join(QLatin1Char('\n')));
     applies->setData(Qt::UserRole, curves);
@@ -153,30 +149,29 @@ void RegionPanel::rebuild() {
   building_ = false;
 }
 
-void RegionPanel::moveBand(const QString& from, const QString& term, const QString& to) {
+void RegionPanel::moveBand(const QString& from, Term term, const QString& to) {
   if (from == to) return;
   AnalysisSettings s = doc_->settings();
-  const QPair<double, double>* band = bandOf(s, from, term);
-  if (!band) return;
-  const QPair<double, double> range = *band;
+  const auto range = bandOf(s, from, term);
+  if (!range) return;
   removeBand(s, from, term);
-  (to.isEmpty() ? s.regions : s.scoped_regions[to])[term] = range;
-  doc_->changeSettings(s, tr("Apply %1 region to other curves").arg(term));
+  setBand(s, to, term, *range);
+  doc_->changeSettings(s, tr("Apply %1 region to other curves").arg(termText(term)));
 }
 
 void RegionPanel::commitRow(int row) {
   bool ok_lo = false, ok_hi = false;
   const double lo = parseNumber(table_->item(row, 1)->text(), &ok_lo);
   const double hi = parseNumber(table_->item(row, 2)->text(), &ok_hi);
-  const QString term = table_->item(row, 0)->data(Qt::UserRole).toString();
+  const Term term = rowTerm(table_, row);
   const QString scope = table_->item(row, 0)->data(kScopeRole).toString();
   if (!ok_lo || !ok_hi || !(lo > 0.0) || !(hi > lo)) {
     rebuild();  // refuse: restore the previous bounds
     return;
   }
   AnalysisSettings s = doc_->settings();
-  (scope.isEmpty() ? s.regions : s.scoped_regions[scope])[term] = {lo, hi};
-  doc_->changeSettings(s, tr("Edit %1 region").arg(term));
+  setBand(s, scope, term, TauRange{lo, hi});
+  doc_->changeSettings(s, tr("Edit %1 region").arg(termText(term)));
 }
 
 }  // namespace allanite::ui

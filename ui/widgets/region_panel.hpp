@@ -7,13 +7,14 @@
 #include <QStringList>
 #include <QWidget>
 
+#include "allanite/noise_model.hpp"
+
 class QTableWidget;
 class QPushButton;
 
 namespace allanite::ui {
 
 class AnalysisDocument;
-struct AnalysisSettings;
 
 class RegionPanel : public QWidget {
   Q_OBJECT
@@ -31,7 +32,7 @@ class RegionPanel : public QWidget {
   void commitRow(int row);
   // The scope choices for a band now in `scope`: labels, and their keys in *keys.
   QStringList scopeChoices(const QString& scope, QStringList* keys) const;
-  void moveBand(const QString& from, const QString& term, const QString& to);
+  void moveBand(const QString& from, Term term, const QString& to);
 
   AnalysisDocument* doc_;
   QTableWidget* table_;

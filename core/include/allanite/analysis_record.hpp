@@ -33,6 +33,9 @@ struct SourceRecord {
   double rate_hz = 0.0;
   double duration_s = 0.0;
   std::vector<std::string> warnings;  // import warnings, one line each ("line 12: gap of 0.5 s")
+  // Per axis: spikes, excess kurtosis, tail fraction (ImportSummary::signal_shape), whatever the
+  // warning list kept: the reports' spike and tail QA table.
+  std::vector<AxisSignalShape> signal_shape;
 };
 
 // A value with its confidence interval (NaN bounds: unknown).

@@ -49,6 +49,9 @@ struct AnalysisSettings {
   [[nodiscard]] Status validate() const;
   // The fit options of one axis (SI unit `unit`): fit with the regions resolved as above.
   [[nodiscard]] FitOptions fitOptionsFor(const std::string& axis, const std::string& unit) const;
+  // Where that axis's region of `term` comes from: its axis key, its quantity key, "" (fit.regions),
+  // or nullopt when it has none. fitOptionsFor resolves every term this way.
+  [[nodiscard]] std::optional<std::string> regionScopeFor(const std::string& axis, const std::string& unit, Term term) const;
   // Whether the noise model is fitted: do_fit and an Allan-type statistic (statisticIsFittable).
   [[nodiscard]] bool fits() const;
   // The statistic options the pipeline computes with: with a fit, intervals (and so each point's
