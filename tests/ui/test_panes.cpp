@@ -86,7 +86,7 @@ class TestPanes : public QObject {
     QCustomPlot* gyro = w_->panePlot(0);
     QVERIFY(gyro->legend->visible());
     // Not inside the axis rect (it would cover data): its own layout column.
-    QCOMPARE(gyro->legend->layout(), static_cast<QCPLayout*>(gyro->plotLayout()));
+    QVERIFY(gyro->legend->layout() != gyro->axisRect()->insetLayout());
     QVERIFY(!gyro->axisRect()->rect().intersects(gyro->legend->outerRect()));
   }
 

@@ -91,8 +91,12 @@ class TestPlotWidgets : public QObject {
     // (what screen, exports and the report draw).
     plot.replot();
     QVERIFY(plot.legend->visible());
-    QCOMPARE(plot.legend->layout(), static_cast<QCPLayout*>(plot.plotLayout()));
+    QVERIFY(plot.legend->layout() != plot.axisRect()->insetLayout());
     QVERIFY(!plot.axisRect()->rect().intersects(plot.legend->outerRect()));
+    // As tall as its entries, at the top (not spread over the axis rect's height).
+    QVERIFY2(plot.legend->outerRect().height() < plot.axisRect()->rect().height() / 2,
+             qPrintable(QString::number(plot.legend->outerRect().height())));
+    QVERIFY(plot.legend->outerRect().top() <= plot.axisRect()->rect().top() + 8);
   }
 
   void exportsHeadlessInLightTheme() {

@@ -45,16 +45,24 @@ struct Bounds {
 
 // The legend in its own column right of the axis rect (beside the title row's axis row), never
 // over the data: with a few curves an inset covered a corner, with 18 it covered the plot.
+// The column is a grid of its own: the legend at the top, as tall as its entries, and an empty
+// element below that takes the rest of the height (a legend stretched to the axis rect's height
+// spread its entries over it).
 void placeLegendOutside(QCustomPlot* plot) {
   QCPLegend* legend = plot->legend;
   QCPLayoutGrid* grid = plot->plotLayout();
-  if (legend->layout() != grid) {
-    if (QCPLayout* inset = legend->layout()) inset->take(legend);
-    const int row = grid->rowCount() - 1;  // the axis rect's row (a title row may sit above)
-    grid->addElement(row, 1, legend);
-    grid->setColumnStretchFactor(1, 0.001);  // as narrow as its entries
-    legend->setMargins(QMargins(4, 4, 4, 4));
-  }
+  if (legend->layout() && legend->layout()->layout() == grid) return;  // placed already
+  if (QCPLayout* inset = legend->layout()) inset->take(legend);
+  auto* column = new QCPLayoutGrid;
+  const int row = grid->rowCount() - 1;  // the axis rect's row (a title row may sit above)
+  grid->addElement(row, 1, column);
+  grid->setColumnStretchFactor(1, 0.001);  // as narrow as its entries
+  column->addElement(0, 0, legend);
+  column->addElement(1, 0, new QCPLayoutElement(plot));
+  column->setRowStretchFactor(0, 0.001);
+  column->setRowStretchFactor(1, 1.0);
+  column->setMargins(QMargins(0, 0, 0, 0));
+  legend->setMargins(QMargins(4, 4, 4, 4));
 }
 
 }  // namespace
