@@ -17,8 +17,10 @@ const char* analyzeOptionsHelp(bool with_no_fit) {
       "  --ci LEVEL|none   confidence level of each curve point's interval (default 0.683)\n"
       "  --robust          adev / oadev by a robust M-estimator (spikes, heavy tails), with its own\n"
       "                    intervals; the fit uses that curve\n"
-      "  --terms LIST      terms to fit, comma list of Q,N,B,K,R (default N,B,K)\n"
-      "  --gauss-markov    add a first-order Gauss-Markov term\n"
+      "  --terms LIST      fit exactly these terms, comma list of Q,N,B,K,R (default: N,B,K, plus Q, R\n"
+      "                    or one Gauss-Markov term where the data ask for them, chosen by BIC among\n"
+      "                    the adequate candidate sets)\n"
+      "  --gauss-markov    fit a first-order Gauss-Markov term with the terms (no selection)\n"
       "  --method M        weighted (default: generalised least squares with the model's covariance of\n"
       "                    the deviations across tau, iterated) or paper (Rudyk's IWLS)\n"
       "  --fit-range R     auto (default: the band-limited short-tau end of each curve is left out), all,\n"
@@ -55,6 +57,7 @@ Result<AnalysisSettings> takeAnalysisSettings(Args& args, bool allow_no_fit) {
     }
   }
   if (auto v = args.value("--terms")) {
+    s.select_terms = false;  // exactly these terms
     s.fit.terms.fill(false);
     for (const auto& t : splitCommaList(*v)) {
       auto term = parseTerm(t);
@@ -63,6 +66,7 @@ Result<AnalysisSettings> takeAnalysisSettings(Args& args, bool allow_no_fit) {
     }
   }
   s.fit.gauss_markov = args.flag("--gauss-markov");
+  if (s.fit.gauss_markov) s.select_terms = false;
   s.robust = args.flag("--robust");
   if (auto v = args.value("--method")) {
     auto m = parseFitMethod(*v);

@@ -96,11 +96,20 @@ std::string textReport(const std::string& title, const AnalysisRecord& rec) {
          " fit, run-to-run CI: Student t, n-1 dof, alpha " + num(st.alpha, 3) + "\n";
   for (const AxisSummary& summary : rec.summary) {
     const std::string& unit = summary.unit;
+    // Columns: the requested terms and those model selection added on any run of this axis.
+    std::array<bool, kNumTerms> shown = fo.terms;
+    bool gm = fo.gauss_markov;
+    for (const AxisRecord& a : rec.axes) {
+      if (a.axis != summary.axis || !a.has_fit) continue;
+      for (const auto& t : a.terms) shown[static_cast<std::size_t>(termIndex(t.term))] = true;
+      gm = gm || !a.params.empty();
+    }
+    for (const auto& t : summary.pooled.terms) shown[static_cast<std::size_t>(termIndex(t.term))] = true;
     std::vector<Column> cols;
     for (Term t : kAllTerms)
-      if (fo.terms[static_cast<std::size_t>(termIndex(t))])
+      if (shown[static_cast<std::size_t>(termIndex(t))])
         cols.push_back({header(termName(t), siLabel(quantityOf(t), unit)), std::string(termName(t)), {}});
-    if (fo.gauss_markov) {
+    if (gm) {
       cols.push_back({header("GM σ", siLabel(Quantity::Rate, unit)), "GM_sigma", {}});
       cols.push_back({header("GM T", "s"), "GM_T", {}});
     }
@@ -111,10 +120,20 @@ std::string textReport(const std::string& title, const AnalysisRecord& rec) {
       if (a.axis != summary.axis || !a.has_fit) continue;
       run_names.push_back(a.run);
       std::size_t c = 0;
-      for (const auto& t : a.terms)
-        cols[c++].cells.push_back(t.determined ? estimateCell(t.coefficient.value, t.sigma, 5) : "< " + num(t.upper_bound, 3));
-      for (const auto& p : a.params)
-        cols[c++].cells.push_back(p.determined ? estimateCell(p.value.value, p.sigma, 5) : "< " + num(p.upper_bound, 3));
+      for (Term term : kAllTerms) {
+        if (!shown[static_cast<std::size_t>(termIndex(term))]) continue;
+        const auto t = std::find_if(a.terms.begin(), a.terms.end(), [&](const TermRecord& x) { return x.term == term; });
+        cols[c++].cells.push_back(t == a.terms.end() ? "-"
+                                  : t->determined    ? estimateCell(t->coefficient.value, t->sigma, 5)
+                                                     : "< " + num(t->upper_bound, 3));
+      }
+      if (gm)
+        for (const char* name : {"GM_sigma", "GM_T"}) {
+          const auto p = std::find_if(a.params.begin(), a.params.end(), [&](const ParamRecord& x) { return x.name == name; });
+          cols[c++].cells.push_back(p == a.params.end() ? "-"
+                                    : p->determined     ? estimateCell(p->value.value, p->sigma, 5)
+                                                        : "< " + num(p->upper_bound, 3));
+        }
       const auto& b = a.bias;
       cols[c++].cells.push_back(b.found ? estimateCell(b.tau_opt.value, b.tau_opt_sigma, 4)
                                         : (b.tau_opt_lower_bound > 0 ? "> " + num(b.tau_opt_lower_bound, 3) : "none"));
@@ -141,13 +160,20 @@ std::string textReport(const std::string& title, const AnalysisRecord& rec) {
     out += statRow("mean model (paper)", cols, &summary, 4);
     if (const PooledRecord& pr = summary.pooled; pr.found) {
       std::string row = pad("pooled (" + std::to_string(pr.runs) + " runs)", 22);
-      for (const auto& t : pr.terms)
-        row += pad(t.determined ? estimateCell(t.coefficient.value, t.sigma, 5) : "< " + num(t.upper_bound, 3), kCell);
-      for (std::size_t k = pr.terms.size() + 2; k < cols.size(); ++k) row += pad("", kCell);
+      for (Term term : kAllTerms) {
+        if (!shown[static_cast<std::size_t>(termIndex(term))]) continue;
+        const auto t = std::find_if(pr.terms.begin(), pr.terms.end(), [&](const TermRecord& x) { return x.term == term; });
+        row += pad(t == pr.terms.end() ? "-"
+                   : t->determined     ? estimateCell(t->coefficient.value, t->sigma, 5)
+                                       : "< " + num(t->upper_bound, 3),
+                   kCell);
+      }
+      if (gm) row += pad("", kCell) + pad("", kCell);
       row += pad(pr.bias.found ? estimateCell(pr.bias.tau_opt.value, pr.bias.tau_opt_sigma, 4) : "none", kCell);
       row += pad(pr.bias.found ? estimateCell(pr.bias.sigma_min.value, pr.bias.sigma_min_sigma, 5) : "none", kCell);
       out += row + "\n";
-      out += "    pooled: " + (std::isfinite(pr.p_value) ? "runs agree p = " + num(pr.p_value, 3) + " (" + pr.test + ")" : pr.test) +
+      out += "    pooled: " + (std::isfinite(pr.p_value) ? (pr.p_value >= rec.settings.alpha ? "the runs agree, p = " : "the runs differ, p = ") +
+                                                      num(pr.p_value, 3) + " (" + pr.test + ")" : pr.test) +
              "; fit " + (pr.quality.adequate ? "adequate" : "NOT adequate") + " (χ²/dof " + num(pr.quality.reduced_chi2, 3) + ")\n";
     } else if (!pr.reason.empty()) {
       out += "    pooled: none (" + pr.reason + ")\n";
@@ -171,6 +197,7 @@ std::string textReport(const std::string& title, const AnalysisRecord& rec) {
       out += "    model " + (a.model_terms.empty() ? std::string("(no term)") : a.model_terms) + "; fit range τ " +
              num(a.fit_range.tau_min, 3) + "–" + (std::isfinite(a.fit_range.tau_max) ? num(a.fit_range.tau_max, 3) + " s" : std::string("end")) +
              " (" + a.fit_range.reason + ")\n";
+      if (!a.model_selection.empty()) out += "    " + a.model_selection + "\n";
       if (a.bias.floor.found)
         out += "    measured floor σ = " + num(a.bias.floor.dev, 4) + " [" + num(a.bias.floor.dev_lo, 3) + ", " +
                num(a.bias.floor.dev_hi, 3) + "] (95 %) at τ = " + num(a.bias.floor.tau, 3) + " s; σ_min " +

@@ -134,7 +134,7 @@ bool AnalysisSettings::operator==(const AnalysisSettings& o) const {
   return fit.method == o.fit.method && fit.terms == o.fit.terms && fit.gauss_markov == o.fit.gauss_markov &&
          fit.max_iterations == o.fit.max_iterations && fit.tolerance == o.fit.tolerance &&
          fit.identify_sigmas == o.fit.identify_sigmas && fit.bound_sigmas == o.fit.bound_sigmas &&
-         robust == o.robust && do_fit == o.do_fit && alpha == o.alpha && display_units == o.display_units;
+         select_terms == o.select_terms && robust == o.robust && do_fit == o.do_fit && alpha == o.alpha && display_units == o.display_units;
 }
 
 std::string formatTauGrid(const TauGrid& grid) {

@@ -209,8 +209,8 @@ Eigen::VectorXd markovTimeDerivative(const FitProblem& prob, double theta_gm, do
 }
 
 std::vector<double> markovTimeGrid(const FitProblem& prob) {
-  const double lo = prob.tau.front() / 3.0;
-  const double hi = prob.tau.back() * 3.0;
+  const double lo = prob.clampMarkovTime(prob.tau.front() / 3.0);
+  const double hi = prob.clampMarkovTime(prob.tau.back() * 3.0);
   std::vector<double> grid;
   const int count = 24;  // 3 per decade over a typical curve; refined afterwards
   for (int k = 0; k < count; ++k) grid.push_back(lo * std::pow(hi / lo, static_cast<double>(k) / (count - 1)));
@@ -558,7 +558,8 @@ void fillUpperBounds(const FitProblem& prob, const FitSolution& sol, const std::
     if (std::find(sol.params.begin(), sol.params.end(), id) != sol.params.end()) continue;
     std::vector<int> with = sol.params;
     with.push_back(id);
-    const double gm_time = id == kParamMarkovSigma ? std::sqrt(prob.tau.front() * prob.tau.back()) : sol.gm_time;
+    const double gm_time =
+        id == kParamMarkovSigma ? prob.clampMarkovTime(std::sqrt(prob.tau.front() * prob.tau.back())) : sol.gm_time;
     const Eigen::MatrixXd A = detail::basisMatrix(prob, with, gm_time);
     Eigen::MatrixXd mask = detail::regionMask(prob, with);
     const Eigen::Index last = mask.cols() - 1;
@@ -629,6 +630,15 @@ void fillQuality(const FitProblem& prob, const FitSolution& sol, const FitOption
                                                 : Eigen::VectorXd(detail::basisMatrix(prob, sol.params, sol.gm_time) * sol.theta);
   FitQuality& q = result.quality;
   q.chi2 = glsChi2(prob, sol.params, sol.theta, sol.gm_time, C);
+  {
+    // -2 log L: chi2 + log det of the covariance in U^4 (the fit works in units of prob.scale).
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(C);
+    double logdet = 2.0 * static_cast<double>(C.rows()) * std::log(prob.scale);
+    if (ldlt.info() == Eigen::Success)
+      for (Eigen::Index i = 0; i < C.rows(); ++i)
+        logdet += std::log(std::max(ldlt.vectorD()(i), std::numeric_limits<double>::min()));
+    q.deviance = ldlt.info() == Eigen::Success ? q.chi2 + logdet : std::numeric_limits<double>::quiet_NaN();
+  }
   q.dof = static_cast<int>(y.size()) - nfit;
   q.reduced_chi2 = q.dof > 0 ? q.chi2 / q.dof : 0.0;
   q.p_value = chi2PValue(q.chi2, q.dof);
@@ -798,6 +808,17 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
   }
   if (capped > 0)
     result.warnings.push_back(std::to_string(capped) + " point(s) had an edf above 1.5 T/tau; capped");
+  {
+    // Physical correlation times: at least 3 sample periods and the first fitted tau (a shorter
+    // one is white noise over the fitted range, and a sensor's own first-order low-pass is such
+    // a process: it would split the white noise between N and GM), at most a fifth of the record.
+    double tau0 = std::numeric_limits<double>::infinity();
+    for (std::size_t i : every)
+      if (curve[i].m > 0) tau0 = std::min(tau0, curve[i].tau / static_cast<double>(curve[i].m));
+    if (std::isfinite(tau0)) prob.gm_time_min = 3.0 * tau0;
+    if (!prob.tau.empty()) prob.gm_time_min = std::max(prob.gm_time_min, prob.tau.front());
+    if (total_time > 0.0) prob.gm_time_max = std::max(prob.gm_time_min, 0.2 * total_time);
+  }
   {
     // Work in units of the median sigma^2: the covariance (~ sigma^4) of any curve stays in range.
     std::vector<double> ys = prob.y;

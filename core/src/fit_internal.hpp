@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -29,6 +30,12 @@ struct FitProblem {
   bool exact_structure = false;            // the statistic is the overlapping AVAR
   // The structure's rows of the fitted points when the fit range leaves some out (empty: all).
   std::vector<Eigen::Index> structure_rows;
+  // A Gauss-Markov correlation time is physical within [gm_time_min, gm_time_max]: at least a few
+  // sample periods (shorter is white noise) and at most a fraction of the record (longer is a
+  // random walk over it). Every search and start value stays inside.
+  double gm_time_min = 0.0;
+  double gm_time_max = std::numeric_limits<double>::infinity();
+  [[nodiscard]] double clampMarkovTime(double t) const { return std::clamp(t, gm_time_min, gm_time_max); }
 };
 
 // A solution for one active set of linear parameters.

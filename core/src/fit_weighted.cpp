@@ -51,7 +51,8 @@ Pass solveAt(const FitProblem& prob, const std::vector<int>& params, double gm_t
 // or a bracket of 3x around the current value, then golden section in log T.
 double searchMarkovTime(const FitProblem& prob, const std::vector<int>& params, double current, bool grid,
                         const Whitener& w, const Eigen::VectorXd& yw, const Eigen::MatrixXd& mask, bool regions) {
-  const double t_lo = prob.tau.front() / 10.0, t_hi = prob.tau.back() * 10.0;
+  const double t_lo = prob.clampMarkovTime(prob.tau.front() / 10.0);
+  const double t_hi = prob.clampMarkovTime(prob.tau.back() * 10.0);
   auto f = [&](double lt) { return solveAt(prob, params, std::exp(lt), w, yw, mask, regions).cost; };
   double lo = std::log(std::max(t_lo, current / 3.0)), hi = std::log(std::min(t_hi, current * 3.0));
   if (grid) {
@@ -108,7 +109,7 @@ FitSolution solveWeighted(const FitProblem& prob, const std::vector<int>& params
 
   // Start: relative weights 1/y^2 (the paper's first step) on the smoothed curve, T from the
   // grid under them.
-  double gm_time = has_gm ? std::sqrt(prob.tau.front() * prob.tau.back()) : 1.0;
+  double gm_time = has_gm ? prob.clampMarkovTime(std::sqrt(prob.tau.front() * prob.tau.back())) : 1.0;
   {
     const Eigen::MatrixXd C0 = Eigen::MatrixXd((smoothedData(y).array().square()).matrix().asDiagonal());
     const Whitener w0(C0);

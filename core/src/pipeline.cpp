@@ -76,6 +76,150 @@ bool guardFit(std::span<const DevPoint> curve, const FitOptions& options, FitRes
   return false;
 }
 
+std::string joined(const std::vector<std::string>& names);
+
+// One axis's fit: the requested terms, with the detected range (every point when that range
+// leaves too few), the paper's weights when the GLS fit leaves the data (guardFit), and, with
+// AnalysisSettings::select_terms, the best extension by Q, R and one Gauss-Markov term.
+struct AxisFit {
+  FitResult fit;
+  FitOptions options;       // as fitted (the chosen terms)
+  bool fallback = false;    // guardFit replaced the GLS fit
+  bool range_dropped = false;  // the detected range left too few points: every point was used
+  std::string selection;    // how the terms were chosen ("" without selection)
+};
+
+Result<AxisFit> fitTerms(std::span<const DevPoint> curve, FitOptions fo, const FitRange& range) {
+  AxisFit out;
+  auto fit = fitNoiseModel(curve, fo);
+  if (!fit && fit.error().code == ErrorCode::TooShort && range.tau_min > 0.0 && range.automatic) {
+    fo.range = TauRange{};  // the detected range leaves too few points: fit them all
+    out.range_dropped = true;
+    fit = fitNoiseModel(curve, fo);
+  }
+  if (!fit) return fit.error();
+  out.fallback = guardFit(curve, fo, *fit);
+  out.fit = std::move(*fit);
+  out.options = fo;
+  return out;
+}
+
+// Parameters the fit determined (a Gauss-Markov term counts sigma and T).
+int identifiedParameters(const FitResult& f) {
+  int k = 0;
+  for (const Coefficient& c : f.coefficients) k += c.identified ? 1 : 0;
+  return k + (f.markov_sigma.identified ? 2 : 0);
+}
+
+// BIC of a GLS fit: chi^2 under the model's own covariance + k ln(points). The Gaussian deviance
+// (chi^2 + log det C, FitQuality::deviance) would be the textbook -2 log L, but the long-tau
+// estimates have a few edf and are far from Gaussian: on simulations with known truth it rewarded
+// the deterministic ramp R (no variance of its own) and claimed it in half the runs that had none
+// (N+B+K+GM, 6 seeds), where chi^2 claimed it in none.
+double selectionCriterion(const FitResult& f) {
+  return f.quality.chi2 + identifiedParameters(f) * std::log(std::max(2, f.points_used));
+}
+
+std::string candidateLine(const AxisFit& c) {
+  const std::string name = joined(modelTermNames(c.fit.model));
+  return (name.empty() ? std::string("(no term)") : name) + " (χ²/dof " + formatNumber(c.fit.quality.reduced_chi2, 3) + ", BIC " +
+         formatNumber(selectionCriterion(c.fit), 4) + (c.fit.quality.adequate ? ", adequate)" : ", not adequate)");
+}
+
+// Whether candidate a is preferred to b: adequate before not adequate, then the lower BIC.
+bool preferred(const FitResult& a, const FitResult& b) {
+  if (a.quality.adequate != b.quality.adequate) return a.quality.adequate;
+  return selectionCriterion(a) < selectionCriterion(b);
+}
+
+Result<AxisFit> fitAxis(std::span<const DevPoint> curve, const FitOptions& fo, const FitRange& range, bool select) {
+  auto base = fitTerms(curve, fo, range);
+  if (!base) return base;
+  const bool regions = std::any_of(fo.regions.begin(), fo.regions.end(), [](const auto& r) { return r.has_value(); });
+  if (!select || fo.method != FitMethod::Weighted || regions) return base;
+  // Stepwise selection from the requested terms. Each round tries every move on the current set:
+  // add Q, R or one Gauss-Markov term, or swap the rising term (K for R or R for K: over the
+  // few long-tau points of a record the two can stand in for each other), and keeps the
+  // preferred candidate when it beats the current set. A move counts only when the data
+  // determine the term it brings in. Candidates are screened with a few GLS reweighting steps per
+  // solve; the chosen set is refitted in full.
+  constexpr int kGm = kNumTerms;  // index of the Gauss-Markov toggle
+  auto has = [](const FitOptions& o, int t) {
+    return t == kGm ? o.gauss_markov : o.terms[static_cast<std::size_t>(t)];
+  };
+  auto set = [](FitOptions& o, int t, bool on) {
+    if (t == kGm) o.gauss_markov = on;
+    else o.terms[static_cast<std::size_t>(t)] = on;
+  };
+  // A Gauss-Markov term counts only as a hump inside the fitted taus: its Allan variance peaks
+  // near 1.9 T, so T within [2 tau_first, tau_last / 2]. One at the edge of the range describes
+  // the curve's end (a sensor's low-pass tail at the short end, the drift at the long end), where
+  // it would take a share of N or K.
+  auto identified = [](const FitResult& f, int t) {
+    if (t != kGm) return f.coefficients[static_cast<std::size_t>(t)].identified;
+    const double T = f.markov_time.value;
+    return f.markov_sigma.identified && T >= 2.0 * f.tau_first && T <= 0.5 * f.tau_last;
+  };
+  const int q = termIndex(Term::Q), k = termIndex(Term::K), r = termIndex(Term::R);
+  constexpr int kScreenSteps = 3;
+  std::vector<std::string> tried;
+  std::vector<FitOptions> seen{fo};
+  auto wasSeen = [&](const FitOptions& o) {
+    return std::any_of(seen.begin(), seen.end(), [&](const FitOptions& x) { return x.terms == o.terms && x.gauss_markov == o.gauss_markov; });
+  };
+  AxisFit current = std::move(*base);
+  FitOptions current_set = fo;
+  bool changed = false;
+  for (int round = 0; round < 4; ++round) {
+    std::vector<std::pair<int, int>> moves;  // (term brought in, term taken out or -1)
+    for (int t : {q, r, kGm})
+      if (!has(current_set, t)) moves.emplace_back(t, -1);
+    if (has(current_set, k) && !has(current_set, r)) moves.emplace_back(r, k);
+    if (has(current_set, r) && !has(current_set, k)) moves.emplace_back(k, r);
+    std::optional<AxisFit> best;
+    FitOptions best_set;
+    for (const auto& [in, out] : moves) {
+      FitOptions c = current_set;
+      set(c, in, true);
+      if (out >= 0) set(c, out, false);
+      if (wasSeen(c)) continue;
+      seen.push_back(c);
+      if (c.reweight_steps == 0) c.reweight_steps = kScreenSteps;
+      auto fit = fitTerms(curve, c, range);
+      if (!fit) {
+        if (fit.error().code == ErrorCode::Cancelled) return fit.error();
+        continue;  // e.g. too few points for the larger set
+      }
+      const bool brought = identified(fit->fit, in);
+      tried.push_back(candidateLine(*fit) + (brought ? "" : ", the term it brings in not identified"));
+      if (!brought) continue;
+      if (!best || preferred(fit->fit, best->fit)) {
+        best = std::move(*fit);
+        best_set = c;
+      }
+    }
+    if (!best || !preferred(best->fit, current.fit)) break;
+    tried.push_back(candidateLine(current));
+    current = std::move(*best);
+    current_set = best_set;
+    changed = true;
+  }
+  if (changed) {
+    // The chosen set, fitted in full (every reweighting step).
+    current_set.reweight_steps = fo.reweight_steps;
+    auto full = fitTerms(curve, current_set, range);
+    if (!full) return full.error();
+    current = std::move(*full);
+  }
+  const std::string mine = candidateLine(current);
+  std::string others;
+  for (const auto& t : tried)
+    if (t != mine && others.find(t) == std::string::npos) others += (others.empty() ? "" : "; ") + t;
+  current.selection = "model " + mine + " chosen by stepwise selection (adequate first, then the lowest BIC = χ² + k ln n)" +
+                      (others.empty() ? std::string() : "; also tried: " + others);
+  return current;
+}
+
 // The runs' curves averaged point by point (the same m on every run): sigma^2 weighted by each
 // point's number of terms, n and edf summed, so that the fit's covariance is that of the mean.
 std::optional<std::vector<DevPoint>> pooledCurve(const std::vector<const AxisRecord*>& runs, std::string& why) {
@@ -225,16 +369,16 @@ void pooledFit(const AnalysisRecord& rec, const std::vector<std::optional<FitRes
   if (!curve) return;
   FitRange range;
   const FitOptions fo = curveFitOptions(*curve, sm.axis, runs.front()->unit, s, &range);
-  auto fit = fitNoiseModel(*curve, fo);
-  if (!fit) {
-    out.reason = "the pooled fit failed: " + fit.error().message;
+  auto chosen = fitAxis(*curve, fo, range, s.select_terms);
+  if (!chosen) {
+    out.reason = "the pooled fit failed: " + chosen.error().message;
     return;
   }
-  guardFit(*curve, fo, *fit);
+  const FitResult* fit = &chosen->fit;
   auto bias = biasAccuracy(*fit);
   AxisRecord tmp;
   tmp.curve = *curve;
-  setAxisFit(tmp, *fit, bias ? &*bias : nullptr, fo);
+  setAxisFit(tmp, *fit, bias ? &*bias : nullptr, chosen->options);
   out.found = true;
   out.terms = std::move(tmp.terms);
   out.quality = tmp.fit_quality;
@@ -264,30 +408,27 @@ Status fitRecord(AnalysisRecord& rec, const AnalysisSettings& settings, const Pr
     }
     const std::string who = a.run + " / " + a.axis + ": ";
     FitRange range;
-    FitOptions fo = curveFitOptions(a.curve, a.axis, a.unit, s, &range);
-    auto fit = fitNoiseModel(a.curve, fo);
-    if (!fit && fit.error().code == ErrorCode::TooShort && range.tau_min > 0.0 && range.automatic) {
-      fo.range = TauRange{};  // the detected range leaves too few points: fit them all
-      fit = fitNoiseModel(a.curve, fo);
-    }
-    if (!fit) {
-      if (fit.error().code == ErrorCode::Cancelled) return fit.error();
-      a.fit_error = fit.error().message;
-      rec.notes.push_back(who + "fit failed: " + fit.error().message);
+    const FitOptions fo = curveFitOptions(a.curve, a.axis, a.unit, s, &range);
+    auto chosen = fitAxis(a.curve, fo, range, s.select_terms);
+    if (!chosen) {
+      if (chosen.error().code == ErrorCode::Cancelled) return chosen.error();
+      a.fit_error = chosen.error().message;
+      rec.notes.push_back(who + "fit failed: " + chosen.error().message);
       continue;
     }
-    const bool fallback = guardFit(a.curve, fo, *fit);
-    auto bias = biasAccuracy(*fit);
+    const FitResult& fit = chosen->fit;
+    auto bias = biasAccuracy(fit);
     if (!bias) rec.notes.push_back(who + "bias accuracy: " + bias.error().message);
-    setAxisFit(a, *fit, bias ? &*bias : nullptr, fo);
+    setAxisFit(a, fit, bias ? &*bias : nullptr, chosen->options);
     a.fit_range = range;
-    if (fo.range.tau_min != range.tau_min) {
+    if (chosen->range_dropped) {
       a.fit_range = FitRange{};
       a.fit_range.reason = "the detected range left too few points: every point is used";
     }
-    a.model_terms = joined(modelTermNames(fit->model));
-    a.fit_fallback = fallback;
-    fits[i] = std::move(*fit);
+    a.model_terms = joined(modelTermNames(fit.model));
+    a.model_selection = chosen->selection;
+    a.fit_fallback = chosen->fallback;
+    fits[i] = std::move(chosen->fit);
     for (const auto& w : fits[i]->warnings) rec.notes.push_back(who + w);
     if (!reportProgress(progress, static_cast<double>(i + 1) / static_cast<double>(total))) return Error::cancelled();
   }

@@ -96,6 +96,7 @@ void clearAxisFit(AxisRecord& a) {
   a.fit_quality = FitQuality{};
   a.fit_range = FitRange{};
   a.model_terms.clear();
+  a.model_selection.clear();
   a.fit_fallback = false;
   a.sigma_kind.clear();
   a.fit_points = 0;
@@ -195,10 +196,19 @@ SourceRecord makeSourceRecord(const ImportSummary& summary) {
 }
 
 std::vector<AxisSummary> runToRunSummary(const std::vector<AxisRecord>& axes, const FitOptions& fit, double alpha) {
-  std::vector<std::string> quantities = enabledTermNames(fit);
-  if (fit.gauss_markov) {
-    quantities.pop_back();  // "GM" is two parameters
-    quantities.emplace_back("GM_sigma");
+  // The requested terms, and those model selection added on some axis (Q..R order, then GM).
+  std::vector<std::string> quantities;
+  bool gm = fit.gauss_markov;
+  for (Term t : kAllTerms) {
+    bool used = fit.terms[static_cast<std::size_t>(termIndex(t))];
+    for (const auto& a : axes)
+      for (const auto& tr : a.terms) used = used || tr.term == t;
+    if (used) quantities.emplace_back(termName(t));
+  }
+  for (const auto& a : axes)
+    for (const auto& p : a.params) gm = gm || p.name == "GM_sigma";
+  if (gm) {
+    quantities.emplace_back("GM_sigma");  // "GM" is two parameters
     quantities.emplace_back("GM_T");
   }
   for (const char* q : {"tau_opt", "bias_var_min", "bias_sigma_min"}) quantities.emplace_back(q);

@@ -55,6 +55,7 @@ Value settingsToJson(const AnalysisSettings& s) {
     if (s.fit.terms[static_cast<std::size_t>(termIndex(t))]) terms.push(termName(t));
   o.set("terms", std::move(terms));
   o.set("gauss_markov", s.fit.gauss_markov);
+  o.set("select_terms", s.select_terms);
   o.set("method", fitMethodName(s.fit.method));
   Value regions = Value::object();
   for (Term t : kAllTerms) {
@@ -126,6 +127,8 @@ AnalysisSettings settingsFromJson(Reader& r, const Value& o, const std::string& 
   }
   s.curves.ci_level = r.number(o, "ci_level", p);
   s.robust = r.boolean(o, "robust", p, true);
+  // Projects written before model selection fitted exactly their terms.
+  s.select_terms = r.boolean(o, "select_terms", p, true, false);
   s.fit.terms.fill(false);
   for (const auto& t : r.strings(o, "terms", p)) {
     auto term = parseTerm(t);
@@ -445,6 +448,7 @@ void fitToJson(const AxisRecord& a, Value& ax) {
                             .set("automatic", fr.automatic)
                             .set("points_left_out", fr.points_left_out));
     ax.set("model_terms", a.model_terms);
+    ax.set("model_selection", a.model_selection);
     ax.set("fit_fallback", a.fit_fallback);
   }
   ax.set("sigma_kind", a.sigma_kind);
@@ -514,6 +518,7 @@ void fitFromJson(Reader& r, const Value& ao, const std::string& ap, AxisRecord& 
     a.fit_range.points_left_out = static_cast<int>(r.integer(o, "points_left_out", fp, true));
   }
   a.model_terms = r.string(ao, "model_terms", ap, true);
+  a.model_selection = r.string(ao, "model_selection", ap, true);
   a.fit_fallback = r.boolean(ao, "fit_fallback", ap, true);
   a.sigma_kind = r.string(ao, "sigma_kind", ap, true);
   a.fit_points = static_cast<int>(r.integer(ao, "points", ap, true));

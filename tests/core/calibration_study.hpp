@@ -1,4 +1,4 @@
-// The calibration study of the default analysis (band-limit detection + model selection + fit):
+// The calibration study of the default analysis (the pipeline: fit range detection + GLS fit):
 // simulated 3 h logs at 100 Hz with known truth, flicker generated as a sum of Gauss-Markov
 // processes (not the fit's own B term). For every term it counts how often the term is identified,
 // how often the truth lies inside the reported 2 sigma when identified, and how often a term the
@@ -9,13 +9,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <string>
 #include <vector>
 
-#include "allanite/model_select.hpp"
+#include "allanite/pipeline.hpp"
 #include "allanite/simulate.hpp"
 #include "allanite/statistics.hpp"
 
@@ -57,12 +58,17 @@ struct TermTally {
   int identified = 0;  // runs where the term was identified
   int inside = 0;      // ... and the truth was inside value +- 2 sigma
   double z2 = 0.0;     // sum of squared (value - truth) / sigma over identified runs
+  double estimate_sum = 0.0;  // sum of estimate / truth over every run (identified or not)
+  int estimates = 0;
+  int bounded = 0;      // runs where the term was not identified and an upper bound was given
+  int bound_holds = 0;  // ... and the truth was below it
 };
 
 struct CaseTally {
   int runs = 0;
   std::map<std::string, TermTally> terms;  // "Q".."R", "GM_sigma", "GM_T"
   std::map<std::string, int> chosen;       // model_terms -> count
+  int adequate = 0;                        // runs whose fit was adequate
 };
 
 inline void tallyTerm(CaseTally& t, const std::string& name, bool identified, double value, double sigma, double truth) {
@@ -75,34 +81,57 @@ inline void tallyTerm(CaseTally& t, const std::string& name, bool identified, do
   }
 }
 
-inline void runCase(const CalibrationCase& c, int seeds, CaseTally& t) {
-  for (int s = 0; s < seeds; ++s) {
-    SimulationSpec spec;
-    spec.rate_hz = 100.0;
-    spec.duration_s = 3 * 3600.0;
-    spec.noise = {c.truth};
-    spec.seed = 4200 + static_cast<std::uint64_t>(s);
-    auto run = simulateRun(spec);
-    ASSERT_TRUE(run.ok());
-    StatOptions so;
-    so.grid.kind = TauGridKind::Many;
-    auto curve = computeStatistic(run->axes.front(), so);
-    ASSERT_TRUE(curve.ok()) << curve.error().message;
-    auto sel = selectNoiseModel(*curve);
-    ASSERT_TRUE(sel.ok()) << sel.error().message;
-    ++t.runs;
-    ++t.chosen[sel->terms.name()];
-    const double truth[kNumTerms] = {c.truth.Q, c.truth.N, c.truth.B, c.truth.K, c.truth.R};
-    for (Term term : kAllTerms) {
-      const Coefficient& k = sel->fit.coefficient(term);
-      tallyTerm(t, std::string(termName(term)), k.identified, k.value, k.sigma, truth[termIndex(term)]);
+// One seed of a case through the default analysis: the pipeline's analyze() with default settings
+// (OADEV on the many grid, fit range detection, GLS fit, bias accuracy), exactly as the CLI and
+// the workbench run it.
+inline void runSeed(const CalibrationCase& c, int s, CaseTally& t) {
+  SimulationSpec spec;
+  spec.rate_hz = 100.0;
+  spec.duration_s = 3 * 3600.0;
+  spec.noise = {c.truth};
+  spec.seed = 4200 + static_cast<std::uint64_t>(s);
+  const SimulationSpec specs[] = {spec};
+  auto session = simulateSession("calibration", specs);
+  ASSERT_TRUE(session.ok()) << session.error().message;
+  auto rec = analyze(*session, AnalysisSettings{});
+  ASSERT_TRUE(rec.ok()) << rec.error().message;
+  ASSERT_EQ(rec->axes.size(), 1u);
+  const AxisRecord& a = rec->axes.front();
+  ASSERT_TRUE(a.has_fit) << a.fit_error;
+  ++t.runs;
+  ++t.chosen[a.model_terms];
+  t.adequate += a.fit_quality.adequate ? 1 : 0;
+  const double truth[kNumTerms] = {c.truth.Q, c.truth.N, c.truth.B, c.truth.K, c.truth.R};
+  for (Term term : kAllTerms) {
+    const double tv = truth[termIndex(term)];
+    const auto it = std::find_if(a.terms.begin(), a.terms.end(), [&](const TermRecord& r) { return r.term == term; });
+    if (it == a.terms.end()) {
+      t.terms[std::string(termName(term))];  // asked for nowhere: counted as not identified
+      continue;
     }
-    const bool gm = !sel->markov.empty() && sel->markov[0].sigma.identified;
-    const double gs = c.truth.gauss_markov ? c.truth.gauss_markov->sigma : 0.0;
-    const double gt = c.truth.gauss_markov ? c.truth.gauss_markov->correlation : 0.0;
-    tallyTerm(t, "GM_sigma", gm, gm ? sel->markov[0].sigma.value : 0.0, gm ? sel->markov[0].sigma.sigma : 0.0, gs);
-    tallyTerm(t, "GM_T", gm, gm ? sel->markov[0].correlation.value : 0.0, gm ? sel->markov[0].correlation.sigma : 0.0, gt);
+    tallyTerm(t, std::string(termName(term)), it->determined, it->coefficient.value, it->sigma, tv);
+    TermTally& x = t.terms[std::string(termName(term))];
+    if (tv > 0.0 && std::isfinite(it->estimate)) {
+      x.estimate_sum += it->estimate / tv;
+      ++x.estimates;
+      if (!it->determined && std::isfinite(it->upper_bound)) {
+        ++x.bounded;
+        x.bound_holds += tv <= it->upper_bound ? 1 : 0;
+      }
+    }
   }
+  // The Gauss-Markov term, when the fit has one (model selection adds it where the data ask).
+  const double gs = c.truth.gauss_markov ? c.truth.gauss_markov->sigma : 0.0;
+  const double gt = c.truth.gauss_markov ? c.truth.gauss_markov->correlation : 0.0;
+  for (const auto& [name, truth] : {std::pair<std::string, double>{"GM_sigma", gs}, {"GM_T", gt}}) {
+    const auto p = std::find_if(a.params.begin(), a.params.end(), [&](const ParamRecord& x) { return x.name == name; });
+    const bool id = p != a.params.end() && p->determined;
+    tallyTerm(t, name, id, id ? p->value.value : 0.0, id ? p->sigma : 0.0, truth);
+  }
+}
+
+inline void runCase(const CalibrationCase& c, int seeds, CaseTally& t) {
+  for (int s = 0; s < seeds; ++s) runSeed(c, s, t);
 }
 
 inline bool present(const CalibrationCase& c, const std::string& term) {
@@ -113,14 +142,16 @@ inline bool present(const CalibrationCase& c, const std::string& term) {
 
 // Prints one block of the study's table.
 inline void printCase(const CalibrationCase& c, const CaseTally& t) {
-  std::printf("case %s: %d runs; chosen sets:", c.name.c_str(), t.runs);
+  std::printf("case %s: %d runs, %d adequate; fitted models:", c.name.c_str(), t.runs, t.adequate);
   for (const auto& [k, v] : t.chosen) std::printf(" %s x%d", k.c_str(), v);
-  std::printf("\n  %-9s %-8s %-11s %-14s %s\n", "term", "truth", "identified", "inside 2sigma", "rms z");
+  std::printf("\n  %-9s %-8s %-11s %-14s %-6s %-10s %s\n", "term", "truth", "identified", "inside 2sigma", "rms z",
+              "mean/truth", "bound holds");
   for (const auto& [name, x] : t.terms) {
     if (present(c, name))
-      std::printf("  %-9s %-8s %3d/%-7d %3d/%-3d %5.1f%%  %.2f\n", name.c_str(), "present", x.identified, t.runs, x.inside,
-                  x.identified, x.identified ? 100.0 * x.inside / x.identified : 0.0,
-                  x.identified ? std::sqrt(x.z2 / x.identified) : 0.0);
+      std::printf("  %-9s %-8s %3d/%-7d %3d/%-3d %5.1f%%  %-6.2f %-10.3f %d/%d\n", name.c_str(), "present", x.identified,
+                  t.runs, x.inside, x.identified, x.identified ? 100.0 * x.inside / x.identified : 0.0,
+                  x.identified ? std::sqrt(x.z2 / x.identified) : 0.0,
+                  x.estimates ? x.estimate_sum / x.estimates : 0.0, x.bound_holds, x.bounded);
     else
       std::printf("  %-9s %-8s %3d/%-7d (claimed %.1f%%)\n", name.c_str(), "absent", x.identified, t.runs,
                   100.0 * x.identified / std::max(1, t.runs));

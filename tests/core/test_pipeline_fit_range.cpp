@@ -58,7 +58,7 @@ TEST(PipelineFitRange, BandLimitedShortEndIsLeftOutByDefault) {
   EXPECT_EQ(a.model_terms.find('N'), 0u) << a.model_terms;
   // Without the bent points N comes out at its truth; with every point it is pulled down.
   const double n_default = fittedN(a);
-  EXPECT_NEAR(n_default / 1e-3, 1.0, 0.06);  // a first-order filter's 1/tau tail reaches past the cut
+  EXPECT_NEAR(n_default / 1e-3, 1.0, 0.06) << a.model_terms << "\n" << a.model_selection;  // a first-order filter's 1/tau tail reaches past the cut
   AnalysisSettings every = settings;
   every.fit_range = TauRange{};
   auto all = analyze(s, every);

@@ -39,6 +39,7 @@ AnalysisSettings pipeline() {
   o.curves.stat = Statistic::Oadev;
   o.curves.grid = *parseTauGrid("octave");
   o.fit.terms = {false, true, false, true, false};  // N and K only
+  o.select_terms = false;  // exactly these (model selection: test_pipeline_select)
   return o;
 }
 

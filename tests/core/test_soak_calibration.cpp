@@ -2,15 +2,20 @@
 // The full calibration study: 50 seeds per case (ctest label soak; about 4 minutes on 2 cores).
 // For every identified term the truth must lie inside the reported 2 sigma in 90-98 % of the runs
 // where it is identified, and a term the truth does not have may be claimed in at most 5 %.
+#include <cstdlib>
+
 #include "calibration_study.hpp"
 
 using namespace allanite;
 using namespace allanite::test;
 
 TEST(SoakCalibration, CoverageAndFalseClaims) {
+  // ALLANITE_CALIBRATION_SEEDS overrides the 50 seeds per case (a quicker look while developing).
+  const char* env = std::getenv("ALLANITE_CALIBRATION_SEEDS");
+  const int seeds = env ? std::max(1, std::atoi(env)) : 50;
   for (const auto& c : calibrationCases()) {
     CaseTally t;
-    runCase(c, 50, t);
+    runCase(c, seeds, t);
     printCase(c, t);
     for (const auto& [name, x] : t.terms) {
       if (present(c, name)) {

@@ -110,6 +110,9 @@ struct AxisRecord {
   FitQuality fit_quality;           // GLS χ², p-value, adequate, misfit bands (meaningful with has_fit)
   FitRange fit_range;               // the τ range fitted and why (detected or the user's)
   std::string model_terms;          // the terms of the fitted model, "N,B,K" ("" without a fit)
+  // How the terms were chosen (AnalysisSettings::select_terms): the chosen set and the other
+  // candidates with their chi^2/dof, BIC and adequacy ("" when the terms were given).
+  std::string model_selection;
   // The fit first landed outside the data (most points outside the model's band, the model far
   // from the curve's floor) and was redone with the paper's relative weights: said in fit_warnings.
   bool fit_fallback = false;

@@ -36,6 +36,14 @@ struct AnalysisSettings {
   // out the band-limited short-tau end (detectFitRange, fit_range.hpp); a range is the user's
   // (TauRange{} = every point).
   std::optional<TauRange> fit_range;
+  // Model selection: fit.terms (and fit.gauss_markov) are always fitted, and the pipeline adds Q,
+  // R and one Gauss-Markov term (physical correlation time) where the data ask for them: every
+  // candidate set is a GLS fit under its own covariance, a candidate counts only when each term
+  // it adds is identified, and the lowest BIC among the adequate candidates wins (the lowest of
+  // all when none is adequate). Off: exactly fit.terms (the CLI's --terms / --gauss-markov).
+  // Only the weighted (GLS) method without regions selects: the paper's method and hand-placed
+  // regions fit what they are given.
+  bool select_terms = true;
   // ADEV / OADEV by the robust M-estimator (robust_allan.hpp), with its own intervals.
   bool robust = false;
   bool do_fit = true;       // false: curves only (no fit, bias accuracy or run-to-run table)

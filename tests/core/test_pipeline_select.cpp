@@ -1,0 +1,140 @@
+// Model selection in the pipeline (issue 10): by default the requested terms are extended by Q, R
+// or a Gauss-Markov term where the data ask for them (AnalysisSettings::select_terms), said per
+// axis in model_selection; --terms (select_terms = false), regions and the paper's method fit
+// exactly what they are given; the setting survives the project JSON.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "allanite/pipeline.hpp"
+#include "allanite/record_json.hpp"
+#include "allanite/simulate.hpp"
+
+using namespace allanite;
+
+namespace {
+
+Session simulated(const AxisNoise& n, std::uint64_t seed, double duration_s = 3 * 3600.0) {
+  SimulationSpec spec;
+  spec.rate_hz = 100.0;
+  spec.duration_s = duration_s;
+  spec.seed = seed;
+  spec.noise = {n};
+  std::vector<SimulationSpec> runs{spec};
+  auto s = simulateSession("select", runs);
+  EXPECT_TRUE(s.ok());
+  return s.ok() ? *s : Session{};
+}
+
+const TermRecord* termOf(const AxisRecord& a, Term t) {
+  for (const auto& x : a.terms)
+    if (x.term == t) return &x;
+  return nullptr;
+}
+
+const ParamRecord* paramOf(const AxisRecord& a, const std::string& name) {
+  for (const auto& p : a.params)
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+AxisRecord analyzed(const Session& s, const AnalysisSettings& settings) {
+  auto rec = analyze(s, settings);
+  EXPECT_TRUE(rec.ok()) << (rec.ok() ? std::string() : rec.error().message);
+  if (!rec.ok() || rec->axes.empty()) return AxisRecord{};
+  EXPECT_TRUE(rec->axes.front().has_fit) << rec->axes.front().fit_error;
+  return rec->axes.front();
+}
+
+}  // namespace
+
+TEST(PipelineSelect, QuantisationNoiseIsAddedWhereTheDataAskForIt) {
+  AxisNoise n;
+  n.Q = 2e-4;  // dominates the white noise up to tau ~ 0.04 s
+  n.N = 1e-3;
+  const Session s = simulated(n, 31, 3600.0);
+  const AxisRecord a = analyzed(s, AnalysisSettings{});
+  EXPECT_NE(a.model_terms.find('Q'), std::string::npos) << a.model_terms << "\n" << a.model_selection;
+  EXPECT_FALSE(a.model_selection.empty());
+  EXPECT_TRUE(a.fit_quality.adequate) << a.fit_quality.reduced_chi2;
+  const TermRecord* q = termOf(a, Term::Q);
+  const TermRecord* w = termOf(a, Term::N);
+  ASSERT_TRUE(q && q->determined && w && w->determined);
+  EXPECT_NEAR(q->coefficient.value, n.Q, 3.0 * q->sigma);
+  EXPECT_NEAR(w->coefficient.value, n.N, 3.0 * w->sigma);
+
+  // Without selection the same curve is fitted with N, B, K only: N absorbs Q and misses.
+  AnalysisSettings fixed;
+  fixed.select_terms = false;
+  const AxisRecord b = analyzed(s, fixed);
+  EXPECT_EQ(b.model_terms.find('Q'), std::string::npos) << b.model_terms;
+  EXPECT_TRUE(b.model_selection.empty());
+  const TermRecord* w2 = termOf(b, Term::N);
+  ASSERT_TRUE(w2 && w2->determined);
+  EXPECT_GT(std::abs(w2->coefficient.value - n.N), 3.0 * w2->sigma);
+}
+
+TEST(PipelineSelect, GaussMarkovHumpIsAddedWithAPhysicalCorrelationTime) {
+  AxisNoise n;
+  n.N = 1e-3;
+  n.gauss_markov = GaussMarkov{1e-3, 20.0};
+  const Session s = simulated(n, 32);
+  const AxisRecord a = analyzed(s, AnalysisSettings{});
+  EXPECT_NE(a.model_terms.find("GM1"), std::string::npos) << a.model_terms << "\n" << a.model_selection;
+  const ParamRecord* sigma = paramOf(a, "GM_sigma");
+  const ParamRecord* time = paramOf(a, "GM_T");
+  ASSERT_TRUE(sigma && time);
+  ASSERT_TRUE(sigma->determined && time->determined);
+  EXPECT_NEAR(time->value.value, 20.0, 3.0 * time->sigma + 0.2 * 20.0);
+  EXPECT_NEAR(sigma->value.value, 1e-3, 3.0 * sigma->sigma + 0.1e-3);
+  EXPECT_GE(time->value.value, 3.0 * 0.01);  // never below a few sample periods
+  EXPECT_TRUE(a.fit_quality.adequate) << a.fit_quality.reduced_chi2;
+}
+
+TEST(PipelineSelect, WhiteNoiseStaysWhite) {
+  AxisNoise n;
+  n.N = 1e-3;
+  for (std::uint64_t seed : {41u, 42u}) {
+    const AxisRecord a = analyzed(simulated(n, seed, 3600.0), AnalysisSettings{});
+    EXPECT_EQ(a.model_terms, "N") << a.model_selection;
+  }
+}
+
+TEST(PipelineSelect, RegionsAndThePaperMethodFitWhatTheyAreGiven) {
+  AxisNoise n;
+  n.Q = 2e-4;
+  n.N = 1e-3;
+  const Session s = simulated(n, 31, 3600.0);
+  AnalysisSettings paper;
+  paper.fit.method = FitMethod::Paper;
+  EXPECT_TRUE(analyzed(s, paper).model_selection.empty());
+  AnalysisSettings region;
+  region.fit.regions[static_cast<std::size_t>(termIndex(Term::N))] = TauRange{0.1, 100.0};
+  const AxisRecord a = analyzed(s, region);
+  EXPECT_TRUE(a.model_selection.empty());
+  EXPECT_EQ(a.model_terms.find('Q'), std::string::npos) << a.model_terms;
+}
+
+TEST(PipelineSelect, TheSettingSurvivesTheProjectJson) {
+  // A project written before model selection has no select_terms: it fitted exactly its terms.
+  {
+    json::Value o = settingsToJson(AnalysisSettings{});
+    json::Value without = json::Value::object();
+    for (const auto& [k, v] : o.members())
+      if (k != "select_terms") without.set(k, v);
+    json::Reader reader;
+    EXPECT_FALSE(settingsFromJson(reader, without, "analysis").select_terms);
+  }
+  for (bool select : {true, false}) {
+    AnalysisSettings s;
+    s.select_terms = select;
+    json::Reader reader;
+    const AnalysisSettings back = settingsFromJson(reader, settingsToJson(s), "analysis");
+    ASSERT_FALSE(reader.failed()) << reader.error();
+    EXPECT_EQ(back.select_terms, select);
+    EXPECT_TRUE(back == s);
+  }
+}
