@@ -4,43 +4,48 @@
 <context>
     <name>AllanPlot</name>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="175"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="183"/>
         <source>%1 region</source>
         <translation>Область %1</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="176"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="184"/>
         <source>%1 region · %2</source>
         <translation>Область %1 · %2</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="187"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="195"/>
         <source>non-Gaussian: interval unreliable</source>
         <translation>негаусові: інтервал ненадійний</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="249"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="253"/>
+        <source>%1 fit (%2)</source>
+        <translation>%1 підгонка (%2)</translation>
+    </message>
+    <message>
+        <location filename="../ui/plot/allan_plot.cpp" line="263"/>
         <source>Averaging time τ (s)</source>
         <translation>Час усереднення τ (с)</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="250"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="264"/>
         <source>Allan deviation σ(τ)</source>
         <translation>Девіація Аллана σ(τ)</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="432"/>
-        <location filename="../ui/plot/allan_plot.cpp" line="444"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="446"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="458"/>
         <source>fitted model</source>
         <translation>підібрана модель</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="463"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="477"/>
         <source>%1 term</source>
         <translation>складова %1</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="475"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="489"/>
         <source>τ_opt (minimum)</source>
         <translation>τ_opt (мінімум)</translation>
     </message>
@@ -48,17 +53,17 @@
 <context>
     <name>AnalysisDocument</name>
     <message>
-        <location filename="../ui/model/analysis_document.cpp" line="170"/>
+        <location filename="../ui/model/analysis_document.cpp" line="162"/>
         <source>the added runs&apos; axes (%1) differ from the session&apos;s (%2)</source>
         <translation>осі доданих записів (%1) відрізняються від осей сеансу (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/model/analysis_document.cpp" line="183"/>
+        <location filename="../ui/model/analysis_document.cpp" line="175"/>
         <source>added runs must be imported with the session&apos;s import options</source>
         <translation>додані записи слід імпортувати з параметрами імпорту сеансу</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/model/analysis_document.cpp" line="200"/>
+        <location filename="../ui/model/analysis_document.cpp" line="192"/>
         <source>%n run(s)</source>
         <translation>
             <numerusform>%n запис</numerusform>
@@ -128,12 +133,7 @@
         <translation>%1 (класична)</translation>
     </message>
     <message>
-        <location filename="../ui/model/plot_content.cpp" line="55"/>
-        <source>%1 fit (%2)</source>
-        <translation>%1 підгонка (%2)</translation>
-    </message>
-    <message>
-        <location filename="../ui/model/plot_content.cpp" line="66"/>
+        <location filename="../ui/model/plot_content.cpp" line="63"/>
         <source>%1: the data leave the model&apos;s 95 % band here</source>
         <translation>%1: тут дані виходять за 95 % смугу моделі</translation>
     </message>
@@ -239,53 +239,47 @@
 <context>
     <name>RecordPlot</name>
     <message>
-        <location filename="../ui/export/record_plot.cpp" line="89"/>
+        <location filename="../ui/export/record_plot.cpp" line="72"/>
         <source>Allan deviation</source>
         <translation>Девіація Аллана</translation>
     </message>
     <message>
-        <location filename="../ui/export/record_plot.cpp" line="90"/>
+        <location filename="../ui/export/record_plot.cpp" line="73"/>
         <source>Overlapping Allan deviation</source>
         <translation>Девіація Аллана з перекриттям</translation>
     </message>
     <message>
-        <location filename="../ui/export/record_plot.cpp" line="91"/>
+        <location filename="../ui/export/record_plot.cpp" line="74"/>
         <source>Modified Allan deviation</source>
         <translation>Модифікована девіація Аллана</translation>
     </message>
     <message>
-        <location filename="../ui/export/record_plot.cpp" line="92"/>
+        <location filename="../ui/export/record_plot.cpp" line="75"/>
         <source>Time deviation</source>
         <translation>Часова девіація</translation>
     </message>
     <message>
-        <location filename="../ui/export/record_plot.cpp" line="93"/>
+        <location filename="../ui/export/record_plot.cpp" line="76"/>
         <source>Hadamard deviation</source>
         <translation>Девіація Адамара</translation>
     </message>
     <message>
-        <location filename="../ui/export/record_plot.cpp" line="94"/>
+        <location filename="../ui/export/record_plot.cpp" line="77"/>
         <source>Overlapping Hadamard deviation</source>
         <translation>Девіація Адамара з перекриттям</translation>
     </message>
     <message>
-        <location filename="../ui/export/record_plot.cpp" line="95"/>
+        <location filename="../ui/export/record_plot.cpp" line="78"/>
         <source>Total deviation</source>
         <translation>Повна девіація</translation>
     </message>
     <message>
-        <location filename="../ui/export/record_plot.cpp" line="106"/>
-        <location filename="../ui/export/record_plot.cpp" line="120"/>
-        <source>%1 model</source>
-        <translation>модель %1</translation>
-    </message>
-    <message>
-        <location filename="../ui/export/record_plot.cpp" line="147"/>
+        <location filename="../ui/export/record_plot.cpp" line="130"/>
         <source>Averaging time τ (s)</source>
         <translation>Час усереднення τ (с)</translation>
     </message>
     <message>
-        <location filename="../ui/export/record_plot.cpp" line="148"/>
+        <location filename="../ui/export/record_plot.cpp" line="131"/>
         <source>Residual (%)</source>
         <translation>Залишок (%)</translation>
     </message>
@@ -516,247 +510,277 @@
         <translation>Значення</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="432"/>
+        <location filename="../ui/export/report_writer.cpp" line="437"/>
+        <source>off: the requested terms are fitted as given</source>
+        <translation>вимкнено: запитані складові підганяються як задано</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/report_writer.cpp" line="439"/>
+        <source>on, not applied: it needs the weighted fit method; the requested terms are fitted as given</source>
+        <translation>увімкнено, не застосовано: потрібен метод зваженої підгонки; запитані складові підганяються як задано</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/report_writer.cpp" line="440"/>
+        <source>on: the requested terms are the starting set, extended by Q, R or a Gauss–Markov term where the data ask; curves with a region fit the requested terms as given</source>
+        <translation>увімкнено: запитані складові — початковий набір, який доповнюється Q, R або складовою Гаусса–Маркова там, де цього вимагають дані; криві з ділянкою підганяються запитаними складовими як задано</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/report_writer.cpp" line="442"/>
+        <source>on: the requested terms are the starting set, extended by Q, R or a Gauss–Markov term where the data ask</source>
+        <translation>увімкнено: запитані складові — початковий набір, який доповнюється Q, R або складовою Гаусса–Маркова там, де цього вимагають дані</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/report_writer.cpp" line="445"/>
         <source>Statistic</source>
         <translation>Статистика</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="433"/>
+        <location filename="../ui/export/report_writer.cpp" line="446"/>
         <source>τ grid</source>
         <translation>Сітка τ</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="434"/>
+        <location filename="../ui/export/report_writer.cpp" line="447"/>
         <source>Estimator</source>
         <translation>Оцінювач</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="434"/>
+        <location filename="../ui/export/report_writer.cpp" line="447"/>
         <source>robust (M-estimator, its own intervals)</source>
         <translation>робастний (M-оцінювач, власні інтервали)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="434"/>
+        <location filename="../ui/export/report_writer.cpp" line="447"/>
         <source>classic</source>
         <translation>класичний</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="435"/>
+        <location filename="../ui/export/report_writer.cpp" line="448"/>
         <source>Confidence level</source>
         <translation>Довірчий рівень</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="435"/>
+        <location filename="../ui/export/report_writer.cpp" line="448"/>
         <source>no intervals</source>
         <translation>без інтервалів</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="436"/>
+        <location filename="../ui/export/report_writer.cpp" line="449"/>
         <source>Fit method</source>
         <translation>Метод підгонки</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="437"/>
-        <source>Fitted terms</source>
-        <translation>Складові моделі</translation>
+        <location filename="../ui/export/report_writer.cpp" line="450"/>
+        <source>Requested terms</source>
+        <translation>Запитані складові</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="438"/>
+        <location filename="../ui/export/report_writer.cpp" line="451"/>
+        <source>Model selection</source>
+        <translation>Вибір моделі</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/report_writer.cpp" line="452"/>
         <source>Regions</source>
         <translation>Області</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="438"/>
+        <location filename="../ui/export/report_writer.cpp" line="452"/>
         <source>none (every term fitted to the whole curve)</source>
         <translation>немає (кожну складову підібрано по всій кривій)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="439"/>
+        <location filename="../ui/export/report_writer.cpp" line="453"/>
         <source>Import: %1</source>
         <translation>Імпорт: %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="451"/>
+        <location filename="../ui/export/report_writer.cpp" line="465"/>
         <source>angular rate (%1)</source>
         <translation>кутова швидкість (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="452"/>
+        <location filename="../ui/export/report_writer.cpp" line="466"/>
         <source>acceleration (%1)</source>
         <translation>прискорення (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="458"/>
+        <location filename="../ui/export/report_writer.cpp" line="472"/>
         <source>Noise coefficients (Table 2)</source>
         <translation>Коефіцієнти шуму (таблиця 2)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="459"/>
+        <location filename="../ui/export/report_writer.cpp" line="473"/>
         <source>Fitted noise-model coefficients in SI units with 1σ uncertainties. A term marked “not resolved” is not determined by the data; its bound is shown instead.</source>
         <translation>Підібрані коефіцієнти моделі шуму в одиницях SI з похибками 1σ. Складова з позначкою «не визначено» не визначається даними; замість неї показано її межу.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="464"/>
+        <location filename="../ui/export/report_writer.cpp" line="478"/>
         <source>Table 2: %1</source>
         <translation>Таблиця 2: %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="472"/>
-        <location filename="../ui/export/report_writer.cpp" line="497"/>
+        <location filename="../ui/export/report_writer.cpp" line="486"/>
+        <location filename="../ui/export/report_writer.cpp" line="511"/>
         <source>Run · axis</source>
         <translation>Запис · вісь</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="474"/>
+        <location filename="../ui/export/report_writer.cpp" line="488"/>
         <source>χ²/dof</source>
         <translation>χ²/ст. св.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="484"/>
+        <location filename="../ui/export/report_writer.cpp" line="498"/>
         <source>Bias-estimation accuracy</source>
         <translation>Точність оцінювання зміщення</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="485"/>
+        <location filename="../ui/export/report_writer.cpp" line="499"/>
         <source>τ_opt is the averaging time with the smallest Allan variance of the model; σ²_min is that variance, the best accuracy of a bias estimated by averaging (Rudyk, eq. 10–11). 1σ uncertainties.</source>
         <translation>τ_opt — час усереднення з найменшою варіацією Аллана моделі; σ²_min — ця варіація, найкраща точність зміщення, оціненого усередненням (Рудик, рівн. 10–11). Похибки 1σ.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="490"/>
+        <location filename="../ui/export/report_writer.cpp" line="504"/>
         <source>Bias accuracy: %1</source>
         <translation>Точність зміщення: %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="497"/>
+        <location filename="../ui/export/report_writer.cpp" line="511"/>
         <source>τ_opt (s)</source>
         <translation>τ_opt (с)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="497"/>
+        <location filename="../ui/export/report_writer.cpp" line="511"/>
         <source>σ²_min (%1)</source>
         <translation>σ²_min (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="498"/>
+        <location filename="../ui/export/report_writer.cpp" line="512"/>
         <source>σ_min (%1)</source>
         <translation>σ_min (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="498"/>
+        <location filename="../ui/export/report_writer.cpp" line="512"/>
         <source>Note</source>
         <translation>Примітка</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="502"/>
+        <location filename="../ui/export/report_writer.cpp" line="516"/>
         <source>no minimum</source>
         <translation>мінімуму немає</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="511"/>
+        <location filename="../ui/export/report_writer.cpp" line="525"/>
         <source>Quantity</source>
         <translation>Величина</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="511"/>
-        <location filename="../ui/export/report_writer.cpp" line="538"/>
+        <location filename="../ui/export/report_writer.cpp" line="525"/>
+        <location filename="../ui/export/report_writer.cpp" line="552"/>
         <source>Unit</source>
         <translation>Одиниця</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="524"/>
+        <location filename="../ui/export/report_writer.cpp" line="538"/>
         <source>%1 samples of %2, τ₀ = %3 s, %4 points on the curve.</source>
         <translation>%1 відліків %2, τ₀ = %3 с, %4 точок на кривій.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="532"/>
+        <location filename="../ui/export/report_writer.cpp" line="546"/>
         <source>□ %1 of the %2 points (open squares, dashed intervals) are fed by clearly non-Gaussian differences: their intervals are unreliable.</source>
         <translation>□ %1 з %2 точок (порожні квадрати, пунктирні інтервали) обчислено з явно негаусових різниць: їхні інтервали ненадійні.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="538"/>
+        <location filename="../ui/export/report_writer.cpp" line="552"/>
         <source>Term</source>
         <translation>Складова</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="538"/>
+        <location filename="../ui/export/report_writer.cpp" line="552"/>
         <source>Coefficient ± 1σ</source>
         <translation>Коефіцієнт ± 1σ</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="538"/>
+        <location filename="../ui/export/report_writer.cpp" line="552"/>
         <source>Region (s)</source>
         <translation>Область (с)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="538"/>
+        <location filename="../ui/export/report_writer.cpp" line="552"/>
         <source>Datasheet units</source>
         <translation>Одиниці довідкових даних</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="544"/>
-        <location filename="../ui/export/report_writer.cpp" line="549"/>
+        <location filename="../ui/export/report_writer.cpp" line="558"/>
+        <location filename="../ui/export/report_writer.cpp" line="563"/>
         <source>whole curve</source>
         <translation>уся крива</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="547"/>
+        <location filename="../ui/export/report_writer.cpp" line="561"/>
         <source>Gauss–Markov σ, T</source>
         <translation>Гаусса–Маркова σ, T</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="550"/>
+        <location filename="../ui/export/report_writer.cpp" line="565"/>
         <source>Model %1, fitted over τ from %2 s (%3).</source>
         <translation>Модель %1, підігнана за τ від %2 с (%3).</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="555"/>
+        <location filename="../ui/export/report_writer.cpp" line="568"/>
+        <source>Model %1, fitted over τ from %2 s (%3). Selection: %4.</source>
+        <translation>Модель %1, підігнана за τ від %2 с (%3). Вибір: %4.</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/report_writer.cpp" line="574"/>
         <source>%1–%2 s</source>
         <translation>%1–%2 с</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="556"/>
+        <location filename="../ui/export/report_writer.cpp" line="575"/>
         <source>The model does not describe this curve (χ²/dof %1, p = %2; %3 % of the fitted points inside its 95 % band): the curve has structure the model lacks, its σ are inflated by √(χ²/dof) = %4, and the numbers above are to be read with care. Misfit at τ: %5.</source>
         <translation>Модель не описує цю криву (χ²/ст. св. %1, p = %2; %3 % підігнаних точок у її 95 % смузі): крива має структуру, якої бракує моделі, її σ збільшено в √(χ²/ст. св.) = %4 раза, тож числа вище слід читати обережно. Невідповідність при τ: %5.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="562"/>
+        <location filename="../ui/export/report_writer.cpp" line="581"/>
         <source>none named</source>
         <translation>не названо</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="565"/>
+        <location filename="../ui/export/report_writer.cpp" line="584"/>
         <source>Fit residuals (σ − model)/model, χ²/dof = %1</source>
         <translation>Залишки підгонки (σ − модель)/модель, χ²/ст. св. = %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="569"/>
+        <location filename="../ui/export/report_writer.cpp" line="588"/>
         <source>No noise model was fitted to this axis.</source>
         <translation>Для цієї осі модель шуму не підбиралася.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="574"/>
+        <location filename="../ui/export/report_writer.cpp" line="593"/>
         <source>Notes</source>
         <translation>Примітки</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="653"/>
+        <location filename="../ui/export/report_writer.cpp" line="671"/>
         <source>Generated by %1 on %2.</source>
         <translation>Створено %1 %2.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="698"/>
-        <location filename="../ui/export/report_writer.cpp" line="706"/>
-        <location filename="../ui/export/report_writer.cpp" line="766"/>
+        <location filename="../ui/export/report_writer.cpp" line="713"/>
+        <location filename="../ui/export/report_writer.cpp" line="721"/>
+        <location filename="../ui/export/report_writer.cpp" line="781"/>
         <source>cannot write the report: %1</source>
         <translation>не вдалося записати звіт: %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="719"/>
+        <location filename="../ui/export/report_writer.cpp" line="734"/>
         <source>cannot start the PDF writer</source>
         <translation>не вдалося запустити запис PDF</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="690"/>
+        <location filename="../ui/export/report_writer.cpp" line="706"/>
         <source>the report file must end in .pdf or .html: %1</source>
         <translation>файл звіту має закінчуватися на .pdf або .html: %1</translation>
     </message>
@@ -1431,17 +1455,18 @@
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="85"/>
+        <location filename="../ui/main_window.cpp" line="105"/>
         <source>&lt; %1 (n.i.)</source>
         <translation>&lt; %1 (не визн.)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="149"/>
-        <location filename="../ui/main_window.cpp" line="795"/>
+        <location filename="../ui/main_window.cpp" line="200"/>
+        <location filename="../ui/main_window.cpp" line="847"/>
         <source>Open logs</source>
         <translation>Відкрити журнали</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="150"/>
+        <location filename="../ui/main_window.cpp" line="201"/>
         <source>A session with %n run(s) is open. Add the %1 file(s) as runs, or replace the session?</source>
         <translation>
             <numerusform>Відкрито сеанс із %n записом. Додати файли (%1) як записи чи замінити сеанс?</numerusform>
@@ -1450,73 +1475,79 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="154"/>
+        <location filename="../ui/main_window.cpp" line="205"/>
         <source>Add as runs</source>
         <translation>Додати як записи</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="155"/>
+        <location filename="../ui/main_window.cpp" line="206"/>
         <source>Replace</source>
         <translation>Замінити</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="206"/>
-        <location filename="../ui/main_window.cpp" line="607"/>
+        <location filename="../ui/main_window.cpp" line="257"/>
+        <location filename="../ui/main_window.cpp" line="659"/>
         <source>%1 — Allanite</source>
         <translation>%1 — Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="335"/>
+        <location filename="../ui/main_window.cpp" line="386"/>
         <source>Set %1 region</source>
         <translation>Задати область %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="236"/>
+        <location filename="../ui/main_window.cpp" line="287"/>
         <source>%1 failed (%2): %3</source>
         <translation>%1: помилка (%2): %3</translation>
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="86"/>
+        <location filename="../ui/main_window.cpp" line="106"/>
         <source>n.i.</source>
         <translation>не визн.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="99"/>
+        <location filename="../ui/main_window.cpp" line="149"/>
         <source>%1 — not adequate</source>
         <translation>%1 — неадекватна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="106"/>
+        <location filename="../ui/main_window.cpp" line="156"/>
         <source>The model describes the curve: χ²/dof %1, p = %2, %3 % of the points inside its 95 % band</source>
         <translation>Модель описує криву: χ²/ст. св. %1, p = %2, %3 % точок у її 95 % смузі</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="107"/>
+        <location filename="../ui/main_window.cpp" line="157"/>
         <source>The model does not describe the curve: χ²/dof %1, p = %2, %3 % of the points inside its 95 % band; σ inflated by √(χ²/dof)</source>
         <translation>Модель не описує криву: χ²/ст. св. %1, p = %2, %3 % точок у її 95 % смузі; σ збільшено в √(χ²/ст. св.) раза</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="112"/>
+        <location filename="../ui/main_window.cpp" line="162"/>
         <source>%1–%2 s</source>
         <translation>%1–%2 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="113"/>
+        <location filename="../ui/main_window.cpp" line="163"/>
         <source>Misfit at τ: %1</source>
         <translation>Невідповідність при τ: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="115"/>
+        <location filename="../ui/main_window.cpp" line="165"/>
         <source>Fit range τ ≥ %1 s: %2</source>
         <translation>Діапазон підгонки τ ≥ %1 с: %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="116"/>
+        <location filename="../ui/main_window.cpp" line="166"/>
         <source>Refitted with the paper&apos;s relative weights: the GLS fit left the data</source>
         <translation>Перепідігнано з відносними вагами статті: підгонка УНК пройшла повз дані</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="238"/>
+        <location filename="../ui/main_window.cpp" line="167"/>
+        <source>Model selection: %1</source>
+        <translation>Вибір моделі: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="289"/>
         <source>%1
 
 (error: %2)</source>
@@ -1525,512 +1556,538 @@
 (помилка: %2)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="241"/>
+        <location filename="../ui/main_window.cpp" line="292"/>
         <source>%1 cancelled; the previous results are kept</source>
         <translation>%1: скасовано; попередні результати збережено</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="258"/>
+        <location filename="../ui/main_window.cpp" line="309"/>
         <source>no fit</source>
         <translation>немає підгонки</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="264"/>
+        <location filename="../ui/main_window.cpp" line="315"/>
         <source>unreachable: the floor is σ_min = %1 %2</source>
         <translation>недосяжно: нижня межа σ_min = %1 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="265"/>
+        <location filename="../ui/main_window.cpp" line="316"/>
         <source>average for τ ≥ %1 s</source>
         <translation>усереднюйте τ ≥ %1 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="406"/>
+        <location filename="../ui/main_window.cpp" line="457"/>
         <source>Weighted fit</source>
         <translation>Зважена підгонка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="406"/>
+        <location filename="../ui/main_window.cpp" line="457"/>
         <source>Paper&apos;s fit</source>
         <translation>Підгонка за статтею</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="463"/>
+        <location filename="../ui/main_window.cpp" line="515"/>
         <source>Fit %1</source>
         <translation>Підбирати %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="464"/>
+        <location filename="../ui/main_window.cpp" line="516"/>
         <source>Do not fit %1</source>
         <translation>Не підбирати %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="608"/>
+        <location filename="../ui/main_window.cpp" line="660"/>
         <source>Allanite</source>
         <translation>Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="609"/>
+        <location filename="../ui/main_window.cpp" line="661"/>
         <source>Allan deviation</source>
         <translation>Девіація Аллана</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="610"/>
+        <location filename="../ui/main_window.cpp" line="662"/>
         <source>Time series</source>
         <translation>Часовий ряд</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="611"/>
+        <location filename="../ui/main_window.cpp" line="663"/>
         <source>&amp;Open logs…</source>
         <translation>&amp;Відкрити журнали…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="612"/>
+        <location filename="../ui/main_window.cpp" line="664"/>
         <source>Open one or more sensor logs; each file becomes a run (Ctrl+O)</source>
         <translation>Відкрити один або кілька журналів датчика; кожен файл стає записом (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="613"/>
+        <location filename="../ui/main_window.cpp" line="665"/>
         <source>Open &amp;demo session</source>
         <translation>Відкрити &amp;демонстраційний сеанс</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="614"/>
+        <location filename="../ui/main_window.cpp" line="666"/>
         <source>Three simulated 3-hour runs of a 3-axis MEMS accelerometer (Ctrl+D)</source>
         <translation>Три змодельовані 3-годинні записи 3-осьового МЕМС-акселерометра (Ctrl+D)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="615"/>
+        <location filename="../ui/main_window.cpp" line="667"/>
         <source>&amp;Export plot…</source>
         <translation>&amp;Експортувати графік…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="616"/>
+        <location filename="../ui/main_window.cpp" line="668"/>
         <source>Save the Allan plot as PNG, SVG or PDF (Ctrl+E)</source>
         <translation>Зберегти графік Аллана як PNG, SVG або PDF (Ctrl+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="617"/>
+        <location filename="../ui/main_window.cpp" line="669"/>
         <source>&amp;Quit</source>
         <translation>Ви&amp;йти</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="618"/>
+        <location filename="../ui/main_window.cpp" line="670"/>
         <source>&amp;Copy table</source>
         <translation>&amp;Копіювати таблицю</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="619"/>
+        <location filename="../ui/main_window.cpp" line="671"/>
         <source>Copy the visible results table as TSV and HTML (Ctrl+Shift+C)</source>
         <translation>Копіювати видиму таблицю результатів як TSV і HTML (Ctrl+Shift+C)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="620"/>
+        <location filename="../ui/main_window.cpp" line="672"/>
         <source>Show &amp;classic curve beside robust</source>
         <translation>Показувати &amp;класичну криву поруч із робастною</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="621"/>
+        <location filename="../ui/main_window.cpp" line="673"/>
         <source>With robust curves, draw the classic curve lighter behind each robust one (never fitted)</source>
         <translation>За робастних кривих малювати світлішу класичну криву позаду кожної робастної (не апроксимується)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="622"/>
+        <location filename="../ui/main_window.cpp" line="674"/>
         <source>Slope &amp;guides</source>
         <translation>Лінії &amp;нахилу</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="623"/>
+        <location filename="../ui/main_window.cpp" line="675"/>
         <source>Show the −1, −½, 0, +½, +1 slope lines with their IEEE read-offs; drag a line to move it (G)</source>
         <translation>Показати лінії нахилу −1, −½, 0, +½, +1 зі зчитуванням за IEEE; перетягніть лінію, щоб її пересунути (G)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="624"/>
+        <location filename="../ui/main_window.cpp" line="676"/>
         <source>Model &amp;components</source>
         <translation>&amp;Складові моделі</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="625"/>
+        <location filename="../ui/main_window.cpp" line="677"/>
         <source>Draw each noise term of the selected run&apos;s fit as a dashed line (C)</source>
         <translation>Показати кожну складову шуму моделі вибраного запису штриховою лінією (C)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="626"/>
+        <location filename="../ui/main_window.cpp" line="678"/>
         <source>&amp;Fitted model</source>
         <translation>&amp;Підібрана модель</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="627"/>
+        <location filename="../ui/main_window.cpp" line="679"/>
         <source>Draw the fitted noise model over each curve (F)</source>
         <translation>Показати підібрану модель шуму над кожною кривою (F)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="628"/>
+        <location filename="../ui/main_window.cpp" line="680"/>
         <source>&amp;Weighted fit (GLS)</source>
         <translation>&amp;Зважена підгонка (УМНК)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="629"/>
+        <location filename="../ui/main_window.cpp" line="681"/>
         <source>Weights from each point&apos;s confidence interval instead of the paper&apos;s iterative least squares</source>
         <translation>Ваги з довірчого інтервалу кожної точки замість ітеративних найменших квадратів зі статті</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="630"/>
+        <location filename="../ui/main_window.cpp" line="682"/>
         <source>&amp;Robust Allan variance</source>
         <translation>&amp;Робастна дисперсія Аллана</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="631"/>
+        <location filename="../ui/main_window.cpp" line="683"/>
         <source>ADEV/OADEV by a robust M-estimator that resists spikes and heavy tails, with its own intervals; the fit uses it</source>
         <translation>ADEV/OADEV робастним M-оцінювачем, стійким до викидів і важких хвостів, з власними інтервалами; підгонка використовує її</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="632"/>
+        <location filename="../ui/main_window.cpp" line="684"/>
         <source>&amp;Datasheet units</source>
         <translation>Одиниці &amp;довідника</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="633"/>
+        <location filename="../ui/main_window.cpp" line="685"/>
         <source>Show the tables in datasheet units (µg/√Hz, °/√h, ...) instead of SI (U)</source>
         <translation>Показувати таблиці в одиницях довідкових даних (µg/√Гц, °/√год, ...) замість SI (U)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="634"/>
+        <location filename="../ui/main_window.cpp" line="686"/>
         <source>&amp;Reset zoom</source>
         <translation>&amp;Скинути масштаб</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="635"/>
+        <location filename="../ui/main_window.cpp" line="687"/>
         <source>Fit the axes to the data (Home)</source>
         <translation>Підлаштувати осі під дані (Home)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="636"/>
+        <location filename="../ui/main_window.cpp" line="688"/>
         <source>Analyse &amp;static segment only</source>
         <translation>Аналізувати лише &amp;нерухому ділянку</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="637"/>
+        <location filename="../ui/main_window.cpp" line="689"/>
         <source>The motion check found the sensor moving: import the files again with each run cut to its longest static stretch</source>
         <translation>Перевірка руху виявила, що датчик рухався: імпортувати файли знову, обрізавши кожен запуск до найдовшої нерухомої ділянки</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="639"/>
+        <location filename="../ui/main_window.cpp" line="691"/>
         <source>Analyse static segment only</source>
         <translation>Аналізувати лише нерухому ділянку</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="641"/>
+        <location filename="../ui/main_window.cpp" line="693"/>
         <source>&amp;About Allanite</source>
         <translation>&amp;Про Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="642"/>
+        <location filename="../ui/main_window.cpp" line="694"/>
         <source>&amp;Preferences…</source>
         <translation>&amp;Параметри…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="643"/>
+        <location filename="../ui/main_window.cpp" line="695"/>
         <source>About &amp;Qt</source>
         <translation>Про &amp;Qt</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="644"/>
+        <location filename="../ui/main_window.cpp" line="696"/>
         <source>&amp;Undo</source>
         <translation>&amp;Скасувати</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="645"/>
+        <location filename="../ui/main_window.cpp" line="697"/>
         <source>&amp;Redo</source>
         <translation>&amp;Повторити</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="646"/>
+        <location filename="../ui/main_window.cpp" line="698"/>
         <source>&amp;File</source>
         <translation>&amp;Файл</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="647"/>
+        <location filename="../ui/main_window.cpp" line="699"/>
         <source>Open &amp;recent</source>
         <translation>&amp;Недавні</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="648"/>
+        <location filename="../ui/main_window.cpp" line="700"/>
         <source>&amp;Edit</source>
         <translation>&amp;Редагування</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="649"/>
+        <location filename="../ui/main_window.cpp" line="701"/>
         <source>&amp;View</source>
         <translation>&amp;Вигляд</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="650"/>
+        <location filename="../ui/main_window.cpp" line="702"/>
         <source>&amp;Theme</source>
         <translation>&amp;Тема</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="651"/>
+        <location filename="../ui/main_window.cpp" line="703"/>
         <source>&amp;Language</source>
         <translation>&amp;Мова</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="652"/>
+        <location filename="../ui/main_window.cpp" line="704"/>
         <source>&amp;Analysis</source>
         <translation>&amp;Аналіз</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="653"/>
+        <location filename="../ui/main_window.cpp" line="705"/>
         <source>&amp;Help</source>
         <translation>&amp;Довідка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="654"/>
+        <location filename="../ui/main_window.cpp" line="706"/>
         <source>System</source>
         <translation>Системна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="654"/>
+        <location filename="../ui/main_window.cpp" line="706"/>
         <source>Light</source>
         <translation>Світла</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="654"/>
+        <location filename="../ui/main_window.cpp" line="706"/>
         <source>Dark</source>
         <translation>Темна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="656"/>
+        <location filename="../ui/main_window.cpp" line="708"/>
         <source>System language</source>
         <translation>Мова системи</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="658"/>
+        <location filename="../ui/main_window.cpp" line="710"/>
         <source>Main toolbar</source>
         <translation>Головна панель інструментів</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="659"/>
+        <location filename="../ui/main_window.cpp" line="711"/>
         <source>Plot tools</source>
         <translation>Інструменти графіка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="660"/>
+        <location filename="../ui/main_window.cpp" line="712"/>
         <source>Data</source>
         <translation>Дані</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="661"/>
+        <location filename="../ui/main_window.cpp" line="713"/>
         <source>Results</source>
         <translation>Результати</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="662"/>
+        <location filename="../ui/main_window.cpp" line="714"/>
         <source>Table 2 (run to run)</source>
         <translation>Таблиця 2 (між записами)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="663"/>
+        <location filename="../ui/main_window.cpp" line="715"/>
         <source>Bias accuracy</source>
         <translation>Точність зміщення</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="664"/>
+        <location filename="../ui/main_window.cpp" line="716"/>
         <source>Regions</source>
         <translation>Області</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="665"/>
+        <location filename="../ui/main_window.cpp" line="717"/>
         <source>Import log</source>
         <translation>Журнал імпорту</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="666"/>
+        <location filename="../ui/main_window.cpp" line="718"/>
         <source>What the importer reported about the opened files appears here</source>
         <translation>Тут з’являється те, що імпортер повідомив про відкриті файли</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="667"/>
+        <location filename="../ui/main_window.cpp" line="719"/>
         <source>Statistic: ADEV non-overlapping, OADEV overlapping Allan, MDEV modified, TDEV time, HDEV/OHDEV Hadamard, TOTDEV total</source>
         <translation>Статистика: ADEV без перекриття, OADEV Аллана з перекриттям, MDEV модифікована, TDEV часова, HDEV/OHDEV Адамара, TOTDEV повна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="668"/>
+        <location filename="../ui/main_window.cpp" line="720"/>
         <source>Octave τ</source>
         <translation>τ за октавами</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1002"/>
+        <location filename="../ui/main_window.cpp" line="1062"/>
+        <source>GM σ (%1)</source>
+        <translation>GM σ (%1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="1064"/>
+        <source>GM T (s)</source>
+        <translation>GM T (с)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="1066"/>
         <source>Model</source>
         <translation>Модель</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1036"/>
+        <location filename="../ui/main_window.cpp" line="1085"/>
+        <location filename="../ui/main_window.cpp" line="1090"/>
+        <source>not in this run&apos;s model</source>
+        <translation>немає в моделі цього запису</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="1108"/>
         <source>model not adequate</source>
         <translation>модель неадекватна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1058"/>
+        <location filename="../ui/main_window.cpp" line="1123"/>
         <source>no fit for this run</source>
         <translation>для цього запису немає підгонки</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1082"/>
+        <location filename="../ui/main_window.cpp" line="1147"/>
         <source>no run has a value</source>
         <translation>жоден запис не має значення</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1087"/>
+        <location filename="../ui/main_window.cpp" line="1152"/>
         <source>no value</source>
         <translation>немає значення</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1087"/>
+        <location filename="../ui/main_window.cpp" line="1152"/>
         <source>needs two runs or more with a value</source>
         <translation>потрібно щонайменше два записи зі значенням</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1089"/>
+        <location filename="../ui/main_window.cpp" line="1154"/>
         <source>mean of every run&apos;s estimate; identified in %1 of %2 runs</source>
         <translation>середнє оцінок усіх записів; визначено в %1 з %2 записів</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1098"/>
+        <location filename="../ui/main_window.cpp" line="1163"/>
         <source>pooled (p = %1)</source>
         <translation>об’єднана (p = %1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1099"/>
+        <location filename="../ui/main_window.cpp" line="1164"/>
         <source>pooled</source>
         <translation>об’єднана</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1101"/>
+        <location filename="../ui/main_window.cpp" line="1166"/>
         <source>%1: p = %2 (χ² %3, %4 dof)</source>
         <translation>%1: p = %2 (χ² %3, %4 ст. св.)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1114"/>
+        <location filename="../ui/main_window.cpp" line="1179"/>
         <source>not in the pooled fit</source>
         <translation>немає в об’єднаній підгонці</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1127"/>
+        <location filename="../ui/main_window.cpp" line="1192"/>
         <source>no minimum in the pooled model</source>
         <translation>об’єднана модель не має мінімуму</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1204"/>
+        <location filename="../ui/main_window.cpp" line="1208"/>
+        <source>GM σ — Gauss–Markov (correlated) noise: its standard deviation</source>
+        <translation>GM σ — шум Гаусса–Маркова (корельований): його стандартне відхилення</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="1209"/>
+        <source>GM T — Gauss–Markov (correlated) noise: its correlation time</source>
+        <translation>GM T — шум Гаусса–Маркова (корельований): його час кореляції</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="1272"/>
         <source> — non-Gaussian differences: its interval is unreliable</source>
         <translation> — негаусові різниці: її інтервал ненадійний</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1255"/>
+        <location filename="../ui/main_window.cpp" line="1323"/>
         <source>Logs (*.csv *.txt *.tsv *.dat *.log *.gz *.bag *.db3 *.mcap *.h5 *.hdf5 *.mat);;All files (*)</source>
         <translation>Журнали (*.csv *.txt *.tsv *.dat *.log *.gz *.bag *.db3 *.mcap *.h5 *.hdf5 *.mat);;Усі файли (*)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="668"/>
+        <location filename="../ui/main_window.cpp" line="720"/>
         <source>Many τ (~20/decade)</source>
         <translation>Багато τ (~20 на декаду)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="668"/>
+        <location filename="../ui/main_window.cpp" line="720"/>
         <source>All τ</source>
         <translation>Усі τ</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="668"/>
+        <location filename="../ui/main_window.cpp" line="720"/>
         <source>Decade τ (1-2-4)</source>
         <translation>τ за декадами (1-2-4)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="670"/>
+        <location filename="../ui/main_window.cpp" line="722"/>
         <source>Which averaging times τ = m·τ0 to evaluate</source>
         <translation>Для яких часів усереднення τ = m·τ0 обчислювати</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="671"/>
+        <location filename="../ui/main_window.cpp" line="723"/>
         <source>CI 68.3 %</source>
         <translation>ДІ 68,3 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="671"/>
+        <location filename="../ui/main_window.cpp" line="723"/>
         <source>CI 90 %</source>
         <translation>ДІ 90 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="671"/>
+        <location filename="../ui/main_window.cpp" line="723"/>
         <source>CI 95 %</source>
         <translation>ДІ 95 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="671"/>
+        <location filename="../ui/main_window.cpp" line="723"/>
         <source>CI 99 %</source>
         <translation>ДІ 99 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="673"/>
+        <location filename="../ui/main_window.cpp" line="725"/>
         <source>Two-sided χ² confidence level of each point (EDF after Greenhall &amp; Riley)</source>
         <translation>Двобічний довірчий рівень χ² кожної точки (EDF за Greenhall і Riley)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="674"/>
+        <location filename="../ui/main_window.cpp" line="726"/>
         <source>Hide CIs</source>
         <translation>Сховати ДІ</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="674"/>
+        <location filename="../ui/main_window.cpp" line="726"/>
         <source>Error bars</source>
         <translation>Планки похибок</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="674"/>
+        <location filename="../ui/main_window.cpp" line="726"/>
         <source>Band</source>
         <translation>Смуга</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="676"/>
+        <location filename="../ui/main_window.cpp" line="728"/>
         <source>How the confidence intervals are drawn</source>
         <translation>Як показувати довірчі інтервали</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="677"/>
+        <location filename="../ui/main_window.cpp" line="729"/>
         <source> Region: </source>
         <translation> Область: </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="678"/>
+        <location filename="../ui/main_window.cpp" line="730"/>
         <source>Pan</source>
         <translation>Зсув</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="679"/>
+        <location filename="../ui/main_window.cpp" line="731"/>
         <source>Drag to pan, wheel to zoom (Alt+0)</source>
         <translation>Перетягуйте для зсуву, коліщатко — масштаб (Alt+0)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="683"/>
+        <location filename="../ui/main_window.cpp" line="735"/>
         <source>Drag across the plot to set the τ band fitted by this term (Alt+%1). %2</source>
         <translation>Протягніть по графіку, щоб задати смугу τ для цієї складової (Alt+%1). %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="686"/>
+        <location filename="../ui/main_window.cpp" line="738"/>
         <source>Fit term %1</source>
         <translation>Підбирати складову %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="750"/>
+        <location filename="../ui/main_window.cpp" line="802"/>
         <source>Simulating the demo session</source>
         <translation>Моделювання демонстраційного сеансу</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="758"/>
+        <location filename="../ui/main_window.cpp" line="810"/>
         <source>Demo session ready in %1 s</source>
         <translation>Демонстраційний сеанс готовий за %1 с</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="781"/>
+        <location filename="../ui/main_window.cpp" line="833"/>
         <source>%n files</source>
         <translation>
             <numerusform>%n файл</numerusform>
@@ -2039,17 +2096,17 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="783"/>
+        <location filename="../ui/main_window.cpp" line="835"/>
         <source>Importing %1</source>
         <translation>Імпорт %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="794"/>
+        <location filename="../ui/main_window.cpp" line="846"/>
         <source>Not added: %1</source>
         <translation>Не додано: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="803"/>
+        <location filename="../ui/main_window.cpp" line="855"/>
         <source>Loaded %1 (%n import warning(s))</source>
         <translation>
             <numerusform>Завантажено %1 (%n попередження імпорту)</numerusform>
@@ -2058,7 +2115,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="833"/>
+        <location filename="../ui/main_window.cpp" line="885"/>
         <source>%1: %2 rows, %3 Hz, %4 delimiter, %n warning(s)</source>
         <translation>
             <numerusform>%1: %2 рядків, %3 Гц, роздільник %4, %n попередження</numerusform>
@@ -2067,138 +2124,138 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="838"/>
+        <location filename="../ui/main_window.cpp" line="890"/>
         <source>  line %1: %2</source>
         <translation>  рядок %1: %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="839"/>
+        <location filename="../ui/main_window.cpp" line="891"/>
         <source>  … and %1 more</source>
         <translation>  … і ще %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="842"/>
+        <location filename="../ui/main_window.cpp" line="894"/>
         <source>  line %1: axis &apos;%2&apos; spike %3 dropped</source>
         <translation>  рядок %1: вісь «%2», викид %3 відкинуто</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="843"/>
+        <location filename="../ui/main_window.cpp" line="895"/>
         <source>  line %1: axis &apos;%2&apos; spike %3 replaced by %4</source>
         <translation>  рядок %1: вісь «%2», викид %3 замінено на %4</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="862"/>
+        <location filename="../ui/main_window.cpp" line="914"/>
         <source>Computing %1</source>
         <translation>Обчислення %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="892"/>
+        <location filename="../ui/main_window.cpp" line="944"/>
         <source>%1 · %2: %3 realisations of the fitted model</source>
         <translation>%1 · %2: %3 реалізацій підібраної моделі</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="895"/>
+        <location filename="../ui/main_window.cpp" line="947"/>
         <source>Monte Carlo check</source>
         <translation>Перевірка Монте-Карло</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="938"/>
+        <location filename="../ui/main_window.cpp" line="990"/>
         <source>%1 of %2 curves fitted in %3 ms</source>
         <translation>Підібрано %1 з %2 кривих за %3 мс</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="999"/>
+        <location filename="../ui/main_window.cpp" line="1057"/>
         <source>Run</source>
         <translation>Запис</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1002"/>
+        <location filename="../ui/main_window.cpp" line="1066"/>
         <source>τ_opt (s)</source>
         <translation>τ_opt (с)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1002"/>
+        <location filename="../ui/main_window.cpp" line="1066"/>
         <source>σ_min (%1)</source>
         <translation>σ_min (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1002"/>
+        <location filename="../ui/main_window.cpp" line="1066"/>
         <source>χ²/dof</source>
         <translation>χ²/ст. св.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1029"/>
+        <location filename="../ui/main_window.cpp" line="1101"/>
         <source>eq. 11 (N, B, K)</source>
         <translation>рівн. 11 (N, B, K)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1032"/>
+        <location filename="../ui/main_window.cpp" line="1104"/>
         <source>no minimum: τ_opt ≥ %1 s</source>
         <translation>мінімуму немає: τ_opt ≥ %1 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1033"/>
+        <location filename="../ui/main_window.cpp" line="1105"/>
         <source>no minimum in the model</source>
         <translation>у моделі немає мінімуму</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1073"/>
+        <location filename="../ui/main_window.cpp" line="1138"/>
         <source>mean</source>
         <translation>середнє</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1073"/>
+        <location filename="../ui/main_window.cpp" line="1138"/>
         <source>CI low (%1 %)</source>
         <translation>ДІ нижня (%1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1074"/>
+        <location filename="../ui/main_window.cpp" line="1139"/>
         <source>CI high (%1 %)</source>
         <translation>ДІ верхня (%1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1074"/>
+        <location filename="../ui/main_window.cpp" line="1139"/>
         <source>SD (run to run)</source>
         <translation>СКВ (між записами)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1183"/>
+        <location filename="../ui/main_window.cpp" line="1251"/>
         <source>τ = %1 s   σ = %2</source>
         <translation>τ = %1 с   σ = %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1199"/>
+        <location filename="../ui/main_window.cpp" line="1267"/>
         <source>   %1 · %2: σ(%3 s) = %4, local slope %5</source>
         <translation>   %1 · %2: σ(%3 с) = %4, локальний нахил %5</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1216"/>
+        <location filename="../ui/main_window.cpp" line="1284"/>
         <source>Unknown image type: use .png, .svg or .pdf</source>
         <translation>Невідомий тип зображення: використовуйте .png, .svg або .pdf</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1242"/>
-        <location filename="../ui/main_window.cpp" line="1248"/>
+        <location filename="../ui/main_window.cpp" line="1310"/>
+        <location filename="../ui/main_window.cpp" line="1316"/>
         <source>Export plot</source>
         <translation>Експорт графіка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1243"/>
+        <location filename="../ui/main_window.cpp" line="1311"/>
         <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
         <translation>Зображення PNG (*.png);;Рисунок SVG (*.svg);;Документ PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1249"/>
+        <location filename="../ui/main_window.cpp" line="1317"/>
         <source>Saved %1</source>
         <translation>Збережено %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1254"/>
+        <location filename="../ui/main_window.cpp" line="1322"/>
         <source>Open sensor logs</source>
         <translation>Відкрити журнали датчиків</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="1290"/>
+        <location filename="../ui/main_window.cpp" line="1358"/>
         <source>%1 + %n more</source>
         <translation>
             <numerusform>%1 і ще %n</numerusform>
@@ -2207,12 +2264,12 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1313"/>
+        <location filename="../ui/main_window.cpp" line="1381"/>
         <source>About Allanite</source>
         <translation>Про Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1314"/>
+        <location filename="../ui/main_window.cpp" line="1382"/>
         <source>&lt;h3&gt;Allanite %1&lt;/h3&gt;&lt;p&gt;An Allan-variance workbench for inertial sensors: Allan-family statistics with confidence intervals, the five-term IEEE noise model, and the optimal bias-averaging time after A. V. Rudyk.&lt;/p&gt;&lt;p&gt;Licence: GNU General Public License, version 3 or later.&lt;/p&gt;&lt;p&gt;Built with Qt %2, QCustomPlot, Eigen, Boost.Math and FFTW.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Allanite %1&lt;/h3&gt;&lt;p&gt;Робоче місце аналізу варіації Аллана для інерціальних датчиків: статистики сімейства Аллана з довірчими інтервалами, п’ятискладова модель шуму IEEE та оптимальний час усереднення зміщення за О. В. Рудиком.&lt;/p&gt;&lt;p&gt;Ліцензія: GNU General Public License, версія 3 або новіша.&lt;/p&gt;&lt;p&gt;Зібрано з Qt %2, QCustomPlot, Eigen, Boost.Math і FFTW.&lt;/p&gt;</translation>
     </message>

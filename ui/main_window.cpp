@@ -93,6 +93,56 @@ const TermRecord* termOf(const AxisRecord& a, int t) {
   return nullptr;
 }
 
+const ParamRecord* paramOf(const AxisRecord& a, std::string_view name) {
+  for (const ParamRecord& p : a.params)
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+// A Gauss-Markov parameter in display units; one the data do not determine shows its bound.
+QString paramText(const ParamRecord& p, double per_si) {
+  if (!p.determined)
+    return std::isfinite(p.upper_bound) ? MainWindow::tr("< %1 (n.i.)").arg(formatValue(p.upper_bound * per_si, 3))
+                                        : MainWindow::tr("n.i.");
+  return withSigma(p.value.value * per_si, p.sigma * per_si);
+}
+
+// A coefficient column of Table 2: a term (0..4, Q..R) or a Gauss-Markov parameter.
+struct Table2Column {
+  int term = -1;
+  std::string_view param;  // "GM_sigma", "GM_T" (term < 0)
+};
+
+// Table 2's coefficient columns of an axis: every term any run's model has (the run-to-run summary
+// lists them; with one run, the run's record and the requested terms), in Q..R order, then GM σ
+// and GM T when a model has the Gauss-Markov term. Model selection may add terms not requested.
+std::vector<Table2Column> table2Columns(const AnalysisDocument& doc, int axis, const AxisSummary* rr) {
+  std::array<bool, 5> used{};
+  bool gm = false;
+  if (rr) {
+    for (const RunToRunStat& st : rr->stats)
+      if (const auto t = parseTerm(st.quantity)) used[static_cast<std::size_t>(termIndex(*t))] = true;
+    gm = rr->find("GM_sigma") != nullptr;
+  } else {
+    used = doc.settings().fit.terms;
+    gm = doc.settings().fit.gauss_markov;
+    for (int r = 0; r < doc.runCount(); ++r) {
+      const AxisRecord* f = doc.axisRecord(r, axis);
+      if (!f) continue;
+      for (const TermRecord& t : f->terms) used[static_cast<std::size_t>(termIndex(t.term))] = true;
+      gm = gm || paramOf(*f, "GM_sigma");
+    }
+  }
+  std::vector<Table2Column> out;
+  for (int t = 0; t < 5; ++t)
+    if (used[static_cast<std::size_t>(t)]) out.push_back({t, {}});
+  if (gm) {
+    out.push_back({-1, "GM_sigma"});
+    out.push_back({-1, "GM_T"});
+  }
+  return out;
+}
+
 // The chosen term set and whether it describes the curve: "N,B,K" or "N,B — not adequate".
 QString modelCell(const AxisRecord& a) {
   const QString terms = QString::fromStdString(a.model_terms);
@@ -114,6 +164,7 @@ QString modelTooltip(const AxisRecord& a) {
   }
   lines << MainWindow::tr("Fit range τ ≥ %1 s: %2").arg(formatValue(a.fit_range.tau_min, 3), QString::fromStdString(a.fit_range.reason));
   if (a.fit_fallback) lines << MainWindow::tr("Refitted with the paper's relative weights: the GLS fit left the data");
+  if (!a.model_selection.empty()) lines << MainWindow::tr("Model selection: %1").arg(qs(a.model_selection));
   return lines.join(QLatin1Char('\n'));
 }
 
@@ -460,6 +511,7 @@ void MainWindow::createActions() {
     connect(a, &QAction::toggled, this, [this, i](bool on) {
       AnalysisSettings s = doc_->settings();
       s.fit.terms[static_cast<std::size_t>(i)] = on;
+      if (!on) removeTermBands(s, static_cast<Term>(i));  // a band of a term not fitted is invalid
       doc_->changeSettings(s, on ? tr("Fit %1").arg(QString::fromLatin1(kTerms[i]))
                                  : tr("Do not fit %1").arg(QString::fromLatin1(kTerms[i])));
     });
@@ -987,7 +1039,6 @@ void MainWindow::refreshTables() {
     table2_tabs_->addTab(t, QString());
   }
   const bool datasheet = act_units_ && act_units_->isChecked();
-  const std::array<bool, 5>& terms = doc_->settings().fit.terms;
   const double alpha = doc_->runToRunAlpha();
   QVector<BiasRow> bias_rows;
   for (int a = 0; a < axes; ++a) {
@@ -996,14 +1047,26 @@ void MainWindow::refreshTables() {
     std::array<UnitChoice, 5> units;
     for (int t = 0; t < 5; ++t) units[t] = displayUnitFor(si_unit, quantityOf(static_cast<Term>(t)), datasheet);
     const UnitChoice rate_unit = displayUnitFor(si_unit, Quantity::Rate, datasheet);
+    const AxisSummary* rr = doc_->runToRun(a);
+    const std::vector<Table2Column> columns = table2Columns(*doc_, a, rr);
+    const int n_coef = static_cast<int>(columns.size());
+    // Display factor of a coefficient column: the term's unit, GM σ in the rate unit, GM T in s.
+    auto perSi = [&](const Table2Column& c) {
+      return c.term >= 0 ? units[static_cast<std::size_t>(c.term)].per_si : c.param == "GM_sigma" ? rate_unit.per_si : 1.0;
+    };
     QStringList headers{tr("Run")};
-    for (int t = 0; t < 5; ++t)
-      if (terms[t]) headers << QStringLiteral("%1 (%2)").arg(QString::fromLatin1(kTerms[t]), units[t].label);
+    for (const Table2Column& c : columns) {
+      if (c.term >= 0)
+        headers << QStringLiteral("%1 (%2)").arg(QString::fromLatin1(kTerms[c.term]), units[static_cast<std::size_t>(c.term)].label);
+      else if (c.param == "GM_sigma")
+        headers << tr("GM σ (%1)").arg(rate_unit.label);
+      else
+        headers << tr("GM T (s)");
+    }
     headers << tr("τ_opt (s)") << tr("σ_min (%1)").arg(rate_unit.label) << tr("χ²/dof") << tr("Model");
     QVector<QStringList> rows;
     QVector<QStringList> tips;  // per cell: why a "—" (or what a cell means), "" for none
-    const int n_terms = static_cast<int>(std::count(terms.begin(), terms.end(), true));
-    const int col_tau = 1 + n_terms, col_sigma = col_tau + 1, col_chi2 = col_sigma + 1, col_model = col_chi2 + 1;
+    const int col_tau = 1 + n_coef, col_sigma = col_tau + 1, col_chi2 = col_sigma + 1, col_model = col_chi2 + 1;
     auto blankTips = [&]() { return QStringList(col_model + 1, QString()); };
     for (int r = 0; r < doc_->runCount(); ++r) {
       QStringList row{qs(session->runs[r].name)};
@@ -1014,9 +1077,18 @@ void MainWindow::refreshTables() {
       br.axis = qs(session->runs[r].axes[a].name);
       br.unit = rate_unit.label;
       if (f && f->has_fit) {
-        for (int t = 0; t < 5; ++t) {
-          if (!terms[t]) continue;
-          row << coefficientText(termOf(*f, t), units[t].per_si);
+        for (int k = 0; k < n_coef; ++k) {
+          const Table2Column& c = columns[static_cast<std::size_t>(k)];
+          if (c.term >= 0) {
+            const TermRecord* tr_ = termOf(*f, c.term);
+            row << (tr_ ? coefficientText(tr_, perSi(c)) : QStringLiteral("—"));
+            if (!tr_) tip[1 + k] = tr("not in this run's model");
+            else if (!tr_->determined && !tr_->reason.empty()) tip[1 + k] = qs(tr_->reason);
+          } else {
+            const ParamRecord* p = paramOf(*f, c.param);
+            row << (p ? paramText(*p, perSi(c)) : QStringLiteral("—"));
+            if (!p) tip[1 + k] = tr("not in this run's model");
+          }
         }
         const BiasAccuracyRecord& b = f->bias;
         if (b.found) {
@@ -1042,19 +1114,12 @@ void MainWindow::refreshTables() {
           tip[col_tau] = why;
           tip[col_sigma] = why;
         }
-        int c = 1;
-        for (int t = 0; t < 5; ++t) {
-          if (!terms[t]) continue;
-          if (const TermRecord* tr_ = termOf(*f, t); tr_ && !tr_->determined && !tr_->reason.empty())
-            tip[c] = qs(tr_->reason);
-          ++c;
-        }
         tip[col_model] = modelTooltip(*f);
         tip[col_chi2] = tip[col_model];
       } else {
-        for (int t = 0; t < 5; ++t)
-          if (terms[t]) row << QStringLiteral("—");
-        row << QString() << QString() << (f ? qs(f->fit_error) : QString());
+        // No fit: every coefficient "—", τ_opt and σ_min empty, χ²/dof empty, the error as the model.
+        for (int k = 0; k < n_coef; ++k) row << QStringLiteral("—");
+        row << QString() << QString() << QString() << (f ? qs(f->fit_error) : QString());
         const QString why = f && !f->fit_error.empty() ? qs(f->fit_error) : tr("no fit for this run");
         for (int c = 1; c < col_tau; ++c) tip[c] = why;
       }
@@ -1064,18 +1129,18 @@ void MainWindow::refreshTables() {
     }
     // Table 2 summary: mean, Student-t CI of the mean (n − 1 dof), run-to-run SD.
     // (computed by the document in SI; every statistic scales linearly with the display unit)
-    if (const AxisSummary* rr = doc_->runToRun(a)) {
-      std::vector<std::pair<const RunToRunStat*, double>> columns;  // statistics, display factor
-      for (int t = 0; t < 5; ++t)
-        if (terms[t]) columns.emplace_back(rr->find(termName(static_cast<Term>(t))), units[t].per_si);
-      columns.emplace_back(rr->find("tau_opt"), 1.0);
-      columns.emplace_back(rr->find("bias_sigma_min"), rate_unit.per_si);
+    if (rr) {
+      std::vector<std::pair<const RunToRunStat*, double>> stats;  // statistics, display factor
+      for (const Table2Column& c : columns)
+        stats.emplace_back(rr->find(c.term >= 0 ? termName(static_cast<Term>(c.term)) : std::string_view(c.param)), perSi(c));
+      stats.emplace_back(rr->find("tau_opt"), 1.0);
+      stats.emplace_back(rr->find("bias_sigma_min"), rate_unit.per_si);
       const QStringList labels{tr("mean"), tr("CI low (%1 %)").arg(formatValue(100 * (1 - alpha), 3)),
                                tr("CI high (%1 %)").arg(formatValue(100 * (1 - alpha), 3)), tr("SD (run to run)")};
       for (int k = 0; k < 4; ++k) {
         QStringList row{labels[k]};
         QStringList tip = blankTips();
-        for (const auto& [st, per_si] : columns) {
+        for (const auto& [st, per_si] : stats) {
           const int c = static_cast<int>(row.size());
           if (!st || st->n == 0) {
             row << QStringLiteral("—");
@@ -1104,17 +1169,17 @@ void MainWindow::refreshTables() {
                                                             .arg(pr.dof)
                                                       : qs(pr.test))
                         : qs(pr.reason);
-      for (int t = 0; t < 5; ++t) {
-        if (!terms[t]) continue;
+      for (const Table2Column& c : columns) {
         const TermRecord* found = nullptr;
-        for (const TermRecord& x : pr.terms)
-          if (termIndex(x.term) == t) found = &x;
+        if (c.term >= 0)
+          for (const TermRecord& x : pr.terms)
+            if (termIndex(x.term) == c.term) found = &x;
         if (!pr.found || !found) {
           row << QStringLiteral("—");
           tip[row.size() - 1] = pr.found ? tr("not in the pooled fit") : qs(pr.reason);
           continue;
         }
-        row << coefficientText(found, units[t].per_si);
+        row << coefficientText(found, perSi(c));
         if (!found->determined && !found->reason.empty()) tip[row.size() - 1] = qs(found->reason);
       }
       const BiasAccuracyRecord& pb = pr.bias;
@@ -1136,10 +1201,13 @@ void MainWindow::refreshTables() {
       for (int c = 0; c < tips[r].size(); ++c)
         if (!tips[r][c].isEmpty())
           if (QTableWidgetItem* item = table2_[a]->item(r, c)) item->setToolTip(tips[r][c]);
-    int column = 1;
-    for (int t = 0; t < 5; ++t)
-      if (terms[t])
-        if (QTableWidgetItem* h = table2_[a]->horizontalHeaderItem(column++)) h->setToolTip(termTooltip(t));
+    for (int k = 0; k < n_coef; ++k) {
+      const Table2Column& c = columns[static_cast<std::size_t>(k)];
+      if (QTableWidgetItem* h = table2_[a]->horizontalHeaderItem(1 + k))
+        h->setToolTip(c.term >= 0 ? termTooltip(c.term)
+                      : c.param == "GM_sigma" ? tr("GM σ — Gauss–Markov (correlated) noise: its standard deviation")
+                                              : tr("GM T — Gauss–Markov (correlated) noise: its correlation time"));
+    }
   }
   bias_panel_->setRows(bias_rows);
 }

@@ -75,6 +75,8 @@ class MainWindow : public QMainWindow {
   QAction* undoAction() const { return act_undo_; }
   QAction* unitsAction() const { return act_units_; }
   QAction* redoAction() const { return act_redo_; }
+  // Analysis → Fit term Q … R (0 … 4); nullptr when out of range.
+  QAction* termAction(int term) const { return term >= 0 && term < term_actions_.size() ? term_actions_[term] : nullptr; }
   // Enabled after an import whose motion check found the sensor moving (and not yet cut).
   QAction* staticOnlyAction() const { return act_static_only_; }
   QToolBar* mainToolBar() const { return toolbar_; }

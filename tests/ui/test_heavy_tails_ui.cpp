@@ -17,6 +17,7 @@
 #include <random>
 #include <string>
 
+#include "allanite/pipeline.hpp"
 #include "allanite/statistics.hpp"
 #include "export/export_controller.hpp"
 #include "export/report_writer.hpp"
@@ -147,7 +148,7 @@ class TestHeavyTailsUi : public QObject {
     QCOMPARE(row[4], reportNumber(shape.excess_kurtosis, 3));
     QVERIFY(shape.non_gaussian);
     QCOMPARE(row[6], ReportWriter::tr("heavy-tailed: χ² intervals unreliable"));
-    QVERIFY(ReportWriter::writePdf(w_->document()->record(), dir_.filePath(QStringLiteral("qa.pdf")), {}).ok());
+    QVERIFY(ReportWriter::write(w_->document()->record(), dir_.filePath(QStringLiteral("qa.pdf")), {}).ok());
   }
 
   void theBandIsHatchedOverNonGaussianPoints() {
@@ -193,7 +194,7 @@ class TestHeavyTailsUi : public QObject {
     QVERIFY(note->text.contains(QStringLiteral("unreliable")));
     QCOMPARE(settingValue(blocks, ReportWriter::tr("Estimator")), ReportWriter::tr("classic"));
     const QString pdf = dir_.filePath(QStringLiteral("report.pdf"));
-    QVERIFY(ReportWriter::writePdf(rec, pdf, {}).ok());
+    QVERIFY(ReportWriter::write(rec, pdf, {}).ok());
     QVERIFY(QFileInfo(pdf).size() > 1000);
 
     w_->robustAction()->setChecked(true);
@@ -214,6 +215,22 @@ class TestHeavyTailsUi : public QObject {
                                       w_->document()->settings().statOptionsForFit());
     QVERIFY(reference.ok());
     for (std::size_t i = 0; i < classic->size(); ++i) QCOMPARE((*classic)[i].dev, (*reference)[i].dev);
+    // The classic curves are core computeCurves' with robust off (one pipeline): every point's
+    // deviation, interval and non-Gaussian flag.
+    AnalysisSettings plain = w_->document()->settings();
+    plain.robust = false;
+    auto core = allanite::computeCurves(*w_->document()->session(), plain);
+    QVERIFY(core.ok());
+    QCOMPARE(core->axes.size(), std::size_t{1});
+    const std::vector<DevPoint>& same = core->axes[0].curve;
+    QCOMPARE(same.size(), classic->size());
+    for (std::size_t i = 0; i < same.size(); ++i) {
+      QCOMPARE((*classic)[i].tau, same[i].tau);
+      QCOMPARE((*classic)[i].dev, same[i].dev);
+      QCOMPARE((*classic)[i].dev_lo, same[i].dev_lo);
+      QCOMPARE((*classic)[i].dev_hi, same[i].dev_hi);
+      QCOMPARE((*classic)[i].non_gaussian, same[i].non_gaussian);
+    }
     // 5 % outliers of 12 SD inflate the classic deviation at τ0; the robust one stays near 1.
     QVERIFY2(classic->front().dev > 1.5 * robust->front().dev,
              qPrintable(QStringLiteral("%1 vs %2").arg(classic->front().dev).arg(robust->front().dev)));

@@ -56,12 +56,12 @@ void appendNumber(std::string& out, double v) {
 
 // A 3-axis 100 Hz log with a time column (white + random-walk noise), written with to_chars.
 QString writeFixture(const QTemporaryDir& dir, const QString& name = QStringLiteral("static_log.csv"),
-                     std::uint64_t seed = 7) {
+                     std::uint64_t seed = 7, const AxisNoise& noise = allanite::test::axisNoise(0.0, 1e-3, 1e-4, 2e-5, 0.0, 0.1)) {
   SimulationSpec spec;
   spec.rate_hz = 100.0;
   spec.duration_s = 600.0;
   spec.axes = {"ax", "ay", "az"};
-  spec.noise = {allanite::test::axisNoise(0.0, 1e-3, 1e-4, 2e-5, 0.0, 0.1)};
+  spec.noise = {noise};
   spec.seed = seed;
   auto run = simulateRun(spec);
   if (!run) qFatal("simulateRun failed: %s", run.error().message.c_str());
@@ -483,6 +483,47 @@ class TestMainWindow : public QObject {
     QCOMPARE(w_->plotItems().curve_graphs.size(), 6);
     QCOMPARE(w_->table2(0)->rowCount(), 2 + 5);  // two runs, mean, CI low, CI high, SD, pooled
     QCOMPARE(w_->document()->provenance().summaries.size(), std::size_t{2});
+  }
+
+  void table2HasAColumnForEveryTermTheModelsHave() {
+    // Before: Table 2's columns were the ticked terms (N, B, K): the Q the model selection added
+    // had no column, and the row of an axis without a fit was one cell short of the header.
+    QTemporaryDir dir;
+    const AxisNoise noise = allanite::test::axisNoise(2e-4, 1e-3, 0.0, 0.0, 0.0, 0.1);  // Q dominates short τ
+    const QString a = writeFixture(dir, QStringLiteral("q1.csv"), 21, noise);
+    const QString b = writeFixture(dir, QStringLiteral("q2.csv"), 22, noise);
+    w_->openFiles({a, b});
+    QVERIFY(waitIdle(*w_));
+    AnalysisDocument* doc = w_->document();
+    QVERIFY(doc->settings().select_terms);
+    QVERIFY(!doc->settings().fit.terms[static_cast<std::size_t>(termIndex(Term::Q))]);
+    const AxisRecord* rec = doc->axisRecord(0, 0);
+    QVERIFY(rec && rec->has_fit);
+    QVERIFY2(rec->model_terms.find('Q') != std::string::npos, (rec->model_terms + "\n" + rec->model_selection).c_str());
+    ResultTable* t2 = w_->table2(0);
+    QCOMPARE(t2->rowCount(), 2 + 5);
+    QVERIFY2(t2->horizontalHeaderItem(1)->text().startsWith(QStringLiteral("Q (")), qPrintable(t2->horizontalHeaderItem(1)->text()));
+    QVERIFY(t2->horizontalHeaderItem(1)->toolTip().startsWith(QStringLiteral("Q")));
+    QVERIFY2(t2->cellText(0, 1).contains(QStringLiteral("±")), qPrintable(t2->cellText(0, 1)));
+    QVERIFY(t2->cellText(2, 1) != QStringLiteral("—"));  // the mean of Q over the runs
+    QVERIFY(t2->horizontalHeaderItem(2)->text().startsWith(QStringLiteral("N (")));
+    // The Model tooltip says what the selection tried.
+    const int model_col = t2->columnCount() - 1;
+    QVERIFY2(t2->item(0, model_col)->toolTip().contains(QStringLiteral("Model selection: ")),
+             qPrintable(t2->item(0, model_col)->toolTip()));
+    // No fit (HDEV): every coefficient "—", the reason in the Model column.
+    w_->setStatistic(Statistic::Hdev);
+    QVERIFY(waitIdle(*w_));
+    QVERIFY(!doc->axisRecord(0, 0)->has_fit);
+    t2 = w_->table2(0);
+    const int model = t2->columnCount() - 1;
+    QCOMPARE(t2->horizontalHeaderItem(model)->text(), QStringLiteral("Model"));
+    QCOMPARE(t2->cellText(0, model), QString::fromStdString(doc->axisRecord(0, 0)->fit_error));
+    QVERIFY(!t2->cellText(0, model).isEmpty());
+    QVERIFY(t2->cellText(0, model - 1).isEmpty());  // χ²/dof
+    QCOMPARE(t2->cellText(0, 1), QStringLiteral("—"));
+    w_->setStatistic(Statistic::Oadev);
+    QVERIFY(waitIdle(*w_));
   }
 
   void aBadFileReportsItsLineInTheStatusBar() {

@@ -34,6 +34,18 @@ std::optional<std::pair<double, double>> regionOfN(MainWindow& w, int run, int a
   return std::nullopt;
 }
 
+// Drags the region tool of `term` across a pane from tau_from to tau_to (s), at mid height.
+void dragBand(MainWindow& w, QCustomPlot* plot, const QString& term, double tau_from, double tau_to) {
+  w.setRegionTerm(term);
+  const int py = static_cast<int>(plot->yAxis->coordToPixel(std::sqrt(plot->yAxis->range().lower * plot->yAxis->range().upper)));
+  const QPoint from(static_cast<int>(plot->xAxis->coordToPixel(tau_from)), py);
+  const QPoint to(static_cast<int>(plot->xAxis->coordToPixel(tau_to)), py);
+  QTest::mousePress(plot, Qt::LeftButton, Qt::NoModifier, from);
+  for (int i = 1; i <= 4; ++i) QTest::mouseMove(plot, from + (to - from) * i / 4);
+  QTest::mouseRelease(plot, Qt::LeftButton, Qt::NoModifier, to);
+  w.setRegionTerm(QString());
+}
+
 }  // namespace
 
 class TestRegionsUi : public QObject {
@@ -57,15 +69,7 @@ class TestRegionsUi : public QObject {
 
   void aBandDrawnOnTheGyroPaneBelongsToTheGyros() {
     // Before: one global set of bands, fitted on gyro and accel curves alike.
-    QCustomPlot* gyro = w_->panePlot(0);
-    w_->setRegionTerm(QStringLiteral("N"));
-    const int py = static_cast<int>(gyro->yAxis->coordToPixel(std::sqrt(gyro->yAxis->range().lower * gyro->yAxis->range().upper)));
-    const QPoint from(static_cast<int>(gyro->xAxis->coordToPixel(0.2)), py);
-    const QPoint to(static_cast<int>(gyro->xAxis->coordToPixel(5.0)), py);
-    QTest::mousePress(gyro, Qt::LeftButton, Qt::NoModifier, from);
-    for (int i = 1; i <= 4; ++i) QTest::mouseMove(gyro, from + (to - from) * i / 4);
-    QTest::mouseRelease(gyro, Qt::LeftButton, Qt::NoModifier, to);
-    w_->setRegionTerm(QString());
+    dragBand(*w_, w_->panePlot(0), QStringLiteral("N"), 0.2, 5.0);
 
     const allanite::AnalysisSettings& s = w_->document()->settings();
     QVERIFY(!bandOf(s, QString(), Term::N).has_value());
@@ -129,6 +133,36 @@ class TestRegionsUi : public QObject {
     QVERIFY(core.scoped_regions.count("gyro") == 1);
     QVERIFY(core.fitOptionsFor("gy", "rad/s").regions[static_cast<std::size_t>(termIndex(Term::N))].has_value());
     QVERIFY(!core.fitOptionsFor("ay", "m/s^2").regions[static_cast<std::size_t>(termIndex(Term::N))].has_value());
+  }
+
+  void aBandForATermNotTickedTicksIt() {
+    // Before: a band for R (not ticked: the selection may still find R) was a region for a term
+    // not fitted; core refused the settings and every fit was cleared.
+    QVERIFY(!w_->document()->settings().fit.terms[static_cast<std::size_t>(termIndex(Term::R))]);
+    dragBand(*w_, w_->panePlot(1), QStringLiteral("R"), 5.0, 60.0);
+    const allanite::AnalysisSettings& s = w_->document()->settings();
+    QVERIFY(bandOf(s, QStringLiteral("accel"), Term::R).has_value());
+    QVERIFY(s.fit.terms[static_cast<std::size_t>(termIndex(Term::R))]);
+    QVERIFY(s.validate().ok());
+    // Every curve keeps its fit; the accel fits use the band.
+    for (int r = 0; r < 2; ++r)
+      for (int a = 0; a < 6; ++a) {
+        const AxisRecord* rec = w_->document()->axisRecord(r, a);
+        QVERIFY(rec);
+        QVERIFY2(rec->has_fit, rec->fit_error.c_str());
+      }
+    QVERIFY(w_->document()->record().summary.size() == 6);
+    // Unticking R removes its bands: the settings stay valid and the fits stay.
+    QAction* tick = w_->termAction(termIndex(Term::R));
+    QVERIFY(tick && tick->isChecked());
+    tick->trigger();
+    const allanite::AnalysisSettings& after = w_->document()->settings();
+    QVERIFY(!after.fit.terms[static_cast<std::size_t>(termIndex(Term::R))]);
+    QVERIFY(!bandOf(after, QStringLiteral("accel"), Term::R).has_value());
+    QVERIFY(after.validate().ok());
+    QVERIFY(w_->document()->axisRecord(0, 3)->has_fit);
+    // The N band of gyro stays.
+    QVERIFY(bandOf(after, QStringLiteral("gyro"), Term::N).has_value());
   }
 
   void cleanupTestCase() { delete w_; }

@@ -11,6 +11,7 @@
 
 #include "ui_test_main.hpp"
 
+#include "export/record_plot.hpp"
 #include "export/report_writer.hpp"
 #include "record_fixture.hpp"
 
@@ -39,6 +40,16 @@ QString infoField(const QString& info, const QString& key) {
   const QRegularExpression re(QStringLiteral("^%1:\\s*(.*)$").arg(key), QRegularExpression::MultilineOption);
   return re.match(info).captured(1).trimmed();
 }
+
+// What a prepared report holds and which doors ReportWriter has (checked where a test can fail).
+template <class T>
+concept HoldsTheRecord = requires(T p) { p.record; };
+template <class W>
+concept HasPdfDoor = requires { &W::writePdf; };
+template <class W>
+concept HasHtmlDoor = requires { &W::writeHtml; };
+template <class W>
+concept HasHtmlString = requires { &W::html; };
 
 }  // namespace
 
@@ -72,6 +83,72 @@ class TestReport : public QObject {
     for (const char* h : {"Data provenance", "Settings", "Noise coefficients (Table 2)", "Bias-estimation accuracy",
                           "Run-to-run statistics (3 runs)", "Notes"})
       QVERIFY2(headings.contains(QLatin1String(h)), h);
+  }
+
+  void theReportSaysHowTheTermsWereChosen() {
+    // Before: "Fitted terms" named the requested terms as if they were the model, and neither the
+    // setting nor each axis's selection reached the report.
+    AnalysisRecord rec = test::makeRecordFixture();
+    rec.settings.select_terms = true;
+    rec.axes[0].model_terms = "N,B,K,R";
+    rec.axes[0].model_selection = "model N,B,K,R (χ²/dof 1.02, BIC 31.5, adequate) chosen by stepwise selection";
+    const auto blocks = ReportWriter::blocks(rec, {});
+    QString requested, selection, paragraph;
+    for (const auto& b : blocks) {
+      if (b.kind == ReportBlock::Kind::Table)
+        for (const auto& row : b.rows) {
+          if (row.value(0) == QLatin1String("Requested terms")) requested = row.value(1);
+          if (row.value(0) == QLatin1String("Model selection")) selection = row.value(1);
+        }
+      if (b.kind == ReportBlock::Kind::Paragraph && b.text.startsWith(QLatin1String("Model N,B,K,R"))) paragraph = b.text;
+    }
+    QCOMPARE(requested, QStringLiteral("N, B, K"));
+    QVERIFY2(selection.startsWith(QLatin1String("on: ")), qPrintable(selection));
+    QVERIFY2(paragraph.contains(QString::fromStdString(rec.axes[0].model_selection)), qPrintable(paragraph));
+    rec.settings.select_terms = false;
+    for (const auto& b : ReportWriter::blocks(rec, {}))
+      if (b.kind == ReportBlock::Kind::Table)
+        for (const auto& row : b.rows)
+          if (row.value(0) == QLatin1String("Model selection")) QVERIFY2(row.value(1).startsWith(QLatin1String("off")), qPrintable(row.value(1)));
+  }
+
+  void theReportPlotDrawsTheGaussMarkovTermLikeTheWorkbench() {
+    // Before: the report's fit curve was its own copy of the sampling, without the Gauss-Markov
+    // component, and its legend said "ax model" where the workbench names the chosen terms.
+    AnalysisRecord rec = test::makeRecordFixture();
+    rec.axes[0].gauss_markov = GaussMarkov{5e-5, 20.0};
+    rec.axes[0].model_terms = "N,B,K,GM1";
+    const AllanPlotContent c = plotContentForAxis(rec, 0);
+    QCOMPARE(c.fits.size(), 1);
+    const PlotFit& f = c.fits.front();
+    QCOMPARE(f.label, QStringLiteral("ax fit (N,B,K,GM1)"));
+    bool gm = false;
+    for (const PlotComponent& comp : f.components) gm = gm || comp.term == QLatin1String("GM");
+    QVERIFY(gm);
+    // The same curve as the workbench's sampling of the model.
+    const PlotFit w = fitFromModel(rec.axes[0].model(), rec.axes[0].curve.front().tau, rec.axes[0].curve.back().tau,
+                                   f.label, f.axis_index, f.run_index);
+    QCOMPARE(f.dev, w.dev);
+  }
+
+  void oneDoorAndAPreparedReportWithoutTheRecord() {
+    // Before: writePdf, writeHtml and html() were doors beside write() that no caller used, and a
+    // PreparedReport carried a copy of the whole record (every curve) into the writing job.
+    QVERIFY(!HoldsTheRecord<PreparedReport>);
+    QVERIFY(!HasPdfDoor<ReportWriter>);
+    QVERIFY(!HasHtmlDoor<ReportWriter>);
+    QVERIFY(!HasHtmlString<ReportWriter>);
+    AnalysisRecord rec = test::makeRecordFixture();
+    rec.title = "Gyro bench 7";
+    auto p = ReportWriter::prepare(rec, dir_.filePath(QStringLiteral("prepared.html")), {});
+    QVERIFY(p.ok());
+    QCOMPARE(p->title, rec.title);
+    QCOMPARE(p->software, rec.software);
+    QCOMPARE(p->created_utc, rec.created_utc);
+    QVERIFY(ReportWriter::writePrepared(*p).ok());
+    QFile f(p->path);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QVERIFY(QString::fromUtf8(f.readAll()).contains(QStringLiteral("<title>Gyro bench 7</title>")));
   }
 
   void pdfA4HasPagesTextAndEmbeddedFonts() {

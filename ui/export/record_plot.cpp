@@ -31,32 +31,15 @@ int runIndexOf(const AnalysisRecord& r, const std::string& run) {
   return static_cast<int>(std::find(names.begin(), names.end(), run) - names.begin());
 }
 
+// The record's fit of one run × axis, sampled over its curve like the workbench's (fitFromModel:
+// every determined term and the Gauss-Markov term), its legend naming the chosen term set.
 PlotFit fitFor(const AnalysisRecord& r, const AxisRecord& a, const QString& label) {
-  PlotFit f;
-  f.label = label;
-  f.axis_index = axisIndexOf(r, a.axis);
-  f.run_index = runIndexOf(r, a.run);
+  const double t0 = a.curve.empty() ? 0.0 : a.curve.front().tau, t1 = a.curve.empty() ? 0.0 : a.curve.back().tau;
+  PlotFit f = fitFromModel(a.model(), t0, t1, fitLegendLabel(label, a.model_terms), axisIndexOf(r, a.axis),
+                           runIndexOf(r, a.run));
   if (!a.has_fit || a.curve.empty()) {
     f.visible = false;
     return f;
-  }
-  const NoiseModel model = a.model();
-  const double t0 = a.curve.front().tau, t1 = a.curve.back().tau;
-  const int n = 120;
-  for (int i = 0; i < n; ++i) {
-    const double tau = t0 * std::pow(t1 / t0, static_cast<double>(i) / (n - 1));
-    f.tau.push_back(tau);
-    f.dev.push_back(model.adev(tau));
-  }
-  for (const auto& t : a.terms) {
-    if (!t.determined) continue;
-    PlotComponent c;
-    c.term = QString::fromStdString(std::string(termName(t.term)));
-    for (double tau : f.tau) {
-      c.tau.push_back(tau);
-      c.dev.push_back(std::sqrt(model.termAvar(t.term, tau)));
-    }
-    f.components.push_back(c);
   }
   if (a.bias.found) {
     f.tau_opt = a.bias.tau_opt.value;
@@ -103,7 +86,7 @@ AllanPlotContent plotContentForAxis(const AnalysisRecord& record, int axis_index
   const AxisRecord& a = record.axes[static_cast<std::size_t>(axis_index)];
   const QString label = axisLabel(record, a);
   c.curves.push_back(curveFromPoints(a.curve, label, axisIndexOf(record, a.axis), runIndexOf(record, a.run)));
-  if (a.has_fit) c.fits.push_back(fitFor(record, a, RecordPlot::tr("%1 model").arg(label)));
+  if (a.has_fit) c.fits.push_back(fitFor(record, a, label));
   for (const auto& t : a.terms) {
     if (t.region)
       c.regions.push_back(PlotRegion{QString::fromStdString(std::string(termName(t.term))), t.region->first, t.region->second});
@@ -117,7 +100,7 @@ AllanPlotContent plotContentForRecord(const AnalysisRecord& record) {
     const QString label = axisLabel(record, a);
     c.curves.push_back(curveFromPoints(a.curve, label, axisIndexOf(record, a.axis), runIndexOf(record, a.run)));
     if (a.has_fit) {
-      PlotFit f = fitFor(record, a, RecordPlot::tr("%1 model").arg(label));
+      PlotFit f = fitFor(record, a, label);
       f.show_components = record.axes.size() == 1;
       c.fits.push_back(f);
     }

@@ -9,6 +9,7 @@
 #include <QString>
 #include <QStringList>
 #include <QVector>
+#include <string>
 
 #include "allanite/analysis_record.hpp"
 #include "allanite/error.hpp"
@@ -41,7 +42,9 @@ struct ReportBlock {
 // every plot drawn once, as a QPicture (PDF) or inline SVG (HTML). Writing it (page layout, fonts,
 // PDF encoding, the file) touches no widget, so the workbench runs it as a job.
 struct PreparedReport {
-  AnalysisRecord record;
+  std::string title;                // of the record: the document title and the PDF metadata
+  std::string software;
+  std::string created_utc;
   QString path;
   bool pdf = true;                  // else HTML
   ReportPageSize page = ReportPageSize::A4;
@@ -57,13 +60,9 @@ class ReportWriter {
   // The blocks of the report (also what the tests inspect).
   static QVector<ReportBlock> blocks(const AnalysisRecord& record, const ReportOptions& options);
 
-  // A self-contained HTML document (CSS inline, plots as inline SVG).
-  static QString html(const AnalysisRecord& record, const ReportOptions& options);
-
-  // Writes the report atomically (QSaveFile); ErrorCode::Io when the file cannot be written.
-  static Status writePdf(const AnalysisRecord& record, const QString& path, const ReportOptions& options);
-  static Status writeHtml(const AnalysisRecord& record, const QString& path, const ReportOptions& options);
-  // By suffix: .pdf or .html/.htm (ErrorCode::Usage otherwise).
+  // Writes the report atomically (QSaveFile), by suffix: .pdf, or .html/.htm (a self-contained
+  // HTML document, CSS inline, plots as inline SVG); ErrorCode::Usage for another suffix,
+  // ErrorCode::Io when the file cannot be written.
   static Status write(const AnalysisRecord& record, const QString& path, const ReportOptions& options);
 
   // write() in two steps: prepare() on the GUI thread (blocks and plots; ErrorCode::Usage for a

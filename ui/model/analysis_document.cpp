@@ -10,7 +10,6 @@
 
 #include "allanite/demo.hpp"
 #include "allanite/pipeline.hpp"
-#include "allanite/robust_allan.hpp"
 #include "allanite/record_builder.hpp"
 #include "allanite/sha256.hpp"
 #include "model/settings_command.hpp"
@@ -82,21 +81,14 @@ Result<ClassicCurves> computeClassicCurves(const Session& session, const Analysi
                                            const ProgressFn& progress) {
   ClassicCurves out;
   if (!settings.robust) return out;
-  const StatOptions stat = settings.statOptionsForFit();
-  std::size_t total = 0, done = 0;
-  for (const Run& run : session.runs) total += run.axes.size();
-  const double span = 1.0 / static_cast<double>(std::max<std::size_t>(1, total));
-  for (const Run& run : session.runs) {
-    for (const Axis& axis : run.axes) {
-      const double base = static_cast<double>(done++) * span;
-      auto curve = computeStatistic(axis, stat, [&](double f) { return reportProgress(progress, base + span * f); });
-      if (!curve) return curve.error();
-      flagNonGaussianPoints(axis.data, axis.kind, axis.tau0, stat.stat, *curve);
-      if (!settings.showsIntervals())
-        for (DevPoint& p : *curve) p.dev_lo = p.dev_hi = kNaN;
-      out.push_back(std::move(*curve));
-    }
-  }
+  // Core computeCurves' classic branch (non-Gaussian points flagged, intervals as shown), unfitted.
+  AnalysisSettings classic = settings;
+  classic.robust = false;
+  classic.do_fit = false;
+  auto rec = allanite::computeCurves(session, classic, {}, progress);
+  if (!rec) return rec.error();
+  out.reserve(rec->axes.size());
+  for (AxisRecord& a : rec->axes) out.push_back(std::move(a.curve));
   return out;
 }
 

@@ -2,6 +2,7 @@
 #include "model/analysis_settings.hpp"
 
 #include <algorithm>
+#include <vector>
 
 namespace allanite::ui {
 namespace {
@@ -47,6 +48,7 @@ std::optional<TauRange> bandOf(const AnalysisSettings& s, const QString& scope, 
 
 void setBand(AnalysisSettings& s, const QString& scope, Term term, const TauRange& range) {
   regionsOf(s, scope)[slot(term)] = range;
+  s.fit.terms[slot(term)] = true;
 }
 
 void removeBand(AnalysisSettings& s, const QString& scope, Term term) {
@@ -59,6 +61,13 @@ void removeBand(AnalysisSettings& s, const QString& scope, Term term) {
   it->second[slot(term)].reset();
   if (std::none_of(it->second.begin(), it->second.end(), [](const auto& r) { return r.has_value(); }))
     s.scoped_regions.erase(it);
+}
+
+void removeTermBands(AnalysisSettings& s, Term term) {
+  removeBand(s, QString(), term);
+  std::vector<QString> scopes;
+  for (const auto& kv : s.scoped_regions) scopes.push_back(QString::fromStdString(kv.first));
+  for (const QString& scope : scopes) removeBand(s, scope, term);
 }
 
 bool hasRegions(const AnalysisSettings& s) {

@@ -38,9 +38,13 @@ RegionSet& regionsOf(AnalysisSettings& s, const QString& scope);
 const RegionSet* regionsOf(const AnalysisSettings& s, const QString& scope);
 // The band (scope, term), or nullopt.
 std::optional<TauRange> bandOf(const AnalysisSettings& s, const QString& scope, Term term);
+// Sets the band and fits its term (a band for a term that is not fitted is invalid settings; a band
+// for R that model selection found asks for R).
 void setBand(AnalysisSettings& s, const QString& scope, Term term, const TauRange& range);
 // Removes the band; a scope left without bands goes too.
 void removeBand(AnalysisSettings& s, const QString& scope, Term term);
+// Removes the term's band in every scope (the term is no longer fitted).
+void removeTermBands(AnalysisSettings& s, Term term);
 // Every band of every scope.
 void clearRegions(AnalysisSettings& s);
 // Whether any scope has a band.

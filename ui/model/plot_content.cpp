@@ -50,11 +50,8 @@ AllanPlotContent buildPlotContent(const AnalysisDocument& doc, const QVector<int
       const AxisRecord* rec = doc.axisRecord(r, a);
       if (rec && rec->has_fit && !points->empty()) {
         // The fit's legend names the chosen term set.
-        const QString fit_label = rec->model_terms.empty()
-                                      ? label
-                                      : QCoreApplication::translate("PlotContent", "%1 fit (%2)")
-                                            .arg(label, QString::fromStdString(rec->model_terms));
-        PlotFit pf = fitFromModel(rec->model(), points->front().tau, points->back().tau, fit_label, a, r);
+        PlotFit pf = fitFromModel(rec->model(), points->front().tau, points->back().tau,
+                                  fitLegendLabel(label, rec->model_terms), a, r);
         pf.visible = c.visible;
         const bool focus = r == doc.focusRun() && a == doc.focusAxis();
         pf.show_components = all_components || focus;

@@ -248,6 +248,12 @@ PlotFit fitFromModel(const NoiseModel& model, double tau_lo, double tau_hi, cons
   return f;
 }
 
+QString fitLegendLabel(const QString& curve_label, const std::string& model_terms) {
+  return model_terms.empty() ? curve_label
+                             : QCoreApplication::translate("AllanPlot", "%1 fit (%2)")
+                                   .arg(curve_label, QString::fromStdString(model_terms));
+}
+
 AllanPlotItems fillAllanPlot(QCustomPlot* plot, const AllanPlotContent& content,
                              const AllanPlotOptions& options) {
   AllanPlotItems items;

@@ -132,5 +132,8 @@ PlotCurve curveFromPoints(const std::vector<DevPoint>& points, const QString& la
 // dashed component per enabled term with a positive coefficient (and the Gauss–Markov term).
 PlotFit fitFromModel(const NoiseModel& model, double tau_lo, double tau_hi, const QString& label,
                      int axis_index, int run_index, int points = 160);
+// The legend text of a curve's fit: "gx fit (N,B,K)" naming the chosen term set, or `curve_label`
+// without one.
+QString fitLegendLabel(const QString& curve_label, const std::string& model_terms);
 
 }  // namespace allanite::ui
