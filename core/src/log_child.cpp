@@ -13,10 +13,13 @@
 #include <poll.h>
 #include <signal.h>
 #include <sys/mman.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <chrono>
@@ -119,7 +122,27 @@ std::string signalName(int sig) {
   }
 }
 
-[[noreturn]] void childMain(int fd, const std::function<Result<std::string>(const ChildProgress&)>& work) {
+// Closes every descriptor this process inherited except stdin/out/err and `keep` (the pipe to
+// the parent; the shared mapping of an array has no descriptor): a child must not hold another
+// thread's pipe (whose reader would then never see its end of file) or the display socket.
+void closeInheritedFds(int keep) {
+  if (keep > 3 && ::close_range(3, static_cast<unsigned>(keep - 1), 0) != 0 && errno == ENOSYS) {
+    for (int fd = 3; fd < keep; ++fd) ::close(fd);
+  }
+  if (::close_range(static_cast<unsigned>(keep + 1), ~0U, 0) != 0 && errno == ENOSYS) {  // kernel < 5.9
+    rlimit rl{};
+    const rlim_t top = ::getrlimit(RLIMIT_NOFILE, &rl) == 0 && rl.rlim_cur != RLIM_INFINITY ? rl.rlim_cur : 65536;
+    for (rlim_t fd = static_cast<rlim_t>(keep) + 1; fd < std::min<rlim_t>(top, 1 << 20); ++fd)
+      ::close(static_cast<int>(fd));
+  }
+}
+
+[[noreturn]] void childMain(int fd, pid_t parent, const std::function<Result<std::string>(const ChildProgress&)>& work) {
+  // Dies with the parent (PR_SET_PDEATHSIG: with the thread that forked it, which waits for this
+  // process in runInChild); if the parent died before that was set, leaves at once.
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (::getppid() != parent) ::_exit(5);
+  closeInheritedFds(fd);
   // A crash is to end this process with its signal, not to run the parent's handlers
   // (sanitizers, crash reporters) in a copy of it.
   for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::signal(sig, SIG_DFL);
@@ -149,12 +172,51 @@ std::string signalName(int sig) {
 
 void setChildTimeoutMs(int ms) { g_timeout_ms = ms > 0 ? ms : kChildTimeoutMs; }
 
+namespace {
+
+// The parent's end of a child: however runInChild is left (an answer, an error, an exception
+// from the progress callback), the child is killed unless reaped, reaped, and the pipe closed.
+struct ChildGuard {
+  int fd = -1;
+  pid_t pid = -1;  // -1 once reaped
+  ChildGuard(int f, pid_t p) : fd(f), pid(p) {}
+  ChildGuard(const ChildGuard&) = delete;
+  ChildGuard& operator=(const ChildGuard&) = delete;
+  // Waits for the child (kills it first when `kill`); its wait status.
+  int reap(bool kill) {
+    int status = 0;
+    if (pid <= 0) return status;
+    if (kill) ::kill(pid, SIGKILL);
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    pid = -1;
+    return status;
+  }
+  ~ChildGuard() {
+    if (fd >= 0) ::close(fd);
+    reap(true);
+  }
+};
+
+// How long the child may stay silent: the set timeout, plus a second per 10 MB of the file (a
+// library that reports no progress reads a big file on a slow disk for a while).
+int childTimeoutMs(const std::string& path) {
+  std::int64_t ms = g_timeout_ms.load();
+  struct stat sb {};
+  if (::stat(path.c_str(), &sb) == 0 && sb.st_size > 0) ms += static_cast<std::int64_t>(sb.st_size) / 10000;
+  return static_cast<int>(std::min<std::int64_t>(ms, std::int64_t{24} * 3600 * 1000));
+}
+
+}  // namespace
+
 Result<std::string> runInChild(const std::string& library, const std::string& path,
                                const std::function<Result<std::string>(const ChildProgress&)>& work,
                                const ProgressFn& progress) {
+  const int timeout_ms = childTimeoutMs(path);
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0)
     return Error::io(std::string("cannot open a pipe to read the file: ") + std::strerror(errno), path);
+  const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) {
     const int err = errno;
@@ -164,19 +226,23 @@ Result<std::string> runInChild(const std::string& library, const std::string& pa
   }
   if (pid == 0) {
     ::close(fds[0]);
-    childMain(fds[1], work);
+    childMain(fds[1], parent, work);
   }
   ::close(fds[1]);
+  ChildGuard child(fds[0], pid);
   const int fd = fds[0];
-  const int timeout_ms = g_timeout_ms.load();
+  // Non-blocking: the pipe is drained once the child has ended even when a copy of its write end
+  // lives on elsewhere (a process forked meanwhile by another thread, before it closed it).
+  if (const int fl = ::fcntl(fd, F_GETFL); fl < 0 || ::fcntl(fd, F_SETFL, fl | O_NONBLOCK) != 0)
+    return Error::io(std::string("cannot set up the pipe to read the file: ") + std::strerror(errno), path);
   using Clock = std::chrono::steady_clock;
   auto last_heard = Clock::now();
   std::string buf, reply;
-  std::optional<Error> error;
-  bool got_answer = false, cancelled = false, timed_out = false, exited = false, eof = false;
+  std::optional<Error> error, pipe_error;
+  bool got_answer = false, cancelled = false, timed_out = false, eof = false;
   double fraction = 0.0;  // the child's last progress, repeated while waiting so Cancel is seen
   int status = 0;
-  // Reads what the child sent; records are handled as they complete.
+  // Handles the records the child sent as they complete.
   auto handle = [&]() {
     while (buf.size() >= 5) {
       std::uint32_t len = 0;
@@ -200,21 +266,39 @@ Result<std::string> runInChild(const std::string& library, const std::string& pa
     }
   };
   char chunk[65536];
+  // Reads what is there: false at the end of file or on an error (pipe_error).
+  auto drain = [&]() {
+    for (;;) {
+      const ssize_t n = ::read(fd, chunk, sizeof chunk);
+      if (n > 0) {
+        buf.append(chunk, static_cast<std::size_t>(n));
+        last_heard = Clock::now();
+        continue;
+      }
+      if (n == 0) {
+        eof = true;
+        return false;
+      }
+      if (errno == EINTR) continue;
+      if (errno == EAGAIN || errno == EWOULDBLOCK) return true;
+      pipe_error = Error::io(std::string("cannot read the answer of the process reading the file: ") +
+                                 std::strerror(errno), path);
+      return false;
+    }
+  };
+  bool exited = false;
   for (;;) {
     if (cancelled) break;
     pollfd p{fd, POLLIN, 0};
     const int ready = ::poll(&p, 1, 100);
-    if (ready < 0 && errno != EINTR) break;
+    if (ready < 0 && errno != EINTR) {
+      pipe_error = Error::io(std::string("cannot wait for the process reading the file: ") + std::strerror(errno), path);
+      break;
+    }
     if (ready > 0) {
-      const ssize_t n = ::read(fd, chunk, sizeof chunk);
-      if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
-      if (n <= 0) {  // end of file: the child is gone
-        eof = n == 0;
-        break;
-      }
-      buf.append(chunk, static_cast<std::size_t>(n));
-      last_heard = Clock::now();
+      const bool more = drain();
       handle();
+      if (!more) break;
       continue;
     }
     if (ready == 0 && progress && !progress(fraction)) {
@@ -224,8 +308,9 @@ Result<std::string> runInChild(const std::string& library, const std::string& pa
     // nothing to read: has the child ended (a copy of the write end may live on in another
     // thread's child) or gone silent for too long?
     if (::waitpid(pid, &status, WNOHANG) == pid) {
+      child.pid = -1;
       exited = true;
-      for (ssize_t n; (n = ::read(fd, chunk, sizeof chunk)) > 0;) buf.append(chunk, static_cast<std::size_t>(n));
+      drain();
       handle();
       break;
     }
@@ -234,21 +319,23 @@ Result<std::string> runInChild(const std::string& library, const std::string& pa
       break;
     }
   }
-  ::close(fd);
-  if (!exited) {
-    if (!got_answer && !eof) ::kill(pid, SIGKILL);  // cancelled, timed out or the pipe failed
-    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
-  }
+  if (!exited) status = child.reap(/*kill=*/cancelled || timed_out || pipe_error || (!got_answer && !eof));
   if (cancelled) return Error::cancelled(path);
+  if (pipe_error) return *pipe_error;
   if (timed_out)
-    return Error::format(library + " did not finish reading the file within " + std::to_string(timeout_ms / 1000) +
-                             " s and was stopped: the file is corrupt (or its disk does not answer)",
+    return Error::format(library + " gave no sign of progress for " + std::to_string((timeout_ms + 999) / 1000) +
+                             " s and was stopped: the file is probably corrupt (or its disk does not answer)",
                          path);
-  if (WIFSIGNALED(status))
-    return Error::format(library + " crashed reading the file (" + signalName(WTERMSIG(status)) +
-                             "): the file is corrupt",
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    // SIGBUS is what a read of a mapped page past the end of a file gives: the file shrank under
+    // the library (another program rewriting it); rarely, a page of ours the system could not provide.
+    return Error::format(library + " crashed reading the file (" + signalName(sig) + "): " +
+                             (sig == SIGBUS ? "the file was shortened while it was being read (is another "
+                                              "program writing it?), or it is corrupt"
+                                            : "the file is corrupt"),
                          path);
+  }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || !got_answer)
     return Error::format(library + " stopped abnormally reading the file (exit status " +
                              std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + "): the file is corrupt",
@@ -317,8 +404,9 @@ Status loadInChild(const std::shared_ptr<const ArrayLibrary>& lib, const std::st
     // to be touched only as far as the child gets.
     struct stat sb {};
     const bool plausible = ::stat(path.c_str(), &sb) == 0 && bytes / 64 <= static_cast<std::size_t>(sb.st_size);
+    // (a plausible size is also reserved, so that no page the child writes can fail with SIGBUS)
     map->p = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE,
-                    MAP_SHARED | MAP_ANONYMOUS | MAP_NORESERVE | (plausible ? MAP_POPULATE : 0), -1, 0);
+                    MAP_SHARED | MAP_ANONYMOUS | (plausible ? MAP_POPULATE : MAP_NORESERVE), -1, 0);
     if (map->p == MAP_FAILED)
       return Error::io("no memory for the " + std::to_string(bytes) + " bytes of " + what + " " + a.name, path);
     map->bytes = bytes;

@@ -4,7 +4,11 @@
 // seeds: libhdf5 1.10.8 reads through a null pointer in H5Lvisit -> ... -> H5F__accum_read.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <gtest/gtest.h>
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/mman.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -12,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -227,9 +232,39 @@ TEST_F(LogIsolation, SilentChildIsStoppedAtTheTimeout) {
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.error().code, ErrorCode::Format);
-  EXPECT_TRUE(contains(r.error().message, "libfoo did not finish reading the file within 1 s and was stopped"))
-      << r.error().message;
+  EXPECT_EQ(r.error().toString(), "x.h5: libfoo gave no sign of progress for 1 s and was stopped: the file is "
+                                  "probably corrupt (or its disk does not answer)");
   EXPECT_LT(s, 30.0);
+}
+
+TEST_F(LogIsolation, ChildThatReportsProgressMayTakeLongerThanTheTimeout) {
+  // 2.4 s of work with a 1 s timeout: each progress record restarts the watchdog
+  detail::setChildTimeoutMs(1000);
+  auto r = detail::runInChild("libfoo", "x.h5", [](const detail::ChildProgress& p) -> Result<std::string> {
+    for (int i = 1; i <= 8; ++i) {
+      ::usleep(300000);
+      p(0.1 * i);
+    }
+    return std::string("done");
+  }, {});
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  EXPECT_EQ(*r, "done");
+}
+
+TEST_F(LogIsolation, FileShortenedWhileMappedIsSaidSo) {
+  // The library maps the file and another program truncates it: the read past the new end
+  // kills the child with SIGBUS, which the error explains.
+  const std::string path = write("shrinks.mat", Bytes(1 << 16, 7));
+  auto r = detail::runInChild("libfoo", path, [&](const detail::ChildProgress&) -> Result<std::string> {
+    const int fd = ::open(path.c_str(), O_RDWR);
+    if (fd < 0) return Error::io("open failed", path);
+    const auto* p = static_cast<const volatile char*>(::mmap(nullptr, 1 << 16, PROT_READ, MAP_SHARED, fd, 0));
+    if (p == MAP_FAILED || ::ftruncate(fd, 0) != 0) return Error::io("mmap or ftruncate failed", path);
+    return std::string(1, p[40000]);
+  }, {});
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error().toString(), path + ": libfoo crashed reading the file (SIGBUS): the file was shortened while "
+                                         "it was being read (is another program writing it?), or it is corrupt");
 }
 
 TEST_F(LogIsolation, CancelKillsTheChild) {
@@ -244,6 +279,107 @@ TEST_F(LogIsolation, CancelKillsTheChild) {
   EXPECT_EQ(r.error().code, ErrorCode::Cancelled);
   EXPECT_EQ(r.error().path, "x.h5");
   EXPECT_LT(s, 30.0);
+}
+
+// A pid the child (or its child) leaves for the test in a shared page.
+struct SharedPid {
+  pid_t* p = static_cast<pid_t*>(::mmap(nullptr, 4096, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0));
+  SharedPid() { *p = 0; }
+  ~SharedPid() { ::munmap(p, 4096); }
+};
+
+TEST_F(LogIsolation, AnswerIsReadWhenAnotherProcessStillHoldsThePipe) {
+  // The child answers and ends, but a process it started keeps the pipe's write end open: the
+  // answer arrives at once (no blocking read until that process ends).
+  SharedPid grandchild;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto r = detail::runInChild("libfoo", "x.h5", [&](const detail::ChildProgress&) -> Result<std::string> {
+    const pid_t g = ::fork();
+    if (g == 0) {
+      ::sleep(20);
+      ::_exit(0);
+    }
+    *grandchild.p = g;
+    return std::string("answer");
+  }, {});
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (*grandchild.p > 0) ::kill(*grandchild.p, SIGKILL);
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  EXPECT_EQ(*r, "answer");
+  EXPECT_LT(s, 10.0);
+}
+
+TEST_F(LogIsolation, ChildInheritsNoDescriptorButItsPipe) {
+  int other[2];
+  ASSERT_EQ(::pipe(other), 0);
+  const int file = ::open(kCrashH5.c_str(), O_RDONLY);
+  ASSERT_GE(file, 0);
+  auto r = detail::runInChild("libfoo", "x.h5", [&](const detail::ChildProgress&) -> Result<std::string> {
+    std::string open;
+    for (int fd : {other[0], other[1], file})
+      if (::fcntl(fd, F_GETFD) != -1) open += std::to_string(fd) + " ";
+    return open;
+  }, {});
+  ::close(other[0]);
+  ::close(other[1]);
+  ::close(file);
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  EXPECT_EQ(*r, "");
+}
+
+TEST_F(LogIsolation, ChildIsKilledAndReapedWhenTheProgressCallbackThrows) {
+  SharedPid child;
+  EXPECT_THROW(detail::runInChild("libfoo", "x.h5", [&](const detail::ChildProgress& p) -> Result<std::string> {
+    *child.p = ::getpid();
+    p(0.5);
+    for (;;) ::pause();
+  }, [](double f) -> bool {
+    if (f > 0) throw std::runtime_error("callback failed");
+    return true;
+  }), std::runtime_error);
+  ASSERT_GT(*child.p, 0);
+  const bool gone = ::kill(*child.p, 0) != 0 && errno == ESRCH;  // killed and reaped already
+  if (!gone) {
+    ::kill(*child.p, SIGKILL);
+    ::waitpid(*child.p, nullptr, 0);
+  }
+  EXPECT_TRUE(gone);
+}
+
+TEST_F(LogIsolation, ChildDiesWithTheProcessThatStartedIt) {
+  // A subreaper process S starts P, which runs a child C and dies while waiting for it: C,
+  // reparented to S, must be killed (SIGKILL) rather than left running.
+  SharedPid c;
+  const pid_t s = ::fork();
+  ASSERT_GE(s, 0);
+  if (s == 0) {
+    ::prctl(PR_SET_CHILD_SUBREAPER, 1);
+    const pid_t p = ::fork();
+    if (p == 0) {
+      (void)detail::runInChild("libfoo", "x.h5", [&](const detail::ChildProgress& prog) -> Result<std::string> {
+        *c.p = ::getpid();
+        prog(0.5);
+        for (;;) ::pause();
+      }, [](double f) -> bool {
+        if (f > 0) ::_exit(0);  // P dies while C runs
+        return true;
+      });
+      ::_exit(1);
+    }
+    ::waitpid(p, nullptr, 0);
+    int st = 0;
+    for (int i = 0; i < 250; ++i) {  // 5 s
+      if (*c.p > 0 && ::waitpid(*c.p, &st, WNOHANG) == *c.p)
+        ::_exit(WIFSIGNALED(st) && WTERMSIG(st) == SIGKILL ? 0 : 2);
+      ::usleep(20000);
+    }
+    if (*c.p > 0) ::kill(*c.p, SIGKILL);
+    ::_exit(3);
+  }
+  int st = 0;
+  ASSERT_EQ(::waitpid(s, &st, 0), s);
+  ASSERT_TRUE(WIFEXITED(st));
+  EXPECT_EQ(WEXITSTATUS(st), 0) << "2: C ended otherwise, 3: C still ran 5 s after P died";
 }
 
 TEST_F(LogIsolation, BigHdf5DatasetReadsExactlyInSlabsWithProgressAndCancel) {
