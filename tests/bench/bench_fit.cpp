@@ -13,24 +13,10 @@
 #include "allanite/demo.hpp"
 #include "allanite/fit.hpp"
 #include "allanite/pipeline.hpp"
+#include "bench/bench_timing.hpp"
 
-namespace {
-
-double now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-double best(int reps, const std::function<void()>& f) {
-  double b = 1e300;
-  for (int i = 0; i < reps; ++i) {
-    const double t = now();
-    f();
-    b = std::min(b, now() - t);
-  }
-  return b;
-}
-
-}  // namespace
+using allanite::bench::best;
+using allanite::bench::now;
 
 int main() {
   using namespace allanite;

@@ -18,12 +18,11 @@
 #include <string>
 
 #include "allanite/import.hpp"
+#include "bench/bench_timing.hpp"
 
 namespace {
 
-double now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+using allanite::bench::now;
 
 double cpuSeconds() {
   rusage ru{};

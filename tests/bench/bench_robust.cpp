@@ -18,22 +18,12 @@
 #include "allanite/simulate.hpp"
 #include "allanite/spikes.hpp"
 #include "allanite/statistics.hpp"
+#include "bench/bench_timing.hpp"
 
 namespace {
 
-double now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-double best(int reps, const std::function<void()>& f) {
-  double b = 1e300;
-  for (int i = 0; i < reps; ++i) {
-    const double t = now();
-    f();
-    b = std::min(b, now() - t);
-  }
-  return b;
-}
+using allanite::bench::best;
+using allanite::bench::now;
 
 // Same shape as bench_import's log (time + 3 axes at 100 Hz), with a spike every 100003 rows.
 std::string makeLog(long long rows) {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The simulator against the Allan variance each term must produce (checked with a plain
-// non-overlapping AVAR written here, independent of the statistics engine).
+// The simulator against the Allan variance each term must produce (checked with the plain
+// non-overlapping AVAR of simulate_fixtures.hpp, independent of the statistics engine).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,36 +9,12 @@
 
 #include "axis_noise.hpp"
 #include "allanite/simulate.hpp"
+#include "core/simulate_fixtures.hpp"
 
 using namespace allanite;
 
-namespace {
-
-// Non-overlapping Allan variance (Rudyk eq. 4) of rate samples at cluster size m.
-double plainAvar(const std::vector<double>& y, std::size_t m) {
-  const std::size_t k = y.size() / m;
-  std::vector<double> means(k, 0.0);
-  for (std::size_t c = 0; c < k; ++c) {
-    for (std::size_t i = 0; i < m; ++i) means[c] += y[c * m + i];
-    means[c] /= static_cast<double>(m);
-  }
-  double s = 0.0;
-  for (std::size_t c = 0; c + 1 < k; ++c) s += (means[c + 1] - means[c]) * (means[c + 1] - means[c]);
-  return s / (2.0 * static_cast<double>(k - 1));
-}
-
-std::vector<double> simulate(const AxisNoise& n, double rate, double duration, std::uint64_t seed) {
-  SimulationSpec s;
-  s.rate_hz = rate;
-  s.duration_s = duration;
-  s.noise = {n};
-  s.seed = seed;
-  auto r = simulateRun(s);
-  EXPECT_TRUE(r.ok());
-  return r.ok() ? r->axes.front().data : std::vector<double>{};
-}
-
-}  // namespace
+using test::plainAvar;
+using test::simulate;
 
 TEST(Simulate, WhiteNoiseGivesNSquaredOverTau) {
   AxisNoise n;

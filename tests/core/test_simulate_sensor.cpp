@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The realistic simulator (sensor filter, LSB quantisation, several Gauss-Markov processes, a
 // sinusoid, flicker from a sum of GM processes) against the Allan variance each effect must give,
-// measured with a plain non-overlapping AVAR written here (independent of the statistics engine).
+// measured with the plain non-overlapping AVAR of simulate_fixtures.hpp (independent of the
+// statistics engine).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,33 +12,14 @@
 
 #include "allanite/fit_range.hpp"
 #include "allanite/simulate.hpp"
+#include "core/simulate_fixtures.hpp"
 
 using namespace allanite;
 
 namespace {
 
-double plainAvar(const std::vector<double>& y, std::size_t m) {
-  const std::size_t k = y.size() / m;
-  std::vector<double> means(k, 0.0);
-  for (std::size_t c = 0; c < k; ++c) {
-    for (std::size_t i = 0; i < m; ++i) means[c] += y[c * m + i];
-    means[c] /= static_cast<double>(m);
-  }
-  double s = 0.0;
-  for (std::size_t c = 0; c + 1 < k; ++c) s += (means[c + 1] - means[c]) * (means[c + 1] - means[c]);
-  return s / (2.0 * static_cast<double>(k - 1));
-}
-
-std::vector<double> simulate(const AxisNoise& n, double rate, double duration, std::uint64_t seed) {
-  SimulationSpec s;
-  s.rate_hz = rate;
-  s.duration_s = duration;
-  s.noise = {n};
-  s.seed = seed;
-  auto r = simulateRun(s);
-  EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.error().message);
-  return r.ok() ? r->axes.front().data : std::vector<double>{};
-}
+using test::plainAvar;
+using test::simulate;
 
 // Tolerance of a non-overlapping AVAR with k clusters: 4 sigma of its chi-square(k-1) spread.
 double tol(std::size_t samples, std::size_t m) { return 4.0 * std::sqrt(2.0 / (static_cast<double>(samples / m) - 1.0)); }
