@@ -51,7 +51,7 @@ const char* kHelp =
     "                          available memory; other grids and --robust need the samples in memory\n"
     "  --robust                also a robust curve (M-estimator) for adev and oadev, with its own\n"
     "                          intervals (robust: true in JSON, 1 in the CSV robust column)\n"
-    "  --threads N             worker threads (default: all cores)\n"
+    "  --threads N             threads for the import and the statistics, at most N (default: all cores)\n"
     "  --timings               print where the time went on stderr (read, parse, statistics, output)\n\n"
     "CSV columns: file,axis,stat,tau,m,n,dev,dev_lo,dev_hi,alpha,edf,non_gaussian,robust (empty cells: no\n"
     "value). non_gaussian = 1: the Allan differences at that tau are far from Gaussian, its chi-square\n"
@@ -315,6 +315,7 @@ int runCompute(Args& args) {
   const bool show_timings = args.flag("--timings");
   auto import = takeImportOptions(args);
   if (!import) return usage(import.error().message);
+  import->threads = options.threads;  // the import's helpers too: no thread beyond --threads
   auto files = args.operands();
   if (!files) return usage(files.error().message);
   if (files->empty()) return usage("compute needs at least one FILE");

@@ -161,6 +161,11 @@ std::string formatShort(double v) {
   return std::string(buf, r.ptr);
 }
 
+int parseThreads(int requested) {
+  if (requested > 0) return std::min(requested, 2);
+  return static_cast<int>(std::min(2u, std::max(1u, std::thread::hardware_concurrency())));
+}
+
 }  // namespace detail
 
 namespace {
@@ -307,7 +312,7 @@ struct Fd {
 // Sizes a big column; asks for transparent huge pages before the first touch (a 4 KiB page
 // fault costs ~10 us on the target VMs, a 2 MiB one far less per byte).
 template <class T>
-void allocateColumn(std::vector<T>& v, std::size_t n) {
+void allocateColumn(std::vector<T>& v, std::size_t n, int threads) {
   v.clear();
   v.reserve(n);
   const std::size_t bytes = n * sizeof(T);
@@ -321,7 +326,7 @@ void allocateColumn(std::vector<T>& v, std::size_t n) {
   // The first touch (a fault and the kernel's zeroing per page, slow on small VMs) of a large
   // column's second half on a second thread, so that the value-initialisation below runs over
   // pages that are mostly there already.
-  if (bytes >= (std::size_t{16} << 20) && std::thread::hardware_concurrency() >= 2) {
+  if (bytes >= (std::size_t{16} << 20) && threads >= 2) {
     unsigned char* raw = reinterpret_cast<unsigned char*>(v.data());
     auto touch = [raw](std::size_t from, std::size_t to) {
       for (std::size_t i = from; i < to; i += 4096) reinterpret_cast<volatile unsigned char*>(raw)[i] = 0;
@@ -641,11 +646,12 @@ Result<ImportResult> finish(const Layout& L, Parsed& P, const ImportOptions& opt
   std::vector<SignalShape> shapes;
   std::exception_ptr shape_error;
   std::thread shaper;
-  if (rows >= (std::int64_t{1} << 20) && std::thread::hardware_concurrency() >= 2) {
+  const int threads = detail::parseThreads(opt.threads);
+  if (rows >= (std::int64_t{1} << 20) && threads >= 2) {
     try {
       shaper = std::thread([&] {
         try {
-          shapes = detail::scanSignals(P.axes, opt.spikes);
+          shapes = detail::scanSignals(P.axes, opt.spikes, threads);
         } catch (...) {
           shape_error = std::current_exception();
         }
@@ -1038,8 +1044,9 @@ Result<ImportResult> parseMemory(OpenedText& O, const ImportOptions& opt, const 
   const char* e = text.data() + text.size();
   const std::int64_t cap = detail::countLines(b, e) + 1;
   P.axes.assign(static_cast<std::size_t>(L.axes()), std::vector<double>());
-  for (auto& v : P.axes) allocateColumn(v, static_cast<std::size_t>(cap));
-  if (L.time_col >= 0) allocateColumn(P.dt, static_cast<std::size_t>(cap));
+  const int threads = detail::parseThreads(opt.threads);
+  for (auto& v : P.axes) allocateColumn(v, static_cast<std::size_t>(cap), threads);
+  if (L.time_col >= 0) allocateColumn(P.dt, static_cast<std::size_t>(cap), threads);
   P.st.reset(L, L.data_line);
   std::vector<double*> ptrs;
   for (auto& v : P.axes) ptrs.push_back(v.data());
@@ -1216,8 +1223,7 @@ Result<ImportResult> parseFile(OpenedText& O, const ImportOptions& opt, const Pr
   const std::int64_t size = O.size;
   const std::int64_t data_begin = O.data_begin;
   const std::int64_t data_bytes = size - data_begin;
-  const int threads = opt.threads > 0 ? std::min(opt.threads, 2)
-                                      : static_cast<int>(std::min(2u, std::max(1u, std::thread::hardware_concurrency())));
+  const int threads = detail::parseThreads(opt.threads);
   // region split at a line start near the middle
   std::int64_t split = size;
   if (threads >= 2 && data_bytes >= kParallelMin) {
@@ -1240,8 +1246,8 @@ Result<ImportResult> parseFile(OpenedText& O, const ImportOptions& opt, const Pr
   const std::int64_t cap_a = estimate(split - data_begin);
   const std::int64_t cap_b = two ? estimate(size - split) : 0;
   P.axes.assign(static_cast<std::size_t>(L.axes()), std::vector<double>());
-  for (auto& v : P.axes) allocateColumn(v, static_cast<std::size_t>(cap_a + cap_b));
-  if (L.time_col >= 0) allocateColumn(P.dt, static_cast<std::size_t>(cap_a + cap_b));
+  for (auto& v : P.axes) allocateColumn(v, static_cast<std::size_t>(cap_a + cap_b), threads);
+  if (L.time_col >= 0) allocateColumn(P.dt, static_cast<std::size_t>(cap_a + cap_b), threads);
 
   const double total = static_cast<double>(std::max<std::int64_t>(1, data_bytes));
   std::atomic<std::int64_t> done_b{0};
@@ -1319,9 +1325,9 @@ Result<ImportResult> parseFile(OpenedText& O, const ImportOptions& opt, const Pr
     }
   } else {  // an estimate was short: gather every piece into new columns
     std::vector<std::vector<double>> axes(na);
-    for (auto& v : axes) allocateColumn(v, static_cast<std::size_t>(rows));
+    for (auto& v : axes) allocateColumn(v, static_cast<std::size_t>(rows), threads);
     std::vector<float> dt;
-    if (has_time) allocateColumn(dt, static_cast<std::size_t>(rows));
+    if (has_time) allocateColumn(dt, static_cast<std::size_t>(rows), threads);
     std::size_t at = 0;
     for (const Piece* pc : all) {
       const auto n = static_cast<std::size_t>(pc->st.rows);

@@ -78,6 +78,11 @@ std::vector<std::unique_ptr<SignalCheck>> makeSignalChecks(const ImportOptions& 
 void signalQa(const double* x, std::int64_t n, const AxisQaInfo& axis, const ImportOptions& options,
               ImportSummary& summary);
 
+// The threads the importer uses for one file (its parse and the helpers beside it: first touch of
+// big columns, the spike scan, the motion check): ImportOptions::threads, at most 2; 0: up to 2
+// (hardware). 1: every helper runs on the calling thread.
+int parseThreads(int requested);
+
 // ---- run QA ------------------------------------------------------------------------------------
 // Checks every run of an import as a whole (import_run_qa.cpp): the static-ness check (motion,
 // level changes, handling) with a warning per motion and, under ImportOptions::static_only, each

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <bit>
+#include <cfloat>
 #include <charconv>
 #include <cstdint>
 #include <cstring>
@@ -208,6 +209,22 @@ inline NumStatus convertNumber(const char* p, const char* end, bool decimal_comm
   return NumStatus::Ok;
 }
 
+#if (defined(__x86_64__) || defined(__i386__)) && LDBL_MANT_DIG == 64
+// Whether long double arithmetic here really is x87 extended precision rounding to nearest: the
+// control word asks for 64-bit precision and round-to-nearest, and 1 + 2^-63 is not 1 (valgrind
+// emulates the x87 in double precision whatever the control word says). Checked once.
+inline bool x87Extended() {
+  static const bool ok = [] {
+    std::uint16_t cw = 0;
+    __asm__ volatile("fnstcw %0" : "=m"(cw));
+    if (((cw >> 8) & 3) != 3 || ((cw >> 10) & 3) != 0) return false;
+    volatile long double one = 1.0L, tiny = 0x1p-63L;
+    return one + tiny != 1.0L;
+  }();
+  return ok;
+}
+#endif
+
 // Converts a scanned number [p, end) to double, correctly rounded (as std::from_chars). Exact
 // fast path (Clinger 1990): a mantissa below 2^53 times or over an exact power of ten <= 1e22
 // is one correctly rounded IEEE operation; anything else goes to std::from_chars.
@@ -220,17 +237,16 @@ inline NumStatus convertNumber(const NumScan& s, const char* p, const char* end,
     out = s.negative ? -v : v;
     return NumStatus::Ok;
   }
-#if defined(__x86_64__) || defined(__i386__)
+#if (defined(__x86_64__) || defined(__i386__)) && LDBL_MANT_DIG == 64
   // 17-19 digits (the round-trip form of a double) and powers up to 1e27: the same in x87
   // extended precision, where the mantissa (< 10^19 < 2^64) and 10^k (5^27 < 2^64) are exact,
   // so the product or quotient is rounded once to 64 bits. Rounding that to 53 bits gives the
   // correctly rounded double unless the 64-bit result lies exactly on a midpoint between two
   // doubles (its 11 low bits 10000000000): only then std::from_chars decides.
-  if (s.sig_digits <= 19 && s.exp10 >= -27 && s.exp10 <= 27 && s.mant != 0) {
+  if (s.sig_digits <= 19 && s.exp10 >= -27 && s.exp10 <= 27 && s.mant != 0 && x87Extended()) {
     static constexpr long double kPow10L[] = {1e0L,  1e1L,  1e2L,  1e3L,  1e4L,  1e5L,  1e6L,  1e7L,  1e8L,  1e9L,
                                               1e10L, 1e11L, 1e12L, 1e13L, 1e14L, 1e15L, 1e16L, 1e17L, 1e18L, 1e19L,
                                               1e20L, 1e21L, 1e22L, 1e23L, 1e24L, 1e25L, 1e26L, 1e27L};
-    static_assert(std::numeric_limits<long double>::digits == 64);
     long double r = static_cast<long double>(s.mant);
     r = s.exp10 >= 0 ? r * kPow10L[s.exp10] : r / kPow10L[-s.exp10];
     std::uint64_t significand;

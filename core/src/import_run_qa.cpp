@@ -12,7 +12,9 @@ void runQa(std::vector<Run>& runs, const ImportOptions& options, ImportSummary& 
            const std::function<std::int64_t(std::size_t, std::int64_t)>& line_of) {
   for (std::size_t r = 0; r < runs.size(); ++r) {
     Run& run = runs[r];
-    const MotionReport report = detectMotion(run);
+    MotionOptions motion;
+    motion.threads = parseThreads(options.threads);
+    const MotionReport report = detectMotion(run, motion);
     if (!report.checked || report.isStatic()) continue;
     const std::string where = runs.size() > 1 ? "run '" + run.name + "': " : std::string();
     const std::vector<std::string> lines = describeMotion(report);

@@ -757,7 +757,7 @@ const char* parseLines(const Layout& L, const char* p, const char* end, bool at_
   }
   const bool has_time = L.time_col >= 0;
   bool fast = nfields > 0;
-  int fast_misses = 0;
+  std::int64_t fast_hits = 0, fast_misses = 0;
 
   auto fail = [&](ErrorCode code, std::string msg, std::int64_t line, std::int64_t col) -> const char* {
     st.error = Error{code, std::move(msg), path, line, col};
@@ -796,12 +796,33 @@ const char* parseLines(const Layout& L, const char* p, const char* end, bool at_
       ++st.line;
       continue;
     }
-    if (st.rows >= out.capacity) return line_start;  // full: the caller flushes and calls again
+    if (st.rows >= out.capacity) {  // full: the caller flushes and calls again
+      st.fast_rows += fast_hits;
+      return line_start;
+    }
 
     // fields
     int f = 0;
     bool have_t = false;
     TimeFixed t = 0;
+    // Stores the number [nb, ne) (scanned as s) of a field with role r, an axis (r >= 0) or the
+    // time (-2; `integral` cleared when the stamp is not a whole number of units): false when it
+    // is out of range. Both loops below store through it.
+    auto store = [&](const NumScan& s, const char* nb, const char* ne, int r, bool& integral)
+                     __attribute__((always_inline)) -> bool {
+      if (r == -2) {
+        if (!toTimeFixed(nb, ne, point, t, integral)) return false;
+        have_t = true;
+        return true;
+      }
+      double v = 0;
+      if (convertNumber(s, nb, ne, dcomma, v) != NumStatus::Ok) return false;
+      vals[r] = v * factors[r];
+      int& fd = st.frac_digits[static_cast<std::size_t>(r)];
+      if (s.frac_digits > fd) fd = s.frac_digits;
+      if (s.exponent) st.exponent[static_cast<std::size_t>(r)] = 1;
+      return true;
+    };
     // The plain row first: numbers only, each directly followed by the delimiter (whitespace
     // mode: a blank run) and the last by the line end. Anything else (blanks around a field,
     // quotes, text, a bad number, a trailing delimiter, the buffer's last bytes) is left to the
@@ -815,17 +836,7 @@ const char* parseLines(const Layout& L, const char* p, const char* end, bool at_
         const char* e = s.end;
         if (!s.ok || e >= end) break;
         const int r = role[f];
-        if (r >= 0) {
-          double v = 0;
-          if (convertNumber(s, c, e, dcomma, v) != NumStatus::Ok) break;
-          vals[r] = v * factors[r];
-          int& fd = st.frac_digits[static_cast<std::size_t>(r)];
-          if (s.frac_digits > fd) fd = s.frac_digits;
-          if (s.exponent) st.exponent[static_cast<std::size_t>(r)] = 1;
-        } else if (r == -2) {
-          if (!toTimeFixed(c, e, point, t, integral)) break;
-          have_t = true;
-        }
+        if (r != -1 && !store(s, c, e, r, integral)) break;
         if (f + 1 == nfields) {
           if ((*e != '\n' && *e != '\r') || e - line_start > kMaxLineLength) break;
           eol = e;
@@ -842,10 +853,12 @@ const char* parseLines(const Layout& L, const char* p, const char* end, bool at_
       }
       if (eol) {
         st.time_integral = st.time_integral && integral;
+        ++fast_hits;
       } else {
         f = 0;
         have_t = false;
-        if (++fast_misses > 64) fast = false;  // rows of another shape: the general loop only
+        // rows of another shape: the general loop only, once they are more than a fifth of the rows
+        if (++fast_misses > 64 && fast_misses * 4 > fast_hits) fast = false;
       }
     }
     if (!eol) {
@@ -857,30 +870,19 @@ const char* parseLines(const Layout& L, const char* p, const char* end, bool at_
     bool err_at_eol = false;
     // Stores the valid number [nb, ne) of field f with role r; false (error noted) when out of range.
     auto takeValue = [&](const char* nb, const char* ne, const NumScan& s, int r, const char* fstart) {
-      if (r == -2) {
-        bool integral = true;
-        if (!toTimeFixed(nb, ne, point, t, integral)) {
-          row_error = true;
-          err_code = ErrorCode::Time;
-          err_col = fstart - line_start + 1;
-          err_msg = "time stamp '" + shown(nb, ne) + "' is out of range";
-          return false;
-        }
-        st.time_integral = st.time_integral && integral;
-        have_t = true;
-        return true;
-      }
-      double v = 0;
-      if (convertNumber(s, nb, ne, dcomma, v) != NumStatus::Ok) {
+      bool integral = true;
+      if (!store(s, nb, ne, r, integral)) {
         row_error = true;
         err_col = fstart - line_start + 1;
-        err_msg = fieldLabel(L, f) + " '" + shown(nb, ne) + "' is out of the range of a double";
+        if (r == -2) {
+          err_code = ErrorCode::Time;
+          err_msg = "time stamp '" + shown(nb, ne) + "' is out of range";
+        } else {
+          err_msg = fieldLabel(L, f) + " '" + shown(nb, ne) + "' is out of the range of a double";
+        }
         return false;
       }
-      vals[r] = v * factors[r];
-      if (s.frac_digits > st.frac_digits[static_cast<std::size_t>(r)])
-        st.frac_digits[static_cast<std::size_t>(r)] = s.frac_digits;
-      if (s.exponent) st.exponent[static_cast<std::size_t>(r)] = 1;
+      if (r == -2) st.time_integral = st.time_integral && integral;
       return true;
     };
     for (;;) {
@@ -1047,6 +1049,7 @@ const char* parseLines(const Layout& L, const char* p, const char* end, bool at_
     ++st.line;
     p = nextLineStart(eol, end);
   }
+  st.fast_rows += fast_hits;
   return p;
 }
 

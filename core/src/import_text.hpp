@@ -83,6 +83,7 @@ struct RegionState {
   std::int64_t next_expected_line = -1;
   std::vector<int> frac_digits;   // per axis, max printed fraction digits
   std::vector<char> exponent;     // per axis, an exponent was seen
+  std::int64_t fast_rows = 0;     // rows the plain-row path of parseLines took (a statistic)
   std::optional<Error> error;
 
   void reset(const Layout& layout, std::int64_t first_line);

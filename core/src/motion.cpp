@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "select_rank.hpp"
+#include "stat_engine.hpp"
 
 namespace allanite {
 namespace {
@@ -55,12 +56,13 @@ void windowRange(const std::vector<double>& x, std::int64_t n_w, std::int64_t fi
 }
 
 WindowStats windowStats(const std::vector<double>& x, std::int64_t n_w, std::int64_t windows, double scale,
-                        std::vector<double>& buf) {
+                        std::vector<double>& buf, int threads) {
   WindowStats w;
   w.median.resize(static_cast<std::size_t>(windows));
   w.spread.resize(static_cast<std::size_t>(windows));
   // long records: the second half of the windows on a second thread
-  const bool two = windows * n_w >= (std::int64_t{1} << 20) && std::thread::hardware_concurrency() >= 2;
+  const double work = static_cast<double>(windows * n_w);
+  const bool two = work >= static_cast<double>(std::int64_t{1} << 20) && detail::workerCount(threads, work) >= 2;
   if (!two) {
     windowRange(x, n_w, 0, windows, scale, w, buf);
     return w;
@@ -119,7 +121,7 @@ MotionReport detectMotion(const Run& run, const MotionOptions& options) {
     if (axis.kind == DataKind::Phase || axis.size() != n) continue;
     // Increments are rates times tau0: the check is scale-free, but the floor is in rate units.
     const double to_rate = axis.kind == DataKind::Increment ? 1.0 / axis.tau0 : 1.0;
-    const WindowStats ws = windowStats(axis.data, n_w, windows, to_rate, buf);
+    const WindowStats ws = windowStats(axis.data, n_w, windows, to_rate, buf, options.threads);
     report.checked = true;
 
     // Noise level: the median window spread; the steps between window medians of white noise have

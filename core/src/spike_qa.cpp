@@ -97,14 +97,15 @@ std::vector<RowRange> signalShapeQa(std::vector<std::vector<double>>& axes, cons
   return drops;
 }
 
-std::vector<SignalShape> scanSignals(const std::vector<std::vector<double>>& axes, const SpikeOptions& options) {
+std::vector<SignalShape> scanSignals(const std::vector<std::vector<double>>& axes, const SpikeOptions& options,
+                                     int threads) {
   std::vector<SignalShape> shapes(axes.size());
   std::int64_t rows = 0;
   for (const auto& a : axes) rows += static_cast<std::int64_t>(a.size());
   auto scan = [&](std::size_t first, std::size_t step) {
     for (std::size_t k = first; k < axes.size(); k += step) shapes[k] = scanSignal(axes[k], options);
   };
-  if (axes.size() < 2 || rows < (std::int64_t{1} << 20) || std::thread::hardware_concurrency() < 2) {
+  if (axes.size() < 2 || rows < (std::int64_t{1} << 20) || threads < 2) {
     scan(0, 1);
     return shapes;
   }

@@ -27,8 +27,9 @@ std::vector<RowRange> signalShapeQa(std::vector<std::vector<double>>& axes, cons
                                     const std::function<void(ImportWarning)>& warn, ImportSummary& s,
                                     std::vector<SignalShape>* scanned = nullptr);
 // The scanSignal of every axis (what signalShapeQa takes as `scanned`), the axes of long records
-// split over two threads.
-std::vector<SignalShape> scanSignals(const std::vector<std::vector<double>>& axes, const SpikeOptions& options);
+// split over two threads when `threads` >= 2 (detail::parseThreads).
+std::vector<SignalShape> scanSignals(const std::vector<std::vector<double>>& axes, const SpikeOptions& options,
+                                     int threads);
 
 // The half-open row segments [begin, end) minus the dropped clusters [first, last] (sorted);
 // empty pieces vanish.

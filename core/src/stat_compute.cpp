@@ -68,7 +68,7 @@ Result<std::vector<StatCurve>> computeAll(std::span<const double> samples, DataK
   if (!phase_buffer.ok()) return Error::computation("out of memory for the phase buffer");
   {
     ProgressScope phase_scope = root.sub(0.0, 0.02);
-    if (!detail::buildPhaseInto(samples, kind, tau0, phase_buffer.span(), &phase_scope))
+    if (!detail::buildPhaseInto(samples, kind, tau0, phase_buffer.span(), &phase_scope, options.threads))
       return Error::cancelled();
   }
   const std::span<const double> x = std::as_const(phase_buffer).span();

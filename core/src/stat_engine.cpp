@@ -180,7 +180,7 @@ SumKind sumKindOf(Statistic stat) {
 }
 
 bool buildPhaseInto(std::span<const double> samples, DataKind kind, double tau0, std::span<double> x,
-                    ProgressScope* progress) {
+                    ProgressScope* progress, int threads) {
   const auto n = static_cast<std::int64_t>(samples.size());
   const std::int64_t np = phasePointCount(kind, n);
   if (np <= 0 || static_cast<std::int64_t>(x.size()) != np) return true;
@@ -199,7 +199,7 @@ bool buildPhaseInto(std::span<const double> samples, DataKind kind, double tau0,
   std::thread toucher;
   const std::int64_t half = np / 2;
   if (np * static_cast<std::int64_t>(sizeof(double)) >= (std::int64_t{16} << 20) &&
-      std::thread::hardware_concurrency() >= 2) {
+      workerCount(threads, static_cast<double>(np)) >= 2) {
     try {
       toucher = std::thread([p = x.data(), half, np] {
         constexpr std::int64_t kStride = 4096 / sizeof(double);

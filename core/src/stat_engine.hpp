@@ -28,13 +28,14 @@ SumKind sumKindOf(Statistic stat);
 // differences of the given points. x.size() must be phasePointCount(kind, n). Returns false
 // when progress (optional, reported every ~1 M samples) cancels.
 class ProgressScope;
+// `threads` as StatOptions::threads (workerCount): 1 keeps the first touch of x on this thread.
 bool buildPhaseInto(std::span<const double> samples, DataKind kind, double tau0, std::span<double> x,
-                    ProgressScope* progress = nullptr);
-// The same into a vector resized to fit.
+                    ProgressScope* progress = nullptr, int threads = 0);
+// The same into a vector resized to fit (on this thread only: the resize has touched its pages).
 inline void buildPhase(std::span<const double> samples, DataKind kind, double tau0, std::vector<double>& x) {
   x.resize(static_cast<std::size_t>(
       std::max<std::int64_t>(phasePointCount(kind, static_cast<std::int64_t>(samples.size())), 0)));
-  buildPhaseInto(samples, kind, tau0, x);
+  buildPhaseInto(samples, kind, tau0, x, nullptr, 1);
 }
 
 // An uninitialised double buffer for long series; on Linux, buffers of 4 MiB and more are

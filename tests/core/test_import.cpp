@@ -2,10 +2,13 @@
 // fixtures of tests/data (made by tests/data/make_fixtures.py) or on files made here at run time.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <charconv>
 #include <chrono>
 #include <clocale>
@@ -21,6 +24,7 @@
 
 #include "allanite/import.hpp"
 #include "import_text.hpp"
+#include "no_threads.hpp"
 
 #include <zlib.h>
 
@@ -1254,3 +1258,184 @@ TEST(ImportWarnings, CodeNamesRoundTrip) {
   }
   EXPECT_FALSE(parseWarningCode("no-such-warning").has_value());
 }
+
+// Comment lines and rows the plain-row path leaves to the general loop (blanks after the
+// delimiter), spread over a long file: the values are the parsed text's exactly, and the plain
+// rows still go the fast way after hundreds of such lines (it used to give up after 65 of them).
+TEST(ImportParser, FastRowPathSurvivesCommentsAndOddRowsAndGivesTheSameValues) {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::string text = "time,gx,gy\n";
+  std::vector<double> want_x, want_y;
+  const int rows = 20000;
+  int odd = 0, comments = 0;
+  char buf[96];
+  for (int i = 0; i < rows; ++i) {
+    if (i % 97 == 5) {
+      text += "# a comment line\n";
+      ++comments;
+    }
+    const double x = 1e-3 * g(rng), y = -9.80665 + 0.02 * g(rng);
+    const bool spaced = i % 50 == 7;
+    odd += spaced ? 1 : 0;
+    std::snprintf(buf, sizeof buf, spaced ? "%.3f, %.17g, %.9g\n" : "%.3f,%.17g,%.9g\n", 0.01 * i, x, y);
+    text += buf;
+    const char* b = std::strchr(buf, ',') + 1;
+    while (*b == ' ') ++b;
+    double vx = 0, vy = 0;
+    const char* e = std::strchr(b, ',');
+    std::from_chars(b, e, vx);
+    ++e;
+    while (*e == ' ') ++e;
+    std::from_chars(e, std::strchr(e, '\n'), vy);
+    want_x.push_back(vx);
+    want_y.push_back(vy);
+  }
+  ASSERT_GT(comments, 65);
+  ASSERT_GT(odd, 65);
+  ImportOptions opt;
+  auto layout = detail::analyzeLayout(std::string_view(text).substr(0, 1 << 14), false, opt, "f.csv");
+  ASSERT_TRUE(layout.ok()) << layout.error().toString();
+  const detail::Layout& L = *layout;
+  ASSERT_EQ(L.axes(), 2);
+  ASSERT_GE(L.time_col, 0);
+  std::vector<std::vector<double>> cols(2, std::vector<double>(rows + 16));
+  std::vector<double*> ptrs{cols[0].data(), cols[1].data()};
+  std::vector<float> dt(rows + 16);
+  detail::RegionState st;
+  st.reset(L, L.data_line);
+  detail::RowOutput out{ptrs.data(), dt.data(), rows + 16};
+  const char* stop = detail::parseLines(L, text.data() + L.data_offset, text.data() + text.size(), true, "f.csv",
+                                        1.0, st, out);
+  ASSERT_NE(stop, nullptr) << st.error->toString();
+  ASSERT_EQ(st.rows, rows);
+  EXPECT_EQ(st.comment, comments);
+  for (int i = 0; i < rows; ++i) {
+    ASSERT_EQ(cols[0][static_cast<std::size_t>(i)], want_x[static_cast<std::size_t>(i)]) << i;
+    ASSERT_EQ(cols[1][static_cast<std::size_t>(i)], want_y[static_cast<std::size_t>(i)]) << i;
+  }
+  EXPECT_EQ(st.fast_rows, rows - odd);
+}
+
+// --threads 1: the helpers beside the parse (first touch of the big columns, the spike scan, the
+// motion check) run on the calling thread, with the same result as two threads. 2.2 M rows:
+// columns of 17.6 MB and more than 2^20 rows, so that each helper has a thread of its own
+// unless told otherwise.
+namespace {
+
+// 2.2 M rows of two axes with spikes and a stretch of motion (made once).
+const std::string& bigTwoAxisText() {
+  static const std::string text = [] {
+    std::mt19937_64 rng(11);
+    std::normal_distribution<double> g(0.0, 1.0);
+    const int n = 2200000;
+    std::string t = "gx,gy\n";
+    t.reserve(static_cast<std::size_t>(n) * 28);
+    char buf[64];
+    for (int k = 0; k < n; ++k) {
+      double x = 1e-3 * g(rng), y = 2e-3 * g(rng);
+      if (k % 300007 == 1000) x += 0.5;         // spikes
+      if (k > 1500000 && k < 1600000) y += 0.2;  // a stretch of motion
+      const int len = std::snprintf(buf, sizeof buf, "%.6g,%.6g\n", x, y);
+      t.append(buf, static_cast<std::size_t>(len));
+    }
+    return t;
+  }();
+  return text;
+}
+
+// How a forked child that imports `text` with `threads` under test::forbidThreads ends: 0 when
+// it imported without starting a thread, "SIGSYS" when it started one, else what happened.
+std::string importWithoutThreads(const std::string& text, int threads) {
+  ImportOptions o;
+  o.rate_hz = 100.0;
+  o.threads = threads;
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (!test::forbidThreads()) ::_exit(3);
+    ::_exit(importBuffer(text, "big.csv", o).ok() ? 0 : 4);
+  }
+  int st = 0;
+  if (pid < 0 || ::waitpid(pid, &st, 0) != pid) return "fork or wait failed";
+  if (WIFSIGNALED(st)) return WTERMSIG(st) == SIGSYS ? "SIGSYS" : "signal " + std::to_string(WTERMSIG(st));
+  return WEXITSTATUS(st) == 0 ? "0" : WEXITSTATUS(st) == 3 ? "no seccomp filter" : "import failed";
+}
+
+}  // namespace
+
+// --threads 1 starts no thread at all (the parse, first touch, spike scan and motion check all
+// run on the calling thread); with 2 the helpers do start threads (the check can see them).
+TEST(ImportParallel, OneThreadStartsNoThread) {
+  if (!test::kNoThreadsFilter) GTEST_SKIP() << "the thread filter is for x86-64 Linux";
+  const std::string& text = bigTwoAxisText();
+  EXPECT_EQ(importWithoutThreads(text, 1), "0");
+  EXPECT_EQ(importWithoutThreads(text, 2), "SIGSYS");
+}
+
+TEST(ImportParallel, OneThreadGivesTheSameResultAsTwoForEveryHelper) {
+  const std::string& text = bigTwoAxisText();
+  ImportOptions one, two;
+  one.rate_hz = two.rate_hz = 100.0;
+  one.threads = 1;
+  two.threads = 2;
+  auto a = importBuffer(text, "big.csv", one);
+  auto b = importBuffer(text, "big.csv", two);
+  ASSERT_TRUE(a.ok()) << a.error().toString();
+  ASSERT_TRUE(b.ok()) << b.error().toString();
+  ASSERT_EQ(a->runs.size(), b->runs.size());
+  for (std::size_t r = 0; r < a->runs.size(); ++r)
+    for (std::size_t k = 0; k < 2; ++k) ASSERT_EQ(a->runs[r].axes[k].data, b->runs[r].axes[k].data);
+  ASSERT_EQ(a->summary.warnings.size(), b->summary.warnings.size());
+  bool spikes = false, motion = false;
+  for (std::size_t i = 0; i < a->summary.warnings.size(); ++i) {
+    EXPECT_EQ(a->summary.warnings[i].message, b->summary.warnings[i].message);
+    EXPECT_EQ(a->summary.warnings[i].line, b->summary.warnings[i].line);
+    motion = motion || a->summary.warnings[i].code == WarningCode::Motion;
+  }
+  ASSERT_EQ(a->summary.signal_shape.size(), 2u);
+  ASSERT_EQ(b->summary.signal_shape.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(a->summary.signal_shape[k].spikes, b->summary.signal_shape[k].spikes);
+    EXPECT_EQ(a->summary.signal_shape[k].spike_lines, b->summary.signal_shape[k].spike_lines);
+    EXPECT_EQ(a->summary.signal_shape[k].robust_sd, b->summary.signal_shape[k].robust_sd);
+    spikes = spikes || a->summary.signal_shape[k].spikes > 0;
+  }
+  EXPECT_TRUE(spikes);
+  EXPECT_TRUE(motion);
+}
+
+#if (defined(__x86_64__) || defined(__i386__)) && LDBL_MANT_DIG == 64
+// The x87 path of convertNumber (17-19 digits) is taken only where long double arithmetic is
+// exact extended precision. Here it is (else the fast path would be lost for nothing).
+TEST(ImportNumbers, X87PathIsUsedOnThisMachine) { EXPECT_TRUE(detail::x87Extended()); }
+
+// With the x87 control word at 24-bit precision (as a library may leave it; valgrind computes
+// long doubles in double precision) 17-digit numbers still convert as std::from_chars does. In
+// a fresh process, since the check is made once.
+TEST(ImportNumbersDeathTest, X87PathIsLeftWhenTheControlWordIsNotExtendedPrecision) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  auto convertAllWithSinglePrecisionX87 = [] {
+    std::uint16_t cw = 0;
+    __asm__ volatile("fnstcw %0" : "=m"(cw));
+    cw = static_cast<std::uint16_t>(cw & ~0x300u);  // precision control 00: 24 bits
+    __asm__ volatile("fldcw %0" : : "m"(cw));
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> u(0.1, 1.0);
+    int bad = 0;
+    for (int i = 0; i < 2000; ++i) {
+      char text[96];
+      const int n = std::snprintf(text, sizeof text, "%.17g", u(rng) * std::pow(10.0, i % 20 - 10));
+      std::memset(text + n, ' ', sizeof text - static_cast<std::size_t>(n));  // as in a line
+      const auto scan = detail::scanNumber(text, text + sizeof text, '.');
+      double fast = 0, ref = 0;
+      if (!scan.ok || scan.end != text + n ||
+          detail::convertNumber(scan, text, scan.end, false, fast) != detail::NumStatus::Ok)
+        ++bad;
+      std::from_chars(text, text + n, ref);
+      if (std::memcmp(&fast, &ref, sizeof fast) != 0) ++bad;
+    }
+    std::_Exit(bad == 0 ? 0 : 1);
+  };
+  EXPECT_EXIT(convertAllWithSinglePrecisionX87(), ::testing::ExitedWithCode(0), "");
+}
+#endif

@@ -549,3 +549,14 @@ TEST(StatNumerics, OadevVectorSumIsBitIdenticalToPortable) {
     EXPECT_LE(std::abs(static_cast<double>((fast - direct) / direct)), 1e-13) << "m " << m;
   }
 }
+
+// threads = 1 keeps the first touch of a big phase buffer on this thread; the phase is the same.
+TEST(StatNumerics, PhaseBuildIsTheSameOnOneThread) {
+  const std::size_t n = 2200000;  // 17.6 MB of phase: a second thread would touch half of it
+  std::vector<double> y(n);
+  for (std::size_t i = 0; i < n; ++i) y[i] = std::sin(0.001 * static_cast<double>(i)) + 1e-3 * static_cast<double>(i % 7);
+  std::vector<double> one(n + 1), two(n + 1);
+  ASSERT_TRUE(detail::buildPhaseInto(y, DataKind::Rate, 0.01, one, nullptr, 1));
+  ASSERT_TRUE(detail::buildPhaseInto(y, DataKind::Rate, 0.01, two, nullptr, 2));
+  ASSERT_EQ(one, two);
+}

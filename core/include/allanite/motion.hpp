@@ -17,6 +17,7 @@ struct MotionOptions {
   double k_level = 8.0;          // a step between window medians beyond k robust SDs of such steps
   double k_spread = 4.0;         // a window's robust spread beyond k times the record's median spread
   double min_static_s = 10.0;    // a static piece shorter than this between two motions is motion too
+  int threads = 0;               // threads for long records (at most 2 used); 0: hardware; 1: this thread only
 };
 
 // One stretch of the record where the sensor was not static.
