@@ -66,15 +66,19 @@ for t in "${TARGETS[@]}"; do
   corpus="$(corpus_of "$t")"
   echo "allanite: $t for ${SECONDS_TO_RUN}s on $corpus"
   status=0
-  before="$(ls "$BUILD/artifacts" | grep -c "^$t-" || true)"
+  before="$(ls "$BUILD/artifacts" | grep "^$t-" | grep -vc "^$t-oom-" || true)"
   "$BUILD/fuzz/$t" -max_total_time="$SECONDS_TO_RUN" -max_len="$(max_len_of "$t")" -timeout=10 \
     -rss_limit_mb=2048 -artifact_prefix="$BUILD/artifacts/$t-" -print_final_stats=1 "$corpus" \
     > "$BUILD/$t.log" 2>&1 || status=$?
   tail -n 12 "$BUILD/$t.log"
   [ "$status" -eq 0 ] || { echo "allanite: $t stopped with status $status (see $BUILD/$t.log)"; exit "$status"; }
   # HDF5 and MAT are read in child processes (core/src/log_child.cpp): a sanitizer report in a child
-  # writes its artifact there while the run goes on, so new artifacts fail the run too
-  after="$(ls "$BUILD/artifacts" | grep -c "^$t-" || true)"
+  # writes its artifact there while the run goes on, so new artifacts fail the run too. Not oom-
+  # ones: libhdf5/matio in a child allocate what a corrupt file claims (GBs, never touched, quick
+  # without ASan), libFuzzer's malloc limit stops that child, and the run goes on; they are counted.
+  after="$(ls "$BUILD/artifacts" | grep "^$t-" | grep -vc "^$t-oom-" || true)"
+  ooms="$(ls "$BUILD/artifacts" | grep -c "^$t-oom-" || true)"
+  [ "$ooms" -eq 0 ] || echo "allanite: $t: $ooms oom artifact(s) so far from the libraries' allocations in reading children (not failures)"
   [ "$after" -eq "$before" ] || { echo "allanite: $t wrote $((after - before)) artifact(s) in $BUILD/artifacts (see $BUILD/$t.log)"; exit 1; }
 done
 for t in "${TARGETS[@]}"; do
