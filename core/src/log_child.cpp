@@ -23,6 +23,8 @@
 #include <atomic>
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <optional>
@@ -198,12 +200,52 @@ struct ChildGuard {
   }
 };
 
-// How long the child may stay silent: the set timeout, plus a second per 10 MB of the file (a
-// library that reports no progress reads a big file on a slow disk for a while).
-int childTimeoutMs(const std::string& path) {
+// Signs of life of a child besides its records: more bytes read (rchar of /proc/PID/io counts
+// read and pread alike), so that a library that reports no progress while it reads a big file
+// is not stopped. Only up to a few times the file's size: a library that loops over the same
+// blocks of a corrupt file is not getting anywhere.
+class ReadWatch {
+ public:
+  ReadWatch(pid_t pid, const std::string& path) {
+    std::snprintf(proc_, sizeof proc_, "/proc/%d/io", static_cast<int>(pid));
+    struct stat sb {};
+    const std::int64_t size = ::stat(path.c_str(), &sb) == 0 && sb.st_size > 0 ? sb.st_size : 0;
+    cap_ = 4 * size + (std::int64_t{64} << 20);
+    last_ = bytesRead();
+  }
+  // Whether the counter can be read (else the timeout alone decides).
+  [[nodiscard]] bool available() const { return last_ >= 0; }
+  // Whether the child has read more since the last call, within the cap.
+  bool advanced() {
+    const std::int64_t now = bytesRead();
+    if (now <= last_ || last_ < 0) return false;
+    last_ = now;
+    return now <= cap_;
+  }
+
+ private:
+  std::int64_t bytesRead() const {
+    const int fd = ::open(proc_, O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return -1;
+    char buf[512];
+    const ssize_t n = ::read(fd, buf, sizeof buf - 1);
+    ::close(fd);
+    if (n <= 0) return -1;
+    buf[n] = 0;
+    const char* p = std::strstr(buf, "rchar:");
+    return p ? std::strtoll(p + 6, nullptr, 10) : -1;
+  }
+  char proc_[32];
+  std::int64_t cap_ = 0, last_ = -1;
+};
+
+// How long the child may stay silent: the set timeout; where its reads cannot be watched, plus a
+// second per 10 MB of the file (a library that reports no progress reads a big file for a while).
+int childTimeoutMs(const std::string& path, const ReadWatch& watch) {
   std::int64_t ms = g_timeout_ms.load();
   struct stat sb {};
-  if (::stat(path.c_str(), &sb) == 0 && sb.st_size > 0) ms += static_cast<std::int64_t>(sb.st_size) / 10000;
+  if (!watch.available() && ::stat(path.c_str(), &sb) == 0 && sb.st_size > 0)
+    ms += static_cast<std::int64_t>(sb.st_size) / 10000;
   return static_cast<int>(std::min<std::int64_t>(ms, std::int64_t{24} * 3600 * 1000));
 }
 
@@ -212,7 +254,6 @@ int childTimeoutMs(const std::string& path) {
 Result<std::string> runInChild(const std::string& library, const std::string& path,
                                const std::function<Result<std::string>(const ChildProgress&)>& work,
                                const ProgressFn& progress) {
-  const int timeout_ms = childTimeoutMs(path);
   int fds[2];
   if (::pipe2(fds, O_CLOEXEC) != 0)
     return Error::io(std::string("cannot open a pipe to read the file: ") + std::strerror(errno), path);
@@ -231,6 +272,8 @@ Result<std::string> runInChild(const std::string& library, const std::string& pa
   ::close(fds[1]);
   ChildGuard child(fds[0], pid);
   const int fd = fds[0];
+  ReadWatch watch(pid, path);
+  const int timeout_ms = childTimeoutMs(path, watch);
   // Non-blocking: the pipe is drained once the child has ended even when a copy of its write end
   // lives on elsewhere (a process forked meanwhile by another thread, before it closed it).
   if (const int fl = ::fcntl(fd, F_GETFL); fl < 0 || ::fcntl(fd, F_SETFL, fl | O_NONBLOCK) != 0)
@@ -314,6 +357,7 @@ Result<std::string> runInChild(const std::string& library, const std::string& pa
       handle();
       break;
     }
+    if (watch.advanced()) last_heard = Clock::now();
     if (Clock::now() - last_heard > std::chrono::milliseconds(timeout_ms)) {
       timed_out = true;
       break;

@@ -80,23 +80,11 @@ std::vector<std::string> bagFolderFiles(const std::string& dir, LogFormat* forma
   return files;
 }
 
-LogFormat formatOfHead(std::string_view h) {
-  if (h.starts_with("#ROSBAG V")) return LogFormat::Ros1Bag;
-  if (h.starts_with("SQLite format 3")) return LogFormat::Ros2Sqlite;
-  if (h.starts_with("\x89MCAP")) return LogFormat::Mcap;
-  if (h.starts_with("\x89HDF\r\n\x1a\n")) return LogFormat::Hdf5;
-  if (h.starts_with("MATLAB 5.0 MAT-file") || (h.size() >= 10 && h.starts_with("MATLAB 7.")))
-    return LogFormat::Mat;
-  // MAT v7.3 is HDF5 with a 512-byte user block that starts with the MATLAB text header
-  if (h.starts_with("MATLAB")) return LogFormat::Mat;
-  return LogFormat::Text;
-}
-
 LogFormat detectFileFormat(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   char head[16] = {};
   in.read(head, sizeof head);
-  return formatOfHead(std::string_view(head, static_cast<std::size_t>(in.gcount())));
+  return detail::formatOfHead(std::string_view(head, static_cast<std::size_t>(in.gcount())));
 }
 
 }  // namespace
@@ -119,6 +107,18 @@ LogFormat detectLogFormat(const std::string& path) {
 }
 
 namespace detail {
+
+LogFormat formatOfHead(std::string_view h) {
+  if (h.starts_with("#ROSBAG V")) return LogFormat::Ros1Bag;
+  if (h.starts_with("SQLite format 3")) return LogFormat::Ros2Sqlite;
+  if (h.starts_with("\x89MCAP")) return LogFormat::Mcap;
+  if (h.starts_with("\x89HDF\r\n\x1a\n")) return LogFormat::Hdf5;
+  if (h.starts_with("MATLAB 5.0 MAT-file") || (h.size() >= 10 && h.starts_with("MATLAB 7.")))
+    return LogFormat::Mat;
+  // MAT v7.3 is HDF5 with a 512-byte user block that starts with the MATLAB text header
+  if (h.starts_with("MATLAB")) return LogFormat::Mat;
+  return LogFormat::Text;
+}
 
 bool logClaims(const std::string& path, std::string_view head, const ImportOptions& options) {
   (void)options;

@@ -6,7 +6,10 @@
 #include <matio.h>
 #include <zlib.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -18,12 +21,6 @@
 namespace allanite::detail {
 namespace {
 
-struct Mat {
-  mat_t* m = nullptr;
-  ~Mat() {
-    if (m) Mat_Close(m);
-  }
-};
 struct Var {
   matvar_t* v = nullptr;
   ~Var() {
@@ -53,16 +50,11 @@ const char* className(matio_classes c) {
 // for is inflated to its end; the others are skipped after their name. nullopt when not found.
 class Mat5Held {
  public:
-  static std::optional<std::uint64_t> of(const std::string& path, const std::string& want) {
-    std::FILE* f = std::fopen(path.c_str(), "rb");
-    if (!f) return std::nullopt;
+  // `f`: the file (any position), `swap`: its endian indicator says the other byte order.
+  static std::optional<std::uint64_t> of(std::FILE* f, bool swap, const std::string& want) {
     Mat5Held h(want);
-    std::uint8_t header[128];
-    if (std::fread(header, 1, 128, f) == 128) {
-      h.swap_ = header[126] == 'M' && header[127] == 'I';
-      h.scan(f);
-    }
-    std::fclose(f);
+    h.swap_ = swap;
+    if (std::fseek(f, 128, SEEK_SET) == 0) h.scan(f);
     return h.found_;
   }
 
@@ -204,18 +196,43 @@ class Mat5Held {
   std::optional<std::uint64_t> found_;
 };
 
-// A MAT v5/v7/v7.3 file starts with a 128-byte header: text from "MATLAB", the version, the
-// endian indicator. matio would read anything else as a MAT v4 file (unsupported here), taking
-// its garbage for sizes.
-bool hasMatHeader(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) return false;
-  char h[128];
-  const bool full = std::fread(h, 1, sizeof h, f) == sizeof h;
-  std::fclose(f);
-  return full && std::memcmp(h, "MATLAB", 6) == 0 &&
-         ((h[126] == 'I' && h[127] == 'M') || (h[126] == 'M' && h[127] == 'I'));
-}
+// A MAT file opened once per call: its 128-byte header read and checked once (text from
+// "MATLAB" as formatOfHead knows it, then the endian indicator; matio would read anything else
+// as a MAT v4 file, unsupported here, taking its garbage for sizes); matio opened on the very
+// file checked (/proc/self/fd/N, not the path again); the same stream for Mat5Held.
+class MatFile {
+ public:
+  MatFile() = default;
+  MatFile(const MatFile&) = delete;
+  MatFile& operator=(const MatFile&) = delete;
+  ~MatFile() {
+    if (mat_) Mat_Close(mat_);
+    if (f_) std::fclose(f_);
+  }
+  Status open(const std::string& path) {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // v7.3: libhdf5's errors come back through matio, unprinted
+    f_ = std::fopen(path.c_str(), "rb");
+    if (!f_) return Error::io(std::string("cannot open the file: ") + std::strerror(errno), path);
+    char h[128];
+    const bool full = std::fread(h, 1, sizeof h, f_) == sizeof h;
+    if (!full || formatOfHead(std::string_view(h, sizeof h)) != LogFormat::Mat ||
+        !((h[126] == 'I' && h[127] == 'M') || (h[126] == 'M' && h[127] == 'I')))
+      return Error::format("not a MAT v5, v7 or v7.3 file (no MATLAB header of 128 bytes)", path);
+    swap_ = h[126] == 'M';
+    const std::string same = "/proc/self/fd/" + std::to_string(::fileno(f_));
+    mat_ = Mat_Open(::access(same.c_str(), R_OK) == 0 ? same.c_str() : path.c_str(), MAT_ACC_RDONLY);
+    if (!mat_) return Error::format("not a readable MAT file (corrupt or truncated?)", path);
+    return Ok{};
+  }
+  [[nodiscard]] mat_t* mat() const { return mat_; }
+  // What the v5/v7 data element of variable `name` holds (Mat5Held).
+  std::optional<std::uint64_t> held(const std::string& name) const { return Mat5Held::of(f_, swap_, name); }
+
+ private:
+  std::FILE* f_ = nullptr;
+  mat_t* mat_ = nullptr;
+  bool swap_ = false;
+};
 
 template <class T, class Out>
 void convert(const void* data, std::size_t d0, std::size_t d1, Out* out) {
@@ -224,18 +241,18 @@ void convert(const void* data, std::size_t d0, std::size_t d1, Out* out) {
     for (std::size_t i = 0; i < d0; ++i) out[i * d1 + j] = static_cast<Out>(p[i + j * d0]);
 }
 
-// Reads variable a (as listed) whole into row-major `out` (a.d0 * a.d1 values).
+// Reads variable a (as listed) whole into row-major `out` (a.d0 * a.d1 values). matio reads a
+// variable in one call: progress is reported around it (its reads keep runInChild's watchdog content).
 template <class Out>
-Status readVar(const std::string& path, const NamedArray& a, Out* out) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // v7.3: libhdf5's errors come back through matio, unprinted
+Status readVar(const std::string& path, const NamedArray& a, Out* out, const ChildProgress& progress) {
   const std::string& name = a.name;
-  if (!hasMatHeader(path))
-    return Error::format("not a MAT v5, v7 or v7.3 file (no MATLAB header of 128 bytes)", path);
-  Mat mat{Mat_Open(path.c_str(), MAT_ACC_RDONLY)};
-  if (!mat.m) return Error::format("not a readable MAT file", path);
-  Var var{Mat_VarRead(mat.m, name.c_str())};
+  MatFile file;
+  if (auto st = file.open(path); !st) return st;
+  progress(0.05);
+  Var var{Mat_VarRead(file.mat(), name.c_str())};
   if (!var.v || !var.v->data)
     return Error::format("variable " + name + " cannot be read (corrupt or truncated?)", path);
+  progress(0.7);
   const std::size_t d0 = var.v->dims[0], d1 = var.v->rank >= 2 ? var.v->dims[1] : 1;
   if (!className(var.v->class_type)) return Error::format("variable " + name + " is not numeric", path);
   if (static_cast<std::int64_t>(d0) != a.d0 || static_cast<std::int64_t>(d1) != a.d1)
@@ -249,12 +266,13 @@ Status readVar(const std::string& path, const NamedArray& a, Out* out) {
       var.v->nbytes < bytes)
     return Error::format("variable " + name + " holds fewer values than its size", path);
   // v5/v7: what the variable's data element holds (v7.3 is HDF5, which checks its own sizes)
-  if (Mat_GetVersion(mat.m) != MAT_FT_MAT73) {
-    const auto held = Mat5Held::of(path, name);
+  if (Mat_GetVersion(file.mat()) != MAT_FT_MAT73) {
+    const auto held = file.held(name);
     if (held && *held < n)
       return Error::format("variable " + name + " is " + std::to_string(d0) + "x" + std::to_string(d1) + " but holds " +
                                std::to_string(*held) + " values (corrupt or truncated?)",
                            path);
+    progress(0.9);
   }
   const void* p = var.v->data;
   switch (var.v->class_type) {
@@ -270,18 +288,16 @@ Status readVar(const std::string& path, const NamedArray& a, Out* out) {
     case MAT_C_UINT64: convert<std::uint64_t>(p, d0, d1, out); break;
     default: return Error::format("variable " + name + " is not numeric", path);
   }
+  progress(1.0);
   return Ok{};
 }
 
 Result<std::vector<NamedArray>> listMat(const std::string& path) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  if (!hasMatHeader(path))
-    return Error::format("not a MAT v5, v7 or v7.3 file (no MATLAB header of 128 bytes)", path);
-  Mat mat{Mat_Open(path.c_str(), MAT_ACC_RDONLY)};
-  if (!mat.m) return Error::format("not a readable MAT file (corrupt or truncated?)", path);
+  MatFile file;
+  if (auto st = file.open(path); !st) return st.error();
   std::vector<NamedArray> arrays;
   for (;;) {
-    Var info{Mat_VarReadNextInfo(mat.m)};
+    Var info{Mat_VarReadNextInfo(file.mat())};
     if (!info.v) break;
     const char* cls = className(info.v->class_type);
     if (!cls || info.v->isComplex || info.v->rank < 1 || info.v->rank > 2 || !info.v->name) continue;
@@ -304,11 +320,11 @@ std::unique_ptr<LogReader> matReader(const std::string& path) {
   ArrayLibrary lib;
   lib.name = "libmatio";
   lib.list = listMat;
-  lib.read = [](const std::string& p, const NamedArray& a, double* out, const ChildProgress&) {
-    return readVar(p, a, out);
+  lib.read = [](const std::string& p, const NamedArray& a, double* out, const ChildProgress& progress) {
+    return readVar(p, a, out, progress);
   };
-  lib.read_int = [](const std::string& p, const NamedArray& a, std::int64_t* out, const ChildProgress&) {
-    return readVar(p, a, out);
+  lib.read_int = [](const std::string& p, const NamedArray& a, std::int64_t* out, const ChildProgress& progress) {
+    return readVar(p, a, out, progress);
   };
   return isolatedArrayReader(path, "variable", std::move(lib));
 }

@@ -39,6 +39,8 @@ class LogReader {
 };
 
 Result<std::unique_ptr<LogReader>> openLogReader(const std::string& path, LogFormat format);
+// The log format a file's first bytes announce (its magic); Text when none.
+LogFormat formatOfHead(std::string_view head);
 
 // The importer's format-reader entry for the logs (import_formats.cpp): claims a file by its
 // magic bytes (`head`; a directory: a ROS 2 bag folder), reads it with importLog, streams it

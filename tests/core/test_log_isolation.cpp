@@ -6,12 +6,14 @@
 #include <gtest/gtest.h>
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/inotify.h>
 #include <sys/mman.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -251,6 +253,45 @@ TEST_F(LogIsolation, ChildThatReportsProgressMayTakeLongerThanTheTimeout) {
   EXPECT_EQ(*r, "done");
 }
 
+TEST_F(LogIsolation, ChildThatKeepsReadingTheFileMayTakeLongerThanTheTimeout) {
+  // a library that reports no progress but reads on (a big file, a slow disk): 2.4 s with a 1 s
+  // timeout, not stopped
+  detail::setChildTimeoutMs(1000);
+  const std::string path = write("slow.mat", Bytes(1 << 20, 1));
+  auto r = detail::runInChild("libfoo", path, [&](const detail::ChildProgress&) -> Result<std::string> {
+    const int fd = ::open(path.c_str(), O_RDONLY);
+    std::vector<char> block(1 << 16);
+    for (int i = 0; i < 16; ++i) {
+      ::usleep(150000);
+      if (::pread(fd, block.data(), block.size(), static_cast<off_t>(i) << 16) != static_cast<ssize_t>(block.size()))
+        return Error::io("short read", path);
+    }
+    return std::string("read");
+  }, {});
+  ASSERT_TRUE(r.ok()) << r.error().toString();
+  EXPECT_EQ(*r, "read");
+}
+
+TEST_F(LogIsolation, ChildThatReadsTheSameBlocksOverAndOverIsStopped) {
+  // reading on counts as progress only up to a few times the file's size (then a loop over a
+  // corrupt file's blocks): stopped at the timeout after that
+  detail::setChildTimeoutMs(1000);
+  const std::string path = write("loops.mat", Bytes(1 << 16, 1));
+  const auto t0 = std::chrono::steady_clock::now();
+  auto r = detail::runInChild("libfoo", path, [&](const detail::ChildProgress&) -> Result<std::string> {
+    const int fd = ::open(path.c_str(), O_RDONLY);
+    std::vector<char> block(1 << 16);
+    for (;;) {
+      if (::pread(fd, block.data(), block.size(), 0) <= 0) return Error::io("read failed", path);
+      ::usleep(100);
+    }
+  }, {});
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_FALSE(r.ok());
+  EXPECT_TRUE(contains(r.error().message, "libfoo gave no sign of progress for 1 s")) << r.error().message;
+  EXPECT_LT(s, 30.0);
+}
+
 TEST_F(LogIsolation, FileShortenedWhileMappedIsSaidSo) {
   // The library maps the file and another program truncates it: the read past the new end
   // kills the child with SIGBUS, which the error explains.
@@ -419,6 +460,57 @@ TEST_F(LogIsolation, Mat73AndMat5StillReadExactly) {
     ASSERT_EQ(ay.size(), 500u);
     for (std::size_t i = 0; i < 500; ++i) ASSERT_EQ(ay[i], log.v[i][4]);
   }
+}
+
+TEST_F(LogIsolation, MatVariableReadReportsProgress) {
+  // matio reads a variable in one call; the reader reports progress around it, so that the
+  // reader's progress moves inside each variable's share (time, gyro, accel: a sixth each of
+  // [0, 0.5]), not only from one variable to the next
+  const auto log = test::makeImuLog(2000);
+  const std::string path = (dir_ / "v5.mat").string();
+  ASSERT_TRUE(test::writeMat(path, log, MAT_FT_MAT5));
+  auto reader = detail::openLogReader(path, LogFormat::Mat);
+  ASSERT_TRUE(reader.ok()) << reader.error().toString();
+  detail::SampleSpec spec;
+  ASSERT_TRUE((*reader)->select({}, spec).ok());
+  std::vector<double> seen;
+  std::int64_t samples = 0;
+  auto st = (*reader)->read([&](std::int64_t, const double*) { return ++samples > 0; }, [&](double f) {
+    seen.push_back(f);
+    return true;
+  });
+  ASSERT_TRUE(st.ok()) << st.error().toString();
+  EXPECT_EQ(samples, 2000);
+  int inside = 0;
+  for (double f : seen)
+    if (f < 0.5 && std::abs(6.0 * f - std::round(6.0 * f)) > 1e-9) ++inside;
+  EXPECT_GE(inside, 6) << seen.size() << " progress calls";
+}
+
+TEST_F(LogIsolation, MatFileIsOpenedOncePerCallBesidesMatio) {
+  // the listing and each variable's read open the file once for the header check and the held
+  // check, and matio once (it used to be three times per variable): IN_OPEN events of inotify,
+  // which see the children's opens too
+  const auto log = test::makeImuLog(500);
+  const std::string path = (dir_ / "opens.mat").string();
+  ASSERT_TRUE(test::writeMat(path, log, MAT_FT_MAT5));
+  const int in = ::inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
+  ASSERT_GE(in, 0);
+  // (with its reads and closes watched too: inotify merges an event with an identical one before it)
+  ASSERT_GE(::inotify_add_watch(in, path.c_str(), IN_OPEN | IN_ACCESS | IN_CLOSE_NOWRITE), 0);
+  auto reader = detail::openLogReader(path, LogFormat::Mat);
+  ASSERT_TRUE(reader.ok()) << reader.error().toString();
+  detail::SampleSpec spec;
+  ASSERT_TRUE((*reader)->select({}, spec).ok());
+  auto st = (*reader)->read([](std::int64_t, const double*) { return true; }, {});
+  ASSERT_TRUE(st.ok()) << st.error().toString();
+  int opens = 0;
+  alignas(inotify_event) char buf[4096];
+  for (ssize_t n; (n = ::read(in, buf, sizeof buf)) > 0;)
+    for (ssize_t i = 0; i < n; i += static_cast<ssize_t>(sizeof(inotify_event) + reinterpret_cast<inotify_event*>(buf + i)->len))
+      if (reinterpret_cast<inotify_event*>(buf + i)->mask & IN_OPEN) ++opens;
+  ::close(in);
+  EXPECT_EQ(opens, 2 + 3 * 2) << "the listing and time, gyro, accel";
 }
 
 }  // namespace
