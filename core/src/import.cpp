@@ -651,7 +651,9 @@ Result<ImportResult> finish(const Layout& L, Parsed& P, const ImportOptions& opt
     try {
       shaper = std::thread([&] {
         try {
-          shapes = detail::scanSignals(P.axes, opt.spikes, threads);
+          // The axes two at a time beside the level checks by default; under an explicit
+          // limit this thread and the level checks' are the two allowed.
+          shapes = detail::scanSignals(P.axes, opt.spikes, opt.threads > 0 ? threads - 1 : threads);
         } catch (...) {
           shape_error = std::current_exception();
         }

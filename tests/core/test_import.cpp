@@ -2,12 +2,15 @@
 // fixtures of tests/data (made by tests/data/make_fixtures.py) or on files made here at run time.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <gtest/gtest.h>
+#include <dlfcn.h>
+#include <pthread.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cfloat>
 #include <charconv>
 #include <chrono>
@@ -1361,7 +1364,57 @@ std::string importWithoutThreads(const std::string& text, int threads) {
   return WEXITSTATUS(st) == 0 ? "0" : WEXITSTATUS(st) == 3 ? "no seccomp filter" : "import failed";
 }
 
+// The threads running at once in this process (the main one included), and the most there were:
+// pthread_create is interposed here (std::thread calls it), each new thread counted while it runs.
+std::atomic<int> g_live_threads{1}, g_peak_threads{1};
+
 }  // namespace
+
+extern "C" int pthread_create(pthread_t* t, const pthread_attr_t* attr, void* (*fn)(void*), void* arg) {
+  using Real = int (*)(pthread_t*, const pthread_attr_t*, void* (*)(void*), void*);
+  static const Real real = reinterpret_cast<Real>(::dlsym(RTLD_NEXT, "pthread_create"));
+  struct Start {
+    void* (*fn)(void*);
+    void* arg;
+  };
+  auto* start = new Start{fn, arg};
+  const int rc = real(t, attr, [](void* p) -> void* {
+    const Start s = *static_cast<Start*>(p);
+    delete static_cast<Start*>(p);
+    const int now = ++g_live_threads;
+    for (int peak = g_peak_threads.load(); now > peak && !g_peak_threads.compare_exchange_weak(peak, now);) {
+    }
+    void* r = s.fn(s.arg);
+    --g_live_threads;
+    return r;
+  }, start);
+  if (rc != 0) delete start;
+  return rc;
+}
+
+namespace {
+
+// The most threads at once while `f` runs.
+template <class F>
+int peakThreads(F&& f) {
+  g_peak_threads = g_live_threads.load();
+  f();
+  return g_peak_threads.load();
+}
+
+}  // namespace
+
+// --threads 2: no more than two threads at once (the spike scan beside the level checks takes
+// the axes one by one, not two at a time on a third thread); by default it may.
+TEST(ImportParallel, TwoThreadsRunAtMostTwoAtOnce) {
+  const std::string& text = bigTwoAxisText();
+  ImportOptions o;
+  o.rate_hz = 100.0;
+  o.threads = 2;
+  EXPECT_EQ(peakThreads([&] { ASSERT_TRUE(importBuffer(text, "big.csv", o).ok()); }), 2);
+  o.threads = 1;
+  EXPECT_EQ(peakThreads([&] { ASSERT_TRUE(importBuffer(text, "big.csv", o).ok()); }), 1);
+}
 
 // --threads 1 starts no thread at all (the parse, first touch, spike scan and motion check all
 // run on the calling thread); with 2 the helpers do start threads (the check can see them).
