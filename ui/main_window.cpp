@@ -113,25 +113,24 @@ struct Table2Column {
   std::string_view param;  // "GM_sigma", "GM_T" (term < 0)
 };
 
-// Table 2's coefficient columns of an axis: every term any run's model has (the run-to-run summary
-// lists them; with one run, the run's record and the requested terms), in Q..R order, then GM σ
-// and GM T when a model has the Gauss-Markov term. Model selection may add terms not requested.
-std::vector<Table2Column> table2Columns(const AnalysisDocument& doc, int axis, const AxisSummary* rr) {
+// Table 2's coefficient columns of an axis: every term a fitted run of this axis has (its model's
+// terms and the requested ones it could not determine), in Q..R order, then GM σ and GM T when a
+// run has the Gauss-Markov term; the requested terms when no run is fitted. Model selection may add
+// terms not requested; the run-to-run summary lists the terms of every axis, so a gyro's table
+// would get an accelerometer's Q.
+std::vector<Table2Column> table2Columns(const AnalysisDocument& doc, int axis) {
   std::array<bool, 5> used{};
-  bool gm = false;
-  if (rr) {
-    for (const RunToRunStat& st : rr->stats)
-      if (const auto t = parseTerm(st.quantity)) used[static_cast<std::size_t>(termIndex(*t))] = true;
-    gm = rr->find("GM_sigma") != nullptr;
-  } else {
+  bool gm = false, fitted = false;
+  for (int r = 0; r < doc.runCount(); ++r) {
+    const AxisRecord* f = doc.axisRecord(r, axis);
+    if (!f || !f->has_fit) continue;
+    fitted = true;
+    for (const TermRecord& t : f->terms) used[static_cast<std::size_t>(termIndex(t.term))] = true;
+    gm = gm || paramOf(*f, "GM_sigma");
+  }
+  if (!fitted) {
     used = doc.settings().fit.terms;
     gm = doc.settings().fit.gauss_markov;
-    for (int r = 0; r < doc.runCount(); ++r) {
-      const AxisRecord* f = doc.axisRecord(r, axis);
-      if (!f) continue;
-      for (const TermRecord& t : f->terms) used[static_cast<std::size_t>(termIndex(t.term))] = true;
-      gm = gm || paramOf(*f, "GM_sigma");
-    }
   }
   std::vector<Table2Column> out;
   for (int t = 0; t < 5; ++t)
@@ -296,6 +295,7 @@ MainWindow::MainWindow(QWidget* parent)
     act_demo_->setEnabled(!busy);
     act_open_->setEnabled(!busy);
     act_static_only_->setEnabled(!busy && motionUncut());
+    if (export_controller_) export_controller_->setBusy(busy);
   });
   connect(doc_->undoStack(), &QUndoStack::canUndoChanged, act_undo_, &QAction::setEnabled);
   connect(doc_->undoStack(), &QUndoStack::canRedoChanged, act_redo_, &QAction::setEnabled);
@@ -392,11 +392,24 @@ void MainWindow::addPane() {
   QCustomPlot* plot = p.plot;
   connect(plot, &QCustomPlot::mouseMove, this, [this, plot](QMouseEvent* e) { updateReadout(plot, e); });
   // A legend click hides (or shows) the run × axis: its curve, CIs, fit, components and τ_opt marker.
+  // With many curves the grid legend's cell does the same, and a run's or an axis's header hides
+  // (or, when all are hidden, shows) its row or column.
   connect(plot, &QCustomPlot::legendClick, this, [this, plot](QCPLegend*, QCPAbstractLegendItem* item, QMouseEvent*) {
-    auto* pli = qobject_cast<QCPPlottableLegendItem*>(item);
-    if (!pli) return;
     for (const Pane& pane : std::as_const(panes_)) {
       if (pane.plot != plot) continue;
+      if (const auto cells = pane.items.legend_curves.find(item); cells != pane.items.legend_curves.end()) {
+        QVector<QPair<int, int>> curves;
+        bool any_shown = false;
+        for (int k : cells.value()) {
+          if (k < 0 || k >= pane.curve_keys.size()) continue;
+          curves.push_back({pane.curve_keys[k].first, pane.curve_keys[k].second});
+          any_shown = any_shown || doc_->isShown(curves.back().first, curves.back().second);
+        }
+        QMetaObject::invokeMethod(this, [this, curves, any_shown]() { doc_->setShown(curves, !any_shown); }, Qt::QueuedConnection);
+        return;
+      }
+      auto* pli = qobject_cast<QCPPlottableLegendItem*>(item);
+      if (!pli) return;
       const int k = static_cast<int>(pane.items.curve_graphs.indexOf(qobject_cast<QCPGraph*>(pli->plottable())));
       if (k < 0 || k >= pane.curve_keys.size()) return;
       const auto [run, axis] = pane.curve_keys[k];
@@ -1048,7 +1061,7 @@ void MainWindow::refreshTables() {
     for (int t = 0; t < 5; ++t) units[t] = displayUnitFor(si_unit, quantityOf(static_cast<Term>(t)), datasheet);
     const UnitChoice rate_unit = displayUnitFor(si_unit, Quantity::Rate, datasheet);
     const AxisSummary* rr = doc_->runToRun(a);
-    const std::vector<Table2Column> columns = table2Columns(*doc_, a, rr);
+    const std::vector<Table2Column> columns = table2Columns(*doc_, a);
     const int n_coef = static_cast<int>(columns.size());
     // Display factor of a coefficient column: the term's unit, GM σ in the rate unit, GM T in s.
     auto perSi = [&](const Table2Column& c) {

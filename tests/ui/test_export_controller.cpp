@@ -96,6 +96,33 @@ class TestExportController : public QObject {
     QVERIFY(!QFile::exists(dir_.filePath(QStringLiteral("cancelled.pdf"))));
   }
 
+  void noReportBesideARunningJob() {
+    // Before: a starter that refused (another job running) made the controller write the report
+    // itself, on the GUI thread, and Report stayed enabled while a job ran.
+    const auto reset = qScopeGuard([this] {
+      ctl_->setJobStarter({});
+      ctl_->setBusy(false);
+      errors_.clear();
+    });
+    ctl_->setBusy(true);
+    QVERIFY(!ctl_->reportAction()->isEnabled());
+    QVERIFY(ctl_->curvesAction()->isEnabled());
+    ctl_->setBusy(false);
+    QVERIFY(ctl_->reportAction()->isEnabled());
+    int asked = 0;
+    ctl_->setJobStarter([&asked](const QString&, JobWork) {
+      ++asked;
+      return false;
+    });
+    errors_.clear();
+    const QString path = dir_.filePath(QStringLiteral("refused.pdf"));
+    ctl_->exportReportInBackground(path);
+    QCOMPARE(asked, 1);
+    QVERIFY(!QFile::exists(path));
+    QCOMPARE(errors_.size(), 1);
+    QVERIFY2(errors_.front().contains(QStringLiteral("another job")), qPrintable(errors_.front()));
+  }
+
   void recordOfTheDemo() {
     const AnalysisRecord r = ctl_->record();
     QCOMPARE(r.axes.size(), 9u);  // 3 runs x 3 axes

@@ -115,7 +115,11 @@ class TestMainWindow : public QObject {
     QCOMPARE(w_->plot()->yAxis->scaleType(), QCPAxis::stLogarithmic);
     QVERIFY(!w_->plot()->xAxis->ticker().dynamicCast<QCPAxisTickerLog>().isNull());
     QVERIFY(!w_->plot()->yAxis->ticker().dynamicCast<QCPAxisTickerLog>().isNull());
-    QCOMPARE(w_->plot()->xAxis->numberFormat(), QStringLiteral("eb"));
+    // Decades as "10⁻³" text in every language (QCustomPlot's "eb" powers were lost in Ukrainian).
+    w_->plot()->replot(QCustomPlot::rpImmediateRefresh);
+    const QVector<QString> labels = w_->plot()->xAxis->tickVectorLabels();
+    QVERIFY(!labels.isEmpty());
+    for (const QString& label : labels) QVERIFY2(label.startsWith(QStringLiteral("10")) && label.size() > 2, qPrintable(label));
   }
 
   void demoHasThreeRunsOfThreeAxes() {
@@ -310,6 +314,10 @@ class TestMainWindow : public QObject {
     QSignalSpy cancelled(w_->jobs(), &JobRunner::cancelled);
     w_->setTauGrid(TauGridKind::All);  // every m of 9 × 1.08 M samples: seconds of work
     QVERIFY(w_->jobs()->isBusy());
+    // No report while the curves are being replaced (before: enabled, and written on the GUI thread).
+    QAction* report = w_->exportController()->reportAction();
+    QVERIFY(!report->isEnabled());
+    QVERIFY(w_->exportController()->curvesAction()->isEnabled());
     QTest::qWait(100);
     // The status bar shows the job with a progress bar and Cancel; the window stays responsive.
     auto* status = w_->findChild<JobStatusWidget*>();
@@ -317,6 +325,7 @@ class TestMainWindow : public QObject {
     QTest::mouseClick(status->cancelButton(), Qt::LeftButton);
     QVERIFY(waitIdle(*w_, 10000));
     QCOMPARE(cancelled.count(), 1);
+    QVERIFY(report->isEnabled());
     QCOMPARE(w_->document()->settings(), before);
     const auto& curve_after = *w_->document()->curve(1, 2);
     QCOMPARE(curve_after.size(), curve_before.size());

@@ -3,8 +3,10 @@
 // curves and hides every artist of a clicked curve, also while a region tool is active (13.8),
 // per-quantity Table 2 in the report and exports of both panes.
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <QDir>
 #include <QImage>
 #include <cmath>
+#include <memory>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -88,6 +90,79 @@ class TestPanes : public QObject {
     // Not inside the axis rect (it would cover data): its own layout column.
     QVERIFY(gyro->legend->layout() != gyro->axisRect()->insetLayout());
     QVERIFY(!gyro->axisRect()->rect().intersects(gyro->legend->outerRect()));
+    // Its frame inside the widget on both panes (before: the last pixel column, cut off at the
+    // splitter and at the window's edge).
+    for (int i = 0; i < w_->paneCount(); ++i) {
+      QCustomPlot* plot = w_->panePlot(i);
+      plot->replot(QCustomPlot::rpImmediateRefresh);
+      const QRect frame = plot->legend->outerRect();
+      QVERIFY2(frame.right() + 1 < plot->width() && frame.bottom() + 1 < plot->height(),
+               qPrintable(QStringLiteral("%1 of %2").arg(frame.right()).arg(plot->width())));
+    }
+  }
+
+  void aFourthRunMakesTheLegendAGridWhoseHeadersHideRowsAndColumns() {
+    // Before: 12 curves in a pane were 12 entries; hiding one axis in every run took 4 clicks.
+    QTemporaryDir dir;
+    QStringList paths;
+    for (int i = 1; i <= 4; ++i) {
+      paths << dir.filePath(QStringLiteral("imu%1.csv").arg(i));
+      allanite::test::writeImuLog(paths.back(), 70 + static_cast<std::uint64_t>(i), 20.0, 300.0);
+    }
+    std::unique_ptr<MainWindow> w(allanite::ui::test::openTestWindow(QSize(1500, 950)));
+    QVERIFY(w);
+    w->openFiles(paths, allanite::test::imuImportOptions());
+    QVERIFY(waitIdle(*w));
+    QCustomPlot* gyro = w->panePlot(0);
+    gyro->replot(QCustomPlot::rpImmediateRefresh);
+    QCPLegend* grid = w->paneItems(0).curve_grid;
+    QVERIFY(grid);
+    QCOMPARE(grid->rowCount(), 1 + 4);
+    QCOMPARE(grid->columnCount(), 1 + 3);
+    // ALLANITE_SCREENSHOT_DIR (the closing notes): the two panes with their grid legends.
+    if (const QString shots = qEnvironmentVariable("ALLANITE_SCREENSHOT_DIR"); !shots.isEmpty())
+      QVERIFY(w->grab().save(QDir(shots).filePath(QStringLiteral("legend-grid.png"))));
+    // Each axis's Table 2 has a column for a term only when one of its runs has it (before: the
+    // terms of every axis, so the gyros got the Q and GM columns of an accelerometer's model, all "—").
+    for (int a = 0; a < w->table2Count(); ++a) {
+      ResultTable* t = w->table2(a);
+      for (int c = 1; c < t->columnCount(); ++c) {
+        const QString header = t->horizontalHeaderItem(c)->text();
+        if (header.startsWith(QStringLiteral("τ_opt"))) break;  // past the coefficients
+        const bool gm = header.startsWith(QStringLiteral("GM"));
+        bool some_run = false;
+        for (int r = 0; r < 4; ++r) {
+          const AxisRecord* rec = w->document()->axisRecord(r, a);
+          if (!rec || !rec->has_fit) continue;
+          if (gm)
+            for (const ParamRecord& p : rec->params) some_run = some_run || p.name == "GM_sigma";
+          for (const TermRecord& term : rec->terms) some_run = some_run || header.startsWith(termText(term.term) + QStringLiteral(" ("));
+        }
+        QVERIFY2(some_run, qPrintable(QStringLiteral("axis %1, column “%2”").arg(a).arg(header)));
+      }
+    }
+    // The "gy" header: every run's gy goes, with its fit; a second click brings them back.
+    auto* gy = qobject_cast<QCPAbstractLegendItem*>(grid->element(0, 2));
+    QVERIFY(gy);
+    QTest::mouseClick(gyro, Qt::LeftButton, Qt::NoModifier, gy->outerRect().center());
+    QTRY_VERIFY(!w->document()->isShown(0, 1));
+    for (int r = 0; r < 4; ++r) {
+      QVERIFY(!w->document()->isShown(r, 1));
+      QVERIFY(w->document()->isShown(r, 0));
+    }
+    QVERIFY(!w->paneItems(0).fit_graphs[1]->visible());
+    grid = w->paneItems(0).curve_grid;  // rebuilt by the refresh
+    QVERIFY(grid);
+    gyro->replot(QCustomPlot::rpImmediateRefresh);
+    QTest::mouseClick(gyro, Qt::LeftButton, Qt::NoModifier, grid->element(0, 2)->outerRect().center());
+    QTRY_VERIFY(w->document()->isShown(0, 1));
+    for (int r = 0; r < 4; ++r) QVERIFY(w->document()->isShown(r, 1));
+    // One cell: run 3 · gz alone.
+    grid = w->paneItems(0).curve_grid;
+    gyro->replot(QCustomPlot::rpImmediateRefresh);
+    QTest::mouseClick(gyro, Qt::LeftButton, Qt::NoModifier, grid->element(3, 3)->outerRect().center());
+    QTRY_VERIFY(!w->document()->isShown(2, 2));
+    QVERIFY(w->document()->isShown(1, 2) && w->document()->isShown(3, 2) && w->document()->isShown(2, 1));
   }
 
   void theLegendListsOnlyVisibleCurvesAndAClickHidesEveryArtist() {

@@ -42,12 +42,62 @@ PlotCurve syntheticCurve(int axis, int run) {
   return c;
 }
 
+// The grid legend's item at (row, column).
+QCPAbstractLegendItem* cell(QCPLegend* grid, int row, int column) {
+  return qobject_cast<QCPAbstractLegendItem*>(grid->element(row, column));
+}
+
 }  // namespace
 
 class TestPlotWidgets : public QObject {
   Q_OBJECT
 
  private slots:
+  void manyCurvesGetARunByAxisGridLegend() {
+    // Before: 18 curves were 18 legend entries (plus the fit, terms, markers), one column of them.
+    QCustomPlot plot;
+    plot.resize(1000, 700);
+    AllanPlotContent content;
+    const QStringList axes{QStringLiteral("gx"), QStringLiteral("gy"), QStringLiteral("gz"),
+                           QStringLiteral("ax"), QStringLiteral("ay"), QStringLiteral("az")};
+    for (int r = 0; r < 3; ++r)
+      for (int a = 0; a < 6; ++a) {
+        PlotCurve c = syntheticCurve(a, r);
+        c.run_name = QStringLiteral("day %1").arg(r + 1);
+        c.axis_name = axes[a];
+        c.visible = !(r == 1 && a == 2);  // one hidden curve keeps its (greyed) cell
+        content.curves << c;
+      }
+    content.fits << fitFromModel(makeNoiseModel(0.0, 1e-3, 0.0, 1e-5, 0.0), 0.01, 1e3, QStringLiteral("fit"), 0, 0);
+    const AllanPlotItems items = fillAllanPlot(&plot, content, {});
+    plot.replot();
+    QVERIFY(items.curve_grid);
+    QCOMPARE(items.curve_grid->rowCount(), 1 + 3);
+    QCOMPARE(items.curve_grid->columnCount(), 1 + 6);
+    // No curve in the flat legend, which keeps the fit.
+    for (QCPGraph* g : items.curve_graphs)
+      for (int i = 0; i < plot.legend->itemCount(); ++i)
+        if (auto* pli = qobject_cast<QCPPlottableLegendItem*>(plot.legend->item(i))) QVERIFY(pli->plottable() != g);
+    QVERIFY(plot.legend->visible() && plot.legend->itemCount() >= 1);
+    // 18 cells, 6 axis and 3 run headers, each with the curves a click toggles.
+    QCOMPARE(items.legend_curves.size(), 18 + 6 + 3);
+    QCOMPARE(items.legend_curves.value(cell(items.curve_grid, 0, 3)), (QVector<int>{2, 8, 14}));  // gz's header
+    QCOMPARE(items.legend_curves.value(cell(items.curve_grid, 2, 0)), (QVector<int>{6, 7, 8, 9, 10, 11}));  // day 2
+    QCOMPARE(items.legend_curves.value(cell(items.curve_grid, 2, 3)), QVector<int>{8});  // day 2 · gz, hidden
+    // Beside the data, above the flat legend, inside the widget.
+    const QRect grid = items.curve_grid->outerRect();
+    QVERIFY(!plot.axisRect()->rect().intersects(grid));
+    QVERIFY(grid.bottom() <= plot.legend->outerRect().top());
+    QVERIFY2(grid.right() + 1 < plot.width(), qPrintable(QString::number(grid.right())));
+    QVERIFY(grid.height() < plot.height() / 2);
+    // Nine curves stay a flat legend; a refill removes the grid.
+    content.curves.resize(9);
+    const AllanPlotItems few = fillAllanPlot(&plot, content, {});
+    QVERIFY(!few.curve_grid);
+    QVERIFY(few.legend_curves.isEmpty());
+    QCOMPARE(plot.plotLayout()->elementCount(), 2);  // the axis rect and the legend column
+  }
+
   void fillsAnyPlotWithCurvesFitsAndRegions() {
     QCustomPlot plot;
     plot.resize(800, 500);

@@ -11,6 +11,8 @@
 
 #include "ui_test_main.hpp"
 
+#include <qcustomplot.h>
+
 #include "export/record_plot.hpp"
 #include "export/report_writer.hpp"
 #include "record_fixture.hpp"
@@ -129,6 +131,31 @@ class TestReport : public QObject {
     const PlotFit w = fitFromModel(rec.axes[0].model(), rec.axes[0].curve.front().tau, rec.axes[0].curve.back().tau,
                                    f.label, f.axis_index, f.run_index);
     QCOMPARE(f.dev, w.dev);
+  }
+
+  void theReportPlotShadesMisfitsLikeTheWorkbench() {
+    // Before: the report's plot builder had no misfit bands (the workbench shades them on the
+    // focus curve): one builder, appendRecordFit, for both.
+    AnalysisRecord rec = test::makeRecordFixture();
+    rec.axes[0].fit_quality.adequate = false;
+    rec.axes[0].fit_quality.misfit_bands = {TauRange{2.0, 20.0}};
+    const AllanPlotContent c = plotContentForAxis(rec, 0);
+    QCOMPARE(c.misfits.size(), 1);
+    QCOMPARE(c.misfits.front().tau_min, 2.0);
+    QCOMPARE(c.misfits.front().tau_max, 20.0);
+    AllanPlotContent same;
+    const auto& curve = rec.axes[0].curve;
+    QVERIFY(appendRecordFit(same, rec.axes[0], curve.front().tau, curve.back().tau, c.curves.front().label,
+                            c.curves.front().axis_index, c.curves.front().run_index, true));
+    QCOMPARE(same.misfits.size(), 1);
+    QCOMPARE(same.fits.front().dev, c.fits.front().dev);
+    QCOMPARE(same.fits.front().label, c.fits.front().label);
+    QCustomPlot plot;
+    plot.resize(640, 400);
+    QCOMPARE(fillAllanPlot(&plot, c, {}).misfit_rects.size(), 1);
+    // An adequate fit shades nothing.
+    rec.axes[0].fit_quality.adequate = true;
+    QVERIFY(plotContentForAxis(rec, 0).misfits.isEmpty());
   }
 
   void oneDoorAndAPreparedReportWithoutTheRecord() {

@@ -214,6 +214,21 @@ class TestToolbar : public QObject {
     QCustomPlot* ts = w_->timeSeriesView()->plot();
     for (QCPAxisRect* rect : ts->axisRects())
       for (QCPAxis* axis : rect->axes()) numbers << axis->tickVectorLabels().toList();
+    // The Allan panes' decades read "10⁻³" (before: "1Е-03", QCustomPlot's powers need a Latin 'e').
+    const QRegularExpression decade(QStringLiteral("^10⁻?[⁰¹²³⁴⁵⁶⁷⁸⁹]+$"));
+    int decades = 0;
+    for (int i = 0; i < w_->paneCount(); ++i)
+      for (QCPAxis* axis : {w_->panePlot(i)->xAxis, w_->panePlot(i)->yAxis})
+        for (const QString& label : axis->tickVectorLabels()) {
+          QVERIFY2(decade.match(label).hasMatch(), qPrintable(QStringLiteral("a decade tick “%1”").arg(label)));
+          ++decades;
+        }
+    QVERIFY(decades >= 6);
+    // No axis writes an exponent of its own ("Е", "E"): the tables' plain "e" throughout.
+    for (QCPAxisRect* rect : ts->axisRects())
+      for (QCPAxis* axis : rect->axes())
+        for (const QString& n : axis->tickVectorLabels())
+          QVERIFY2(!n.contains(QChar(u'Е')) && !n.contains(QLatin1Char('E')), qPrintable(QStringLiteral("an exponent in “%1”").arg(n)));
     QVERIFY(numbers.size() > 50);
     const QRegularExpression grouped(QStringLiteral("\\d[ \\x{00a0}\\x{202f}]\\d{3}(?!\\d)"));
     const QRegularExpression point(QStringLiteral("\\d\\.\\d"));

@@ -123,9 +123,15 @@ void ExportController::retranslate() {
   act_open_->setText(tr("Open &project…"));
 }
 
+void ExportController::setBusy(bool busy) {
+  busy_ = busy;
+  updateEnabled();
+}
+
 void ExportController::updateEnabled() {
   const bool has = doc_->session() != nullptr || stored_.has_value();
-  for (QAction* a : {act_report_, act_curves_, act_coefficients_, act_kalibr_, act_save_}) a->setEnabled(has);
+  for (QAction* a : {act_curves_, act_coefficients_, act_kalibr_, act_save_}) a->setEnabled(has);
+  act_report_->setEnabled(has && !busy_);
 }
 
 void ExportController::report(const Status& status) const {
@@ -191,13 +197,18 @@ void ExportController::exportReportInBackground(const QString& path) {
     report(prepared.error());
     return;
   }
+  if (!job_starter_) {
+    report(ReportWriter::writePrepared(*prepared));
+    return;
+  }
   auto shared = std::make_shared<const PreparedReport>(std::move(*prepared));
-  const bool started = job_starter_ && job_starter_(tr("Writing the report"), [shared](const ProgressFn& progress) -> Result<JobApply> {
+  const bool started = job_starter_(tr("Writing the report"), [shared](const ProgressFn& progress) -> Result<JobApply> {
     Status st = ReportWriter::writePrepared(*shared, progress);
     if (!st) return st.error();
     return JobApply{};
   });
-  if (!started) report(ReportWriter::writePrepared(*shared));
+  if (!started && error_sink_)
+    error_sink_(tr("The report was not written: another job is running. Export it again when that job has ended."));
 }
 
 Status ExportController::exportCurves(const QString& path) const {

@@ -37,7 +37,8 @@ class ExportController : public QObject {
   using MissingDataAsker = std::function<MissingDataChoice(const QString& problem)>;
   using ErrorSink = std::function<void(const QString& message)>;
   // Runs `work` as a background job (the window's JobRunner); false when it cannot start one now
-  // (another job is running), and the controller then does the work itself.
+  // (another job is running): the report is then not written (an error says why), never written
+  // on the GUI thread beside a running job.
   using JobStarter = std::function<bool(const QString& title, JobWork work)>;
   // How a project's data is loaded into the document (the window runs these as jobs) with the
   // project's settings (every one: curves, fit choices, regions, the options without a control).
@@ -56,6 +57,9 @@ class ExportController : public QObject {
   void setMissingDataAsker(MissingDataAsker f) { missing_asker_ = std::move(f); }
   void setErrorSink(ErrorSink f) { error_sink_ = std::move(f); }
   void setJobStarter(JobStarter f) { job_starter_ = std::move(f); }
+  // While a job runs (a computation, a load, a report being written) Report is disabled: its
+  // record would be the one being replaced, and its job could not start.
+  void setBusy(bool busy);
 
   // The current analysis as a record (curves, fits, bias accuracy, provenance with the SHA-256
   // computed when the data was loaded);
@@ -67,7 +71,8 @@ class ExportController : public QObject {
   // The actions' work without dialogs (the actions call these after asking for a path).
   Status exportReport(const QString& path) const;                 // .pdf or .html
   // The Report action's way: plots drawn here, the file written by a job when a JobStarter is set
-  // (its errors reach the job's failed()), else here (errors to the ErrorSink).
+  // (its errors reach the job's failed(); a starter that refuses is an error to the ErrorSink),
+  // else here (errors to the ErrorSink).
   void exportReportInBackground(const QString& path);
   Status exportCurves(const QString& path) const;                 // .csv or .json
   Status exportCoefficients(const QString& path) const;           // .csv or .json
@@ -105,6 +110,7 @@ class ExportController : public QObject {
   JobStarter job_starter_;
   QStringList project_files_;               // data files of the opened project
   std::optional<AnalysisRecord> stored_;     // stored results in use (data missing)
+  bool busy_ = false;                        // setBusy
   QAction* act_report_;
   QAction* act_curves_;
   QAction* act_coefficients_;

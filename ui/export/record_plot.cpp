@@ -31,23 +31,6 @@ int runIndexOf(const AnalysisRecord& r, const std::string& run) {
   return static_cast<int>(std::find(names.begin(), names.end(), run) - names.begin());
 }
 
-// The record's fit of one run × axis, sampled over its curve like the workbench's (fitFromModel:
-// every determined term and the Gauss-Markov term), its legend naming the chosen term set.
-PlotFit fitFor(const AnalysisRecord& r, const AxisRecord& a, const QString& label) {
-  const double t0 = a.curve.empty() ? 0.0 : a.curve.front().tau, t1 = a.curve.empty() ? 0.0 : a.curve.back().tau;
-  PlotFit f = fitFromModel(a.model(), t0, t1, fitLegendLabel(label, a.model_terms), axisIndexOf(r, a.axis),
-                           runIndexOf(r, a.run));
-  if (!a.has_fit || a.curve.empty()) {
-    f.visible = false;
-    return f;
-  }
-  if (a.bias.found) {
-    f.tau_opt = a.bias.tau_opt.value;
-    f.sigma_min = a.bias.sigma_min.value;
-  }
-  return f;
-}
-
 QString axisLabel(const AnalysisRecord& r, const AxisRecord& a) {
   bool multi_run = false;
   for (const auto& x : r.axes) multi_run = multi_run || x.run != r.axes.front().run;
@@ -86,7 +69,9 @@ AllanPlotContent plotContentForAxis(const AnalysisRecord& record, int axis_index
   const AxisRecord& a = record.axes[static_cast<std::size_t>(axis_index)];
   const QString label = axisLabel(record, a);
   c.curves.push_back(curveFromPoints(a.curve, label, axisIndexOf(record, a.axis), runIndexOf(record, a.run)));
-  if (a.has_fit) c.fits.push_back(fitFor(record, a, label));
+  // The report's plot of one axis is its focus: misfit bands shaded as on screen.
+  if (!a.curve.empty())
+    appendRecordFit(c, a, a.curve.front().tau, a.curve.back().tau, label, axisIndexOf(record, a.axis), runIndexOf(record, a.run), true);
   for (const auto& t : a.terms) {
     if (t.region)
       c.regions.push_back(PlotRegion{QString::fromStdString(std::string(termName(t.term))), t.region->first, t.region->second});
@@ -99,11 +84,14 @@ AllanPlotContent plotContentForRecord(const AnalysisRecord& record) {
   for (const auto& a : record.axes) {
     const QString label = axisLabel(record, a);
     c.curves.push_back(curveFromPoints(a.curve, label, axisIndexOf(record, a.axis), runIndexOf(record, a.run)));
-    if (a.has_fit) {
-      PlotFit f = fitFor(record, a, label);
-      f.show_components = record.axes.size() == 1;
-      c.fits.push_back(f);
-    }
+    c.curves.back().run_name = QString::fromStdString(a.run);  // many curves: the run × axis grid legend
+    c.curves.back().axis_name = QString::fromStdString(a.axis);
+    // One curve is the focus (components, misfit bands); several draw their fits only.
+    const bool one = record.axes.size() == 1;
+    if (!a.curve.empty())
+      if (PlotFit* f = appendRecordFit(c, a, a.curve.front().tau, a.curve.back().tau, label, axisIndexOf(record, a.axis),
+                                       runIndexOf(record, a.run), one))
+        f->show_components = one;
   }
   return c;
 }
@@ -122,11 +110,8 @@ void fillResidualPlot(QCustomPlot* plot, const AnalysisRecord& record, int axis_
     y.push_back(100.0 * res[i]);
     ymax = std::max(ymax, std::abs(100.0 * res[i]));
   }
-  auto ticker = QSharedPointer<QCPAxisTickerLog>::create();
-  plot->xAxis->setScaleType(QCPAxis::stLogarithmic);
-  plot->xAxis->setTicker(ticker);
-  plot->xAxis->setNumberFormat(QStringLiteral("eb"));
-  plot->xAxis->setNumberPrecision(0);
+  setupLogAxis(plot->xAxis);
+  setupLinearAxis(plot->yAxis);
   plot->xAxis->setLabel(RecordPlot::tr("Averaging time τ (s)"));
   plot->yAxis->setLabel(RecordPlot::tr("Residual (%)"));
   QCPGraph* g = plot->addGraph();

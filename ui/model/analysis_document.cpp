@@ -357,6 +357,16 @@ void AnalysisDocument::setShown(int run, int axis, bool shown) {
   emit visibilityChanged();
 }
 
+void AnalysisDocument::setShown(const QVector<QPair<int, int>>& curves, bool shown) {
+  bool changed = false;
+  for (const auto& [run, axis] : curves) {
+    if (run < 0 || run >= shown_.size() || axis < 0 || axis >= shown_[run].size() || shown_[run][axis] == shown) continue;
+    shown_[run][axis] = shown;
+    changed = true;
+  }
+  if (changed) emit visibilityChanged();
+}
+
 void AnalysisDocument::setFocus(int run, int axis) {
   if (run == focus_run_ && axis == focus_axis_) return;
   focus_run_ = run;

@@ -130,6 +130,8 @@ class AnalysisDocument : public QObject {
 
   [[nodiscard]] bool isShown(int run, int axis) const;
   void setShown(int run, int axis, bool shown);
+  // Several run × axis at once (a grid legend's row or column): one visibilityChanged.
+  void setShown(const QVector<QPair<int, int>>& curves, bool shown);
   // The run × axis whose fit components are drawn.
   [[nodiscard]] int focusRun() const { return focus_run_; }
   [[nodiscard]] int focusAxis() const { return focus_axis_; }

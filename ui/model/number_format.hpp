@@ -6,6 +6,7 @@
 
 #include <QLocale>
 #include <QString>
+#include <cmath>
 
 namespace allanite::ui {
 
@@ -23,6 +24,19 @@ inline QString formatValue(double value, int digits = 4) {
   QString text = loc.toString(value, 'g', digits);
   text.replace(loc.exponential(), QStringLiteral("e"));
   text.replace(QLatin1Char('E'), QLatin1Char('e'));
+  return text;
+}
+
+// A power of ten as "10⁻³" (superscript digits, any locale); another value as formatValue(v, 3).
+inline QString formatDecade(double value) {
+  if (!(value > 0.0) || !std::isfinite(value)) return formatValue(value, 3);
+  const double e = std::round(std::log10(value));
+  if (std::abs(std::log10(value) - e) > 1e-9) return formatValue(value, 3);
+  static const char16_t kSuperscript[] = u"⁰¹²³⁴⁵⁶⁷⁸⁹";
+  const int n = static_cast<int>(e);
+  QString text = QStringLiteral("10");
+  if (n < 0) text += QChar(u'⁻');
+  for (const QChar d : QString::number(std::abs(n))) text += QChar(kSuperscript[d.digitValue()]);
   return text;
 }
 

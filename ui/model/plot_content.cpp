@@ -38,6 +38,8 @@ AllanPlotContent buildPlotContent(const AnalysisDocument& doc, const QVector<int
       const QString label = QStringLiteral("%1 · %2").arg(QString::fromStdString(run.name),
                                                           QString::fromStdString(run.axes[a].name));
       PlotCurve c = curveFromPoints(*points, label, a, r);
+      c.run_name = QString::fromStdString(run.name);
+      c.axis_name = QString::fromStdString(run.axes[a].name);
       c.visible = doc.isShown(r, a);
       // The classic curve first, so that the robust one is drawn over it.
       if (const auto* classic = doc.showClassic() ? doc.classicCurve(r, a) : nullptr) {
@@ -48,26 +50,13 @@ AllanPlotContent buildPlotContent(const AnalysisDocument& doc, const QVector<int
       }
       content.curves.push_back(c);
       const AxisRecord* rec = doc.axisRecord(r, a);
-      if (rec && rec->has_fit && !points->empty()) {
-        // The fit's legend names the chosen term set.
-        PlotFit pf = fitFromModel(rec->model(), points->front().tau, points->back().tau,
-                                  fitLegendLabel(label, rec->model_terms), a, r);
-        pf.visible = c.visible;
+      if (rec && !points->empty()) {
         const bool focus = r == doc.focusRun() && a == doc.focusAxis();
-        pf.show_components = all_components || focus;
-        // Where the focus fit misses its data: the misfit bands, shaded.
-        if (focus && c.visible && !rec->fit_quality.adequate)
-          for (const TauRange& band : rec->fit_quality.misfit_bands)
-            content.misfits.push_back(
-                PlotMisfit{band.tau_min, band.tau_max,
-                           QCoreApplication::translate("PlotContent", "%1: the data leave the model's 95 % band here")
-                               .arg(label)});
-        // τ_opt marker: the minimum of the fitted model (Rudyk eq. 10–11, core/bias.hpp).
-        if (rec->bias.found) {
-          pf.tau_opt = rec->bias.tau_opt.value;
-          pf.sigma_min = rec->bias.sigma_min.value;
+        if (PlotFit* pf = appendRecordFit(content, *rec, points->front().tau, points->back().tau, label, a, r,
+                                          focus && c.visible)) {
+          pf->visible = c.visible;
+          pf->show_components = all_components || focus;
         }
-        content.fits.push_back(pf);
       }
     }
   }

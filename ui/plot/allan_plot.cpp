@@ -5,6 +5,7 @@
 
 #include <QCoreApplication>
 #include <cmath>
+#include <typeinfo>
 
 #include "model/analysis_settings.hpp"
 #include "model/number_format.hpp"
@@ -43,26 +44,167 @@ struct Bounds {
   [[nodiscard]] bool valid() const { return x_hi > 0.0 && y_hi > 0.0; }
 };
 
-// The legend in its own column right of the axis rect (beside the title row's axis row), never
-// over the data: with a few curves an inset covered a corner, with 18 it covered the plot.
-// The column is a grid of its own: the legend at the top, as tall as its entries, and an empty
-// element below that takes the rest of the height (a legend stretched to the axis rect's height
-// spread its entries over it).
-void placeLegendOutside(QCustomPlot* plot) {
+// Decade labels as text, "10⁻³" (QCustomPlot's "eb" powers look for a Latin 'e' in the label:
+// in Ukrainian, whose exponent symbol is "Е", every tick read "1Е-03").
+class DecadeTicker : public QCPAxisTickerLog {
+ protected:
+  QString getTickLabel(double tick, const QLocale&, QChar, int) override { return formatDecade(tick); }
+};
+
+// Linear tick labels in the tables' number format (formatValue: the locale's decimal separator,
+// no grouping, a plain "e").
+class NumberTicker : public QCPAxisTicker {
+ protected:
+  QString getTickLabel(double tick, const QLocale&, QChar, int precision) override { return formatValue(tick, precision); }
+};
+
+// The legend column right of the axis rect (beside the title row's axis row), never over the
+// data: with a few curves an inset covered a corner, with 18 it covered the plot. The column is a
+// grid of its own: row 0 the curves' grid legend when there is one, row 1 the legend, both as tall
+// as their entries, and an empty element below that takes the rest of the height (a legend
+// stretched to the axis rect's height spread its entries over it). Its right and bottom margins
+// keep the legends' frames inside the widget (a frame on the last pixel column was cut off at the
+// splitter between panes).
+QCPLayoutGrid* legendColumn(QCustomPlot* plot) {
   QCPLegend* legend = plot->legend;
   QCPLayoutGrid* grid = plot->plotLayout();
-  if (legend->layout() && legend->layout()->layout() == grid) return;  // placed already
+  if (legend->layout() && legend->layout()->layout() == grid) return static_cast<QCPLayoutGrid*>(legend->layout());
   if (QCPLayout* inset = legend->layout()) inset->take(legend);
   auto* column = new QCPLayoutGrid;
   const int row = grid->rowCount() - 1;  // the axis rect's row (a title row may sit above)
   grid->addElement(row, 1, column);
   grid->setColumnStretchFactor(1, 0.001);  // as narrow as its entries
-  column->addElement(0, 0, legend);
-  column->addElement(1, 0, new QCPLayoutElement(plot));
+  column->addElement(1, 0, legend);
+  column->addElement(2, 0, new QCPLayoutElement(plot));
   column->setRowStretchFactor(0, 0.001);
-  column->setRowStretchFactor(1, 1.0);
-  column->setMargins(QMargins(0, 0, 0, 0));
+  column->setRowStretchFactor(1, 0.001);
+  column->setRowStretchFactor(2, 1.0);
+  column->setRowSpacing(0);  // 4 px between the grid legend and the legend when there is a grid
+  column->setMargins(QMargins(0, 0, 3, 2));
   legend->setMargins(QMargins(4, 4, 4, 4));
+  return column;
+}
+
+// A text cell of the grid legend: a run's or an axis's name, or the empty corner.
+class LegendTextCell : public QCPAbstractLegendItem {
+ public:
+  LegendTextCell(QCPLegend* parent, const QString& text, Qt::Alignment align)
+      : QCPAbstractLegendItem(parent), text_(text), align_(align) {}
+
+ protected:
+  void draw(QCPPainter* painter) override {
+    painter->setFont(font());
+    painter->setPen(QPen(textColor()));
+    painter->drawText(rect(), static_cast<int>(align_ | Qt::AlignVCenter), text_);
+  }
+  QSize minimumOuterSizeHint() const override {
+    const QFontMetrics metrics(font());
+    return QSize(metrics.horizontalAdvance(text_) + mMargins.left() + mMargins.right(),
+                 metrics.height() + mMargins.top() + mMargins.bottom());
+  }
+
+ private:
+  QString text_;
+  Qt::Alignment align_;
+};
+
+// A curve's cell of the grid legend: a stroke in its pen with its marker; grey when hidden.
+class LegendCurveCell : public QCPAbstractLegendItem {
+ public:
+  LegendCurveCell(QCPLegend* parent, const QCPGraph* graph, bool shown)
+      : QCPAbstractLegendItem(parent), pen_(graph->pen()), marker_(graph->scatterStyle()), shown_(shown) {}
+
+ protected:
+  void draw(QCPPainter* painter) override {
+    QPen pen = pen_;
+    QCPScatterStyle marker = marker_;
+    if (!shown_) {
+      const QColor grey(150, 150, 150, 160);
+      pen.setColor(grey);
+      marker.setPen(QPen(grey));
+      marker.setBrush(Qt::NoBrush);
+    }
+    const QRectF r = rect();
+    const double y = r.center().y();
+    painter->setPen(pen);
+    painter->drawLine(QLineF(r.left() + 2, y, r.right() - 2, y));
+    marker.applyTo(painter, pen);
+    marker.drawShape(painter, r.center());
+  }
+  QSize minimumOuterSizeHint() const override {
+    return QSize(28 + mMargins.left() + mMargins.right(), QFontMetrics(font()).height() + mMargins.top() + mMargins.bottom());
+  }
+
+ private:
+  QPen pen_;
+  QCPScatterStyle marker_;
+  bool shown_;
+};
+
+// The curves' legend as a run × axis grid (AllanPlotOptions::grid_legend_from) in row 0 of the
+// legend column: the curves leave the flat legend, which keeps the fits, terms and markers.
+void placeCurveGrid(QCustomPlot* plot, const AllanPlotContent& content, const AllanPlotOptions& options,
+                    AllanPlotItems& items) {
+  QCPLayoutGrid* column = legendColumn(plot);
+  if (QCPLayoutElement* old = column->element(0, 0)) column->remove(old);  // deletes its cells
+  column->setRowSpacing(0);
+  QVector<int> runs, axes;  // run_index / axis_index in order of appearance
+  QStringList run_names, axis_names;
+  QHash<QPair<int, int>, int> cell;  // (run, axis) -> content.curves index
+  int curves = 0;
+  for (int k = 0; k < content.curves.size(); ++k) {
+    const PlotCurve& c = content.curves[k];
+    if (c.faded) continue;
+    ++curves;
+    if (c.run_name.isEmpty() || c.axis_name.isEmpty()) return;  // a curve without a row or column
+    if (!runs.contains(c.run_index)) {
+      runs << c.run_index;
+      run_names << c.run_name;
+    }
+    if (!axes.contains(c.axis_index)) {
+      axes << c.axis_index;
+      axis_names << c.axis_name;
+    }
+    cell.insert({c.run_index, c.axis_index}, k);
+  }
+  if (!options.show_legend || options.grid_legend_from <= 0 || curves < options.grid_legend_from) return;
+  auto* grid = new QCPLegend;
+  column->addElement(0, 0, grid);
+  grid->setLayer(QStringLiteral("legend"));
+  grid->setFont(plot->legend->font());
+  grid->setMargins(QMargins(4, 4, 4, 4));
+  grid->setRowSpacing(-2);
+  grid->setColumnSpacing(2);
+  grid->setSelectableParts(QCPLegend::spItems);
+  const auto add = [&](int row, int col, QCPAbstractLegendItem* item, QVector<int> shows) {
+    grid->addElement(row, col, item);
+    if (!shows.isEmpty()) items.legend_curves.insert(item, std::move(shows));
+  };
+  add(0, 0, new LegendTextCell(grid, QString(), Qt::AlignLeft), {});
+  for (int j = 0; j < axes.size(); ++j) {
+    QVector<int> column_curves;
+    for (int r : std::as_const(runs))
+      if (cell.contains({r, axes[j]})) column_curves << cell.value({r, axes[j]});
+    add(0, 1 + j, new LegendTextCell(grid, axis_names[j], Qt::AlignHCenter), column_curves);
+  }
+  for (int i = 0; i < runs.size(); ++i) {
+    QVector<int> row_curves;
+    for (int a : std::as_const(axes))
+      if (cell.contains({runs[i], a})) row_curves << cell.value({runs[i], a});
+    add(1 + i, 0, new LegendTextCell(grid, run_names[i], Qt::AlignLeft), row_curves);
+    for (int j = 0; j < axes.size(); ++j) {
+      const int k = cell.value({runs[i], axes[j]}, -1);
+      if (k < 0) {
+        add(1 + i, 1 + j, new LegendTextCell(grid, QString(), Qt::AlignLeft), {});
+        continue;
+      }
+      QCPGraph* g = items.curve_graphs[k];
+      g->removeFromLegend();
+      add(1 + i, 1 + j, new LegendCurveCell(grid, g, content.curves[k].visible), {k});
+    }
+  }
+  column->setRowSpacing(4);
+  items.curve_grid = grid;
 }
 
 }  // namespace
@@ -97,15 +239,22 @@ Qt::PenStyle runPenStyle(int run_index) {
   return kStyles[static_cast<unsigned>(run_index) % std::size(kStyles)];
 }
 
+void setupLogAxis(QCPAxis* axis) {
+  auto ticker = QSharedPointer<DecadeTicker>::create();
+  ticker->setSubTickCount(8);
+  axis->setScaleType(QCPAxis::stLogarithmic);
+  axis->setTicker(ticker);
+  axis->setNumberFormat(QStringLiteral("g"));  // no "b": the ticker writes the powers itself
+}
+
+void setupLinearAxis(QCPAxis* axis) {
+  axis->setScaleType(QCPAxis::stLinear);
+  axis->setTicker(QSharedPointer<NumberTicker>::create());
+  axis->setNumberFormat(QStringLiteral("g"));
+}
+
 void setupLogAxes(QCustomPlot* plot) {
-  for (QCPAxis* axis : {plot->xAxis, plot->yAxis}) {
-    auto ticker = QSharedPointer<QCPAxisTickerLog>::create();
-    ticker->setSubTickCount(8);
-    axis->setScaleType(QCPAxis::stLogarithmic);
-    axis->setTicker(ticker);
-    axis->setNumberFormat(QStringLiteral("eb"));  // "eb" + precision 0: 10ⁿ labels
-    axis->setNumberPrecision(0);
-  }
+  for (QCPAxis* axis : {plot->xAxis, plot->yAxis}) setupLogAxis(axis);
   plot->xAxis->grid()->setSubGridVisible(true);
   plot->yAxis->grid()->setSubGridVisible(true);
 }
@@ -130,7 +279,13 @@ void applyPlotTheme(QCustomPlot* plot, PlotTheme theme) {
       if (auto* l = qobject_cast<QCPLegend*>(rect->insetLayout()->elementAt(i))) legends << l;
   }
   if (plot->legend && !legends.contains(plot->legend)) legends << plot->legend;
+  if (plot->legend && plot->legend->layout())  // the legend column's grid legend
+    for (QCPLayoutElement* e : plot->legend->layout()->elements(false))
+      if (auto* l = qobject_cast<QCPLegend*>(e); l && !legends.contains(l)) legends << l;
   for (QCPAxis* axis : axes) {
+    // A linear axis with QCustomPlot's own ticker gets the number format of the tables.
+    if (axis->scaleType() == QCPAxis::stLinear && axis->ticker() && typeid(*axis->ticker()) == typeid(QCPAxisTicker))
+      setupLinearAxis(axis);
     axis->setBasePen(QPen(fg, 1));
     axis->setTickPen(QPen(fg, 1));
     axis->setSubTickPen(QPen(fg, 1));
@@ -246,6 +401,24 @@ PlotFit fitFromModel(const NoiseModel& model, double tau_lo, double tau_hi, cons
     f.components.push_back(std::move(c));
   }
   return f;
+}
+
+PlotFit* appendRecordFit(AllanPlotContent& content, const AxisRecord& rec, double tau_lo, double tau_hi,
+                         const QString& curve_label, int axis_index, int run_index, bool shade_misfits) {
+  if (!rec.has_fit || !(tau_hi > 0.0)) return nullptr;
+  PlotFit f = fitFromModel(rec.model(), tau_lo, tau_hi, fitLegendLabel(curve_label, rec.model_terms), axis_index, run_index);
+  // τ_opt marker: the minimum of the fitted model (Rudyk eq. 10–11, core/bias.hpp).
+  if (rec.bias.found) {
+    f.tau_opt = rec.bias.tau_opt.value;
+    f.sigma_min = rec.bias.sigma_min.value;
+  }
+  if (shade_misfits && !rec.fit_quality.adequate)
+    for (const TauRange& band : rec.fit_quality.misfit_bands)
+      content.misfits.push_back(PlotMisfit{
+          band.tau_min, band.tau_max,
+          QCoreApplication::translate("AllanPlot", "%1: the data leave the model's 95 % band here").arg(curve_label)});
+  content.fits.push_back(std::move(f));
+  return &content.fits.back();
 }
 
 QString fitLegendLabel(const QString& curve_label, const std::string& model_terms) {
@@ -494,10 +667,10 @@ AllanPlotItems fillAllanPlot(QCustomPlot* plot, const AllanPlotContent& content,
     }
   }
 
-  plot->legend->setVisible(options.show_legend && plot->legend->itemCount() > 0);
-  placeLegendOutside(plot);
   plot->legend->setFont(QFont(plot->font().family(), 8));
   plot->legend->setRowSpacing(-2);
+  placeCurveGrid(plot, content, options, items);
+  plot->legend->setVisible(options.show_legend && plot->legend->itemCount() > 0);
   applyPlotTheme(plot, options.theme);
 
   if (options.rescale && bounds.valid()) {

@@ -9,11 +9,15 @@
 #include <QVector>
 #include <vector>
 
+#include "allanite/analysis_record.hpp"
 #include "allanite/noise_model.hpp"
 #include "allanite/statistics.hpp"
 
 class QCustomPlot;
+class QCPAbstractLegendItem;
+class QCPAxis;
 class QCPGraph;
+class QCPLegend;
 class QCPItemRect;
 class QCPItemText;
 
@@ -29,6 +33,7 @@ struct PlotCurve {
   QVector<bool> non_gaussian;    // per point: DevPoint::non_gaussian (its interval is unreliable)
   int axis_index = 0;            // picks the colour
   int run_index = 0;             // picks the line style and marker
+  QString run_name, axis_name;   // the grid legend's row and column ("": the curve is listed alone)
   bool visible = true;
   bool faded = false;            // drawn lighter and thinner, without intervals or markers (the
                                  // classic curve behind a robust one)
@@ -81,6 +86,10 @@ struct AllanPlotOptions {
   bool show_components = true;
   bool show_tau_opt = true;
   bool show_legend = true;       // in its own column right of the axes, never over the data
+  // From this many curves (the classic ones behind robust curves not counted) the curves' legend is
+  // a run × axis grid: a row per run (its marker and dash), a column per axis (its colour), a cell
+  // per curve (greyed when hidden). 0: never.
+  int grid_legend_from = 10;
   bool rescale = true;           // fit the axis ranges to the content
   QString title;                 // empty: no title row
   QString x_label;               // empty: the default "Averaging time τ (s)"
@@ -99,6 +108,10 @@ struct AllanPlotItems {
   QHash<QString, QCPItemRect*> region_rects;     // by term
   QHash<QString, QCPItemText*> region_labels;    // by term
   QVector<QCPItemRect*> misfit_rects;            // parallel to content.misfits
+  QCPLegend* curve_grid = nullptr;               // the grid legend (options.grid_legend_from), or nullptr
+  // The grid legend's cells and its run and axis headers: the content.curves indices each shows or
+  // hides when clicked.
+  QHash<QCPAbstractLegendItem*, QVector<int>> legend_curves;
 };
 
 // Legend text of the non-Gaussian markers ("non-Gaussian: interval unreliable").
@@ -112,9 +125,14 @@ QColor axisColor(int axis_index);
 QColor termColor(const QString& term);
 Qt::PenStyle runPenStyle(int run_index);
 
+// A log axis with "10ⁿ" tick labels (formatDecade: superscript digits in every language).
+void setupLogAxis(QCPAxis* axis);
+// A linear axis whose tick labels are formatValue's (the tables' number format).
+void setupLinearAxis(QCPAxis* axis);
 // Sets log axes with 10ⁿ labels on x and y.
 void setupLogAxes(QCustomPlot* plot);
-// Backgrounds, axis pens, grid and legend for the theme; tick labels in the display locale.
+// Backgrounds, axis pens, grid and legend for the theme; tick labels in the display locale (a
+// linear axis with QCustomPlot's default ticker gets formatValue's labels, as in the tables).
 void applyPlotTheme(QCustomPlot* plot, PlotTheme theme);
 
 // Clears the plot's graphs and items and fills it; returns the created objects. Does not replot.
@@ -132,6 +150,13 @@ PlotCurve curveFromPoints(const std::vector<DevPoint>& points, const QString& la
 // dashed component per enabled term with a positive coefficient (and the Gauss–Markov term).
 PlotFit fitFromModel(const NoiseModel& model, double tau_lo, double tau_hi, const QString& label,
                      int axis_index, int run_index, int points = 160);
+// The fit of one run × axis record appended to `content` the one way every plot draws it (the
+// workbench's panes and exports, reports, the CLI's --plot): fitFromModel over [tau_lo, tau_hi]
+// with the legend naming the chosen terms, the τ_opt marker, and with `shade_misfits` (the focus
+// curve) the bands where the data leave an inadequate model's 95 % band. Returns the fit; nullptr
+// (nothing appended) without a fit.
+PlotFit* appendRecordFit(AllanPlotContent& content, const AxisRecord& rec, double tau_lo, double tau_hi,
+                         const QString& curve_label, int axis_index, int run_index, bool shade_misfits);
 // The legend text of a curve's fit: "gx fit (N,B,K)" naming the chosen term set, or `curve_label`
 // without one.
 QString fitLegendLabel(const QString& curve_label, const std::string& model_terms);
