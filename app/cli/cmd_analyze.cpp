@@ -96,13 +96,13 @@ std::string textReport(const std::string& title, const AnalysisRecord& rec) {
          " fit, run-to-run CI: Student t, n-1 dof, alpha " + num(st.alpha, 3) + "\n";
   for (const AxisSummary& summary : rec.summary) {
     const std::string& unit = summary.unit;
-    // Columns: the requested terms and those model selection added on any run of this axis.
-    std::array<bool, kNumTerms> shown = fo.terms;
-    bool gm = fo.gauss_markov;
-    for (const AxisRecord& a : rec.axes) {
-      if (a.axis != summary.axis || !a.has_fit) continue;
-      for (const auto& t : a.terms) shown[static_cast<std::size_t>(termIndex(t.term))] = true;
-      gm = gm || !a.params.empty();
+    // Columns: the summary's quantities (the requested terms and those model selection added on
+    // any run of this axis) and the pooled fit's terms.
+    std::array<bool, kNumTerms> shown{};
+    bool gm = false;
+    for (const RunToRunStat& st : summary.stats) {
+      if (const auto t = parseTerm(st.quantity)) shown[static_cast<std::size_t>(termIndex(*t))] = true;
+      gm = gm || st.quantity == "GM_sigma";
     }
     for (const auto& t : summary.pooled.terms) shown[static_cast<std::size_t>(termIndex(t.term))] = true;
     std::vector<Column> cols;

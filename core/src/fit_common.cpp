@@ -8,7 +8,6 @@
 #include <numbers>
 
 #include <boost/math/distributions/chi_squared.hpp>
-#include <boost/math/special_functions/gamma.hpp>
 
 #include "allanite/confidence.hpp"
 #include "allanite/fit.hpp"
@@ -334,8 +333,11 @@ Eigen::MatrixXd buildRegions(const std::vector<double>& tau, const FitOptions& o
 }
 
 FitSolution solve(const FitProblem& prob, const std::vector<int>& params) {
-  return prob.options.method == FitMethod::Paper ? detail::solvePaper(prob, params)
-                                                 : detail::solveWeighted(prob, params);
+  FitSolution s = prob.options.method == FitMethod::Paper ? detail::solvePaper(prob, params)
+                                                          : detail::solveWeighted(prob, params);
+  if (!s.cancelled && !s.params.empty() && s.points_covariance.rows() == 0)
+    s.points_covariance = detail::dataCovariance(prob, s.params, s.theta, s.gm_time);
+  return s;
 }
 
 // Jacobian of the model with respect to (theta..., log T when GM is active).
@@ -362,8 +364,7 @@ Eigen::MatrixXd jacobianWeights(const FitSolution& s) {
 std::optional<Eigen::MatrixXd> thetaCovariance(const FitProblem& prob, const FitSolution& s) {
   if (prob.options.method == FitMethod::Weighted) return s.solver_covariance;
   // The paper's estimating equations, with the model's covariance of the points (sandwich).
-  return detail::sandwichCovarianceFull(jacobian(prob, s), jacobianWeights(s),
-                                        detail::dataCovariance(prob, s.params, s.theta, s.gm_time));
+  return detail::sandwichCovarianceFull(jacobian(prob, s), jacobianWeights(s), s.points_covariance);
 }
 
 // r^T C^-1 r for the model (params, theta, gm_time) under its own covariance.
@@ -382,23 +383,12 @@ double glsChi2(const FitProblem& prob, const std::vector<int>& params, const Eig
 // -2 log L of the Gaussian approximation, r^T C^-1 r + log det C, with C the model's own
 // covariance: compares nested models whose covariances differ (chi-square alone favours the
 // model with the larger variances).
-double glsDeviance(const FitProblem& prob, const std::vector<int>& params, const Eigen::VectorXd& theta, double gm_time) {
-  const Eigen::MatrixXd C = detail::dataCovariance(prob, params, theta, gm_time);
+double glsDeviance(const FitProblem& prob, const FitSolution& s) {
+  const Eigen::MatrixXd& C = s.points_covariance;
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(C);
   double logdet = 0.0;
   for (Eigen::Index i = 0; i < C.rows(); ++i) logdet += std::log(std::max(ldlt.vectorD()(i), std::numeric_limits<double>::min()));
-  return glsChi2(prob, params, theta, gm_time, C) + logdet;
-}
-
-double chi2PValue(double chi2, int dof) {
-  if (dof <= 0) return 1.0;
-  if (!(chi2 < std::numeric_limits<double>::max())) return 0.0;
-  if (chi2 > dof + 60.0 * std::sqrt(2.0 * dof) + 200.0) return 0.0;  // far in the tail (and boost's series gives up)
-  try {
-    return boost::math::gamma_q(0.5 * dof, 0.5 * chi2);
-  } catch (const std::exception&) {
-    return chi2 > dof ? 0.0 : 1.0;
-  }
+  return glsChi2(prob, s.params, s.theta, s.gm_time, C) + logdet;
 }
 
 // The 2.5 % / 97.5 % chi-square quantile (nu > 0; prob is one of the two), without exceptions.
@@ -421,7 +411,7 @@ double chi2Quantile(double nu, double prob) {
 // The factor on the parameter covariance when the model does not describe the data:
 // chi2 / dof (sigma times sqrt(chi2/dof)) when the p-value is below adequacy_alpha, else 1.
 double inflationOf(const FitOptions& o, double chi2, int dof) {
-  if (dof <= 0 || chi2PValue(chi2, dof) >= o.adequacy_alpha) return 1.0;
+  if (dof <= 0 || chiSquarePValue(chi2, dof) >= o.adequacy_alpha) return 1.0;
   return std::max(1.0, chi2 / dof);
 }
 
@@ -534,7 +524,8 @@ Eigen::VectorXd dataOf(const FitProblem& prob) {
 
 // The covariance of the points under the fitted model; without a model, the data's own diagonal.
 Eigen::MatrixXd finalCovariance(const FitProblem& prob, const FitSolution& sol) {
-  if (!sol.params.empty()) return detail::dataCovariance(prob, sol.params, sol.theta, sol.gm_time);
+  if (!sol.params.empty()) return sol.points_covariance.rows() > 0 ? sol.points_covariance
+                                                                   : detail::dataCovariance(prob, sol.params, sol.theta, sol.gm_time);
   Eigen::VectorXd v(static_cast<Eigen::Index>(prob.y.size()));
   for (Eigen::Index i = 0; i < v.size(); ++i)
     v(i) = 2.0 * prob.y[static_cast<std::size_t>(i)] * prob.y[static_cast<std::size_t>(i)] / prob.edf[static_cast<std::size_t>(i)];
@@ -630,18 +621,9 @@ void fillQuality(const FitProblem& prob, const FitSolution& sol, const FitOption
                                                 : Eigen::VectorXd(detail::basisMatrix(prob, sol.params, sol.gm_time) * sol.theta);
   FitQuality& q = result.quality;
   q.chi2 = glsChi2(prob, sol.params, sol.theta, sol.gm_time, C);
-  {
-    // -2 log L: chi2 + log det of the covariance in U^4 (the fit works in units of prob.scale).
-    const Eigen::LDLT<Eigen::MatrixXd> ldlt(C);
-    double logdet = 2.0 * static_cast<double>(C.rows()) * std::log(prob.scale);
-    if (ldlt.info() == Eigen::Success)
-      for (Eigen::Index i = 0; i < C.rows(); ++i)
-        logdet += std::log(std::max(ldlt.vectorD()(i), std::numeric_limits<double>::min()));
-    q.deviance = ldlt.info() == Eigen::Success ? q.chi2 + logdet : std::numeric_limits<double>::quiet_NaN();
-  }
   q.dof = static_cast<int>(y.size()) - nfit;
   q.reduced_chi2 = q.dof > 0 ? q.chi2 / q.dof : 0.0;
-  q.p_value = chi2PValue(q.chi2, q.dof);
+  q.p_value = chiSquarePValue(q.chi2, q.dof);
   q.adequate = q.dof <= 0 || q.p_value >= options.adequacy_alpha;
   q.sigma_inflation = std::sqrt(inflationOf(options, q.chi2, q.dof));
   result.chi2 = q.chi2;
@@ -881,8 +863,7 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
       // chi2, and that must not make the remaining terms look insignificant in turn.
       if (!judge_inflation) {
         const int dof = static_cast<int>(prob.tau.size()) - static_cast<int>(cov->rows());
-        const Eigen::MatrixXd C = detail::dataCovariance(prob, sol.params, sol.theta, sol.gm_time);
-        judge_inflation = inflationOf(options, glsChi2(prob, sol.params, sol.theta, sol.gm_time, C), dof);
+        judge_inflation = inflationOf(options, glsChi2(prob, sol.params, sol.theta, sol.gm_time, sol.points_covariance), dof);
       }
       *cov *= *judge_inflation;
     }
@@ -934,8 +915,7 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
       without.erase(without.begin() + static_cast<std::ptrdiff_t>(worst));
       const FitSolution reduced = solve(prob, without);
       if (reduced.cancelled) return detail::modelError(ErrorCode::Cancelled, "fit cancelled");
-      const double lr = glsDeviance(prob, without, reduced.theta, reduced.gm_time) -
-                        glsDeviance(prob, sol.params, sol.theta, sol.gm_time);
+      const double lr = glsDeviance(prob, reduced) - glsDeviance(prob, sol);
       if (lr >= options.identify_sigmas * options.identify_sigmas * *judge_inflation) break;
     }
     drop(sol.params[worst], "not significant: " + formatRatio(worst_ratio) + " sigma < " +

@@ -49,6 +49,9 @@ struct FitSolution {
   bool cancelled = false;
   // Covariance of (theta..., log T) computed by the solver (GLS); none for the paper's method.
   std::optional<Eigen::MatrixXd> solver_covariance;
+  // The points' covariance under this solution's model (dataCovariance of params, theta,
+  // gm_time), computed once by solve(); empty without parameters.
+  Eigen::MatrixXd points_covariance;
   std::vector<std::string> warnings;
 };
 

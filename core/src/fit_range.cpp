@@ -117,13 +117,6 @@ FitRange detectFitRange(std::span<const DevPoint> curve, const FitRangeOptions& 
   return out;
 }
 
-std::vector<DevPoint> pointsInRange(std::span<const DevPoint> curve, const FitRange& range) {
-  std::vector<DevPoint> out;
-  for (const auto& p : curve)
-    if (p.tau >= range.tau_min && p.tau <= range.tau_max) out.push_back(p);
-  return out;
-}
-
 std::optional<double> estimateLsb(std::span<const double> samples, std::size_t max_samples) {
   const std::size_t n = std::min(samples.size(), max_samples);
   std::vector<double> v;

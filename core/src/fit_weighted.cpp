@@ -198,6 +198,7 @@ FitSolution solveWeighted(const FitProblem& prob, const std::vector<int>& params
   }
   if (!s.converged && prob.options.reweight_steps == 0)
     s.warnings.emplace_back("the GLS reweighting did not converge within the iteration limit");
+  s.points_covariance = C;
   return s;
 }
 

@@ -2,7 +2,6 @@
 #include "allanite/pipeline.hpp"
 
 #include <Eigen/Dense>
-#include <boost/math/distributions/chi_squared.hpp>
 
 #include <algorithm>
 #include <optional>
@@ -12,6 +11,7 @@
 #include <vector>
 
 #include "allanite/bias.hpp"
+#include "allanite/confidence.hpp"
 #include "allanite/fit.hpp"
 #include "allanite/fit_range.hpp"
 #include "allanite/model_select.hpp"
@@ -112,7 +112,7 @@ int identifiedParameters(const FitResult& f) {
 }
 
 // BIC of a GLS fit: chi^2 under the model's own covariance + k ln(points). The Gaussian deviance
-// (chi^2 + log det C, FitQuality::deviance) would be the textbook -2 log L, but the long-tau
+// (chi^2 + log det C, as glsDeviance in fit_common.cpp) would be the textbook -2 log L, but the long-tau
 // estimates have a few edf and are far from Gaussian: on simulations with known truth it rewarded
 // the deterministic ramp R (no variance of its own) and claimed it in half the runs that had none
 // (N+B+K+GM, 6 seeds), where chi^2 claimed it in none.
@@ -126,10 +126,15 @@ std::string candidateLine(const AxisFit& c) {
          formatNumber(selectionCriterion(c.fit), 4) + (c.fit.quality.adequate ? ", adequate)" : ", not adequate)");
 }
 
-// Whether candidate a is preferred to b: adequate before not adequate, then the lower BIC.
-bool preferred(const FitResult& a, const FitResult& b) {
+// Whether candidate a is preferred to b: adequate before not adequate, then a BIC lower by more
+// than `margin`. Between candidates the margin is 0; a move away from the current set needs strong
+// evidence (Kass & Raftery 1995: a BIC difference above 6). With a margin of 0 the 50-seed
+// calibration study claimed R in 8 % of the logs without it and B in 6 % of white noise, on
+// BIC gains below 1.
+constexpr double kMoveMargin = 6.0;
+bool preferred(const FitResult& a, const FitResult& b, double margin = 0.0) {
   if (a.quality.adequate != b.quality.adequate) return a.quality.adequate;
-  return selectionCriterion(a) < selectionCriterion(b);
+  return selectionCriterion(a) < selectionCriterion(b) - margin;
 }
 
 Result<AxisFit> fitAxis(std::span<const DevPoint> curve, const FitOptions& fo, const FitRange& range, bool select) {
@@ -140,7 +145,8 @@ Result<AxisFit> fitAxis(std::span<const DevPoint> curve, const FitOptions& fo, c
   // Stepwise selection from the requested terms. Each round tries every move on the current set:
   // add Q, R or one Gauss-Markov term, or swap the rising term (K for R or R for K: over the
   // few long-tau points of a record the two can stand in for each other), and keeps the
-  // preferred candidate when it beats the current set. A move counts only when the data
+  // preferred candidate when it beats the current set (adequate where the set is not, or a BIC
+  // lower by more than kMoveMargin). A move counts only when the data
   // determine the term it brings in. Candidates are screened with a few GLS reweighting steps per
   // solve; the chosen set is refitted in full.
   constexpr int kGm = kNumTerms;  // index of the Gauss-Markov toggle
@@ -162,10 +168,15 @@ Result<AxisFit> fitAxis(std::span<const DevPoint> curve, const FitOptions& fo, c
   };
   const int q = termIndex(Term::Q), k = termIndex(Term::K), r = termIndex(Term::R);
   constexpr int kScreenSteps = 3;
-  std::vector<std::string> tried;
-  std::vector<FitOptions> seen{fo};
-  auto wasSeen = [&](const FitOptions& o) {
-    return std::any_of(seen.begin(), seen.end(), [&](const FitOptions& x) { return x.terms == o.terms && x.gauss_markov == o.gauss_markov; });
+  // Every set fitted (the base first), with its line for model_selection.
+  struct Tried {
+    FitOptions set;
+    std::string line;
+  };
+  auto sameSet = [](const FitOptions& a, const FitOptions& b) { return a.terms == b.terms && a.gauss_markov == b.gauss_markov; };
+  std::vector<Tried> tried{{fo, "requested: " + candidateLine(*base)}};
+  auto wasTried = [&](const FitOptions& o) {
+    return std::any_of(tried.begin(), tried.end(), [&](const Tried& t) { return sameSet(t.set, o); });
   };
   AxisFit current = std::move(*base);
   FitOptions current_set = fo;
@@ -182,8 +193,7 @@ Result<AxisFit> fitAxis(std::span<const DevPoint> curve, const FitOptions& fo, c
       FitOptions c = current_set;
       set(c, in, true);
       if (out >= 0) set(c, out, false);
-      if (wasSeen(c)) continue;
-      seen.push_back(c);
+      if (wasTried(c)) continue;
       if (c.reweight_steps == 0) c.reweight_steps = kScreenSteps;
       auto fit = fitTerms(curve, c, range);
       if (!fit) {
@@ -191,15 +201,16 @@ Result<AxisFit> fitAxis(std::span<const DevPoint> curve, const FitOptions& fo, c
         continue;  // e.g. too few points for the larger set
       }
       const bool brought = identified(fit->fit, in);
-      tried.push_back(candidateLine(*fit) + (brought ? "" : ", the term it brings in not identified"));
+      const auto name = [](int t) { return t == kGm ? std::string("GM1") : std::string(termName(static_cast<Term>(t))); };
+      const std::string move = out >= 0 ? name(out) + "→" + name(in) : "+" + name(in);
+      tried.push_back({c, move + (brought ? ": " + candidateLine(*fit) : ": " + name(in) + " not identified")});
       if (!brought) continue;
       if (!best || preferred(fit->fit, best->fit)) {
         best = std::move(*fit);
         best_set = c;
       }
     }
-    if (!best || !preferred(best->fit, current.fit)) break;
-    tried.push_back(candidateLine(current));
+    if (!best || !preferred(best->fit, current.fit, kMoveMargin)) break;
     current = std::move(*best);
     current_set = best_set;
     changed = true;
@@ -211,11 +222,10 @@ Result<AxisFit> fitAxis(std::span<const DevPoint> curve, const FitOptions& fo, c
     if (!full) return full.error();
     current = std::move(*full);
   }
-  const std::string mine = candidateLine(current);
   std::string others;
-  for (const auto& t : tried)
-    if (t != mine && others.find(t) == std::string::npos) others += (others.empty() ? "" : "; ") + t;
-  current.selection = "model " + mine + " chosen by stepwise selection (adequate first, then the lowest BIC = χ² + k ln n)" +
+  for (const Tried& t : tried)
+    if (!sameSet(t.set, current_set)) others += (others.empty() ? "" : "; ") + t.line;
+  current.selection = "model " + candidateLine(current) + " chosen by stepwise selection (adequate first, then a BIC = χ² + k ln n lower by more than 6)" +
                       (others.empty() ? std::string() : "; also tried: " + others);
   return current;
 }
@@ -285,8 +295,7 @@ void homogeneityTest(const std::vector<const FitResult*>& fits, const FitResult&
   }
   out.chi2 = chi2;
   out.dof = (used - 1) * static_cast<int>(p);
-  boost::math::chi_squared_distribution<double> dist(out.dof);
-  out.p_value = boost::math::cdf(boost::math::complement(dist, std::min(chi2, 1e300)));
+  out.p_value = chiSquarePValue(chi2, out.dof);
   out.test = "Wald test that the " + std::to_string(used) + " runs share " + names +
              " (each run's covariance, inflated where its fit is not adequate)";
 }
@@ -427,6 +436,19 @@ Status fitRecord(AnalysisRecord& rec, const AnalysisSettings& settings, const Pr
     }
     a.model_terms = joined(modelTermNames(fit.model));
     a.model_selection = chosen->selection;
+    if (std::isfinite(a.lsb)) {
+      // The output's LSB against the fit: white noise below what the rounding alone adds, a Q far
+      // above it, or noise spanning too few steps to be white.
+      const auto value = [&](Term t) {
+        const Coefficient& c = fit.coefficient(t);
+        return c.identified ? c.value : 0.0;
+      };
+      const QuantisationCheck q = checkQuantisation(a.lsb, a.tau0, a.curve, value(Term::N), value(Term::Q));
+      if (!q.note.empty()) {
+        a.fit_warnings.push_back("quantisation: " + q.note);
+        rec.notes.push_back(who + "quantisation: " + q.note);
+      }
+    }
     a.fit_fallback = chosen->fallback;
     fits[i] = std::move(chosen->fit);
     for (const auto& w : fits[i]->warnings) rec.notes.push_back(who + w);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "allanite/record_builder.hpp"
 
+#include "allanite/fit_range.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -81,6 +83,8 @@ AxisRecord makeAxisRecord(const Run& run, const Axis& axis, std::vector<DevPoint
   a.kind = std::string(dataKindName(axis.kind));
   a.tau0 = axis.tau0;
   a.samples = axis.size();
+  if (axis.kind == DataKind::Rate)
+    if (const auto q = estimateLsb(axis.data)) a.lsb = *q;
   a.curve = std::move(curve);
   return a;
 }
@@ -196,22 +200,28 @@ SourceRecord makeSourceRecord(const ImportSummary& summary) {
 }
 
 std::vector<AxisSummary> runToRunSummary(const std::vector<AxisRecord>& axes, const FitOptions& fit, double alpha) {
-  // The requested terms, and those model selection added on some axis (Q..R order, then GM).
-  std::vector<std::string> quantities;
-  bool gm = fit.gauss_markov;
-  for (Term t : kAllTerms) {
-    bool used = fit.terms[static_cast<std::size_t>(termIndex(t))];
+  // An axis's quantities: the requested terms and those model selection added on any of its runs
+  // (Q..R order, then GM), then the bias figures.
+  auto quantitiesOf = [&](const std::string& axis) {
+    std::vector<std::string> q;
+    bool gm = fit.gauss_markov;
+    for (Term t : kAllTerms) {
+      bool used = fit.terms[static_cast<std::size_t>(termIndex(t))];
+      for (const auto& a : axes)
+        if (a.axis == axis)
+          for (const auto& tr : a.terms) used = used || tr.term == t;
+      if (used) q.emplace_back(termName(t));
+    }
     for (const auto& a : axes)
-      for (const auto& tr : a.terms) used = used || tr.term == t;
-    if (used) quantities.emplace_back(termName(t));
-  }
-  for (const auto& a : axes)
-    for (const auto& p : a.params) gm = gm || p.name == "GM_sigma";
-  if (gm) {
-    quantities.emplace_back("GM_sigma");  // "GM" is two parameters
-    quantities.emplace_back("GM_T");
-  }
-  for (const char* q : {"tau_opt", "bias_var_min", "bias_sigma_min"}) quantities.emplace_back(q);
+      if (a.axis == axis)
+        for (const auto& p : a.params) gm = gm || p.name == "GM_sigma";
+    if (gm) {
+      q.emplace_back("GM_sigma");  // "GM" is two parameters
+      q.emplace_back("GM_T");
+    }
+    for (const char* b : {"tau_opt", "bias_var_min", "bias_sigma_min"}) q.emplace_back(b);
+    return q;
+  };
 
   auto valueOf = [](const AxisRecord& a, const std::string& q) -> std::optional<double> {
     if (q == "tau_opt") return a.bias.found ? std::optional<double>(a.bias.tau_opt.value) : std::nullopt;
@@ -240,7 +250,7 @@ std::vector<AxisSummary> runToRunSummary(const std::vector<AxisRecord>& axes, co
     if (!seen) out.push_back(AxisSummary{a.axis, a.unit, {}, {}});
   }
   for (auto& s : out) {
-    for (const auto& q : quantities) {
+    for (const auto& q : quantitiesOf(s.axis)) {
       RunToRunStat st;
       st.quantity = q;
       bool is_term = false;

@@ -601,6 +601,7 @@ void biasFromJson(Reader& r, const Value& ao, const std::string& ap, BiasAccurac
 Value axisToJson(const AxisRecord& a) {
   Value ax = Value::object();
   ax.set("axis", a.axis).set("unit", a.unit).set("kind", a.kind).set("tau0", a.tau0).set("samples", a.samples);
+  ax.set("lsb", a.lsb);
   fitToJson(a, ax);
   biasToJson(a.bias, ax);
   curveToJson(a, ax);
@@ -615,6 +616,7 @@ AxisRecord axisFromJson(Reader& r, const Value& ao, const std::string& ap) {
   if (a.kind.empty()) a.kind = "rate";
   a.tau0 = r.number(ao, "tau0", ap);
   a.samples = r.integer(ao, "samples", ap);
+  a.lsb = r.number(ao, "lsb", ap, true, kNaN);  // null (not on a grid) reads as NaN
   curveFromJson(r, ao, ap, a);
   fitFromJson(r, ao, ap, a);
   biasFromJson(r, ao, ap, a.bias);

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <algorithm>
 #include <boost/math/distributions/chi_squared.hpp>
+#include <boost/math/special_functions/gamma.hpp>
 #include <cmath>
 #include <limits>
 
@@ -393,6 +394,17 @@ DevInterval chiSquareInterval(double dev, double edf, double level) {
     return {dev * std::sqrt(edf / q_hi), q_lo > 0.0 ? dev * std::sqrt(edf / q_lo) : kInf};
   } catch (const std::exception&) {
     return {kNaN, kNaN};
+  }
+}
+
+double chiSquarePValue(double chi2, int dof) {
+  if (dof <= 0) return 1.0;
+  if (!(chi2 < std::numeric_limits<double>::max())) return 0.0;
+  if (chi2 > dof + 60.0 * std::sqrt(2.0 * dof) + 200.0) return 0.0;  // far in the tail (and boost's series gives up)
+  try {
+    return boost::math::gamma_q(0.5 * dof, 0.5 * chi2);
+  } catch (const std::exception&) {
+    return chi2 > dof ? 0.0 : 1.0;
   }
 }
 

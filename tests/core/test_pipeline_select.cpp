@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "allanite/model_select.hpp"
 #include "allanite/pipeline.hpp"
 #include "allanite/record_json.hpp"
 #include "allanite/simulate.hpp"
@@ -137,4 +138,104 @@ TEST(PipelineSelect, TheSettingSurvivesTheProjectJson) {
     EXPECT_EQ(back.select_terms, select);
     EXPECT_TRUE(back == s);
   }
+}
+
+// The recoveries the pipeline's selection must make on textbook signals (3 h at 100 Hz).
+TEST(PipelineSelect, WhiteNoiseAloneGivesNAndOneRegion) {
+  AxisNoise n;
+  n.N = 1e-3;
+  const AxisRecord a = analyzed(simulated(n, 31), AnalysisSettings{});
+  EXPECT_EQ(a.model_terms, "N") << a.model_selection;
+  EXPECT_TRUE(a.fit_quality.adequate);
+  const TermRecord* w = termOf(a, Term::N);
+  ASSERT_TRUE(w && w->determined);
+  EXPECT_NEAR(w->coefficient.value / n.N, 1.0, 0.02);
+  std::vector<double> taus;
+  for (const auto& p : a.curve) taus.push_back(p.tau);
+  const auto bands = proposeRegions(a.model(), taus);
+  ASSERT_EQ(bands.size(), 1u);
+  EXPECT_EQ(bands[0].term, "N");
+}
+
+TEST(PipelineSelect, WhiteFlickerAndRandomWalkGiveNBKAndTheirRegions) {
+  AxisNoise n;  // Rudyk Table 2's N and B (X axis, SI), K 8x the paper's: unmistakable in 3 h
+  n.N = 1.05e-3;
+  n.B = 4.47e-4;
+  n.K = 5e-5;
+  const AxisRecord a = analyzed(simulated(n, 32), AnalysisSettings{});
+  EXPECT_EQ(a.model_terms, "N,B,K") << a.model_selection;
+  EXPECT_TRUE(a.fit_quality.adequate);
+  std::vector<double> taus;
+  for (const auto& p : a.curve) taus.push_back(p.tau);
+  const auto bands = proposeRegions(a.model(), taus);
+  ASSERT_EQ(bands.size(), 3u);
+  EXPECT_EQ(bands[0].term, "N");
+  EXPECT_EQ(bands[1].term, "B");
+  EXPECT_EQ(bands[2].term, "K");
+  EXPECT_LT(bands[0].tau_hi, bands[1].tau_lo * 1.5);
+}
+
+TEST(PipelineSelect, AStrongGaussMarkovHumpIsFoundOnWeakWhiteNoise) {
+  AxisNoise n;
+  n.N = 1e-4;
+  n.gauss_markov = GaussMarkov{3e-4, 5.0};
+  const AxisRecord a = analyzed(simulated(n, 33), AnalysisSettings{});
+  EXPECT_NE(a.model_terms.find("GM1"), std::string::npos) << a.model_selection;
+  const ParamRecord* sigma = paramOf(a, "GM_sigma");
+  const ParamRecord* time = paramOf(a, "GM_T");
+  ASSERT_TRUE(sigma && time && sigma->determined && time->determined);
+  EXPECT_NEAR(time->value.value / 5.0, 1.0, 0.3);
+  EXPECT_NEAR(sigma->value.value / 3e-4, 1.0, 0.2);
+}
+
+TEST(PipelineSelect, BandLimitedSensorFitsTheWhitePlateau) {
+  AxisNoise n;
+  n.N = 1e-3;
+  n.K = 1e-5;
+  n.sensor.lowpass_hz = 8.0;
+  const AxisRecord a = analyzed(simulated(n, 36), AnalysisSettings{});
+  EXPECT_GT(a.fit_range.tau_min, 0.0);
+  const TermRecord* w = termOf(a, Term::N);
+  ASSERT_TRUE(w && w->determined);
+  EXPECT_NEAR(w->coefficient.value / n.N, 1.0, 0.03) << a.model_selection;
+}
+
+TEST(PipelineSelect, AForcedGaussMarkovKeepsAPhysicalCorrelationTime) {
+  AxisNoise n;
+  n.N = 1e-3;
+  AnalysisSettings forced;
+  forced.select_terms = false;
+  forced.fit.gauss_markov = true;
+  const AxisRecord a = analyzed(simulated(n, 35, 3600.0), forced);
+  EXPECT_TRUE(a.model_selection.empty());
+  const ParamRecord* time = paramOf(a, "GM_T");
+  ASSERT_TRUE(time);
+  // Never a correlation time below a few tau0, identified or not.
+  if (time->determined) {
+    EXPECT_GE(time->value.value, 3.0 * 0.01 * 0.999);
+  }
+}
+
+// The output's LSB, read from the samples, checks the fit: noise that spans less than an LSB is
+// not white, and the record says so; the step itself is kept with the axis and in the JSON.
+TEST(PipelineQuantisation, TheLsbIsReadFromTheSamplesAndChecksTheFit) {
+  AxisNoise coarse;
+  coarse.N = 1e-3;                 // sample SD 0.01 at 100 Hz
+  coarse.sensor.lsb = 0.05;        // five times the noise: rounding dominates
+  const AxisRecord a = analyzed(simulated(coarse, 51, 1800.0), AnalysisSettings{});
+  ASSERT_TRUE(std::isfinite(a.lsb));
+  EXPECT_NEAR(a.lsb, 0.05, 1e-9);
+  bool noted = false;
+  for (const auto& w : a.fit_warnings) noted = noted || w.find("quantisation:") == 0;
+  EXPECT_TRUE(noted);
+
+  AxisNoise fine = coarse;
+  fine.sensor.lsb = 0.0005;        // 1/20 of the noise: white rounding, nothing to say
+  const AxisRecord b = analyzed(simulated(fine, 52, 1800.0), AnalysisSettings{});
+  EXPECT_NEAR(b.lsb, 0.0005, 1e-12);
+  for (const auto& w : b.fit_warnings) EXPECT_NE(w.find("quantisation:"), 0u) << w;
+
+  AxisNoise smooth = coarse;
+  smooth.sensor.lsb = 0.0;         // not on a grid
+  EXPECT_TRUE(std::isnan(analyzed(simulated(smooth, 53, 1800.0), AnalysisSettings{}).lsb));
 }

@@ -99,6 +99,9 @@ struct AxisRecord {
   std::string kind = "rate";        // dataKindName of the input
   double tau0 = 0.0;                // s
   std::int64_t samples = 0;
+  // The output's quantisation step seen in the rate samples (estimateLsb), NaN when they are not
+  // on a grid; the fit is checked against it (checkQuantisation: a note in fit_warnings).
+  double lsb = kNaN;
   std::vector<DevPoint> curve;      // the statistic of AnalysisRecord::settings.curves
   bool has_fit = false;
   std::string fit_error;            // why there is no fit ("" when fitted or not asked for)

@@ -86,4 +86,8 @@ struct DevInterval {
 };
 DevInterval chiSquareInterval(double dev, double edf, double level);
 
+// P(X >= chi2) for X chi-square with `dof` degrees of freedom: 1 for dof <= 0, 0 far in the tail
+// (where Boost's series gives up) and for non-finite chi2. Never throws.
+double chiSquarePValue(double chi2, int dof);
+
 }  // namespace allanite

@@ -89,9 +89,6 @@ struct FitQuality {
   double chi2 = 0.0;           // GLS chi-square (r^T C^-1 r)
   int dof = 0;                 // points - fitted parameters
   double reduced_chi2 = 0.0;   // chi2 / dof
-  // -2 log L of the Gaussian approximation, chi2 + log det C (C in U^4): compares models fitted
-  // to the same points whose covariances differ (chi2 alone favours the larger variances).
-  double deviance = std::numeric_limits<double>::quiet_NaN();
   double p_value = 1.0;        // P(chi2_dof >= chi2)
   bool adequate = true;        // p_value >= FitOptions::adequacy_alpha
   double sigma_inflation = 1.0;  // factor applied to every sigma: sqrt(reduced_chi2) when not adequate

@@ -42,9 +42,6 @@ struct FitRangeOptions {
 // short to judge keeps every point.
 FitRange detectFitRange(std::span<const DevPoint> curve, const FitRangeOptions& options = {});
 
-// The curve's points inside the range (in their order).
-std::vector<DevPoint> pointsInRange(std::span<const DevPoint> curve, const FitRange& range);
-
 // The output's quantisation step, read from the samples themselves: the largest step q such that
 // every sample (of the first `max_samples`) is an integer multiple of q up to rounding of the
 // printed decimals (relative 1e-6). nullopt when the values are not on a grid (at most 4096
