@@ -21,6 +21,7 @@ const char* analyzeOptionsHelp(bool with_no_fit) {
       "                    or one Gauss-Markov term where the data ask for them, chosen by BIC among\n"
       "                    the adequate candidate sets)\n"
       "  --gauss-markov    fit a first-order Gauss-Markov term with the terms (no selection)\n"
+      "  --sinusoid        fit a sinusoid (an oscillation bump) with the terms (no selection)\n"
       "  --method M        weighted (default: generalised least squares with the model's covariance of\n"
       "                    the deviations across tau, iterated) or paper (Rudyk's IWLS)\n"
       "  --fit-range R     auto (default: the band-limited short-tau end of each curve is left out), all,\n"
@@ -66,7 +67,8 @@ Result<AnalysisSettings> takeAnalysisSettings(Args& args, bool allow_no_fit) {
     }
   }
   s.fit.gauss_markov = args.flag("--gauss-markov");
-  if (s.fit.gauss_markov) s.select_terms = false;
+  s.fit.sinusoid = args.flag("--sinusoid");
+  if (s.fit.gauss_markov || s.fit.sinusoid) s.select_terms = false;
   s.robust = args.flag("--robust");
   if (auto v = args.value("--method")) {
     auto m = parseFitMethod(*v);

@@ -22,7 +22,7 @@ namespace {
 const char* kHelp =
     "usage: allanite-cli analyze [import options] [--stat oadev] [--taus many] [--ci LEVEL|none]\n"
     "                            [--terms Q,N,B,K,R] [--fit-range auto|all|A:B]\n"
-    "                            [--gauss-markov] [--method paper|weighted] [--fit-range R]\n"
+    "                            [--gauss-markov | --sinusoid] [--method paper|weighted] [--fit-range R]\n"
     "                            [--region TERM=TAU_MIN:TAU_MAX]... [--alpha 0.05] [--json FILE]\n"
     "                            FILE...|--demo\n"
     "Fits the noise model to each axis of each run (each FILE is one run), derives the optimal\n"
@@ -99,20 +99,27 @@ std::string textReport(const std::string& title, const AnalysisRecord& rec) {
     // Columns: the summary's quantities (the requested terms and those model selection added on
     // any run of this axis) and the pooled fit's terms.
     std::array<bool, kNumTerms> shown{};
-    bool gm = false;
-    for (const RunToRunStat& st : summary.stats) {
+    // The extra terms' parameters present in the summary (GM_sigma, GM_T, SIN_amplitude, SIN_frequency).
+    struct Extra {
+      const char* name;
+      std::string header;
+    };
+    const Extra known[] = {{"GM_sigma", header("GM σ", siLabel(Quantity::Rate, unit))},
+                           {"GM_T", header("GM T", "s")},
+                           {"SIN_amplitude", header("SIN A", siLabel(Quantity::Rate, unit))},
+                           {"SIN_frequency", header("SIN f", "Hz")}};
+    std::vector<const Extra*> extras;
+    for (const RunToRunStat& st : summary.stats)
       if (const auto t = parseTerm(st.quantity)) shown[static_cast<std::size_t>(termIndex(*t))] = true;
-      gm = gm || st.quantity == "GM_sigma";
-    }
+    for (const Extra& e : known)
+      if (std::any_of(summary.stats.begin(), summary.stats.end(), [&](const RunToRunStat& st) { return st.quantity == e.name; }))
+        extras.push_back(&e);
     for (const auto& t : summary.pooled.terms) shown[static_cast<std::size_t>(termIndex(t.term))] = true;
     std::vector<Column> cols;
     for (Term t : kAllTerms)
       if (shown[static_cast<std::size_t>(termIndex(t))])
         cols.push_back({header(termName(t), siLabel(quantityOf(t), unit)), std::string(termName(t)), {}});
-    if (gm) {
-      cols.push_back({header("GM σ", siLabel(Quantity::Rate, unit)), "GM_sigma", {}});
-      cols.push_back({header("GM T", "s"), "GM_T", {}});
-    }
+    for (const Extra* e : extras) cols.push_back({e->header, e->name, {}});
     cols.push_back({header("τ_opt", "s"), "tau_opt", {}});
     cols.push_back({header("σ_min", siLabel(Quantity::Rate, unit)), "bias_sigma_min", {}});
     std::vector<std::string> run_names;
@@ -127,13 +134,12 @@ std::string textReport(const std::string& title, const AnalysisRecord& rec) {
                                   : t->determined    ? estimateCell(t->coefficient.value, t->sigma, 5)
                                                      : "< " + num(t->upper_bound, 3));
       }
-      if (gm)
-        for (const char* name : {"GM_sigma", "GM_T"}) {
-          const auto p = std::find_if(a.params.begin(), a.params.end(), [&](const ParamRecord& x) { return x.name == name; });
-          cols[c++].cells.push_back(p == a.params.end() ? "-"
-                                    : p->determined     ? estimateCell(p->value.value, p->sigma, 5)
-                                                        : "< " + num(p->upper_bound, 3));
-        }
+      for (const Extra* e : extras) {
+        const auto p = std::find_if(a.params.begin(), a.params.end(), [&](const ParamRecord& x) { return x.name == e->name; });
+        cols[c++].cells.push_back(p == a.params.end() ? "-"
+                                  : p->determined     ? estimateCell(p->value.value, p->sigma, 5)
+                                                      : "< " + num(p->upper_bound, 3));
+      }
       const auto& b = a.bias;
       cols[c++].cells.push_back(b.found ? estimateCell(b.tau_opt.value, b.tau_opt_sigma, 4)
                                         : (b.tau_opt_lower_bound > 0 ? "> " + num(b.tau_opt_lower_bound, 3) : "none"));
@@ -168,7 +174,7 @@ std::string textReport(const std::string& title, const AnalysisRecord& rec) {
                                        : "< " + num(t->upper_bound, 3),
                    kCell);
       }
-      if (gm) row += pad("", kCell) + pad("", kCell);
+      for (std::size_t e = 0; e < extras.size(); ++e) row += pad("", kCell);
       row += pad(pr.bias.found ? estimateCell(pr.bias.tau_opt.value, pr.bias.tau_opt_sigma, 4) : "none", kCell);
       row += pad(pr.bias.found ? estimateCell(pr.bias.sigma_min.value, pr.bias.sigma_min_sigma, 5) : "none", kCell);
       out += row + "\n";

@@ -17,6 +17,7 @@ NoiseModel AxisRecord::model() const {
     m.set(t.term, t.coefficient.value);
   }
   m.gauss_markov = gauss_markov;
+  m.sinusoid = sinusoid;
   return m;
 }
 
@@ -70,6 +71,10 @@ std::vector<CoefficientExport> coefficientExports(const AnalysisRecord& record) 
     if (a.gauss_markov) {
       out.push_back({a.run, a.axis, "GM_sigma", a.gauss_markov->sigma, kNaN, kNaN, a.unit, true});
       out.push_back({a.run, a.axis, "GM_T", a.gauss_markov->correlation, kNaN, kNaN, "s", true});
+    }
+    if (a.sinusoid) {
+      out.push_back({a.run, a.axis, "SIN_amplitude", a.sinusoid->amplitude, kNaN, kNaN, a.unit, true});
+      out.push_back({a.run, a.axis, "SIN_frequency", a.sinusoid->frequency, kNaN, kNaN, "Hz", true});
     }
   }
   return out;

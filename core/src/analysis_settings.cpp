@@ -54,9 +54,11 @@ Status AnalysisSettings::validate() const {
                         std::string(statisticName(curves.stat)) + ")");
   if (!(alpha > 0.0 && alpha < 1.0)) return Error::usage("alpha must lie in (0, 1) (got " + formatExact(alpha) + ")");
   if (!do_fit) return Ok{};
-  bool any = fit.gauss_markov;
+  bool any = fit.gauss_markov || fit.sinusoid;
   for (bool t : fit.terms) any = any || t;
-  if (!any) return Error::usage("no noise term to fit (enable one of Q, N, B, K, R or Gauss-Markov)");
+  if (!any) return Error::usage("no noise term to fit (enable one of Q, N, B, K, R, Gauss-Markov or a sinusoid)");
+  if (fit.gauss_markov && fit.sinusoid)
+    return Error::usage("a Gauss-Markov term and a sinusoid cannot be fitted together (they share the fit's extra slot)");
   const auto checkRegions = [&](const RegionSet& regions, const std::string& scope) -> Status {
     for (Term t : kAllTerms) {
       const auto& r = regions[static_cast<std::size_t>(termIndex(t))];
@@ -131,7 +133,7 @@ bool AnalysisSettings::operator==(const AnalysisSettings& o) const {
       if (!sameRange(regions[static_cast<std::size_t>(i)], it->second[static_cast<std::size_t>(i)])) return false;
   }
   if (!sameRange(fit_range, o.fit_range)) return false;
-  return fit.method == o.fit.method && fit.terms == o.fit.terms && fit.gauss_markov == o.fit.gauss_markov &&
+  return fit.method == o.fit.method && fit.terms == o.fit.terms && fit.gauss_markov == o.fit.gauss_markov && fit.sinusoid == o.fit.sinusoid &&
          fit.max_iterations == o.fit.max_iterations && fit.tolerance == o.fit.tolerance &&
          fit.identify_sigmas == o.fit.identify_sigmas && fit.bound_sigmas == o.fit.bound_sigmas &&
          select_terms == o.select_terms && robust == o.robust && do_fit == o.do_fit && alpha == o.alpha && display_units == o.display_units;
@@ -188,6 +190,7 @@ std::vector<std::string> enabledTermNames(const FitOptions& fit) {
   for (Term t : kAllTerms)
     if (fit.terms[static_cast<std::size_t>(termIndex(t))]) out.emplace_back(termName(t));
   if (fit.gauss_markov) out.emplace_back("GM");
+  if (fit.sinusoid) out.emplace_back("SIN");
   return out;
 }
 

@@ -133,7 +133,7 @@ Eigen::MatrixXd AvarCovariance::integrate(const Eigen::VectorXd& weight) const {
 
 Eigen::VectorXd AvarCovariance::extraSpectrum(const NoiseModel& model) const {
   // Every Gauss-Markov term (GM1..GM3), each a first-order AR process of the samples with
-  // phi = exp(-tau0/T). A sinusoid is a line, not a density: it adds no estimation noise here.
+  // phi = exp(-tau0/T). A sinusoid is a line, not a density: covariance() adds its cross term.
   Eigen::VectorXd s = Eigen::VectorXd::Zero(u_.size());
   for (const GaussMarkov& gm : model.markovTerms()) {
     if (!(gm.sigma > 0.0 && gm.correlation > 0.0)) continue;
@@ -162,6 +162,29 @@ Eigen::MatrixXd AvarCovariance::covariance(const NoiseModel& model) const {
     Eigen::VectorXd pl = Eigen::VectorXd::Zero(u_.size());
     for (int k = 0; k < kNumTerms; ++k) pl += c2[static_cast<std::size_t>(k)] * basis_[static_cast<std::size_t>(k)];
     I += integrate((2.0 * du_.array() * extra.array() * (2.0 * pl.array() + extra.array())).matrix());
+  }
+  if (model.sinusoid && model.sinusoid->amplitude > 0.0 && model.sinusoid->frequency > 0.0) {
+    // A line of power A^2/2 at u0 = f tau0: S = S_c + (A^2/4)(delta(u - u0) + delta(u + u0)). The
+    // square of the line is its own deterministic AVAR (no variance); the cross term with the
+    // continuous spectrum S_c, 2 S_c S_line, integrates to A^2 S_c(u0) G_i(u0) G_j(u0): rank one.
+    const double u0 = model.sinusoid->frequency * tau0_;
+    if (u0 > 0.0 && u0 < 0.5) {
+      const double sp = std::sin(kPi * u0);
+      double sc = 0.0;
+      for (int k = 0; k < kNumTerms; ++k) sc += c2[static_cast<std::size_t>(k)] * basisSpectrum(k, u0, tau0_);
+      for (const GaussMarkov& gm : model.markovTerms()) {
+        if (!(gm.sigma > 0.0 && gm.correlation > 0.0)) continue;
+        const double phi = std::exp(-tau0_ / gm.correlation);
+        sc += gm.sigma * gm.sigma * (1.0 - phi * phi) / (1.0 - 2.0 * phi * std::cos(2.0 * kPi * u0) + phi * phi);
+      }
+      Eigen::VectorXd g(size());
+      for (Eigen::Index i = 0; i < size(); ++i) {
+        const double mi = static_cast<double>(std::max<std::int64_t>(m_[static_cast<std::size_t>(i)], 1));
+        g(i) = 2.0 * std::pow(std::sin(kPi * mi * u0), 4) / (mi * mi * sp * sp);
+      }
+      const double a2 = model.sinusoid->amplitude * model.sinusoid->amplitude;
+      I.noalias() += (a2 * sc) * g * g.transpose();
+    }
   }
   return (2.0 * I.array() * inv_m_.array()).matrix();
 }

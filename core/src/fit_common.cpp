@@ -27,8 +27,10 @@ std::optional<FitMethod> parseFitMethod(std::string_view name) {
   return std::nullopt;
 }
 
-std::string_view fitParamName(int index) {
+std::string_view fitParamName(int index, bool sinusoid) {
   static constexpr std::string_view names[kNumFitParams] = {"Q", "N", "B", "K", "R", "GM_sigma", "GM_T"};
+  if (sinusoid && index == kParamSinAmplitude) return "SIN_amplitude";
+  if (sinusoid && index == kParamSinFrequency) return "SIN_frequency";
   return index >= 0 && index < kNumFitParams ? names[index] : "?";
 }
 
@@ -47,9 +49,9 @@ double relativeChange(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return change;
 }
 
-double basisValue(int id, double tau, double gm_time) {
+double basisValue(const FitProblem& prob, int id, double tau, double gm_time) {
   if (id < kNumTerms) return termBasis(static_cast<Term>(id), tau);
-  return gaussMarkovAvar(1.0, gm_time, tau);
+  return prob.options.sinusoid ? sinusoidAvar(1.0, 1.0 / gm_time, tau) : gaussMarkovAvar(1.0, gm_time, tau);
 }
 
 Eigen::MatrixXd basisMatrix(const FitProblem& prob, const std::vector<int>& params, double gm_time) {
@@ -57,7 +59,7 @@ Eigen::MatrixXd basisMatrix(const FitProblem& prob, const std::vector<int>& para
   Eigen::MatrixXd A(n, static_cast<Eigen::Index>(params.size()));
   for (Eigen::Index i = 0; i < n; ++i)
     for (std::size_t j = 0; j < params.size(); ++j)
-      A(i, static_cast<Eigen::Index>(j)) = basisValue(params[j], prob.tau[static_cast<std::size_t>(i)], gm_time);
+      A(i, static_cast<Eigen::Index>(j)) = basisValue(prob, params[j], prob.tau[static_cast<std::size_t>(i)], gm_time);
   return A;
 }
 
@@ -201,7 +203,8 @@ Eigen::VectorXd markovTimeDerivative(const FitProblem& prob, double theta_gm, do
   const double h = 1e-5;
   for (Eigen::Index i = 0; i < n; ++i) {
     const double t = prob.tau[static_cast<std::size_t>(i)];
-    d(i) = theta_gm * (gaussMarkovAvar(1.0, gm_time * std::exp(h), t) - gaussMarkovAvar(1.0, gm_time * std::exp(-h), t)) /
+    d(i) = theta_gm *
+           (basisValue(prob, kParamMarkovSigma, t, gm_time * std::exp(h)) - basisValue(prob, kParamMarkovSigma, t, gm_time * std::exp(-h))) /
            (2.0 * h);
   }
   return d;
@@ -211,7 +214,9 @@ std::vector<double> markovTimeGrid(const FitProblem& prob) {
   const double lo = prob.clampMarkovTime(prob.tau.front() / 3.0);
   const double hi = prob.clampMarkovTime(prob.tau.back() * 3.0);
   std::vector<double> grid;
-  const int count = 24;  // 3 per decade over a typical curve; refined afterwards
+  // 3 per decade over a typical curve, refined afterwards; a sinusoid's cost has a narrow minimum
+  // per lobe alignment (its AVAR has nulls at tau = k/f): 40 per decade (steps of 6 % in f).
+  const int count = prob.options.sinusoid ? std::max(24, static_cast<int>(std::ceil(40.0 * std::log10(hi / lo))) + 1) : 24;
   for (int k = 0; k < count; ++k) grid.push_back(lo * std::pow(hi / lo, static_cast<double>(k) / (count - 1)));
   return grid;
 }
@@ -228,9 +233,11 @@ Eigen::MatrixXd dataCovariance(const FitProblem& prob, const std::vector<int>& p
     const int id = params[j];
     if (id < kNumTerms)
       model.set(static_cast<Term>(id), std::sqrt(th));
+    else if (id == kParamMarkovSigma && th > 0.0 && prob.options.sinusoid)
+      model.sinusoid = Sinusoid{std::sqrt(th), 1.0 / gm_time};
     else if (id == kParamMarkovSigma && th > 0.0)
       model.gauss_markov = GaussMarkov{std::sqrt(th), gm_time};
-    for (Eigen::Index i = 0; i < n; ++i) p(i) += th * basisValue(id, prob.tau[static_cast<std::size_t>(i)], gm_time);
+    for (Eigen::Index i = 0; i < n; ++i) p(i) += th * basisValue(prob, id, prob.tau[static_cast<std::size_t>(i)], gm_time);
   }
   // 2 p^2 / edf: the chi-square marginal of each point (with p floored at 1e-3 y so that a
   // vanishing model cannot give a point infinite weight).
@@ -289,7 +296,9 @@ using detail::FitSolution;
 
 Status validateOptions(const FitOptions& o) {
   const bool any = std::any_of(o.terms.begin(), o.terms.end(), [](bool b) { return b; });
-  if (!any && !o.gauss_markov) return detail::modelError(ErrorCode::Usage, "no noise term to fit");
+  if (!any && !o.gauss_markov && !o.sinusoid) return detail::modelError(ErrorCode::Usage, "no noise term to fit");
+  if (o.gauss_markov && o.sinusoid)
+    return detail::modelError(ErrorCode::Usage, "a Gauss-Markov term and a sinusoid share one slot of the fit: ask for one of them");
   for (int j = 0; j < kNumTerms; ++j) {
     const auto& r = o.regions[static_cast<std::size_t>(j)];
     if (!r) continue;
@@ -532,6 +541,10 @@ Eigen::MatrixXd finalCovariance(const FitProblem& prob, const FitSolution& sol) 
   return Eigen::MatrixXd(v.asDiagonal());
 }
 
+// The coefficients of the extra term's two slots: the Gauss-Markov pair or the sinusoid's.
+Coefficient& extraSize(FitResult& r, const FitOptions& o) { return o.sinusoid ? r.sin_amplitude : r.markov_sigma; }
+Coefficient& extraTime(FitResult& r, const FitOptions& o) { return o.sinusoid ? r.sin_frequency : r.markov_time; }
+
 // Requested but not identified terms: refit with the identified terms plus this one, without
 // the sign constraint, under the final model's covariance. The estimate is max(theta_hat, 0),
 // the upper bound sqrt(max(theta_hat, 0) + k sigma).
@@ -596,7 +609,7 @@ void fillUpperBounds(const FitProblem& prob, const FitSolution& sol, const std::
     if (!std::isfinite(theta_hat) || !std::isfinite(sd)) theta_hat = sd = 0.0;
     const double th = std::max(theta_hat, 0.0) * prob.scale;
     sd *= prob.scale;
-    Coefficient& c = id < kNumTerms ? result.coefficients[static_cast<std::size_t>(id)] : result.markov_sigma;
+    Coefficient& c = id < kNumTerms ? result.coefficients[static_cast<std::size_t>(id)] : extraSize(result, options);
     c.identified = false;
     c.value = 0.0;
     c.sigma = 0.0;
@@ -606,8 +619,8 @@ void fillUpperBounds(const FitProblem& prob, const FitSolution& sol, const std::
     c.ci_high = std::sqrt(th + options.interval_sigmas * sd);
     c.reason = reasons[static_cast<std::size_t>(id)].empty() ? "not identified" : reasons[static_cast<std::size_t>(id)];
     if (id == kParamMarkovSigma) {
-      result.markov_time.identified = false;
-      result.markov_time.reason = "the Gauss-Markov term is not identified";
+      extraTime(result, options).identified = false;
+      extraTime(result, options).reason = options.sinusoid ? "the sinusoid is not identified" : "the Gauss-Markov term is not identified";
     }
   }
 }
@@ -800,6 +813,14 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
     if (std::isfinite(tau0)) prob.gm_time_min = 3.0 * tau0;
     if (!prob.tau.empty()) prob.gm_time_min = std::max(prob.gm_time_min, prob.tau.front());
     if (total_time > 0.0) prob.gm_time_max = std::max(prob.gm_time_min, 0.2 * total_time);
+    if (options.sinusoid && !prob.tau.empty()) {
+      // A sinusoid's period: above two samples (Nyquist) and the first fitted tau, and its AVAR
+      // peak (tau = 0.371 P) no later than the last fitted tau: outside, it is a 1/tau^2 (Q) or
+      // a tau^2 (R) shape over the range, not an oscillation.
+      prob.gm_time_min = std::max(std::isfinite(tau0) ? 2.0 * tau0 : 0.0, prob.tau.front());
+      prob.gm_time_max = std::max(prob.gm_time_min, prob.tau.back() / 0.371);
+      if (total_time > 0.0) prob.gm_time_max = std::max(prob.gm_time_min, std::min(prob.gm_time_max, 0.2 * total_time));
+    }
   }
   {
     // Work in units of the median sigma^2: the covariance (~ sigma^4) of any curve stays in range.
@@ -817,8 +838,9 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
   std::vector<int> requested;
   for (int j = 0; j < kNumTerms; ++j)
     if (options.terms[static_cast<std::size_t>(j)]) requested.push_back(j);
-  if (options.gauss_markov) requested.push_back(kParamMarkovSigma);
-  const int nparams = static_cast<int>(requested.size()) + (options.gauss_markov ? 1 : 0);
+  const bool extra = options.gauss_markov || options.sinusoid;
+  if (extra) requested.push_back(kParamMarkovSigma);
+  const int nparams = static_cast<int>(requested.size()) + (extra ? 1 : 0);
   if (static_cast<int>(prob.tau.size()) < nparams + 1)
     return detail::modelError(ErrorCode::TooShort, "the curve has " + std::to_string(prob.tau.size()) +
                                                        " usable point(s); the fit needs at least " +
@@ -826,7 +848,7 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
   prob.region = buildRegions(prob.tau, options, result.warnings);
   for (int j : requested) {
     if (prob.region.col(j).sum() == 0.0)
-      result.warnings.push_back("no point lies in the region of " + std::string(fitParamName(j)));
+      result.warnings.push_back("no point lies in the region of " + std::string(fitParamName(j, options.sinusoid)));
   }
 
   // Identification: fit, drop the least significant term while any is not significant.
@@ -955,8 +977,9 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
     dcdtheta(j) = 0.5 / values(j);
   }
   if (has_gm) {
-    values(p) = sol.gm_time;
-    dcdtheta(p) = sol.gm_time;  // d T / d log T
+    // The fitted parameter is log T (GM) or log P (sinusoid, reported as f = 1/P).
+    values(p) = options.sinusoid ? 1.0 / sol.gm_time : sol.gm_time;
+    dcdtheta(p) = options.sinusoid ? -values(p) : sol.gm_time;  // d T / d log T, d f / d log P
   }
   Eigen::MatrixXd cov_c = Eigen::MatrixXd::Zero(values.size(), values.size());
   if (cov && cov->rows() == values.size()) cov_c = dcdtheta.asDiagonal() * (*cov) * dcdtheta.asDiagonal();
@@ -973,15 +996,16 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
   model.coef.fill(0.0);
   for (int j = 0; j < kNumTerms; ++j) result.coefficients[static_cast<std::size_t>(j)].requested = options.terms[static_cast<std::size_t>(j)];
   result.markov_sigma.requested = result.markov_time.requested = options.gauss_markov;
+  result.sin_amplitude.requested = result.sin_frequency.requested = options.sinusoid;
   for (Eigen::Index a = 0; a < values.size(); ++a) {
     Coefficient& c = ids[a] < kNumTerms ? result.coefficients[static_cast<std::size_t>(ids[a])]
-                                       : (ids[a] == kParamMarkovSigma ? result.markov_sigma : result.markov_time);
+                                       : (ids[a] == kParamMarkovSigma ? extraSize(result, options) : extraTime(result, options));
     c.identified = true;
     c.value = values(a);
     c.estimate = values(a);
     c.sigma = std::sqrt(std::max(0.0, cov_c(a, a)));
     const double k = options.interval_sigmas;
-    if (ids[a] == kParamMarkovTime) {  // log T is the fitted parameter
+    if (ids[a] == kParamMarkovTime) {  // log T (log P) is the fitted parameter
       const double sl = std::sqrt(std::max(0.0, (*cov)(a, a)));
       c.ci_low = c.value * std::exp(-k * sl);
       c.ci_high = c.value * std::exp(k * sl);
@@ -998,7 +1022,10 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
   if (has_gm) {
     const auto g = static_cast<Eigen::Index>(std::find(sol.params.begin(), sol.params.end(), kParamMarkovSigma) -
                                              sol.params.begin());
-    model.gauss_markov = GaussMarkov{values(g), sol.gm_time};
+    if (options.sinusoid)
+      model.sinusoid = Sinusoid{values(g), 1.0 / sol.gm_time};
+    else
+      model.gauss_markov = GaussMarkov{values(g), sol.gm_time};
   }
 
   fillUpperBounds(prob, sol, requested, options, reasons, result);

@@ -16,8 +16,9 @@
 
 namespace allanite::detail {
 
-// Linear parameters: theta_j = c_j^2 for the five terms (ids 0..4) and GM sigma^2 (id 5);
-// the GM correlation time (id 6) is the one nonlinear parameter.
+// Linear parameters: theta_j = c_j^2 for the five terms (ids 0..4) and the extra term's size^2
+// (id 5: GM sigma^2, or the sinusoid's A^2); its time scale (id 6: the GM correlation time, or the
+// sinusoid's period) is the one nonlinear parameter.
 struct FitProblem {
   std::vector<double> tau, y, edf;  // y = sigma^2 / scale
   double scale = 1.0;                      // U^2 per unit of y (and of theta): keeps C in range
@@ -32,7 +33,8 @@ struct FitProblem {
   std::vector<Eigen::Index> structure_rows;
   // A Gauss-Markov correlation time is physical within [gm_time_min, gm_time_max]: at least a few
   // sample periods (shorter is white noise) and at most a fraction of the record (longer is a
-  // random walk over it). Every search and start value stays inside.
+  // random walk over it); a sinusoid's period lies between two samples and the fitted range.
+  // Every search and start value stays inside.
   double gm_time_min = 0.0;
   double gm_time_max = std::numeric_limits<double>::infinity();
   [[nodiscard]] double clampMarkovTime(double t) const { return std::clamp(t, gm_time_min, gm_time_max); }
@@ -55,8 +57,11 @@ struct FitSolution {
   std::vector<std::string> warnings;
 };
 
-// Basis value of linear parameter id at tau (GM uses correlation time gm_time and sigma = 1).
-double basisValue(int id, double tau, double gm_time);
+// Basis value of linear parameter id at tau. The extra term (id 5) is the Gauss-Markov process
+// with correlation time gm_time and sigma = 1, or with prob.options.sinusoid the sinusoid of
+// period gm_time (f = 1/gm_time) and amplitude 1: in both the nonlinear parameter is a time,
+// searched in log.
+double basisValue(const FitProblem& prob, int id, double tau, double gm_time);
 Eigen::MatrixXd basisMatrix(const FitProblem& prob, const std::vector<int>& params, double gm_time);
 Eigen::VectorXd modelValues(const Eigen::MatrixXd& A, const Eigen::VectorXd& theta);
 
@@ -70,7 +75,7 @@ Eigen::VectorXd solveNonNegative(const Eigen::MatrixXd& A, const Eigen::VectorXd
 std::optional<Eigen::VectorXd> solveUnconstrained(const Eigen::MatrixXd& A, const Eigen::VectorXd& y,
                                                   const Eigen::MatrixXd& W);
 
-// d model_i / d log T for the GM term with sigma^2 = theta_gm.
+// d model_i / d log T for the extra term (GM or sinusoid) with size^2 = theta_gm.
 Eigen::VectorXd markovTimeDerivative(const FitProblem& prob, double theta_gm, double gm_time);
 
 // The region weights for a set of parameters (n x params).

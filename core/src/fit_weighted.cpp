@@ -55,7 +55,9 @@ double searchMarkovTime(const FitProblem& prob, const std::vector<int>& params, 
   const double t_hi = prob.clampMarkovTime(prob.tau.back() * 10.0);
   auto f = [&](double lt) { return solveAt(prob, params, std::exp(lt), w, yw, mask, regions).cost; };
   double lo = std::log(std::max(t_lo, current / 3.0)), hi = std::log(std::min(t_hi, current * 3.0));
-  if (grid) {
+  // A sinusoid's cost is multimodal in its period (one minimum per alignment of its lobes with
+  // the data's): the whole grid at every step, then golden section between the best's neighbours.
+  if (grid || prob.options.sinusoid) {
     const auto g = markovTimeGrid(prob);
     double best = std::numeric_limits<double>::infinity();
     std::size_t k_best = 0;

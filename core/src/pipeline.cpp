@@ -104,11 +104,11 @@ Result<AxisFit> fitTerms(std::span<const DevPoint> curve, FitOptions fo, const F
   return out;
 }
 
-// Parameters the fit determined (a Gauss-Markov term counts sigma and T).
+// Parameters the fit determined (a Gauss-Markov term counts sigma and T, a sinusoid A and f).
 int identifiedParameters(const FitResult& f) {
   int k = 0;
   for (const Coefficient& c : f.coefficients) k += c.identified ? 1 : 0;
-  return k + (f.markov_sigma.identified ? 2 : 0);
+  return k + (f.markov_sigma.identified ? 2 : 0) + (f.sin_amplitude.identified ? 2 : 0);
 }
 
 // BIC of a GLS fit: chi^2 under the model's own covariance + k ln(points). The Gaussian deviance
@@ -143,25 +143,42 @@ Result<AxisFit> fitAxis(std::span<const DevPoint> curve, const FitOptions& fo, c
   const bool regions = std::any_of(fo.regions.begin(), fo.regions.end(), [](const auto& r) { return r.has_value(); });
   if (!select || fo.method != FitMethod::Weighted || regions) return base;
   // Stepwise selection from the requested terms. Each round tries every move on the current set:
-  // add Q, R or one Gauss-Markov term, or swap the rising term (K for R or R for K: over the
+  // add Q, R, one Gauss-Markov term or a sinusoid (they share the fit's extra slot), or swap the rising term (K for R or R for K: over the
   // few long-tau points of a record the two can stand in for each other), and keeps the
   // preferred candidate when it beats the current set (adequate where the set is not, or a BIC
   // lower by more than kMoveMargin). A move counts only when the data
   // determine the term it brings in. Candidates are screened with a few GLS reweighting steps per
   // solve; the chosen set is refitted in full.
-  constexpr int kGm = kNumTerms;  // index of the Gauss-Markov toggle
+  constexpr int kGm = kNumTerms;       // index of the Gauss-Markov toggle
+  constexpr int kSin = kNumTerms + 1;  // index of the sinusoid toggle
   auto has = [](const FitOptions& o, int t) {
-    return t == kGm ? o.gauss_markov : o.terms[static_cast<std::size_t>(t)];
+    return t == kGm ? o.gauss_markov : t == kSin ? o.sinusoid : o.terms[static_cast<std::size_t>(t)];
   };
   auto set = [](FitOptions& o, int t, bool on) {
     if (t == kGm) o.gauss_markov = on;
+    else if (t == kSin) o.sinusoid = on;
     else o.terms[static_cast<std::size_t>(t)] = on;
   };
   // A Gauss-Markov term counts only as a hump inside the fitted taus: its Allan variance peaks
   // near 1.9 T, so T within [2 tau_first, tau_last / 2]. One at the edge of the range describes
   // the curve's end (a sensor's low-pass tail at the short end, the drift at the long end), where
   // it would take a share of N or K.
-  auto identified = [](const FitResult& f, int t) {
+  // A sinusoid counts when its first null (tau = 1/f, after the peak at 0.371/f) lies inside
+  // [tau_first, tau_last / 2]: the fitted range then shows its shape (null and second lobe), which
+  // no power law has. (Its peak may lie before the range: a sensor's filter or the bump itself
+  // can move the fitted range's start past it, as on a real accelerometer's 0.56 Hz mode.)
+  // And the grid must resolve that shape: at least 6 fitted points from the peak to the second
+  // lobe (0.371/f to 2/f, 2.4 octaves). On a sparse grid (octave) the lobes fall between the
+  // points, and a sinusoid of any of many aliased frequencies fits the same few values.
+  auto identified = [&curve](const FitResult& f, int t) {
+    if (t == kSin) {
+      if (!f.sin_amplitude.identified || !(f.sin_frequency.value > 0.0)) return false;
+      const double null = 1.0 / f.sin_frequency.value;
+      int resolved = 0;
+      for (std::size_t i = 0; i < curve.size() && i < f.used.size(); ++i)
+        resolved += f.used[i] && curve[i].tau >= 0.371 * null && curve[i].tau <= 2.0 * null ? 1 : 0;
+      return null >= f.tau_first && null <= 0.5 * f.tau_last && resolved >= 6;
+    }
     if (t != kGm) return f.coefficients[static_cast<std::size_t>(t)].identified;
     const double T = f.markov_time.value;
     return f.markov_sigma.identified && T >= 2.0 * f.tau_first && T <= 0.5 * f.tau_last;
@@ -173,7 +190,9 @@ Result<AxisFit> fitAxis(std::span<const DevPoint> curve, const FitOptions& fo, c
     FitOptions set;
     std::string line;
   };
-  auto sameSet = [](const FitOptions& a, const FitOptions& b) { return a.terms == b.terms && a.gauss_markov == b.gauss_markov; };
+  auto sameSet = [](const FitOptions& a, const FitOptions& b) {
+    return a.terms == b.terms && a.gauss_markov == b.gauss_markov && a.sinusoid == b.sinusoid;
+  };
   std::vector<Tried> tried{{fo, "requested: " + candidateLine(*base)}};
   auto wasTried = [&](const FitOptions& o) {
     return std::any_of(tried.begin(), tried.end(), [&](const Tried& t) { return sameSet(t.set, o); });
@@ -183,8 +202,12 @@ Result<AxisFit> fitAxis(std::span<const DevPoint> curve, const FitOptions& fo, c
   bool changed = false;
   for (int round = 0; round < 4; ++round) {
     std::vector<std::pair<int, int>> moves;  // (term brought in, term taken out or -1)
-    for (int t : {q, r, kGm})
+    for (int t : {q, r})
       if (!has(current_set, t)) moves.emplace_back(t, -1);
+    if (!has(current_set, kGm) && !has(current_set, kSin)) {
+      moves.emplace_back(kGm, -1);
+      moves.emplace_back(kSin, -1);
+    }
     if (has(current_set, k) && !has(current_set, r)) moves.emplace_back(r, k);
     if (has(current_set, r) && !has(current_set, k)) moves.emplace_back(k, r);
     std::optional<AxisFit> best;
@@ -201,7 +224,9 @@ Result<AxisFit> fitAxis(std::span<const DevPoint> curve, const FitOptions& fo, c
         continue;  // e.g. too few points for the larger set
       }
       const bool brought = identified(fit->fit, in);
-      const auto name = [](int t) { return t == kGm ? std::string("GM1") : std::string(termName(static_cast<Term>(t))); };
+      const auto name = [](int t) {
+        return t == kGm ? std::string("GM1") : t == kSin ? std::string("SIN1") : std::string(termName(static_cast<Term>(t)));
+      };
       const std::string move = out >= 0 ? name(out) + "→" + name(in) : "+" + name(in);
       tried.push_back({c, move + (brought ? ": " + candidateLine(*fit) : ": " + name(in) + " not identified")});
       if (!brought) continue;

@@ -95,6 +95,7 @@ void clearAxisFit(AxisRecord& a) {
   a.fit_error.clear();
   a.terms.clear();
   a.gauss_markov.reset();
+  a.sinusoid.reset();
   a.params.clear();
   a.fit_chi2 = kNaN;
   a.fit_quality = FitQuality{};
@@ -145,6 +146,11 @@ void setAxisFit(AxisRecord& a, const FitResult& fit, const BiasAccuracy* bias, c
     a.params.push_back(paramRecord("GM_T", fit.markov_time));
   }
   if (fit.model.gauss_markov && fit.markov_sigma.identified) a.gauss_markov = fit.model.gauss_markov;
+  if (fit_options.sinusoid) {
+    a.params.push_back(paramRecord("SIN_amplitude", fit.sin_amplitude));
+    a.params.push_back(paramRecord("SIN_frequency", fit.sin_frequency));
+  }
+  if (fit.model.sinusoid && fit.sin_amplitude.identified) a.sinusoid = fit.model.sinusoid;
   if (!bias) return;
   a.bias.closed_form = bias->closed_form;
   a.bias.found = bias->has_minimum && std::isfinite(bias->tau_opt);
@@ -201,7 +207,7 @@ SourceRecord makeSourceRecord(const ImportSummary& summary) {
 
 std::vector<AxisSummary> runToRunSummary(const std::vector<AxisRecord>& axes, const FitOptions& fit, double alpha) {
   // An axis's quantities: the requested terms and those model selection added on any of its runs
-  // (Q..R order, then GM), then the bias figures.
+  // (Q..R order, then GM, then SIN), then the bias figures.
   auto quantitiesOf = [&](const std::string& axis) {
     std::vector<std::string> q;
     bool gm = fit.gauss_markov;
@@ -212,12 +218,20 @@ std::vector<AxisSummary> runToRunSummary(const std::vector<AxisRecord>& axes, co
           for (const auto& tr : a.terms) used = used || tr.term == t;
       if (used) q.emplace_back(termName(t));
     }
+    bool sin = fit.sinusoid;
     for (const auto& a : axes)
       if (a.axis == axis)
-        for (const auto& p : a.params) gm = gm || p.name == "GM_sigma";
+        for (const auto& p : a.params) {
+          gm = gm || p.name == "GM_sigma";
+          sin = sin || p.name == "SIN_amplitude";
+        }
     if (gm) {
       q.emplace_back("GM_sigma");  // "GM" is two parameters
       q.emplace_back("GM_T");
+    }
+    if (sin) {
+      q.emplace_back("SIN_amplitude");
+      q.emplace_back("SIN_frequency");
     }
     for (const char* b : {"tau_opt", "bias_var_min", "bias_sigma_min"}) q.emplace_back(b);
     return q;

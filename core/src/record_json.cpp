@@ -55,6 +55,7 @@ Value settingsToJson(const AnalysisSettings& s) {
     if (s.fit.terms[static_cast<std::size_t>(termIndex(t))]) terms.push(termName(t));
   o.set("terms", std::move(terms));
   o.set("gauss_markov", s.fit.gauss_markov);
+  o.set("sinusoid", s.fit.sinusoid);
   o.set("select_terms", s.select_terms);
   o.set("method", fitMethodName(s.fit.method));
   Value regions = Value::object();
@@ -139,6 +140,7 @@ AnalysisSettings settingsFromJson(Reader& r, const Value& o, const std::string& 
     s.fit.terms[static_cast<std::size_t>(termIndex(*term))] = true;
   }
   s.fit.gauss_markov = r.boolean(o, "gauss_markov", p, true);
+  s.fit.sinusoid = r.boolean(o, "sinusoid", p, true);
   if (o.find("method")) {
     const std::string m = r.string(o, "method", p);
     if (auto fm = parseFitMethod(m)) s.fit.method = *fm;
@@ -437,6 +439,8 @@ void fitToJson(const AxisRecord& a, Value& ax) {
     ax.set("gauss_markov", Value::object().set("sigma", a.gauss_markov->sigma).set("correlation", a.gauss_markov->correlation));
     ax.set("GM1", Value::object().set("sigma", a.gauss_markov->sigma).set("T", a.gauss_markov->correlation));  // issue 10 item 7
   }
+  if (a.sinusoid)
+    ax.set("SIN1", Value::object().set("amplitude", a.sinusoid->amplitude).set("frequency", a.sinusoid->frequency));
   ax.set("reduced_chi2", a.fit_chi2);
   if (a.has_fit) {
     ax.set("fit_quality", qualityToJson(a.fit_quality));
@@ -504,6 +508,11 @@ void fitFromJson(Reader& r, const Value& ao, const std::string& ap, AxisRecord& 
     const Value& g = r.object(ao, "gauss_markov", ap);
     const std::string gp = child(ap, "gauss_markov");
     a.gauss_markov = GaussMarkov{r.number(g, "sigma", gp), r.number(g, "correlation", gp)};
+  }
+  if (ao.find("SIN1")) {
+    const Value& g = r.object(ao, "SIN1", ap);
+    const std::string gp = child(ap, "SIN1");
+    a.sinusoid = Sinusoid{r.number(g, "amplitude", gp), r.number(g, "frequency", gp)};
   }
   a.fit_chi2 = r.number(ao, "reduced_chi2", ap, true, kNaN);
   if (const Value* q = ao.find("fit_quality"); q && !q->isNull()) a.fit_quality = qualityFromJson(r, *q, child(ap, "fit_quality"));

@@ -27,7 +27,7 @@ struct CalibrationCase {
   AxisNoise truth;
 };
 
-// The four cases of the study (SI units: m/s^2 data, Rudyk Table 2 X axis for N, B, K).
+// The five cases of the study (SI units: m/s^2 data, Rudyk Table 2 X axis for N, B, K).
 inline std::vector<CalibrationCase> calibrationCases() {
   std::vector<CalibrationCase> c;
   AxisNoise paper;
@@ -51,6 +51,9 @@ inline std::vector<CalibrationCase> calibrationCases() {
   gm.flicker = FlickerGenerator::MarkovSum;
   gm.gauss_markov = GaussMarkov{4e-4, 20.0};
   c.push_back({"N+B+K+GM", gm});
+  AxisNoise sin = paper;
+  sin.sinusoid = Sinusoid{3e-3, 0.5};  // a mechanical mode: a bump twice the white level near 0.7 s
+  c.push_back({"N+B+K+SIN", sin});
   return c;
 }
 
@@ -66,7 +69,7 @@ struct TermTally {
 
 struct CaseTally {
   int runs = 0;
-  std::map<std::string, TermTally> terms;  // "Q".."R", "GM_sigma", "GM_T"
+  std::map<std::string, TermTally> terms;  // "Q".."R", "GM_sigma", "GM_T", "SIN_amplitude", "SIN_frequency"
   std::map<std::string, int> chosen;       // model_terms -> count
   int adequate = 0;                        // runs whose fit was adequate
 };
@@ -123,7 +126,11 @@ inline void runSeed(const CalibrationCase& c, int s, CaseTally& t) {
   // The Gauss-Markov term, when the fit has one (model selection adds it where the data ask).
   const double gs = c.truth.gauss_markov ? c.truth.gauss_markov->sigma : 0.0;
   const double gt = c.truth.gauss_markov ? c.truth.gauss_markov->correlation : 0.0;
-  for (const auto& [name, truth] : {std::pair<std::string, double>{"GM_sigma", gs}, {"GM_T", gt}}) {
+  // The sinusoid likewise.
+  const double sa = c.truth.sinusoid ? c.truth.sinusoid->amplitude : 0.0;
+  const double sf = c.truth.sinusoid ? c.truth.sinusoid->frequency : 0.0;
+  for (const auto& [name, truth] : {std::pair<std::string, double>{"GM_sigma", gs}, {"GM_T", gt}, {"SIN_amplitude", sa},
+                                    {"SIN_frequency", sf}}) {
     const auto p = std::find_if(a.params.begin(), a.params.end(), [&](const ParamRecord& x) { return x.name == name; });
     const bool id = p != a.params.end() && p->determined;
     tallyTerm(t, name, id, id ? p->value.value : 0.0, id ? p->sigma : 0.0, truth);
@@ -136,6 +143,7 @@ inline void runCase(const CalibrationCase& c, int seeds, CaseTally& t) {
 
 inline bool present(const CalibrationCase& c, const std::string& term) {
   if (term == "GM_sigma" || term == "GM_T") return c.truth.gauss_markov.has_value();
+  if (term == "SIN_amplitude" || term == "SIN_frequency") return c.truth.sinusoid.has_value();
   const double truth[kNumTerms] = {c.truth.Q, c.truth.N, c.truth.B, c.truth.K, c.truth.R};
   return truth[termIndex(*parseTerm(term))] > 0.0;
 }

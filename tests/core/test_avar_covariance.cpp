@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "allanite/avar_covariance.hpp"
@@ -44,15 +45,21 @@ struct MonteCarlo {
 
 // Sample covariance of the overlapping AVAR over `records` simulated series (alpha 0 white,
 // 2 random walk, 1 flicker; unit-variance innovations, tau0 = 1).
-MonteCarlo simulate(double alpha, const std::vector<std::int64_t>& m, std::int64_t samples, int records) {
-  const auto n = static_cast<Eigen::Index>(m.size());
-  Eigen::MatrixXd x(records, n);
+// OADEV at the cluster sizes m (tau0 = 1), without intervals, on one thread.
+StatOptions oadevAt(const std::vector<std::int64_t>& m) {
   StatOptions so;
   so.stat = Statistic::Oadev;
   so.grid.kind = TauGridKind::Explicit;
   for (auto k : m) so.grid.taus.push_back(static_cast<double>(k));
   so.ci_level = 0.0;
   so.threads = 1;
+  return so;
+}
+
+MonteCarlo simulate(double alpha, const std::vector<std::int64_t>& m, std::int64_t samples, int records) {
+  const auto n = static_cast<Eigen::Index>(m.size());
+  Eigen::MatrixXd x(records, n);
+  const StatOptions so = oadevAt(m);
   NormalGenerator gen(4242, static_cast<std::uint64_t>(alpha * 10));
   Axis axis;
   axis.tau0 = 1.0;
@@ -135,6 +142,51 @@ TEST(AvarCovariance, EveryGaussMarkovTermAddsToTheCovariance) {
         << "m=" << m[i];
   EXPECT_LT((c2 - c1).norm(), 1e-12 * c1.norm());
   EXPECT_LT((ac.covariance(both) - ac.covariance(swapped)).norm(), 1e-12 * ac.covariance(both).norm());
+}
+
+// A sinusoid in white noise: the line's cross term with the white spectrum dominates the variance
+// of the estimates near the AVAR peak (tau = 0.371/f), many times the white noise's own; Monte
+// Carlo with a random phase per record.
+TEST(AvarCovariance, ASinusoidInWhiteNoiseMatchesMonteCarlo) {
+  const std::vector<std::int64_t> m{2, 4, 8, 12, 16, 32};
+  const std::int64_t samples = 20000;
+  const int records = 600;
+  const double amplitude = 2.0, frequency = 0.03;  // tau0 = 1: a period of 33 samples
+  const StatOptions so = oadevAt(m);
+  NormalGenerator gen(777, 3);
+  Axis axis;
+  axis.tau0 = 1.0;
+  axis.data.resize(static_cast<std::size_t>(samples));
+  const auto n = static_cast<Eigen::Index>(m.size());
+  Eigen::MatrixXd x(records, n);
+  for (int r = 0; r < records; ++r) {
+    gen.fill(axis.data);
+    const double phase = 2.0 * std::numbers::pi * (r + 0.5) / records;
+    for (std::size_t k = 0; k < axis.data.size(); ++k)
+      axis.data[k] += amplitude * std::sin(2.0 * std::numbers::pi * frequency * static_cast<double>(k) + phase);
+    auto c = computeStatistic(axis, so);
+    ASSERT_TRUE(c.ok());
+    for (Eigen::Index i = 0; i < n; ++i) x(r, i) = (*c)[static_cast<std::size_t>(i)].dev * (*c)[static_cast<std::size_t>(i)].dev;
+  }
+  const Eigen::VectorXd mean = x.colwise().mean();
+  const Eigen::MatrixXd d = x.rowwise() - mean.transpose();
+  const Eigen::MatrixXd mc = d.transpose() * d / (records - 1.0);
+  NoiseModel model = makeNoiseModel(0, 1.0, 0, 0, 0);
+  const AvarCovariance ac(m, samples, 1.0);
+  const Eigen::MatrixXd white = ac.covariance(model);
+  model.sinusoid = Sinusoid{amplitude, frequency};
+  const Eigen::MatrixXd C = ac.covariance(model);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double tau = static_cast<double>(m[static_cast<std::size_t>(i)]);
+    EXPECT_NEAR(mean(i) / model.avar(tau), 1.0, 0.05) << "mean m " << tau;
+    EXPECT_NEAR(C(i, i) / mc(i, i), 1.0, 0.2) << "var m " << tau;
+  }
+  // At the peak the white noise alone would say a few % of the variance.
+  EXPECT_GT(C(3, 3), 10.0 * white(3, 3));
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = i + 1; j < n; ++j)
+      EXPECT_NEAR(C(i, j) / std::sqrt(C(i, i) * C(j, j)), mc(i, j) / std::sqrt(mc(i, i) * mc(j, j)), 0.1)
+          << "corr m " << m[static_cast<std::size_t>(i)] << "," << m[static_cast<std::size_t>(j)];
 }
 
 TEST(AvarCovariance, CachedInstancesAreShared) {

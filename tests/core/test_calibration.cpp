@@ -29,7 +29,7 @@ TEST(Calibration, WhiteNoiseIsWhiteAndOnTruth) {
   EXPECT_EQ(t.chosen.count("N"), 1u);
   EXPECT_EQ(t.terms.at("N").identified, kSeeds);
   EXPECT_LT(t.terms.at("N").z2 / kSeeds, 9.0);
-  for (const char* absent : {"Q", "B", "K", "R"}) EXPECT_EQ(t.terms.at(absent).identified, 0) << absent;
+  for (const char* absent : {"Q", "B", "K", "R", "SIN_amplitude"}) EXPECT_EQ(t.terms.at(absent).identified, 0) << absent;
 }
 
 TEST(Calibration, PaperLevelsKeepNAndBOnTruthAndClaimNoQOrR) {
@@ -41,6 +41,7 @@ TEST(Calibration, PaperLevelsKeepNAndBOnTruthAndClaimNoQOrR) {
   }
   EXPECT_EQ(t.terms.at("Q").identified, 0);
   EXPECT_EQ(t.terms.at("R").identified, 0);
+  EXPECT_EQ(t.terms.at("SIN_amplitude").identified, 0);
   // K, identified or not: the truth is inside the interval or under the bound.
   const TermTally& k = t.terms.at("K");
   EXPECT_EQ(k.inside + k.bound_holds, kSeeds);
@@ -64,3 +65,15 @@ TEST(Calibration, AGaussMarkovHumpIsModelledNotCalledFlicker) {
   EXPECT_GE(with_gm, 1);
   EXPECT_EQ(t.terms.at("N").identified, kSeeds);
 }
+
+TEST(Calibration, AnOscillationIsModelledAsASinusoidOnTruth) {
+  const CaseTally t = tallied("N+B+K+SIN");
+  ASSERT_EQ(t.runs, kSeeds);
+  EXPECT_EQ(t.adequate, kSeeds);
+  for (const char* present : {"N", "B", "SIN_amplitude", "SIN_frequency"}) {
+    EXPECT_EQ(t.terms.at(present).identified, kSeeds) << present;
+    EXPECT_LT(t.terms.at(present).z2 / kSeeds, 9.0) << present;
+  }
+  for (const char* absent : {"Q", "R", "GM_sigma"}) EXPECT_EQ(t.terms.at(absent).identified, 0) << absent;
+}
+

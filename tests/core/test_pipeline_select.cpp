@@ -95,6 +95,53 @@ TEST(PipelineSelect, GaussMarkovHumpIsAddedWithAPhysicalCorrelationTime) {
   EXPECT_TRUE(a.fit_quality.adequate) << a.fit_quality.reduced_chi2;
 }
 
+// An oscillation bump (a ~0.55 Hz mechanical mode in white noise, shaped as on a real
+// accelerometer: a plateau near 0.6 s, a null at 1/f, a second lobe) is fitted as a sinusoid with
+// its amplitude and frequency on truth; without it the same curve is not adequate.
+TEST(PipelineSelect, AnOscillationBumpIsFittedAsASinusoid) {
+  AxisNoise n;
+  n.N = 5e-3;
+  n.sinusoid = Sinusoid{9e-3, 0.55};
+  const Session s = simulated(n, 35, 3600.0);
+  const AxisRecord a = analyzed(s, AnalysisSettings{});
+  EXPECT_NE(a.model_terms.find("SIN1"), std::string::npos) << a.model_terms << "\n" << a.model_selection;
+  ASSERT_TRUE(a.sinusoid.has_value()) << a.model_selection;
+  const ParamRecord* amp = paramOf(a, "SIN_amplitude");
+  const ParamRecord* freq = paramOf(a, "SIN_frequency");
+  ASSERT_TRUE(amp && freq && amp->determined && freq->determined);
+  EXPECT_NEAR(amp->value.value, 9e-3, 3.0 * amp->sigma + 0.05 * 9e-3);
+  EXPECT_NEAR(freq->value.value, 0.55, 3.0 * freq->sigma + 0.01 * 0.55);
+  EXPECT_GT(amp->sigma, 0.0);
+  EXPECT_GT(freq->sigma, 0.0);
+  const TermRecord* w = termOf(a, Term::N);
+  ASSERT_TRUE(w && w->determined);
+  EXPECT_NEAR(w->coefficient.value, n.N, 3.0 * w->sigma);
+  EXPECT_TRUE(a.fit_quality.adequate) << a.fit_quality.reduced_chi2 << "\n" << a.model_selection;
+
+  AnalysisSettings fixed;
+  fixed.select_terms = false;
+  const AxisRecord b = analyzed(s, fixed);
+  EXPECT_FALSE(b.sinusoid.has_value());
+  EXPECT_FALSE(b.fit_quality.adequate) << b.fit_quality.reduced_chi2;
+
+  // Forced (--sinusoid): the same term, no selection; a GM term cannot share the slot.
+  AnalysisSettings forced;
+  forced.select_terms = false;
+  forced.fit.sinusoid = true;
+  const AxisRecord c = analyzed(s, forced);
+  ASSERT_TRUE(c.sinusoid.has_value());
+  EXPECT_NEAR(c.sinusoid->frequency, 0.55, 0.02);
+  forced.fit.gauss_markov = true;
+  EXPECT_FALSE(analyze(s, forced).ok());
+
+  // On the octave grid the lobes fall between the points (aliased frequencies fit as well): the
+  // selection does not claim a sinusoid there.
+  AnalysisSettings octave;
+  octave.curves.grid.kind = TauGridKind::Octave;
+  const AxisRecord o = analyzed(s, octave);
+  EXPECT_FALSE(o.sinusoid.has_value()) << o.model_selection;
+}
+
 TEST(PipelineSelect, WhiteNoiseStaysWhite) {
   AxisNoise n;
   n.N = 1e-3;

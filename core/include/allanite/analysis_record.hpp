@@ -108,7 +108,9 @@ struct AxisRecord {
   std::string fit_method;           // e.g. "weighted least squares on log σ"
   std::vector<TermRecord> terms;    // the enabled terms
   std::optional<GaussMarkov> gauss_markov;  // the identified Gauss-Markov term of the model
-  std::vector<ParamRecord> params;  // GM_sigma, GM_T when the term was asked for
+  std::optional<Sinusoid> sinusoid;         // the identified sinusoid of the model (SIN1)
+  // GM_sigma, GM_T when the term was asked for; SIN_amplitude, SIN_frequency likewise.
+  std::vector<ParamRecord> params;
   double fit_chi2 = kNaN;           // reduced χ², NaN when not computed
   FitQuality fit_quality;           // GLS χ², p-value, adequate, misfit bands (meaningful with has_fit)
   FitRange fit_range;               // the τ range fitted and why (detected or the user's)

@@ -34,16 +34,23 @@ struct TauRange {
   [[nodiscard]] bool contains(double tau) const { return tau >= tau_min && tau <= tau_max; }
 };
 
-// Parameters in covariance order: the five terms, then Gauss-Markov sigma and correlation time.
+// Parameters in covariance order: the five terms, then the extra term's size and its time scale:
+// the Gauss-Markov sigma and correlation time, or (FitOptions::sinusoid) the sinusoid's
+// amplitude and frequency in the same two slots.
 inline constexpr int kNumFitParams = 7;
 inline constexpr int kParamMarkovSigma = 5;
 inline constexpr int kParamMarkovTime = 6;
-std::string_view fitParamName(int index);  // "Q" ... "R", "GM_sigma", "GM_T"
+inline constexpr int kParamSinAmplitude = kParamMarkovSigma;
+inline constexpr int kParamSinFrequency = kParamMarkovTime;
+std::string_view fitParamName(int index, bool sinusoid = false);  // "Q" ... "R", "GM_sigma", "GM_T" ("SIN_amplitude", "SIN_frequency")
 
 struct FitOptions {
   FitMethod method = FitMethod::Weighted;
   std::array<bool, kNumTerms> terms{false, true, true, true, false};  // Q, N, B, K, R
   bool gauss_markov = false;
+  // A sinusoid A sin(2 pi f t + phi) (an oscillation bump; IEEE 952 annex C): A and f fitted. It
+  // takes the extra term's slot, so it cannot be fitted together with gauss_markov.
+  bool sinusoid = false;
   // A term with a region is fitted to the points inside it only; terms without a region are
   // fitted to the points outside every region (all points when no region is given).
   std::array<std::optional<TauRange>, kNumTerms> regions{};
@@ -130,6 +137,8 @@ struct FitResult {
   std::array<Coefficient, kNumTerms> coefficients{};  // indexed by termIndex()
   Coefficient markov_sigma;                           // Gauss-Markov sigma (U), when requested
   Coefficient markov_time;                            // Gauss-Markov correlation time (s)
+  Coefficient sin_amplitude;                          // sinusoid amplitude A (U), when requested
+  Coefficient sin_frequency;                          // sinusoid frequency f (Hz)
   // Covariance of the identified coefficient values (SI), rows/columns in kNumFitParams order;
   // zero for parameters not in the model. correlation has ones on the used diagonal.
   Eigen::Matrix<double, kNumFitParams, kNumFitParams> covariance =
