@@ -146,7 +146,9 @@ class LegendCurveCell : public QCPAbstractLegendItem {
 void placeCurveGrid(QCustomPlot* plot, const AllanPlotContent& content, const AllanPlotOptions& options,
                     AllanPlotItems& items) {
   QCPLayoutGrid* column = legendColumn(plot);
-  if (QCPLayoutElement* old = column->element(0, 0)) column->remove(old);  // deletes its cells
+  // (element() on an empty cell prints a warning: ask hasElement first.)
+  if (column->hasElement(0, 0))
+    if (QCPLayoutElement* old = column->element(0, 0)) column->remove(old);  // deletes its cells
   column->setRowSpacing(0);
   QVector<int> runs, axes;  // run_index / axis_index in order of appearance
   QStringList run_names, axis_names;
