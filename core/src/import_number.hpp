@@ -3,7 +3,6 @@
 #pragma once
 
 #include <bit>
-#include <cfloat>
 #include <charconv>
 #include <cstdint>
 #include <cstring>
@@ -188,8 +187,9 @@ inline NumScan scanNumberBytes(const char* p, const char* end, char point) {
 // The same, not forced inline (the cold call sites).
 inline NumScan scanNumber(const char* p, const char* end, char point) { return scanNumberInline(p, end, point); }
 
-// Converts a scanned number [p, end) to double. Handles '+' and a decimal comma.
-inline NumStatus convertNumber(const char* p, const char* end, bool decimal_comma, double& out) {
+// Converts a scanned number [p, end) to double. Handles '+' and a decimal comma. Out of line:
+// the fast paths below call it only for what they cannot decide.
+[[gnu::noinline, gnu::cold]] inline NumStatus convertNumber(const char* p, const char* end, bool decimal_comma, double& out) {
   if (p < end && *p == '+') ++p;
   if (decimal_comma) {
     char buf[128];
@@ -209,55 +209,126 @@ inline NumStatus convertNumber(const char* p, const char* end, bool decimal_comm
   return NumStatus::Ok;
 }
 
-#if (defined(__x86_64__) || defined(__i386__)) && LDBL_MANT_DIG == 64
-// Whether long double arithmetic here really is x87 extended precision rounding to nearest: the
-// control word asks for 64-bit precision and round-to-nearest, and 1 + 2^-63 is not 1 (valgrind
-// emulates the x87 in double precision whatever the control word says). Checked once.
-inline bool x87Extended() {
-  static const bool ok = [] {
-    std::uint16_t cw = 0;
-    __asm__ volatile("fnstcw %0" : "=m"(cw));
-    if (((cw >> 8) & 3) != 3 || ((cw >> 10) & 3) != 0) return false;
-    volatile long double one = 1.0L, tiny = 0x1p-63L;
-    return one + tiny != 1.0L;
-  }();
-  return ok;
+// Powers of five for the Eisel–Lemire conversion (Lemire, "Number parsing at a gigabyte per
+// second", Software: Practice and Experience 51(8), 2021, sec. 5): 5^q scaled by 2^k into
+// [2^127, 2^128), exact for q >= 0 (5^55 < 2^128) and rounded down for q < 0 (floor(2^k / 5^-q)),
+// so that the table is never above the true value and below it by less than one unit.
+namespace pow5_detail {
+inline constexpr int kMinQ = -54;  // 5^54 < 2^126: the long division below stays in 128 bits
+inline constexpr int kMaxQ = 55;
+using U128 = unsigned __int128;
+constexpr int bitLength(U128 v) {
+  int n = 0;
+  for (; v != 0; v >>= 1) ++n;
+  return n;
 }
-#endif
+struct Pow5Table {
+  std::uint64_t hi[kMaxQ - kMinQ + 1];
+  std::uint64_t lo[kMaxQ - kMinQ + 1];
+  bool exponents_ok = true;  // floor(q log2 10) == (217706 q) >> 16 over the range
+  constexpr Pow5Table() : hi{}, lo{} {
+    for (int q = kMinQ; q <= kMaxQ; ++q) {
+      U128 p5 = 1;
+      for (int i = 0; i < (q < 0 ? -q : q); ++i) p5 *= 5;
+      const int z = bitLength(p5);  // 2^(z-1) <= 5^|q| < 2^z
+      U128 t = 0;
+      int floor_log2_5q = 0;
+      if (q >= 0) {
+        t = p5 << (128 - z);
+        floor_log2_5q = z - 1;
+      } else {
+        // floor(2^(127+z) / 5^-q), bit by bit: the leading 1, then 127+z zeros
+        U128 rem = 1;
+        for (int i = 0; i < 127 + z; ++i) {
+          rem <<= 1;
+          t <<= 1;
+          if (rem >= p5) {
+            rem -= p5;
+            t |= 1;
+          }
+        }
+        floor_log2_5q = -z;  // 5^q lies in (2^-z, 2^(1-z))
+      }
+      hi[q - kMinQ] = static_cast<std::uint64_t>(t >> 64);
+      lo[q - kMinQ] = static_cast<std::uint64_t>(t);
+      if (((217706 * q) >> 16) != q + floor_log2_5q) exponents_ok = false;
+    }
+  }
+};
+inline constexpr Pow5Table kPow5{};
+static_assert(kPow5.exponents_ok, "(217706 q) >> 16 must be floor(q log2 10) over the table");
+static_assert(kPow5.hi[-kMinQ] == std::uint64_t{1} << 63 && kPow5.lo[-kMinQ] == 0, "5^0 is 2^127");
+}  // namespace pow5_detail
 
-// Converts a scanned number [p, end) to double, correctly rounded (as std::from_chars). Exact
-// fast path (Clinger 1990): a mantissa below 2^53 times or over an exact power of ten <= 1e22
-// is one correctly rounded IEEE operation; anything else goes to std::from_chars.
-inline NumStatus convertNumber(const NumScan& s, const char* p, const char* end, bool decimal_comma, double& out) {
+// w * 10^q correctly rounded to a double (round to nearest, ties to even, as std::from_chars),
+// for w != 0 and q in [kMinQ, kMaxQ]: the 64-bit w times the 128-bit power of five gives the
+// top 54 bits and the rounding direction. False, leaving `out` alone, when the product cannot
+// decide: the value within one unit of the product's 128th bit of a midpoint between two
+// doubles (exact midpoints among them); the caller then asks std::from_chars.
+[[gnu::always_inline]] inline bool eiselLemire(std::uint64_t w, int q, bool negative, double& out) {
+  using pow5_detail::U128;
+  const int lz = std::countl_zero(w);
+  w <<= lz;
+  const auto i = static_cast<std::size_t>(q - pow5_detail::kMinQ);
+  const U128 p = static_cast<U128>(w) * pow5_detail::kPow5.hi[i];
+  std::uint64_t hi = static_cast<std::uint64_t>(p >> 64), mid = static_cast<std::uint64_t>(p);
+  const int upper = static_cast<int>(hi >> 63);  // the product's leading bit: 191 or 190
+  const int shift = 9 + upper;                   // hi >> shift: the 53 bits and the round bit
+  const std::uint64_t rmask = (std::uint64_t{2} << shift) - 1;  // the round bit and the bits below
+  const std::uint64_t half = std::uint64_t{1} << shift;
+  // w * lo adds less than one unit to hi: only a hi next to the midpoint needs it.
+  if ((hi & rmask) - (half - 1) <= 1) {
+    const U128 p2 = static_cast<U128>(w) * pow5_detail::kPow5.lo[i];
+    const auto add = static_cast<std::uint64_t>(p2 >> 64);
+    mid += add;
+    hi += mid < add ? 1 : 0;
+    // the true value lies in [hi:mid, hi:mid + 2) units of mid: undecided next to the midpoint
+    if (((hi & rmask) == half && mid == 0) || ((hi & rmask) == half - 1 && mid == ~std::uint64_t{0}))
+      return false;
+  }
+  std::uint64_t m = ((hi >> shift) + 1) >> 1;  // 53 bits rounded (no midpoint comes here)
+  int biased = ((217706 * q) >> 16) + 63 + upper - lz + 1023;
+  if (m == std::uint64_t{1} << 53) {  // rounded up to the next power of two
+    m >>= 1;
+    ++biased;
+  }
+  // the table's range keeps the result normal and finite (1e-54 .. 1e74)
+  const std::uint64_t bits = (negative ? std::uint64_t{1} << 63 : 0) |
+                             (static_cast<std::uint64_t>(biased) << 52) | (m & ((std::uint64_t{1} << 52) - 1));
+  out = std::bit_cast<double>(bits);
+  return true;
+}
+
+// Converts a scanned number [p, end) to double, correctly rounded (as std::from_chars): a
+// mantissa below 2^53 times an exact power of ten <= 1e22 is one correctly rounded IEEE
+// multiplication (Clinger 1990); other exact mantissas of up to 19 digits take eiselLemire,
+// and so do longer ones when their 19-digit truncation w and w + 1 round to the same double (the
+// value lies between them). Anything else (far exponents, subnormals, undecided products) goes
+// to std::from_chars.
+[[gnu::always_inline]] inline NumStatus convertNumber(const NumScan& s, const char* p, const char* end,
+                                                     bool decimal_comma, double& out) {
   static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
                                       1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
-  if (s.sig_digits <= 19 && s.mant < (std::uint64_t{1} << 53) && s.exp10 >= -22 && s.exp10 <= 22) {
-    double v = static_cast<double>(s.mant);
-    v = s.exp10 >= 0 ? v * kPow10[s.exp10] : v / kPow10[-s.exp10];
-    out = s.negative ? -v : v;
-    return NumStatus::Ok;
-  }
-#if (defined(__x86_64__) || defined(__i386__)) && LDBL_MANT_DIG == 64
-  // 17-19 digits (the round-trip form of a double) and powers up to 1e27: the same in x87
-  // extended precision, where the mantissa (< 10^19 < 2^64) and 10^k (5^27 < 2^64) are exact,
-  // so the product or quotient is rounded once to 64 bits. Rounding that to 53 bits gives the
-  // correctly rounded double unless the 64-bit result lies exactly on a midpoint between two
-  // doubles (its 11 low bits 10000000000): only then std::from_chars decides.
-  if (s.sig_digits <= 19 && s.exp10 >= -27 && s.exp10 <= 27 && s.mant != 0 && x87Extended()) {
-    static constexpr long double kPow10L[] = {1e0L,  1e1L,  1e2L,  1e3L,  1e4L,  1e5L,  1e6L,  1e7L,  1e8L,  1e9L,
-                                              1e10L, 1e11L, 1e12L, 1e13L, 1e14L, 1e15L, 1e16L, 1e17L, 1e18L, 1e19L,
-                                              1e20L, 1e21L, 1e22L, 1e23L, 1e24L, 1e25L, 1e26L, 1e27L};
-    long double r = static_cast<long double>(s.mant);
-    r = s.exp10 >= 0 ? r * kPow10L[s.exp10] : r / kPow10L[-s.exp10];
-    std::uint64_t significand;
-    std::memcpy(&significand, &r, sizeof significand);  // x87: the 64-bit significand comes first
-    if ((significand & 0x7FF) != 0x400) {
-      const double v = static_cast<double>(r);
+  const bool in_table = s.exp10 >= pow5_detail::kMinQ && s.exp10 <= pow5_detail::kMaxQ;
+  if (s.sig_digits <= 19) {
+    if (s.exp10 >= 0 && s.exp10 <= 22 && s.mant < (std::uint64_t{1} << 53)) {
+      const double v = static_cast<double>(s.mant) * kPow10[s.exp10];
       out = s.negative ? -v : v;
       return NumStatus::Ok;
     }
+    if (s.mant == 0 && in_table) {
+      out = s.negative ? -0.0 : 0.0;
+      return NumStatus::Ok;
+    }
+    if (in_table && eiselLemire(s.mant, s.exp10, s.negative, out)) return NumStatus::Ok;
+  } else if (in_table && s.mant != 0) {
+    double a = 0, b = 0;
+    if (eiselLemire(s.mant, s.exp10, s.negative, a) && eiselLemire(s.mant + 1, s.exp10, s.negative, b) &&
+        std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b)) {
+      out = a;
+      return NumStatus::Ok;
+    }
   }
-#endif
   return convertNumber(p, end, decimal_comma, out);
 }
 
@@ -373,8 +444,24 @@ inline bool toTimeFixed(const char* p, const char* end, char point, TimeFixed& o
   return true;
 }
 
+// The time stamp of a number scanned as s, exactly as toTimeFixed gives it, when its mantissa is
+// exact and it has at most kTimeFracDigits decimals (no multiply can overflow then): false
+// otherwise (then toTimeFixed). `integral` is only cleared, and only tested while it is set
+// (the caller keeps it for the whole region, so the division runs until one stamp has a fraction).
+[[gnu::always_inline]] inline bool scannedTimeFixed(const NumScan& s, TimeFixed& out, bool& integral) {
+  if (s.sig_digits > 19 || s.exp10 > 0 || s.exp10 < -kTimeFracDigits) return false;
+  const TimeFixed v = static_cast<TimeFixed>(s.mant) * time_detail::kPow10.p[kTimeFracDigits + s.exp10];
+  if (integral && s.exp10 < 0 && s.mant % static_cast<std::uint64_t>(time_detail::kPow10.p[-s.exp10]) != 0)
+    integral = false;
+  out = s.negative ? -v : v;
+  return true;
+}
+
 inline double timeFixedToDouble(TimeFixed v) {
-  // Split to keep precision: the conversion of a 128-bit integer to double rounds once.
+  // One rounding either way; steps and stamps within int64 (|v| < 9.2e18, 9 s in s units)
+  // take the hardware conversion instead of the 128-bit library call.
+  const auto n = static_cast<std::int64_t>(v);
+  if (n == v) return static_cast<double>(n) * 1e-18;
   return static_cast<double>(v) * 1e-18;
 }
 

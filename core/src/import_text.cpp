@@ -811,7 +811,7 @@ const char* parseLines(const Layout& L, const char* p, const char* end, bool at_
     auto store = [&](const NumScan& s, const char* nb, const char* ne, int r, bool& integral)
                      __attribute__((always_inline)) -> bool {
       if (r == -2) {
-        if (!toTimeFixed(nb, ne, point, t, integral)) return false;
+        if (!scannedTimeFixed(s, t, integral) && !toTimeFixed(nb, ne, point, t, integral)) return false;
         have_t = true;
         return true;
       }
@@ -830,7 +830,7 @@ const char* parseLines(const Layout& L, const char* p, const char* end, bool at_
     const char* eol = nullptr;
     if (fast && q == line_start) {
       const char* c = line_start;
-      bool integral = true;
+      bool integral = st.time_integral;
       for (; f < nfields; ++f) {
         const NumScan s = scanNumberInline(c, end, point);
         const char* e = s.end;

@@ -6,7 +6,8 @@
 //   g17     one column of %.17g (17-18 significant digits: the round-trip form of a double)
 //   imu6    time (%.3f s) and six axes of %.7g with signs and exponents, comma-separated
 //   ws4     four whitespace-separated columns of %.6e
-// usage: bench_parse [ROWS] [REPEATS]   (defaults 2000000 and 5; prints the median of REPEATS)
+// usage: bench_parse [ROWS] [REPEATS] [SHAPE]   (defaults 2000000, 5 and every shape; prints the
+// median of REPEATS)
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <time.h>
 
@@ -71,7 +72,9 @@ int main(int argc, char** argv) {
   const int repeats = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
   std::printf("bench_parse: %lld rows per shape, median of %d parses, MB/s per core (thread CPU time)\n", rows,
               repeats);
+  const std::string only = argc > 3 ? argv[3] : "";
   for (const std::string shape : {"g9", "g17", "imu6", "ws4"}) {
+    if (!only.empty() && shape != only) continue;
     const std::string text = makeText(shape, rows);
     ImportOptions opt;
     opt.rate_hz = 100.0;

@@ -11,7 +11,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cfloat>
 #include <charconv>
 #include <chrono>
 #include <clocale>
@@ -1006,7 +1005,7 @@ TEST(ImportNumbers, FastConversionEqualsFromChars) {
   }
 }
 
-// The 17-19 digit path (x87 extended precision, std::from_chars only on a 64-bit midpoint) and the
+// The 17-19 digit path (Eisel-Lemire, std::from_chars only where its product cannot decide) and the
 // eight-at-a-time scan behind it give std::from_chars's double, bit for bit, on four million
 // strings as the parser sees them (followed by a line end and padding): doubles printed with
 // 15-19 significant digits from 1e-30 to 1e30, random 1-19 digit mantissas with leading zeros,
@@ -1457,38 +1456,141 @@ TEST(ImportParallel, OneThreadGivesTheSameResultAsTwoForEveryHelper) {
   EXPECT_TRUE(motion);
 }
 
-#if (defined(__x86_64__) || defined(__i386__)) && LDBL_MANT_DIG == 64
-// The x87 path of convertNumber (17-19 digits) is taken only where long double arithmetic is
-// exact extended precision. Here it is (else the fast path would be lost for nothing).
-TEST(ImportNumbers, X87PathIsUsedOnThisMachine) { EXPECT_TRUE(detail::x87Extended()); }
+// ---- the Eisel-Lemire conversion equals std::from_chars, bit for bit --------------------------
 
-// With the x87 control word at 24-bit precision (as a library may leave it; valgrind computes
-// long doubles in double precision) 17-digit numbers still convert as std::from_chars does. In
-// a fresh process, since the check is made once.
-TEST(ImportNumbersDeathTest, X87PathIsLeftWhenTheControlWordIsNotExtendedPrecision) {
-  GTEST_FLAG_SET(death_test_style, "threadsafe");
-  auto convertAllWithSinglePrecisionX87 = [] {
-    std::uint16_t cw = 0;
-    __asm__ volatile("fnstcw %0" : "=m"(cw));
-    cw = static_cast<std::uint16_t>(cw & ~0x300u);  // precision control 00: 24 bits
-    __asm__ volatile("fldcw %0" : : "m"(cw));
-    std::mt19937_64 rng(3);
-    std::uniform_real_distribution<double> u(0.1, 1.0);
-    int bad = 0;
-    for (int i = 0; i < 2000; ++i) {
-      char text[96];
-      const int n = std::snprintf(text, sizeof text, "%.17g", u(rng) * std::pow(10.0, i % 20 - 10));
-      std::memset(text + n, ' ', sizeof text - static_cast<std::size_t>(n));  // as in a line
-      const auto scan = detail::scanNumber(text, text + sizeof text, '.');
-      double fast = 0, ref = 0;
-      if (!scan.ok || scan.end != text + n ||
-          detail::convertNumber(scan, text, scan.end, false, fast) != detail::NumStatus::Ok)
-        ++bad;
-      std::from_chars(text, text + n, ref);
-      if (std::memcmp(&fast, &ref, sizeof fast) != 0) ++bad;
-    }
-    std::_Exit(bad == 0 ? 0 : 1);
-  };
-  EXPECT_EXIT(convertAllWithSinglePrecisionX87(), ::testing::ExitedWithCode(0), "");
+namespace {
+
+// Converts `text` as the row parser does (followed by a line end and padding, so that the
+// eight-at-a-time scan runs) and as std::from_chars does; false with a message on any difference
+// of status or bits.
+::testing::AssertionResult convertsAsFromChars(const std::string& text) {
+  std::string buf = text + '\n';
+  buf.append(48, ' ');
+  const char* b = buf.data();
+  const auto scan = detail::scanNumber(b, b + buf.size(), '.');
+  if (!scan.ok || scan.end != b + text.size()) return ::testing::AssertionFailure() << text << ": scan";
+  double fast = 0, ref = 0;
+  const auto st = detail::convertNumber(scan, b, scan.end, false, fast);
+  const char* rb = text[0] == '+' ? b + 1 : b;
+  const auto r = std::from_chars(rb, b + text.size(), ref);
+  const auto ref_st = r.ec == std::errc::result_out_of_range ? detail::NumStatus::Range
+                      : r.ec == std::errc() && r.ptr == b + text.size() ? detail::NumStatus::Ok
+                                                                         : detail::NumStatus::Invalid;
+  if (st != ref_st) return ::testing::AssertionFailure() << text << ": status " << int(st) << " vs " << int(ref_st);
+  if (st == detail::NumStatus::Ok && std::memcmp(&fast, &ref, sizeof fast) != 0)
+    return ::testing::AssertionFailure() << text << ": " << fast << " instead of " << ref;
+  return ::testing::AssertionSuccess();
 }
-#endif
+
+std::string printed(const char* fmt, int prec, double v) {
+  char t[128];
+  const int n = std::snprintf(t, sizeof t, fmt, prec, v);
+  return std::string(t, static_cast<std::size_t>(n));
+}
+
+}  // namespace
+
+// The table of powers of five and the exponent formula are checked when they are compiled
+// (static_asserts in import_number.hpp); here the results. Every shape a logger prints, over
+// the whole range of doubles: %g and %e with 1-19 significant digits, signs, 'E' and '+'
+// exponents, subnormals and the ends of the range (these go to std::from_chars); 20-25 digit
+// mantissas (the truncation w and w + 1); exact midpoints between two doubles (integers above
+// 2^53, n + 1/2, n + 1/4 + 1/8 ...) and the decimals one unit of the last digit beside them,
+// where a product that cannot decide must hand over to std::from_chars.
+TEST(ImportNumbers, EiselLemireEqualsFromCharsOnEveryShape) {
+  std::mt19937_64 rng(314);
+  std::uniform_int_distribution<int> prec(0, 18), bexp(-1074, 1023), lead(0, 8), ndig(20, 25), dexp(-60, 60);
+  const char* fmts[] = {"%.*g", "%.*e", "%.*E", "%+.*e"};
+  long long bad = 0;
+  auto check = [&](const std::string& t) {
+    auto r = convertsAsFromChars(t);
+    if (!r && ++bad <= 10) ADD_FAILURE() << r.message();
+  };
+  for (int i = 0; i < 1500000; ++i) {  // random doubles over the whole range
+    double v = std::ldexp(1.0 + static_cast<double>(rng() >> 12) * 0x1p-52, bexp(rng));
+    if (rng() & 1) v = -v;
+    check(printed(fmts[i % 4], prec(rng) + (i % 4 == 0 ? 1 : 0), v));
+  }
+  for (int i = 0; i < 300000; ++i) {  // subnormals and the ends of the range
+    const double v = i % 3 == 0   ? std::ldexp(static_cast<double>(rng() % (1ull << 52)), -1074)
+                     : i % 3 == 1 ? std::numeric_limits<double>::max() * (1.0 - static_cast<double>(rng() % 1000) * 1e-17)
+                                  : std::numeric_limits<double>::min() * (1.0 + static_cast<double>(rng() % 1000) * 1e-3);
+    check(printed("%.*g", 1 + prec(rng), v));
+  }
+  for (int i = 0; i < 500000; ++i) {  // 20-25 significant digits, leading zeros
+    std::string t = rng() & 1 ? "-" : "";
+    const int nd = ndig(rng), point = static_cast<int>(rng() % static_cast<unsigned>(nd + 1));
+    if (point == 0) {
+      t += "0.";
+      t.append(static_cast<std::size_t>(lead(rng)), '0');
+    }
+    for (int d = 0; d < nd; ++d) {
+      if (d == point && point > 0) t += '.';
+      t += static_cast<char>('0' + (d == 0 ? 1 + rng() % 9 : rng() % 10));
+    }
+    if (rng() & 1) {
+      t += 'e';
+      t += std::to_string(dexp(rng));
+    }
+    check(t);
+  }
+  for (int i = 0; i < 600000; ++i) {  // midpoints between two doubles, exact and one digit beside
+    const int k = static_cast<int>(rng() % 14);  // spacing 2^(k-3): x.125 .. 1024
+    const double d = std::ldexp(1.0 + static_cast<double>(rng() >> 12) * 0x1p-52, 52 + k - 3);
+    if (d >= 1e19) continue;
+    const long double mid = (static_cast<long double>(d) + static_cast<long double>(std::nextafter(d, 2 * d))) / 2;
+    char t[64];
+    std::snprintf(t, sizeof t, "%.4Lf", mid);  // exact: 2^-4 divides every midpoint here
+    std::string s = t;
+    while (s.back() == '0') s.pop_back();
+    if (s.back() == '.') s.pop_back();
+    const std::size_t digits = s.size() - (s.find('.') != std::string::npos ? 1 : 0);
+    if (digits > 19) s.resize(s.size() - (digits - 19));  // a 19-digit decimal beside the midpoint
+    check(s);
+    std::string up = s;  // one unit of the last digit above
+    for (std::size_t c = up.size(); c-- > 0;) {
+      if (up[c] == '.') continue;
+      if (up[c] < '9') {
+        ++up[c];
+        break;
+      }
+      up[c] = '0';
+      if (c == 0) up.insert(up.begin(), '1');
+    }
+    check(up);
+    std::string neg = "-";
+    neg += s;
+    neg += "e-";
+    neg += std::to_string(rng() % 3);
+    check(neg);
+  }
+  EXPECT_EQ(bad, 0);
+}
+
+// The fast path decides nearly every number itself: of a million %.17g doubles (the round-trip
+// form) fewer than one in a thousand are left to std::from_chars.
+TEST(ImportNumbers, EiselLemireDecidesNearlyAllRoundTripNumbers) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> mag(-20.0, 20.0);
+  int undecided = 0;
+  for (int i = 0; i < 1000000; ++i) {
+    const double v = std::pow(10.0, mag(rng));
+    const std::string t = printed("%.*g", 17, v);
+    const auto scan = detail::scanNumberBytes(t.data(), t.data() + t.size(), '.');
+    ASSERT_TRUE(scan.ok && scan.sig_digits <= 19) << t;
+    double out = 0;
+    if (!detail::eiselLemire(scan.mant, scan.exp10, false, out)) ++undecided;
+    else ASSERT_EQ(out, v) << t;
+  }
+  EXPECT_LT(undecided, 1000);
+  // an exact midpoint is never decided by the product: 2^53 + 1 and 2^53 + 3 (ties to even,
+  // down and up), 0.5 + 2^-54 written out in full is longer than 19 digits
+  double out = 0;
+  EXPECT_FALSE(detail::eiselLemire(9007199254740993ull, 0, false, out));
+  EXPECT_FALSE(detail::eiselLemire(9007199254740995ull, 0, true, out));
+  EXPECT_TRUE(convertsAsFromChars("9007199254740993"));
+  EXPECT_TRUE(convertsAsFromChars("-9007199254740995"));
+  EXPECT_TRUE(convertsAsFromChars("1.00000000000000011102230246251565404236316680908203125"));
+  ASSERT_TRUE(detail::eiselLemire(9007199254740994ull, 0, false, out));
+  EXPECT_EQ(out, 9007199254740994.0);
+}
