@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "scratch_dir.hpp"
+
 namespace allanite::test {
 
 struct CliResult {
@@ -33,8 +35,7 @@ inline std::string slurp(const std::filesystem::path& p) {
 inline CliResult runCli(const std::vector<std::string>& args, const std::vector<std::string>& extra_env = {}) {
   namespace fs = std::filesystem;
   static int counter = 0;
-  const fs::path dir = fs::temp_directory_path() / ("allanite-cli-test-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const fs::path dir = scratchDir("allanite-cli-test");
   const fs::path out_path = dir / ("out" + std::to_string(counter) + ".txt");
   const fs::path err_path = dir / ("err" + std::to_string(counter++) + ".txt");
 

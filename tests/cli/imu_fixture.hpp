@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "allanite/simulate.hpp"
+#include "scratch_dir.hpp"
 
 namespace allanite::test {
 
@@ -20,13 +21,6 @@ struct ImuTruth {
   double rate_hz = 100.0;
   double duration_s = 2000.0;
 };
-
-// A scratch folder per test process, e.g. /tmp/allanite-report-test-1234.
-inline std::filesystem::path scratchDir(const std::string& prefix) {
-  std::filesystem::path p = std::filesystem::temp_directory_path() / (prefix + "-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(p);
-  return p;
-}
 
 // Writes the log and returns false on failure. accel_k = 0 gives an accelerometer without random walk.
 inline bool writeImuLog(const std::filesystem::path& path, const ImuTruth& t, std::uint64_t seed = 5) {

@@ -15,8 +15,7 @@ using allanite::test::slurp;
 
 namespace {
 std::string tmp(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("allanite-analyze-test-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const auto dir = allanite::test::scratchDir("allanite-analyze-test");
   return (dir / name).string();
 }
 

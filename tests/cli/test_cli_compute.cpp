@@ -18,9 +18,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path tempDir() {
-  const fs::path d = fs::temp_directory_path() / ("allanite-compute-test-" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
+  return allanite::test::scratchDir("allanite-compute-test");
 }
 
 fs::path writeFile(const std::string& name, const std::string& text) {

@@ -21,7 +21,7 @@ bool has(const std::string& text, const std::string& part) { return text.find(pa
 
 // 120 s at 100 Hz; after 51 s the sensor turns about z for 3 s (30 deg/s).
 std::string writeMovingLog() {
-  const auto path = std::filesystem::temp_directory_path() / "allanite_cli_motion.csv";
+  const auto path = allanite::test::scratchDir("allanite-motion-test") / "moving.csv";
   allanite::SimulationSpec spec;
   spec.duration_s = 120.0;
   spec.axes = {"gyro_x", "gyro_y", "gyro_z"};

@@ -11,8 +11,7 @@ using allanite::test::slurp;
 
 namespace {
 std::string tmp(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("allanite-sim-test-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const auto dir = allanite::test::scratchDir("allanite-sim-test");
   return (dir / name).string();
 }
 std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }

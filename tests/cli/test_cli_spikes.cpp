@@ -22,8 +22,7 @@ namespace {
 // 20000 samples of N(0, 0.35) on "x" with spikes on lines 1003 and 15003 (data from line 2), and
 // heavy-tailed noise on "y" (12 % of the samples 20 times wider).
 fs::path spikyLog() {
-  const fs::path d = fs::temp_directory_path() / ("allanite-spikes-test-" + std::to_string(::getpid()));
-  fs::create_directories(d);
+  const fs::path d = allanite::test::scratchDir("allanite-spikes-test");
   const fs::path p = d / "spiky.csv";
   std::mt19937_64 rng(3);
   std::normal_distribution<double> n(0.0, 1.0);

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "no_threads.hpp"
+#include "scratch_dir.hpp"
 
 namespace fs = std::filesystem;
 
@@ -23,8 +24,7 @@ namespace {
 // 2.2 M samples of one axis: columns and a phase buffer over 16 MiB, more than 2^20 rows, so
 // that every helper would start a thread of its own.
 fs::path bigFile() {
-  const fs::path dir = fs::temp_directory_path() / ("allanite-threads-test-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const fs::path dir = allanite::test::scratchDir("allanite-threads-test");
   const fs::path p = dir / "big.csv";
   std::mt19937_64 rng(5);
   std::normal_distribution<double> g(0.0, 1e-3);
