@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "cli_analyze_options.hpp"
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <utility>
@@ -27,7 +28,8 @@ const char* analyzeOptionsHelp(bool with_no_fit) {
       "  --fit-range R     auto (default: the band-limited short-tau end of each curve is left out), all,\n"
       "                    or A:B in s (A may be 'start', B 'end')\n"
       "  --region T=A:B    fit term T to the taus in [A, B] s only; A may be 'start', B 'end' (repeatable)\n"
-      "  --alpha A         confidence-interval level 1-A of the run-to-run mean (default 0.05)\n";
+      "  --alpha A         confidence-interval level 1-A of the run-to-run mean (default 0.05)\n"
+      "  --threads N       threads for the statistics and the axes' fits, at most N (default: all cores)\n";
   static const std::string with = base + "  --no-fit          curves only\n";
   return with_no_fit ? with.c_str() : base.c_str();
 }
@@ -94,6 +96,11 @@ Result<AnalysisSettings> takeAnalysisSettings(Args& args, bool allow_no_fit) {
     auto a = parseDouble(*v);
     if (!a || !(*a > 0.0 && *a < 1.0)) return Error::usage("--alpha must lie in (0, 1) (got '" + *v + "')");
     s.alpha = *a;
+  }
+  if (auto v = args.value("--threads")) {
+    auto t = parseDouble(*v);
+    if (!t || *t < 1 || *t > 256 || *t != std::floor(*t)) return Error::usage("--threads must be an integer in 1..256 (got '" + *v + "')");
+    s.curves.threads = static_cast<int>(*t);
   }
   if (args.missingValue()) return Error::usage(args.missingValueName() + " needs a value");
   if (auto ok = s.validate(); !ok) return ok.error();

@@ -60,6 +60,7 @@ bool takeAnalysisOptions(Args& args, ImportOptions& import, AnalysisSettings& se
   }
   import = std::move(*i);
   settings = std::move(*s);
+  if (settings.curves.threads > 0) import.threads = settings.curves.threads;  // no thread beyond --threads
   return true;
 }
 

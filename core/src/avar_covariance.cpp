@@ -123,7 +123,11 @@ const Eigen::MatrixXd& AvarCovariance::pair(int k, int l) const {
 }
 
 Eigen::MatrixXd AvarCovariance::integrate(const Eigen::VectorXd& weight) const {
-  const Eigen::MatrixXd gw = weight.cwiseMax(0.0).cwiseSqrt().asDiagonal() * gain_;
+  // The F x n weighted gains (a few MB for a long record) in a buffer of this thread, reused:
+  // a fresh one per call costs its page faults (every GLS step of a Gauss-Markov fit calls this).
+  thread_local Eigen::MatrixXd gw;
+  gw.resize(gain_.rows(), gain_.cols());
+  gw.noalias() = weight.cwiseMax(0.0).cwiseSqrt().asDiagonal() * gain_;
   Eigen::MatrixXd P = Eigen::MatrixXd::Zero(size(), size());
   P.selfadjointView<Eigen::Lower>().rankUpdate(gw.transpose());
   Eigen::MatrixXd full = P.selfadjointView<Eigen::Lower>();

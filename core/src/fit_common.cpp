@@ -113,12 +113,22 @@ Eigen::VectorXd solveNonNegative(const Eigen::MatrixXd& A, const Eigen::VectorXd
   // sqrt(w) A (the normal equations would square its condition number, ~1e6 for five terms).
   bool symmetric = true;
   for (Eigen::Index j = 1; j < p && symmetric; ++j) symmetric = W.col(j) == W.col(0);
+  // One QR of the whole (n x p) system, sqrt(w) A = Q R: every subset's problem
+  // min |sqrt(w) y - sqrt(w) A_S x|^2 is then min |Q^T sqrt(w) y - R_S x|^2 plus a constant, a
+  // p x k problem (R_S: R's columns S). The same solutions as a QR of each n x k subset
+  // (Q is orthogonal), at 2^p tiny factorisations instead of 2^p of the n rows.
   Eigen::MatrixXd As;
   Eigen::VectorXd ys;
   if (symmetric) {
     const Eigen::VectorXd sw = W.col(0).cwiseMax(0.0).cwiseSqrt();
     As = sw.asDiagonal() * A * s.scale.asDiagonal();
     ys = sw.cwiseProduct(y);
+    if (As.rows() > p) {
+      const Eigen::HouseholderQR<Eigen::MatrixXd> full(As);
+      const Eigen::VectorXd z = full.householderQ().adjoint() * ys;
+      As = full.matrixQR().topRows(p).triangularView<Eigen::Upper>();
+      ys = z.head(p);
+    }
   }
   double best_cost = std::numeric_limits<double>::infinity();
   bool best_kkt = false;

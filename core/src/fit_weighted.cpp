@@ -25,10 +25,32 @@ struct Pass {
   double cost = 0.0;
 };
 
-Pass solveAt(const FitProblem& prob, const std::vector<int>& params, double gm_time, const Whitener& w,
-             const Eigen::VectorXd& yw, const Eigen::MatrixXd& mask, bool regions) {
-  const Eigen::MatrixXd A = basisMatrix(prob, params, gm_time);
-  const Eigen::MatrixXd Aw = w.apply(A);
+// The basis of one reweighting step and its whitened form. The power-law columns do not depend
+// on the extra term's time scale: a search over it re-evaluates and whitens that one column per
+// trial (n^2) instead of every column (n^2 p).
+struct StepBasis {
+  StepBasis(const FitProblem& prob, const std::vector<int>& params, const Whitener& w, double gm_time)
+      : A(basisMatrix(prob, params, gm_time)), Aw(w.apply(A)), time(gm_time) {
+    const auto it = std::find(params.begin(), params.end(), kParamMarkovSigma);
+    if (it != params.end()) extra = static_cast<Eigen::Index>(it - params.begin());
+  }
+  void at(const FitProblem& prob, const Whitener& w, double gm_time) {
+    if (extra < 0 || gm_time == time) return;
+    for (Eigen::Index i = 0; i < A.rows(); ++i)
+      A(i, extra) = basisValue(prob, kParamMarkovSigma, prob.tau[static_cast<std::size_t>(i)], gm_time);
+    Aw.col(extra) = w.apply(A.col(extra));
+    time = gm_time;
+  }
+  Eigen::MatrixXd A, Aw;
+  Eigen::Index extra = -1;
+  double time;
+};
+
+Pass solveAt(const FitProblem& prob, double gm_time, const Whitener& w, const Eigen::VectorXd& yw,
+             const Eigen::MatrixXd& mask, bool regions, StepBasis& basis) {
+  basis.at(prob, w, gm_time);
+  const Eigen::MatrixXd& A = basis.A;
+  const Eigen::MatrixXd& Aw = basis.Aw;
   if (regions) {
     // Per-term regions: each coefficient's equation sees its own points only, weighted by
     // 1/var_i (a full C^-1 would mix in the points outside the region); the covariance is the
@@ -47,29 +69,48 @@ Pass solveAt(const FitProblem& prob, const std::vector<int>& params, double gm_t
   return out;
 }
 
+// Grid points either side of the current period that a sinusoid's reweighting step searches
+// (40 per decade: +-15 % in f). A step changes the weights only, which moves the cost's minimum
+// within its lobe alignment; the whole grid is searched at the first step and checked again at
+// convergence (solveWeighted).
+constexpr std::ptrdiff_t kSinWindow = 6;
+
 // The correlation time minimising the GLS cost at a fixed covariance: a log grid (first pass)
-// or a bracket of 3x around the current value, then golden section in log T.
+// or a bracket of 3x around the current value, then golden section in log T. *cost: the cost
+// at the returned time.
 double searchMarkovTime(const FitProblem& prob, const std::vector<int>& params, double current, bool grid,
-                        const Whitener& w, const Eigen::VectorXd& yw, const Eigen::MatrixXd& mask, bool regions) {
+                        const Whitener& w, const Eigen::VectorXd& yw, const Eigen::MatrixXd& mask, bool regions,
+                        double* cost = nullptr) {
   const double t_lo = prob.clampMarkovTime(prob.tau.front() / 10.0);
   const double t_hi = prob.clampMarkovTime(prob.tau.back() * 10.0);
-  auto f = [&](double lt) { return solveAt(prob, params, std::exp(lt), w, yw, mask, regions).cost; };
+  StepBasis basis(prob, params, w, current);
+  auto f = [&](double lt) { return solveAt(prob, std::exp(lt), w, yw, mask, regions, basis).cost; };
   double lo = std::log(std::max(t_lo, current / 3.0)), hi = std::log(std::min(t_hi, current * 3.0));
   // A sinusoid's cost is multimodal in its period (one minimum per alignment of its lobes with
-  // the data's): the whole grid at every step, then golden section between the best's neighbours.
+  // the data's): the grid (whole, or the window around the current period), then golden section
+  // between the best's neighbours.
   if (grid || prob.options.sinusoid) {
     const auto g = markovTimeGrid(prob);
+    std::ptrdiff_t first = 0, last = static_cast<std::ptrdiff_t>(g.size()) - 1;
+    if (!grid) {
+      const auto near = std::lower_bound(g.begin(), g.end(), current) - g.begin();
+      first = std::max<std::ptrdiff_t>(0, near - kSinWindow);
+      last = std::min<std::ptrdiff_t>(last, near + kSinWindow);
+    }
     double best = std::numeric_limits<double>::infinity();
-    std::size_t k_best = 0;
-    for (std::size_t k = 0; k < g.size(); ++k)
-      if (const double c = f(std::log(g[k])); c < best) {
+    std::ptrdiff_t k_best = first;
+    for (std::ptrdiff_t k = first; k <= last; ++k)
+      if (const double c = f(std::log(g[static_cast<std::size_t>(k)])); c < best) {
         best = c;
         k_best = k;
       }
-    lo = std::log(g[k_best == 0 ? 0 : k_best - 1]);
-    hi = std::log(g[std::min(g.size() - 1, k_best + 1)]);
+    lo = std::log(g[static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, k_best - 1))]);
+    hi = std::log(g[static_cast<std::size_t>(std::min<std::ptrdiff_t>(static_cast<std::ptrdiff_t>(g.size()) - 1, k_best + 1))]);
   }
-  if (!(hi > lo)) return current;
+  if (!(hi > lo)) {
+    if (cost) *cost = f(std::log(current));
+    return current;
+  }
   const double gr = 0.5 * (std::sqrt(5.0) - 1.0);
   double x1 = hi - gr * (hi - lo), x2 = lo + gr * (hi - lo), f1 = f(x1), f2 = f(x2);
   for (int it = 0; it < 30; ++it) {
@@ -79,7 +120,9 @@ double searchMarkovTime(const FitProblem& prob, const std::vector<int>& params, 
       lo = x1; x1 = x2; f1 = f2; x2 = lo + gr * (hi - lo); f2 = f(x2);
     }
   }
-  return std::clamp(std::exp(0.5 * (lo + hi)), t_lo, t_hi);
+  const double t = std::clamp(std::exp(0.5 * (lo + hi)), t_lo, t_hi);
+  if (cost) *cost = f(std::log(t));
+  return t;
 }
 
 // The running median of y over five neighbouring taus (y is in tau order): the start weights
@@ -117,7 +160,8 @@ FitSolution solveWeighted(const FitProblem& prob, const std::vector<int>& params
     const Whitener w0(C0);
     const Eigen::VectorXd yw0 = w0.apply(y);
     if (has_gm) gm_time = searchMarkovTime(prob, params, gm_time, true, w0, yw0, mask, regions);
-    s.theta = solveAt(prob, params, gm_time, w0, yw0, mask, regions).theta;
+    StepBasis basis(prob, params, w0, gm_time);
+    s.theta = solveAt(prob, gm_time, w0, yw0, mask, regions, basis).theta;
   }
   // Iterated GLS: the covariance follows the model.
   int max_it = std::min(prob.options.max_iterations, 40);
@@ -126,6 +170,10 @@ FitSolution solveWeighted(const FitProblem& prob, const std::vector<int>& params
   // is far inside any sigma, and the fixed point converges only linearly.
   const double tol = std::max(prob.options.tolerance, 1e-5);
   double last_change = std::numeric_limits<double>::infinity();
+  // A sinusoid's later steps search a window around the current period: at convergence the whole
+  // grid is searched once more under the final covariance, and a better lobe alignment elsewhere
+  // restarts the iteration from it (once).
+  bool sin_checked = !prob.options.sinusoid || !has_gm;
   for (int it = 0; it < max_it; ++it) {
     if (!reportProgress(prob.progress, 0.5)) {
       s.cancelled = true;
@@ -135,13 +183,27 @@ FitSolution solveWeighted(const FitProblem& prob, const std::vector<int>& params
     const Eigen::VectorXd yw = w.apply(y);
     double next_time = gm_time;
     if (has_gm) next_time = searchMarkovTime(prob, params, gm_time, it == 0, w, yw, mask, regions);
-    const Eigen::VectorXd next = solveAt(prob, params, next_time, w, yw, mask, regions).theta;
+    StepBasis basis(prob, params, w, next_time);
+    const Eigen::VectorXd next = solveAt(prob, next_time, w, yw, mask, regions, basis).theta;
     ++s.iterations;
     double change = relativeChange(next, s.theta);
     if (has_gm) change = std::max(change, std::abs(std::log(next_time / gm_time)));
     if (change <= tol) {
       s.theta = next;
       gm_time = next_time;
+      if (!sin_checked) {
+        sin_checked = true;
+        const Whitener wf(dataCovariance(prob, params, s.theta, gm_time));
+        const Eigen::VectorXd ywf = wf.apply(y);
+        double here = 0.0, there = 0.0;
+        (void)searchMarkovTime(prob, params, gm_time, false, wf, ywf, mask, regions, &here);
+        const double elsewhere = searchMarkovTime(prob, params, gm_time, true, wf, ywf, mask, regions, &there);
+        if (there < here * (1.0 - 1e-9) && std::abs(std::log(elsewhere / gm_time)) > 1e-6) {
+          gm_time = elsewhere;
+          last_change = std::numeric_limits<double>::infinity();
+          continue;
+        }
+      }
       s.converged = true;
       break;
     }

@@ -4,10 +4,15 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
-#include <optional>
+#include <atomic>
 #include <cmath>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <optional>
 #include <span>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "allanite/bias.hpp"
@@ -382,6 +387,50 @@ Result<AnalysisRecord> computeCurves(const Session& session, const AnalysisSetti
 
 namespace {
 
+// Runs job(i) for every i < count on up to `threads` threads, this one included (0: the
+// hardware's, at most 8; 1: this thread only). The axes' fits are independent and each is a
+// few to a few hundred milliseconds (model selection). `progress(done)` is called from this
+// thread only, after each job it ran; when it returns false no further job starts and the
+// result is false. An exception of a job is rethrown here after every thread has stopped.
+bool forEachParallel(std::size_t count, int threads, const std::function<void(std::size_t)>& job,
+                     const std::function<bool(std::size_t)>& progress) {
+  unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  std::size_t workers = threads > 0 ? static_cast<std::size_t>(threads) : std::min<std::size_t>(hw, 8);
+  workers = std::max<std::size_t>(1, std::min(workers, count));
+  std::atomic<std::size_t> next{0}, done{0};
+  std::atomic<bool> stop{false};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  auto take = [&]() -> bool {
+    const std::size_t i = next.fetch_add(1);
+    if (i >= count || stop) return false;
+    try {
+      job(i);
+    } catch (...) {
+      std::lock_guard lock(failure_mutex);
+      if (!failure) failure = std::current_exception();
+      stop = true;
+    }
+    done.fetch_add(1);
+    return true;
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t w = 1; w < workers; ++w)
+    pool.emplace_back([&] {
+      while (take()) {
+      }
+    });
+  bool ok = true;
+  while (take())
+    if (progress && !progress(done.load())) {
+      ok = false;
+      stop = true;
+    }
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  return ok;
+}
+
 // The pooled fit of one axis over its runs (two or more with a fit), into sm.pooled.
 void pooledFit(const AnalysisRecord& rec, const std::vector<std::optional<FitResult>>& fits, const AnalysisSettings& s,
                AxisSummary& sm) {
@@ -433,17 +482,29 @@ Status fitRecord(AnalysisRecord& rec, const AnalysisSettings& settings, const Pr
   rec.tables.clear();
   const std::size_t total = std::max<std::size_t>(1, rec.axes.size());
   std::vector<std::optional<FitResult>> fits(rec.axes.size());  // for the pooled fits' test
-  for (std::size_t i = 0; i < rec.axes.size(); ++i) {
-    AxisRecord& a = rec.axes[i];
+  for (AxisRecord& a : rec.axes) {
     clearAxisFit(a);
-    if (!s.fits()) {
-      if (s.do_fit) a.fit_error = "the noise model needs ADEV, OADEV or TOTDEV";
-      continue;
-    }
+    if (!s.fits() && s.do_fit) a.fit_error = "the noise model needs ADEV, OADEV or TOTDEV";
+  }
+  // The axes' fits on the worker threads, then filled in in axis order.
+  std::vector<FitRange> ranges(rec.axes.size());
+  std::vector<std::optional<Result<AxisFit>>> results(rec.axes.size());
+  if (s.fits()) {
+    const bool finished = forEachParallel(
+        rec.axes.size(), s.curves.threads,
+        [&](std::size_t i) {
+          const AxisRecord& a = rec.axes[i];
+          const FitOptions fo = curveFitOptions(a.curve, a.axis, a.unit, s, &ranges[i]);
+          results[i] = fitAxis(a.curve, fo, ranges[i], s.select_terms);
+        },
+        [&](std::size_t done) { return reportProgress(progress, 0.9 * static_cast<double>(done) / static_cast<double>(total)); });
+    if (!finished) return Error::cancelled();
+  }
+  for (std::size_t i = 0; i < rec.axes.size() && s.fits(); ++i) {
+    AxisRecord& a = rec.axes[i];
     const std::string who = a.run + " / " + a.axis + ": ";
-    FitRange range;
-    const FitOptions fo = curveFitOptions(a.curve, a.axis, a.unit, s, &range);
-    auto chosen = fitAxis(a.curve, fo, range, s.select_terms);
+    const FitRange& range = ranges[i];
+    Result<AxisFit>& chosen = *results[i];
     if (!chosen) {
       if (chosen.error().code == ErrorCode::Cancelled) return chosen.error();
       a.fit_error = chosen.error().message;
@@ -477,14 +538,18 @@ Status fitRecord(AnalysisRecord& rec, const AnalysisSettings& settings, const Pr
     a.fit_fallback = chosen->fallback;
     fits[i] = std::move(chosen->fit);
     for (const auto& w : fits[i]->warnings) rec.notes.push_back(who + w);
-    if (!reportProgress(progress, static_cast<double>(i + 1) / static_cast<double>(total))) return Error::cancelled();
   }
   if (!s.fits()) {
     if (s.do_fit) rec.notes.push_back("no noise-model fit: the noise model needs ADEV, OADEV or TOTDEV");
     return Ok{};
   }
   rec.summary = runToRunSummary(rec.axes, s.fit, s.alpha);
-  for (AxisSummary& sm : rec.summary) pooledFit(rec, fits, s, sm);
+  if (!forEachParallel(
+          rec.summary.size(), s.curves.threads, [&](std::size_t k) { pooledFit(rec, fits, s, rec.summary[k]); },
+          [&](std::size_t done) {
+            return reportProgress(progress, 0.9 + 0.1 * static_cast<double>(done) / static_cast<double>(rec.summary.size()));
+          }))
+    return Error::cancelled();
   // One run-to-run table per quantity: gyro and accel axes never share a row's unit.
   std::vector<std::string> units;
   for (const auto& sm : rec.summary)
