@@ -197,6 +197,21 @@ Result<BiasAccuracy> biasAccuracy(const FitResult& fit) {
       r->note = "sigma_min = " + formatNumber(r->sigma_min, 3) + " lies outside the 95 % interval of the measured floor; " +
                 empirical;
   }
+  if (const auto& sin = fit.model.sinusoid; sin && sin->amplitude > 0.0 && sin->frequency > 0.0) {
+    // tau_opt and sigma_min are those of the noise: a sinusoid's Allan variance has nulls at
+    // tau = k/f, which are no optimum to average to, and its envelope (A / (pi f tau))^2 bounds
+    // what it adds at tau_opt.
+    std::string said = "the sinusoid (A = " + formatNumber(sin->amplitude, 3) + ", f = " + formatNumber(sin->frequency, 4) +
+                       " Hz) is left out of tau_opt and sigma_min";
+    if (r->has_minimum && r->tau_opt > 0.0 && r->var_min > 0.0) {
+      const double env = sin->amplitude / (std::numbers::pi * sin->frequency * r->tau_opt);
+      said += ": at tau_opt it adds at most (A / (pi f tau_opt))^2 = " + formatNumber(env * env, 3) + ", " +
+              formatNumber(100.0 * env * env / r->var_min, 2) + " % of sigma^2_min";
+    } else {
+      said += ": its Allan variance falls as (A / (pi f tau))^2 beyond tau = 1/f = " + formatNumber(1.0 / sin->frequency, 3) + " s";
+    }
+    r->note += (r->note.empty() ? "" : "; ") + said;
+  }
   return r;
 }
 

@@ -142,7 +142,7 @@ bool preferred(const FitResult& a, const FitResult& b, double margin = 0.0) {
   return selectionCriterion(a) < selectionCriterion(b) - margin;
 }
 
-Result<AxisFit> fitAxis(std::span<const DevPoint> curve, const FitOptions& fo, const FitRange& range, bool select) {
+Result<AxisFit> fitAxisTerms(std::span<const DevPoint> curve, const FitOptions& fo, const FitRange& range, bool select) {
   auto base = fitTerms(curve, fo, range);
   if (!base) return base;
   const bool regions = std::any_of(fo.regions.begin(), fo.regions.end(), [](const auto& r) { return r.has_value(); });
@@ -258,6 +258,66 @@ Result<AxisFit> fitAxis(std::span<const DevPoint> curve, const FitOptions& fo, c
   current.selection = "model " + candidateLine(current) + " chosen by stepwise selection (adequate first, then a BIC = χ² + k ln n lower by more than 6)" +
                       (others.empty() ? std::string() : "; also tried: " + others);
   return current;
+}
+
+// Model-form uncertainty from the fitted range. A GLS sigma says how well the data determine a
+// coefficient if the model is right; on a real sensor the short-tau end of the range is where a
+// misspecification (the filter's tail, a hump) pulls hardest, because those points have the most
+// edf. So the chosen set is refitted without the first octave of the range. Under the model
+// both fits are consistent and the full one efficient, so the shift d = c_sub - c_full has
+// variance sigma_sub^2 - sigma_full^2 (Hausman 1978); a shift beyond 2 of its sigmas is the
+// model's, not the noise's, and it is added to the coefficients' covariance (d d^T over the
+// terms that moved), with a warning naming it. The derived figures (tau_opt, sigma_min) take it
+// through the covariance. The variance of d is floored at 1 % of sigma_full^2: a coefficient the
+// dropped points hardly inform (K, R) moves little either way.
+void addRangeShift(std::span<const DevPoint> curve, const FitOptions& fo, FitResult& fit) {
+  const bool regions = std::any_of(fo.regions.begin(), fo.regions.end(), [](const auto& r) { return r.has_value(); });
+  if (fo.method != FitMethod::Weighted || regions || !(fit.tau_first > 0.0)) return;
+  FitOptions sub = fo;
+  sub.range.tau_min = 2.0 * fit.tau_first;
+  int left = 0;
+  for (std::size_t i = 0; i < curve.size() && i < fit.used.size(); ++i) left += fit.used[i] && curve[i].tau >= sub.range.tau_min ? 1 : 0;
+  const int params = identifiedParameters(fit);
+  if (params == 0 || left < params + 4) return;
+  auto alt = fitNoiseModel(curve, sub);
+  if (!alt) return;
+  Eigen::VectorXd d = Eigen::VectorXd::Zero(kNumFitParams);
+  std::string moved;
+  for (int j = 0; j < kNumTerms; ++j) {
+    const Coefficient& a = fit.coefficients[static_cast<std::size_t>(j)];
+    const Coefficient& b = alt->coefficients[static_cast<std::size_t>(j)];
+    if (!a.identified || !b.identified || !(a.value > 0.0)) continue;
+    const double shift = b.value - a.value;
+    const double var = std::max(b.sigma * b.sigma - a.sigma * a.sigma, 0.01 * a.sigma * a.sigma);
+    if (!(shift * shift > 4.0 * var)) continue;
+    d(j) = shift;
+    moved += std::string(moved.empty() ? "" : ", ") + std::string(termName(static_cast<Term>(j))) + " by " +
+             formatNumber(100.0 * shift / a.value, 2) + " % (" + formatNumber(std::abs(shift) / std::sqrt(var), 2) + "σ)";
+  }
+  if (moved.empty()) return;
+  fit.covariance += d * d.transpose();
+  for (int j = 0; j < kNumTerms; ++j) {
+    if (d(j) == 0.0) continue;
+    Coefficient& c = fit.coefficients[static_cast<std::size_t>(j)];
+    c.sigma = std::sqrt(fit.covariance(j, j));
+    const double th = c.value * c.value, sth = 2.0 * c.value * c.sigma, k = fo.interval_sigmas;
+    c.ci_low = std::sqrt(std::max(0.0, th - k * sth));
+    c.ci_high = std::sqrt(th + k * sth);
+  }
+  for (int a = 0; a < kNumFitParams; ++a)
+    for (int b = 0; b < kNumFitParams; ++b) {
+      const double n = std::sqrt(fit.covariance(a, a) * fit.covariance(b, b));
+      fit.correlation(a, b) = a == b ? (fit.covariance(a, a) > 0.0 ? 1.0 : 0.0) : (n > 0.0 ? fit.covariance(a, b) / n : 0.0);
+    }
+  fit.sigma_kind += "; plus the shift when the first octave of the fitted range is left out";
+  fit.warnings.push_back("model form: without the first octave of the fitted range (tau < " + formatNumber(sub.range.tau_min, 3) +
+                         " s) " + moved + " move beyond their sigmas; that shift is added to their uncertainty");
+}
+
+Result<AxisFit> fitAxis(std::span<const DevPoint> curve, const FitOptions& fo, const FitRange& range, bool select) {
+  auto chosen = fitAxisTerms(curve, fo, range, select);
+  if (chosen) addRangeShift(curve, chosen->options, chosen->fit);
+  return chosen;
 }
 
 // The runs' curves averaged point by point (the same m on every run): sigma^2 weighted by each

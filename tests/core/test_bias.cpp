@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "allanite/bias.hpp"
+#include "allanite/text_format.hpp"
 
 using namespace allanite;
 
@@ -132,6 +133,35 @@ TEST(Bias, FitLowerBoundWhenKIsNotIdentified) {
   ASSERT_TRUE(a.ok());
   EXPECT_FALSE(a->has_minimum);
   EXPECT_NEAR(a->tau_opt_lower_bound, std::sqrt(3.0) * 1e-3 / 6e-6, 1e-3);
+}
+
+// A sinusoid in the model is left out of tau_opt and sigma_min, and the note says so with its
+// envelope at tau_opt: (A / (pi f tau_opt))^2 against sigma^2_min.
+TEST(Bias, ASinusoidIsNamedWithItsBoundAtTauOpt) {
+  FitResult f;
+  f.model = nbk(1e-3, 4e-4, 2e-5);
+  auto plain = biasAccuracy(f);
+  ASSERT_TRUE(plain.ok());
+  EXPECT_EQ(plain->note.find("sinusoid"), std::string::npos) << plain->note;
+  f.model.sinusoid = Sinusoid{3e-3, 0.5};
+  auto a = biasAccuracy(f);
+  ASSERT_TRUE(a.ok());
+  ASSERT_TRUE(a->has_minimum);
+  EXPECT_DOUBLE_EQ(a->tau_opt, plain->tau_opt);  // the noise's optimum
+  EXPECT_DOUBLE_EQ(a->var_min, plain->var_min);
+  const double env = 3e-3 / (std::numbers::pi * 0.5 * a->tau_opt);
+  EXPECT_NE(a->note.find("sinusoid"), std::string::npos) << a->note;
+  EXPECT_NE(a->note.find(formatNumber(env * env, 3)), std::string::npos) << a->note;
+  EXPECT_NE(a->note.find(formatNumber(100.0 * env * env / a->var_min, 2) + " %"), std::string::npos) << a->note;
+  // Without a minimum: where its variance starts to fall.
+  FitResult g;
+  g.model = nbk(1e-3, 4e-4, 0.0);
+  g.model.enabled[termIndex(Term::K)] = false;
+  g.model.sinusoid = Sinusoid{3e-3, 0.5};
+  auto b = biasAccuracy(g);
+  ASSERT_TRUE(b.ok());
+  EXPECT_FALSE(b->has_minimum);
+  EXPECT_NE(b->note.find("beyond tau = 1/f = 2 s"), std::string::npos) << b->note;
 }
 
 // The paper's claim: for white noise plus a random walk, the Allan variance equals the variance

@@ -107,3 +107,80 @@ TEST(PipelineFitRange, BadRangeIsAUsageError) {
   s.fit_range = TauRange{2.0, 1.0};
   EXPECT_FALSE(s.validate().ok());
 }
+
+namespace {
+
+const TermRecord* termOf(const AxisRecord& a, Term t) {
+  for (const auto& r : a.terms)
+    if (r.term == t) return &r;
+  return nullptr;
+}
+
+bool saysModelForm(const AxisRecord& a) {
+  for (const auto& w : a.fit_warnings)
+    if (w.find("model form:") != std::string::npos) return true;
+  return false;
+}
+
+}  // namespace
+
+// Behind a first-order 5 Hz low-pass, the default range starts where the curve has come back to
+// the -1/2 line (about 0.5 s), yet the filter's 1/tau tail still pulls N a few % below its truth,
+// several GLS sigmas (the fit is adequate: no inflation). Refitted without the range's first
+// octave N moves beyond its sigma: the shift joins N's uncertainty, which then covers the truth,
+// and the axis says so.
+TEST(PipelineFitRange, AShiftWithoutTheFirstOctaveJoinsTheSigma) {
+  const Session s = filteredSensor(13);
+  ASSERT_FALSE(s.runs.empty());
+  AnalysisSettings settings;
+  settings.fit.terms = {false, true, false, true, false};  // N, K
+  settings.select_terms = false;
+  auto rec = analyze(s, settings);
+  ASSERT_TRUE(rec.ok()) << rec.error().message;
+  const AxisRecord& a = rec->axes.front();
+  ASSERT_TRUE(a.has_fit) << a.fit_error;
+  const TermRecord* n = termOf(a, Term::N);
+  ASSERT_TRUE(n && n->determined);
+  // The fit alone, on the same curve and range: its sigma does not cover the truth.
+  FitOptions fo = settings.fitOptionsFor(a.axis, a.unit);
+  fo.range = TauRange{a.fit_range.tau_min, a.fit_range.tau_max};
+  auto plain = fitNoiseModel(a.curve, fo);
+  ASSERT_TRUE(plain.ok());
+  const Coefficient& pn = plain->coefficient(Term::N);
+  ASSERT_TRUE(pn.identified);
+  EXPECT_TRUE(a.fit_quality.adequate) << a.fit_quality.reduced_chi2;
+  EXPECT_GT(std::abs(pn.value - 1e-3), 3.0 * pn.sigma) << pn.value << " ± " << pn.sigma;
+  // The pipeline's: the same value, a sigma that now covers the truth, and a warning.
+  EXPECT_DOUBLE_EQ(n->coefficient.value, pn.value);
+  EXPECT_GT(n->sigma, 2.0 * pn.sigma);
+  EXPECT_LT(std::abs(n->coefficient.value - 1e-3), 3.0 * n->sigma) << n->coefficient.value << " ± " << n->sigma;
+  EXPECT_TRUE(saysModelForm(a));
+  EXPECT_NE(a.sigma_kind.find("first octave"), std::string::npos) << a.sigma_kind;
+}
+
+// On the model's own noise (white + random walk, no filter, the default range) the shift is
+// within its sigma: no model-form term is added on most seeds (about 5 % per coefficient expected).
+TEST(PipelineFitRange, NoModelFormTermOnTheModelsOwnNoise) {
+  int said = 0;
+  const int seeds = 6;
+  for (int k = 0; k < seeds; ++k) {
+    SimulationSpec spec;
+    spec.rate_hz = 100.0;
+    spec.duration_s = 3600.0;
+    spec.seed = 40 + static_cast<std::uint64_t>(k);
+    AxisNoise n;
+    n.N = 1e-3;
+    n.K = 2e-6;
+    spec.noise = {n};
+    std::vector<SimulationSpec> runs{spec};
+    auto session = simulateSession("clean", runs);
+    ASSERT_TRUE(session.ok());
+    AnalysisSettings settings;
+    settings.fit.terms = {false, true, false, true, false};
+    settings.select_terms = false;
+    auto rec = analyze(*session, settings);
+    ASSERT_TRUE(rec.ok()) << rec.error().message;
+    said += saysModelForm(rec->axes.front()) ? 1 : 0;
+  }
+  EXPECT_LE(said, 1) << said << " of " << seeds;
+}
