@@ -140,10 +140,9 @@ inline NumScan scanNumberBytes(const char* p, const char* end, char point) {
   static constexpr std::uint64_t kScale[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000};
   NumScan s;
   const char* q = p;
-  if (*q == '+' || *q == '-') {
-    s.negative = *q == '-';
-    ++q;
-  }
+  // the sign without a branch: in logged noise it is a coin toss the predictor cannot learn
+  s.negative = *q == '-';
+  q += static_cast<int>(s.negative) | static_cast<int>(*q == '+');
   std::uint64_t m = 0, v = 0;
   int k = 0, total = 0, lead = 0, z = 0;
   const char* int_begin = q;

@@ -78,6 +78,47 @@ __attribute__((target("avx2"))) long double oadevSquaresAvx2(const double* x, st
   return total;
 }
 
+// oadevSquaresAvx2 for N factors over the same [begin, end) in one loop: factor k's lanes,
+// blocks and tail are exactly those of oadevSquaresAvx2(x, ms[k], begin, end).
+template <int N>
+__attribute__((target("avx2"))) void oadevGroupAvx2(const double* x, const std::int64_t* ms, std::int64_t begin,
+                                                    std::int64_t end, long double* sums) {
+  long double total[N];
+  const double* p1[N];
+  const double* p2[N];
+  for (int k = 0; k < N; ++k) {
+    total[k] = 0.0L;
+    p1[k] = x + ms[k];
+    p2[k] = x + 2 * ms[k];
+  }
+  const __m256d two = _mm256_set1_pd(2.0);
+  for (std::int64_t b = begin; b < end; b += kBlock) {
+    const std::int64_t e = std::min(end, b + kBlock);
+    __m256d acc[N];
+    for (int k = 0; k < N; ++k) acc[k] = _mm256_setzero_pd();
+    std::int64_t j = b;
+    for (; j + 4 <= e; j += 4) {
+      const __m256d x0 = _mm256_loadu_pd(x + j);
+      for (int k = 0; k < N; ++k) {
+        const __m256d x1 = _mm256_loadu_pd(p1[k] + j);
+        const __m256d x2 = _mm256_loadu_pd(p2[k] + j);
+        const __m256d t = _mm256_add_pd(_mm256_sub_pd(x2, _mm256_mul_pd(two, x1)), x0);
+        acc[k] = _mm256_add_pd(acc[k], _mm256_mul_pd(t, t));
+      }
+    }
+    for (int k = 0; k < N; ++k) {
+      alignas(32) double a[4];
+      _mm256_store_pd(a, acc[k]);
+      for (std::int64_t i = j; i < e; ++i) {
+        const double t = p2[k][i] - 2.0 * p1[k][i] + x[i];
+        a[0] += t * t;
+      }
+      total[k] += static_cast<long double>(a[0]) + a[1] + a[2] + a[3];
+    }
+  }
+  for (int k = 0; k < N; ++k) sums[k] = total[k];
+}
+
 bool haveAvx2() {
   static const bool yes = __builtin_cpu_supports("avx2");
   return yes;
@@ -293,6 +334,21 @@ long double partialSumPortable(SumKind kind, const double* x, std::int64_t n, st
   return 0.0L;
 }
 
+void oadevGroupSums(const double* x, std::int64_t n_phase, const std::int64_t* ms, int count, std::int64_t begin,
+                    std::int64_t end, long double* sums) {
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (end > begin && haveAvx2()) {
+    switch (count) {
+      case 2: return oadevGroupAvx2<2>(x, ms, begin, end, sums);
+      case 3: return oadevGroupAvx2<3>(x, ms, begin, end, sums);
+      case 4: return oadevGroupAvx2<4>(x, ms, begin, end, sums);
+      default: break;
+    }
+  }
+#endif
+  for (int k = 0; k < count; ++k) sums[k] = partialSum(SumKind::Oadev, x, n_phase, ms[k], begin, end);
+}
+
 double varianceFromSum(Statistic stat, long double sum, std::int64_t terms, std::int64_t m, double tau0) {
   if (terms <= 0) return std::nan("");
   const long double md = static_cast<long double>(m);
@@ -398,9 +454,26 @@ Status blockedOverlapping(SumKind kind, std::span<const double> x, std::span<con
     for (std::int64_t b = lo; b < hi; b += kTermBlock) {
       if (progress.cancelled()) return;
       const std::int64_t e = std::min(hi, b + kTermBlock);
-      for (std::size_t k : order) {
+      for (std::size_t i = 0; i < order.size(); ++i) {
+        const std::size_t k = order[i];
         const std::int64_t te = std::min(e, terms[k]);
         if (te <= b) break;
+        if (kind == SumKind::Oadev) {
+          // up to kOadevGroup taus that end at the same term in one loop
+          std::int64_t gm[kOadevGroup];
+          long double gs[kOadevGroup];
+          int g = 0;
+          while (g < kOadevGroup && i + static_cast<std::size_t>(g) < order.size() &&
+                 std::min(e, terms[order[i + static_cast<std::size_t>(g)]]) == te) {
+            gm[g] = ms[order[i + static_cast<std::size_t>(g)]];
+            ++g;
+          }
+          oadevGroupSums(x.data(), n, gm, g, b, te, gs);
+          for (int q = 0; q < g; ++q) acc[order[i + static_cast<std::size_t>(q)]] += gs[q];
+          done += static_cast<double>(g) * static_cast<double>(te - b);
+          i += static_cast<std::size_t>(g - 1);
+          continue;
+        }
         if (kind == SumKind::Mdev) {
           if (!started[k]) {
             window[k] = mdevWindow(x.data(), ms[k], b);

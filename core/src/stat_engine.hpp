@@ -67,6 +67,14 @@ long double partialSum(SumKind kind, const double* x, std::int64_t n_phase, std:
 long double partialSumPortable(SumKind kind, const double* x, std::int64_t n_phase, std::int64_t m,
                                std::int64_t begin, std::int64_t end);
 
+// OADEV numerators of `count` (1..kOadevGroup) factors ms[0..count) over one term range
+// [begin, end): sums[k] is bit-identical to partialSum(Oadev, x, n_phase, ms[k], begin, end)
+// (tested). The factors share one loop: their independent accumulators hide the latency of the
+// add that a single sum waits on, and x[j] is loaded once for all of them.
+inline constexpr int kOadevGroup = 4;
+void oadevGroupSums(const double* x, std::int64_t n_phase, const std::int64_t* ms, int count, std::int64_t begin,
+                    std::int64_t end, long double* sums);
+
 // Variance from the full numerator (SP 1065 normalisations), for the statistic itself
 // (tdev: the time variance tau^2/3 * mvar).
 double varianceFromSum(Statistic stat, long double sum, std::int64_t terms, std::int64_t m,

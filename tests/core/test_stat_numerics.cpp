@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -519,6 +520,39 @@ TEST(StatNumerics, TauGridKindNamesRoundTrip) {
 // The OADEV numerator's vector loop (AVX2, when the processor has it) is bit-identical to the
 // portable one over every alignment, tail length and averaging factor tried, on a random walk
 // with a large offset; and both equal the direct sum to 1e-13.
+// Several taus in one loop (the all-tau blocks of OADEV): each factor's sum is bit for bit the
+// portable single sum, for groups of 1-4 factors, ranges that start off a block and end in a
+// tail, and factors far apart and next to each other.
+TEST(StatNumerics, OadevGroupSumsAreBitIdenticalToPortable) {
+  const std::int64_t n = 200003;
+  std::vector<double> x(static_cast<std::size_t>(n));
+  std::uint64_t s = 7;
+  double acc = -5e2;
+  for (auto& v : x) {
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    acc += static_cast<double>(static_cast<std::int64_t>(s >> 11) - (std::int64_t{1} << 52)) * 1e-16;
+    v = acc;
+  }
+  const std::vector<std::vector<std::int64_t>> groups = {
+      {5}, {1, 2}, {3, 4, 5}, {1000, 1170, 1369, 1602}, {65536, 7, 4097}, {33000, 33001, 40000, 1}};
+  for (const auto& ms : groups) {
+    std::int64_t top = 0;
+    for (auto m : ms) top = std::max(top, m);
+    const std::int64_t terms = n - 2 * top;
+    for (std::int64_t b : {std::int64_t{0}, std::int64_t{3}, std::int64_t{4095}, std::int64_t{16384}}) {
+      for (std::int64_t e : {terms, terms - 1, terms - 7, b + 4100, b + 3, b + 1}) {
+        if (e <= b || e > terms) continue;
+        long double sums[detail::kOadevGroup];
+        detail::oadevGroupSums(x.data(), n, ms.data(), static_cast<int>(ms.size()), b, e, sums);
+        for (std::size_t k = 0; k < ms.size(); ++k) {
+          const long double port = detail::partialSumPortable(detail::SumKind::Oadev, x.data(), n, ms[k], b, e);
+          ASSERT_EQ(std::memcmp(&sums[k], &port, 10), 0) << "m " << ms[k] << " of " << ms.size() << " [" << b << ", " << e << ")";
+        }
+      }
+    }
+  }
+}
+
 TEST(StatNumerics, OadevVectorSumIsBitIdenticalToPortable) {
   const std::int64_t n = 300007;
   std::vector<double> x(static_cast<std::size_t>(n));
