@@ -188,9 +188,11 @@ int computeStreaming(const std::string& path, const ImportOptions& import, const
     auto& list = acc[c.segment];
     if (list.empty()) {
       names.assign(c.axis_names.begin(), c.axis_names.end());
+      // two or more axes share the workers below; a single axis takes them inside its accumulator
+      const int inner = c.axes.size() >= 2 && workers >= 2 ? 1 : workers;
       for (std::size_t a = 0; a < c.axes.size(); ++a)
         list.push_back(std::make_unique<StreamingAllan>(
-            StreamingOptions{c.tau0, import.kind, window_m, options.ci_level, stats, {}}));
+            StreamingOptions{c.tau0, import.kind, window_m, options.ci_level, stats, {}, inner}));
     }
     // The axes are independent: with two or more, the second worker takes every other one (the
     // spans are valid during this call only, so it is joined before returning).

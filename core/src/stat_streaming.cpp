@@ -12,6 +12,8 @@
 #include <filesystem>
 #include <limits>
 #include <optional>
+#include <system_error>
+#include <thread>
 
 #include "allanite/confidence.hpp"
 #include "allanite/streaming.hpp"
@@ -175,6 +177,14 @@ StreamingAllan::~StreamingAllan() {
 }
 
 void StreamingAllan::push(std::span<const double> samples) {
+  // With a second thread the increments of this push are kept (16 bytes each, a buffer reused
+  // from push to push; pushes longer than kOverlapMax go the serial way), the window sums of
+  // its phase points run there while this thread takes the cluster levels: each sum sees the
+  // same values in the same order as the serial loop.
+  constexpr std::size_t kOverlapMax = std::size_t{1} << 20;
+  const bool overlap = options_.threads >= 2 && span_ > 0 && !octaves_.empty() && samples.size() >= 4096 &&
+                       samples.size() <= kOverlapMax;
+  if (overlap) incs_.clear();
   for (double v : samples) {
     ++samples_;
     if (!std::isfinite(v)) {
@@ -196,7 +206,26 @@ void StreamingAllan::push(std::span<const double> samples) {
         last_phase_sample_ = v;
         break;
     }
-    addIncrement(u);
+    const long double w = addPhase(u);
+    if (overlap) incs_.push_back(w);
+    else addLevels(w);
+  }
+  if (overlap) {
+    bool levels_done = false;
+    try {
+      std::thread window([this] { windowChunk(); });
+      for (long double w : incs_) addLevels(w);
+      levels_done = true;
+      window.join();
+    } catch (const std::system_error&) {  // no thread: this one does both
+      if (!levels_done) {
+        for (long double w : incs_) addLevels(w);
+      }
+      windowChunk();
+    }
+    const std::int64_t top = octaves_.back().m;
+    if (static_cast<std::int64_t>(hist_.size()) > 2 * (span_ * top + 2) + kSlack / 2) compact();
+    return;
   }
   if (span_ > 0) {
     windowChunk();
@@ -316,7 +345,7 @@ bool StreamingAllan::fileOctave(OctaveSums& o, std::int64_t n) {
   return true;
 }
 
-void StreamingAllan::addIncrement(long double u) {
+long double StreamingAllan::addPhase(long double u) {
   if (!have_offset_) {
     // A constant offset is a linear phase trend, which none of the differences sees; removing
     // the first increment keeps the cluster sums at noise size (1 g on 1e-7 noise).
@@ -331,6 +360,10 @@ void StreamingAllan::addIncrement(long double u) {
   phase_ += u;
   ++points_;
   if (span_ > 0) hist_.push_back(static_cast<double>(phase_));
+  return u;
+}
+
+void StreamingAllan::addLevels(long double u) {
   // Non-overlapping: the level-0 cluster is the increment itself; complete clusters cascade up.
   if (levels_.empty()) levels_.emplace_back();
   Level& l0 = levels_[0];

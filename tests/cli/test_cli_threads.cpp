@@ -1,5 +1,6 @@
 // allanite-cli compute and analyze --threads N: no thread beyond what the user allowed, in the import's helpers
-// (first touch of big columns, the spike scan, the motion check) as in the statistics.
+// (first touch of big columns, the spike scan, the motion check) as in the statistics and in
+// streaming mode.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <gtest/gtest.h>
 #include <fcntl.h>
@@ -75,8 +76,11 @@ std::string runWithoutThreads(const std::vector<std::string>& args, const fs::pa
   return "exit " + std::to_string(WEXITSTATUS(st));
 }
 
-std::string computeWithoutThreads(const fs::path& file, int threads) {
+std::string computeWithoutThreads(const fs::path& file, int threads, bool streaming = false) {
   const std::string n = std::to_string(threads);
+  if (streaming)
+    return runWithoutThreads({"compute", "--rate", "100", "--streaming", "--stat", "oadev,mdev", "--threads", n, file.string()},
+                             file.string() + ".out" + n + "s");
   return runWithoutThreads({"compute", "--rate", "100", "--threads", n, file.string()}, file.string() + ".out" + n);
 }
 
@@ -87,6 +91,9 @@ TEST(CliThreads, ComputeWithOneThreadStartsNoThread) {
   const fs::path file = bigFile();
   EXPECT_EQ(computeWithoutThreads(file, 1), "exit 0");
   EXPECT_EQ(computeWithoutThreads(file, 2), "SIGSYS");  // the check sees the threads
+  // streaming one axis: the window sums' helper thread too
+  EXPECT_EQ(computeWithoutThreads(file, 1, true), "exit 0");
+  EXPECT_EQ(computeWithoutThreads(file, 2, true), "SIGSYS");
   fs::remove_all(file.parent_path());
 }
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "allanite/statistics.hpp"
@@ -93,6 +94,35 @@ TEST(Streaming, EveryStatisticEqualsInMemoryFromWindowAndPhaseFile) {
   expectSameAsInMemory(y, DataKind::Rate, tau0, std::int64_t{1} << 17, false, 1e-9);
   expectSameAsInMemory(y, DataKind::Rate, tau0, 64, true, 1e-9);
   expectSameAsInMemory(y, DataKind::Rate, tau0, 0, true, 1e-9);
+}
+
+// A second thread (the window sums beside the cluster levels) changes no bit of any curve: ragged
+// pushes (some long enough for the second thread, some not), rate and phase input, with the
+// window holding every octave, some and none.
+TEST(Streaming, TwoThreadsGiveTheSameCurvesBitForBit) {
+  auto y = noise(150001, 77, 0.5, 1e-3);
+  for (DataKind kind : {DataKind::Rate, DataKind::Phase}) {
+    for (std::int64_t window_m : {std::int64_t{1} << 16, std::int64_t{32}, std::int64_t{0}}) {
+      std::vector<StreamingAllan::Curves> got;
+      for (int threads : {1, 2}) {
+        StreamingAllan s({0.01, kind, window_m, 0.683, kAll, {}, threads});
+        pushInChunks(s, y);
+        auto r = s.finish();
+        ASSERT_TRUE(r.ok()) << r.error().message;
+        got.push_back(std::move(r.value()));
+      }
+      ASSERT_EQ(got[0].curves.size(), got[1].curves.size());
+      for (std::size_t c = 0; c < got[0].curves.size(); ++c) {
+        const auto& a = got[0].curves[c].points;
+        const auto& b = got[1].curves[c].points;
+        ASSERT_EQ(a.size(), b.size());
+        for (std::size_t k = 0; k < a.size(); ++k) {
+          EXPECT_EQ(std::memcmp(&a[k].dev, &b[k].dev, sizeof(double)), 0) << "window_m " << window_m << " curve " << c << " m " << a[k].m;
+          EXPECT_EQ(std::memcmp(&a[k].dev_lo, &b[k].dev_lo, sizeof(double)), 0);
+        }
+      }
+    }
+  }
 }
 
 TEST(Streaming, IncrementAndPhaseInput) {

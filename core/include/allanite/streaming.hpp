@@ -25,6 +25,8 @@ struct StreamingOptions {
   double ci_level = 0.683;             // bounds from B1 noise identification; <= 0: none
   std::vector<Statistic> stats{Statistic::Adev, Statistic::Oadev};  // any of the seven
   std::string spill_dir;               // "": the system's temporary folder (TMPDIR)
+  int threads = 1;                     // 2 or more: push() sums the window octaves on a second
+                                       // thread beside the cluster levels (the same results)
 
   // The window's largest size in phase points for these stats and window_m (0: no window).
   [[nodiscard]] std::int64_t windowPoints() const;
@@ -73,7 +75,8 @@ class StreamingAllan {
   };
   struct OctaveSums;                // overlapping sums of one octave (stat_streaming.cpp)
 
-  void addIncrement(long double u);
+  long double addPhase(long double u);  // the phase point of increment u; u less the offset
+  void addLevels(long double u);        // the cluster levels of that increment
   void flushLevel0();
   void windowChunk();
   void compact();
@@ -90,6 +93,7 @@ class StreamingAllan {
   double acc0_[4] = {0.0, 0.0, 0.0, 0.0};  // (S_j - S_{j-1})^2, HDEV term^2, S_j, S_j^2
   int acc0_n_ = 0;
   std::vector<OctaveSums> octaves_;  // window octaves
+  std::vector<long double> incs_;    // a push's increments (with threads >= 2), reused
 
   std::vector<double> hist_;       // phase points hist_base_ .. ; values minus shift_
   std::vector<double> head_;       // the first points (TOTDEV start edges of window octaves)
