@@ -46,6 +46,12 @@ int main(int argc, char** argv) {
                             QStringLiteral("WxH"), QStringLiteral("1500x950"));
     QCommandLineOption timings(QStringLiteral("timings"),
                                QStringLiteral("Print when each background job starts and ends (s since start) on stderr"));
+    QCommandLineOption units(QStringLiteral("unit"),
+                             QStringLiteral("Input units of the files' data columns, comma separated, as allanite-cli's "
+                                            "--unit (g, mg, m/s^2, deg/s, deg/h, rad/s, ...): opens them without the "
+                                            "import dialog"),
+                             QStringLiteral("list"));
+    parser.addOption(units);
     parser.addOption(timings);
     parser.addOption(lang);
     parser.addOption(theme);
@@ -87,9 +93,12 @@ int main(int argc, char** argv) {
     }
     window.show();
     const QStringList files = parser.positionalArguments();
-    QTimer::singleShot(0, &window, [&window, files]() {
+    allanite::ImportOptions import;
+    for (const QString& u : parser.value(units).split(QLatin1Char(','), Qt::SkipEmptyParts))
+      import.units.push_back(u.trimmed().toStdString());
+    QTimer::singleShot(0, &window, [&window, files, import]() {
       if (files.isEmpty()) window.loadDemo();
-      else window.openFiles(files);
+      else window.openFiles(files, import);
     });
     return QApplication::exec();
   } catch (const std::exception& e) {

@@ -4,53 +4,58 @@
 <context>
     <name>AllanPlot</name>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="338"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="345"/>
         <source>%1 region</source>
         <translation>Область %1</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="339"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="346"/>
         <source>%1 region · %2</source>
         <translation>Область %1 · %2</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="350"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="357"/>
         <source>non-Gaussian: interval unreliable</source>
         <translation>негаусові: інтервал ненадійний</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="419"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="435"/>
         <source>%1: the data leave the model&apos;s 95 % band here</source>
         <translation>%1: тут дані виходять за 95 % смугу моделі</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="426"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="442"/>
         <source>%1 fit (%2)</source>
         <translation>%1 підгонка (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="436"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="452"/>
         <source>Averaging time τ (s)</source>
         <translation>Час усереднення τ (с)</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="437"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="453"/>
         <source>Allan deviation σ(τ)</source>
         <translation>Девіація Аллана σ(τ)</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="619"/>
-        <location filename="../ui/plot/allan_plot.cpp" line="631"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="513"/>
+        <source>%1 proposed</source>
+        <translation>%1 — пропозиція</translation>
+    </message>
+    <message>
+        <location filename="../ui/plot/allan_plot.cpp" line="670"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="682"/>
         <source>fitted model</source>
         <translation>підібрана модель</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="650"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="701"/>
         <source>%1 term</source>
         <translation>складова %1</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="662"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="713"/>
         <source>τ_opt (minimum)</source>
         <translation>τ_opt (мінімум)</translation>
     </message>
@@ -58,17 +63,17 @@
 <context>
     <name>AnalysisDocument</name>
     <message>
-        <location filename="../ui/model/analysis_document.cpp" line="162"/>
+        <location filename="../ui/model/analysis_document.cpp" line="164"/>
         <source>the added runs&apos; axes (%1) differ from the session&apos;s (%2)</source>
         <translation>осі доданих записів (%1) відрізняються від осей сеансу (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/model/analysis_document.cpp" line="175"/>
+        <location filename="../ui/model/analysis_document.cpp" line="177"/>
         <source>added runs must be imported with the session&apos;s import options</source>
         <translation>додані записи слід імпортувати з параметрами імпорту сеансу</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/model/analysis_document.cpp" line="192"/>
+        <location filename="../ui/model/analysis_document.cpp" line="194"/>
         <source>%n run(s)</source>
         <translation>
             <numerusform>%n запис</numerusform>
@@ -96,44 +101,67 @@
     </message>
 </context>
 <context>
+    <name>ModelSummary</name>
+    <message>
+        <location filename="../ui/model/model_summary.cpp" line="22"/>
+        <source>off: the requested terms are fitted as given</source>
+        <translation>вимкнено: запитані складові підганяються як задано</translation>
+    </message>
+    <message>
+        <location filename="../ui/model/model_summary.cpp" line="24"/>
+        <source>on, not applied: it needs the weighted fit method; the requested terms are fitted as given</source>
+        <translation>увімкнено, не застосовано: потрібен метод зваженої підгонки; запитані складові підганяються як задано</translation>
+    </message>
+    <message>
+        <location filename="../ui/model/model_summary.cpp" line="27"/>
+        <source>on: the requested terms are the starting set, extended by Q, R, a Gauss–Markov term or a sinusoid where the data ask; curves with a region fit the requested terms as given</source>
+        <translation>увімкнено: запитані складові — початковий набір, який доповнюється Q, R, складовою Гаусса–Маркова або синусоїдою там, де цього вимагають дані; криві з областю підганяються запитаними складовими як задано</translation>
+    </message>
+    <message>
+        <location filename="../ui/model/model_summary.cpp" line="31"/>
+        <source>on: the requested terms are the starting set, extended by Q, R, a Gauss–Markov term or a sinusoid where the data ask</source>
+        <translation>увімкнено: запитані складові — початковий набір, який доповнюється Q, R, складовою Гаусса–Маркова або синусоїдою там, де цього вимагають дані</translation>
+    </message>
+</context>
+<context>
     <name>PlotContent</name>
     <message>
-        <location filename="../ui/model/plot_content.cpp" line="16"/>
+        <location filename="../ui/model/plot_content.cpp" line="18"/>
         <source>Allan deviation σ(τ)</source>
         <translation>Девіація Аллана σ(τ)</translation>
     </message>
     <message>
-        <location filename="../ui/model/plot_content.cpp" line="17"/>
+        <location filename="../ui/model/plot_content.cpp" line="19"/>
         <source>Overlapping Allan deviation σ(τ)</source>
         <translation>Девіація Аллана з перекриттям σ(τ)</translation>
     </message>
     <message>
-        <location filename="../ui/model/plot_content.cpp" line="18"/>
+        <location filename="../ui/model/plot_content.cpp" line="20"/>
         <source>Modified Allan deviation mod σ(τ)</source>
         <translation>Модифікована девіація Аллана mod σ(τ)</translation>
     </message>
     <message>
-        <location filename="../ui/model/plot_content.cpp" line="19"/>
+        <location filename="../ui/model/plot_content.cpp" line="21"/>
         <source>Time deviation x(τ)</source>
         <translation>Часова девіація x(τ)</translation>
     </message>
     <message>
-        <location filename="../ui/model/plot_content.cpp" line="20"/>
+        <location filename="../ui/model/plot_content.cpp" line="22"/>
         <source>Hadamard deviation H(τ)</source>
         <translation>Девіація Адамара H(τ)</translation>
     </message>
     <message>
-        <location filename="../ui/model/plot_content.cpp" line="21"/>
+        <location filename="../ui/model/plot_content.cpp" line="23"/>
         <source>Overlapping Hadamard deviation H(τ)</source>
         <translation>Девіація Адамара з перекриттям H(τ)</translation>
     </message>
     <message>
-        <location filename="../ui/model/plot_content.cpp" line="22"/>
+        <location filename="../ui/model/plot_content.cpp" line="24"/>
         <source>Total deviation σ_tot(τ)</source>
         <translation>Повна девіація σ_tot(τ)</translation>
     </message>
     <message>
-        <location filename="../ui/model/plot_content.cpp" line="46"/>
+        <location filename="../ui/model/plot_content.cpp" line="62"/>
         <source>%1 (classic)</source>
         <translation>%1 (класична)</translation>
     </message>
@@ -287,502 +315,530 @@
 <context>
     <name>ReportWriter</name>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="38"/>
+        <location filename="../ui/export/report_writer.cpp" line="39"/>
         <source>Q (quantisation)</source>
         <translation>Q (квантування)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="39"/>
+        <location filename="../ui/export/report_writer.cpp" line="40"/>
         <source>N (white noise)</source>
         <translation>N (білий шум)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="40"/>
+        <location filename="../ui/export/report_writer.cpp" line="41"/>
         <source>B (bias instability)</source>
         <translation>B (нестабільність зміщення)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="41"/>
+        <location filename="../ui/export/report_writer.cpp" line="42"/>
         <source>K (rate random walk)</source>
         <translation>K (випадкове блукання швидкості)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="42"/>
+        <location filename="../ui/export/report_writer.cpp" line="43"/>
         <source>R (rate ramp)</source>
         <translation>R (лінійний дрейф)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="49"/>
+        <location filename="../ui/export/report_writer.cpp" line="50"/>
         <source>Allan deviation (ADEV)</source>
         <translation>девіація Аллана (ADEV)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="50"/>
+        <location filename="../ui/export/report_writer.cpp" line="51"/>
         <source>overlapping Allan deviation (OADEV)</source>
         <translation>девіація Аллана з перекриттям (OADEV)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="51"/>
+        <location filename="../ui/export/report_writer.cpp" line="52"/>
         <source>modified Allan deviation (MDEV)</source>
         <translation>модифікована девіація Аллана (MDEV)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="52"/>
+        <location filename="../ui/export/report_writer.cpp" line="53"/>
         <source>time deviation (TDEV)</source>
         <translation>часова девіація (TDEV)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="53"/>
+        <location filename="../ui/export/report_writer.cpp" line="54"/>
         <source>Hadamard deviation (HDEV)</source>
         <translation>девіація Адамара (HDEV)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="54"/>
+        <location filename="../ui/export/report_writer.cpp" line="55"/>
         <source>overlapping Hadamard deviation (OHDEV)</source>
         <translation>девіація Адамара з перекриттям (OHDEV)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="55"/>
+        <location filename="../ui/export/report_writer.cpp" line="56"/>
         <source>total deviation (TOTDEV)</source>
         <translation>повна девіація (TOTDEV)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="70"/>
+        <location filename="../ui/export/report_writer.cpp" line="71"/>
         <source>&lt; %1 (not resolved)</source>
         <translation>&lt; %1 (не визначено)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="71"/>
-        <location filename="../ui/export/report_writer.cpp" line="102"/>
+        <location filename="../ui/export/report_writer.cpp" line="72"/>
+        <location filename="../ui/export/report_writer.cpp" line="103"/>
         <source>not resolved</source>
         <translation>не визначено</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="101"/>
+        <location filename="../ui/export/report_writer.cpp" line="102"/>
         <source>&lt; %1 %2 (not resolved)</source>
         <translation>&lt; %1 %2 (не визначено)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="157"/>
+        <location filename="../ui/export/report_writer.cpp" line="158"/>
         <source>Fit residuals</source>
         <translation>Залишки підгонки</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="157"/>
+        <location filename="../ui/export/report_writer.cpp" line="158"/>
         <source>Allan deviation</source>
         <translation>Девіація Аллана</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="306"/>
+        <location filename="../ui/export/report_writer.cpp" line="307"/>
         <source>page %1</source>
         <translation>сторінка %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="380"/>
+        <location filename="../ui/export/report_writer.cpp" line="381"/>
         <source>%1 — created %2 — %3</source>
         <translation>%1 — створено %2 — %3</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="381"/>
+        <location filename="../ui/export/report_writer.cpp" line="382"/>
         <source>session</source>
         <translation>сеанс</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="384"/>
+        <location filename="../ui/export/report_writer.cpp" line="385"/>
         <source>Data provenance</source>
         <translation>Походження даних</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="386"/>
+        <location filename="../ui/export/report_writer.cpp" line="387"/>
         <source>Simulated data (no input files).</source>
         <translation>Змодельовані дані (без вхідних файлів).</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="389"/>
-        <location filename="../ui/export/report_writer.cpp" line="403"/>
+        <location filename="../ui/export/report_writer.cpp" line="390"/>
+        <location filename="../ui/export/report_writer.cpp" line="404"/>
         <source>#</source>
         <translation>№</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="362"/>
-        <location filename="../ui/export/report_writer.cpp" line="389"/>
+        <location filename="../ui/export/report_writer.cpp" line="363"/>
+        <location filename="../ui/export/report_writer.cpp" line="390"/>
         <source>File</source>
         <translation>Файл</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="353"/>
+        <location filename="../ui/export/report_writer.cpp" line="354"/>
         <source>heavy-tailed: χ² intervals unreliable</source>
         <translation>важкі хвости: інтервали χ² ненадійні</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="353"/>
+        <location filename="../ui/export/report_writer.cpp" line="354"/>
         <source>close to Gaussian</source>
         <translation>близький до гауссового</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="358"/>
+        <location filename="../ui/export/report_writer.cpp" line="359"/>
         <source>Spikes and heavy tails (per axis)</source>
         <translation>Викиди та важкі хвости (за осями)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="362"/>
+        <location filename="../ui/export/report_writer.cpp" line="363"/>
         <source>Axis</source>
         <translation>Вісь</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="362"/>
+        <location filename="../ui/export/report_writer.cpp" line="363"/>
         <source>Spikes</source>
         <translation>Викиди</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="362"/>
+        <location filename="../ui/export/report_writer.cpp" line="363"/>
         <source>First lines</source>
         <translation>Перші рядки</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="362"/>
+        <location filename="../ui/export/report_writer.cpp" line="363"/>
         <source>Excess kurtosis</source>
         <translation>Надлишковий ексцес</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="362"/>
+        <location filename="../ui/export/report_writer.cpp" line="363"/>
         <source>Beyond 5 robust SD (%)</source>
         <translation>Понад 5 робастних СКВ (%)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="363"/>
+        <location filename="../ui/export/report_writer.cpp" line="364"/>
         <source>Verdict</source>
         <translation>Висновок</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="389"/>
+        <location filename="../ui/export/report_writer.cpp" line="390"/>
         <source>Rows</source>
         <translation>Рядки</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="389"/>
+        <location filename="../ui/export/report_writer.cpp" line="390"/>
         <source>Rate (Hz)</source>
         <translation>Частота (Гц)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="389"/>
+        <location filename="../ui/export/report_writer.cpp" line="390"/>
         <source>Duration (s)</source>
         <translation>Тривалість (с)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="389"/>
+        <location filename="../ui/export/report_writer.cpp" line="390"/>
         <source>Size (bytes)</source>
         <translation>Розмір (байт)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="398"/>
+        <location filename="../ui/export/report_writer.cpp" line="399"/>
         <source>not recorded</source>
         <translation>не записано</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="403"/>
+        <location filename="../ui/export/report_writer.cpp" line="404"/>
         <source>SHA-256 of the file</source>
         <translation>SHA-256 файлу</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="407"/>
+        <location filename="../ui/export/report_writer.cpp" line="408"/>
         <source>Import warnings</source>
         <translation>Попередження імпорту</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="410"/>
+        <location filename="../ui/export/report_writer.cpp" line="411"/>
         <source>The importer reported no warnings.</source>
         <translation>Імпортер не повідомив про попередження.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="416"/>
+        <location filename="../ui/export/report_writer.cpp" line="417"/>
         <source>Settings</source>
         <translation>Налаштування</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="419"/>
+        <location filename="../ui/export/report_writer.cpp" line="420"/>
         <source>Setting</source>
         <translation>Параметр</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="419"/>
+        <location filename="../ui/export/report_writer.cpp" line="420"/>
         <source>Value</source>
         <translation>Значення</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="437"/>
-        <source>off: the requested terms are fitted as given</source>
-        <translation>вимкнено: запитані складові підганяються як задано</translation>
-    </message>
-    <message>
-        <location filename="../ui/export/report_writer.cpp" line="439"/>
-        <source>on, not applied: it needs the weighted fit method; the requested terms are fitted as given</source>
-        <translation>увімкнено, не застосовано: потрібен метод зваженої підгонки; запитані складові підганяються як задано</translation>
-    </message>
-    <message>
-        <location filename="../ui/export/report_writer.cpp" line="440"/>
-        <source>on: the requested terms are the starting set, extended by Q, R or a Gauss–Markov term where the data ask; curves with a region fit the requested terms as given</source>
-        <translation>увімкнено: запитані складові — початковий набір, який доповнюється Q, R або складовою Гаусса–Маркова там, де цього вимагають дані; криві з ділянкою підганяються запитаними складовими як задано</translation>
-    </message>
-    <message>
-        <location filename="../ui/export/report_writer.cpp" line="442"/>
-        <source>on: the requested terms are the starting set, extended by Q, R or a Gauss–Markov term where the data ask</source>
-        <translation>увімкнено: запитані складові — початковий набір, який доповнюється Q, R або складовою Гаусса–Маркова там, де цього вимагають дані</translation>
-    </message>
-    <message>
-        <location filename="../ui/export/report_writer.cpp" line="445"/>
+        <location filename="../ui/export/report_writer.cpp" line="432"/>
         <source>Statistic</source>
         <translation>Статистика</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="446"/>
+        <location filename="../ui/export/report_writer.cpp" line="433"/>
         <source>τ grid</source>
         <translation>Сітка τ</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="447"/>
+        <location filename="../ui/export/report_writer.cpp" line="434"/>
         <source>Estimator</source>
         <translation>Оцінювач</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="447"/>
+        <location filename="../ui/export/report_writer.cpp" line="434"/>
         <source>robust (M-estimator, its own intervals)</source>
         <translation>робастний (M-оцінювач, власні інтервали)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="447"/>
+        <location filename="../ui/export/report_writer.cpp" line="434"/>
         <source>classic</source>
         <translation>класичний</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="448"/>
+        <location filename="../ui/export/report_writer.cpp" line="435"/>
         <source>Confidence level</source>
         <translation>Довірчий рівень</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="448"/>
+        <location filename="../ui/export/report_writer.cpp" line="435"/>
         <source>no intervals</source>
         <translation>без інтервалів</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="449"/>
+        <location filename="../ui/export/report_writer.cpp" line="436"/>
         <source>Fit method</source>
         <translation>Метод підгонки</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="450"/>
+        <location filename="../ui/export/report_writer.cpp" line="437"/>
         <source>Requested terms</source>
         <translation>Запитані складові</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="451"/>
+        <location filename="../ui/export/report_writer.cpp" line="438"/>
         <source>Model selection</source>
         <translation>Вибір моделі</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="452"/>
+        <location filename="../ui/export/report_writer.cpp" line="439"/>
         <source>Regions</source>
         <translation>Області</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="452"/>
+        <location filename="../ui/export/report_writer.cpp" line="439"/>
         <source>none (every term fitted to the whole curve)</source>
         <translation>немає (кожну складову підібрано по всій кривій)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="453"/>
+        <location filename="../ui/export/report_writer.cpp" line="440"/>
         <source>Import: %1</source>
         <translation>Імпорт: %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="465"/>
+        <location filename="../ui/export/report_writer.cpp" line="452"/>
         <source>angular rate (%1)</source>
         <translation>кутова швидкість (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="466"/>
+        <location filename="../ui/export/report_writer.cpp" line="453"/>
         <source>acceleration (%1)</source>
         <translation>прискорення (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="472"/>
+        <location filename="../ui/export/report_writer.cpp" line="459"/>
         <source>Noise coefficients (Table 2)</source>
         <translation>Коефіцієнти шуму (таблиця 2)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="473"/>
+        <location filename="../ui/export/report_writer.cpp" line="460"/>
         <source>Fitted noise-model coefficients in SI units with 1σ uncertainties. A term marked “not resolved” is not determined by the data; its bound is shown instead.</source>
         <translation>Підібрані коефіцієнти моделі шуму в одиницях SI з похибками 1σ. Складова з позначкою «не визначено» не визначається даними; замість неї показано її межу.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="478"/>
+        <location filename="../ui/export/report_writer.cpp" line="465"/>
         <source>Table 2: %1</source>
         <translation>Таблиця 2: %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="486"/>
-        <location filename="../ui/export/report_writer.cpp" line="511"/>
+        <location filename="../ui/export/report_writer.cpp" line="473"/>
+        <location filename="../ui/export/report_writer.cpp" line="498"/>
         <source>Run · axis</source>
         <translation>Запис · вісь</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="488"/>
+        <location filename="../ui/export/report_writer.cpp" line="475"/>
         <source>χ²/dof</source>
         <translation>χ²/ст. св.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="498"/>
+        <location filename="../ui/export/report_writer.cpp" line="485"/>
         <source>Bias-estimation accuracy</source>
         <translation>Точність оцінювання зміщення</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="499"/>
+        <location filename="../ui/export/report_writer.cpp" line="486"/>
         <source>τ_opt is the averaging time with the smallest Allan variance of the model; σ²_min is that variance, the best accuracy of a bias estimated by averaging (Rudyk, eq. 10–11). 1σ uncertainties.</source>
         <translation>τ_opt — час усереднення з найменшою варіацією Аллана моделі; σ²_min — ця варіація, найкраща точність зміщення, оціненого усередненням (Рудик, рівн. 10–11). Похибки 1σ.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="504"/>
+        <location filename="../ui/export/report_writer.cpp" line="491"/>
         <source>Bias accuracy: %1</source>
         <translation>Точність зміщення: %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="511"/>
+        <location filename="../ui/export/report_writer.cpp" line="498"/>
         <source>τ_opt (s)</source>
         <translation>τ_opt (с)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="511"/>
+        <location filename="../ui/export/report_writer.cpp" line="498"/>
         <source>σ²_min (%1)</source>
         <translation>σ²_min (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="512"/>
+        <location filename="../ui/export/report_writer.cpp" line="499"/>
         <source>σ_min (%1)</source>
         <translation>σ_min (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="512"/>
+        <location filename="../ui/export/report_writer.cpp" line="499"/>
         <source>Note</source>
         <translation>Примітка</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="516"/>
+        <location filename="../ui/export/report_writer.cpp" line="503"/>
         <source>no minimum</source>
         <translation>мінімуму немає</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="525"/>
+        <location filename="../ui/export/report_writer.cpp" line="512"/>
         <source>Quantity</source>
         <translation>Величина</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="525"/>
-        <location filename="../ui/export/report_writer.cpp" line="552"/>
+        <location filename="../ui/export/report_writer.cpp" line="512"/>
+        <location filename="../ui/export/report_writer.cpp" line="539"/>
         <source>Unit</source>
         <translation>Одиниця</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="538"/>
+        <location filename="../ui/export/report_writer.cpp" line="525"/>
         <source>%1 samples of %2, τ₀ = %3 s, %4 points on the curve.</source>
         <translation>%1 відліків %2, τ₀ = %3 с, %4 точок на кривій.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="546"/>
+        <location filename="../ui/export/report_writer.cpp" line="533"/>
         <source>□ %1 of the %2 points (open squares, dashed intervals) are fed by clearly non-Gaussian differences: their intervals are unreliable.</source>
         <translation>□ %1 з %2 точок (порожні квадрати, пунктирні інтервали) обчислено з явно негаусових різниць: їхні інтервали ненадійні.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="552"/>
+        <location filename="../ui/export/report_writer.cpp" line="539"/>
         <source>Term</source>
         <translation>Складова</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="552"/>
+        <location filename="../ui/export/report_writer.cpp" line="539"/>
         <source>Coefficient ± 1σ</source>
         <translation>Коефіцієнт ± 1σ</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="552"/>
+        <location filename="../ui/export/report_writer.cpp" line="539"/>
         <source>Region (s)</source>
         <translation>Область (с)</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="552"/>
+        <location filename="../ui/export/report_writer.cpp" line="539"/>
         <source>Datasheet units</source>
         <translation>Одиниці довідкових даних</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="558"/>
-        <location filename="../ui/export/report_writer.cpp" line="563"/>
+        <location filename="../ui/export/report_writer.cpp" line="545"/>
+        <location filename="../ui/export/report_writer.cpp" line="550"/>
         <source>whole curve</source>
         <translation>уся крива</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="561"/>
+        <location filename="../ui/export/report_writer.cpp" line="548"/>
         <source>Gauss–Markov σ, T</source>
         <translation>Гаусса–Маркова σ, T</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="565"/>
+        <location filename="../ui/export/report_writer.cpp" line="552"/>
         <source>Model %1, fitted over τ from %2 s (%3).</source>
         <translation>Модель %1, підігнана за τ від %2 с (%3).</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="568"/>
+        <location filename="../ui/export/report_writer.cpp" line="555"/>
         <source>Model %1, fitted over τ from %2 s (%3). Selection: %4.</source>
         <translation>Модель %1, підігнана за τ від %2 с (%3). Вибір: %4.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="574"/>
+        <location filename="../ui/export/report_writer.cpp" line="561"/>
         <source>%1–%2 s</source>
         <translation>%1–%2 с</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="575"/>
+        <location filename="../ui/export/report_writer.cpp" line="562"/>
         <source>The model does not describe this curve (χ²/dof %1, p = %2; %3 % of the fitted points inside its 95 % band): the curve has structure the model lacks, its σ are inflated by √(χ²/dof) = %4, and the numbers above are to be read with care. Misfit at τ: %5.</source>
         <translation>Модель не описує цю криву (χ²/ст. св. %1, p = %2; %3 % підігнаних точок у її 95 % смузі): крива має структуру, якої бракує моделі, її σ збільшено в √(χ²/ст. св.) = %4 раза, тож числа вище слід читати обережно. Невідповідність при τ: %5.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="581"/>
+        <location filename="../ui/export/report_writer.cpp" line="568"/>
         <source>none named</source>
         <translation>не названо</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="584"/>
+        <location filename="../ui/export/report_writer.cpp" line="571"/>
         <source>Fit residuals (σ − model)/model, χ²/dof = %1</source>
         <translation>Залишки підгонки (σ − модель)/модель, χ²/ст. св. = %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="588"/>
+        <location filename="../ui/export/report_writer.cpp" line="575"/>
         <source>No noise model was fitted to this axis.</source>
         <translation>Для цієї осі модель шуму не підбиралася.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="593"/>
+        <location filename="../ui/export/report_writer.cpp" line="580"/>
         <source>Notes</source>
         <translation>Примітки</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="671"/>
+        <location filename="../ui/export/report_writer.cpp" line="658"/>
         <source>Generated by %1 on %2.</source>
         <translation>Створено %1 %2.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="713"/>
-        <location filename="../ui/export/report_writer.cpp" line="721"/>
-        <location filename="../ui/export/report_writer.cpp" line="781"/>
+        <location filename="../ui/export/report_writer.cpp" line="700"/>
+        <location filename="../ui/export/report_writer.cpp" line="708"/>
+        <location filename="../ui/export/report_writer.cpp" line="768"/>
         <source>cannot write the report: %1</source>
         <translation>не вдалося записати звіт: %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="734"/>
+        <location filename="../ui/export/report_writer.cpp" line="721"/>
         <source>cannot start the PDF writer</source>
         <translation>не вдалося запустити запис PDF</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="706"/>
+        <location filename="../ui/export/report_writer.cpp" line="693"/>
         <source>the report file must end in .pdf or .html: %1</source>
         <translation>файл звіту має закінчуватися на .pdf або .html: %1</translation>
+    </message>
+</context>
+<context>
+    <name>Table2Columns</name>
+    <message>
+        <location filename="../ui/model/table2_columns.cpp" line="62"/>
+        <source>%1 %2 (s)</source>
+        <translation>%1 %2 (с)</translation>
+    </message>
+    <message>
+        <location filename="../ui/model/table2_columns.cpp" line="63"/>
+        <source>%1 %2 (Hz)</source>
+        <translation>%1 %2 (Гц)</translation>
+    </message>
+    <message>
+        <location filename="../ui/model/table2_columns.cpp" line="73"/>
+        <source>%1 %2 — Gauss–Markov (correlated) noise: %3</source>
+        <translation>%1 %2 — шум Гаусса–Маркова (корельований): %3</translation>
+    </message>
+    <message>
+        <location filename="../ui/model/table2_columns.cpp" line="75"/>
+        <source>its standard deviation</source>
+        <translation>його стандартне відхилення</translation>
+    </message>
+    <message>
+        <location filename="../ui/model/table2_columns.cpp" line="76"/>
+        <source>its correlation time</source>
+        <translation>його час кореляції</translation>
+    </message>
+    <message>
+        <location filename="../ui/model/table2_columns.cpp" line="78"/>
+        <source>%1 %2 — sinusoidal disturbance (an oscillation): %3</source>
+        <translation>%1 %2 — синусоїдальне збурення (коливання): %3</translation>
+    </message>
+    <message>
+        <location filename="../ui/model/table2_columns.cpp" line="80"/>
+        <source>its amplitude</source>
+        <translation>його амплітуда</translation>
+    </message>
+    <message>
+        <location filename="../ui/model/table2_columns.cpp" line="81"/>
+        <source>its frequency</source>
+        <translation>його частота</translation>
+    </message>
+    <message>
+        <location filename="../ui/model/table2_columns.cpp" line="82"/>
+        <source>%1 %2: a fitted parameter</source>
+        <translation>%1 %2: підібраний параметр</translation>
     </message>
 </context>
 <context>
@@ -1434,44 +1490,44 @@
 <context>
     <name>allanite::ui::MainWindow</name>
     <message>
-        <location filename="../ui/main_window.cpp" line="64"/>
+        <location filename="../ui/main_window.cpp" line="68"/>
         <source>Q — quantization noise: σ falls with slope −1 (σ² = 3Q²/τ²)</source>
         <translation>Q — шум квантування: σ спадає з нахилом −1 (σ² = 3Q²/τ²)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="65"/>
+        <location filename="../ui/main_window.cpp" line="69"/>
         <source>N — velocity/angle random walk (white rate noise): slope −½ (σ² = N²/τ); read at τ = 1 s</source>
         <translation>N — випадкове блукання швидкості/кута (білий шум): нахил −½ (σ² = N²/τ); зчитується при τ = 1 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="66"/>
+        <location filename="../ui/main_window.cpp" line="70"/>
         <source>B — bias instability (flicker noise): flat part, slope 0 (σ² = (2 ln2/π)·B²)</source>
         <translation>B — нестабільність зміщення (фліккер-шум): пласка ділянка, нахил 0 (σ² = (2 ln2/π)·B²)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="67"/>
+        <location filename="../ui/main_window.cpp" line="71"/>
         <source>K — acceleration/rate random walk: slope +½ (σ² = K²τ/3); read at τ = 3 s</source>
         <translation>K — випадкове блукання прискорення/кутової швидкості: нахил +½ (σ² = K²τ/3); зчитується при τ = 3 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="68"/>
+        <location filename="../ui/main_window.cpp" line="72"/>
         <source>R — rate ramp (drift): slope +1 (σ² = R²τ²/2)</source>
         <translation>R — лінійний дрейф: нахил +1 (σ² = R²τ²/2)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="85"/>
-        <location filename="../ui/main_window.cpp" line="105"/>
+        <location filename="../ui/main_window.cpp" line="89"/>
+        <location filename="../ui/main_window.cpp" line="109"/>
         <source>&lt; %1 (n.i.)</source>
         <translation>&lt; %1 (не визн.)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="199"/>
-        <location filename="../ui/main_window.cpp" line="860"/>
+        <location filename="../ui/main_window.cpp" line="168"/>
+        <location filename="../ui/main_window.cpp" line="879"/>
         <source>Open logs</source>
         <translation>Відкрити журнали</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="200"/>
+        <location filename="../ui/main_window.cpp" line="169"/>
         <source>A session with %n run(s) is open. Add the %1 file(s) as runs, or replace the session?</source>
         <translation>
             <numerusform>Відкрито сеанс із %n записом. Додати файли (%1) як записи чи замінити сеанс?</numerusform>
@@ -1480,79 +1536,80 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="204"/>
+        <location filename="../ui/main_window.cpp" line="173"/>
         <source>Add as runs</source>
         <translation>Додати як записи</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="205"/>
+        <location filename="../ui/main_window.cpp" line="174"/>
         <source>Replace</source>
         <translation>Замінити</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="256"/>
-        <location filename="../ui/main_window.cpp" line="672"/>
+        <location filename="../ui/main_window.cpp" line="227"/>
+        <location filename="../ui/main_window.cpp" line="679"/>
         <source>%1 — Allanite</source>
         <translation>%1 — Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="386"/>
+        <location filename="../ui/main_window.cpp" line="366"/>
         <source>Set %1 region</source>
         <translation>Задати область %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="286"/>
+        <location filename="../ui/main_window.cpp" line="257"/>
         <source>%1 failed (%2): %3</source>
         <translation>%1: помилка (%2): %3</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="86"/>
-        <location filename="../ui/main_window.cpp" line="106"/>
+        <location filename="../ui/main_window.cpp" line="90"/>
+        <location filename="../ui/main_window.cpp" line="110"/>
         <source>n.i.</source>
         <translation>не визн.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="148"/>
+        <location filename="../ui/main_window.cpp" line="117"/>
         <source>%1 — not adequate</source>
         <translation>%1 — неадекватна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="155"/>
+        <location filename="../ui/main_window.cpp" line="124"/>
         <source>The model describes the curve: χ²/dof %1, p = %2, %3 % of the points inside its 95 % band</source>
         <translation>Модель описує криву: χ²/ст. св. %1, p = %2, %3 % точок у її 95 % смузі</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="156"/>
+        <location filename="../ui/main_window.cpp" line="125"/>
         <source>The model does not describe the curve: χ²/dof %1, p = %2, %3 % of the points inside its 95 % band; σ inflated by √(χ²/dof)</source>
         <translation>Модель не описує криву: χ²/ст. св. %1, p = %2, %3 % точок у її 95 % смузі; σ збільшено в √(χ²/ст. св.) раза</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="161"/>
+        <location filename="../ui/main_window.cpp" line="130"/>
         <source>%1–%2 s</source>
         <translation>%1–%2 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="162"/>
+        <location filename="../ui/main_window.cpp" line="131"/>
         <source>Misfit at τ: %1</source>
         <translation>Невідповідність при τ: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="164"/>
+        <location filename="../ui/main_window.cpp" line="133"/>
         <source>Fit range τ ≥ %1 s: %2</source>
         <translation>Діапазон підгонки τ ≥ %1 с: %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="165"/>
+        <location filename="../ui/main_window.cpp" line="134"/>
         <source>Refitted with the paper&apos;s relative weights: the GLS fit left the data</source>
         <translation>Перепідігнано з відносними вагами статті: підгонка УНК пройшла повз дані</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="166"/>
+        <location filename="../ui/main_window.cpp" line="135"/>
+        <location filename="../ui/main_window.cpp" line="1115"/>
         <source>Model selection: %1</source>
         <translation>Вибір моделі: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="288"/>
+        <location filename="../ui/main_window.cpp" line="259"/>
         <source>%1
 
 (error: %2)</source>
@@ -1561,538 +1618,568 @@
 (помилка: %2)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="291"/>
+        <location filename="../ui/main_window.cpp" line="272"/>
         <source>%1 cancelled; the previous results are kept</source>
         <translation>%1: скасовано; попередні результати збережено</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="309"/>
+        <location filename="../ui/main_window.cpp" line="290"/>
         <source>no fit</source>
         <translation>немає підгонки</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="315"/>
+        <location filename="../ui/main_window.cpp" line="296"/>
         <source>unreachable: the floor is σ_min = %1 %2</source>
         <translation>недосяжно: нижня межа σ_min = %1 %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="316"/>
+        <location filename="../ui/main_window.cpp" line="297"/>
         <source>average for τ ≥ %1 s</source>
         <translation>усереднюйте τ ≥ %1 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="470"/>
+        <location filename="../ui/main_window.cpp" line="446"/>
         <source>Weighted fit</source>
         <translation>Зважена підгонка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="470"/>
+        <location filename="../ui/main_window.cpp" line="446"/>
         <source>Paper&apos;s fit</source>
         <translation>Підгонка за статтею</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="528"/>
+        <location filename="../ui/main_window.cpp" line="504"/>
         <source>Fit %1</source>
         <translation>Підбирати %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="529"/>
+        <location filename="../ui/main_window.cpp" line="505"/>
         <source>Do not fit %1</source>
         <translation>Не підбирати %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="673"/>
+        <location filename="../ui/main_window.cpp" line="522"/>
+        <source>Select terms automatically</source>
+        <translation>Вибирати складові автоматично</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="522"/>
+        <source>Fit the ticked terms only</source>
+        <translation>Підганяти лише позначені складові</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="680"/>
         <source>Allanite</source>
         <translation>Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="674"/>
+        <location filename="../ui/main_window.cpp" line="681"/>
         <source>Allan deviation</source>
         <translation>Девіація Аллана</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="675"/>
+        <location filename="../ui/main_window.cpp" line="682"/>
         <source>Time series</source>
         <translation>Часовий ряд</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="676"/>
+        <location filename="../ui/main_window.cpp" line="683"/>
         <source>&amp;Open logs…</source>
         <translation>&amp;Відкрити журнали…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="677"/>
+        <location filename="../ui/main_window.cpp" line="684"/>
         <source>Open one or more sensor logs; each file becomes a run (Ctrl+O)</source>
         <translation>Відкрити один або кілька журналів датчика; кожен файл стає записом (Ctrl+O)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="678"/>
+        <location filename="../ui/main_window.cpp" line="685"/>
         <source>Open &amp;demo session</source>
         <translation>Відкрити &amp;демонстраційний сеанс</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="679"/>
+        <location filename="../ui/main_window.cpp" line="686"/>
         <source>Three simulated 3-hour runs of a 3-axis MEMS accelerometer (Ctrl+D)</source>
         <translation>Три змодельовані 3-годинні записи 3-осьового МЕМС-акселерометра (Ctrl+D)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="680"/>
+        <location filename="../ui/main_window.cpp" line="687"/>
         <source>&amp;Export plot…</source>
         <translation>&amp;Експортувати графік…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="681"/>
+        <location filename="../ui/main_window.cpp" line="688"/>
         <source>Save the Allan plot as PNG, SVG or PDF (Ctrl+E)</source>
         <translation>Зберегти графік Аллана як PNG, SVG або PDF (Ctrl+E)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="682"/>
+        <location filename="../ui/main_window.cpp" line="689"/>
         <source>&amp;Quit</source>
         <translation>Ви&amp;йти</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="683"/>
+        <location filename="../ui/main_window.cpp" line="690"/>
         <source>&amp;Copy table</source>
         <translation>&amp;Копіювати таблицю</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="684"/>
+        <location filename="../ui/main_window.cpp" line="691"/>
         <source>Copy the visible results table as TSV and HTML (Ctrl+Shift+C)</source>
         <translation>Копіювати видиму таблицю результатів як TSV і HTML (Ctrl+Shift+C)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="685"/>
+        <location filename="../ui/main_window.cpp" line="692"/>
         <source>Show &amp;classic curve beside robust</source>
         <translation>Показувати &amp;класичну криву поруч із робастною</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="686"/>
+        <location filename="../ui/main_window.cpp" line="693"/>
         <source>With robust curves, draw the classic curve lighter behind each robust one (never fitted)</source>
         <translation>За робастних кривих малювати світлішу класичну криву позаду кожної робастної (не апроксимується)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="687"/>
+        <location filename="../ui/main_window.cpp" line="694"/>
         <source>Slope &amp;guides</source>
         <translation>Лінії &amp;нахилу</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="688"/>
+        <location filename="../ui/main_window.cpp" line="695"/>
         <source>Show the −1, −½, 0, +½, +1 slope lines with their IEEE read-offs; drag a line to move it (G)</source>
         <translation>Показати лінії нахилу −1, −½, 0, +½, +1 зі зчитуванням за IEEE; перетягніть лінію, щоб її пересунути (G)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="689"/>
+        <location filename="../ui/main_window.cpp" line="696"/>
         <source>Model &amp;components</source>
         <translation>&amp;Складові моделі</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="690"/>
+        <location filename="../ui/main_window.cpp" line="697"/>
         <source>Draw each noise term of the selected run&apos;s fit as a dashed line (C)</source>
         <translation>Показати кожну складову шуму моделі вибраного запису штриховою лінією (C)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="691"/>
+        <location filename="../ui/main_window.cpp" line="698"/>
         <source>&amp;Fitted model</source>
         <translation>&amp;Підібрана модель</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="692"/>
+        <location filename="../ui/main_window.cpp" line="699"/>
         <source>Draw the fitted noise model over each curve (F)</source>
         <translation>Показати підібрану модель шуму над кожною кривою (F)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="693"/>
+        <location filename="../ui/main_window.cpp" line="700"/>
         <source>&amp;Weighted fit (GLS)</source>
         <translation>&amp;Зважена підгонка (УМНК)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="694"/>
+        <location filename="../ui/main_window.cpp" line="701"/>
         <source>Weights from each point&apos;s confidence interval instead of the paper&apos;s iterative least squares</source>
         <translation>Ваги з довірчого інтервалу кожної точки замість ітеративних найменших квадратів зі статті</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="695"/>
+        <location filename="../ui/main_window.cpp" line="702"/>
         <source>&amp;Robust Allan variance</source>
         <translation>&amp;Робастна дисперсія Аллана</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="696"/>
+        <location filename="../ui/main_window.cpp" line="703"/>
         <source>ADEV/OADEV by a robust M-estimator that resists spikes and heavy tails, with its own intervals; the fit uses it</source>
         <translation>ADEV/OADEV робастним M-оцінювачем, стійким до викидів і важких хвостів, з власними інтервалами; підгонка використовує її</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="697"/>
+        <location filename="../ui/main_window.cpp" line="704"/>
         <source>&amp;Datasheet units</source>
         <translation>Одиниці &amp;довідника</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="698"/>
+        <location filename="../ui/main_window.cpp" line="705"/>
         <source>Show the tables in datasheet units (µg/√Hz, °/√h, ...) instead of SI (U)</source>
         <translation>Показувати таблиці в одиницях довідкових даних (µg/√Гц, °/√год, ...) замість SI (U)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="699"/>
+        <location filename="../ui/main_window.cpp" line="706"/>
         <source>&amp;Reset zoom</source>
         <translation>&amp;Скинути масштаб</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="700"/>
+        <location filename="../ui/main_window.cpp" line="707"/>
         <source>Fit the axes to the data (Home)</source>
         <translation>Підлаштувати осі під дані (Home)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="701"/>
+        <location filename="../ui/main_window.cpp" line="708"/>
+        <source>&amp;Proposed regions</source>
+        <translation>&amp;Запропоновані області</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="709"/>
+        <source>Proposed</source>
+        <translation>Пропозиція</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="710"/>
+        <source>Show where each fitted term dominates the selected run&apos;s model as dotted bands: a proposal for the weighting regions (P)</source>
+        <translation>Показати пунктирними смугами, де кожна підібрана складова переважає в моделі вибраного запису: пропозиція областей зважування (P)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="712"/>
+        <source>A&amp;dopt proposed regions</source>
+        <translation>Пр&amp;ийняти запропоновані області</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="713"/>
+        <source>Adopt</source>
+        <translation>Прийняти</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="714"/>
+        <source>Take the proposed bands of Q…R as each pane&apos;s weighting regions (with the model&apos;s terms) and refit; then drag their edges with a region tool</source>
+        <translation>Взяти запропоновані смуги Q…R як області зважування кожної панелі (зі складовими моделі) і перепідігнати; далі перетягуйте їхні межі інструментом області</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="716"/>
+        <source>&amp;Select terms automatically</source>
+        <translation>&amp;Вибирати складові автоматично</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="717"/>
+        <source>Start from the ticked terms and add Q, R, a Gauss–Markov term or a sinusoid where the data ask for them (the lowest BIC among the adequate sets; weighted fit without regions only); off: fit exactly the ticked terms</source>
+        <translation>Почати з позначених складових і додати Q, R, складову Гаусса–Маркова або синусоїду там, де цього вимагають дані (найменший BIC серед адекватних наборів; лише зважена підгонка без областей); вимкнено: підганяти саме позначені складові</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="720"/>
         <source>Analyse &amp;static segment only</source>
         <translation>Аналізувати лише &amp;нерухому ділянку</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="702"/>
+        <location filename="../ui/main_window.cpp" line="721"/>
         <source>The motion check found the sensor moving: import the files again with each run cut to its longest static stretch</source>
         <translation>Перевірка руху виявила, що датчик рухався: імпортувати файли знову, обрізавши кожен запуск до найдовшої нерухомої ділянки</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="704"/>
+        <location filename="../ui/main_window.cpp" line="723"/>
         <source>Analyse static segment only</source>
         <translation>Аналізувати лише нерухому ділянку</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="706"/>
+        <location filename="../ui/main_window.cpp" line="725"/>
         <source>&amp;About Allanite</source>
         <translation>&amp;Про Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="707"/>
+        <location filename="../ui/main_window.cpp" line="726"/>
         <source>&amp;Preferences…</source>
         <translation>&amp;Параметри…</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="708"/>
+        <location filename="../ui/main_window.cpp" line="727"/>
         <source>About &amp;Qt</source>
         <translation>Про &amp;Qt</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="709"/>
+        <location filename="../ui/main_window.cpp" line="728"/>
         <source>&amp;Undo</source>
         <translation>&amp;Скасувати</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="710"/>
+        <location filename="../ui/main_window.cpp" line="729"/>
         <source>&amp;Redo</source>
         <translation>&amp;Повторити</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="711"/>
+        <location filename="../ui/main_window.cpp" line="730"/>
         <source>&amp;File</source>
         <translation>&amp;Файл</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="712"/>
+        <location filename="../ui/main_window.cpp" line="731"/>
         <source>Open &amp;recent</source>
         <translation>&amp;Недавні</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="713"/>
+        <location filename="../ui/main_window.cpp" line="732"/>
         <source>&amp;Edit</source>
         <translation>&amp;Редагування</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="714"/>
+        <location filename="../ui/main_window.cpp" line="733"/>
         <source>&amp;View</source>
         <translation>&amp;Вигляд</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="715"/>
+        <location filename="../ui/main_window.cpp" line="734"/>
         <source>&amp;Theme</source>
         <translation>&amp;Тема</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="716"/>
+        <location filename="../ui/main_window.cpp" line="735"/>
         <source>&amp;Language</source>
         <translation>&amp;Мова</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="717"/>
+        <location filename="../ui/main_window.cpp" line="736"/>
         <source>&amp;Analysis</source>
         <translation>&amp;Аналіз</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="718"/>
+        <location filename="../ui/main_window.cpp" line="737"/>
         <source>&amp;Help</source>
         <translation>&amp;Довідка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="719"/>
+        <location filename="../ui/main_window.cpp" line="738"/>
         <source>System</source>
         <translation>Системна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="719"/>
+        <location filename="../ui/main_window.cpp" line="738"/>
         <source>Light</source>
         <translation>Світла</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="719"/>
+        <location filename="../ui/main_window.cpp" line="738"/>
         <source>Dark</source>
         <translation>Темна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="721"/>
+        <location filename="../ui/main_window.cpp" line="740"/>
         <source>System language</source>
         <translation>Мова системи</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="723"/>
+        <location filename="../ui/main_window.cpp" line="742"/>
         <source>Main toolbar</source>
         <translation>Головна панель інструментів</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="724"/>
+        <location filename="../ui/main_window.cpp" line="743"/>
         <source>Plot tools</source>
         <translation>Інструменти графіка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="725"/>
+        <location filename="../ui/main_window.cpp" line="744"/>
         <source>Data</source>
         <translation>Дані</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="726"/>
+        <location filename="../ui/main_window.cpp" line="745"/>
         <source>Results</source>
         <translation>Результати</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="727"/>
+        <location filename="../ui/main_window.cpp" line="746"/>
         <source>Table 2 (run to run)</source>
         <translation>Таблиця 2 (між записами)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="728"/>
+        <location filename="../ui/main_window.cpp" line="747"/>
         <source>Bias accuracy</source>
         <translation>Точність зміщення</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="729"/>
+        <location filename="../ui/main_window.cpp" line="748"/>
         <source>Regions</source>
         <translation>Області</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="730"/>
+        <location filename="../ui/main_window.cpp" line="749"/>
         <source>Import log</source>
         <translation>Журнал імпорту</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="731"/>
+        <location filename="../ui/main_window.cpp" line="750"/>
         <source>What the importer reported about the opened files appears here</source>
         <translation>Тут з’являється те, що імпортер повідомив про відкриті файли</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="732"/>
+        <location filename="../ui/main_window.cpp" line="751"/>
         <source>Statistic: ADEV non-overlapping, OADEV overlapping Allan, MDEV modified, TDEV time, HDEV/OHDEV Hadamard, TOTDEV total</source>
         <translation>Статистика: ADEV без перекриття, OADEV Аллана з перекриттям, MDEV модифікована, TDEV часова, HDEV/OHDEV Адамара, TOTDEV повна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="733"/>
+        <location filename="../ui/main_window.cpp" line="752"/>
         <source>Octave τ</source>
         <translation>τ за октавами</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1075"/>
-        <source>GM σ (%1)</source>
-        <translation>GM σ (%1)</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="1077"/>
-        <source>GM T (s)</source>
-        <translation>GM T (с)</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="1079"/>
+        <location filename="../ui/main_window.cpp" line="1159"/>
         <source>Model</source>
         <translation>Модель</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1098"/>
-        <location filename="../ui/main_window.cpp" line="1103"/>
+        <location filename="../ui/main_window.cpp" line="1178"/>
+        <location filename="../ui/main_window.cpp" line="1183"/>
         <source>not in this run&apos;s model</source>
         <translation>немає в моделі цього запису</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1121"/>
+        <location filename="../ui/main_window.cpp" line="1201"/>
         <source>model not adequate</source>
         <translation>модель неадекватна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1136"/>
+        <location filename="../ui/main_window.cpp" line="1216"/>
         <source>no fit for this run</source>
         <translation>для цього запису немає підгонки</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1160"/>
+        <location filename="../ui/main_window.cpp" line="1240"/>
         <source>no run has a value</source>
         <translation>жоден запис не має значення</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1165"/>
+        <location filename="../ui/main_window.cpp" line="1245"/>
         <source>no value</source>
         <translation>немає значення</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1165"/>
+        <location filename="../ui/main_window.cpp" line="1245"/>
         <source>needs two runs or more with a value</source>
         <translation>потрібно щонайменше два записи зі значенням</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1167"/>
+        <location filename="../ui/main_window.cpp" line="1247"/>
         <source>mean of every run&apos;s estimate; identified in %1 of %2 runs</source>
         <translation>середнє оцінок усіх записів; визначено в %1 з %2 записів</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1176"/>
+        <location filename="../ui/main_window.cpp" line="1256"/>
         <source>pooled (p = %1)</source>
         <translation>об’єднана (p = %1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1177"/>
+        <location filename="../ui/main_window.cpp" line="1257"/>
         <source>pooled</source>
         <translation>об’єднана</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1179"/>
+        <location filename="../ui/main_window.cpp" line="1259"/>
         <source>%1: p = %2 (χ² %3, %4 dof)</source>
         <translation>%1: p = %2 (χ² %3, %4 ст. св.)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1192"/>
+        <location filename="../ui/main_window.cpp" line="1272"/>
         <source>not in the pooled fit</source>
         <translation>немає в об’єднаній підгонці</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1205"/>
+        <location filename="../ui/main_window.cpp" line="1285"/>
         <source>no minimum in the pooled model</source>
         <translation>об’єднана модель не має мінімуму</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1221"/>
-        <source>GM σ — Gauss–Markov (correlated) noise: its standard deviation</source>
-        <translation>GM σ — шум Гаусса–Маркова (корельований): його стандартне відхилення</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="1222"/>
-        <source>GM T — Gauss–Markov (correlated) noise: its correlation time</source>
-        <translation>GM T — шум Гаусса–Маркова (корельований): його час кореляції</translation>
-    </message>
-    <message>
-        <location filename="../ui/main_window.cpp" line="1285"/>
+        <location filename="../ui/main_window.cpp" line="1364"/>
         <source> — non-Gaussian differences: its interval is unreliable</source>
         <translation> — негаусові різниці: її інтервал ненадійний</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1336"/>
+        <location filename="../ui/main_window.cpp" line="1415"/>
         <source>Logs (*.csv *.txt *.tsv *.dat *.log *.gz *.bag *.db3 *.mcap *.h5 *.hdf5 *.mat);;All files (*)</source>
         <translation>Журнали (*.csv *.txt *.tsv *.dat *.log *.gz *.bag *.db3 *.mcap *.h5 *.hdf5 *.mat);;Усі файли (*)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="733"/>
+        <location filename="../ui/main_window.cpp" line="752"/>
         <source>Many τ (~20/decade)</source>
         <translation>Багато τ (~20 на декаду)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="733"/>
+        <location filename="../ui/main_window.cpp" line="752"/>
         <source>All τ</source>
         <translation>Усі τ</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="733"/>
+        <location filename="../ui/main_window.cpp" line="752"/>
         <source>Decade τ (1-2-4)</source>
         <translation>τ за декадами (1-2-4)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="735"/>
+        <location filename="../ui/main_window.cpp" line="754"/>
         <source>Which averaging times τ = m·τ0 to evaluate</source>
         <translation>Для яких часів усереднення τ = m·τ0 обчислювати</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="736"/>
+        <location filename="../ui/main_window.cpp" line="755"/>
         <source>CI 68.3 %</source>
         <translation>ДІ 68,3 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="736"/>
+        <location filename="../ui/main_window.cpp" line="755"/>
         <source>CI 90 %</source>
         <translation>ДІ 90 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="736"/>
+        <location filename="../ui/main_window.cpp" line="755"/>
         <source>CI 95 %</source>
         <translation>ДІ 95 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="736"/>
+        <location filename="../ui/main_window.cpp" line="755"/>
         <source>CI 99 %</source>
         <translation>ДІ 99 %</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="738"/>
+        <location filename="../ui/main_window.cpp" line="757"/>
         <source>Two-sided χ² confidence level of each point (EDF after Greenhall &amp; Riley)</source>
         <translation>Двобічний довірчий рівень χ² кожної точки (EDF за Greenhall і Riley)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="739"/>
+        <location filename="../ui/main_window.cpp" line="758"/>
         <source>Hide CIs</source>
         <translation>Сховати ДІ</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="739"/>
+        <location filename="../ui/main_window.cpp" line="758"/>
         <source>Error bars</source>
         <translation>Планки похибок</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="739"/>
+        <location filename="../ui/main_window.cpp" line="758"/>
         <source>Band</source>
         <translation>Смуга</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="741"/>
+        <location filename="../ui/main_window.cpp" line="760"/>
         <source>How the confidence intervals are drawn</source>
         <translation>Як показувати довірчі інтервали</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="742"/>
+        <location filename="../ui/main_window.cpp" line="761"/>
         <source> Region: </source>
         <translation> Область: </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="743"/>
+        <location filename="../ui/main_window.cpp" line="762"/>
         <source>Pan</source>
         <translation>Зсув</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="744"/>
+        <location filename="../ui/main_window.cpp" line="763"/>
         <source>Drag to pan, wheel to zoom (Alt+0)</source>
         <translation>Перетягуйте для зсуву, коліщатко — масштаб (Alt+0)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="748"/>
+        <location filename="../ui/main_window.cpp" line="767"/>
         <source>Drag across the plot to set the τ band fitted by this term (Alt+%1). %2</source>
         <translation>Протягніть по графіку, щоб задати смугу τ для цієї складової (Alt+%1). %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="751"/>
+        <location filename="../ui/main_window.cpp" line="770"/>
         <source>Fit term %1</source>
         <translation>Підбирати складову %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="815"/>
+        <location filename="../ui/main_window.cpp" line="834"/>
         <source>Simulating the demo session</source>
         <translation>Моделювання демонстраційного сеансу</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="823"/>
+        <location filename="../ui/main_window.cpp" line="842"/>
         <source>Demo session ready in %1 s</source>
         <translation>Демонстраційний сеанс готовий за %1 с</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="846"/>
+        <location filename="../ui/main_window.cpp" line="865"/>
         <source>%n files</source>
         <translation>
             <numerusform>%n файл</numerusform>
@@ -2101,17 +2188,17 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="848"/>
+        <location filename="../ui/main_window.cpp" line="867"/>
         <source>Importing %1</source>
         <translation>Імпорт %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="859"/>
+        <location filename="../ui/main_window.cpp" line="878"/>
         <source>Not added: %1</source>
         <translation>Не додано: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="868"/>
+        <location filename="../ui/main_window.cpp" line="887"/>
         <source>Loaded %1 (%n import warning(s))</source>
         <translation>
             <numerusform>Завантажено %1 (%n попередження імпорту)</numerusform>
@@ -2120,7 +2207,7 @@
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="898"/>
+        <location filename="../ui/main_window.cpp" line="917"/>
         <source>%1: %2 rows, %3 Hz, %4 delimiter, %n warning(s)</source>
         <translation>
             <numerusform>%1: %2 рядків, %3 Гц, роздільник %4, %n попередження</numerusform>
@@ -2129,138 +2216,173 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="903"/>
+        <location filename="../ui/main_window.cpp" line="922"/>
         <source>  line %1: %2</source>
         <translation>  рядок %1: %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="904"/>
+        <location filename="../ui/main_window.cpp" line="923"/>
         <source>  … and %1 more</source>
         <translation>  … і ще %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="907"/>
+        <location filename="../ui/main_window.cpp" line="926"/>
         <source>  line %1: axis &apos;%2&apos; spike %3 dropped</source>
         <translation>  рядок %1: вісь «%2», викид %3 відкинуто</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="908"/>
+        <location filename="../ui/main_window.cpp" line="927"/>
         <source>  line %1: axis &apos;%2&apos; spike %3 replaced by %4</source>
         <translation>  рядок %1: вісь «%2», викид %3 замінено на %4</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="927"/>
+        <location filename="../ui/main_window.cpp" line="946"/>
         <source>Computing %1</source>
         <translation>Обчислення %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="957"/>
+        <location filename="../ui/main_window.cpp" line="976"/>
         <source>%1 · %2: %3 realisations of the fitted model</source>
         <translation>%1 · %2: %3 реалізацій підібраної моделі</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="960"/>
+        <location filename="../ui/main_window.cpp" line="979"/>
         <source>Monte Carlo check</source>
         <translation>Перевірка Монте-Карло</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1003"/>
+        <location filename="../ui/main_window.cpp" line="1022"/>
         <source>%1 of %2 curves fitted in %3 ms</source>
         <translation>Підібрано %1 з %2 кривих за %3 мс</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1070"/>
+        <location filename="../ui/main_window.cpp" line="1077"/>
+        <source>Refitting</source>
+        <translation>Перепідгонка</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="1101"/>
+        <source>Adopt proposed regions</source>
+        <translation>Прийняти запропоновані області</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="1109"/>
+        <source>off</source>
+        <translation>вимкнено</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="1110"/>
+        <source>on, not applied (paper&apos;s method)</source>
+        <translation>увімкнено, не застосовано (метод статті)</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="1111"/>
+        <source>on</source>
+        <translation>увімкнено</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="1112"/>
+        <source>Requested terms: %1 · Model selection: %2</source>
+        <translation>Запитані складові: %1 · Вибір моделі: %2</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="1113"/>
+        <source> · Fitted models: %1</source>
+        <translation> · Підібрані моделі: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/main_window.cpp" line="1152"/>
         <source>Run</source>
         <translation>Запис</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1079"/>
+        <location filename="../ui/main_window.cpp" line="1159"/>
         <source>τ_opt (s)</source>
         <translation>τ_opt (с)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1079"/>
+        <location filename="../ui/main_window.cpp" line="1159"/>
         <source>σ_min (%1)</source>
         <translation>σ_min (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1079"/>
+        <location filename="../ui/main_window.cpp" line="1159"/>
         <source>χ²/dof</source>
         <translation>χ²/ст. св.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1114"/>
+        <location filename="../ui/main_window.cpp" line="1194"/>
         <source>eq. 11 (N, B, K)</source>
         <translation>рівн. 11 (N, B, K)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1117"/>
+        <location filename="../ui/main_window.cpp" line="1197"/>
         <source>no minimum: τ_opt ≥ %1 s</source>
         <translation>мінімуму немає: τ_opt ≥ %1 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1118"/>
+        <location filename="../ui/main_window.cpp" line="1198"/>
         <source>no minimum in the model</source>
         <translation>у моделі немає мінімуму</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1151"/>
+        <location filename="../ui/main_window.cpp" line="1231"/>
         <source>mean</source>
         <translation>середнє</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1151"/>
+        <location filename="../ui/main_window.cpp" line="1231"/>
         <source>CI low (%1 %)</source>
         <translation>ДІ нижня (%1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1152"/>
+        <location filename="../ui/main_window.cpp" line="1232"/>
         <source>CI high (%1 %)</source>
         <translation>ДІ верхня (%1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1152"/>
+        <location filename="../ui/main_window.cpp" line="1232"/>
         <source>SD (run to run)</source>
         <translation>СКВ (між записами)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1264"/>
+        <location filename="../ui/main_window.cpp" line="1343"/>
         <source>τ = %1 s   σ = %2</source>
         <translation>τ = %1 с   σ = %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1280"/>
+        <location filename="../ui/main_window.cpp" line="1359"/>
         <source>   %1 · %2: σ(%3 s) = %4, local slope %5</source>
         <translation>   %1 · %2: σ(%3 с) = %4, локальний нахил %5</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1297"/>
+        <location filename="../ui/main_window.cpp" line="1376"/>
         <source>Unknown image type: use .png, .svg or .pdf</source>
         <translation>Невідомий тип зображення: використовуйте .png, .svg або .pdf</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1323"/>
-        <location filename="../ui/main_window.cpp" line="1329"/>
+        <location filename="../ui/main_window.cpp" line="1402"/>
+        <location filename="../ui/main_window.cpp" line="1408"/>
         <source>Export plot</source>
         <translation>Експорт графіка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1324"/>
+        <location filename="../ui/main_window.cpp" line="1403"/>
         <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
         <translation>Зображення PNG (*.png);;Рисунок SVG (*.svg);;Документ PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1330"/>
+        <location filename="../ui/main_window.cpp" line="1409"/>
         <source>Saved %1</source>
         <translation>Збережено %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1335"/>
+        <location filename="../ui/main_window.cpp" line="1414"/>
         <source>Open sensor logs</source>
         <translation>Відкрити журнали датчиків</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="1371"/>
+        <location filename="../ui/main_window.cpp" line="1450"/>
         <source>%1 + %n more</source>
         <translation>
             <numerusform>%1 і ще %n</numerusform>
@@ -2269,12 +2391,12 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1394"/>
+        <location filename="../ui/main_window.cpp" line="1473"/>
         <source>About Allanite</source>
         <translation>Про Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1395"/>
+        <location filename="../ui/main_window.cpp" line="1474"/>
         <source>&lt;h3&gt;Allanite %1&lt;/h3&gt;&lt;p&gt;An Allan-variance workbench for inertial sensors: Allan-family statistics with confidence intervals, the five-term IEEE noise model, and the optimal bias-averaging time after A. V. Rudyk.&lt;/p&gt;&lt;p&gt;Licence: GNU General Public License, version 3 or later.&lt;/p&gt;&lt;p&gt;Built with Qt %2, QCustomPlot, Eigen, Boost.Math and FFTW.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Allanite %1&lt;/h3&gt;&lt;p&gt;Робоче місце аналізу варіації Аллана для інерціальних датчиків: статистики сімейства Аллана з довірчими інтервалами, п’ятискладова модель шуму IEEE та оптимальний час усереднення зміщення за О. В. Рудиком.&lt;/p&gt;&lt;p&gt;Ліцензія: GNU General Public License, версія 3 або новіша.&lt;/p&gt;&lt;p&gt;Зібрано з Qt %2, QCustomPlot, Eigen, Boost.Math і FFTW.&lt;/p&gt;</translation>
     </message>

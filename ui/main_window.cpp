@@ -27,6 +27,7 @@
 #include <QTableWidgetItem>
 #include <QToolBar>
 #include <QUndoStack>
+#include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
 
@@ -42,7 +43,10 @@
 #include "model/analysis_document.hpp"
 #include "model/curve_groups.hpp"
 #include "model/plot_content.hpp"
+#include "model/region_proposal.hpp"
+#include "model/model_summary.hpp"
 #include "model/settings_keys.hpp"
+#include "model/table2_columns.hpp"
 #include "model/unit_choice.hpp"
 #include "plot/region_editor.hpp"
 #include "plot/slope_guides.hpp"
@@ -105,41 +109,6 @@ QString paramText(const ParamRecord& p, double per_si) {
     return std::isfinite(p.upper_bound) ? MainWindow::tr("< %1 (n.i.)").arg(formatValue(p.upper_bound * per_si, 3))
                                         : MainWindow::tr("n.i.");
   return withSigma(p.value.value * per_si, p.sigma * per_si);
-}
-
-// A coefficient column of Table 2: a term (0..4, Q..R) or a Gauss-Markov parameter.
-struct Table2Column {
-  int term = -1;
-  std::string_view param;  // "GM_sigma", "GM_T" (term < 0)
-};
-
-// Table 2's coefficient columns of an axis: every term a fitted run of this axis has (its model's
-// terms and the requested ones it could not determine), in Q..R order, then GM σ and GM T when a
-// run has the Gauss-Markov term; the requested terms when no run is fitted. Model selection may add
-// terms not requested; the run-to-run summary lists the terms of every axis, so a gyro's table
-// would get an accelerometer's Q.
-std::vector<Table2Column> table2Columns(const AnalysisDocument& doc, int axis) {
-  std::array<bool, 5> used{};
-  bool gm = false, fitted = false;
-  for (int r = 0; r < doc.runCount(); ++r) {
-    const AxisRecord* f = doc.axisRecord(r, axis);
-    if (!f || !f->has_fit) continue;
-    fitted = true;
-    for (const TermRecord& t : f->terms) used[static_cast<std::size_t>(termIndex(t.term))] = true;
-    gm = gm || paramOf(*f, "GM_sigma");
-  }
-  if (!fitted) {
-    used = doc.settings().fit.terms;
-    gm = doc.settings().fit.gauss_markov;
-  }
-  std::vector<Table2Column> out;
-  for (int t = 0; t < 5; ++t)
-    if (used[static_cast<std::size_t>(t)]) out.push_back({t, {}});
-  if (gm) {
-    out.push_back({-1, "GM_sigma"});
-    out.push_back({-1, "GM_T"});
-  }
-  return out;
 }
 
 // The chosen term set and whether it describes the curve: "N,B,K" or "N,B — not adequate".
@@ -228,6 +197,7 @@ MainWindow::MainWindow(QWidget* parent)
     if (live) refreshPlot(false);
   });
   connect(doc_, &AnalysisDocument::curvesChanged, this, [this]() {
+    session_redraw_pending_ = false;
     refreshPlot(true);
     // Each pane's guides anchor on its group's first curve of the first run (new data: new anchors).
     for (int i = 0; i < panes_.size(); ++i) {
@@ -250,6 +220,7 @@ MainWindow::MainWindow(QWidget* parent)
     syncToolbar();
   });
   connect(doc_, &AnalysisDocument::sessionChanged, this, [this]() {
+    session_redraw_pending_ = true;  // its curvesChanged follows (AnalysisDocument::setSession)
     setPaneCount(std::max<int>(1, static_cast<int>(doc_->groups().size())));
     const Session* s = doc_->session();
     ts_view_->setRun(s && !s->runs.empty() ? &s->runs.front() : nullptr, 0);
@@ -259,7 +230,7 @@ MainWindow::MainWindow(QWidget* parent)
     static_button_->setVisible(motionUncut());
   });
   connect(doc_, &AnalysisDocument::settingsChanged, this, [this](const AnalysisSettings&) {
-    refreshPlot(false);
+    if (!session_redraw_pending_) refreshPlot(false);
     syncToolbar();
   });
   connect(doc_, &AnalysisDocument::visibilityChanged, this, [this]() {
@@ -287,7 +258,17 @@ MainWindow::MainWindow(QWidget* parent)
     if (isVisible() && !qEnvironmentVariableIsSet("ALLANITE_NO_DIALOGS") && error_prompt_)
       error_prompt_(title, tr("%1\n\n(error: %2)").arg(message, errorCodeLabel(error.code)));
   });
-  connect(jobs_, &JobRunner::cancelled, this, [this](const QString& title) {
+  // A committed refit that did not land: the results of the settings come back (a live drag
+  // overwrote them).
+  const auto endCommit = [this]() {
+    if (!commit_running_) return;
+    commit_running_ = false;
+    doc_->restoreCommittedResults();
+    refreshPlot(false);
+  };
+  connect(jobs_, &JobRunner::failed, this, endCommit);
+  connect(jobs_, &JobRunner::cancelled, this, [this, endCommit](const QString& title) {
+    endCommit();
     statusBar()->showMessage(tr("%1 cancelled; the previous results are kept").arg(title), 6000);
     syncToolbar();
   });
@@ -380,14 +361,9 @@ void MainWindow::addPane() {
           [this, index](const QString& key, double lo, double hi, double, double) {
             const auto band = parseBandKey(key);
             if (!band) return;
-            const QString scope = doc_->bandScope(index, *band);
             AnalysisSettings s = doc_->settings();
-            setBand(s, scope, band->term, TauRange{lo, hi});
-            doc_->changeSettings(s, tr("Set %1 region").arg(termText(band->term)));
-            // The live fits used [lo, hi]; when the document did not take it, refit to its settings.
-            const AnalysisSettings& now = doc_->settings();
-            const auto kept = bandOf(now, scope, band->term);
-            if (!kept || kept->tau_min != lo || kept->tau_max != hi) doc_->applySettings(now);
+            setBand(s, doc_->bandScope(index, *band), band->term, TauRange{lo, hi});
+            commitRefit(s, tr("Set %1 region").arg(termText(band->term)));
           });
   QCustomPlot* plot = p.plot;
   connect(plot, &QCustomPlot::mouseMove, this, [this, plot](QMouseEvent* e) { updateReadout(plot, e); });
@@ -530,6 +506,21 @@ void MainWindow::createActions() {
     });
     term_actions_.push_back(a);
   }
+  act_proposals_ = new QAction(this);
+  act_proposals_->setCheckable(true);
+  act_proposals_->setShortcut(QKeySequence(Qt::Key_P));
+  connect(act_proposals_, &QAction::toggled, this, [this]() { refreshPlot(false); });
+  act_adopt_proposal_ = new QAction(this);
+  act_adopt_proposal_->setEnabled(false);
+  connect(act_adopt_proposal_, &QAction::triggered, this, &MainWindow::adoptProposedRegions);
+  act_select_terms_ = new QAction(this);
+  act_select_terms_->setCheckable(true);
+  act_select_terms_->setChecked(doc_->settings().select_terms);
+  connect(act_select_terms_, &QAction::toggled, this, [this](bool on) {
+    AnalysisSettings s = doc_->settings();
+    s.select_terms = on;
+    doc_->changeSettings(s, on ? tr("Select terms automatically") : tr("Fit the ticked terms only"));
+  });
 }
 
 void MainWindow::createMenus() {
@@ -553,6 +544,7 @@ void MainWindow::createMenus() {
   view_menu_ = menuBar()->addMenu(QString());
   view_menu_->addAction(act_fit_);
   view_menu_->addAction(act_components_);
+  view_menu_->addAction(act_proposals_);
   view_menu_->addAction(act_guides_);
   view_menu_->addAction(act_classic_);
   view_menu_->addAction(act_reset_zoom_);
@@ -582,12 +574,14 @@ void MainWindow::createMenus() {
 
   analysis_menu_ = menuBar()->addMenu(QString());
   for (QAction* a : std::as_const(term_actions_)) analysis_menu_->addAction(a);
+  analysis_menu_->addAction(act_select_terms_);
   analysis_menu_->addSeparator();
   analysis_menu_->addAction(act_weighted_);
   analysis_menu_->addAction(act_robust_);
   analysis_menu_->addAction(act_static_only_);
   analysis_menu_->addSeparator();
   for (QAction* a : std::as_const(region_actions_)) analysis_menu_->addAction(a);
+  analysis_menu_->addAction(act_adopt_proposal_);
 
   help_menu_ = menuBar()->addMenu(QString());
   help_menu_->addAction(act_about_);
@@ -629,6 +623,8 @@ void MainWindow::createToolBar() {
   region_label_ = new QLabel(plot_toolbar_);
   plot_toolbar_->addWidget(region_label_);
   for (QAction* a : std::as_const(region_actions_)) plot_toolbar_->addAction(a);
+  plot_toolbar_->addAction(act_proposals_);
+  plot_toolbar_->addAction(act_adopt_proposal_);
   plot_toolbar_->addSeparator();
   plot_toolbar_->addAction(act_reset_zoom_);
   connect(stat_box_, &QComboBox::activated, this,
@@ -647,11 +643,22 @@ void MainWindow::createDocks() {
   addDockWidget(Qt::LeftDockWidgetArea, data_dock_);
 
   results_tabs_ = new QTabWidget(this);
-  table2_tabs_ = new QTabWidget(results_tabs_);
+  // Table 2's page: what the models are made of (requested terms, selection, chosen sets) above
+  // one tab per axis.
+  auto* table2_page = new QWidget(results_tabs_);
+  auto* table2_layout = new QVBoxLayout(table2_page);
+  table2_layout->setContentsMargins(0, 2, 0, 0);
+  table2_layout->setSpacing(2);
+  model_info_ = new QLabel(table2_page);
+  model_info_->setObjectName(QStringLiteral("modelInfo"));
+  model_info_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  table2_tabs_ = new QTabWidget(table2_page);
   table2_tabs_->setTabPosition(QTabWidget::West);
+  table2_layout->addWidget(model_info_);
+  table2_layout->addWidget(table2_tabs_, 1);
   bias_panel_ = new BiasPanel(results_tabs_);
   region_panel_ = new RegionPanel(doc_, results_tabs_);
-  results_tabs_->addTab(table2_tabs_, QString());
+  results_tabs_->addTab(table2_page, QString());
   results_tabs_->addTab(bias_panel_, QString());
   results_tabs_->addTab(region_panel_, QString());
   import_log_ = new QPlainTextEdit(results_tabs_);
@@ -698,6 +705,18 @@ void MainWindow::retranslate() {
   act_units_->setToolTip(tr("Show the tables in datasheet units (µg/√Hz, °/√h, ...) instead of SI (U)"));
   act_reset_zoom_->setText(tr("&Reset zoom"));
   act_reset_zoom_->setToolTip(tr("Fit the axes to the data (Home)"));
+  act_proposals_->setText(tr("&Proposed regions"));
+  act_proposals_->setIconText(tr("Proposed"));
+  act_proposals_->setToolTip(tr("Show where each fitted term dominates the selected run's model as dotted bands: a "
+                                "proposal for the weighting regions (P)"));
+  act_adopt_proposal_->setText(tr("A&dopt proposed regions"));
+  act_adopt_proposal_->setIconText(tr("Adopt"));
+  act_adopt_proposal_->setToolTip(tr("Take the proposed bands of Q…R as each pane's weighting regions (with the model's "
+                                     "terms) and refit; then drag their edges with a region tool"));
+  act_select_terms_->setText(tr("&Select terms automatically"));
+  act_select_terms_->setToolTip(tr("Start from the ticked terms and add Q, R, a Gauss–Markov term or a sinusoid where the "
+                                   "data ask for them (the lowest BIC among the adequate sets; weighted fit without "
+                                   "regions only); off: fit exactly the ticked terms"));
   act_static_only_->setText(tr("Analyse &static segment only"));
   act_static_only_->setToolTip(tr("The motion check found the sensor moving: import the files again with each run cut "
                                   "to its longest static stretch"));
@@ -1025,11 +1044,13 @@ AllanPlotOptions MainWindow::plotOptions(int pane, PlotTheme theme, bool rescale
 
 void MainWindow::refreshPlot(bool rescale) {
   if (panes_.isEmpty() || !ci_style_box_) return;
+  bool adoptable = false;
   for (int i = 0; i < panes_.size(); ++i) {
     Pane& p = panes_[i];
     const AllanPlotOptions options = plotOptions(i, currentPlotTheme(), rescale);
-    AllanPlotContent content = buildPlotContent(*doc_, paneAxes(i));
+    AllanPlotContent content = buildPlotContent(*doc_, paneAxes(i), false, act_proposals_->isChecked());
     content.regions.clear();  // the region editor draws them (interactive)
+    adoptable = adoptable || proposalRecord(*doc_, paneAxes(i));
     p.curve_keys.clear();
     for (const PlotCurve& c : content.curves) p.curve_keys.push_back({c.run_index, c.axis_index});
     p.items = fillAllanPlot(p.plot, content, options);
@@ -1039,10 +1060,68 @@ void MainWindow::refreshPlot(bool rescale) {
     p.guides->rebuild();
     p.plot->replot();
   }
+  act_adopt_proposal_->setEnabled(adoptable);
+}
+
+void MainWindow::commitRefit(const AnalysisSettings& settings, const QString& description) {
+  if (jobs_->isBusy() && !commit_running_) {
+    // A load or a recomputation runs (starting a job would cancel it): fit here, as before.
+    doc_->changeSettings(settings, description);
+    doc_->restoreCommittedResults();  // a no-op after a refit; unchanged settings: the live fits go
+    refreshPlot(false);
+    return;
+  }
+  // The full iterated fit of every curve: a job with progress and Cancel (the live refit during
+  // the drag is the one synchronous step). A running refit is replaced (JobRunner::start).
+  auto fit = std::make_shared<AnalysisDocument::PreparedFit>(doc_->prepareFit(settings));
+  jobs_->start(tr("Refitting"), [this, fit, description](const ProgressFn& progress) -> Result<JobApply> {
+    if (auto st = AnalysisDocument::runFit(*fit, progress); !st) return st.error();
+    return JobApply([this, fit, description]() {
+      commit_running_ = false;
+      if (!doc_->adoptFit(std::move(*fit), description)) doc_->restoreCommittedResults();  // new curves meanwhile
+      refreshPlot(false);
+    });
+  });
+  commit_running_ = true;  // after start(): its cancelled() of a refit it replaces ends that one
+}
+
+void MainWindow::adoptProposedRegions() {
+  AnalysisSettings s = doc_->settings();
+  bool any = false;
+  for (int i = 0; i < panes_.size(); ++i)
+    if (const AxisRecord* rec = proposalRecord(*doc_, paneAxes(i))) {
+      s = adoptProposal(std::move(s), doc_->bandScope(i, BandKey{}), *rec);
+      any = true;
+    }
+  if (!any) return;
+  {
+    const QSignalBlocker block(act_proposals_);  // the bands are regions now
+    act_proposals_->setChecked(false);
+  }
+  // New settings redraw the panes (settingsChanged); the same ones only lose the dotted bands.
+  if (s == doc_->settings()) refreshPlot(false);
+  else doc_->changeSettings(s, tr("Adopt proposed regions"));
+}
+
+void MainWindow::refreshModelInfo() {
+  if (!model_info_) return;
+  const AnalysisSettings& s = doc_->settings();
+  const QString chosen = chosenSetsText(doc_->record());
+  const QString selection = !s.select_terms                      ? tr("off")
+                            : s.fit.method != FitMethod::Weighted ? tr("on, not applied (paper's method)")
+                                                                  : tr("on");
+  QString text = tr("Requested terms: %1 · Model selection: %2").arg(requestedTermsText(s), selection);
+  if (!chosen.isEmpty()) text += tr(" · Fitted models: %1").arg(chosen);
+  model_info_->setText(text);
+  QStringList tip{tr("Model selection: %1").arg(modelSelectionText(s))};
+  const QStringList lines = chosenSetLines(doc_->record());
+  if (!lines.isEmpty()) tip << QString() << lines;
+  model_info_->setToolTip(tip.join(QLatin1Char('\n')));
 }
 
 void MainWindow::refreshTables() {
   if (!table2_tabs_) return;
+  refreshModelInfo();
   const Session* session = doc_->session();
   const int axes = doc_->axisCount();
   while (table2_.size() > axes) delete table2_.takeLast();
@@ -1061,20 +1140,22 @@ void MainWindow::refreshTables() {
     for (int t = 0; t < 5; ++t) units[t] = displayUnitFor(si_unit, quantityOf(static_cast<Term>(t)), datasheet);
     const UnitChoice rate_unit = displayUnitFor(si_unit, Quantity::Rate, datasheet);
     const AxisSummary* rr = doc_->runToRun(a);
-    const std::vector<Table2Column> columns = table2Columns(*doc_, a);
+    std::vector<const AxisRecord*> runs;
+    for (int r = 0; r < doc_->runCount(); ++r) runs.push_back(doc_->axisRecord(r, a));
+    const std::vector<Table2Column> columns = table2Columns(runs, rr, doc_->settings().fit);
     const int n_coef = static_cast<int>(columns.size());
-    // Display factor of a coefficient column: the term's unit, GM σ in the rate unit, GM T in s.
+    // Display factor of a coefficient column: the term's unit; an extra parameter's size (GM σ,
+    // SIN A) in the rate unit, its time scale in s or Hz (SI).
     auto perSi = [&](const Table2Column& c) {
-      return c.term >= 0 ? units[static_cast<std::size_t>(c.term)].per_si : c.param == "GM_sigma" ? rate_unit.per_si : 1.0;
+      if (c.term >= 0) return units[static_cast<std::size_t>(c.term)].per_si;
+      return describeParam(c.param).unit == ParamUnit::Rate ? rate_unit.per_si : 1.0;
     };
     QStringList headers{tr("Run")};
     for (const Table2Column& c : columns) {
       if (c.term >= 0)
         headers << QStringLiteral("%1 (%2)").arg(QString::fromLatin1(kTerms[c.term]), units[static_cast<std::size_t>(c.term)].label);
-      else if (c.param == "GM_sigma")
-        headers << tr("GM σ (%1)").arg(rate_unit.label);
       else
-        headers << tr("GM T (s)");
+        headers << paramHeader(describeParam(c.param), rate_unit.label);
     }
     headers << tr("τ_opt (s)") << tr("σ_min (%1)").arg(rate_unit.label) << tr("χ²/dof") << tr("Model");
     QVector<QStringList> rows;
@@ -1217,9 +1298,7 @@ void MainWindow::refreshTables() {
     for (int k = 0; k < n_coef; ++k) {
       const Table2Column& c = columns[static_cast<std::size_t>(k)];
       if (QTableWidgetItem* h = table2_[a]->horizontalHeaderItem(1 + k))
-        h->setToolTip(c.term >= 0 ? termTooltip(c.term)
-                      : c.param == "GM_sigma" ? tr("GM σ — Gauss–Markov (correlated) noise: its standard deviation")
-                                              : tr("GM T — Gauss–Markov (correlated) noise: its correlation time"));
+        h->setToolTip(c.term >= 0 ? termTooltip(c.term) : paramTooltip(describeParam(c.param)));
     }
   }
   bias_panel_->setRows(bias_rows);
@@ -1238,7 +1317,8 @@ void MainWindow::syncToolbar() {
     const QSignalBlocker block(term_actions_[i]);
     term_actions_[i]->setChecked(s.fit.terms[static_cast<std::size_t>(i)]);
   }
-  const QSignalBlocker block(act_weighted_), block_robust(act_robust_);
+  const QSignalBlocker block(act_weighted_), block_robust(act_robust_), block_select(act_select_terms_);
+  act_select_terms_->setChecked(s.select_terms);
   act_weighted_->setChecked(s.fit.method == FitMethod::Weighted);
   act_robust_->setChecked(s.robust);
   act_robust_->setEnabled(s.curves.stat == Statistic::Adev || s.curves.stat == Statistic::Oadev);
@@ -1305,7 +1385,7 @@ bool MainWindow::exportPlotTo(const QString& path, QSize size, double scale, QSt
     auto offscreen = std::make_unique<QCustomPlot>();
     offscreen->resize(total.width() / static_cast<int>(panes_.size()), total.height());
     AllanPlotOptions options = plotOptions(i, PlotTheme::Light, false);
-    fillAllanPlot(offscreen.get(), buildPlotContent(*doc_, paneAxes(i)), options);
+    fillAllanPlot(offscreen.get(), buildPlotContent(*doc_, paneAxes(i), false, act_proposals_->isChecked()), options);
     offscreen->xAxis->setRange(panes_[i].plot->xAxis->range());
     offscreen->yAxis->setRange(panes_[i].plot->yAxis->range());
     offscreen->replot();  // the content draws the pane's bands (once)

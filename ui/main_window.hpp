@@ -77,6 +77,14 @@ class MainWindow : public QMainWindow {
   QAction* redoAction() const { return act_redo_; }
   // Analysis → Fit term Q … R (0 … 4); nullptr when out of range.
   QAction* termAction(int term) const { return term >= 0 && term < term_actions_.size() ? term_actions_[term] : nullptr; }
+  // Analysis → Select terms automatically (AnalysisSettings::select_terms).
+  QAction* selectTermsAction() const { return act_select_terms_; }
+  // View → Proposed regions (each pane's region proposal as dotted bands) and Analysis → Adopt
+  // proposed regions (adoptProposedRegions).
+  QAction* proposalsAction() const { return act_proposals_; }
+  QAction* adoptProposalAction() const { return act_adopt_proposal_; }
+  // Above Table 2: the requested terms, model selection and the term sets the fits chose.
+  QLabel* modelInfo() const { return model_info_; }
   // Enabled after an import whose motion check found the sensor moving (and not yet cut).
   QAction* staticOnlyAction() const { return act_static_only_; }
   QToolBar* mainToolBar() const { return toolbar_; }
@@ -126,6 +134,10 @@ class MainWindow : public QMainWindow {
   // check's offer); the regions are cleared. A no-op when no motion was found.
   void analyseStaticOnly();                                         // job
   void runMonteCarlo(int bias_row);                                 // job; fills the bias panel
+  // Takes each pane's region proposal (proposalRecord: the focus curve, else its first fitted one)
+  // as that pane's quantity's weighting regions, with the model's terms (one undo entry); the
+  // bands are then dragged like drawn ones. A no-op without a fit.
+  void adoptProposedRegions();
   bool exportPlotTo(const QString& path, QSize size = {}, double scale = 1.0, QString* error = nullptr);
   void setThemeChoice(int choice);                                  // ThemeChoice as int
   bool setLanguage(const QString& code);
@@ -156,6 +168,9 @@ class MainWindow : public QMainWindow {
   void addPane();
   QVector<int> paneAxes(int pane) const;  // the axes pane `pane` shows
   void refreshTables();
+  void refreshModelInfo();
+  // The settings of a released region drag, fitted in a job and adopted with one undo entry.
+  void commitRefit(const AnalysisSettings& settings, const QString& description);
   void syncToolbar();
   void updateReadout(QCustomPlot* plot, QMouseEvent* event);
   void addRecentFile(const QStringList& paths);
@@ -192,6 +207,7 @@ class MainWindow : public QMainWindow {
   QLabel* readout_ = nullptr;
   QLabel* fit_status_ = nullptr;
   QLabel* region_label_ = nullptr;
+  QLabel* model_info_ = nullptr;
   QComboBox* stat_box_ = nullptr;
   QComboBox* grid_box_ = nullptr;
   QComboBox* ci_box_ = nullptr;
@@ -229,6 +245,9 @@ class MainWindow : public QMainWindow {
   QAction* act_robust_ = nullptr;
   QAction* act_classic_ = nullptr;
   QAction* act_static_only_ = nullptr;
+  QAction* act_select_terms_ = nullptr;
+  QAction* act_proposals_ = nullptr;
+  QAction* act_adopt_proposal_ = nullptr;
   QPushButton* static_button_ = nullptr;  // the status bar's offer of act_static_only_
   QActionGroup* region_group_ = nullptr;
   QVector<QAction*> region_actions_;  // pan, Q, N, B, K, R
@@ -245,6 +264,10 @@ class MainWindow : public QMainWindow {
   ExportController* export_controller_ = nullptr;
   QString last_folder_;
   bool live_pending_ = false;
+  // A new session's curvesChanged is on its way: its settingsChanged leaves the plot to it (a
+  // load drew every pane twice).
+  bool session_redraw_pending_ = false;
+  bool commit_running_ = false;  // a committed region refit runs as a job (commitRefit)
 };
 
 }  // namespace allanite::ui

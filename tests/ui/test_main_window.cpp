@@ -199,7 +199,12 @@ class TestMainWindow : public QObject {
     QVERIFY(any_live);
     const double n_live = coefficientN(*w_, 0, 0);
     QVERIFY2(n_live > 0.0 && n_live != n_before, qPrintable(QStringLiteral("%1 -> %2").arg(n_before).arg(n_live)));
+    // The release commits the band: the full fit runs as a job (progress, Cancel), the GUI
+    // thread free meanwhile; until it lands the settings are those before the drag.
     QTest::mouseRelease(plot, Qt::LeftButton, Qt::NoModifier, to);
+    QVERIFY(w_->jobs()->isBusy());
+    QVERIFY(w_->document()->settings().scoped_regions.empty());
+    QVERIFY(waitIdle(*w_));
     // The band belongs to the pane's quantity (the demo's accelerometers), not to every curve.
     QVERIFY(!bandOf(w_->document()->settings(), QString(), Term::N).has_value());
     const auto band = bandOf(w_->document()->settings(), QStringLiteral("accel"), Term::N);

@@ -174,7 +174,7 @@ class TestPlotWidgets : public QObject {
   void regionEditorCreatesMovesAndResizes() {
     QCustomPlot plot;
     plot.resize(800, 500);
-    fillAllanPlot(&plot, AllanPlotContent{{syntheticCurve(0, 0)}, {}, {}, {}}, AllanPlotOptions{});
+    fillAllanPlot(&plot, AllanPlotContent{{syntheticCurve(0, 0)}, {}, {}, {}, {}}, AllanPlotOptions{});
     plot.replot();
     RegionEditor editor(&plot);
     QSignalSpy committed(&editor, &RegionEditor::regionCommitted);

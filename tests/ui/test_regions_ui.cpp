@@ -34,8 +34,9 @@ std::optional<std::pair<double, double>> regionOfN(MainWindow& w, int run, int a
   return std::nullopt;
 }
 
-// Drags the region tool of `term` across a pane from tau_from to tau_to (s), at mid height.
-void dragBand(MainWindow& w, QCustomPlot* plot, const QString& term, double tau_from, double tau_to) {
+// Drags the region tool of `term` across a pane from tau_from to tau_to (s), at mid height, and
+// waits for the refit the release starts.
+bool dragBand(MainWindow& w, QCustomPlot* plot, const QString& term, double tau_from, double tau_to) {
   w.setRegionTerm(term);
   const int py = static_cast<int>(plot->yAxis->coordToPixel(std::sqrt(plot->yAxis->range().lower * plot->yAxis->range().upper)));
   const QPoint from(static_cast<int>(plot->xAxis->coordToPixel(tau_from)), py);
@@ -44,6 +45,7 @@ void dragBand(MainWindow& w, QCustomPlot* plot, const QString& term, double tau_
   for (int i = 1; i <= 4; ++i) QTest::mouseMove(plot, from + (to - from) * i / 4);
   QTest::mouseRelease(plot, Qt::LeftButton, Qt::NoModifier, to);
   w.setRegionTerm(QString());
+  return ui::test::waitIdle(w);
 }
 
 }  // namespace
@@ -69,7 +71,7 @@ class TestRegionsUi : public QObject {
 
   void aBandDrawnOnTheGyroPaneBelongsToTheGyros() {
     // Before: one global set of bands, fitted on gyro and accel curves alike.
-    dragBand(*w_, w_->panePlot(0), QStringLiteral("N"), 0.2, 5.0);
+    QVERIFY(dragBand(*w_, w_->panePlot(0), QStringLiteral("N"), 0.2, 5.0));
 
     const allanite::AnalysisSettings& s = w_->document()->settings();
     QVERIFY(!bandOf(s, QString(), Term::N).has_value());
@@ -139,7 +141,7 @@ class TestRegionsUi : public QObject {
     // Before: a band for R (not ticked: the selection may still find R) was a region for a term
     // not fitted; core refused the settings and every fit was cleared.
     QVERIFY(!w_->document()->settings().fit.terms[static_cast<std::size_t>(termIndex(Term::R))]);
-    dragBand(*w_, w_->panePlot(1), QStringLiteral("R"), 5.0, 60.0);
+    QVERIFY(dragBand(*w_, w_->panePlot(1), QStringLiteral("R"), 5.0, 60.0));
     const allanite::AnalysisSettings& s = w_->document()->settings();
     QVERIFY(bandOf(s, QStringLiteral("accel"), Term::R).has_value());
     QVERIFY(s.fit.terms[static_cast<std::size_t>(termIndex(Term::R))]);

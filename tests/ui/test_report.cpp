@@ -125,7 +125,7 @@ class TestReport : public QObject {
     const PlotFit& f = c.fits.front();
     QCOMPARE(f.label, QStringLiteral("ax fit (N,B,K,GM1)"));
     bool gm = false;
-    for (const PlotComponent& comp : f.components) gm = gm || comp.term == QLatin1String("GM");
+    for (const PlotComponent& comp : f.components) gm = gm || comp.term == QLatin1String("GM1");
     QVERIFY(gm);
     // The same curve as the workbench's sampling of the model.
     const PlotFit w = fitFromModel(rec.axes[0].model(), rec.axes[0].curve.front().tau, rec.axes[0].curve.back().tau,

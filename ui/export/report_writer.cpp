@@ -21,6 +21,7 @@
 #include "allanite/text_format.hpp"
 #include "allanite/units.hpp"
 #include "export/record_plot.hpp"
+#include "model/model_summary.hpp"
 #include "plot/allan_plot.hpp"
 
 namespace allanite::ui {
@@ -417,8 +418,6 @@ QVector<ReportBlock> ReportWriter::blocks(const AnalysisRecord& r, const ReportO
   {
     ReportBlock* t = add(K::Table);
     t->header = {tr("Setting"), tr("Value")};
-    QStringList terms;
-    for (const auto& x : enabledTermNames(r.settings.fit)) terms << qs(x);
     QStringList regions;
     for (const auto& a : r.axes)
       for (const auto& tr_ : a.terms)
@@ -428,26 +427,14 @@ QVector<ReportBlock> ReportWriter::blocks(const AnalysisRecord& r, const ReportO
                                      reportNumber(tr_.region->second));
           if (!regions.contains(s)) regions << s;
         }
-    // Selection extends the requested terms only in weighted fits of curves without a region.
-    bool any_region = std::any_of(r.settings.fit.regions.begin(), r.settings.fit.regions.end(),
-                                  [](const auto& x) { return x.has_value(); });
-    for (const auto& kv : r.settings.scoped_regions)
-      any_region = any_region || std::any_of(kv.second.begin(), kv.second.end(), [](const auto& x) { return x.has_value(); });
-    const QString selection =
-        !r.settings.select_terms ? tr("off: the requested terms are fitted as given")
-        : r.settings.fit.method != FitMethod::Weighted
-            ? tr("on, not applied: it needs the weighted fit method; the requested terms are fitted as given")
-        : any_region ? tr("on: the requested terms are the starting set, extended by Q, R or a Gauss–Markov term where "
-                          "the data ask; curves with a region fit the requested terms as given")
-                     : tr("on: the requested terms are the starting set, extended by Q, R or a Gauss–Markov term where "
-                          "the data ask");
+    const QString selection = modelSelectionText(r.settings);
     const double ci = r.settings.curves.ci_level;
     t->rows = {{tr("Statistic"), statisticLabel(r.settings.curves.stat)},
                {tr("τ grid"), qs(formatTauGrid(r.settings.curves.grid))},
                {tr("Estimator"), r.settings.robust ? tr("robust (M-estimator, its own intervals)") : tr("classic")},
                {tr("Confidence level"), ci > 0 ? QStringLiteral("%1 %").arg(reportNumber(100 * ci, 4)) : tr("no intervals")},
                {tr("Fit method"), qs(std::string(fitMethodName(r.settings.fit.method)))},
-               {tr("Requested terms"), terms.join(QStringLiteral(", "))},
+               {tr("Requested terms"), requestedTermsText(r.settings)},
                {tr("Model selection"), selection},
                {tr("Regions"), regions.isEmpty() ? tr("none (every term fitted to the whole curve)") : regions.join(QStringLiteral("; "))}};
     for (const auto& [k, v] : describeImport(r.import)) t->rows.push_back({tr("Import: %1").arg(qs(k)), qs(v)});

@@ -135,10 +135,12 @@ void AnalysisDocument::setSession(LoadedSession loaded) {
   focus_run_ = 0;
   focus_axis_ = 0;
   undo_->clear();
+  ++curves_generation_;
   refit(settings_, false);
   emit sessionChanged();
-  emit curvesChanged();
+  // The settings before the curves: a view redraws once, on curvesChanged.
   if (!(previous == settings_)) emit settingsChanged(previous);
+  emit curvesChanged();
 }
 
 Status AnalysisDocument::addRuns(LoadedSession loaded) {
@@ -190,6 +192,7 @@ Status AnalysisDocument::addRuns(LoadedSession loaded) {
   for (auto it = loaded.provenance.sha256.cbegin(); it != loaded.provenance.sha256.cend(); ++it)
     provenance_.sha256.insert(it.key(), it.value());
   source_ = QCoreApplication::translate("AnalysisDocument", "%n run(s)", nullptr, runCount());
+  ++curves_generation_;
   refit(settings_, false);
   emit sessionChanged();
   emit curvesChanged();
@@ -248,6 +251,7 @@ void AnalysisDocument::setCurves(AnalysisRecord curves, const AnalysisSettings& 
   record_ = std::move(curves);
   record_.session = name;
   classic_ = std::move(classic);
+  ++curves_generation_;
   refit(settings_, false);
   emit curvesChanged();
 }
@@ -275,6 +279,7 @@ void AnalysisDocument::applySettings(const AnalysisSettings& settings) {
 }
 
 void AnalysisDocument::refitLive(const QString& scope, Term term, double tau_min, double tau_max) {
+  if (!before_live_) before_live_ = record_;  // the curves are small: a few hundred points per axis
   AnalysisSettings s = settings_;
   setBand(s, scope, term, TauRange{tau_min, tau_max});
   refit(s, true);
@@ -326,9 +331,67 @@ QStringList AnalysisDocument::curvesOfBand(const QString& scope, Term term) cons
   return out;
 }
 
+AnalysisDocument::PreparedFit AnalysisDocument::prepareFit(const AnalysisSettings& settings) const {
+  PreparedFit fit;
+  fit.record = record_;
+  fit.settings = settings;
+  fit.settings.curves = settings_.curves;  // they follow the curves (setCurves)
+  fit.settings.robust = settings_.robust;
+  fit.curves_generation = curves_generation_;
+  return fit;
+}
+
+Status AnalysisDocument::runFit(PreparedFit& fit, const ProgressFn& progress) {
+  QElapsedTimer timer;
+  timer.start();
+  if (auto st = fitRecord(fit.record, fit.settings, progress); !st) {
+    if (st.error().code == ErrorCode::Cancelled) return st;
+    // As refit: invalid settings leave the curves without fits and say why.
+    for (AxisRecord& a : fit.record.axes) clearAxisFit(a);
+    fit.record.summary.clear();
+    fit.record.tables.clear();
+    fit.record.notes = {st.error().message};
+  }
+  fit.ms = static_cast<double>(timer.nsecsElapsed()) / 1e6;
+  return Ok{};
+}
+
+bool AnalysisDocument::adoptFit(PreparedFit fit, const QString& description) {
+  if (fit.curves_generation != curves_generation_) return false;
+  if (fit.settings == settings_) {
+    adoptResults(settings_, std::move(fit.record), fit.ms);
+    return true;
+  }
+  undo_->push(new SettingsCommand(this, settings_, fit.settings, description,
+                                  std::make_shared<AnalysisRecord>(std::move(fit.record)), fit.ms));
+  return true;
+}
+
+void AnalysisDocument::restoreCommittedResults() {
+  if (!before_live_) return;
+  record_ = std::move(*before_live_);
+  before_live_.reset();
+  emit resultsChanged(false);
+}
+
+void AnalysisDocument::adoptResults(const AnalysisSettings& settings, AnalysisRecord record, double ms) {
+  const AnalysisSettings previous = settings_;
+  settings_ = settings;
+  settings_.curves = previous.curves;
+  settings_.robust = previous.robust;
+  const std::string name = record_.session;
+  record_ = std::move(record);
+  record_.session = name;
+  before_live_.reset();
+  last_refit_ms_ = ms;
+  emit resultsChanged(false);
+  if (!(previous == settings_)) emit settingsChanged(previous);
+}
+
 void AnalysisDocument::refit(const AnalysisSettings& settings, bool live) {
   QElapsedTimer timer;
   timer.start();
+  if (!live) before_live_.reset();
   // The core pipeline's steps 2-4 (fit, bias accuracy, run-to-run summary and tables): the same
   // numbers as `allanite-cli analyze`. It fails only on invalid settings, which the controls
   // cannot produce; the record then keeps its curves and says why in its notes.

@@ -79,7 +79,8 @@ class AnalysisDocument : public QObject {
   [[nodiscard]] int groupOfAxis(int axis) const;  // -1 when out of range
 
   // Replaces the session, its curves and provenance; adopts the settings it was loaded with
-  // (regions included), clears the undo history and refits.
+  // (regions included), clears the undo history and refits. Emits resultsChanged, sessionChanged,
+  // settingsChanged (when they differ) and last curvesChanged.
   void setSession(LoadedSession loaded);
   // Appends the runs of `loaded` to the session (File → Open, "Add as runs"): the regions, settings
   // and undo history stay. Fails (Layout) when its axes (names, units) differ from the session's, or
@@ -117,6 +118,23 @@ class AnalysisDocument : public QObject {
   // Refits with one region changed but without an undo entry (while a band is dragged); `scope`
   // as in AnalysisSettings::scoped_regions, "" for every curve's.
   void refitLive(const QString& scope, Term term, double tau_min, double tau_max);
+  // The committed end of a region drag, fitted off the GUI thread: prepareFit copies the record's
+  // curves with the settings (the curves' own choices kept), runFit fits them in a job (core
+  // fitRecord, thread-safe; a fit that fails on the settings clears the fits as refit does; only
+  // a cancel fails), and adoptFit takes the result on the GUI thread with one undo entry (none
+  // when the settings are unchanged). adoptFit refuses (false) a fit of curves that were replaced
+  // meanwhile; restoreCommittedResults then (or after a cancelled job) puts back the results of
+  // the current settings that a live drag overwrote.
+  struct PreparedFit {
+    AnalysisRecord record;
+    AnalysisSettings settings;
+    quint64 curves_generation = 0;
+    double ms = 0.0;
+  };
+  [[nodiscard]] PreparedFit prepareFit(const AnalysisSettings& settings) const;
+  static Status runFit(PreparedFit& fit, const ProgressFn& progress);
+  bool adoptFit(PreparedFit fit, const QString& description);
+  void restoreCommittedResults();
   // The scope of a band drawn on a group's pane: an axis's ("axis:gx") for "N@gx", else the group's.
   [[nodiscard]] QString bandScope(int group, const BandKey& key) const;
   // The bands a quantity group's pane shows, keyed for its region editor: "N" (the group's own, else
@@ -149,6 +167,9 @@ class AnalysisDocument : public QObject {
 
  private:
   void refit(const AnalysisSettings& settings, bool live);
+  // Takes a fitted record and its settings (SettingsCommand's first redo after adoptFit).
+  void adoptResults(const AnalysisSettings& settings, AnalysisRecord record, double ms);
+  friend class SettingsCommand;
   [[nodiscard]] int axisIndex(int run, int axis) const;  // into record_.axes, -1 when out of range
 
   std::shared_ptr<const Session> session_;
@@ -160,6 +181,8 @@ class AnalysisDocument : public QObject {
   ClassicCurves classic_;  // parallel to record_.axes, or empty
   bool show_classic_ = true;
   double last_refit_ms_ = 0.0;
+  quint64 curves_generation_ = 0;              // new curves (setSession, addRuns, setCurves)
+  std::optional<AnalysisRecord> before_live_;  // the record of settings_ while a live drag runs
   QVector<QVector<bool>> shown_;
   int focus_run_ = 0;
   int focus_axis_ = 0;

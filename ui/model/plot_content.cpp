@@ -3,6 +3,8 @@
 
 #include <QCoreApplication>
 
+#include "model/region_proposal.hpp"
+
 
 namespace allanite::ui {
 QString statisticShortName(Statistic stat) {
@@ -25,7 +27,21 @@ QString statisticAxisLabel(Statistic stat, const QString& unit) {
   return QStringLiteral("%1 (%2)").arg(name, stat == Statistic::Tdev ? unit + QStringLiteral("·s") : unit);
 }
 
-AllanPlotContent buildPlotContent(const AnalysisDocument& doc, const QVector<int>& axes, bool all_components) {
+const AxisRecord* proposalRecord(const AnalysisDocument& doc, const QVector<int>& axes) {
+  const auto usable = [&](int run, int axis) -> const AxisRecord* {
+    if (!axes.isEmpty() && !axes.contains(axis)) return nullptr;
+    const AxisRecord* rec = doc.axisRecord(run, axis);
+    return rec && rec->has_fit && doc.isShown(run, axis) ? rec : nullptr;
+  };
+  if (const AxisRecord* focus = usable(doc.focusRun(), doc.focusAxis())) return focus;
+  for (int r = 0; r < doc.runCount(); ++r)
+    for (int a = 0; a < doc.axisCount(); ++a)
+      if (const AxisRecord* rec = usable(r, a)) return rec;
+  return nullptr;
+}
+
+AllanPlotContent buildPlotContent(const AnalysisDocument& doc, const QVector<int>& axes, bool all_components,
+                                  bool proposals) {
   AllanPlotContent content;
   const Session* session = doc.session();
   if (!session) return content;
@@ -60,6 +76,8 @@ AllanPlotContent buildPlotContent(const AnalysisDocument& doc, const QVector<int
       }
     }
   }
+  if (const AxisRecord* rec = proposals ? proposalRecord(doc, axes) : nullptr)
+    for (const ProposedBand& b : proposedBands(*rec)) content.proposals.push_back(PlotRegion{b.term, b.tau_min, b.tau_max});
   const RegionMap bands = doc.groupBands(axes.isEmpty() ? -1 : doc.groupOfAxis(axes.front()));
   for (auto it = bands.cbegin(); it != bands.cend(); ++it)
     content.regions.push_back(PlotRegion{it.key(), it.value().first, it.value().second});

@@ -31,6 +31,23 @@ QCPLayer* regionLayer(QCustomPlot* plot) {
   return plot->layer(QString::fromLatin1(kRegionLayer));
 }
 
+// A full-height band over [tau_lo, tau_hi] on the region layer (behind the data), not selectable.
+QCPItemRect* tauBand(QCustomPlot* plot, double tau_lo, double tau_hi, const QBrush& brush, const QPen& pen) {
+  auto* rect = new QCPItemRect(plot);
+  rect->setLayer(regionLayer(plot));
+  for (QCPItemPosition* pos : {rect->topLeft, rect->bottomRight}) {
+    pos->setTypeX(QCPItemPosition::ptPlotCoords);
+    pos->setTypeY(QCPItemPosition::ptAxisRectRatio);
+  }
+  rect->topLeft->setCoords(tau_lo, 0.0);
+  rect->bottomRight->setCoords(tau_hi, 1.0);
+  rect->setBrush(brush);
+  rect->setPen(pen);
+  rect->setSelectable(false);
+  rect->setClipToAxisRect(true);
+  return rect;
+}
+
 struct Bounds {
   double x_lo = std::numeric_limits<double>::infinity(), x_hi = 0.0;
   double y_lo = std::numeric_limits<double>::infinity(), y_hi = 0.0;
@@ -232,6 +249,11 @@ QColor termColor(const QString& term) {
   if (term == QLatin1String("B")) return QColor(44, 160, 44);
   if (term == QLatin1String("K")) return QColor(255, 127, 14);
   if (term == QLatin1String("R")) return QColor(214, 39, 40);
+  // The extra terms (model_terms names): brown, pink, olive for GM1..GM3, cyan for the sinusoid.
+  if (term == QLatin1String("GM1") || term == QLatin1String("GM")) return QColor(140, 86, 75);
+  if (term == QLatin1String("GM2")) return QColor(227, 119, 194);
+  if (term == QLatin1String("GM3")) return QColor(188, 189, 34);
+  if (term.startsWith(QLatin1String("SIN"))) return QColor(23, 190, 207);
   return QColor(127, 127, 127);
 }
 
@@ -314,22 +336,11 @@ void addRegionBand(QCustomPlot* plot, const PlotRegion& region, PlotTheme theme,
   const QString term = key ? termText(key->term) : region.term;
   const QString only = key ? key->axis : QString();
   const QColor c = termColor(term);
-  auto* rect = new QCPItemRect(plot);
-  rect->setLayer(layer);
-  rect->topLeft->setTypeX(QCPItemPosition::ptPlotCoords);
-  rect->topLeft->setTypeY(QCPItemPosition::ptAxisRectRatio);
-  rect->bottomRight->setTypeX(QCPItemPosition::ptPlotCoords);
-  rect->bottomRight->setTypeY(QCPItemPosition::ptAxisRectRatio);
-  rect->topLeft->setCoords(region.tau_min, 0.0);
-  rect->bottomRight->setCoords(region.tau_max, 1.0);
   QColor fill = c;
   fill.setAlpha(theme == PlotTheme::Dark ? 60 : 40);
   QColor edge = c;
   edge.setAlpha(160);
-  rect->setBrush(QBrush(fill));
-  rect->setPen(QPen(edge, 1, Qt::DashLine));
-  rect->setSelectable(false);
-  rect->setClipToAxisRect(true);
+  QCPItemRect* rect = tauBand(plot, region.tau_min, region.tau_max, QBrush(fill), QPen(edge, 1, Qt::DashLine));
 
   auto* label = new QCPItemText(plot);
   label->setLayer(layer);
@@ -393,15 +404,24 @@ PlotFit fitFromModel(const NoiseModel& model, double tau_lo, double tau_hi, cons
     }
     f.components.push_back(std::move(c));
   }
-  if (model.gauss_markov && model.gauss_markov->sigma > 0.0) {
+  // Every Gauss-Markov term on its own (GM1, GM2, GM3: each its own hump) and the sinusoid, named
+  // as in the record's model_terms.
+  const auto addComponent = [&](const QString& term, const auto& avar) {
     PlotComponent c;
-    c.term = QStringLiteral("GM");
+    c.term = term;
     for (double t : taus) {
       c.tau.push_back(t);
-      c.dev.push_back(std::sqrt(model.gaussMarkovAvar(t)));
+      c.dev.push_back(std::sqrt(avar(t)));
     }
     f.components.push_back(std::move(c));
-  }
+  };
+  const std::vector<GaussMarkov> markov = model.markovTerms();
+  for (std::size_t k = 0; k < markov.size(); ++k)
+    if (markov[k].sigma > 0.0 && markov[k].correlation > 0.0)
+      addComponent(QStringLiteral("GM%1").arg(k + 1),
+                   [g = markov[k]](double t) { return gaussMarkovAvar(g.sigma, g.correlation, t); });
+  if (model.sinusoid && model.sinusoid->amplitude > 0.0 && model.sinusoid->frequency > 0.0)
+    addComponent(QStringLiteral("SIN1"), [s = *model.sinusoid](double t) { return sinusoidAvar(s.amplitude, s.frequency, t); });
   return f;
 }
 
@@ -452,22 +472,36 @@ AllanPlotItems fillAllanPlot(QCustomPlot* plot, const AllanPlotContent& content,
 
   // Misfit bands: a light red hatch over the full height, on the region layer (behind the data).
   for (const PlotMisfit& m : content.misfits) {
-    auto* rect = new QCPItemRect(plot);
-    rect->setLayer(regionLayer(plot));
-    for (QCPItemPosition* pos : {rect->topLeft, rect->bottomRight}) {
-      pos->setTypeX(QCPItemPosition::ptPlotCoords);
-      pos->setTypeY(QCPItemPosition::ptAxisRectRatio);
-    }
     // A single-point band gets a visible width (a factor 1.06 either side on the log axis).
     const bool point = !(m.tau_max > m.tau_min * 1.0001);
-    rect->topLeft->setCoords(point ? m.tau_min / 1.06 : m.tau_min, 0.0);
-    rect->bottomRight->setCoords(point ? m.tau_max * 1.06 : m.tau_max, 1.0);
-    QColor fill(220, 40, 40, options.theme == PlotTheme::Dark ? 55 : 35);
-    rect->setBrush(QBrush(fill, Qt::BDiagPattern));
-    rect->setPen(Qt::NoPen);
-    rect->setSelectable(false);
-    rect->setClipToAxisRect(true);
+    const QColor fill(220, 40, 40, options.theme == PlotTheme::Dark ? 55 : 35);
+    QCPItemRect* rect = tauBand(plot, point ? m.tau_min / 1.06 : m.tau_min, point ? m.tau_max * 1.06 : m.tau_max,
+                                QBrush(fill, Qt::BDiagPattern), Qt::NoPen);
     items.misfit_rects.push_back(rect);
+  }
+  // Proposed regions: each term's colour, very light, dotted edges, the name at the bottom (the
+  // regions' labels sit at the top).
+  for (const PlotRegion& r : content.proposals) {
+    if (!positive(r.tau_min) || !(r.tau_max > r.tau_min)) continue;
+    const QColor c = termColor(r.term);
+    QColor fill = c;
+    fill.setAlpha(dark ? 30 : 20);
+    QColor edge = c;
+    edge.setAlpha(200);
+    QCPItemRect* rect = tauBand(plot, r.tau_min, r.tau_max, QBrush(fill), QPen(edge, 1.2, Qt::DotLine));
+    auto* label = new QCPItemText(plot);
+    label->setLayer(regionLayer(plot));
+    label->position->setParentAnchorX(rect->bottom);
+    label->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
+    label->position->setCoords(0.0, 0.99);
+    label->setPositionAlignment(Qt::AlignBottom | Qt::AlignHCenter);
+    label->setText(QCoreApplication::translate("AllanPlot", "%1 proposed").arg(r.term));
+    label->setColor(c.darker(dark ? 60 : 140));
+    label->setFont(QFont(plot->font().family(), 8));
+    label->setClipToAxisRect(true);
+    label->setSelectable(false);
+    items.proposal_rects.push_back(rect);
+    items.proposal_labels.push_back(label);
   }
   for (const PlotRegion& r : content.regions) {
     if (positive(r.tau_min) && positive(r.tau_max) && r.tau_max > r.tau_min)

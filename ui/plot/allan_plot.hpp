@@ -41,7 +41,7 @@ struct PlotCurve {
 
 // A per-term component of a fitted model (drawn dashed).
 struct PlotComponent {
-  QString term;                  // "Q", "N", "B", "K", "R"
+  QString term;                  // "Q", "N", "B", "K", "R", "GM1".."GM3", "SIN1" (modelTermNames)
   QVector<double> tau, dev;
 };
 
@@ -77,6 +77,9 @@ struct AllanPlotContent {
   QVector<PlotFit> fits;
   QVector<PlotRegion> regions;
   QVector<PlotMisfit> misfits;   // shaded behind the curves
+  // A fit's region proposal (where each term dominates; term "N", "GM1", ...): dotted bands
+  // labelled at the bottom, behind the curves.
+  QVector<PlotRegion> proposals;
 };
 
 struct AllanPlotOptions {
@@ -108,6 +111,8 @@ struct AllanPlotItems {
   QHash<QString, QCPItemRect*> region_rects;     // by term
   QHash<QString, QCPItemText*> region_labels;    // by term
   QVector<QCPItemRect*> misfit_rects;            // parallel to content.misfits
+  QVector<QCPItemRect*> proposal_rects;          // parallel to content.proposals
+  QVector<QCPItemText*> proposal_labels;         // parallel to content.proposals
   QCPLegend* curve_grid = nullptr;               // the grid legend (options.grid_legend_from), or nullptr
   // The grid legend's cells and its run and axis headers: the content.curves indices each shows or
   // hides when clicked.
@@ -147,7 +152,8 @@ PlotCurve curveFromPoints(const std::vector<DevPoint>& points, const QString& la
                           int run_index);
 
 // Samples a noise model as a deviation curve over [tau_lo, tau_hi] (log-spaced points), with one
-// dashed component per enabled term with a positive coefficient (and the Gauss–Markov term).
+// dashed component per enabled term with a positive coefficient, each Gauss–Markov term (GM1..GM3)
+// and the sinusoid (SIN1).
 PlotFit fitFromModel(const NoiseModel& model, double tau_lo, double tau_hi, const QString& label,
                      int axis_index, int run_index, int points = 160);
 // The fit of one run × axis record appended to `content` the one way every plot draws it (the

@@ -58,14 +58,23 @@ bool RegionEditor::eventFilter(QObject* watched, QEvent* event) {
     const double x = me->position().x();
     mode_ = Mode::Create;
     drag_term_ = active_term_;
-    // Edges of any band (5 px) resize it; the inside of the active term's band moves it.
+    // Edges of any band (5 px) resize it; the inside of the active term's band moves it. Where
+    // bands touch (an adopted proposal tiles the curve) the active term's edge wins.
+    bool on_edge = false;
     for (auto it = regions_.cbegin(); it != regions_.cend(); ++it) {
       const double x0 = plot_->xAxis->coordToPixel(it.value().first);
       const double x1 = plot_->xAxis->coordToPixel(it.value().second);
-      if (std::abs(x - x0) <= 5.0) { mode_ = Mode::ResizeMin; drag_term_ = it.key(); break; }
-      if (std::abs(x - x1) <= 5.0) { mode_ = Mode::ResizeMax; drag_term_ = it.key(); break; }
       const auto key = parseBandKey(it.key());
-      if (key && termText(key->term) == active_term_ && x > x0 && x < x1) {
+      const bool active = key && termText(key->term) == active_term_;
+      const bool near0 = std::abs(x - x0) <= 5.0, near1 = std::abs(x - x1) <= 5.0;
+      if ((near0 || near1) && (!on_edge || active)) {
+        mode_ = near0 ? Mode::ResizeMin : Mode::ResizeMax;
+        drag_term_ = it.key();
+        on_edge = true;
+        if (active) break;
+        continue;
+      }
+      if (!on_edge && active && x > x0 && x < x1) {
         mode_ = Mode::Move;
         drag_term_ = it.key();
       }
