@@ -10,6 +10,7 @@
 #include "allanite/model_select.hpp"
 #include "allanite/simulate.hpp"
 #include "allanite/statistics.hpp"
+#include "core/simulate_fixtures.hpp"
 
 using namespace allanite;
 
@@ -17,16 +18,12 @@ namespace {
 
 std::vector<DevPoint> curveOf(const AxisNoise& n, double duration, std::uint64_t seed, TauGridKind grid = TauGridKind::Many,
                               double rate = 100.0) {
-  SimulationSpec s;
-  s.rate_hz = rate;
-  s.duration_s = duration;
-  s.noise = {n};
-  s.seed = seed;
-  auto run = simulateRun(s);
-  EXPECT_TRUE(run.ok());
+  Axis axis;
+  axis.tau0 = 1.0 / rate;
+  axis.data = test::simulate(n, rate, duration, seed);
   StatOptions so;
   so.grid.kind = grid;
-  auto c = computeStatistic(run->axes.front(), so);
+  auto c = computeStatistic(axis, so);
   EXPECT_TRUE(c.ok()) << (c.ok() ? "" : c.error().message);
   return c.ok() ? *c : std::vector<DevPoint>{};
 }
