@@ -23,6 +23,8 @@
 #include "allanite/record_builder.hpp"
 #include "allanite/robust_allan.hpp"
 #include "allanite/text_format.hpp"
+#include "fit_internal.hpp"
+#include "stat_engine.hpp"
 
 namespace allanite {
 namespace {
@@ -145,7 +147,7 @@ bool preferred(const FitResult& a, const FitResult& b, double margin = 0.0) {
 Result<AxisFit> fitAxisTerms(std::span<const DevPoint> curve, const FitOptions& fo, const FitRange& range, bool select) {
   auto base = fitTerms(curve, fo, range);
   if (!base) return base;
-  const bool regions = std::any_of(fo.regions.begin(), fo.regions.end(), [](const auto& r) { return r.has_value(); });
+  const bool regions = detail::anyRegion(fo);
   if (!select || fo.method != FitMethod::Weighted || regions) return base;
   // Stepwise selection from the requested terms. Each round tries every move on the current set:
   // add Q, R, one Gauss-Markov term or a sinusoid (they share the fit's extra slot), or swap the rising term (K for R or R for K: over the
@@ -271,7 +273,7 @@ Result<AxisFit> fitAxisTerms(std::span<const DevPoint> curve, const FitOptions& 
 // through the covariance. The variance of d is floored at 1 % of sigma_full^2: a coefficient the
 // dropped points hardly inform (K, R) moves little either way.
 void addRangeShift(std::span<const DevPoint> curve, const FitOptions& fo, FitResult& fit) {
-  const bool regions = std::any_of(fo.regions.begin(), fo.regions.end(), [](const auto& r) { return r.has_value(); });
+  const bool regions = detail::anyRegion(fo);
   if (fo.method != FitMethod::Weighted || regions || !(fit.tau_first > 0.0)) return;
   FitOptions sub = fo;
   sub.range.tau_min = 2.0 * fit.tau_first;
@@ -454,9 +456,8 @@ namespace {
 // result is false. An exception of a job is rethrown here after every thread has stopped.
 bool forEachParallel(std::size_t count, int threads, const std::function<void(std::size_t)>& job,
                      const std::function<bool(std::size_t)>& progress) {
-  unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  std::size_t workers = threads > 0 ? static_cast<std::size_t>(threads) : std::min<std::size_t>(hw, 8);
-  workers = std::max<std::size_t>(1, std::min(workers, count));
+  // As the statistics' workers (a fit is worth a thread whatever its length).
+  const auto workers = std::min(static_cast<std::size_t>(detail::workerCount(threads, 1e9)), std::max<std::size_t>(1, count));
   std::atomic<std::size_t> next{0}, done{0};
   std::atomic<bool> stop{false};
   std::exception_ptr failure;
