@@ -211,24 +211,25 @@ void StreamingAllan::push(std::span<const double> samples) {
     else addLevels(w);
   }
   if (overlap) {
-    bool levels_done = false;
+    // The window octaves on a second thread beside the levels; without a thread this one does
+    // both. The thread is joined on every way out (a joinable std::thread must not be destroyed).
+    std::thread window;
     try {
-      std::thread window([this] { windowChunk(); });
-      for (long double w : incs_) addLevels(w);
-      levels_done = true;
-      window.join();
-    } catch (const std::system_error&) {  // no thread: this one does both
-      if (!levels_done) {
-        for (long double w : incs_) addLevels(w);
-      }
-      windowChunk();
+      window = std::thread([this] { windowChunk(); });
+    } catch (const std::system_error&) {
     }
-    const std::int64_t top = octaves_.back().m;
-    if (static_cast<std::int64_t>(hist_.size()) > 2 * (span_ * top + 2) + kSlack / 2) compact();
-    return;
-  }
-  if (span_ > 0) {
+    struct Join {
+      std::thread& t;
+      ~Join() {
+        if (t.joinable()) t.join();
+      }
+    } join{window};
+    for (long double w : incs_) addLevels(w);
+    if (!window.joinable()) windowChunk();
+  } else if (span_ > 0) {
     windowChunk();
+  }
+  if (overlap || span_ > 0) {
     const std::int64_t top = octaves_.empty() ? 0 : octaves_.back().m;
     if (static_cast<std::int64_t>(hist_.size()) > 2 * (span_ * top + 2) + kSlack / 2) compact();
   }
