@@ -144,6 +144,7 @@ Result<std::vector<StatCurve>> computeAll(std::span<const double> samples, DataK
 
   std::vector<StatCurve> curves;
   NoiseIdWorkspace ws;
+  ws.threads = options.threads;
   // Stable32 identifies the noise of the data as given: phase input as phase, rate and
   // increment input (frequency) as frequency.
   const NoiseIdInput id_input = kind == DataKind::Phase ? NoiseIdInput::Phase : NoiseIdInput::Frequency;

@@ -5,6 +5,7 @@
 #include <boost/math/special_functions/gamma.hpp>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "allanite/confidence.hpp"
 #include "stat_engine.hpp"
@@ -89,60 +90,94 @@ double binomial(int n, int k) {
 // loops see every sample at the short taus).
 constexpr std::int64_t kSumBlock = 4096;
 
-double lag1Acf(const double* v, std::int64_t n) {
+// Below this many points the lag-1 loops run on the calling thread (a thread costs more).
+constexpr std::int64_t kParallelPoints = std::int64_t{1} << 20;
+
+std::int64_t blockCount(std::int64_t n) { return (n + kSumBlock - 1) / kSumBlock; }
+
+// Every loop below works in blocks of kSumBlock terms whose double partial sums are added in
+// block order in long double: the blocks may be summed on any number of workers (each into its
+// own slot) and the result is the same bit for bit.
+double lag1Acf(const double* v, std::int64_t n, int workers) {
+  const std::int64_t blocks = blockCount(n);
+  std::vector<double> part(static_cast<std::size_t>(2 * blocks));
+  detail::forEachRange(workers, blocks, [&](int, std::int64_t lo, std::int64_t hi) {
+    for (std::int64_t blk = lo; blk < hi; ++blk) {
+      const std::int64_t b = blk * kSumBlock, e = std::min(n, b + kSumBlock);
+      double s0 = 0.0, s1 = 0.0;
+      std::int64_t i = b;
+      for (; i + 2 <= e; i += 2) {
+        s0 += v[i];
+        s1 += v[i + 1];
+      }
+      if (i < e) s0 += v[i];
+      part[static_cast<std::size_t>(2 * blk)] = s0;
+      part[static_cast<std::size_t>(2 * blk + 1)] = s1;
+    }
+  });
   long double total = 0.0L;
-  for (std::int64_t b = 0; b < n; b += kSumBlock) {
-    const std::int64_t e = std::min(n, b + kSumBlock);
-    double s0 = 0.0, s1 = 0.0;
-    std::int64_t i = b;
-    for (; i + 2 <= e; i += 2) {
-      s0 += v[i];
-      s1 += v[i + 1];
-    }
-    if (i < e) s0 += v[i];
-    total += static_cast<long double>(s0) + s1;
-  }
+  for (std::int64_t blk = 0; blk < blocks; ++blk)
+    total += static_cast<long double>(part[static_cast<std::size_t>(2 * blk)]) + part[static_cast<std::size_t>(2 * blk + 1)];
   const double mean = static_cast<double>(total / static_cast<long double>(n));
-  long double num = 0.0L, den = 0.0L;
-  for (std::int64_t b = 0; b < n; b += kSumBlock) {
-    const std::int64_t e = std::min(n, b + kSumBlock);
-    double nb = 0.0, db = 0.0;
-    for (std::int64_t i = b; i < e; ++i) {
-      const double a = v[i] - mean;
-      db += a * a;
-      if (i + 1 < n) nb += a * (v[i + 1] - mean);
+  detail::forEachRange(workers, blocks, [&](int, std::int64_t lo, std::int64_t hi) {
+    for (std::int64_t blk = lo; blk < hi; ++blk) {
+      const std::int64_t b = blk * kSumBlock, e = std::min(n, b + kSumBlock);
+      double nb = 0.0, db = 0.0;
+      for (std::int64_t i = b; i < e; ++i) {
+        const double a = v[i] - mean;
+        db += a * a;
+        if (i + 1 < n) nb += a * (v[i + 1] - mean);
+      }
+      part[static_cast<std::size_t>(2 * blk)] = nb;
+      part[static_cast<std::size_t>(2 * blk + 1)] = db;
     }
-    num += nb;
-    den += db;
+  });
+  long double num = 0.0L, den = 0.0L;
+  for (std::int64_t blk = 0; blk < blocks; ++blk) {
+    num += part[static_cast<std::size_t>(2 * blk)];
+    den += part[static_cast<std::size_t>(2 * blk + 1)];
   }
   return den > 0.0L ? static_cast<double>(num / den) : 0.0;
 }
 
 // Removes the least-squares polynomial of degree 1 (a line) or 2 (a quadratic) from v, on
 // the abscissa scaled to [-1, 1] so that the normal equations stay well conditioned.
-void removePolynomial(std::vector<double>& v, int degree) {
+void removePolynomial(std::vector<double>& v, int degree, int workers) {
   const auto n = static_cast<std::int64_t>(v.size());
   const int k_terms = degree + 1;
   if (n < k_terms) return;
   long double s[5] = {0, 0, 0, 0, 0}, b[3] = {0, 0, 0};
   const double half = static_cast<double>(n - 1) / 2.0;
   const double inv = 1.0 / std::max(half, 1.0);
-  for (std::int64_t blk = 0; blk < n; blk += kSumBlock) {
-    const std::int64_t e = std::min(n, blk + kSumBlock);
-    double sb[5] = {0, 0, 0, 0, 0}, bb[3] = {0, 0, 0};
-    for (std::int64_t i = blk; i < e; ++i) {
-      const double t = (static_cast<double>(i) - half) * inv, t2 = t * t;
-      sb[1] += t;
-      sb[2] += t2;
-      sb[3] += t2 * t;
-      sb[4] += t2 * t2;
-      bb[0] += v[static_cast<std::size_t>(i)];
-      bb[1] += t * v[static_cast<std::size_t>(i)];
-      bb[2] += t2 * v[static_cast<std::size_t>(i)];
+  struct Part {
+    double sb[5], bb[3];
+  };
+  const std::int64_t blocks = blockCount(n);
+  std::vector<Part> parts(static_cast<std::size_t>(blocks));
+  detail::forEachRange(workers, blocks, [&](int, std::int64_t lo, std::int64_t hi) {
+    for (std::int64_t k = lo; k < hi; ++k) {
+      const std::int64_t blk = k * kSumBlock, e = std::min(n, blk + kSumBlock);
+      double sb[5] = {0, 0, 0, 0, 0}, bb[3] = {0, 0, 0};
+      for (std::int64_t i = blk; i < e; ++i) {
+        const double t = (static_cast<double>(i) - half) * inv, t2 = t * t;
+        sb[1] += t;
+        sb[2] += t2;
+        sb[3] += t2 * t;
+        sb[4] += t2 * t2;
+        bb[0] += v[static_cast<std::size_t>(i)];
+        bb[1] += t * v[static_cast<std::size_t>(i)];
+        bb[2] += t2 * v[static_cast<std::size_t>(i)];
+      }
+      Part& p = parts[static_cast<std::size_t>(k)];
+      std::copy(sb, sb + 5, p.sb);
+      std::copy(bb, bb + 3, p.bb);
     }
-    s[0] += static_cast<long double>(e - blk);
-    for (int k = 1; k < 5; ++k) s[k] += sb[k];
-    for (int k = 0; k < 3; ++k) b[k] += bb[k];
+  });
+  for (std::int64_t k = 0; k < blocks; ++k) {
+    const Part& p = parts[static_cast<std::size_t>(k)];
+    s[0] += static_cast<long double>(std::min(n, (k + 1) * kSumBlock) - k * kSumBlock);
+    for (int j = 1; j < 5; ++j) s[j] += p.sb[j];
+    for (int j = 0; j < 3; ++j) b[j] += p.bb[j];
   }
   long double a[3][4] = {};
   for (int r = 0; r < k_terms; ++r) {
@@ -164,10 +199,31 @@ void removePolynomial(std::vector<double>& v, int degree) {
   long double coef[3] = {0, 0, 0};
   for (int k = 0; k < k_terms; ++k) coef[k] = a[k][3] / a[k][k];
   const double c0 = static_cast<double>(coef[0]), c1 = static_cast<double>(coef[1]), c2 = static_cast<double>(coef[2]);
-  for (std::int64_t i = 0; i < n; ++i) {
-    const double t = (static_cast<double>(i) - half) * inv;
-    v[static_cast<std::size_t>(i)] -= c0 + t * (c1 + t * c2);
+  detail::forEachRange(workers, n, [&](int, std::int64_t lo, std::int64_t hi) {
+    for (std::int64_t i = lo; i < hi; ++i) {
+      const double t = (static_cast<double>(i) - half) * inv;
+      v[static_cast<std::size_t>(i)] -= c0 + t * (c1 + t * c2);
+    }
+  });
+}
+
+// v[i] = v[i + 1] - v[i] in place, then the last point dropped; each worker's range ends with
+// the value its neighbour overwrites, read before any starts.
+void differenceInPlace(std::vector<double>& v, int workers) {
+  const auto count = static_cast<std::int64_t>(v.size()) - 1;
+  if (count < 1) {
+    v.clear();
+    return;
   }
+  workers = static_cast<int>(std::clamp<std::int64_t>(workers, 1, count));
+  std::vector<double> next(static_cast<std::size_t>(workers));
+  for (int w = 0; w < workers; ++w) next[static_cast<std::size_t>(w)] = v[static_cast<std::size_t>(count * (w + 1) / workers)];
+  detail::forEachRange(workers, count, [&](int w, std::int64_t lo, std::int64_t hi) {
+    if (hi <= lo) return;
+    for (std::int64_t i = lo; i + 1 < hi; ++i) v[static_cast<std::size_t>(i)] = v[static_cast<std::size_t>(i) + 1] - v[static_cast<std::size_t>(i)];
+    v[static_cast<std::size_t>(hi - 1)] = next[static_cast<std::size_t>(w)] - v[static_cast<std::size_t>(hi - 1)];
+  });
+  v.pop_back();
 }
 
 // Barnes' B1 bias function for N clusters and tau exponent mu of the Allan variance.
@@ -263,18 +319,21 @@ std::optional<NoiseId> identifyNoise(std::span<const double> x, std::int64_t m, 
   // quadratic (frequency offset and drift); frequency data are averaged over m and lose a line
   // (drift). The frequency average is the phase difference over m (the 1/(m tau0) scale does
   // not change an autocorrelation).
-  if (input == NoiseIdInput::Phase) {
-    for (std::int64_t i = 0; i < nd; ++i) v[i] = x[i * m];
-  } else {
-    for (std::int64_t i = 0; i < nd; ++i) v[i] = x[(i + 1) * m] - x[i * m];
-  }
-  if (detrend) removePolynomial(v, input == NoiseIdInput::Phase ? 2 : 1);
+  const int workers = nd >= kParallelPoints ? detail::workerCount(workspace ? workspace->threads : 1, static_cast<double>(nd)) : 1;
+  detail::forEachRange(workers, nd, [&](int, std::int64_t lo, std::int64_t hi) {
+    if (input == NoiseIdInput::Phase) {
+      for (std::int64_t i = lo; i < hi; ++i) v[i] = x[i * m];
+    } else {
+      for (std::int64_t i = lo; i < hi; ++i) v[i] = x[(i + 1) * m] - x[i * m];
+    }
+  });
+  if (detrend) removePolynomial(v, input == NoiseIdInput::Phase ? 2 : 1, workers);
   // Difference until delta = r1/(1+r1) < 0.25 (or dmax differences); p = -2(delta + d), and
   // alpha = p + 2 for phase data, p for frequency data.
   const int phase_add = input == NoiseIdInput::Phase ? 2 : 0;
   NoiseId id;
   for (int d = 0;; ++d) {
-    const double r1 = lag1Acf(v.data(), static_cast<std::int64_t>(v.size()));
+    const double r1 = lag1Acf(v.data(), static_cast<std::int64_t>(v.size()), workers);
     const double rho = r1 / (1.0 + r1);
     if (rho < 0.25 || d >= dmax || v.size() < 4) {
       id.d = d;
@@ -283,8 +342,7 @@ std::optional<NoiseId> identifyNoise(std::span<const double> x, std::int64_t m, 
       id.alpha = static_cast<int>(-std::lround(2.0 * rho)) - 2 * d + phase_add;
       break;
     }
-    for (std::size_t i = 0; i + 1 < v.size(); ++i) v[i] = v[i + 1] - v[i];
-    v.pop_back();
+    differenceInPlace(v, workers);
   }
   id.alpha = std::clamp(id.alpha, 2 - 2 * dmax, 2);
   return id;

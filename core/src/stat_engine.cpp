@@ -3,8 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <atomic>
 #include <cstdlib>
+#include <exception>
+#include <functional>
 #include <system_error>
+#include <vector>
 #include <thread>
 
 #if defined(__x86_64__) && defined(__GNUC__)
@@ -220,52 +224,132 @@ SumKind sumKindOf(Statistic stat) {
   return SumKind::Oadev;
 }
 
+void forEachRange(int workers, std::int64_t count, const std::function<void(int, std::int64_t, std::int64_t)>& fn) {
+  workers = static_cast<int>(std::clamp<std::int64_t>(workers, 1, std::max<std::int64_t>(count, 1)));
+  auto range = [&](int w) { fn(w, count * w / workers, count * (w + 1) / workers); };
+  std::vector<std::thread> pool;
+  std::vector<std::exception_ptr> failed(static_cast<std::size_t>(workers));
+  int started = 1;
+  for (; started < workers; ++started) {
+    try {
+      pool.emplace_back([&range, &failed, started] {
+        try {
+          range(started);
+        } catch (...) {
+          failed[static_cast<std::size_t>(started)] = std::current_exception();
+        }
+      });
+    } catch (const std::system_error&) {  // no more threads: the rest on this one
+      break;
+    }
+  }
+  try {
+    range(0);
+    for (int w = started; w < workers; ++w) range(w);
+  } catch (...) {
+    failed[0] = std::current_exception();
+  }
+  for (auto& t : pool) t.join();
+  for (auto& e : failed)
+    if (e) std::rethrow_exception(e);
+}
+
+namespace {
+
+// Increments per phase block. The phase is integrated block by block from each block's own
+// start value (the long double sum of the earlier blocks' increments less the mean), so that
+// the blocks can be integrated on any number of threads and the result is the same for all.
+constexpr std::int64_t kPhaseBlock = std::int64_t{1} << 16;
+
+template <DataKind Kind>
+long double phaseIncrement(const double* s, long double tau0, std::int64_t i) {
+  if constexpr (Kind == DataKind::Rate) return tau0 * s[i];
+  else if constexpr (Kind == DataKind::Increment) return s[i];
+  else return static_cast<long double>(s[i + 1]) - s[i];
+}
+
+template <DataKind Kind>
+bool integratePhase(const double* s, double tau0_d, std::int64_t increments, double* x, int workers,
+                    ProgressScope* progress) {
+  const long double tau0 = tau0_d;
+  const std::int64_t blocks = (increments + kPhaseBlock - 1) / kPhaseBlock;
+  std::vector<long double> block_sum(static_cast<std::size_t>(blocks));
+  std::atomic<bool> stop{false};
+  // Worker 0 (this thread) reports for all: a third of the progress per pass.
+  auto report = [&](int w, std::int64_t b, std::int64_t lo, std::int64_t hi, double pass) {
+    if (w != 0 || !progress) return !stop.load(std::memory_order_relaxed);
+    const double in_pass = static_cast<double>(b + 1 - lo) / static_cast<double>(std::max<std::int64_t>(hi - lo, 1));
+    if (!progress->report((pass + in_pass) / 3.0)) {
+      stop = true;
+      return false;
+    }
+    return true;
+  };
+  forEachRange(workers, blocks, [&](int w, std::int64_t lo, std::int64_t hi) {
+    for (std::int64_t b = lo; b < hi; ++b) {
+      const std::int64_t e = std::min(increments, (b + 1) * kPhaseBlock);
+      long double sum = 0.0L;
+      for (std::int64_t i = b * kPhaseBlock; i < e; ++i) sum += phaseIncrement<Kind>(s, tau0, i);
+      block_sum[static_cast<std::size_t>(b)] = sum;
+      if (!report(w, b, lo, hi, 0.0)) return;
+    }
+  });
+  if (stop.load()) return false;
+  long double total = 0.0L;
+  for (long double v : block_sum) total += v;
+  const long double mean = increments > 0 ? total / static_cast<long double>(increments) : 0.0L;
+  // Each block's sum of (increment - mean), in the order the integration adds them, so that a
+  // constant rate stays a straight line of phase to long double rounding.
+  forEachRange(workers, blocks, [&](int w, std::int64_t lo, std::int64_t hi) {
+    for (std::int64_t b = lo; b < hi; ++b) {
+      const std::int64_t e = std::min(increments, (b + 1) * kPhaseBlock);
+      long double sum = 0.0L;
+      for (std::int64_t i = b * kPhaseBlock; i < e; ++i) sum += phaseIncrement<Kind>(s, tau0, i) - mean;
+      block_sum[static_cast<std::size_t>(b)] = sum;
+      if (!report(w, b, lo, hi, 1.0)) return;
+    }
+  });
+  if (stop.load()) return false;
+  // block_sum becomes each block's start value
+  long double start = 0.0L;
+  for (long double& v : block_sum) {
+    const long double next = start + v;
+    v = start;
+    start = next;
+  }
+  x[0] = 0.0;
+  // Each worker writes (and so first touches) its own blocks' pages.
+  forEachRange(workers, blocks, [&](int w, std::int64_t lo, std::int64_t hi) {
+    for (std::int64_t b = lo; b < hi; ++b) {
+      const std::int64_t e = std::min(increments, (b + 1) * kPhaseBlock);
+      long double acc = block_sum[static_cast<std::size_t>(b)];
+      for (std::int64_t i = b * kPhaseBlock; i < e; ++i) {
+        acc += phaseIncrement<Kind>(s, tau0, i) - mean;
+        x[i + 1] = static_cast<double>(acc);
+      }
+      if (!report(w, b, lo, hi, 2.0)) return;
+    }
+  });
+  return !stop.load();
+}
+
+}  // namespace
+
 bool buildPhaseInto(std::span<const double> samples, DataKind kind, double tau0, std::span<double> x,
                     ProgressScope* progress, int threads) {
   const auto n = static_cast<std::int64_t>(samples.size());
   const std::int64_t np = phasePointCount(kind, n);
   if (np <= 0 || static_cast<std::int64_t>(x.size()) != np) return true;
   const std::int64_t increments = np - 1;
-  auto inc = [&](std::int64_t i) -> long double {
-    switch (kind) {
-      case DataKind::Rate: return static_cast<long double>(tau0) * samples[i];
-      case DataKind::Increment: return samples[i];
-      case DataKind::Phase: return static_cast<long double>(samples[i + 1]) - samples[i];
-    }
-    return 0.0L;
-  };
-  // A fresh buffer's first touch costs a page fault and the zeroing of each page (on small VMs
-  // as much as the integration itself): a second thread takes the faults of the second half
-  // while this one sums the increments and integrates the first half.
-  std::thread toucher;
-  const std::int64_t half = np / 2;
-  if (np * static_cast<std::int64_t>(sizeof(double)) >= (std::int64_t{16} << 20) &&
-      workerCount(threads, static_cast<double>(np)) >= 2) {
-    try {
-      toucher = std::thread([p = x.data(), half, np] {
-        constexpr std::int64_t kStride = 4096 / sizeof(double);
-        for (std::int64_t i = half; i < np; i += kStride) reinterpret_cast<volatile double*>(p)[i] = 0.0;
-      });
-    } catch (const std::system_error&) {  // no thread: the faults on this one
-    }
+  // Threads only where they pay for their start (a few blocks each).
+  const int workers = increments >= 16 * kPhaseBlock ? workerCount(threads, static_cast<double>(increments)) : 1;
+  switch (kind) {
+    case DataKind::Rate: return integratePhase<DataKind::Rate>(samples.data(), tau0, increments, x.data(), workers, progress);
+    case DataKind::Increment:
+      return integratePhase<DataKind::Increment>(samples.data(), tau0, increments, x.data(), workers, progress);
+    case DataKind::Phase: return integratePhase<DataKind::Phase>(samples.data(), tau0, increments, x.data(), workers, progress);
   }
-  long double total = 0.0L;
-  for (std::int64_t i = 0; i < increments; ++i) total += inc(i);
-  const long double mean = increments > 0 ? total / static_cast<long double>(increments) : 0.0L;
-  long double acc = 0.0L;
-  x[0] = 0.0;
-  bool ok = true;
-  for (std::int64_t i = 0; i < increments; ++i) {
-    acc += inc(i) - mean;
-    if (i + 1 == half && toucher.joinable()) toucher.join();  // done with the second half's pages
-    x[i + 1] = static_cast<double>(acc);
-    if (progress && (i & 0xFFFFF) == 0xFFFFF && !progress->report(static_cast<double>(i) / increments)) {
-      ok = false;
-      break;
-    }
-  }
-  if (toucher.joinable()) toucher.join();
-  return ok;
+  return true;
 }
 
 HugeBuffer::HugeBuffer(std::size_t n) : n_(n) {

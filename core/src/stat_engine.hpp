@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <span>
 #include <utility>
@@ -26,9 +27,11 @@ SumKind sumKindOf(Statistic stat);
 // any of the seven statistics), integrated in long double so that a large offset (1 g on a
 // 1e-7 noise) costs no precision. Rate y: increments tau0*y; increment: as is; phase: the
 // differences of the given points. x.size() must be phasePointCount(kind, n). Returns false
-// when progress (optional, reported every ~1 M samples) cancels.
+// when progress (optional, reported once per block) cancels.
 class ProgressScope;
 // `threads` as StatOptions::threads (workerCount): 1 keeps the first touch of x on this thread.
+// The increments are integrated in blocks of 2^16 from each block's long double start value, on
+// up to `threads` workers; x is the same bit for bit for every thread count.
 bool buildPhaseInto(std::span<const double> samples, DataKind kind, double tau0, std::span<double> x,
                     ProgressScope* progress = nullptr, int threads = 0);
 // The same into a vector resized to fit (on this thread only: the resize has touched its pages).
@@ -100,6 +103,11 @@ class ProgressScope {
   std::atomic<bool> cancelled_{false};
   std::chrono::steady_clock::time_point last_{};
 };
+
+// Runs fn(w, begin, end) over `workers` consecutive ranges of [0, count) (w = 0 on this
+// thread; ranges whose thread cannot start run here too) and returns when all are done; an
+// exception of fn is rethrown here after every range has stopped.
+void forEachRange(int workers, std::int64_t count, const std::function<void(int, std::int64_t, std::int64_t)>& fn);
 
 // Worker count for `work` element operations (1 for small jobs), capped by `requested`
 // (0: hardware threads, at most 8).

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -252,4 +253,43 @@ TEST(StatNoiseId, TotdevEdfForPmIsOverlappingAdevEdf) {
       EXPECT_NEAR(edfFor(Statistic::Totdev, f.alpha, m, n), std::max(table, oadev), 1e-9 * table) << f.alpha << " " << m;
     }
   }
+}
+
+// On long series the lag-1 loops (decimation, detrending, the autocorrelation, the differences)
+// run on several workers, each block's partial sums added in block order: every identification
+// is the same bit for bit as on one thread, for both input kinds, with and without differencing
+// (white FM needs none; random-walk FM needs one difference, and a second for HDEV's dmax = 3).
+TEST(StatNoiseId, WorkersGiveTheSameIdentificationBitForBit) {
+  const std::int64_t n = (std::int64_t{1} << 21) + 12345;  // worker ranges that are not whole blocks
+  const std::vector<double> white = normals(n, 11);
+  std::vector<double> walk(white.size());
+  double level = 0.0;
+  for (std::size_t i = 0; i < white.size(); ++i) walk[i] = level += white[i];
+  const std::vector<double>* series[] = {&white, &walk};
+  int differenced = 0;
+  for (const std::vector<double>* y : series) {
+    std::vector<double> x;
+    detail::buildPhase(*y, DataKind::Rate, 0.01, x);
+    for (NoiseIdInput input : {NoiseIdInput::Frequency, NoiseIdInput::Phase}) {
+      for (std::int64_t m : {std::int64_t{1}, std::int64_t{2}, std::int64_t{3}}) {
+        for (int dmax : {2, 3}) {
+          NoiseIdWorkspace one;
+          const auto a = identifyNoise(x, m, dmax, &one, input);
+          ASSERT_TRUE(a.has_value());
+          differenced += a->d > 0 ? 1 : 0;
+          for (int threads : {2, 3}) {
+            NoiseIdWorkspace many;
+            many.threads = threads;
+            const auto b = identifyNoise(x, m, dmax, &many, input);
+            ASSERT_TRUE(b.has_value());
+            EXPECT_EQ(a->alpha, b->alpha);
+            EXPECT_EQ(a->d, b->d);
+            EXPECT_EQ(std::memcmp(&a->rho, &b->rho, sizeof(double)), 0) << "m " << m << " threads " << threads;
+            EXPECT_EQ(std::memcmp(&a->alpha_estimate, &b->alpha_estimate, sizeof(double)), 0);
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(differenced, 0);  // the differencing loop was run
 }

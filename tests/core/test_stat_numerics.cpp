@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <thread>
 #include <vector>
 
@@ -593,4 +594,75 @@ TEST(StatNumerics, PhaseBuildIsTheSameOnOneThread) {
   ASSERT_TRUE(detail::buildPhaseInto(y, DataKind::Rate, 0.01, one, nullptr, 1));
   ASSERT_TRUE(detail::buildPhaseInto(y, DataKind::Rate, 0.01, two, nullptr, 2));
   ASSERT_EQ(one, two);
+}
+
+// The blocked phase (each block integrated from its own start value, on any number of
+// threads) is the same for every thread count and, up to a linear phase (the mean increment
+// rounds differently; no statistic sees a linear phase), as close to a quad-precision
+// integration as one long double running sum over the whole series (the old, single-threaded
+// definition) is, to a factor 2, for each data kind.
+TEST(StatNumerics, BlockedPhaseMatchesOneRunningSum) {
+  const std::size_t n = 1500001;  // 22.9 blocks of 2^16: several per worker, a short last one
+  std::vector<double> y(n);
+  std::uint64_t state = 12345;
+  for (std::size_t i = 0; i < n; ++i) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    y[i] = 9.80665 + 1e-3 * (static_cast<double>(state >> 11) * 0x1.0p-53 - 0.5) + 1e-9 * static_cast<double>(i);
+  }
+  for (DataKind kind : {DataKind::Rate, DataKind::Increment, DataKind::Phase}) {
+    const double tau0 = 0.001;
+    const std::int64_t np = phasePointCount(kind, static_cast<std::int64_t>(n));
+    const auto steps = static_cast<std::size_t>(np - 1);
+    auto inc = [&](std::size_t i) -> __float128 {
+      if (kind == DataKind::Rate) return static_cast<__float128>(tau0) * y[i];
+      if (kind == DataKind::Increment) return y[i];
+      return static_cast<__float128>(y[i + 1]) - y[i];
+    };
+    __float128 total = 0;
+    long double total_ld = 0.0L;
+    for (std::size_t i = 0; i < steps; ++i) {
+      total += inc(i);
+      total_ld += static_cast<long double>(inc(i));
+    }
+    const __float128 mean = total / static_cast<__float128>(steps);
+    const long double mean_ld = total_ld / static_cast<long double>(steps);
+    std::vector<__float128> exact(steps + 1, 0);
+    std::vector<double> old(steps + 1, 0.0);
+    __float128 acc = 0;
+    long double acc_ld = 0.0L;
+    double scale = 0.0;
+    for (std::size_t i = 0; i < steps; ++i) {
+      acc += inc(i) - mean;
+      acc_ld += static_cast<long double>(inc(i)) - mean_ld;
+      exact[i + 1] = acc;
+      old[i + 1] = static_cast<double>(acc_ld);
+      scale = std::max(scale, std::abs(static_cast<double>(acc)));
+    }
+    std::vector<double> one(steps + 1);
+    ASSERT_TRUE(detail::buildPhaseInto(y, kind, tau0, one, nullptr, 1));
+    for (int threads : {2, 3, 8}) {
+      std::vector<double> many(steps + 1);
+      ASSERT_TRUE(detail::buildPhaseInto(y, kind, tau0, many, nullptr, threads));
+      ASSERT_EQ(one, many) << "threads " << threads;
+    }
+    // The largest deviation from the exact phase once the line through the end points is removed.
+    auto error = [&](const std::vector<double>& x) {
+      const double slope = static_cast<double>((static_cast<__float128>(x.back()) - exact.back()) / steps);
+      double worst = 0.0;
+      for (std::size_t i = 0; i <= steps; ++i)
+        worst = std::max(worst, std::abs(static_cast<double>(static_cast<__float128>(x[i]) - exact[i]) - slope * static_cast<double>(i)));
+      return worst;
+    };
+    const double blocked = error(one), running = error(old);
+    EXPECT_EQ(one[0], 0.0);
+    EXPECT_LE(blocked, 2.0 * running + 2.0 * std::numeric_limits<double>::epsilon() * scale) << "kind " << static_cast<int>(kind);
+    EXPECT_LE(blocked, 1e-13 * scale) << "kind " << static_cast<int>(kind);
+  }
+}
+
+TEST(StatNumerics, BlockedPhaseBuildCancels) {
+  std::vector<double> y(std::size_t{1} << 22, 1.0);
+  std::vector<double> x(y.size() + 1);
+  detail::ProgressScope scope([](double) { return false; });
+  EXPECT_FALSE(detail::buildPhaseInto(y, DataKind::Rate, 1.0, x, &scope, 2));
 }

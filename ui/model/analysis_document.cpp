@@ -6,7 +6,12 @@
 #include <QFileInfo>
 #include <QUndoStack>
 #include <algorithm>
+#include <atomic>
+#include <exception>
 #include <set>
+#include <string>
+#include <system_error>
+#include <thread>
 
 #include "allanite/demo.hpp"
 #include "allanite/pipeline.hpp"
@@ -33,7 +38,33 @@ Result<LoadedSession> finishLoad(Session session, const AnalysisSettings& settin
                                  ImportProvenance provenance, const ProgressFn& progress, double from) {
   LoadedSession out;
   auto shared = std::make_shared<const Session>(std::move(session));
-  if (auto st = hashSources(*shared, &provenance.sha256, {}); !st) return st.error();
+  // The hash reads the whole file again (4.8 GB for a 10-hour 1 kHz log, seconds on one core):
+  // it runs on a thread of its own beside the curves, whose phase and noise identification leave
+  // a core free much of the time, and stops when they fail or are cancelled.
+  std::atomic<bool> stop_hash{false};
+  Status hashed = Ok{};
+  auto hash = [&]() noexcept {
+    try {
+      hashed = hashSources(*shared, &provenance.sha256, [&](double) { return !stop_hash.load(); });
+    } catch (const std::exception& e) {
+      hashed = Error::io(std::string("cannot hash the sources: ") + e.what());
+    }
+  };
+  std::thread hasher;
+  try {
+    hasher = std::thread(hash);
+  } catch (const std::system_error&) {  // no thread: hash here first
+    hash();
+  }
+  struct Join {
+    std::thread& t;
+    std::atomic<bool>& stop;
+    ~Join() {  // every way out, a throw included, joins (a joinable thread's destructor terminates)
+      if (!t.joinable()) return;
+      stop = true;
+      t.join();
+    }
+  } join{hasher, stop_hash};
   // With robust curves the classic ones follow in the same job (the last tenth of its progress).
   const double split = settings.robust ? from + 0.9 * (1.0 - from) : 1.0;
   auto curves = computeSessionCurves(*shared, settings, provenance,
@@ -42,6 +73,8 @@ Result<LoadedSession> finishLoad(Session session, const AnalysisSettings& settin
   auto classic = computeClassicCurves(*shared, settings,
                                       [&](double f) { return reportProgress(progress, split + (1.0 - split) * f); });
   if (!classic) return classic.error();
+  if (hasher.joinable()) hasher.join();
+  if (!hashed) return hashed.error();
   out.classic = std::move(*classic);
   out.session = std::move(shared);
   out.curves = std::move(*curves);

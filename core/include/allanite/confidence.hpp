@@ -24,6 +24,8 @@ struct NoiseId {
 // Reusable buffers for identifyNoise (a fresh vector per tau is slow on long series).
 struct NoiseIdWorkspace {
   std::vector<double> buf;
+  // Workers for series of 2^20 points and more (0: the hardware's); the result is the same for any count.
+  int threads = 1;
 };
 
 // How the lag-1 method treats the series (Riley & Greenhall 2004): phase data are decimated
