@@ -4,7 +4,8 @@
 # at octave taus) in memory and in streaming mode with /usr/bin/time (wall, CPU, peak RSS against
 # the samples' 8 bytes per value), prints the tau range each mode reached, then opens the file in
 # the workbench (offscreen, `allanite --screenshot`: from the start to the window drawn with the
-# data loaded and its first analysis done) and prints the time and peak RSS; deletes the file.
+# data loaded and its first analysis done) and prints the time and peak RSS, then times drawing,
+# zooming and a live region refit on it (build/bench/bench_workbench, where built); deletes the file.
 # Usage: scripts/bench_biglog.sh [HOURS] (default 10). Needs ~5 GB free per 10 hours in BENCH_DIR.
 # Environment: ALLANITE_CLI (binary; default build/bin/allanite-cli), ALLANITE_GUI (default
 # build/bin/allanite; NO_GUI=1 skips it), BENCH_DIR (default build/bench-data), BIGLOG_KEEP=1 keeps
@@ -63,5 +64,11 @@ if [ "${NO_GUI:-0}" != 1 ] && [ -x "$GUI" ]; then
   echo "workbench (offscreen, open to first analysis drawn): $wall s wall, $(awk -v u="$user" -v s="$sys" 'BEGIN { print u + s }') s CPU," \
     "peak RSS $((rss / 1000)) MB ($(awk -v r="$rss" -v m="$samples_mb" 'BEGIN { printf "%.2f", r / 1000 / m }')x the samples; goal < 30 s, <= 1.5x)"
   rm -f "$shot"
+  # What a person does with the loaded log: draw, zoom, drag a region (tests/bench/ui/bench_workbench).
+  BENCH_UI="${ALLANITE_BENCH_WORKBENCH:-$BUILD/bench/bench_workbench}"
+  if [ -x "$BENCH_UI" ]; then
+    QT_QPA_PLATFORM="${QT_QPA_PLATFORM:-offscreen}" "$BENCH_UI" "$CSV" 7 2>"$DIR/biglog_err" | sed 's/^/  /' ||
+      { cat "$DIR/biglog_err"; exit 1; }
+  fi
 fi
 rm -f "$DIR/biglog_time" "$DIR/biglog_err"

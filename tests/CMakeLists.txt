@@ -69,6 +69,17 @@ foreach(src IN LISTS ALLANITE_BENCHES)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 endforeach()
 
+# Benchmarks of the workbench itself (Qt, offscreen): built with the UI, never run by ctest.
+if(ALLANITE_BUILD_UI)
+  file(GLOB ALLANITE_UI_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/ui/bench_*.cpp)
+  foreach(src IN LISTS ALLANITE_UI_BENCHES)
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE allanite_ui)
+    set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+  endforeach()
+endif()
+
 if(ALLANITE_FUZZ)
   add_subdirectory(fuzz)
 endif()

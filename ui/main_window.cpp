@@ -223,7 +223,7 @@ MainWindow::MainWindow(QWidget* parent)
     session_redraw_pending_ = true;  // its curvesChanged follows (AnalysisDocument::setSession)
     setPaneCount(std::max<int>(1, static_cast<int>(doc_->groups().size())));
     const Session* s = doc_->session();
-    ts_view_->setRun(s && !s->runs.empty() ? &s->runs.front() : nullptr, 0);
+    ts_view_->setRun(s && !s->runs.empty() ? &s->runs.front() : nullptr, 0, doc_->envelopes(0));
     setWindowTitle(tr("%1 — Allanite").arg(doc_->sourceName()));
     // The motion check found the sensor moving: offer the longest static stretch, in plain sight.
     act_static_only_->setEnabled(motionUncut());
@@ -248,7 +248,7 @@ MainWindow::MainWindow(QWidget* parent)
   });
   connect(data_panel_, &DataPanel::runActivated, this, [this](int run) {
     const Session* s = doc_->session();
-    if (s && run >= 0 && run < static_cast<int>(s->runs.size())) ts_view_->setRun(&s->runs[run], run);
+    if (s && run >= 0 && run < static_cast<int>(s->runs.size())) ts_view_->setRun(&s->runs[run], run, doc_->envelopes(run));
   });
   connect(jobs_, &JobRunner::failed, this, [this](const QString& title, const Error& error) {
     // Error::toString() keeps the file and line ("path:line:column: message"); the code says what kind.

@@ -24,6 +24,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <new>
+#include <utility>
+#include <vector>
 
 #include "allanite/confidence.hpp"
 #include "allanite/spikes.hpp"
@@ -255,10 +258,13 @@ Result<RobustCurve> computeRobustAllan(std::span<const double> samples, DataKind
 }
 
 std::int64_t flagNonGaussianPoints(std::span<const double> samples, DataKind kind, double tau0, Statistic stat,
-                                   std::vector<DevPoint>& points) {
+                                   std::vector<DevPoint>& points, int threads) {
   if (!isAllan(stat) || points.empty()) return 0;
-  std::vector<double> x;
-  detail::buildPhase(samples, kind, tau0, x);
+  // An uninitialised (huge-page) buffer: a vector's resize would zero every page first.
+  detail::HugeBuffer phase(static_cast<std::size_t>(std::max<std::int64_t>(phasePointCount(kind, static_cast<std::int64_t>(samples.size())), 0)));
+  if (!phase.ok()) throw std::bad_alloc();
+  detail::buildPhaseInto(samples, kind, tau0, phase.span(), nullptr, threads);
+  const std::span<const double> x = std::as_const(phase).span();
   // Long grids ("all") are checked at about 200 log-spaced points; the others take the flag of
   // the nearest checked one. Long series use at most ~2^18 differences per point.
   const std::size_t np = points.size();
@@ -270,29 +276,37 @@ std::int64_t flagNonGaussianPoints(std::span<const double> samples, DataKind kin
     const std::size_t i = std::min(idx, np - 1);
     if (checked.empty() || i > checked.back()) checked.push_back(i);
   }
-  std::vector<double> d2;
   std::vector<char> flag(np, 0);
-  for (std::size_t i : checked) {
-    DevPoint& pt = points[i];
-    const std::int64_t terms = static_cast<std::int64_t>(x.size()) - 2 * pt.m;
-    if (terms <= 0) continue;
-    std::int64_t stride = stat == Statistic::Adev ? pt.m : 1;
-    stride = std::max(stride, terms / (std::int64_t{1} << 18));
-    squaredDifferences(x, pt.m, stride, d2);
-    double s2 = 0.0, s4 = 0.0;
-    for (double v : d2) {
-      s2 += v;
-      s4 += v * v;
+  // Each checked point on its own (a strided walk over the whole phase): the workers take
+  // every workers-th one, each with its own buffer, and the flags are the same for any count.
+  const int workers = static_cast<std::int64_t>(x.size()) >= (std::int64_t{1} << 20)
+                          ? std::min<int>(detail::workerCount(threads, static_cast<double>(x.size())), static_cast<int>(checked.size()))
+                          : 1;
+  detail::forEachRange(workers, workers, [&](int w, std::int64_t, std::int64_t) {
+    std::vector<double> d2;
+    for (std::size_t c = static_cast<std::size_t>(w); c < checked.size(); c += static_cast<std::size_t>(workers)) {
+      const std::size_t i = checked[c];
+      const DevPoint& pt = points[i];
+      const std::int64_t terms = static_cast<std::int64_t>(x.size()) - 2 * pt.m;
+      if (terms <= 0) continue;
+      std::int64_t stride = stat == Statistic::Adev ? pt.m : 1;
+      stride = std::max(stride, terms / (std::int64_t{1} << 18));
+      squaredDifferences(x, pt.m, stride, d2);
+      double s2 = 0.0, s4 = 0.0;
+      for (double v : d2) {
+        s2 += v;
+        s4 += v * v;
+      }
+      const double n = static_cast<double>(d2.size());
+      if (d2.size() < 8 || !(s2 > 0.0)) continue;
+      const double kurt = n * s4 / (s2 * s2) - 3.0;
+      // Effective number of independent differences: the EDF when known, else one per 2m.
+      double eff_n = std::isfinite(pt.edf) && pt.edf > 0.0 ? pt.edf
+                                                           : static_cast<double>(terms) / static_cast<double>(2 * pt.m);
+      eff_n = std::min(eff_n, n);
+      flag[i] = kurt > kurtosisThreshold(static_cast<std::int64_t>(std::max(1.0, eff_n))) ? 1 : 0;
     }
-    const double n = static_cast<double>(d2.size());
-    if (d2.size() < 8 || !(s2 > 0.0)) continue;
-    const double kurt = n * s4 / (s2 * s2) - 3.0;
-    // Effective number of independent differences: the EDF when known, else one per 2m.
-    double eff_n = std::isfinite(pt.edf) && pt.edf > 0.0 ? pt.edf
-                                                         : static_cast<double>(terms) / static_cast<double>(2 * pt.m);
-    eff_n = std::min(eff_n, n);
-    flag[i] = kurt > kurtosisThreshold(static_cast<std::int64_t>(std::max(1.0, eff_n))) ? 1 : 0;
-  }
+  });
   std::int64_t count = 0;
   std::size_t c = 0;
   for (std::size_t i = 0; i < np; ++i) {

@@ -182,3 +182,24 @@ TEST(RobustAllan, GaussianityFlagPerTau) {
   ASSERT_TRUE(md.ok());
   EXPECT_EQ(flagNonGaussianPoints(dirty, DataKind::Rate, 1.0, Statistic::Mdev, *md), 0);
 }
+
+// On a long series the checked points are shared between workers: the same flags for any count.
+TEST(RobustAllan, GaussianityFlagsAreTheSameOnWorkers) {
+  const auto dirty = contaminate(whiteNoise((1 << 21) + 5, 4), 0.02, 4);
+  StatOptions many = octave();
+  many.grid = TauGrid{TauGridKind::Many, 20, {}};
+  for (Statistic stat : {Statistic::Oadev, Statistic::Adev}) {
+    many.stat = stat;
+    auto one = computeStatistic(dirty, DataKind::Rate, 1.0, many);
+    ASSERT_TRUE(one.ok());
+    auto two = *one, three = *one;
+    const auto flagged = flagNonGaussianPoints(dirty, DataKind::Rate, 1.0, stat, *one, 1);
+    EXPECT_GT(flagged, 0);
+    EXPECT_EQ(flagNonGaussianPoints(dirty, DataKind::Rate, 1.0, stat, two, 2), flagged);
+    EXPECT_EQ(flagNonGaussianPoints(dirty, DataKind::Rate, 1.0, stat, three, 3), flagged);
+    for (std::size_t i = 0; i < one->size(); ++i) {
+      EXPECT_EQ((*one)[i].non_gaussian, two[i].non_gaussian) << i;
+      EXPECT_EQ((*one)[i].non_gaussian, three[i].non_gaussian) << i;
+    }
+  }
+}

@@ -96,6 +96,15 @@ class TestGuiPipeline : public QObject {
     QVERIFY2(diffs.empty(), diffs.empty() ? "" : diffs.front().c_str());
     // The record is what every view and export renders: it has fits.
     for (const AxisRecord& a : shown.axes) QVERIFY2(a.has_fit, a.fit_error.c_str());
+    // The load built every run's time-series envelope indexes (the view draws from them).
+    const Session* loaded = w_->document()->session();
+    for (int r = 0; r < static_cast<int>(loaded->runs.size()); ++r) {
+      const RunEnvelopes e = w_->document()->envelopes(r);
+      QVERIFY(e);
+      QCOMPARE(e->size(), loaded->runs[static_cast<std::size_t>(r)].axes.size());
+      for (std::size_t a = 0; a < e->size(); ++a)
+        QCOMPARE((*e)[a].size(), static_cast<std::int64_t>(loaded->runs[static_cast<std::size_t>(r)].axes[a].data.size()));
+    }
   }
 
   void aProjectSavedFromTheWindowReloadsEverySetting_data() { theDocumentHoldsThePipelinesNumbers_data(); }

@@ -7,9 +7,12 @@
 #include <QtTest>
 
 #include "ui_test_main.hpp"
+#include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <thread>
+#include <vector>
 
 #include <qcustomplot.h>
 
@@ -227,6 +230,46 @@ class TestPlotWidgets : public QObject {
     QCOMPARE(values[0], x[10]);
     decimateMinMax(x, 0.01, 0.0, -5, 3, 500, &keys, &values);  // clamped
     QCOMPARE(keys.size(), 3);
+  }
+
+  // The block index gives the direct scan's envelope exactly, ties (quantised samples) and
+  // order of the extremes included, for whole runs, zooms and ranges inside one block.
+  void envelopeIndexGivesTheSameEnvelope() {
+    std::vector<double> x(300'000 + 77);
+    std::uint64_t state = 99;
+    auto next = [&state] {
+      state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+      return state >> 33;
+    };
+    for (double& v : x) v = static_cast<double>(static_cast<int>(next() % 41) - 20);  // many ties
+    const EnvelopeIndex index(x);
+    QCOMPARE(index.size(), static_cast<std::int64_t>(x.size()));
+    const auto n = static_cast<std::int64_t>(x.size());
+    struct Case {
+      std::int64_t first, last;
+      int columns;
+    };
+    std::vector<Case> cases = {{0, n, 1500}, {0, n, 1}, {0, n, 7}, {10, 300, 100}, {1000, 1200, 50}, {-5, n + 9, 999}};
+    for (int k = 0; k < 200; ++k) {
+      const auto a = static_cast<std::int64_t>(next() % static_cast<std::uint64_t>(n));
+      const auto b = static_cast<std::int64_t>(next() % static_cast<std::uint64_t>(n));
+      cases.push_back({std::min(a, b), std::max(a, b) + 1, 1 + static_cast<int>(next() % 2000)});
+    }
+    for (const Case& c : cases) {
+      QVector<double> keys, values, ikeys, ivalues;
+      decimateMinMax(x, 0.001, 5.0, c.first, c.last, c.columns, &keys, &values);
+      decimateMinMax(x, 0.001, 5.0, c.first, c.last, c.columns, &ikeys, &ivalues, &index);
+      QCOMPARE(ikeys, keys);
+      QCOMPARE(ivalues, values);
+    }
+    for (int k = 0; k < 2000; ++k) {  // single ranges against std::minmax_element
+      const auto a = static_cast<std::int64_t>(next() % static_cast<std::uint64_t>(n));
+      const std::int64_t e = std::min(n, a + 1 + static_cast<std::int64_t>(next() % 5000));
+      const auto [lo, hi] = std::minmax_element(x.begin() + a, x.begin() + e);
+      const EnvelopeIndex::Extremes got = index.extremes(x, a, e);
+      QCOMPARE(got.lo, static_cast<std::int64_t>(lo - x.begin()));
+      QCOMPARE(got.hi, static_cast<std::int64_t>(hi - x.begin()));
+    }
   }
 
   void jobRunnerCancelsAndApplies() {

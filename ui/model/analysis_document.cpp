@@ -40,12 +40,14 @@ Result<LoadedSession> finishLoad(Session session, const AnalysisSettings& settin
   auto shared = std::make_shared<const Session>(std::move(session));
   // The hash reads the whole file again (4.8 GB for a 10-hour 1 kHz log, seconds on one core):
   // it runs on a thread of its own beside the curves, whose phase and noise identification leave
-  // a core free much of the time, and stops when they fail or are cancelled.
+  // a core free much of the time, and stops when they fail or are cancelled. The time-series
+  // view's envelope indexes follow on the same thread.
   std::atomic<bool> stop_hash{false};
   Status hashed = Ok{};
   auto hash = [&]() noexcept {
     try {
       hashed = hashSources(*shared, &provenance.sha256, [&](double) { return !stop_hash.load(); });
+      if (hashed && !stop_hash.load()) out.envelopes = buildEnvelopes(*shared);
     } catch (const std::exception& e) {
       hashed = Error::io(std::string("cannot hash the sources: ") + e.what());
     }
@@ -144,6 +146,10 @@ Result<LoadedSession> loadDemo(const AnalysisSettings& settings, const QString& 
 
 AnalysisDocument::AnalysisDocument(QObject* parent) : QObject(parent), undo_(new QUndoStack(this)) {}
 
+RunEnvelopes AnalysisDocument::envelopes(int run) const {
+  return run >= 0 && run < static_cast<int>(envelopes_.size()) ? envelopes_[static_cast<std::size_t>(run)] : RunEnvelopes{};
+}
+
 int AnalysisDocument::runCount() const { return session_ ? static_cast<int>(session_->runs.size()) : 0; }
 
 int AnalysisDocument::axisCount() const {
@@ -156,6 +162,8 @@ void AnalysisDocument::setSession(LoadedSession loaded) {
   // this data, as a project's do).
   settings_ = loaded.computed_with;
   session_ = std::move(loaded.session);
+  envelopes_ = std::move(loaded.envelopes);
+  envelopes_.resize(session_ ? session_->runs.size() : 0);  // none: the view scans a run itself
   source_ = loaded.source;
   groups_ = session_ ? curveGroups(*session_) : QVector<CurveGroup>{};
   provenance_ = std::move(loaded.provenance);
@@ -214,6 +222,9 @@ Status AnalysisDocument::addRuns(LoadedSession loaded) {
   auto merged = std::make_shared<Session>(*session_);
   for (const Run& run : added.runs) merged->runs.push_back(run);
   session_ = std::move(merged);
+  envelopes_.resize(session_->runs.size() - added.runs.size());
+  loaded.envelopes.resize(added.runs.size());
+  for (auto& e : loaded.envelopes) envelopes_.push_back(std::move(e));
   // Classic curves only while every run has them (the added runs were computed with these settings).
   if (classic_.size() + loaded.classic.size() == record_.axes.size() + loaded.curves.axes.size() && !loaded.classic.empty())
     for (auto& c : loaded.classic) classic_.push_back(std::move(c));

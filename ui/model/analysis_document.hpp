@@ -22,6 +22,7 @@
 #include "allanite/statistics.hpp"
 #include "model/analysis_settings.hpp"
 #include "model/curve_groups.hpp"
+#include "model/envelope_index.hpp"
 
 class QUndoStack;
 
@@ -44,6 +45,7 @@ struct LoadedSession {
   std::shared_ptr<const Session> session;
   AnalysisRecord curves;               // core computeCurves: every run × axis, not fitted
   ClassicCurves classic;               // with robust curves: the classic ones beside them (else empty)
+  std::vector<RunEnvelopes> envelopes; // per run: the time-series view's indexes (empty: none built)
   AnalysisSettings computed_with;
   QString source;
   ImportProvenance provenance;
@@ -70,6 +72,8 @@ class AnalysisDocument : public QObject {
   explicit AnalysisDocument(QObject* parent = nullptr);
 
   [[nodiscard]] const Session* session() const { return session_.get(); }
+  // The time-series envelope indexes of run `run`, built with its load (null when none were).
+  [[nodiscard]] RunEnvelopes envelopes(int run) const;
   [[nodiscard]] std::shared_ptr<const Session> sharedSession() const { return session_; }
   [[nodiscard]] QString sourceName() const { return source_; }
   [[nodiscard]] int runCount() const;
@@ -173,6 +177,7 @@ class AnalysisDocument : public QObject {
   [[nodiscard]] int axisIndex(int run, int axis) const;  // into record_.axes, -1 when out of range
 
   std::shared_ptr<const Session> session_;
+  std::vector<RunEnvelopes> envelopes_;  // per run of session_
   QString source_;
   QVector<CurveGroup> groups_;
   ImportProvenance provenance_;

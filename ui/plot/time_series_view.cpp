@@ -7,13 +7,15 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "model/curve_groups.hpp"
 
 namespace allanite::ui {
 
 void decimateMinMax(std::span<const double> samples, double tau0, double t0, std::int64_t first,
-                    std::int64_t last, int columns, QVector<double>* keys, QVector<double>* values) {
+                    std::int64_t last, int columns, QVector<double>* keys, QVector<double>* values,
+                    const EnvelopeIndex* index) {
   keys->clear();
   values->clear();
   first = std::clamp<std::int64_t>(first, 0, static_cast<std::int64_t>(samples.size()));
@@ -35,14 +37,20 @@ void decimateMinMax(std::span<const double> samples, double tau0, double t0, std
     const std::int64_t b = first + n * c / columns;
     const std::int64_t e = first + n * (c + 1) / columns;
     if (e <= b) continue;
-    const auto [lo, hi] = std::minmax_element(samples.begin() + b, samples.begin() + e);
+    EnvelopeIndex::Extremes x;
+    if (index && index->size() == static_cast<std::int64_t>(samples.size())) {
+      x = index->extremes(samples, b, e);
+    } else {
+      const auto [lo, hi] = std::minmax_element(samples.begin() + b, samples.begin() + e);
+      x = {lo - samples.begin(), hi - samples.begin(), *lo, *hi};
+    }
     const double t = t0 + static_cast<double>(b) * tau0;
     // Keep the order in which the extremes occur, so the envelope is drawn left to right.
-    const bool lo_first = lo < hi;
+    const bool lo_first = x.lo < x.hi;
     keys->push_back(t);
-    values->push_back(lo_first ? *lo : *hi);
+    values->push_back(lo_first ? x.lo_value : x.hi_value);
     keys->push_back(t + 0.5 * static_cast<double>(e - b) * tau0);
-    values->push_back(lo_first ? *hi : *lo);
+    values->push_back(lo_first ? x.hi_value : x.lo_value);
   }
 }
 
@@ -97,7 +105,7 @@ void TimeSeriesView::setPaneCount(int count) {
   }
 }
 
-void TimeSeriesView::setRun(const Run* run, int run_index) {
+void TimeSeriesView::setRun(const Run* run, int run_index, RunEnvelopes envelopes) {
   Q_UNUSED(run_index);
   run_ = run;
   // clearGraphs removes legend items from the plot's own legend only: the panes' legends would
@@ -106,6 +114,7 @@ void TimeSeriesView::setRun(const Run* run, int run_index) {
     if (legend) legend->clearItems();
   plot_->clearGraphs();
   graphs_.clear();
+  useEnvelopes(std::move(envelopes));
   if (!run_ || run_->axes.empty()) {
     setPaneCount(1);
     plot_->replot();
@@ -135,6 +144,22 @@ void TimeSeriesView::setRun(const Run* run, int run_index) {
   for (int g = 0; g < paneCount(); ++g) pane(g)->axis(QCPAxis::atLeft)->rescale();
   applyPlotTheme(plot_, theme_);
   plot_->replot();
+}
+
+void TimeSeriesView::useEnvelopes(RunEnvelopes envelopes) {
+  envelopes_.reset();
+  if (!run_) return;
+  bool fits = envelopes && envelopes->size() == run_->axes.size();
+  for (std::size_t a = 0; fits && a < run_->axes.size(); ++a)
+    fits = (*envelopes)[a].size() == static_cast<std::int64_t>(run_->axes[a].data.size());
+  if (fits) {
+    envelopes_ = std::move(envelopes);
+    return;
+  }
+  // Not built with the load (a test's run, the demo): here, once.
+  std::vector<EnvelopeIndex> built;
+  for (const Axis& axis : run_->axes) built.emplace_back(axis.data);
+  envelopes_ = std::make_shared<const std::vector<EnvelopeIndex>>(std::move(built));
 }
 
 void TimeSeriesView::relabel() {
@@ -173,7 +198,8 @@ void TimeSeriesView::redecimate() {
     if (!(axis.tau0 > 0.0) || !graphs_[static_cast<int>(a)]) continue;
     const auto first = static_cast<std::int64_t>(std::floor((r.lower - run_->start_time) / axis.tau0));
     const auto last = static_cast<std::int64_t>(std::ceil((r.upper - run_->start_time) / axis.tau0)) + 1;
-    decimateMinMax(axis.data, axis.tau0, run_->start_time, first, last, columns, &keys, &values);
+    decimateMinMax(axis.data, axis.tau0, run_->start_time, first, last, columns, &keys, &values,
+                   envelopes_ && a < envelopes_->size() ? &(*envelopes_)[a] : nullptr);
     graphs_[static_cast<int>(a)]->setData(keys, values, true);
   }
   plot_->replot(QCustomPlot::rpQueuedReplot);

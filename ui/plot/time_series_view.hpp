@@ -9,6 +9,7 @@
 #include <span>
 
 #include "allanite/series.hpp"
+#include "model/envelope_index.hpp"
 #include "plot/allan_plot.hpp"
 
 class QCustomPlot;
@@ -19,9 +20,11 @@ class QCPLegend;
 namespace allanite::ui {
 
 // Min/max envelope of samples[first, last) in `columns` buckets: keys are bucket start times
-// (t0 + i·tau0), each bucket contributes two points (min, max) at its time.
+// (t0 + i·tau0), each bucket contributes two points (min, max) at its time. With the samples'
+// index (optional) the buckets read its blocks; the envelope is the same.
 void decimateMinMax(std::span<const double> samples, double tau0, double t0, std::int64_t first,
-                    std::int64_t last, int columns, QVector<double>* keys, QVector<double>* values);
+                    std::int64_t last, int columns, QVector<double>* keys, QVector<double>* values,
+                    const EnvelopeIndex* index = nullptr);
 
 class TimeSeriesView : public QWidget {
   Q_OBJECT
@@ -31,7 +34,9 @@ class TimeSeriesView : public QWidget {
 
   QCustomPlot* plot() const { return plot_; }
   // Shows run `run_index` of the session (axes in colour order); the session must outlive the view's use.
-  void setRun(const Run* run, int run_index);
+  // `envelopes`: the run's indexes built with the load (AnalysisDocument::envelopes); without
+  // them (or for other data) the view scans the run here.
+  void setRun(const Run* run, int run_index, RunEnvelopes envelopes = {});
   void setTheme(PlotTheme theme);
   // The panes (axis rects) of the current run, one per quantity.
   [[nodiscard]] int paneCount() const;
@@ -42,12 +47,14 @@ class TimeSeriesView : public QWidget {
 
  private:
   void relabel();
+  void useEnvelopes(RunEnvelopes envelopes);
   void redecimate();
   void setPaneCount(int count);
 
   QCustomPlot* plot_;
   const Run* run_ = nullptr;
   QVector<QCPGraph*> graphs_;    // one per axis of the run
+  RunEnvelopes envelopes_;       // one index per axis of the run
   QVector<QCPLegend*> legends_;  // one per pane (pane 0: the plot's own legend)
   PlotTheme theme_ = PlotTheme::Light;
   bool updating_ = false;

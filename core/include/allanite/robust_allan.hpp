@@ -46,9 +46,10 @@ Result<RobustCurve> computeRobustAllan(std::span<const double> samples, DataKind
 // Sets DevPoint::non_gaussian on the points of an Adev or Oadev curve of these samples where
 // the excess kurtosis of the Allan differences feeding the point exceeds
 // kurtosisThreshold(edf) (spikes.hpp): its chi-square interval is then not to be trusted.
-// Other statistics are left unflagged. Returns how many points were flagged.
+// Other statistics are left unflagged. Returns how many points were flagged. `threads` as
+// StatOptions::threads (1: this thread only); the flags are the same for any count.
 std::int64_t flagNonGaussianPoints(std::span<const double> samples, DataKind kind, double tau0, Statistic stat,
-                                   std::vector<DevPoint>& points);
+                                   std::vector<DevPoint>& points, int threads = 1);
 
 // The asymptotic efficiency of the Huber scale estimator at the Gaussian relative to the mean
 // of squares: (E[2 Z^2 1{|Z| < c}])^2 / (2 Var(min(Z^2, c^2))).
