@@ -7,6 +7,7 @@
 #include <map>
 #include <new>
 #include <utility>
+#include <vector>
 
 #include "allanite/confidence.hpp"
 #include "allanite/statistics.hpp"
@@ -42,11 +43,22 @@ Result<std::vector<StatCurve>> computeAll(std::span<const double> samples, DataK
   if (!(tau0 > 0.0) || !std::isfinite(tau0))
     return Error::usage("the sample period must be positive and finite");
   if (stats.empty()) return Error::usage("no statistic requested");
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    if (!std::isfinite(samples[i]))
-      return Error::number("sample " + std::to_string(i + 1) + " is not finite");
-  }
   const auto n_samples = static_cast<std::int64_t>(samples.size());
+  // Whole-series scans on long series split over the workers (a first index and maxima: the
+  // same answer for any count).
+  const int scan_workers = n_samples >= (std::int64_t{1} << 22) ? detail::workerCount(options.threads, static_cast<double>(n_samples)) : 1;
+  {
+    std::vector<std::int64_t> bad(static_cast<std::size_t>(scan_workers), n_samples);
+    detail::forEachRange(scan_workers, n_samples, [&](int w, std::int64_t lo, std::int64_t hi) {
+      for (std::int64_t i = lo; i < hi; ++i)
+        if (!std::isfinite(samples[static_cast<std::size_t>(i)])) {
+          bad[static_cast<std::size_t>(w)] = i;
+          return;
+        }
+    });
+    const std::int64_t first_bad = *std::min_element(bad.begin(), bad.end());
+    if (first_bad < n_samples) return Error::number("sample " + std::to_string(first_bad + 1) + " is not finite");
+  }
   const std::int64_t np = phasePointCount(kind, n_samples);
   ProgressScope root(progress);
   if (!root.report(0.0, true)) return Error::cancelled();
@@ -76,9 +88,19 @@ Result<std::vector<StatCurve>> computeAll(std::span<const double> samples, DataK
   // A constant rate (linear phase) makes every statistic zero; its second differences are
   // then pure rounding, which no estimator (and no error bound) can resolve, so say so and
   // return zeros rather than rounding noise (and rather than direct sums over every tau).
-  double max_x = 0.0, max_d2 = 0.0;
-  for (std::size_t i = 0; i < x.size(); ++i) max_x = std::max(max_x, std::abs(x[i]));
-  for (std::size_t i = 0; i + 2 < x.size(); ++i) max_d2 = std::max(max_d2, std::abs(x[i + 2] - 2.0 * x[i + 1] + x[i]));
+  std::vector<double> part_x(static_cast<std::size_t>(scan_workers), 0.0), part_d2(part_x);
+  detail::forEachRange(scan_workers, static_cast<std::int64_t>(x.size()), [&](int w, std::int64_t lo, std::int64_t hi) {
+    double mx = 0.0, md = 0.0;
+    for (std::int64_t i = lo; i < hi; ++i) mx = std::max(mx, std::abs(x[static_cast<std::size_t>(i)]));
+    for (std::int64_t i = lo; i < hi && i + 2 < static_cast<std::int64_t>(x.size()); ++i) {
+      const auto j = static_cast<std::size_t>(i);
+      md = std::max(md, std::abs(x[j + 2] - 2.0 * x[j + 1] + x[j]));
+    }
+    part_x[static_cast<std::size_t>(w)] = mx;
+    part_d2[static_cast<std::size_t>(w)] = md;
+  });
+  const double max_x = *std::max_element(part_x.begin(), part_x.end());
+  const double max_d2 = *std::max_element(part_d2.begin(), part_d2.end());
   if (max_d2 <= 16.0 * std::numeric_limits<double>::epsilon() * max_x) {
     std::vector<StatCurve> curves;
     for (std::size_t k = 0; k < stats.size(); ++k) {

@@ -666,3 +666,22 @@ TEST(StatNumerics, BlockedPhaseBuildCancels) {
   detail::ProgressScope scope([](double) { return false; });
   EXPECT_FALSE(detail::buildPhaseInto(y, DataKind::Rate, 1.0, x, &scope, 2));
 }
+
+// The whole-series scans of a long series run on workers: the first non-finite sample is still
+// the one named, and a constant rate still gives exact zeros.
+TEST(StatNumerics, LongSeriesScansOnWorkers) {
+  std::vector<double> y((std::size_t{1} << 22) + 3, 9.80665);
+  StatOptions o = opts(Statistic::Oadev, TauGridKind::Octave, 0.0);
+  o.threads = 2;
+  auto zero = computeStatistic(y, DataKind::Rate, 0.001, o);
+  ASSERT_TRUE(zero.ok());
+  for (const auto& p : *zero) EXPECT_EQ(p.dev, 0.0);
+  y[4000000] = std::numeric_limits<double>::infinity();
+  y[3000000] = std::numeric_limits<double>::quiet_NaN();  // in the second worker's range: still the first
+  for (int threads : {1, 2, 3}) {
+    o.threads = threads;
+    auto r = computeStatistic(y, DataKind::Rate, 0.001, o);
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().message.find("sample 3000001 is not finite"), std::string::npos) << r.error().message;
+  }
+}
