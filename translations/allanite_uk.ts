@@ -4,58 +4,58 @@
 <context>
     <name>AllanPlot</name>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="345"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="351"/>
         <source>%1 region</source>
         <translation>Область %1</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="346"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="352"/>
         <source>%1 region · %2</source>
         <translation>Область %1 · %2</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="357"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="363"/>
         <source>non-Gaussian: interval unreliable</source>
         <translation>негаусові: інтервал ненадійний</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="435"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="441"/>
         <source>%1: the data leave the model&apos;s 95 % band here</source>
         <translation>%1: тут дані виходять за 95 % смугу моделі</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="442"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="448"/>
         <source>%1 fit (%2)</source>
         <translation>%1 підгонка (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="452"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="458"/>
         <source>Averaging time τ (s)</source>
         <translation>Час усереднення τ (с)</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="453"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="459"/>
         <source>Allan deviation σ(τ)</source>
         <translation>Девіація Аллана σ(τ)</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="513"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="498"/>
         <source>%1 proposed</source>
         <translation>%1 — пропозиція</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="670"/>
-        <location filename="../ui/plot/allan_plot.cpp" line="682"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="655"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="667"/>
         <source>fitted model</source>
         <translation>підібрана модель</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="701"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="686"/>
         <source>%1 term</source>
         <translation>складова %1</translation>
     </message>
     <message>
-        <location filename="../ui/plot/allan_plot.cpp" line="713"/>
+        <location filename="../ui/plot/allan_plot.cpp" line="698"/>
         <source>τ_opt (minimum)</source>
         <translation>τ_opt (мінімум)</translation>
     </message>
@@ -721,74 +721,85 @@
     </message>
     <message>
         <location filename="../ui/export/report_writer.cpp" line="545"/>
-        <location filename="../ui/export/report_writer.cpp" line="550"/>
+        <location filename="../ui/export/report_writer.cpp" line="551"/>
+        <location filename="../ui/export/report_writer.cpp" line="555"/>
         <source>whole curve</source>
         <translation>уся крива</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="548"/>
+        <location filename="../ui/export/report_writer.cpp" line="549"/>
         <source>Gauss–Markov σ, T</source>
         <translation>Гаусса–Маркова σ, T</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="552"/>
+        <location filename="../ui/export/report_writer.cpp" line="549"/>
+        <source>Gauss–Markov %1 σ, T</source>
+        <translation>Гаусса–Маркова %1 σ, T</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/report_writer.cpp" line="553"/>
+        <source>Sinusoid A, f</source>
+        <translation>Синусоїда A, f</translation>
+    </message>
+    <message>
+        <location filename="../ui/export/report_writer.cpp" line="557"/>
         <source>Model %1, fitted over τ from %2 s (%3).</source>
         <translation>Модель %1, підігнана за τ від %2 с (%3).</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="555"/>
+        <location filename="../ui/export/report_writer.cpp" line="560"/>
         <source>Model %1, fitted over τ from %2 s (%3). Selection: %4.</source>
         <translation>Модель %1, підігнана за τ від %2 с (%3). Вибір: %4.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="561"/>
+        <location filename="../ui/export/report_writer.cpp" line="566"/>
         <source>%1–%2 s</source>
         <translation>%1–%2 с</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="562"/>
+        <location filename="../ui/export/report_writer.cpp" line="567"/>
         <source>The model does not describe this curve (χ²/dof %1, p = %2; %3 % of the fitted points inside its 95 % band): the curve has structure the model lacks, its σ are inflated by √(χ²/dof) = %4, and the numbers above are to be read with care. Misfit at τ: %5.</source>
         <translation>Модель не описує цю криву (χ²/ст. св. %1, p = %2; %3 % підігнаних точок у її 95 % смузі): крива має структуру, якої бракує моделі, її σ збільшено в √(χ²/ст. св.) = %4 раза, тож числа вище слід читати обережно. Невідповідність при τ: %5.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="568"/>
+        <location filename="../ui/export/report_writer.cpp" line="573"/>
         <source>none named</source>
         <translation>не названо</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="571"/>
+        <location filename="../ui/export/report_writer.cpp" line="576"/>
         <source>Fit residuals (σ − model)/model, χ²/dof = %1</source>
         <translation>Залишки підгонки (σ − модель)/модель, χ²/ст. св. = %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="575"/>
+        <location filename="../ui/export/report_writer.cpp" line="580"/>
         <source>No noise model was fitted to this axis.</source>
         <translation>Для цієї осі модель шуму не підбиралася.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="580"/>
+        <location filename="../ui/export/report_writer.cpp" line="585"/>
         <source>Notes</source>
         <translation>Примітки</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="658"/>
+        <location filename="../ui/export/report_writer.cpp" line="663"/>
         <source>Generated by %1 on %2.</source>
         <translation>Створено %1 %2.</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="700"/>
-        <location filename="../ui/export/report_writer.cpp" line="708"/>
-        <location filename="../ui/export/report_writer.cpp" line="768"/>
+        <location filename="../ui/export/report_writer.cpp" line="705"/>
+        <location filename="../ui/export/report_writer.cpp" line="713"/>
+        <location filename="../ui/export/report_writer.cpp" line="773"/>
         <source>cannot write the report: %1</source>
         <translation>не вдалося записати звіт: %1</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="721"/>
+        <location filename="../ui/export/report_writer.cpp" line="726"/>
         <source>cannot start the PDF writer</source>
         <translation>не вдалося запустити запис PDF</translation>
     </message>
     <message>
-        <location filename="../ui/export/report_writer.cpp" line="693"/>
+        <location filename="../ui/export/report_writer.cpp" line="698"/>
         <source>the report file must end in .pdf or .html: %1</source>
         <translation>файл звіту має закінчуватися на .pdf або .html: %1</translation>
     </message>
@@ -1604,7 +1615,7 @@
     </message>
     <message>
         <location filename="../ui/main_window.cpp" line="135"/>
-        <location filename="../ui/main_window.cpp" line="1115"/>
+        <location filename="../ui/main_window.cpp" line="1116"/>
         <source>Model selection: %1</source>
         <translation>Вибір моделі: %1</translation>
     </message>
@@ -2003,78 +2014,78 @@
         <translation>τ за октавами</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1159"/>
+        <location filename="../ui/main_window.cpp" line="1160"/>
         <source>Model</source>
         <translation>Модель</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1178"/>
-        <location filename="../ui/main_window.cpp" line="1183"/>
+        <location filename="../ui/main_window.cpp" line="1179"/>
+        <location filename="../ui/main_window.cpp" line="1184"/>
         <source>not in this run&apos;s model</source>
         <translation>немає в моделі цього запису</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1201"/>
+        <location filename="../ui/main_window.cpp" line="1202"/>
         <source>model not adequate</source>
         <translation>модель неадекватна</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1216"/>
+        <location filename="../ui/main_window.cpp" line="1217"/>
         <source>no fit for this run</source>
         <translation>для цього запису немає підгонки</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1240"/>
+        <location filename="../ui/main_window.cpp" line="1241"/>
         <source>no run has a value</source>
         <translation>жоден запис не має значення</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1245"/>
+        <location filename="../ui/main_window.cpp" line="1246"/>
         <source>no value</source>
         <translation>немає значення</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1245"/>
+        <location filename="../ui/main_window.cpp" line="1246"/>
         <source>needs two runs or more with a value</source>
         <translation>потрібно щонайменше два записи зі значенням</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1247"/>
+        <location filename="../ui/main_window.cpp" line="1248"/>
         <source>mean of every run&apos;s estimate; identified in %1 of %2 runs</source>
         <translation>середнє оцінок усіх записів; визначено в %1 з %2 записів</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1256"/>
+        <location filename="../ui/main_window.cpp" line="1257"/>
         <source>pooled (p = %1)</source>
         <translation>об’єднана (p = %1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1257"/>
+        <location filename="../ui/main_window.cpp" line="1258"/>
         <source>pooled</source>
         <translation>об’єднана</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1259"/>
+        <location filename="../ui/main_window.cpp" line="1260"/>
         <source>%1: p = %2 (χ² %3, %4 dof)</source>
         <translation>%1: p = %2 (χ² %3, %4 ст. св.)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1272"/>
+        <location filename="../ui/main_window.cpp" line="1273"/>
         <source>not in the pooled fit</source>
         <translation>немає в об’єднаній підгонці</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1285"/>
+        <location filename="../ui/main_window.cpp" line="1286"/>
         <source>no minimum in the pooled model</source>
         <translation>об’єднана модель не має мінімуму</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1364"/>
+        <location filename="../ui/main_window.cpp" line="1365"/>
         <source> — non-Gaussian differences: its interval is unreliable</source>
         <translation> — негаусові різниці: її інтервал ненадійний</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1415"/>
+        <location filename="../ui/main_window.cpp" line="1416"/>
         <source>Logs (*.csv *.txt *.tsv *.dat *.log *.gz *.bag *.db3 *.mcap *.h5 *.hdf5 *.mat);;All files (*)</source>
         <translation>Журнали (*.csv *.txt *.tsv *.dat *.log *.gz *.bag *.db3 *.mcap *.h5 *.hdf5 *.mat);;Усі файли (*)</translation>
     </message>
@@ -2261,128 +2272,128 @@
         <translation>Перепідгонка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1101"/>
+        <location filename="../ui/main_window.cpp" line="1103"/>
         <source>Adopt proposed regions</source>
         <translation>Прийняти запропоновані області</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1109"/>
+        <location filename="../ui/main_window.cpp" line="1110"/>
         <source>off</source>
         <translation>вимкнено</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1110"/>
+        <location filename="../ui/main_window.cpp" line="1111"/>
         <source>on, not applied (paper&apos;s method)</source>
         <translation>увімкнено, не застосовано (метод статті)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1111"/>
+        <location filename="../ui/main_window.cpp" line="1112"/>
         <source>on</source>
         <translation>увімкнено</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1112"/>
+        <location filename="../ui/main_window.cpp" line="1113"/>
         <source>Requested terms: %1 · Model selection: %2</source>
         <translation>Запитані складові: %1 · Вибір моделі: %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1113"/>
+        <location filename="../ui/main_window.cpp" line="1114"/>
         <source> · Fitted models: %1</source>
         <translation> · Підібрані моделі: %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1152"/>
+        <location filename="../ui/main_window.cpp" line="1153"/>
         <source>Run</source>
         <translation>Запис</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1159"/>
+        <location filename="../ui/main_window.cpp" line="1160"/>
         <source>τ_opt (s)</source>
         <translation>τ_opt (с)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1159"/>
+        <location filename="../ui/main_window.cpp" line="1160"/>
         <source>σ_min (%1)</source>
         <translation>σ_min (%1)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1159"/>
+        <location filename="../ui/main_window.cpp" line="1160"/>
         <source>χ²/dof</source>
         <translation>χ²/ст. св.</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1194"/>
+        <location filename="../ui/main_window.cpp" line="1195"/>
         <source>eq. 11 (N, B, K)</source>
         <translation>рівн. 11 (N, B, K)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1197"/>
+        <location filename="../ui/main_window.cpp" line="1198"/>
         <source>no minimum: τ_opt ≥ %1 s</source>
         <translation>мінімуму немає: τ_opt ≥ %1 с</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1198"/>
+        <location filename="../ui/main_window.cpp" line="1199"/>
         <source>no minimum in the model</source>
         <translation>у моделі немає мінімуму</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1231"/>
+        <location filename="../ui/main_window.cpp" line="1232"/>
         <source>mean</source>
         <translation>середнє</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1231"/>
+        <location filename="../ui/main_window.cpp" line="1232"/>
         <source>CI low (%1 %)</source>
         <translation>ДІ нижня (%1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1232"/>
+        <location filename="../ui/main_window.cpp" line="1233"/>
         <source>CI high (%1 %)</source>
         <translation>ДІ верхня (%1 %)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1232"/>
+        <location filename="../ui/main_window.cpp" line="1233"/>
         <source>SD (run to run)</source>
         <translation>СКВ (між записами)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1343"/>
+        <location filename="../ui/main_window.cpp" line="1344"/>
         <source>τ = %1 s   σ = %2</source>
         <translation>τ = %1 с   σ = %2</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1359"/>
+        <location filename="../ui/main_window.cpp" line="1360"/>
         <source>   %1 · %2: σ(%3 s) = %4, local slope %5</source>
         <translation>   %1 · %2: σ(%3 с) = %4, локальний нахил %5</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1376"/>
+        <location filename="../ui/main_window.cpp" line="1377"/>
         <source>Unknown image type: use .png, .svg or .pdf</source>
         <translation>Невідомий тип зображення: використовуйте .png, .svg або .pdf</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1402"/>
-        <location filename="../ui/main_window.cpp" line="1408"/>
+        <location filename="../ui/main_window.cpp" line="1403"/>
+        <location filename="../ui/main_window.cpp" line="1409"/>
         <source>Export plot</source>
         <translation>Експорт графіка</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1403"/>
+        <location filename="../ui/main_window.cpp" line="1404"/>
         <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
         <translation>Зображення PNG (*.png);;Рисунок SVG (*.svg);;Документ PDF (*.pdf)</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1409"/>
+        <location filename="../ui/main_window.cpp" line="1410"/>
         <source>Saved %1</source>
         <translation>Збережено %1</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1414"/>
+        <location filename="../ui/main_window.cpp" line="1415"/>
         <source>Open sensor logs</source>
         <translation>Відкрити журнали датчиків</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/main_window.cpp" line="1450"/>
+        <location filename="../ui/main_window.cpp" line="1451"/>
         <source>%1 + %n more</source>
         <translation>
             <numerusform>%1 і ще %n</numerusform>
@@ -2391,12 +2402,12 @@
         </translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1473"/>
+        <location filename="../ui/main_window.cpp" line="1474"/>
         <source>About Allanite</source>
         <translation>Про Allanite</translation>
     </message>
     <message>
-        <location filename="../ui/main_window.cpp" line="1474"/>
+        <location filename="../ui/main_window.cpp" line="1475"/>
         <source>&lt;h3&gt;Allanite %1&lt;/h3&gt;&lt;p&gt;An Allan-variance workbench for inertial sensors: Allan-family statistics with confidence intervals, the five-term IEEE noise model, and the optimal bias-averaging time after A. V. Rudyk.&lt;/p&gt;&lt;p&gt;Licence: GNU General Public License, version 3 or later.&lt;/p&gt;&lt;p&gt;Built with Qt %2, QCustomPlot, Eigen, Boost.Math and FFTW.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;Allanite %1&lt;/h3&gt;&lt;p&gt;Робоче місце аналізу варіації Аллана для інерціальних датчиків: статистики сімейства Аллана з довірчими інтервалами, п’ятискладова модель шуму IEEE та оптимальний час усереднення зміщення за О. В. Рудиком.&lt;/p&gt;&lt;p&gt;Ліцензія: GNU General Public License, версія 3 або новіша.&lt;/p&gt;&lt;p&gt;Зібрано з Qt %2, QCustomPlot, Eigen, Boost.Math і FFTW.&lt;/p&gt;</translation>
     </message>

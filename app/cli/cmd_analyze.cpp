@@ -100,27 +100,29 @@ std::string textReport(const std::string& title, const AnalysisRecord& rec) {
     // Columns: the summary's quantities (the requested terms and those model selection added on
     // any run of this axis) and the pooled fit's terms.
     std::array<bool, kNumTerms> shown{};
-    // The extra terms' parameters present in the summary (GM_sigma, GM_T, SIN_amplitude, SIN_frequency).
+    // The extra terms' parameters present in the summary (GM1..GM3 sigma and T, the sinusoid's
+    // A and f), in the fit's order, under their core names.
     struct Extra {
-      const char* name;
+      std::string name;
       std::string header;
     };
-    const Extra known[] = {{"GM_sigma", header("GM σ", siLabel(Quantity::Rate, unit))},
-                           {"GM_T", header("GM T", "s")},
-                           {"SIN_amplitude", header("SIN A", siLabel(Quantity::Rate, unit))},
-                           {"SIN_frequency", header("SIN f", "Hz")}};
-    std::vector<const Extra*> extras;
+    std::vector<Extra> extras;
     for (const RunToRunStat& st : summary.stats)
       if (const auto t = parseTerm(st.quantity)) shown[static_cast<std::size_t>(termIndex(*t))] = true;
-    for (const Extra& e : known)
-      if (std::any_of(summary.stats.begin(), summary.stats.end(), [&](const RunToRunStat& st) { return st.quantity == e.name; }))
-        extras.push_back(&e);
+    for (int id = kNumTerms; id < kNumFitParams; ++id) {
+      const std::string name(fitParamName(id));
+      if (std::none_of(summary.stats.begin(), summary.stats.end(), [&](const RunToRunStat& st) { return st.quantity == name; }))
+        continue;
+      const bool sin = id >= kParamSinAmplitude, size = (id - kNumTerms) % 2 == 0;
+      const std::string what = std::string(extraTermName(id)) + (size ? (sin ? " A" : " σ") : (sin ? " f" : " T"));
+      extras.push_back({name, header(what, size ? siLabel(Quantity::Rate, unit) : sin ? "Hz" : "s")});
+    }
     for (const auto& t : summary.pooled.terms) shown[static_cast<std::size_t>(termIndex(t.term))] = true;
     std::vector<Column> cols;
     for (Term t : kAllTerms)
       if (shown[static_cast<std::size_t>(termIndex(t))])
         cols.push_back({header(termName(t), siLabel(quantityOf(t), unit)), std::string(termName(t)), {}});
-    for (const Extra* e : extras) cols.push_back({e->header, e->name, {}});
+    for (const Extra& e : extras) cols.push_back({e.header, e.name, {}});
     cols.push_back({header("τ_opt", "s"), "tau_opt", {}});
     cols.push_back({header("σ_min", siLabel(Quantity::Rate, unit)), "bias_sigma_min", {}});
     std::vector<std::string> run_names;
@@ -135,8 +137,8 @@ std::string textReport(const std::string& title, const AnalysisRecord& rec) {
                                   : t->determined    ? estimateCell(t->coefficient.value, t->sigma, 5)
                                                      : "< " + num(t->upper_bound, 3));
       }
-      for (const Extra* e : extras) {
-        const auto p = std::find_if(a.params.begin(), a.params.end(), [&](const ParamRecord& x) { return x.name == e->name; });
+      for (const Extra& e : extras) {
+        const auto p = std::find_if(a.params.begin(), a.params.end(), [&](const ParamRecord& x) { return x.name == e.name; });
         cols[c++].cells.push_back(p == a.params.end() ? "-"
                                   : p->determined     ? estimateCell(p->value.value, p->sigma, 5)
                                                       : "< " + num(p->upper_bound, 3));

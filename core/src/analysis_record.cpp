@@ -17,6 +17,7 @@ NoiseModel AxisRecord::model() const {
     m.set(t.term, t.coefficient.value);
   }
   m.gauss_markov = gauss_markov;
+  m.more_markov = more_markov;
   m.sinusoid = sinusoid;
   return m;
 }
@@ -68,9 +69,12 @@ std::vector<CoefficientExport> coefficientExports(const AnalysisRecord& record) 
       out.push_back({a.run, a.axis, std::string(termName(t.term)), t.coefficient.value, t.coefficient.lo,
                      t.coefficient.hi, termUnit(t.term, a.unit), t.determined});
     }
-    if (a.gauss_markov) {
-      out.push_back({a.run, a.axis, "GM_sigma", a.gauss_markov->sigma, kNaN, kNaN, a.unit, true});
-      out.push_back({a.run, a.axis, "GM_T", a.gauss_markov->correlation, kNaN, kNaN, "s", true});
+    const std::vector<GaussMarkov> gms = a.model().markovTerms();
+    for (std::size_t j = 0; j < gms.size(); ++j) {
+      out.push_back({a.run, a.axis, std::string(fitParamName(markovSigmaParam(static_cast<int>(j)))), gms[j].sigma, kNaN, kNaN,
+                     a.unit, true});
+      out.push_back({a.run, a.axis, std::string(fitParamName(markovTimeParam(static_cast<int>(j)))), gms[j].correlation, kNaN,
+                     kNaN, "s", true});
     }
     if (a.sinusoid) {
       out.push_back({a.run, a.axis, "SIN_amplitude", a.sinusoid->amplitude, kNaN, kNaN, a.unit, true});

@@ -54,11 +54,12 @@ Status AnalysisSettings::validate() const {
                         std::string(statisticName(curves.stat)) + ")");
   if (!(alpha > 0.0 && alpha < 1.0)) return Error::usage("alpha must lie in (0, 1) (got " + formatExact(alpha) + ")");
   if (!do_fit) return Ok{};
-  bool any = fit.gauss_markov || fit.sinusoid;
+  bool any = fit.gauss_markov > 0 || fit.sinusoid;
   for (bool t : fit.terms) any = any || t;
   if (!any) return Error::usage("no noise term to fit (enable one of Q, N, B, K, R, Gauss-Markov or a sinusoid)");
-  if (fit.gauss_markov && fit.sinusoid)
-    return Error::usage("a Gauss-Markov term and a sinusoid cannot be fitted together (they share the fit's extra slot)");
+  if (fit.gauss_markov < 0 || fit.gauss_markov > kMaxMarkov)
+    return Error::usage("the fit takes 0 to " + std::to_string(kMaxMarkov) + " Gauss-Markov terms (got " +
+                        std::to_string(fit.gauss_markov) + ")");
   const auto checkRegions = [&](const RegionSet& regions, const std::string& scope) -> Status {
     for (Term t : kAllTerms) {
       const auto& r = regions[static_cast<std::size_t>(termIndex(t))];
@@ -189,7 +190,8 @@ std::vector<std::string> enabledTermNames(const FitOptions& fit) {
   std::vector<std::string> out;
   for (Term t : kAllTerms)
     if (fit.terms[static_cast<std::size_t>(termIndex(t))]) out.emplace_back(termName(t));
-  if (fit.gauss_markov) out.emplace_back("GM");
+  if (fit.gauss_markov == 1) out.emplace_back("GM");
+  for (int j = 1; fit.gauss_markov > 1 && j <= fit.gauss_markov; ++j) out.push_back("GM" + std::to_string(j));
   if (fit.sinusoid) out.emplace_back("SIN");
   return out;
 }

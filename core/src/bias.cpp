@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "allanite/simulate.hpp"
 #include "allanite/text_format.hpp"
@@ -16,19 +17,27 @@ namespace {
 constexpr double kFlickerFactor = 2.0 * std::numbers::ln2 / std::numbers::pi;
 using Params = std::array<double, kNumFitParams>;
 
+// The model's parameters in the fit's covariance order (the sinusoid is left out: see
+// sinusoidNote).
 Params paramsOf(const NoiseModel& m) {
   Params p{};
   for (int j = 0; j < kNumTerms; ++j) p[static_cast<std::size_t>(j)] = m.enabled[static_cast<std::size_t>(j)] ? m.coef[static_cast<std::size_t>(j)] : 0.0;
-  if (m.gauss_markov) {
-    p[kParamMarkovSigma] = m.gauss_markov->sigma;
-    p[kParamMarkovTime] = m.gauss_markov->correlation;
+  const std::vector<GaussMarkov> gms = m.markovTerms();
+  for (std::size_t j = 0; j < gms.size() && j < static_cast<std::size_t>(kMaxMarkov); ++j) {
+    p[static_cast<std::size_t>(markovSigmaParam(static_cast<int>(j)))] = gms[j].sigma;
+    p[static_cast<std::size_t>(markovTimeParam(static_cast<int>(j)))] = gms[j].correlation;
   }
   return p;
 }
 
-NoiseModel modelOf(const Params& p, bool gm) {
+// The model of `gm` Gauss-Markov terms from parameters in the fit's order.
+NoiseModel modelOf(const Params& p, int gm) {
   NoiseModel m = makeNoiseModel(p[0], p[1], p[2], p[3], p[4]);
-  if (gm) m.gauss_markov = GaussMarkov{p[kParamMarkovSigma], p[kParamMarkovTime]};
+  for (int j = 0; j < gm; ++j) {
+    const GaussMarkov g{p[static_cast<std::size_t>(markovSigmaParam(j))], p[static_cast<std::size_t>(markovTimeParam(j))]};
+    if (j == 0) m.gauss_markov = g;
+    else m.more_markov.push_back(g);
+  }
   return m;
 }
 
@@ -38,10 +47,18 @@ Status validateModel(const NoiseModel& m) {
     if (m.enabled[static_cast<std::size_t>(j)] && (!std::isfinite(c) || c < 0.0))
       return detail::modelError(ErrorCode::Usage, "noise coefficients must be finite and non-negative");
   }
-  if (m.gauss_markov && (!std::isfinite(m.gauss_markov->sigma) || m.gauss_markov->sigma < 0.0 ||
-                         !std::isfinite(m.gauss_markov->correlation) || m.gauss_markov->correlation <= 0.0))
-    return detail::modelError(ErrorCode::Usage, "the Gauss-Markov term needs sigma >= 0 and T > 0");
+  if (m.markovTerms().size() > static_cast<std::size_t>(kMaxMarkov))
+    return detail::modelError(ErrorCode::Usage, "at most " + std::to_string(kMaxMarkov) + " Gauss-Markov terms");
+  for (const GaussMarkov& g : m.markovTerms())
+    if (!std::isfinite(g.sigma) || g.sigma < 0.0 || !std::isfinite(g.correlation) || g.correlation <= 0.0)
+      return detail::modelError(ErrorCode::Usage, "the Gauss-Markov term needs sigma >= 0 and T > 0");
   return Ok{};
+}
+
+bool anyMarkov(const NoiseModel& m) {
+  for (const GaussMarkov& g : m.markovTerms())
+    if (g.sigma > 0.0) return true;
+  return false;
 }
 
 struct Minimum {
@@ -56,7 +73,7 @@ constexpr double kTauLo = 1e-9, kTauHi = 1e12;
 Minimum minimumOf(const NoiseModel& m) {
   Minimum out;
   const Params p = paramsOf(m);
-  const bool gm = m.gauss_markov && m.gauss_markov->sigma > 0.0;
+  const bool gm = anyMarkov(m);
   const bool rising = p[3] > 0.0 || p[4] > 0.0 || gm;
   const bool falling = p[0] > 0.0 || p[1] > 0.0 || gm;
   out.var = kFlickerFactor * p[2] * p[2];  // the floor as tau grows without rising terms
@@ -95,7 +112,7 @@ Minimum minimumOf(const NoiseModel& m) {
 
 bool isClosedForm(const NoiseModel& m) {
   const Params p = paramsOf(m);
-  const bool gm = m.gauss_markov && m.gauss_markov->sigma > 0.0;
+  const bool gm = anyMarkov(m);
   return p[1] > 0.0 && p[3] > 0.0 && p[0] == 0.0 && p[4] == 0.0 && !gm;
 }
 
@@ -106,7 +123,7 @@ Result<BiasAccuracy> biasAccuracy(const NoiseModel& model, const Eigen::Matrix<d
   if (!st.ok()) return st.error();
   BiasAccuracy out;
   const Params p = paramsOf(model);
-  const bool gm = model.gauss_markov.has_value();
+  const int gm = static_cast<int>(model.markovTerms().size());
   if (isClosedForm(model)) {
     // Rudyk eq. 11.
     out.closed_form = true;
@@ -125,7 +142,7 @@ Result<BiasAccuracy> biasAccuracy(const NoiseModel& model, const Eigen::Matrix<d
     Eigen::Matrix<double, 2, kNumFitParams> J = Eigen::Matrix<double, 2, kNumFitParams>::Zero();
     for (int j = 0; j < kNumFitParams; ++j) {
       if (!((*covariance)(j, j) > 0.0) || p[static_cast<std::size_t>(j)] <= 0.0) continue;
-      if (j >= kParamMarkovSigma && !gm) continue;
+      if (j >= markovSigmaParam(gm)) continue;  // no such Gauss-Markov term (or the sinusoid)
       if (out.closed_form && (j == 1 || j == 2 || j == 3)) {
         const double N = p[1], B = p[2], K = p[3];
         if (j == 1) J.col(j) << std::numbers::sqrt3 / K, 2.0 * K / std::numbers::sqrt3;
@@ -157,7 +174,7 @@ Result<BiasAccuracy> biasAccuracy(const NoiseModel& model, const Eigen::Matrix<d
     logInterval(out.sigma_min, out.sigma_min_sigma, out.sigma_min_lo, out.sigma_min_hi);
   }
   if (!out.has_minimum) {
-    const bool rising = p[3] > 0.0 || p[4] > 0.0 || (gm && p[kParamMarkovSigma] > 0.0);
+    const bool rising = p[3] > 0.0 || p[4] > 0.0 || anyMarkov(model);
     out.reason = rising ? "no falling term (Q, N or Gauss-Markov): the model rises from the shortest tau"
                         : "no rising term (K, R or Gauss-Markov): the model keeps falling, sigma_min is only the "
                           "floor it approaches (a lower bound)";
@@ -277,6 +294,7 @@ Result<std::vector<MonteCarloPoint>> monteCarloBiasVariance(const NoiseModel& mo
   const Params p = paramsOf(model);
   noise.Q = p[0]; noise.N = p[1]; noise.B = p[2]; noise.K = p[3]; noise.R = p[4];
   noise.gauss_markov = model.gauss_markov;
+  noise.more_markov = model.more_markov;
   spec.noise = {noise};
   std::vector<double> sum2(out.size(), 0.0), sum4(out.size(), 0.0);
   std::vector<std::size_t> order(out.size());

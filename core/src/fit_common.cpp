@@ -27,11 +27,34 @@ std::optional<FitMethod> parseFitMethod(std::string_view name) {
   return std::nullopt;
 }
 
-std::string_view fitParamName(int index, bool sinusoid) {
-  static constexpr std::string_view names[kNumFitParams] = {"Q", "N", "B", "K", "R", "GM_sigma", "GM_T"};
-  if (sinusoid && index == kParamSinAmplitude) return "SIN_amplitude";
-  if (sinusoid && index == kParamSinFrequency) return "SIN_frequency";
+std::string_view fitParamName(int index) {
+  static constexpr std::string_view names[kNumFitParams] = {"Q",         "N",     "B",         "K",     "R",
+                                                            "GM_sigma",  "GM_T",  "GM2_sigma", "GM2_T", "GM3_sigma",
+                                                            "GM3_T",     "SIN_amplitude", "SIN_frequency"};
   return index >= 0 && index < kNumFitParams ? names[index] : "?";
+}
+
+int fitParamIndex(std::string_view name) {
+  for (int j = 0; j < kNumFitParams; ++j)
+    if (fitParamName(j) == name) return j;
+  return -1;
+}
+
+std::string_view extraTermName(int index) {
+  static constexpr std::string_view names[kNumExtraTerms] = {"GM1", "GM2", "GM3", "SIN1"};
+  return index >= kNumTerms && index < kNumFitParams ? names[(index - kNumTerms) / 2] : "";
+}
+
+const Coefficient& FitResult::parameter(int index) const {
+  if (index >= 0 && index < kNumTerms) return coefficients[static_cast<std::size_t>(index)];
+  if (index == kParamSinAmplitude) return sin_amplitude;
+  if (index == kParamSinFrequency) return sin_frequency;
+  const auto j = static_cast<std::size_t>(std::clamp((index - kNumTerms) / 2, 0, kMaxMarkov - 1));
+  return (index - kNumTerms) % 2 == 0 ? markov_sigma[j] : markov_time[j];
+}
+
+Coefficient& FitResult::parameter(int index) {
+  return const_cast<Coefficient&>(static_cast<const FitResult&>(*this).parameter(index));
 }
 
 namespace detail {
@@ -49,18 +72,27 @@ double relativeChange(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return change;
 }
 
-double basisValue(const FitProblem& prob, int id, double tau, double gm_time) {
+double basisValue(int id, double tau, const ExtraTimes& times) {
   if (id < kNumTerms) return termBasis(static_cast<Term>(id), tau);
-  return prob.options.sinusoid ? sinusoidAvar(1.0, 1.0 / gm_time, tau) : gaussMarkovAvar(1.0, gm_time, tau);
+  const int slot = extraSlot(id);
+  const double t = times[static_cast<std::size_t>(slot)];
+  return slot == kSinSlot ? sinusoidAvar(1.0, 1.0 / t, tau) : gaussMarkovAvar(1.0, t, tau);
 }
 
-Eigen::MatrixXd basisMatrix(const FitProblem& prob, const std::vector<int>& params, double gm_time) {
+Eigen::MatrixXd basisMatrix(const FitProblem& prob, const std::vector<int>& params, const ExtraTimes& times) {
   const auto n = static_cast<Eigen::Index>(prob.tau.size());
   Eigen::MatrixXd A(n, static_cast<Eigen::Index>(params.size()));
   for (Eigen::Index i = 0; i < n; ++i)
     for (std::size_t j = 0; j < params.size(); ++j)
-      A(i, static_cast<Eigen::Index>(j)) = basisValue(prob, params[j], prob.tau[static_cast<std::size_t>(i)], gm_time);
+      A(i, static_cast<Eigen::Index>(j)) = basisValue(params[j], prob.tau[static_cast<std::size_t>(i)], times);
   return A;
+}
+
+std::vector<int> extraIds(const std::vector<int>& params) {
+  std::vector<int> out;
+  for (int id : params)
+    if (isExtra(id)) out.push_back(id);
+  return out;
 }
 
 Eigen::VectorXd modelValues(const Eigen::MatrixXd& A, const Eigen::VectorXd& theta) { return A * theta; }
@@ -207,32 +239,78 @@ std::optional<Eigen::VectorXd> solveUnconstrained(const Eigen::MatrixXd& A, cons
   return Eigen::VectorXd(s.scale.cwiseProduct(x));
 }
 
-Eigen::VectorXd markovTimeDerivative(const FitProblem& prob, double theta_gm, double gm_time) {
+Eigen::VectorXd markovTimeDerivative(const FitProblem& prob, int id, double theta, const ExtraTimes& times) {
   const auto n = static_cast<Eigen::Index>(prob.tau.size());
   Eigen::VectorXd d(n);
   const double h = 1e-5;
+  ExtraTimes up = times, dn = times;
+  const auto slot = static_cast<std::size_t>(extraSlot(id));
+  up[slot] *= std::exp(h);
+  dn[slot] *= std::exp(-h);
   for (Eigen::Index i = 0; i < n; ++i) {
     const double t = prob.tau[static_cast<std::size_t>(i)];
-    d(i) = theta_gm *
-           (basisValue(prob, kParamMarkovSigma, t, gm_time * std::exp(h)) - basisValue(prob, kParamMarkovSigma, t, gm_time * std::exp(-h))) /
-           (2.0 * h);
+    d(i) = theta * (basisValue(id, t, up) - basisValue(id, t, dn)) / (2.0 * h);
   }
   return d;
 }
 
-std::vector<double> markovTimeGrid(const FitProblem& prob) {
-  const double lo = prob.clampMarkovTime(prob.tau.front() / 3.0);
-  const double hi = prob.clampMarkovTime(prob.tau.back() * 3.0);
+std::vector<double> markovTimeGrid(const FitProblem& prob, int slot) {
+  const double lo = prob.clampTime(slot, prob.tau.front() / 3.0);
+  const double hi = prob.clampTime(slot, prob.tau.back() * 3.0);
   std::vector<double> grid;
   // 3 per decade over a typical curve, refined afterwards; a sinusoid's cost has a narrow minimum
   // per lobe alignment (its AVAR has nulls at tau = k/f): 40 per decade (steps of 6 % in f).
-  const int count = prob.options.sinusoid ? std::max(24, static_cast<int>(std::ceil(40.0 * std::log10(hi / lo))) + 1) : 24;
+  const int count = slot == kSinSlot ? std::max(24, static_cast<int>(std::ceil(40.0 * std::log10(hi / lo))) + 1) : 24;
   for (int k = 0; k < count; ++k) grid.push_back(lo * std::pow(hi / lo, static_cast<double>(k) / (count - 1)));
   return grid;
 }
 
+ExtraTimes startTimes(const FitProblem& prob, const std::vector<int>& params) {
+  ExtraTimes t{};
+  t.fill(1.0);
+  if (prob.tau.empty()) return t;
+  // Several Gauss-Markov terms start apart (evenly in log over the curve), so that the searches
+  // find different humps; a single one and the sinusoid start at the curve's middle.
+  int gms = 0;
+  for (int id : params) gms += isExtra(id) && extraSlot(id) != kSinSlot ? 1 : 0;
+  const double lo = std::log(prob.tau.front()), hi = std::log(prob.tau.back());
+  int k = 0;
+  for (int id : params) {
+    if (!isExtra(id)) continue;
+    const int slot = extraSlot(id);
+    const double frac = slot == kSinSlot ? 0.5 : static_cast<double>(++k) / (gms + 1);
+    t[static_cast<std::size_t>(slot)] = prob.clampTime(slot, std::exp(lo + frac * (hi - lo)));
+  }
+  return t;
+}
+
+Eigen::MatrixXd extendedJacobian(const FitProblem& prob, const std::vector<int>& params, const Eigen::VectorXd& theta,
+                                 const ExtraTimes& times) {
+  const Eigen::MatrixXd A = basisMatrix(prob, params, times);
+  const std::vector<int> extras = extraIds(params);
+  if (extras.empty()) return A;
+  Eigen::MatrixXd J(A.rows(), A.cols() + static_cast<Eigen::Index>(extras.size()));
+  J.leftCols(A.cols()) = A;
+  for (std::size_t e = 0; e < extras.size(); ++e) {
+    const auto g = static_cast<Eigen::Index>(std::find(params.begin(), params.end(), extras[e]) - params.begin());
+    J.col(A.cols() + static_cast<Eigen::Index>(e)) = markovTimeDerivative(prob, extras[e], theta(g), times);
+  }
+  return J;
+}
+
+Eigen::MatrixXd extendedWeights(const std::vector<int>& params, const Eigen::MatrixXd& weights) {
+  const std::vector<int> extras = extraIds(params);
+  if (extras.empty()) return weights;
+  Eigen::MatrixXd W(weights.rows(), weights.cols() + static_cast<Eigen::Index>(extras.size()));
+  W.leftCols(weights.cols()) = weights;
+  for (std::size_t e = 0; e < extras.size(); ++e)
+    W.col(weights.cols() + static_cast<Eigen::Index>(e)) =
+        weights.col(std::find(params.begin(), params.end(), extras[e]) - params.begin());
+  return W;
+}
+
 Eigen::MatrixXd dataCovariance(const FitProblem& prob, const std::vector<int>& params, const Eigen::VectorXd& theta,
-                               double gm_time) {
+                               const ExtraTimes& times) {
   const auto n = static_cast<Eigen::Index>(prob.tau.size());
   NoiseModel model;
   model.enabled.fill(false);
@@ -241,13 +319,16 @@ Eigen::MatrixXd dataCovariance(const FitProblem& prob, const std::vector<int>& p
   for (std::size_t j = 0; j < params.size(); ++j) {
     const double th = std::max(theta(static_cast<Eigen::Index>(j)), 0.0);
     const int id = params[j];
+    const double t = isExtra(id) ? times[static_cast<std::size_t>(extraSlot(id))] : 0.0;
     if (id < kNumTerms)
       model.set(static_cast<Term>(id), std::sqrt(th));
-    else if (id == kParamMarkovSigma && th > 0.0 && prob.options.sinusoid)
-      model.sinusoid = Sinusoid{std::sqrt(th), 1.0 / gm_time};
-    else if (id == kParamMarkovSigma && th > 0.0)
-      model.gauss_markov = GaussMarkov{std::sqrt(th), gm_time};
-    for (Eigen::Index i = 0; i < n; ++i) p(i) += th * basisValue(prob, id, prob.tau[static_cast<std::size_t>(i)], gm_time);
+    else if (extraSlot(id) == kSinSlot && th > 0.0)
+      model.sinusoid = Sinusoid{std::sqrt(th), 1.0 / t};
+    else if (th > 0.0 && !model.gauss_markov)
+      model.gauss_markov = GaussMarkov{std::sqrt(th), t};
+    else if (th > 0.0)
+      model.more_markov.push_back(GaussMarkov{std::sqrt(th), t});
+    for (Eigen::Index i = 0; i < n; ++i) p(i) += th * basisValue(id, prob.tau[static_cast<std::size_t>(i)], times);
   }
   // 2 p^2 / edf: the chi-square marginal of each point (with p floored at 1e-3 y so that a
   // vanishing model cannot give a point infinite weight).
@@ -306,9 +387,9 @@ using detail::FitSolution;
 
 Status validateOptions(const FitOptions& o) {
   const bool any = std::any_of(o.terms.begin(), o.terms.end(), [](bool b) { return b; });
-  if (!any && !o.gauss_markov && !o.sinusoid) return detail::modelError(ErrorCode::Usage, "no noise term to fit");
-  if (o.gauss_markov && o.sinusoid)
-    return detail::modelError(ErrorCode::Usage, "a Gauss-Markov term and a sinusoid share one slot of the fit: ask for one of them");
+  if (o.gauss_markov < 0 || o.gauss_markov > kMaxMarkov)
+    return detail::modelError(ErrorCode::Usage, "the fit takes 0 to " + std::to_string(kMaxMarkov) + " Gauss-Markov terms");
+  if (!any && o.gauss_markov == 0 && !o.sinusoid) return detail::modelError(ErrorCode::Usage, "no noise term to fit");
   for (int j = 0; j < kNumTerms; ++j) {
     const auto& r = o.regions[static_cast<std::size_t>(j)];
     if (!r) continue;
@@ -330,7 +411,7 @@ Status validateOptions(const FitOptions& o) {
 // The points that drive each linear parameter (see FitOptions::regions).
 Eigen::MatrixXd buildRegions(const std::vector<double>& tau, const FitOptions& o, std::vector<std::string>& warnings) {
   const auto n = static_cast<Eigen::Index>(tau.size());
-  Eigen::MatrixXd R = Eigen::MatrixXd::Ones(n, 6);
+  Eigen::MatrixXd R = Eigen::MatrixXd::Ones(n, kNumFitParams);
   if (!detail::anyRegion(o)) return R;
   Eigen::VectorXd claimed = Eigen::VectorXd::Zero(n);
   for (int j = 0; j < kNumTerms; ++j) {
@@ -344,7 +425,7 @@ Eigen::MatrixXd buildRegions(const std::vector<double>& tau, const FitOptions& o
   }
   const bool free_points = (claimed.array() == 0.0).any();
   if (!free_points) warnings.emplace_back("the regions cover every point: terms without a region use all points");
-  for (int j = 0; j < 6; ++j) {
+  for (int j = 0; j < kNumFitParams; ++j) {
     if (j < kNumTerms && o.regions[static_cast<std::size_t>(j)] && o.terms[static_cast<std::size_t>(j)]) continue;
     for (Eigen::Index i = 0; i < n; ++i) R(i, j) = free_points ? 1.0 - claimed(i) : 1.0;
   }
@@ -355,42 +436,22 @@ FitSolution solve(const FitProblem& prob, const std::vector<int>& params) {
   FitSolution s = prob.options.method == FitMethod::Paper ? detail::solvePaper(prob, params)
                                                           : detail::solveWeighted(prob, params);
   if (!s.cancelled && !s.params.empty() && s.points_covariance.rows() == 0)
-    s.points_covariance = detail::dataCovariance(prob, s.params, s.theta, s.gm_time);
+    s.points_covariance = detail::dataCovariance(prob, s.params, s.theta, s.times);
   return s;
-}
-
-// Jacobian of the model with respect to (theta..., log T when GM is active).
-Eigen::MatrixXd jacobian(const FitProblem& prob, const FitSolution& s) {
-  const Eigen::MatrixXd A = detail::basisMatrix(prob, s.params, s.gm_time);
-  auto it = std::find(s.params.begin(), s.params.end(), kParamMarkovSigma);
-  if (it == s.params.end()) return A;
-  const auto gm = static_cast<Eigen::Index>(it - s.params.begin());
-  Eigen::MatrixXd J(A.rows(), A.cols() + 1);
-  J.leftCols(A.cols()) = A;
-  J.col(A.cols()) = detail::markovTimeDerivative(prob, s.theta(gm), s.gm_time);
-  return J;
-}
-
-Eigen::MatrixXd jacobianWeights(const FitSolution& s) {
-  auto it = std::find(s.params.begin(), s.params.end(), kParamMarkovSigma);
-  if (it == s.params.end()) return s.weights;
-  Eigen::MatrixXd W(s.weights.rows(), s.weights.cols() + 1);
-  W.leftCols(s.weights.cols()) = s.weights;
-  W.col(s.weights.cols()) = s.weights.col(it - s.params.begin());
-  return W;
 }
 
 std::optional<Eigen::MatrixXd> thetaCovariance(const FitProblem& prob, const FitSolution& s) {
   if (prob.options.method == FitMethod::Weighted) return s.solver_covariance;
   // The paper's estimating equations, with the model's covariance of the points (sandwich).
-  return detail::sandwichCovarianceFull(jacobian(prob, s), jacobianWeights(s), s.points_covariance);
+  return detail::sandwichCovarianceFull(detail::extendedJacobian(prob, s.params, s.theta, s.times),
+                                        detail::extendedWeights(s.params, s.weights), s.points_covariance);
 }
 
-// r^T C^-1 r for the model (params, theta, gm_time) under its own covariance.
-double glsChi2(const FitProblem& prob, const std::vector<int>& params, const Eigen::VectorXd& theta, double gm_time,
-               const Eigen::MatrixXd& C) {
+// r^T C^-1 r for the model (params, theta, times) under its own covariance.
+double glsChi2(const FitProblem& prob, const std::vector<int>& params, const Eigen::VectorXd& theta,
+               const detail::ExtraTimes& times, const Eigen::MatrixXd& C) {
   const Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(prob.y.data(), static_cast<Eigen::Index>(prob.y.size()));
-  const Eigen::VectorXd r = params.empty() ? y : Eigen::VectorXd(y - detail::basisMatrix(prob, params, gm_time) * theta);
+  const Eigen::VectorXd r = params.empty() ? y : Eigen::VectorXd(y - detail::basisMatrix(prob, params, times) * theta);
   const Eigen::VectorXd sd = C.diagonal().cwiseSqrt();
   const Eigen::MatrixXd R = sd.cwiseInverse().asDiagonal() * C * sd.cwiseInverse().asDiagonal();
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(R);
@@ -407,7 +468,7 @@ double glsDeviance(const FitProblem& prob, const FitSolution& s) {
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(C);
   double logdet = 0.0;
   for (Eigen::Index i = 0; i < C.rows(); ++i) logdet += std::log(std::max(ldlt.vectorD()(i), std::numeric_limits<double>::min()));
-  return glsChi2(prob, s.params, s.theta, s.gm_time, C) + logdet;
+  return glsChi2(prob, s.params, s.theta, s.times, C) + logdet;
 }
 
 // The 2.5 % / 97.5 % chi-square quantile (nu > 0; prob is one of the two), without exceptions.
@@ -444,7 +505,10 @@ std::string misfitText(const std::vector<TauRange>& bands) {
   for (std::size_t k = 0; k < bands.size() && k < 6; ++k) {
     if (k) out += ", ";
     out += formatNumber(bands[k].tau_min, 3);
-    if (bands[k].tau_max > bands[k].tau_min) out += "-" + formatNumber(bands[k].tau_max, 3);
+    if (bands[k].tau_max > bands[k].tau_min) {
+      out += '-';
+      out += formatNumber(bands[k].tau_max, 3);
+    }
     out += " s";
   }
   if (bands.size() > 6) out += ", ...";
@@ -544,27 +608,53 @@ Eigen::VectorXd dataOf(const FitProblem& prob) {
 // The covariance of the points under the fitted model; without a model, the data's own diagonal.
 Eigen::MatrixXd finalCovariance(const FitProblem& prob, const FitSolution& sol) {
   if (!sol.params.empty()) return sol.points_covariance.rows() > 0 ? sol.points_covariance
-                                                                   : detail::dataCovariance(prob, sol.params, sol.theta, sol.gm_time);
+                                                                   : detail::dataCovariance(prob, sol.params, sol.theta, sol.times);
   Eigen::VectorXd v(static_cast<Eigen::Index>(prob.y.size()));
   for (Eigen::Index i = 0; i < v.size(); ++i)
     v(i) = 2.0 * prob.y[static_cast<std::size_t>(i)] * prob.y[static_cast<std::size_t>(i)] / prob.edf[static_cast<std::size_t>(i)];
   return Eigen::MatrixXd(v.asDiagonal());
 }
 
-// The coefficients of the extra term's two slots: the Gauss-Markov pair or the sinusoid's.
-Coefficient& extraSize(FitResult& r, const FitOptions& o) { return o.sinusoid ? r.sin_amplitude : r.markov_sigma; }
-Coefficient& extraTime(FitResult& r, const FitOptions& o) { return o.sinusoid ? r.sin_frequency : r.markov_time; }
+// Where each extra slot of the fit is reported: the identified Gauss-Markov terms in order of
+// their correlation time (GM1 the shortest), then the requested ones the data do not determine;
+// the sinusoid keeps its slot.
+using OutputSlots = std::array<int, kNumExtraTerms>;
+OutputSlots outputSlots(const FitSolution& sol, const std::vector<int>& requested) {
+  OutputSlots out{};
+  out[static_cast<std::size_t>(detail::kSinSlot)] = detail::kSinSlot;
+  std::vector<int> fitted, left;
+  for (int id : sol.params)
+    if (detail::isExtra(id) && detail::extraSlot(id) != detail::kSinSlot) fitted.push_back(detail::extraSlot(id));
+  std::stable_sort(fitted.begin(), fitted.end(), [&](int a, int b) {
+    return sol.times[static_cast<std::size_t>(a)] < sol.times[static_cast<std::size_t>(b)];
+  });
+  for (int id : requested)
+    if (detail::isExtra(id) && detail::extraSlot(id) != detail::kSinSlot &&
+        std::find(fitted.begin(), fitted.end(), detail::extraSlot(id)) == fitted.end())
+      left.push_back(detail::extraSlot(id));
+  int next = 0;
+  for (int slot : fitted) out[static_cast<std::size_t>(slot)] = next++;
+  for (int slot : left) out[static_cast<std::size_t>(slot)] = next++;
+  return out;
+}
+
+// The reported parameter index of fit parameter `id` (a linear id, or a time id = size id + 1).
+int outputId(int id, const OutputSlots& slots) {
+  if (id < kNumTerms) return id;
+  const int slot = (id - kNumTerms) / 2;
+  return detail::extraSizeId(slots[static_cast<std::size_t>(slot)]) + (id - kNumTerms) % 2;
+}
 
 // Requested but not identified terms: refit with the identified terms plus this one, without
 // the sign constraint, under the final model's covariance. The estimate is max(theta_hat, 0),
 // the upper bound sqrt(max(theta_hat, 0) + k sigma).
 void fillUpperBounds(const FitProblem& prob, const FitSolution& sol, const std::vector<int>& requested,
                      const FitOptions& options, const std::array<std::string, kNumFitParams>& reasons,
-                     FitResult& result) {
+                     const OutputSlots& slots, FitResult& result) {
   const Eigen::VectorXd y = dataOf(prob);
   const Eigen::MatrixXd C0 = finalCovariance(prob, sol);
   const int dof0 = static_cast<int>(y.size()) - static_cast<int>(sol.params.size());
-  const double infl = inflationOf(options, glsChi2(prob, sol.params, sol.theta, sol.gm_time, C0), dof0);
+  const double infl = inflationOf(options, glsChi2(prob, sol.params, sol.theta, sol.times, C0), dof0);
   const detail::Whitener w(C0);
   const Eigen::VectorXd yw = w.apply(y);
   const bool regions = detail::anyRegion(options);
@@ -572,9 +662,11 @@ void fillUpperBounds(const FitProblem& prob, const FitSolution& sol, const std::
     if (std::find(sol.params.begin(), sol.params.end(), id) != sol.params.end()) continue;
     std::vector<int> with = sol.params;
     with.push_back(id);
-    const double gm_time =
-        id == kParamMarkovSigma ? prob.clampMarkovTime(std::sqrt(prob.tau.front() * prob.tau.back())) : sol.gm_time;
-    const Eigen::MatrixXd A = detail::basisMatrix(prob, with, gm_time);
+    detail::ExtraTimes times = sol.times;
+    if (detail::isExtra(id))
+      times[static_cast<std::size_t>(detail::extraSlot(id))] =
+          prob.clampTime(detail::extraSlot(id), std::sqrt(prob.tau.front() * prob.tau.back()));
+    const Eigen::MatrixXd A = detail::basisMatrix(prob, with, times);
     Eigen::MatrixXd mask = detail::regionMask(prob, with);
     const Eigen::Index last = mask.cols() - 1;
     if (mask.col(last).sum() == 0.0) mask.col(last).setOnes();  // empty region: judge on every point
@@ -619,7 +711,7 @@ void fillUpperBounds(const FitProblem& prob, const FitSolution& sol, const std::
     if (!std::isfinite(theta_hat) || !std::isfinite(sd)) theta_hat = sd = 0.0;
     const double th = std::max(theta_hat, 0.0) * prob.scale;
     sd *= prob.scale;
-    Coefficient& c = id < kNumTerms ? result.coefficients[static_cast<std::size_t>(id)] : extraSize(result, options);
+    Coefficient& c = result.parameter(outputId(id, slots));
     c.identified = false;
     c.value = 0.0;
     c.sigma = 0.0;
@@ -628,9 +720,11 @@ void fillUpperBounds(const FitProblem& prob, const FitSolution& sol, const std::
     c.ci_low = 0.0;
     c.ci_high = std::sqrt(th + options.interval_sigmas * sd);
     c.reason = reasons[static_cast<std::size_t>(id)].empty() ? "not identified" : reasons[static_cast<std::size_t>(id)];
-    if (id == kParamMarkovSigma) {
-      extraTime(result, options).identified = false;
-      extraTime(result, options).reason = options.sinusoid ? "the sinusoid is not identified" : "the Gauss-Markov term is not identified";
+    if (detail::isExtra(id)) {
+      Coefficient& t = result.parameter(outputId(id, slots) + 1);
+      t.identified = false;
+      t.reason = detail::extraSlot(id) == detail::kSinSlot ? "the sinusoid is not identified"
+                                                            : "the Gauss-Markov term is not identified";
     }
   }
 }
@@ -641,9 +735,9 @@ void fillQuality(const FitProblem& prob, const FitSolution& sol, const FitOption
   const Eigen::VectorXd y = dataOf(prob);
   const Eigen::MatrixXd C = finalCovariance(prob, sol);
   const Eigen::VectorXd pm = sol.params.empty() ? Eigen::VectorXd(Eigen::VectorXd::Zero(y.size()))
-                                                : Eigen::VectorXd(detail::basisMatrix(prob, sol.params, sol.gm_time) * sol.theta);
+                                                : Eigen::VectorXd(detail::basisMatrix(prob, sol.params, sol.times) * sol.theta);
   FitQuality& q = result.quality;
-  q.chi2 = glsChi2(prob, sol.params, sol.theta, sol.gm_time, C);
+  q.chi2 = glsChi2(prob, sol.params, sol.theta, sol.times, C);
   q.dof = static_cast<int>(y.size()) - nfit;
   q.reduced_chi2 = q.dof > 0 ? q.chi2 / q.dof : 0.0;
   q.p_value = chiSquarePValue(q.chi2, q.dof);
@@ -823,13 +917,14 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
     if (std::isfinite(tau0)) prob.gm_time_min = 3.0 * tau0;
     if (!prob.tau.empty()) prob.gm_time_min = std::max(prob.gm_time_min, prob.tau.front());
     if (total_time > 0.0) prob.gm_time_max = std::max(prob.gm_time_min, 0.2 * total_time);
-    if (options.sinusoid && !prob.tau.empty()) {
+    if (!prob.tau.empty()) {
       // A sinusoid's period: above two samples (Nyquist) and the first fitted tau, and its AVAR
       // peak (tau = 0.371 P) no later than the last fitted tau: outside, it is a 1/tau^2 (Q) or
       // a tau^2 (R) shape over the range, not an oscillation.
-      prob.gm_time_min = std::max(std::isfinite(tau0) ? 2.0 * tau0 : 0.0, prob.tau.front());
-      prob.gm_time_max = std::max(prob.gm_time_min, prob.tau.back() / 0.371);
-      if (total_time > 0.0) prob.gm_time_max = std::max(prob.gm_time_min, std::min(prob.gm_time_max, 0.2 * total_time));
+      prob.sin_period_min = std::max(std::isfinite(tau0) ? 2.0 * tau0 : 0.0, prob.tau.front());
+      prob.sin_period_max = std::max(prob.sin_period_min, prob.tau.back() / 0.371);
+      if (total_time > 0.0)
+        prob.sin_period_max = std::max(prob.sin_period_min, std::min(prob.sin_period_max, 0.2 * total_time));
     }
   }
   {
@@ -848,9 +943,9 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
   std::vector<int> requested;
   for (int j = 0; j < kNumTerms; ++j)
     if (options.terms[static_cast<std::size_t>(j)]) requested.push_back(j);
-  const bool extra = options.gauss_markov || options.sinusoid;
-  if (extra) requested.push_back(kParamMarkovSigma);
-  const int nparams = static_cast<int>(requested.size()) + (extra ? 1 : 0);
+  for (int j = 0; j < options.gauss_markov; ++j) requested.push_back(detail::extraSizeId(j));
+  if (options.sinusoid) requested.push_back(detail::extraSizeId(detail::kSinSlot));
+  const int nparams = static_cast<int>(requested.size() + detail::extraIds(requested).size());
   if (static_cast<int>(prob.tau.size()) < nparams + 1)
     return detail::modelError(ErrorCode::TooShort, "the curve has " + std::to_string(prob.tau.size()) +
                                                        " usable point(s); the fit needs at least " +
@@ -858,7 +953,7 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
   prob.region = buildRegions(prob.tau, options, result.warnings);
   for (int j : requested) {
     if (prob.region.col(j).sum() == 0.0)
-      result.warnings.push_back("no point lies in the region of " + std::string(fitParamName(j, options.sinusoid)));
+      result.warnings.push_back("no point lies in the region of " + std::string(fitParamName(j)));
   }
 
   // Identification: fit, drop the least significant term while any is not significant.
@@ -895,13 +990,13 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
       // chi2, and that must not make the remaining terms look insignificant in turn.
       if (!judge_inflation) {
         const int dof = static_cast<int>(prob.tau.size()) - static_cast<int>(cov->rows());
-        judge_inflation = inflationOf(options, glsChi2(prob, sol.params, sol.theta, sol.gm_time, sol.points_covariance), dof);
+        judge_inflation = inflationOf(options, glsChi2(prob, sol.params, sol.theta, sol.times, sol.points_covariance), dof);
       }
       *cov *= *judge_inflation;
     }
     if (!cov) {
       // Singular: drop the smallest contribution and try again.
-      const Eigen::MatrixXd A = detail::basisMatrix(prob, sol.params, sol.gm_time);
+      const Eigen::MatrixXd A = detail::basisMatrix(prob, sol.params, sol.times);
       std::size_t worst = 0;
       double worst_share = std::numeric_limits<double>::infinity();
       for (std::size_t j = 0; j < sol.params.size(); ++j) {
@@ -917,7 +1012,7 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
     }
     std::size_t worst = 0;
     double worst_ratio = std::numeric_limits<double>::infinity();
-    const Eigen::MatrixXd A_kept = detail::basisMatrix(prob, sol.params, sol.gm_time);
+    const Eigen::MatrixXd A_kept = detail::basisMatrix(prob, sol.params, sol.times);
     for (std::size_t j = 0; j < sol.params.size(); ++j) {
       const auto jj = static_cast<Eigen::Index>(j);
       const double sd = std::sqrt(std::max(0.0, (*cov)(jj, jj)));
@@ -966,9 +1061,9 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
 
   // Coefficients and their covariance in c = sqrt(theta) (and T).
   const auto p = static_cast<Eigen::Index>(sol.params.size());
-  const bool has_gm = std::find(sol.params.begin(), sol.params.end(), kParamMarkovSigma) != sol.params.end();
+  const std::vector<int> extras = detail::extraIds(sol.params);
   std::vector<int> ids(sol.params.begin(), sol.params.end());
-  if (has_gm) ids.push_back(kParamMarkovTime);
+  for (int id : extras) ids.push_back(id + 1);  // the time of each extra term, in params order
   Eigen::VectorXd dcdtheta(static_cast<Eigen::Index>(ids.size()));
   Eigen::VectorXd values(static_cast<Eigen::Index>(ids.size()));
   // The reported sigmas carry the final model's inflation; back to SI, where theta and its
@@ -977,7 +1072,7 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
   if (cov && cov->rows() > 0) {
     const int dof = static_cast<int>(prob.tau.size()) - static_cast<int>(cov->rows());
     const double final_inflation =
-        inflationOf(options, glsChi2(prob, sol.params, sol.theta, sol.gm_time, finalCovariance(prob, sol)), dof);
+        inflationOf(options, glsChi2(prob, sol.params, sol.theta, sol.times, finalCovariance(prob, sol)), dof);
     Eigen::VectorXd f = Eigen::VectorXd::Ones(cov->rows());
     f.head(p).setConstant(prob.scale);
     *cov = f.asDiagonal() * (*cov) * f.asDiagonal() * (final_inflation / judge_inflation.value_or(1.0));
@@ -986,36 +1081,41 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
     values(j) = std::sqrt(theta_si(j));
     dcdtheta(j) = 0.5 / values(j);
   }
-  if (has_gm) {
+  for (std::size_t e = 0; e < extras.size(); ++e) {
     // The fitted parameter is log T (GM) or log P (sinusoid, reported as f = 1/P).
-    values(p) = options.sinusoid ? 1.0 / sol.gm_time : sol.gm_time;
-    dcdtheta(p) = options.sinusoid ? -values(p) : sol.gm_time;  // d T / d log T, d f / d log P
+    const auto a = p + static_cast<Eigen::Index>(e);
+    const bool sin = detail::extraSlot(extras[e]) == detail::kSinSlot;
+    const double t = sol.times[static_cast<std::size_t>(detail::extraSlot(extras[e]))];
+    values(a) = sin ? 1.0 / t : t;
+    dcdtheta(a) = sin ? -values(a) : t;  // d T / d log T, d f / d log P
   }
+  const OutputSlots slots = outputSlots(sol, requested);
   Eigen::MatrixXd cov_c = Eigen::MatrixXd::Zero(values.size(), values.size());
   if (cov && cov->rows() == values.size()) cov_c = dcdtheta.asDiagonal() * (*cov) * dcdtheta.asDiagonal();
   for (Eigen::Index a = 0; a < values.size(); ++a)
-    for (Eigen::Index b = 0; b < values.size(); ++b) result.covariance(ids[a], ids[b]) = cov_c(a, b);
+    for (Eigen::Index b = 0; b < values.size(); ++b) result.covariance(outputId(ids[a], slots), outputId(ids[b], slots)) = cov_c(a, b);
   for (Eigen::Index a = 0; a < values.size(); ++a)
     for (Eigen::Index b = 0; b < values.size(); ++b) {
       const double d = std::sqrt(cov_c(a, a) * cov_c(b, b));
-      result.correlation(ids[a], ids[b]) = a == b ? 1.0 : (d > 0.0 ? cov_c(a, b) / d : 0.0);
+      result.correlation(outputId(ids[a], slots), outputId(ids[b], slots)) = a == b ? 1.0 : (d > 0.0 ? cov_c(a, b) / d : 0.0);
     }
 
   NoiseModel& model = result.model;
   model.enabled.fill(false);
   model.coef.fill(0.0);
   for (int j = 0; j < kNumTerms; ++j) result.coefficients[static_cast<std::size_t>(j)].requested = options.terms[static_cast<std::size_t>(j)];
-  result.markov_sigma.requested = result.markov_time.requested = options.gauss_markov;
+  for (int j = 0; j < kMaxMarkov; ++j)
+    result.markov_sigma[static_cast<std::size_t>(j)].requested = result.markov_time[static_cast<std::size_t>(j)].requested =
+        j < options.gauss_markov;
   result.sin_amplitude.requested = result.sin_frequency.requested = options.sinusoid;
   for (Eigen::Index a = 0; a < values.size(); ++a) {
-    Coefficient& c = ids[a] < kNumTerms ? result.coefficients[static_cast<std::size_t>(ids[a])]
-                                       : (ids[a] == kParamMarkovSigma ? extraSize(result, options) : extraTime(result, options));
+    Coefficient& c = result.parameter(outputId(ids[a], slots));
     c.identified = true;
     c.value = values(a);
     c.estimate = values(a);
     c.sigma = std::sqrt(std::max(0.0, cov_c(a, a)));
     const double k = options.interval_sigmas;
-    if (ids[a] == kParamMarkovTime) {  // log T (log P) is the fitted parameter
+    if (detail::isExtra(ids[a]) && (ids[a] - kNumTerms) % 2 == 1) {  // log T (log P) is the fitted parameter
       const double sl = std::sqrt(std::max(0.0, (*cov)(a, a)));
       c.ci_low = c.value * std::exp(-k * sl);
       c.ci_high = c.value * std::exp(k * sl);
@@ -1029,16 +1129,16 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
       model.enabled[static_cast<std::size_t>(ids[a])] = true;
     }
   }
-  if (has_gm) {
-    const auto g = static_cast<Eigen::Index>(std::find(sol.params.begin(), sol.params.end(), kParamMarkovSigma) -
-                                             sol.params.begin());
-    if (options.sinusoid)
-      model.sinusoid = Sinusoid{values(g), 1.0 / sol.gm_time};
-    else
-      model.gauss_markov = GaussMarkov{values(g), sol.gm_time};
+  for (int j = 0; j < kMaxMarkov; ++j) {  // in order of T (the output slots)
+    const Coefficient& sigma = result.markov_sigma[static_cast<std::size_t>(j)];
+    if (!sigma.identified) continue;
+    const GaussMarkov gm{sigma.value, result.markov_time[static_cast<std::size_t>(j)].value};
+    if (!model.gauss_markov) model.gauss_markov = gm;
+    else model.more_markov.push_back(gm);
   }
+  if (result.sin_amplitude.identified) model.sinusoid = Sinusoid{result.sin_amplitude.value, result.sin_frequency.value};
 
-  fillUpperBounds(prob, sol, requested, options, reasons, result);
+  fillUpperBounds(prob, sol, requested, options, reasons, slots, result);
   fillQuality(prob, sol, options, order, static_cast<int>(values.size()), result);
   result.quality.covariance = covariance_note;
   result.sigma_kind = options.method == FitMethod::Weighted

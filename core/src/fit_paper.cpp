@@ -18,7 +18,7 @@ struct PaperCore {
   bool cancelled = false;
 };
 
-PaperCore paperCore(const FitProblem& prob, const std::vector<int>& params, double gm_time, bool final_run) {
+PaperCore paperCore(const FitProblem& prob, const std::vector<int>& params, const ExtraTimes& gm_time, bool final_run) {
   PaperCore out;
   const Eigen::MatrixXd A = basisMatrix(prob, params, gm_time);
   const Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(prob.y.data(), static_cast<Eigen::Index>(prob.y.size()));
@@ -53,7 +53,7 @@ PaperCore paperCore(const FitProblem& prob, const std::vector<int>& params, doub
   return out;
 }
 
-double paperCost(const FitProblem& prob, const std::vector<int>& params, double gm_time, const Eigen::VectorXd& theta) {
+double paperCost(const FitProblem& prob, const std::vector<int>& params, const ExtraTimes& gm_time, const Eigen::VectorXd& theta) {
   const Eigen::MatrixXd A = basisMatrix(prob, params, gm_time);
   double c = 0.0;
   for (Eigen::Index i = 0; i < A.rows(); ++i) {
@@ -69,36 +69,53 @@ double paperCost(const FitProblem& prob, const std::vector<int>& params, double 
 FitSolution solvePaper(const FitProblem& prob, const std::vector<int>& params) {
   FitSolution s;
   s.params = params;
-  const bool has_gm = std::find(params.begin(), params.end(), 5) != params.end();
-  double gm_time = 1.0;
-  if (has_gm) {
-    // The paper has no Markov term; its correlation time is found by a 1-D search on the
-    // same relative-error cost: grid, then golden section in log T.
-    const auto grid = markovTimeGrid(prob);
-    std::vector<double> cost(grid.size());
-    for (std::size_t k = 0; k < grid.size(); ++k)
-      cost[k] = paperCost(prob, params, grid[k], paperCore(prob, params, grid[k], false).theta);
-    const std::size_t best = static_cast<std::size_t>(std::min_element(cost.begin(), cost.end()) - cost.begin());
-    double lo = std::log(grid[best == 0 ? 0 : best - 1]);
-    double hi = std::log(grid[std::min(grid.size() - 1, best + 1)]);
-    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-    auto f = [&](double lt) { return paperCost(prob, params, std::exp(lt), paperCore(prob, params, std::exp(lt), false).theta); };
-    double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
-    double f1 = f(x1), f2 = f(x2);
-    for (int it = 0; it < 24; ++it) {
-      if (f1 < f2) {
-        hi = x2; x2 = x1; f2 = f1; x1 = hi - g * (hi - lo); f1 = f(x1);
-      } else {
-        lo = x1; x1 = x2; f1 = f2; x2 = lo + g * (hi - lo); f2 = f(x2);
+  ExtraTimes gm_time = startTimes(prob, params);
+  // The paper has no Markov term or sinusoid; each extra term's time scale is found by a 1-D
+  // search on the same relative-error cost (grid, then golden section in log T), the others at
+  // their current values; with several, round again (a bracket of 3x around each) until the
+  // times settle.
+  const std::vector<int> extras = extraIds(params);
+  const std::size_t sweeps = extras.size() > 1 ? 12 : extras.size();
+  for (std::size_t sweep = 0; sweep < sweeps; ++sweep) {
+    double moved = 0.0;
+    for (int id : extras) {
+      const int slot = extraSlot(id);
+      ExtraTimes trial = gm_time;
+      auto f = [&](double lt) {
+        trial[static_cast<std::size_t>(slot)] = std::exp(lt);
+        return paperCost(prob, params, trial, paperCore(prob, params, trial, false).theta);
+      };
+      const auto grid = markovTimeGrid(prob, slot);
+      const double now = gm_time[static_cast<std::size_t>(slot)];
+      double lo = std::log(std::max(grid.front(), now / 3.0)), hi = std::log(std::min(grid.back(), now * 3.0));
+      if (sweep == 0) {
+        std::vector<double> cost(grid.size());
+        for (std::size_t k = 0; k < grid.size(); ++k) cost[k] = f(std::log(grid[k]));
+        const std::size_t best = static_cast<std::size_t>(std::min_element(cost.begin(), cost.end()) - cost.begin());
+        lo = std::log(grid[best == 0 ? 0 : best - 1]);
+        hi = std::log(grid[std::min(grid.size() - 1, best + 1)]);
       }
+      const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+      double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
+      double f1 = f(x1), f2 = f(x2);
+      for (int it = 0; it < 24; ++it) {
+        if (f1 < f2) {
+          hi = x2; x2 = x1; f2 = f1; x1 = hi - g * (hi - lo); f1 = f(x1);
+        } else {
+          lo = x1; x1 = x2; f1 = f2; x2 = lo + g * (hi - lo); f2 = f(x2);
+        }
+      }
+      gm_time[static_cast<std::size_t>(slot)] = std::exp(0.5 * (lo + hi));
+      moved = std::max(moved, std::abs(0.5 * (lo + hi) - std::log(now)));
+      if (sweep == 0 && (std::exp(lo) <= grid.front() * 1.0001 || std::exp(hi) >= grid.back() * 0.9999))
+        s.warnings.emplace_back(slot == kSinSlot ? "the sinusoid's period lies at the edge of the curve"
+                                                 : "the Gauss-Markov correlation time lies at the edge of the curve");
     }
-    gm_time = std::exp(0.5 * (lo + hi));
-    if (std::exp(lo) <= grid.front() * 1.0001 || std::exp(hi) >= grid.back() * 0.9999)
-      s.warnings.emplace_back("the Gauss-Markov correlation time lies at the edge of the curve");
+    if (sweep > 0 && moved < 1e-5) break;
   }
   PaperCore core = paperCore(prob, params, gm_time, true);
   s.theta = core.theta;
-  s.gm_time = gm_time;
+  s.times = gm_time;
   s.weights = core.weights;
   s.iterations = core.iterations;
   s.converged = core.converged;

@@ -26,29 +26,30 @@ struct Pass {
 };
 
 // The basis of one reweighting step and its whitened form. The power-law columns do not depend
-// on the extra term's time scale: a search over it re-evaluates and whitens that one column per
+// on the extra terms' time scales: a search over one re-evaluates and whitens that one column per
 // trial (n^2) instead of every column (n^2 p).
 struct StepBasis {
-  StepBasis(const FitProblem& prob, const std::vector<int>& params, const Whitener& w, double gm_time)
-      : A(basisMatrix(prob, params, gm_time)), Aw(w.apply(A)), time(gm_time) {
-    const auto it = std::find(params.begin(), params.end(), kParamMarkovSigma);
-    if (it != params.end()) extra = static_cast<Eigen::Index>(it - params.begin());
-  }
-  void at(const FitProblem& prob, const Whitener& w, double gm_time) {
-    if (extra < 0 || gm_time == time) return;
-    for (Eigen::Index i = 0; i < A.rows(); ++i)
-      A(i, extra) = basisValue(prob, kParamMarkovSigma, prob.tau[static_cast<std::size_t>(i)], gm_time);
-    Aw.col(extra) = w.apply(A.col(extra));
-    time = gm_time;
+  StepBasis(const FitProblem& prob, const std::vector<int>& params, const Whitener& w, const ExtraTimes& t)
+      : A(basisMatrix(prob, params, t)), Aw(w.apply(A)), times(t), ids(params) {}
+  void at(const FitProblem& prob, const Whitener& w, const ExtraTimes& t) {
+    for (std::size_t j = 0; j < ids.size(); ++j) {
+      if (!isExtra(ids[j])) continue;
+      const auto slot = static_cast<std::size_t>(extraSlot(ids[j]));
+      if (t[slot] == times[slot]) continue;
+      const auto c = static_cast<Eigen::Index>(j);
+      for (Eigen::Index i = 0; i < A.rows(); ++i) A(i, c) = basisValue(ids[j], prob.tau[static_cast<std::size_t>(i)], t);
+      Aw.col(c) = w.apply(A.col(c));
+      times[slot] = t[slot];
+    }
   }
   Eigen::MatrixXd A, Aw;
-  Eigen::Index extra = -1;
-  double time;
+  ExtraTimes times;
+  std::vector<int> ids;
 };
 
-Pass solveAt(const FitProblem& prob, double gm_time, const Whitener& w, const Eigen::VectorXd& yw,
+Pass solveAt(const FitProblem& prob, const ExtraTimes& times, const Whitener& w, const Eigen::VectorXd& yw,
              const Eigen::MatrixXd& mask, bool regions, StepBasis& basis) {
-  basis.at(prob, w, gm_time);
+  basis.at(prob, w, times);
   const Eigen::MatrixXd& A = basis.A;
   const Eigen::MatrixXd& Aw = basis.Aw;
   if (regions) {
@@ -75,22 +76,28 @@ Pass solveAt(const FitProblem& prob, double gm_time, const Whitener& w, const Ei
 // convergence (solveWeighted).
 constexpr std::ptrdiff_t kSinWindow = 6;
 
-// The correlation time minimising the GLS cost at a fixed covariance: a log grid (first pass)
-// or a bracket of 3x around the current value, then golden section in log T. *cost: the cost
-// at the returned time.
-double searchMarkovTime(const FitProblem& prob, const std::vector<int>& params, double current, bool grid,
-                        const Whitener& w, const Eigen::VectorXd& yw, const Eigen::MatrixXd& mask, bool regions,
-                        double* cost = nullptr) {
-  const double t_lo = prob.clampMarkovTime(prob.tau.front() / 10.0);
-  const double t_hi = prob.clampMarkovTime(prob.tau.back() * 10.0);
-  StepBasis basis(prob, params, w, current);
-  auto f = [&](double lt) { return solveAt(prob, std::exp(lt), w, yw, mask, regions, basis).cost; };
+// The time scale of extra slot `slot` minimising the GLS cost at a fixed covariance, the other
+// slots at `times`: a log grid (first pass) or a bracket of 3x around the current value, then
+// golden section in log T. *cost: the cost at the returned time.
+double searchMarkovTime(const FitProblem& prob, const std::vector<int>& params, int slot, const ExtraTimes& times,
+                        bool grid, const Whitener& w, const Eigen::VectorXd& yw, const Eigen::MatrixXd& mask,
+                        bool regions, double* cost = nullptr) {
+  const double current = times[static_cast<std::size_t>(slot)];
+  const double t_lo = prob.clampTime(slot, prob.tau.front() / 10.0);
+  const double t_hi = prob.clampTime(slot, prob.tau.back() * 10.0);
+  StepBasis basis(prob, params, w, times);
+  ExtraTimes trial = times;
+  auto f = [&](double lt) {
+    trial[static_cast<std::size_t>(slot)] = std::exp(lt);
+    return solveAt(prob, trial, w, yw, mask, regions, basis).cost;
+  };
   double lo = std::log(std::max(t_lo, current / 3.0)), hi = std::log(std::min(t_hi, current * 3.0));
   // A sinusoid's cost is multimodal in its period (one minimum per alignment of its lobes with
   // the data's): the grid (whole, or the window around the current period), then golden section
   // between the best's neighbours.
-  if (grid || prob.options.sinusoid) {
-    const auto g = markovTimeGrid(prob);
+  const bool sin = slot == kSinSlot;
+  if (grid || sin) {
+    const auto g = markovTimeGrid(prob, slot);
     std::ptrdiff_t first = 0, last = static_cast<std::ptrdiff_t>(g.size()) - 1;
     if (!grid) {
       const auto near = std::lower_bound(g.begin(), g.end(), current) - g.begin();
@@ -146,20 +153,33 @@ Eigen::VectorXd smoothedData(const Eigen::VectorXd& y) {
 FitSolution solveWeighted(const FitProblem& prob, const std::vector<int>& params) {
   FitSolution s;
   s.params = params;
-  const auto p = static_cast<Eigen::Index>(params.size());
-  const bool has_gm = std::find(params.begin(), params.end(), kParamMarkovSigma) != params.end();
+  std::vector<int> slots;  // the extra terms' slots, in params order
+  for (int id : extraIds(params)) slots.push_back(extraSlot(id));
+  const bool has_gm = !slots.empty();
+  const bool has_sin = std::find(slots.begin(), slots.end(), kSinSlot) != slots.end();
   const bool regions = anyRegion(prob.options);
   const Eigen::VectorXd y = dataVector(prob);
   const Eigen::MatrixXd mask = regionMask(prob, params);
+  // One pass over the extra terms' time scales (coordinate descent: each searched with the
+  // others at their current values).
+  auto searchTimes = [&](ExtraTimes t, bool grid, const Whitener& w, const Eigen::VectorXd& yw) {
+    for (int slot : slots) t[static_cast<std::size_t>(slot)] = searchMarkovTime(prob, params, slot, t, grid, w, yw, mask, regions);
+    return t;
+  };
+  auto logChange = [&](const ExtraTimes& a, const ExtraTimes& b) {
+    double c = 0.0;
+    for (int slot : slots) c = std::max(c, std::abs(std::log(a[static_cast<std::size_t>(slot)] / b[static_cast<std::size_t>(slot)])));
+    return c;
+  };
 
   // Start: relative weights 1/y^2 (the paper's first step) on the smoothed curve, T from the
-  // grid under them.
-  double gm_time = has_gm ? prob.clampMarkovTime(std::sqrt(prob.tau.front() * prob.tau.back())) : 1.0;
+  // grid under them (twice round when there are several extra terms).
+  ExtraTimes gm_time = startTimes(prob, params);
   {
     const Eigen::MatrixXd C0 = Eigen::MatrixXd((smoothedData(y).array().square()).matrix().asDiagonal());
     const Whitener w0(C0);
     const Eigen::VectorXd yw0 = w0.apply(y);
-    if (has_gm) gm_time = searchMarkovTime(prob, params, gm_time, true, w0, yw0, mask, regions);
+    for (std::size_t sweep = 0; sweep < std::min<std::size_t>(slots.size(), 2); ++sweep) gm_time = searchTimes(gm_time, true, w0, yw0);
     StepBasis basis(prob, params, w0, gm_time);
     s.theta = solveAt(prob, gm_time, w0, yw0, mask, regions, basis).theta;
   }
@@ -173,7 +193,7 @@ FitSolution solveWeighted(const FitProblem& prob, const std::vector<int>& params
   // A sinusoid's later steps search a window around the current period: at convergence the whole
   // grid is searched once more under the final covariance, and a better lobe alignment elsewhere
   // restarts the iteration from it (once).
-  bool sin_checked = !prob.options.sinusoid || !has_gm;
+  bool sin_checked = !has_sin;
   for (int it = 0; it < max_it; ++it) {
     if (!reportProgress(prob.progress, 0.5)) {
       s.cancelled = true;
@@ -181,13 +201,11 @@ FitSolution solveWeighted(const FitProblem& prob, const std::vector<int>& params
     }
     const Whitener w(dataCovariance(prob, params, s.theta, gm_time));
     const Eigen::VectorXd yw = w.apply(y);
-    double next_time = gm_time;
-    if (has_gm) next_time = searchMarkovTime(prob, params, gm_time, it == 0, w, yw, mask, regions);
+    const ExtraTimes next_time = has_gm ? searchTimes(gm_time, it == 0, w, yw) : gm_time;
     StepBasis basis(prob, params, w, next_time);
     const Eigen::VectorXd next = solveAt(prob, next_time, w, yw, mask, regions, basis).theta;
     ++s.iterations;
-    double change = relativeChange(next, s.theta);
-    if (has_gm) change = std::max(change, std::abs(std::log(next_time / gm_time)));
+    const double change = std::max(relativeChange(next, s.theta), logChange(next_time, gm_time));
     if (change <= tol) {
       s.theta = next;
       gm_time = next_time;
@@ -196,10 +214,11 @@ FitSolution solveWeighted(const FitProblem& prob, const std::vector<int>& params
         const Whitener wf(dataCovariance(prob, params, s.theta, gm_time));
         const Eigen::VectorXd ywf = wf.apply(y);
         double here = 0.0, there = 0.0;
-        (void)searchMarkovTime(prob, params, gm_time, false, wf, ywf, mask, regions, &here);
-        const double elsewhere = searchMarkovTime(prob, params, gm_time, true, wf, ywf, mask, regions, &there);
-        if (there < here * (1.0 - 1e-9) && std::abs(std::log(elsewhere / gm_time)) > 1e-6) {
-          gm_time = elsewhere;
+        (void)searchMarkovTime(prob, params, kSinSlot, gm_time, false, wf, ywf, mask, regions, &here);
+        const double elsewhere = searchMarkovTime(prob, params, kSinSlot, gm_time, true, wf, ywf, mask, regions, &there);
+        double& period = gm_time[static_cast<std::size_t>(kSinSlot)];
+        if (there < here * (1.0 - 1e-9) && std::abs(std::log(elsewhere / period)) > 1e-6) {
+          period = elsewhere;
           last_change = std::numeric_limits<double>::infinity();
           continue;
         }
@@ -212,24 +231,20 @@ FitSolution solveWeighted(const FitProblem& prob, const std::vector<int>& params
     // covariance is taken halfway between the two models (damped fixed-point iteration).
     const bool damp = it >= 2 && change > 0.7 * last_change;
     s.theta = damp ? Eigen::VectorXd(0.5 * (next + s.theta)) : next;
-    gm_time = damp ? std::sqrt(next_time * gm_time) : next_time;
+    for (int slot : slots) {
+      const auto k = static_cast<std::size_t>(slot);
+      gm_time[k] = damp ? std::sqrt(next_time[k] * gm_time[k]) : next_time[k];
+    }
     last_change = change;
   }
-  s.gm_time = gm_time;
+  s.times = gm_time;
 
   // Covariance of (theta..., log T) at the solution, under the final model's covariance.
   const Eigen::MatrixXd C = dataCovariance(prob, params, s.theta, gm_time);
   s.weights = mask;
   const Whitener w(C);
-  Eigen::MatrixXd J = basisMatrix(prob, params, gm_time);
-  Eigen::MatrixXd Jmask = mask;
-  if (has_gm) {
-    const auto g = static_cast<Eigen::Index>(std::find(params.begin(), params.end(), kParamMarkovSigma) - params.begin());
-    J.conservativeResize(Eigen::NoChange, p + 1);
-    J.col(p) = markovTimeDerivative(prob, s.theta(g), gm_time);
-    Jmask.conservativeResize(Eigen::NoChange, p + 1);
-    Jmask.col(p) = mask.col(g);
-  }
+  const Eigen::MatrixXd J = extendedJacobian(prob, params, s.theta, gm_time);
+  const Eigen::MatrixXd Jmask = extendedWeights(params, mask);
   const Eigen::MatrixXd Jw = w.apply(J);
   const Eigen::Index q = J.cols();
   if (regions && q > 0) {

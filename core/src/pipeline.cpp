@@ -114,8 +114,8 @@ Result<AxisFit> fitTerms(std::span<const DevPoint> curve, FitOptions fo, const F
 // Parameters the fit determined (a Gauss-Markov term counts sigma and T, a sinusoid A and f).
 int identifiedParameters(const FitResult& f) {
   int k = 0;
-  for (const Coefficient& c : f.coefficients) k += c.identified ? 1 : 0;
-  return k + (f.markov_sigma.identified ? 2 : 0) + (f.sin_amplitude.identified ? 2 : 0);
+  for (int j = 0; j < kNumFitParams; ++j) k += f.parameter(j).identified ? 1 : 0;
+  return k;
 }
 
 // BIC of a GLS fit: chi^2 under the model's own covariance + k ln(points). The Gaussian deviance
@@ -150,7 +150,7 @@ Result<AxisFit> fitAxisTerms(std::span<const DevPoint> curve, const FitOptions& 
   const bool regions = detail::anyRegion(fo);
   if (!select || fo.method != FitMethod::Weighted || regions) return base;
   // Stepwise selection from the requested terms. Each round tries every move on the current set:
-  // add Q, R, one Gauss-Markov term or a sinusoid (they share the fit's extra slot), or swap the rising term (K for R or R for K: over the
+  // add Q, R, a Gauss-Markov term (up to kMaxMarkov) or the sinusoid, or swap the rising term (K for R or R for K: over the
   // few long-tau points of a record the two can stand in for each other), and keeps the
   // preferred candidate when it beats the current set (adequate where the set is not, or a BIC
   // lower by more than kMoveMargin). A move counts only when the data
@@ -159,10 +159,10 @@ Result<AxisFit> fitAxisTerms(std::span<const DevPoint> curve, const FitOptions& 
   constexpr int kGm = kNumTerms;       // index of the Gauss-Markov toggle
   constexpr int kSin = kNumTerms + 1;  // index of the sinusoid toggle
   auto has = [](const FitOptions& o, int t) {
-    return t == kGm ? o.gauss_markov : t == kSin ? o.sinusoid : o.terms[static_cast<std::size_t>(t)];
+    return t == kGm ? o.gauss_markov > 0 : t == kSin ? o.sinusoid : o.terms[static_cast<std::size_t>(t)];
   };
-  auto set = [](FitOptions& o, int t, bool on) {
-    if (t == kGm) o.gauss_markov = on;
+  auto set = [](FitOptions& o, int t, bool on) {  // a Gauss-Markov move adds or removes one term
+    if (t == kGm) o.gauss_markov = std::clamp(o.gauss_markov + (on ? 1 : -1), 0, kMaxMarkov);
     else if (t == kSin) o.sinusoid = on;
     else o.terms[static_cast<std::size_t>(t)] = on;
   };
@@ -187,8 +187,14 @@ Result<AxisFit> fitAxisTerms(std::span<const DevPoint> curve, const FitOptions& 
       return null >= f.tau_first && null <= 0.5 * f.tau_last && resolved >= 6;
     }
     if (t != kGm) return f.coefficients[static_cast<std::size_t>(t)].identified;
-    const double T = f.markov_time.value;
-    return f.markov_sigma.identified && T >= 2.0 * f.tau_first && T <= 0.5 * f.tau_last;
+    // Every Gauss-Markov term of the set (the one brought in among them) is a hump in the range.
+    bool all = true;
+    for (std::size_t j = 0; j < f.markov_sigma.size(); ++j) {
+      if (!f.markov_sigma[j].requested) continue;
+      const double T = f.markov_time[j].value;
+      all = all && f.markov_sigma[j].identified && T >= 2.0 * f.tau_first && T <= 0.5 * f.tau_last;
+    }
+    return all;
   };
   const int q = termIndex(Term::Q), k = termIndex(Term::K), r = termIndex(Term::R);
   constexpr int kScreenSteps = 3;
@@ -207,14 +213,12 @@ Result<AxisFit> fitAxisTerms(std::span<const DevPoint> curve, const FitOptions& 
   AxisFit current = std::move(*base);
   FitOptions current_set = fo;
   bool changed = false;
-  for (int round = 0; round < 4; ++round) {
+  for (int round = 0; round < 3 + kMaxMarkov; ++round) {
     std::vector<std::pair<int, int>> moves;  // (term brought in, term taken out or -1)
     for (int t : {q, r})
       if (!has(current_set, t)) moves.emplace_back(t, -1);
-    if (!has(current_set, kGm) && !has(current_set, kSin)) {
-      moves.emplace_back(kGm, -1);
-      moves.emplace_back(kSin, -1);
-    }
+    if (current_set.gauss_markov < kMaxMarkov) moves.emplace_back(kGm, -1);
+    if (!current_set.sinusoid) moves.emplace_back(kSin, -1);
     if (has(current_set, k) && !has(current_set, r)) moves.emplace_back(r, k);
     if (has(current_set, r) && !has(current_set, k)) moves.emplace_back(k, r);
     std::optional<AxisFit> best;
@@ -231,8 +235,8 @@ Result<AxisFit> fitAxisTerms(std::span<const DevPoint> curve, const FitOptions& 
         continue;  // e.g. too few points for the larger set
       }
       const bool brought = identified(fit->fit, in);
-      const auto name = [](int t) {
-        return t == kGm ? std::string("GM1") : t == kSin ? std::string("SIN1") : std::string(termName(static_cast<Term>(t)));
+      const auto name = [&c](int t) {
+        return t == kGm ? "GM" + std::to_string(c.gauss_markov) : t == kSin ? std::string("SIN1") : std::string(termName(static_cast<Term>(t)));
       };
       const std::string move = out >= 0 ? name(out) + "→" + name(in) : "+" + name(in);
       tried.push_back({c, move + (brought ? ": " + candidateLine(*fit) : ": " + name(in) + " not identified")});

@@ -95,6 +95,7 @@ void clearAxisFit(AxisRecord& a) {
   a.fit_error.clear();
   a.terms.clear();
   a.gauss_markov.reset();
+  a.more_markov.clear();
   a.sinusoid.reset();
   a.params.clear();
   a.fit_chi2 = kNaN;
@@ -141,16 +142,12 @@ void setAxisFit(AxisRecord& a, const FitResult& fit, const BiasAccuracy* bias, c
       tr.region = std::make_pair(reg->tau_min, reg->tau_max);
     a.terms.push_back(tr);
   }
-  if (fit_options.gauss_markov) {
-    a.params.push_back(paramRecord("GM_sigma", fit.markov_sigma));
-    a.params.push_back(paramRecord("GM_T", fit.markov_time));
-  }
-  if (fit.model.gauss_markov && fit.markov_sigma.identified) a.gauss_markov = fit.model.gauss_markov;
-  if (fit_options.sinusoid) {
-    a.params.push_back(paramRecord("SIN_amplitude", fit.sin_amplitude));
-    a.params.push_back(paramRecord("SIN_frequency", fit.sin_frequency));
-  }
-  if (fit.model.sinusoid && fit.sin_amplitude.identified) a.sinusoid = fit.model.sinusoid;
+  // The extra terms asked for (GM1..GM3 in order of T, SIN1), by their fitParamName.
+  for (int id = kNumTerms; id < kNumFitParams; ++id)
+    if (fit.parameter(id).requested) a.params.push_back(paramRecord(std::string(fitParamName(id)), fit.parameter(id)));
+  a.gauss_markov = fit.model.gauss_markov;  // the model holds the identified ones only
+  a.more_markov = fit.model.more_markov;
+  a.sinusoid = fit.model.sinusoid;
   if (!bias) return;
   a.bias.closed_form = bias->closed_form;
   a.bias.found = bias->has_minimum && std::isfinite(bias->tau_opt);
@@ -207,10 +204,9 @@ SourceRecord makeSourceRecord(const ImportSummary& summary) {
 
 std::vector<AxisSummary> runToRunSummary(const std::vector<AxisRecord>& axes, const FitOptions& fit, double alpha) {
   // An axis's quantities: the requested terms and those model selection added on any of its runs
-  // (Q..R order, then GM, then SIN), then the bias figures.
+  // (Q..R order, then GM1..GM3, then SIN), then the bias figures.
   auto quantitiesOf = [&](const std::string& axis) {
     std::vector<std::string> q;
-    bool gm = fit.gauss_markov;
     for (Term t : kAllTerms) {
       bool used = fit.terms[static_cast<std::size_t>(termIndex(t))];
       for (const auto& a : axes)
@@ -218,20 +214,13 @@ std::vector<AxisSummary> runToRunSummary(const std::vector<AxisRecord>& axes, co
           for (const auto& tr : a.terms) used = used || tr.term == t;
       if (used) q.emplace_back(termName(t));
     }
-    bool sin = fit.sinusoid;
-    for (const auto& a : axes)
-      if (a.axis == axis)
-        for (const auto& p : a.params) {
-          gm = gm || p.name == "GM_sigma";
-          sin = sin || p.name == "SIN_amplitude";
-        }
-    if (gm) {
-      q.emplace_back("GM_sigma");  // "GM" is two parameters
-      q.emplace_back("GM_T");
-    }
-    if (sin) {
-      q.emplace_back("SIN_amplitude");
-      q.emplace_back("SIN_frequency");
+    for (int id = kNumTerms; id < kNumFitParams; ++id) {  // an extra term is two parameters
+      const std::string name(fitParamName(id));
+      bool used = id == kParamSinAmplitude || id == kParamSinFrequency ? fit.sinusoid : (id - kNumTerms) / 2 < fit.gauss_markov;
+      for (const auto& a : axes)
+        if (a.axis == axis)
+          for (const auto& p : a.params) used = used || p.name == name;
+      if (used) q.push_back(name);
     }
     for (const char* b : {"tau_opt", "bias_var_min", "bias_sigma_min"}) q.emplace_back(b);
     return q;
@@ -399,6 +388,16 @@ std::vector<std::string> compareRecords(const AnalysisRecord& a, const AnalysisR
     for (std::size_t k = 0; k < x.params.size(); ++k)
       if (x.params[k].name != y.params[k].name || !same(x.params[k].value.value, y.params[k].value.value))
         diff(name + ": " + x.params[k].name + " differs");
+    {
+      const NoiseModel mx = x.model(), my = y.model();
+      const auto gx = mx.markovTerms(), gy = my.markovTerms();
+      bool extras = gx.size() == gy.size() && mx.sinusoid.has_value() == my.sinusoid.has_value();
+      for (std::size_t k = 0; extras && k < gx.size(); ++k)
+        extras = same(gx[k].sigma, gy[k].sigma) && same(gx[k].correlation, gy[k].correlation);
+      if (extras && mx.sinusoid)
+        extras = same(mx.sinusoid->amplitude, my.sinusoid->amplitude) && same(mx.sinusoid->frequency, my.sinusoid->frequency);
+      if (!extras) diff(name + ": the Gauss-Markov or sinusoid terms of the model differ");
+    }
     if (x.bias.found != y.bias.found || !same(x.bias.tau_opt.value, y.bias.tau_opt.value) ||
         !same(x.bias.avar_min.value, y.bias.avar_min.value))
       diff(name + ": bias accuracy differs (found " + std::to_string(x.bias.found) + "/" + std::to_string(y.bias.found) +

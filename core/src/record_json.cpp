@@ -54,7 +54,9 @@ Value settingsToJson(const AnalysisSettings& s) {
   for (Term t : kAllTerms)
     if (s.fit.terms[static_cast<std::size_t>(termIndex(t))]) terms.push(termName(t));
   o.set("terms", std::move(terms));
-  o.set("gauss_markov", s.fit.gauss_markov);
+  // A boolean for none or one term (as before several were possible), else their number.
+  if (s.fit.gauss_markov <= 1) o.set("gauss_markov", s.fit.gauss_markov == 1);
+  else o.set("gauss_markov", s.fit.gauss_markov);
   o.set("sinusoid", s.fit.sinusoid);
   o.set("select_terms", s.select_terms);
   o.set("method", fitMethodName(s.fit.method));
@@ -139,7 +141,10 @@ AnalysisSettings settingsFromJson(Reader& r, const Value& o, const std::string& 
     }
     s.fit.terms[static_cast<std::size_t>(termIndex(*term))] = true;
   }
-  s.fit.gauss_markov = r.boolean(o, "gauss_markov", p, true);
+  if (const Value* g = o.find("gauss_markov"); g && g->isNumber())
+    s.fit.gauss_markov = static_cast<int>(r.integer(o, "gauss_markov", p));
+  else
+    s.fit.gauss_markov = r.boolean(o, "gauss_markov", p, true) ? 1 : 0;
   s.fit.sinusoid = r.boolean(o, "sinusoid", p, true);
   if (o.find("method")) {
     const std::string m = r.string(o, "method", p);
@@ -439,6 +444,9 @@ void fitToJson(const AxisRecord& a, Value& ax) {
     ax.set("gauss_markov", Value::object().set("sigma", a.gauss_markov->sigma).set("correlation", a.gauss_markov->correlation));
     ax.set("GM1", Value::object().set("sigma", a.gauss_markov->sigma).set("T", a.gauss_markov->correlation));  // issue 10 item 7
   }
+  for (std::size_t j = 0; j < a.more_markov.size(); ++j)
+    ax.set("GM" + std::to_string(j + 2),
+           Value::object().set("sigma", a.more_markov[j].sigma).set("T", a.more_markov[j].correlation));
   if (a.sinusoid)
     ax.set("SIN1", Value::object().set("amplitude", a.sinusoid->amplitude).set("frequency", a.sinusoid->frequency));
   ax.set("reduced_chi2", a.fit_chi2);
@@ -508,6 +516,13 @@ void fitFromJson(Reader& r, const Value& ao, const std::string& ap, AxisRecord& 
     const Value& g = r.object(ao, "gauss_markov", ap);
     const std::string gp = child(ap, "gauss_markov");
     a.gauss_markov = GaussMarkov{r.number(g, "sigma", gp), r.number(g, "correlation", gp)};
+  }
+  for (int j = 2; j <= kMaxMarkov; ++j) {
+    const std::string key = "GM" + std::to_string(j);
+    if (!ao.find(key)) break;
+    const Value& g = r.object(ao, key, ap);
+    const std::string gp = child(ap, key);
+    a.more_markov.push_back(GaussMarkov{r.number(g, "sigma", gp), r.number(g, "T", gp)});
   }
   if (ao.find("SIN1")) {
     const Value& g = r.object(ao, "SIN1", ap);

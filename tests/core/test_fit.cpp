@@ -220,13 +220,80 @@ TEST(Fit, GaussMarkovHump) {
     o.gauss_markov = true;
     auto f = fitNoiseModel(curve, o);
     ASSERT_TRUE(f.ok()) << f.error().message;
-    EXPECT_TRUE(f->markov_sigma.identified) << fitMethodName(m);
-    EXPECT_NEAR(f->markov_sigma.value / 2e-4, 1.0, 1e-3) << fitMethodName(m);
-    EXPECT_NEAR(f->markov_time.value / 30.0, 1.0, 1e-3) << fitMethodName(m);
+    EXPECT_TRUE(f->markov_sigma[0].identified) << fitMethodName(m);
+    EXPECT_NEAR(f->markov_sigma[0].value / 2e-4, 1.0, 1e-3) << fitMethodName(m);
+    EXPECT_NEAR(f->markov_time[0].value / 30.0, 1.0, 1e-3) << fitMethodName(m);
     EXPECT_NEAR(f->coefficient(Term::N).value / 1e-3, 1.0, 1e-4);
     ASSERT_TRUE(f->model.gauss_markov);
     EXPECT_NEAR(f->model.avar(50.0) / truth.avar(50.0), 1.0, 1e-4);
   }
+}
+
+// Two and three Gauss-Markov processes on white noise (exact curves): every sigma and correlation
+// time comes back, reported in order of T (GM1 the shortest) with its name, whatever order the
+// searches found them in; the model holds them all.
+TEST(Fit, SeveralGaussMarkovHumps) {
+  const std::vector<std::vector<GaussMarkov>> cases = {
+      {GaussMarkov{1e-3, 2.0}, GaussMarkov{3e-4, 200.0}},
+      {GaussMarkov{1e-3, 0.3}, GaussMarkov{5e-4, 8.0}, GaussMarkov{2e-4, 300.0}},
+  };
+  for (const auto& gms : cases) {
+    NoiseModel truth = nbk(1e-3, 0.0, 0.0);
+    truth.enabled[termIndex(Term::B)] = truth.enabled[termIndex(Term::K)] = false;
+    truth.gauss_markov = gms.front();
+    truth.more_markov.assign(gms.begin() + 1, gms.end());
+    const auto curve = analyticCurve(truth);
+    for (FitMethod m : {FitMethod::Weighted, FitMethod::Paper}) {
+      FitOptions o;
+      o.method = m;
+      o.terms = {false, true, false, false, false};
+      o.gauss_markov = static_cast<int>(gms.size());
+      auto f = fitNoiseModel(curve, o);
+      ASSERT_TRUE(f.ok()) << f.error().message;
+      for (std::size_t j = 0; j < gms.size(); ++j) {
+        const auto id = static_cast<int>(j);
+        SCOPED_TRACE(std::string(fitMethodName(m)) + " " + std::string(extraTermName(markovSigmaParam(id))));
+        ASSERT_TRUE(f->markov_sigma[j].identified && f->markov_time[j].identified);
+        EXPECT_NEAR(f->markov_sigma[j].value / gms[j].sigma, 1.0, 2e-3);
+        EXPECT_NEAR(f->markov_time[j].value / gms[j].correlation, 1.0, 2e-3);
+        EXPECT_GT(f->markov_time[j].sigma, 0.0);
+        EXPECT_GT(f->covariance(markovTimeParam(id), markovTimeParam(id)), 0.0);
+        EXPECT_EQ(&f->parameter(markovSigmaParam(id)), &f->markov_sigma[j]);
+      }
+      EXPECT_NEAR(f->coefficient(Term::N).value / 1e-3, 1.0, 1e-3);
+      EXPECT_EQ(f->model.markovTerms().size(), gms.size());
+      for (double tau : {0.1, 1.0, 10.0, 100.0, 1000.0}) EXPECT_NEAR(f->model.avar(tau) / truth.avar(tau), 1.0, 1e-3) << tau;
+    }
+  }
+  EXPECT_EQ(fitParamName(markovSigmaParam(2)), "GM3_sigma");
+  EXPECT_EQ(fitParamName(kParamSinFrequency), "SIN_frequency");
+  EXPECT_EQ(extraTermName(kParamSinAmplitude), "SIN1");
+  FitOptions four;
+  four.gauss_markov = kMaxMarkov + 1;
+  EXPECT_EQ(fitNoiseModel(analyticCurve(nbk(1e-3, 1e-4, 1e-5)), four).error().code, ErrorCode::Usage);
+}
+
+// A Gauss-Markov hump and a sinusoid in one fit (each has its own slot).
+TEST(Fit, GaussMarkovBesideASinusoid) {
+  NoiseModel truth = nbk(1e-3, 0.0, 0.0);
+  truth.enabled[termIndex(Term::B)] = truth.enabled[termIndex(Term::K)] = false;
+  truth.gauss_markov = GaussMarkov{3e-4, 100.0};
+  truth.sinusoid = Sinusoid{3e-3, 0.5};
+  const auto curve = analyticCurve(truth, 40.0);
+  FitOptions o;
+  o.terms = {false, true, false, false, false};
+  o.gauss_markov = 1;
+  o.sinusoid = true;
+  auto f = fitNoiseModel(curve, o);
+  ASSERT_TRUE(f.ok()) << f.error().message;
+  ASSERT_TRUE(f->markov_sigma[0].identified && f->sin_amplitude.identified);
+  EXPECT_NEAR(f->markov_time[0].value / 100.0, 1.0, 2e-3);
+  EXPECT_NEAR(f->markov_sigma[0].value / 3e-4, 1.0, 2e-3);
+  EXPECT_NEAR(f->sin_frequency.value / 0.5, 1.0, 1e-3);
+  EXPECT_NEAR(f->sin_amplitude.value / 3e-3, 1.0, 2e-3);
+  ASSERT_TRUE(f->model.gauss_markov && f->model.sinusoid);
+  EXPECT_GT(f->covariance(kParamSinFrequency, kParamSinFrequency), 0.0);
+  EXPECT_GT(f->covariance(kParamMarkovTime, kParamMarkovTime), 0.0);
 }
 
 TEST(Fit, BadInputNeverCrashes) {

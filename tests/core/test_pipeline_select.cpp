@@ -95,6 +95,35 @@ TEST(PipelineSelect, GaussMarkovHumpIsAddedWithAPhysicalCorrelationTime) {
   EXPECT_TRUE(a.fit_quality.adequate) << a.fit_quality.reduced_chi2;
 }
 
+// Two and three Gauss-Markov processes (3 h at 100 Hz): the selection adds a term per hump, each
+// with its correlation time, reported in order of T; the fit is adequate.
+TEST(PipelineSelect, SeveralGaussMarkovHumpsAreAddedOneByOne) {
+  const std::vector<std::vector<GaussMarkov>> cases = {
+      {GaussMarkov{1e-3, 0.5}, GaussMarkov{5e-4, 30.0}},
+      {GaussMarkov{9e-3, 0.1}, GaussMarkov{7e-3, 3.0}, GaussMarkov{6.5e-3, 60.0}},
+  };
+  std::uint64_t seed = 37;
+  for (const auto& gms : cases) {
+    AxisNoise n;
+    n.N = 1e-3;
+    n.gauss_markov = gms.front();
+    n.more_markov.assign(gms.begin() + 1, gms.end());
+    const AxisRecord a = analyzed(simulated(n, seed++), AnalysisSettings{});
+    SCOPED_TRACE(a.model_terms + "\n" + a.model_selection);
+    const std::vector<GaussMarkov> found = a.model().markovTerms();
+    ASSERT_EQ(found.size(), gms.size());
+    for (std::size_t j = 0; j < gms.size(); ++j) {
+      const std::string name = std::string(extraTermName(markovSigmaParam(static_cast<int>(j))));
+      EXPECT_NE(a.model_terms.find(name), std::string::npos) << name;
+      const ParamRecord* time = paramOf(a, std::string(fitParamName(markovTimeParam(static_cast<int>(j)))));
+      ASSERT_TRUE(time && time->determined) << name;
+      EXPECT_NEAR(std::log(found[j].correlation / gms[j].correlation), 0.0, std::log(1.5)) << name;
+      EXPECT_NEAR(found[j].sigma / gms[j].sigma, 1.0, 0.3) << name;
+    }
+    EXPECT_TRUE(a.fit_quality.adequate) << a.fit_quality.reduced_chi2;
+  }
+}
+
 // An oscillation bump (a ~0.55 Hz mechanical mode in white noise, shaped as on a real
 // accelerometer: a plateau near 0.6 s, a null at 1/f, a second lobe) is fitted as a sinusoid with
 // its amplitude and frequency on truth; without it the same curve is not adequate.
@@ -124,15 +153,19 @@ TEST(PipelineSelect, AnOscillationBumpIsFittedAsASinusoid) {
   EXPECT_FALSE(b.sinusoid.has_value());
   EXPECT_FALSE(b.fit_quality.adequate) << b.fit_quality.reduced_chi2;
 
-  // Forced (--sinusoid): the same term, no selection; a GM term cannot share the slot.
+  // Forced (--sinusoid): the same term, no selection; with a Gauss-Markov term beside it the
+  // sinusoid stays where it is.
   AnalysisSettings forced;
   forced.select_terms = false;
   forced.fit.sinusoid = true;
   const AxisRecord c = analyzed(s, forced);
   ASSERT_TRUE(c.sinusoid.has_value());
   EXPECT_NEAR(c.sinusoid->frequency, 0.55, 0.02);
-  forced.fit.gauss_markov = true;
-  EXPECT_FALSE(analyze(s, forced).ok());
+  forced.fit.gauss_markov = 1;
+  const AxisRecord d = analyzed(s, forced);
+  ASSERT_TRUE(d.sinusoid.has_value()) << d.model_selection;
+  EXPECT_NEAR(d.sinusoid->frequency, 0.55, 0.02);
+  EXPECT_TRUE(std::any_of(d.params.begin(), d.params.end(), [](const ParamRecord& p) { return p.name == "GM_sigma"; }));
 
   // On the octave grid the lobes fall between the points (aliased frequencies fit as well): the
   // selection does not claim a sinusoid there.

@@ -76,7 +76,7 @@ TEST(RecordJson, EverySettingReloads) {
   EXPECT_TRUE(throughJson(u) == u);
   EXPECT_TRUE(throughJson(AnalysisSettings{}) == AnalysisSettings{});
   // One field at a time: each survives on its own.
-  for (int i = 0; i < 12; ++i) {
+  for (int i = 0; i < 14; ++i) {
     AnalysisSettings s;
     switch (i) {
       case 0: s.curves.stat = Statistic::Mdev; s.do_fit = false; break;
@@ -91,6 +91,8 @@ TEST(RecordJson, EverySettingReloads) {
       case 9: s.alpha = 0.01; break;
       case 10: s.fit.max_iterations = 3; break;
       case 11: s.display_units["gyro"] = "deg/s"; break;
+      case 12: s.fit.gauss_markov = 3; break;  // several: stored as their number
+      case 13: s.fit.gauss_markov = 2; s.fit.sinusoid = true; break;
     }
     EXPECT_TRUE(throughJson(s) == s) << "setting " << i;
   }
@@ -133,7 +135,12 @@ TEST(RecordJson, AnalysedRecordRoundTripsExactly) {
   ASSERT_EQ(rec->axes.size(), 6u);
   ASSERT_FALSE(rec->summary.empty());
   ASSERT_EQ(rec->tables.size(), 1u);
+  // Three Gauss-Markov terms and a sinusoid on one axis (GM2, GM3 beside GM1, SIN1).
+  rec->axes[1].gauss_markov = GaussMarkov{1e-4, 0.5};
+  rec->axes[1].more_markov = {GaussMarkov{2e-5, 12.0}, GaussMarkov{3e-6, 400.0}};
+  rec->axes[1].sinusoid = Sinusoid{5e-4, 0.75};
   const std::string text = resultsJson(*rec);
+  EXPECT_NE(text.find("\"GM3\""), std::string::npos);
   auto back = parseResultsJson(text, "r.json");
   ASSERT_TRUE(back.ok()) << back.error().toString();
   for (const auto& d : compareRecords(*rec, *back, 100)) ADD_FAILURE() << d;

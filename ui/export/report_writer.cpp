@@ -544,9 +544,14 @@ QVector<ReportBlock> ReportWriter::blocks(const AnalysisRecord& r, const ReportO
                                                                                reportNumber(term.region->second))
                                                : tr("whole curve")});
       }
-      if (a.gauss_markov)
-        out.back().rows.push_back({tr("Gauss–Markov σ, T"),
-                                   QStringLiteral("%1, %2 s").arg(reportNumber(a.gauss_markov->sigma), reportNumber(a.gauss_markov->correlation)),
+      const std::vector<GaussMarkov> markov = a.model().markovTerms();
+      for (std::size_t j = 0; j < markov.size(); ++j)
+        out.back().rows.push_back({markov.size() == 1 ? tr("Gauss–Markov σ, T") : tr("Gauss–Markov %1 σ, T").arg(j + 1),
+                                   QStringLiteral("%1, %2 s").arg(reportNumber(markov[j].sigma), reportNumber(markov[j].correlation)),
+                                   unitOf(a.unit), QString(), tr("whole curve")});
+      if (a.sinusoid)
+        out.back().rows.push_back({tr("Sinusoid A, f"),
+                                   QStringLiteral("%1, %2 Hz").arg(reportNumber(a.sinusoid->amplitude), reportNumber(a.sinusoid->frequency)),
                                    unitOf(a.unit), QString(), tr("whole curve")});
       if (a.model_selection.empty())
         add(K::Paragraph, tr("Model %1, fitted over τ from %2 s (%3).")

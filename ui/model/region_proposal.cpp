@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "model/region_proposal.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <optional>
@@ -51,11 +52,11 @@ AnalysisSettings adoptProposal(AnalysisSettings s, const QString& scope, const A
     if (chosen[i]) setBand(s, scope, t, *chosen[i]);
     else removeBand(s, scope, t);
   }
-  const bool gm = !model.markovTerms().empty();
+  const int gm = static_cast<int>(model.markovTerms().size());
   const bool sin = model.sinusoid.has_value();
-  if (gm || sin) {  // one extra term at a time (FitOptions::sinusoid)
-    s.fit.gauss_markov = gm;
-    s.fit.sinusoid = sin && !gm;
+  if (gm > 0 || sin) {  // the chosen extra terms: every Gauss-Markov term and the sinusoid
+    s.fit.gauss_markov = std::min(gm, kMaxMarkov);
+    s.fit.sinusoid = sin;
   }
   return s;
 }

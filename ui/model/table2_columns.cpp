@@ -101,12 +101,12 @@ std::vector<Table2Column> table2Columns(const std::vector<const AxisRecord*>& ru
     for (const RunToRunStat& st : summary->stats)
       if (isExtraParam(st.quantity)) addParam(st.quantity);
   if (!fitted) {
-    // Nothing fitted yet: what is asked for (fitParamName's names of the extra term).
+    // Nothing fitted yet: what is asked for (fitParamName's names of the extra terms).
     used = requested.terms;
-    if (requested.gauss_markov)
-      for (const char* p : {"GM_sigma", "GM_T"}) addParam(p);
+    for (int j = 0; j < requested.gauss_markov && j < kMaxMarkov; ++j)
+      for (int id : {markovSigmaParam(j), markovTimeParam(j)}) addParam(std::string(fitParamName(id)));
     if (requested.sinusoid)
-      for (const char* p : {"SIN_amplitude", "SIN_frequency"}) addParam(p);
+      for (int id : {kParamSinAmplitude, kParamSinFrequency}) addParam(std::string(fitParamName(id)));
   }
   std::stable_sort(params.begin(), params.end(), [](const std::string& a, const std::string& b) {
     const ParamInfo x = describeParam(a), y = describeParam(b);

@@ -107,9 +107,11 @@ struct AxisRecord {
   std::string fit_error;            // why there is no fit ("" when fitted or not asked for)
   std::string fit_method;           // e.g. "weighted least squares on log σ"
   std::vector<TermRecord> terms;    // the enabled terms
-  std::optional<GaussMarkov> gauss_markov;  // the identified Gauss-Markov term of the model
+  std::optional<GaussMarkov> gauss_markov;  // the identified Gauss-Markov term of the model (GM1)
+  std::vector<GaussMarkov> more_markov;     // GM2, GM3 when identified (in order of T)
   std::optional<Sinusoid> sinusoid;         // the identified sinusoid of the model (SIN1)
-  // GM_sigma, GM_T when the term was asked for; SIN_amplitude, SIN_frequency likewise.
+  // GM_sigma, GM_T (GM2_sigma, GM2_T, ...) when the term was asked for; SIN_amplitude,
+  // SIN_frequency likewise (fitParamName's names).
   std::vector<ParamRecord> params;
   double fit_chi2 = kNaN;           // reduced χ², NaN when not computed
   FitQuality fit_quality;           // GLS χ², p-value, adequate, misfit bands (meaningful with has_fit)

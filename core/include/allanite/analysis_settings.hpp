@@ -37,7 +37,8 @@ struct AnalysisSettings {
   // (TauRange{} = every point).
   std::optional<TauRange> fit_range;
   // Model selection: fit.terms (and fit.gauss_markov) are always fitted, and the pipeline adds Q,
-  // R and one Gauss-Markov term (physical correlation time) where the data ask for them: every
+  // R, Gauss-Markov terms (up to kMaxMarkov, physical correlation times) and a sinusoid where the
+  // data ask for them, stepwise: every
   // candidate set is a GLS fit under its own covariance, a candidate counts only when each term
   // it adds is identified, and the lowest BIC among the adequate candidates wins (the lowest of
   // all when none is adequate). Off: exactly fit.terms (the CLI's --terms / --gauss-markov).

@@ -34,22 +34,33 @@ struct TauRange {
   [[nodiscard]] bool contains(double tau) const { return tau >= tau_min && tau <= tau_max; }
 };
 
-// Parameters in covariance order: the five terms, then the extra term's size and its time scale:
-// the Gauss-Markov sigma and correlation time, or (FitOptions::sinusoid) the sinusoid's
-// amplitude and frequency in the same two slots.
-inline constexpr int kNumFitParams = 7;
-inline constexpr int kParamMarkovSigma = 5;
-inline constexpr int kParamMarkovTime = 6;
-inline constexpr int kParamSinAmplitude = kParamMarkovSigma;
-inline constexpr int kParamSinFrequency = kParamMarkovTime;
-std::string_view fitParamName(int index, bool sinusoid = false);  // "Q" ... "R", "GM_sigma", "GM_T" ("SIN_amplitude", "SIN_frequency")
+// Parameters in covariance order: the five terms, then each extra term's size and time scale,
+// two slots per extra term: Gauss-Markov j (0..kMaxMarkov-1) sigma and correlation time at
+// 5 + 2j and 6 + 2j, then the sinusoid's amplitude and frequency.
+inline constexpr int kNumExtraTerms = kMaxMarkov + 1;  // GM1..GM3, SIN1
+inline constexpr int kNumFitParams = kNumTerms + 2 * kNumExtraTerms;
+constexpr int markovSigmaParam(int j) { return kNumTerms + 2 * j; }
+constexpr int markovTimeParam(int j) { return kNumTerms + 2 * j + 1; }
+inline constexpr int kParamMarkovSigma = markovSigmaParam(0);  // GM1
+inline constexpr int kParamMarkovTime = markovTimeParam(0);
+inline constexpr int kParamSinAmplitude = kNumTerms + 2 * kMaxMarkov;
+inline constexpr int kParamSinFrequency = kParamSinAmplitude + 1;
+// "Q" ... "R", "GM_sigma", "GM_T", "GM2_sigma", "GM2_T", "GM3_sigma", "GM3_T", "SIN_amplitude",
+// "SIN_frequency"; "?" outside.
+std::string_view fitParamName(int index);
+// The index of a fitParamName name; -1 for any other string.
+int fitParamIndex(std::string_view name);
+// The display name of an extra term's pair ("GM1", "GM2", "GM3", "SIN1") for a parameter index
+// at or above kNumTerms; "" below.
+std::string_view extraTermName(int index);
 
 struct FitOptions {
   FitMethod method = FitMethod::Weighted;
   std::array<bool, kNumTerms> terms{false, true, true, true, false};  // Q, N, B, K, R
-  bool gauss_markov = false;
-  // A sinusoid A sin(2 pi f t + phi) (an oscillation bump; IEEE 952 annex C): A and f fitted. It
-  // takes the extra term's slot, so it cannot be fitted together with gauss_markov.
+  // Gauss-Markov terms to fit (0..kMaxMarkov), each with its sigma and correlation time.
+  int gauss_markov = 0;
+  // A sinusoid A sin(2 pi f t + phi) (an oscillation bump; IEEE 952 annex C): A and f fitted,
+  // beside any Gauss-Markov terms.
   bool sinusoid = false;
   // A term with a region is fitted to the points inside it only; terms without a region are
   // fitted to the points outside every region (all points when no region is given).
@@ -135,8 +146,9 @@ struct FitResult {
   FitMethod method = FitMethod::Weighted;
   NoiseModel model;                                   // identified terms only
   std::array<Coefficient, kNumTerms> coefficients{};  // indexed by termIndex()
-  Coefficient markov_sigma;                           // Gauss-Markov sigma (U), when requested
-  Coefficient markov_time;                            // Gauss-Markov correlation time (s)
+  // Gauss-Markov sigma (U) and correlation time (s) of GM1..GM3 in order of T, when requested.
+  std::array<Coefficient, kMaxMarkov> markov_sigma{};
+  std::array<Coefficient, kMaxMarkov> markov_time{};
   Coefficient sin_amplitude;                          // sinusoid amplitude A (U), when requested
   Coefficient sin_frequency;                          // sinusoid frequency f (Hz)
   // Covariance of the identified coefficient values (SI), rows/columns in kNumFitParams order;
@@ -163,6 +175,9 @@ struct FitResult {
   std::vector<std::string> warnings;
 
   [[nodiscard]] const Coefficient& coefficient(Term t) const { return coefficients[termIndex(t)]; }
+  // Any parameter by its covariance index (0 .. kNumFitParams - 1).
+  [[nodiscard]] const Coefficient& parameter(int index) const;
+  Coefficient& parameter(int index);
 };
 
 // Fits the model to a deviation curve (dev in U, tau in s; as from computeStatistic with an
