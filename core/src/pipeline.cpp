@@ -150,7 +150,7 @@ Result<AxisFit> fitAxisTerms(std::span<const DevPoint> curve, const FitOptions& 
   const bool regions = detail::anyRegion(fo);
   if (!select || fo.method != FitMethod::Weighted || regions) return base;
   // Stepwise selection from the requested terms. Each round tries every move on the current set:
-  // add Q, R, a Gauss-Markov term (up to kMaxMarkov) or the sinusoid, or swap the rising term (K for R or R for K: over the
+  // add Q, R, a Gauss-Markov term (up to kMaxMarkov) or the sinusoid (one or the other), or swap the rising term (K for R or R for K: over the
   // few long-tau points of a record the two can stand in for each other), and keeps the
   // preferred candidate when it beats the current set (adequate where the set is not, or a BIC
   // lower by more than kMoveMargin). A move counts only when the data
@@ -217,8 +217,11 @@ Result<AxisFit> fitAxisTerms(std::span<const DevPoint> curve, const FitOptions& 
     std::vector<std::pair<int, int>> moves;  // (term brought in, term taken out or -1)
     for (int t : {q, r})
       if (!has(current_set, t)) moves.emplace_back(t, -1);
-    if (current_set.gauss_markov < kMaxMarkov) moves.emplace_back(kGm, -1);
-    if (!current_set.sinusoid) moves.emplace_back(kSin, -1);
+    // Gauss-Markov terms or a sinusoid, not both: with both open, the 50-seed calibration study
+    // claimed a sinusoid (at a frequency of its own choosing: a dense search) beside the GM term
+    // in 6 % of the N+B+K+GM logs, which have none. A forced fit takes both.
+    if (current_set.gauss_markov < kMaxMarkov && !current_set.sinusoid) moves.emplace_back(kGm, -1);
+    if (!current_set.sinusoid && current_set.gauss_markov == 0) moves.emplace_back(kSin, -1);
     if (has(current_set, k) && !has(current_set, r)) moves.emplace_back(r, k);
     if (has(current_set, r) && !has(current_set, k)) moves.emplace_back(k, r);
     std::optional<AxisFit> best;

@@ -69,7 +69,7 @@ struct TermTally {
 
 struct CaseTally {
   int runs = 0;
-  std::map<std::string, TermTally> terms;  // "Q".."R", "GM_sigma", "GM_T", "SIN_amplitude", "SIN_frequency"
+  std::map<std::string, TermTally> terms;  // "Q".."R" and the extra terms' fitParamName names
   std::map<std::string, int> chosen;       // model_terms -> count
   int adequate = 0;                        // runs whose fit was adequate
 };
@@ -123,14 +123,18 @@ inline void runSeed(const CalibrationCase& c, int s, CaseTally& t) {
       }
     }
   }
-  // The Gauss-Markov term, when the fit has one (model selection adds it where the data ask).
-  const double gs = c.truth.gauss_markov ? c.truth.gauss_markov->sigma : 0.0;
-  const double gt = c.truth.gauss_markov ? c.truth.gauss_markov->correlation : 0.0;
-  // The sinusoid likewise.
-  const double sa = c.truth.sinusoid ? c.truth.sinusoid->amplitude : 0.0;
-  const double sf = c.truth.sinusoid ? c.truth.sinusoid->frequency : 0.0;
-  for (const auto& [name, truth] : {std::pair<std::string, double>{"GM_sigma", gs}, {"GM_T", gt}, {"SIN_amplitude", sa},
-                                    {"SIN_frequency", sf}}) {
+  // The Gauss-Markov terms (GM1..GM3 in order of T) and the sinusoid, when the fit has them
+  // (model selection adds them where the data ask).
+  std::vector<std::pair<std::string, double>> extras;
+  const std::vector<GaussMarkov> gms = c.truth.model().markovTerms();
+  for (int j = 0; j < kMaxMarkov; ++j) {
+    const bool here = j < static_cast<int>(gms.size());
+    extras.emplace_back(std::string(fitParamName(markovSigmaParam(j))), here ? gms[static_cast<std::size_t>(j)].sigma : 0.0);
+    extras.emplace_back(std::string(fitParamName(markovTimeParam(j))), here ? gms[static_cast<std::size_t>(j)].correlation : 0.0);
+  }
+  extras.emplace_back(std::string(fitParamName(kParamSinAmplitude)), c.truth.sinusoid ? c.truth.sinusoid->amplitude : 0.0);
+  extras.emplace_back(std::string(fitParamName(kParamSinFrequency)), c.truth.sinusoid ? c.truth.sinusoid->frequency : 0.0);
+  for (const auto& [name, truth] : extras) {
     const auto p = std::find_if(a.params.begin(), a.params.end(), [&](const ParamRecord& x) { return x.name == name; });
     const bool id = p != a.params.end() && p->determined;
     tallyTerm(t, name, id, id ? p->value.value : 0.0, id ? p->sigma : 0.0, truth);
@@ -142,8 +146,10 @@ inline void runCase(const CalibrationCase& c, int seeds, CaseTally& t) {
 }
 
 inline bool present(const CalibrationCase& c, const std::string& term) {
-  if (term == "GM_sigma" || term == "GM_T") return c.truth.gauss_markov.has_value();
-  if (term == "SIN_amplitude" || term == "SIN_frequency") return c.truth.sinusoid.has_value();
+  if (const int id = fitParamIndex(term); id >= kNumTerms) {
+    if (id >= kParamSinAmplitude) return c.truth.sinusoid.has_value();
+    return (id - kNumTerms) / 2 < static_cast<int>(c.truth.model().markovTerms().size());
+  }
   const double truth[kNumTerms] = {c.truth.Q, c.truth.N, c.truth.B, c.truth.K, c.truth.R};
   return truth[termIndex(*parseTerm(term))] > 0.0;
 }

@@ -13,7 +13,10 @@ TEST(SoakCalibration, CoverageAndFalseClaims) {
   // ALLANITE_CALIBRATION_SEEDS overrides the 50 seeds per case (a quicker look while developing).
   const char* env = std::getenv("ALLANITE_CALIBRATION_SEEDS");
   const int seeds = env ? std::max(1, std::atoi(env)) : 50;
+  // ALLANITE_CALIBRATION_CASE runs only the cases whose name contains it.
+  const char* only = std::getenv("ALLANITE_CALIBRATION_CASE");
   for (const auto& c : calibrationCases()) {
+    if (only && c.name.find(only) == std::string::npos) continue;
     CaseTally t;
     runCase(c, seeds, t);
     printCase(c, t);
