@@ -63,17 +63,17 @@
 <context>
     <name>AnalysisDocument</name>
     <message>
-        <location filename="../ui/model/analysis_document.cpp" line="164"/>
+        <location filename="../ui/model/analysis_document.cpp" line="205"/>
         <source>the added runs&apos; axes (%1) differ from the session&apos;s (%2)</source>
         <translation>осі доданих записів (%1) відрізняються від осей сеансу (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/model/analysis_document.cpp" line="177"/>
+        <location filename="../ui/model/analysis_document.cpp" line="218"/>
         <source>added runs must be imported with the session&apos;s import options</source>
         <translation>додані записи слід імпортувати з параметрами імпорту сеансу</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/model/analysis_document.cpp" line="194"/>
+        <location filename="../ui/model/analysis_document.cpp" line="238"/>
         <source>%n run(s)</source>
         <translation>
             <numerusform>%n запис</numerusform>
@@ -2584,18 +2584,18 @@
 <context>
     <name>allanite::ui::TimeSeriesView</name>
     <message>
-        <location filename="../ui/plot/time_series_view.cpp" line="88"/>
-        <location filename="../ui/plot/time_series_view.cpp" line="141"/>
+        <location filename="../ui/plot/time_series_view.cpp" line="96"/>
+        <location filename="../ui/plot/time_series_view.cpp" line="166"/>
         <source>Time (s)</source>
         <translation>Час (с)</translation>
     </message>
     <message>
-        <location filename="../ui/plot/time_series_view.cpp" line="143"/>
+        <location filename="../ui/plot/time_series_view.cpp" line="168"/>
         <source>Sample (SI)</source>
         <translation>Відлік (SI)</translation>
     </message>
     <message>
-        <location filename="../ui/plot/time_series_view.cpp" line="148"/>
+        <location filename="../ui/plot/time_series_view.cpp" line="173"/>
         <source>Sample (%1)</source>
         <translation>Відлік (%1)</translation>
     </message>
