@@ -433,7 +433,7 @@ Result<AnalysisRecord> computeCurves(const Session& session, const AnalysisSetti
         else curve = robust.error();
       } else {
         curve = computeStatistic(axis, stat, sub);
-        if (curve) flagNonGaussianPoints(axis.data, axis.kind, axis.tau0, stat.stat, *curve);
+        if (curve) flagNonGaussianPoints(axis.data, axis.kind, axis.tau0, stat.stat, *curve, stat.threads);
       }
       if (!curve) {
         Error e = curve.error();
