@@ -77,8 +77,8 @@ std::vector<CoefficientExport> coefficientExports(const AnalysisRecord& record) 
                      kNaN, "s", true});
     }
     if (a.sinusoid) {
-      out.push_back({a.run, a.axis, "SIN_amplitude", a.sinusoid->amplitude, kNaN, kNaN, a.unit, true});
-      out.push_back({a.run, a.axis, "SIN_frequency", a.sinusoid->frequency, kNaN, kNaN, "Hz", true});
+      out.push_back({a.run, a.axis, std::string(fitParamName(kParamSinAmplitude)), a.sinusoid->amplitude, kNaN, kNaN, a.unit, true});
+      out.push_back({a.run, a.axis, std::string(fitParamName(kParamSinFrequency)), a.sinusoid->frequency, kNaN, kNaN, "Hz", true});
     }
   }
   return out;

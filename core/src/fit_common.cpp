@@ -40,6 +40,13 @@ int fitParamIndex(std::string_view name) {
   return -1;
 }
 
+bool requestsParameter(const FitOptions& options, int index) {
+  if (index < 0 || index >= kNumFitParams) return false;
+  if (index < kNumTerms) return options.terms[static_cast<std::size_t>(index)];
+  if (index >= kParamSinAmplitude) return options.sinusoid;
+  return (index - kNumTerms) / 2 < options.gauss_markov;
+}
+
 std::string_view extraTermName(int index) {
   static constexpr std::string_view names[kNumExtraTerms] = {"GM1", "GM2", "GM3", "SIN1"};
   return index >= kNumTerms && index < kNumFitParams ? names[(index - kNumTerms) / 2] : "";
@@ -1103,11 +1110,7 @@ Result<FitResult> fitNoiseModel(std::span<const DevPoint> curve, const FitOption
   NoiseModel& model = result.model;
   model.enabled.fill(false);
   model.coef.fill(0.0);
-  for (int j = 0; j < kNumTerms; ++j) result.coefficients[static_cast<std::size_t>(j)].requested = options.terms[static_cast<std::size_t>(j)];
-  for (int j = 0; j < kMaxMarkov; ++j)
-    result.markov_sigma[static_cast<std::size_t>(j)].requested = result.markov_time[static_cast<std::size_t>(j)].requested =
-        j < options.gauss_markov;
-  result.sin_amplitude.requested = result.sin_frequency.requested = options.sinusoid;
+  for (int id = 0; id < kNumFitParams; ++id) result.parameter(id).requested = requestsParameter(options, id);
   for (Eigen::Index a = 0; a < values.size(); ++a) {
     Coefficient& c = result.parameter(outputId(ids[a], slots));
     c.identified = true;

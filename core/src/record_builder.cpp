@@ -216,7 +216,7 @@ std::vector<AxisSummary> runToRunSummary(const std::vector<AxisRecord>& axes, co
     }
     for (int id = kNumTerms; id < kNumFitParams; ++id) {  // an extra term is two parameters
       const std::string name(fitParamName(id));
-      bool used = id == kParamSinAmplitude || id == kParamSinFrequency ? fit.sinusoid : (id - kNumTerms) / 2 < fit.gauss_markov;
+      bool used = requestsParameter(fit, id);
       for (const auto& a : axes)
         if (a.axis == axis)
           for (const auto& p : a.params) used = used || p.name == name;

@@ -268,6 +268,12 @@ TEST(Fit, SeveralGaussMarkovHumps) {
   EXPECT_EQ(fitParamName(markovSigmaParam(2)), "GM3_sigma");
   EXPECT_EQ(fitParamName(kParamSinFrequency), "SIN_frequency");
   EXPECT_EQ(extraTermName(kParamSinAmplitude), "SIN1");
+  FitOptions two;
+  two.gauss_markov = 2;
+  EXPECT_TRUE(requestsParameter(two, markovTimeParam(1)));
+  EXPECT_FALSE(requestsParameter(two, markovSigmaParam(2)));
+  EXPECT_FALSE(requestsParameter(two, kParamSinFrequency));
+  EXPECT_TRUE(requestsParameter(two, termIndex(Term::K)));
   FitOptions four;
   four.gauss_markov = kMaxMarkov + 1;
   EXPECT_EQ(fitNoiseModel(analyticCurve(nbk(1e-3, 1e-4, 1e-5)), four).error().code, ErrorCode::Usage);

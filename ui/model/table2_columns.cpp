@@ -103,10 +103,8 @@ std::vector<Table2Column> table2Columns(const std::vector<const AxisRecord*>& ru
   if (!fitted) {
     // Nothing fitted yet: what is asked for (fitParamName's names of the extra terms).
     used = requested.terms;
-    for (int j = 0; j < requested.gauss_markov && j < kMaxMarkov; ++j)
-      for (int id : {markovSigmaParam(j), markovTimeParam(j)}) addParam(std::string(fitParamName(id)));
-    if (requested.sinusoid)
-      for (int id : {kParamSinAmplitude, kParamSinFrequency}) addParam(std::string(fitParamName(id)));
+    for (int id = kNumTerms; id < kNumFitParams; ++id)
+      if (requestsParameter(requested, id)) addParam(std::string(fitParamName(id)));
   }
   std::stable_sort(params.begin(), params.end(), [](const std::string& a, const std::string& b) {
     const ParamInfo x = describeParam(a), y = describeParam(b);

@@ -83,6 +83,10 @@ struct FitOptions {
   Statistic statistic = Statistic::Oadev;
 };
 
+// Whether the options ask for parameter `index`: a term of `terms`, the first `gauss_markov`
+// Gauss-Markov pairs, the sinusoid's pair.
+bool requestsParameter(const FitOptions& options, int index);
+
 // One fitted coefficient, SI units of the term (see noise_model.hpp).
 // When !identified the term is left out of FitResult::model: value and sigma are 0 and must be
 // shown as "< upper_bound", never as a value.
