@@ -299,8 +299,8 @@ static_assert(kPow5.hi[-kMinQ] == std::uint64_t{1} << 63 && kPow5.lo[-kMinQ] == 
 }
 
 // Converts a scanned number [p, end) to double, correctly rounded (as std::from_chars): a
-// mantissa below 2^53 times an exact power of ten <= 1e22 is one correctly rounded IEEE
-// multiplication (Clinger 1990); other exact mantissas of up to 19 digits take eiselLemire,
+// mantissa below 2^53 times or divided by an exact power of ten <= 1e22 is one correctly rounded
+// IEEE multiplication or division (Clinger 1990); other exact mantissas of up to 19 digits take eiselLemire,
 // and so do longer ones when their 19-digit truncation w and w + 1 round to the same double (the
 // value lies between them). Anything else (far exponents, subnormals, undecided products) goes
 // to std::from_chars.
@@ -310,8 +310,11 @@ static_assert(kPow5.hi[-kMinQ] == std::uint64_t{1} << 63 && kPow5.lo[-kMinQ] == 
                                       1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
   const bool in_table = s.exp10 >= pow5_detail::kMinQ && s.exp10 <= pow5_detail::kMaxQ;
   if (s.sig_digits <= 19) {
-    if (s.exp10 >= 0 && s.exp10 <= 22 && s.mant < (std::uint64_t{1} << 53)) {
-      const double v = static_cast<double>(s.mant) * kPow10[s.exp10];
+    if (s.mant < (std::uint64_t{1} << 53) && s.exp10 >= -22 && s.exp10 <= 22) {
+      // both operands exact: one correctly rounded product or quotient (Clinger 1990); the
+      // quotient is the common case of logged values (-0.0104320657 = 104320657 / 1e10)
+      const double w = static_cast<double>(s.mant);
+      const double v = s.exp10 >= 0 ? w * kPow10[s.exp10] : w / kPow10[-s.exp10];
       out = s.negative ? -v : v;
       return NumStatus::Ok;
     }

@@ -39,19 +39,17 @@ double robustScale(const std::vector<double>& values, std::vector<double>& scrat
 // Median and IQR of windows [first, last) into w; buf is scratch.
 void windowRange(const std::vector<double>& x, std::int64_t n_w, std::int64_t first, std::int64_t last, double scale,
                  WindowStats& w, std::vector<double>& buf) {
-  buf.resize(static_cast<std::size_t>(n_w));
   const auto n = static_cast<std::size_t>(n_w);
+  buf.resize(2 * n);
+  double* b = buf.data();
+  const std::size_t ranks[3] = {n / 4, n / 2, (3 * n) / 4};  // the quartiles and the median
   for (std::int64_t i = first; i < last; ++i) {
     const auto begin = x.begin() + i * n_w;
     std::transform(begin, begin + n_w, buf.begin(), [scale](double v) { return v * scale; });
-    // ranks n/2, n/4 and 3n/4: after the median's selection the halves hold the other two
-    double* b = buf.data();
-    const std::size_t mid = n / 2, q1 = n / 4, q3 = (3 * n) / 4;
-    const double med = detail::selectRank(b, n, mid);  // leaves b partitioned at mid
-    const double lo = detail::selectRank(b, mid, q1);
-    const double hi = detail::selectRank(b + mid, n - mid, q3 - mid);
-    w.median[static_cast<std::size_t>(i)] = med;
-    w.spread[static_cast<std::size_t>(i)] = (hi - lo) / 1.349;
+    double q[3];
+    detail::selectRanks(b, b + n, n, ranks, 3, q);
+    w.median[static_cast<std::size_t>(i)] = q[1];
+    w.spread[static_cast<std::size_t>(i)] = (q[2] - q[0]) / 1.349;
   }
 }
 

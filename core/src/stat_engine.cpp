@@ -268,6 +268,30 @@ long double phaseIncrement(const double* s, long double tau0, std::int64_t i) {
   else return static_cast<long double>(s[i + 1]) - s[i];
 }
 
+// The sum of (increment - mean) over [begin, end), the same rounding order for a block whichever
+// thread sums it. Rates and increments: four long double accumulators, increment i in
+// accumulator i mod 4, four independent add chains instead of one (a long double add waits for
+// the one before it). Phase differences keep the one running sum: there it telescopes, nearly
+// exactly, to the difference of the block's end values.
+template <DataKind Kind>
+long double incrementSum(const double* s, long double tau0, std::int64_t begin, std::int64_t end, long double mean) {
+  if constexpr (Kind == DataKind::Phase) {
+    long double sum = 0.0L;
+    for (std::int64_t i = begin; i < end; ++i) sum += phaseIncrement<Kind>(s, tau0, i) - mean;
+    return sum;
+  }
+  long double a0 = 0.0L, a1 = 0.0L, a2 = 0.0L, a3 = 0.0L;
+  std::int64_t i = begin;
+  for (; i + 4 <= end; i += 4) {
+    a0 += phaseIncrement<Kind>(s, tau0, i) - mean;
+    a1 += phaseIncrement<Kind>(s, tau0, i + 1) - mean;
+    a2 += phaseIncrement<Kind>(s, tau0, i + 2) - mean;
+    a3 += phaseIncrement<Kind>(s, tau0, i + 3) - mean;
+  }
+  for (; i < end; ++i) a0 += phaseIncrement<Kind>(s, tau0, i) - mean;
+  return (a0 + a1) + (a2 + a3);
+}
+
 template <DataKind Kind>
 bool integratePhase(const double* s, double tau0_d, std::int64_t increments, double* x, int workers,
                     ProgressScope* progress) {
@@ -288,9 +312,7 @@ bool integratePhase(const double* s, double tau0_d, std::int64_t increments, dou
   forEachRange(workers, blocks, [&](int w, std::int64_t lo, std::int64_t hi) {
     for (std::int64_t b = lo; b < hi; ++b) {
       const std::int64_t e = std::min(increments, (b + 1) * kPhaseBlock);
-      long double sum = 0.0L;
-      for (std::int64_t i = b * kPhaseBlock; i < e; ++i) sum += phaseIncrement<Kind>(s, tau0, i);
-      block_sum[static_cast<std::size_t>(b)] = sum;
+      block_sum[static_cast<std::size_t>(b)] = incrementSum<Kind>(s, tau0, b * kPhaseBlock, e, 0.0L);
       if (!report(w, b, lo, hi, 0.0)) return;
     }
   });
@@ -303,9 +325,7 @@ bool integratePhase(const double* s, double tau0_d, std::int64_t increments, dou
   forEachRange(workers, blocks, [&](int w, std::int64_t lo, std::int64_t hi) {
     for (std::int64_t b = lo; b < hi; ++b) {
       const std::int64_t e = std::min(increments, (b + 1) * kPhaseBlock);
-      long double sum = 0.0L;
-      for (std::int64_t i = b * kPhaseBlock; i < e; ++i) sum += phaseIncrement<Kind>(s, tau0, i) - mean;
-      block_sum[static_cast<std::size_t>(b)] = sum;
+      block_sum[static_cast<std::size_t>(b)] = incrementSum<Kind>(s, tau0, b * kPhaseBlock, e, mean);
       if (!report(w, b, lo, hi, 1.0)) return;
     }
   });

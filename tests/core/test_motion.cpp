@@ -150,7 +150,6 @@ TEST(Motion, ShortOrPhaseRecordsAreNotChecked) {
   for (Axis& a : phase.axes) a.kind = DataKind::Phase;
   EXPECT_FALSE(detectMotion(phase).checked);
 }
-
 }  // namespace
 }  // namespace allanite
 
@@ -210,20 +209,27 @@ TEST(MotionImport, WarnsWithLineAndCutsOnRequest) {
   EXPECT_TRUE(detectMotion(run).isStatic());
 }
 
+// 1..1200 values of one shape: 0 Gaussian, 1 quantised (many ties), 2 sorted, 3 reversed, 4 constant.
+std::vector<double> rankTestData(int shape, std::mt19937_64& rng) {
+  std::normal_distribution<double> g(0.0, 1.0);
+  const std::size_t n = 1 + rng() % 1200;
+  std::vector<double> v(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = g(rng);
+    v[i] = shape == 0 ? r : shape == 1 ? std::round(2.0 * r) : shape == 2 ? static_cast<double>(i)
+         : shape == 3 ? -static_cast<double>(i) : 0.5;
+  }
+  return v;
+}
+
 // The window quantiles' selection gives exactly std::nth_element's element, and leaves the array
 // partitioned at the rank, on random, quantised (many ties), sorted, reversed and constant data.
 TEST(Motion, SelectRankEqualsNthElement) {
   std::mt19937_64 rng(7);
-  std::normal_distribution<double> g(0.0, 1.0);
   for (int trial = 0; trial < 4000; ++trial) {
-    const std::size_t n = 1 + rng() % 1200;
-    std::vector<double> v(n);
     const int shape = trial % 5;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double r = g(rng);
-      v[i] = shape == 0 ? r : shape == 1 ? std::round(2.0 * r) : shape == 2 ? static_cast<double>(i)
-           : shape == 3 ? -static_cast<double>(i) : 0.5;
-    }
+    const std::vector<double> v = rankTestData(shape, rng);
+    const std::size_t n = v.size();
     for (std::size_t k : {std::size_t{0}, n / 4, n / 2, (3 * n) / 4, n - 1}) {
       std::vector<double> a = v, b = v;
       std::nth_element(b.begin(), b.begin() + static_cast<std::ptrdiff_t>(k), b.end());
@@ -232,6 +238,29 @@ TEST(Motion, SelectRankEqualsNthElement) {
       ASSERT_EQ(a[k], got);
       for (std::size_t i = 0; i < k; ++i) ASSERT_LE(a[i], got);
       for (std::size_t i = k + 1; i < n; ++i) ASSERT_GE(a[i], got);
+    }
+  }
+}
+
+// The window quantiles' several-rank selection (the median and quartiles of each window in one
+// partition tree) gives exactly std::nth_element's elements on the same shapes, and on ranks that
+// coincide or sit at the ends.
+TEST(Motion, SelectRanksEqualsNthElement) {
+  std::mt19937_64 rng(11);
+  for (int trial = 0; trial < 4000; ++trial) {
+    const int shape = trial % 5;
+    const std::vector<double> v = rankTestData(shape, rng);
+    const std::size_t n = v.size();
+    std::vector<std::size_t> ks = {n / 4, n / 2, (3 * n) / 4};
+    if (trial % 3 == 1) ks = {0, n / 2, n / 2, n - 1};
+    if (trial % 3 == 2) ks = {rng() % n};
+    std::sort(ks.begin(), ks.end());
+    std::vector<double> a = v, scratch(n), got(ks.size());
+    detail::selectRanks(a.data(), scratch.data(), n, ks.data(), ks.size(), got.data());
+    for (std::size_t i = 0; i < ks.size(); ++i) {
+      std::vector<double> b = v;
+      std::nth_element(b.begin(), b.begin() + static_cast<std::ptrdiff_t>(ks[i]), b.end());
+      ASSERT_EQ(got[i], b[ks[i]]) << "n " << n << " k " << ks[i] << " shape " << shape;
     }
   }
 }
