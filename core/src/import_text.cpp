@@ -738,8 +738,10 @@ std::string shown(const char* b, const char* e) {
 
 }  // namespace
 
-const char* parseLines(const Layout& L, const char* p, const char* end, bool at_eof, const std::string& path,
-                       double time_unit_s, RegionState& st, const RowOutput& out) {
+// parseLines for any layout, line by line.
+[[gnu::noinline]] static const char* parseAnyLines(const Layout& L, const char* p, const char* end, bool at_eof,
+                                            const std::string& path, double time_unit_s, RegionState& st,
+                                            const RowOutput& out) {
   const char delim = L.delim;
   const bool ws = L.whitespace;
   const bool tab_delim = !ws && delim == '\t';
@@ -1051,6 +1053,28 @@ const char* parseLines(const Layout& L, const char* p, const char* end, bool at_
   }
   st.fast_rows += fast_hits;
   return p;
+}
+
+const char* parseLines(const Layout& L, const char* p, const char* end, bool at_eof, const std::string& path,
+                       double time_unit_s, RegionState& st, const RowOutput& out) {
+  // Every field an axis, in order, and no time column: the runs of plain rows go to
+  // plainAxisRows, each line between them to parseAnyLines on its own (the same result as one
+  // call over the whole text), and the rest too once most lines are not plain.
+  bool plain = !L.whitespace && L.time_col < 0 && L.nfields == L.axes() && L.nfields > 0 && L.nfields <= 64;
+  for (int f = 0; plain && f < L.nfields; ++f) plain = L.role[static_cast<std::size_t>(f)] == f;
+  std::int64_t runs = 0, misses = 0;
+  while (plain && p < end) {
+    const std::int64_t before = st.rows;
+    p = plainAxisRows(L, p, end, st, out);
+    if (p >= end || end - p < 64 || st.rows >= out.capacity) break;
+    ++runs;
+    if (st.rows == before && ++misses > 64 && misses * 4 > runs) break;
+    const char* next = nextLineStart(p, end);  // the line plainAxisRows left, with its terminator
+    if (next >= end) break;
+    p = parseAnyLines(L, p, next, false, path, time_unit_s, st, out);
+    if (!p) return nullptr;
+  }
+  return parseAnyLines(L, p, end, at_eof, path, time_unit_s, st, out);
 }
 
 }  // namespace allanite::detail

@@ -96,6 +96,12 @@ struct RegionState {
 const char* parseLines(const Layout& layout, const char* p, const char* end, bool at_eof,
                        const std::string& path, double time_unit_s, RegionState& st, const RowOutput& out);
 
+// A run of plain rows for parseLines (import_plain_rows.cpp): from p, a line start, while each
+// line holds nfields numbers split by the delimiter, every field an axis in order and no time
+// column (at most 64 fields); stops at the first other line, a full output or the last 64 bytes
+// of the buffer. Returns where it stopped; rows, lines and the per-axis digit counts advance.
+const char* plainAxisRows(const Layout& layout, const char* p, const char* end, RegionState& st, const RowOutput& out);
+
 // Counts line terminators (\n, \r\n, lone \r) in [p, end).
 std::int64_t countLines(const char* p, const char* end);
 

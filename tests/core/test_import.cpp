@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <bit>
 #include <atomic>
 #include <charconv>
 #include <chrono>
@@ -1317,6 +1318,122 @@ TEST(ImportParser, FastRowPathSurvivesCommentsAndOddRowsAndGivesTheSameValues) {
     ASSERT_EQ(cols[1][static_cast<std::size_t>(i)], want_y[static_cast<std::size_t>(i)]) << i;
   }
   EXPECT_EQ(st.fast_rows, rows - odd);
+}
+
+// Plain rows (every field an axis, no time column) go through a run loop of their own; a text
+// parsed in one call gives exactly what the general parser gives line by line (each line on its
+// own is shorter than the run loop's 64-byte margin): the values bit for bit, rows, line numbers
+// and their jumps, blank and comment counts, printed digits and exponents, and the same error at
+// the same line and column. Lines of other shapes (a leading blank, a trailing delimiter, CRLF,
+// a quoted number, a bad number) sit between the plain runs, and every fourth text has none.
+TEST(Import, PlainRowRunsMatchTheGeneralParser) {
+  std::mt19937_64 rng(2026);
+  std::normal_distribution<double> g(0.0, 1.0);
+  auto number = [&](bool long_shapes, bool dcomma) {
+    char buf[64];
+    const double v = g(rng);
+    switch (rng() % (long_shapes ? 7 : 5)) {
+      case 0: std::snprintf(buf, sizeof buf, "%.9g", 0.01 * v); break;
+      case 1: std::snprintf(buf, sizeof buf, "%.6e", 1e3 * v); break;
+      case 2: std::snprintf(buf, sizeof buf, "%d", static_cast<int>(1000 * v)); break;
+      case 3: std::snprintf(buf, sizeof buf, "+%.3f", std::abs(v)); break;
+      case 4: std::snprintf(buf, sizeof buf, "%.9g", 1e-30 * v); break;
+      case 5: std::snprintf(buf, sizeof buf, "%.17g", v); break;
+      default: std::snprintf(buf, sizeof buf, "0.%019llu%03d", static_cast<unsigned long long>(rng() % 10000000000000000000ull), static_cast<int>(rng() % 1000)); break;
+    }
+    std::string t(buf);
+    if (dcomma) std::replace(t.begin(), t.end(), '.', ',');
+    return t;
+  };
+  for (int trial = 0; trial < 48; ++trial) {
+    const int cols = 1 + trial % 3;
+    const bool dcomma = trial % 8 == 3;
+    const char delim = dcomma ? ';' : trial % 5 == 4 ? '\t' : ',';
+    const bool with_error = trial % 6 == 5;
+    std::string text;
+    for (int c = 0; c < cols; ++c) text += (c ? std::string(1, delim) : std::string()) + "a" + std::to_string(c);
+    text += '\n';
+    for (int r = 0; r < 4000; ++r) {
+      const auto odd = trial % 4 == 0 ? 200 : rng() % 200;  // every fourth text all plain
+      if (odd == 0) { text += "\n"; continue; }
+      if (odd == 1) { text += "# a note\n"; continue; }
+      std::string line;
+      for (int c = 0; c < cols; ++c) {
+        if (c) line += delim;
+        if (odd == 2 && c == 0) line += ' ';
+        const std::string v = number(cols < 3, dcomma);
+        line += odd == 3 && c == cols - 1 ? '"' + v + '"' : v;
+      }
+      if (odd == 4 && delim != '\t') line += delim;  // (a trailing tab counts as a blank)
+      if (with_error && r == 3000) line = "1x" + line;
+      text += line;
+      text += odd == 5 ? "\r\n" : "\n";
+    }
+    ImportOptions opt;
+    opt.rate_hz = 100.0;
+    opt.decimal_comma = dcomma;
+    auto layout = detail::analyzeLayout(std::string_view(text).substr(0, 1 << 14), false, opt, "p.csv");
+    ASSERT_TRUE(layout.ok()) << layout.error().toString();
+    const detail::Layout& L = *layout;
+    ASSERT_EQ(L.axes(), cols);
+    ASSERT_LT(L.time_col, 0);
+    struct Parsed {
+      std::vector<std::vector<double>> cols;
+      detail::RegionState st;
+      bool ok = true;
+    };
+    auto prepare = [&](Parsed& P) {
+      P.cols.assign(static_cast<std::size_t>(cols), std::vector<double>(4100, -1.0));
+      P.st.reset(L, L.data_line);
+    };
+    auto output = [&](Parsed& P, std::vector<double*>& ptrs) {
+      ptrs.clear();
+      for (auto& c : P.cols) ptrs.push_back(c.data());
+      return detail::RowOutput{ptrs.data(), nullptr, 4100};
+    };
+    const char* b = text.data() + L.data_offset;
+    const char* e = text.data() + text.size();
+    Parsed whole, lines;
+    std::vector<double*> pw, pl;
+    prepare(whole);
+    whole.ok = detail::parseLines(L, b, e, true, "p.csv", 1.0, whole.st, output(whole, pw)) != nullptr;
+    prepare(lines);
+    const detail::RowOutput lo = output(lines, pl);
+    for (const char* p = b; p < e && lines.ok;) {
+      const char* next = detail::nextLineStart(p, e);
+      ASSERT_LT(next - p, 64) << "a line the run loop would take";
+      lines.ok = detail::parseLines(L, p, next, next == e, "p.csv", 1.0, lines.st, lo) == next;
+      p = next;
+    }
+    ASSERT_EQ(whole.ok, !with_error) << "trial " << trial << ": " << (whole.st.error ? whole.st.error->toString() : "");
+    ASSERT_EQ(lines.ok, whole.ok) << "trial " << trial;
+    if (with_error) {
+      EXPECT_EQ(whole.st.error->toString(), lines.st.error->toString());
+      continue;
+    }
+    EXPECT_GT(whole.st.fast_rows, 3000);
+    const detail::RegionState& a = whole.st;
+    const detail::RegionState& c = lines.st;
+    ASSERT_EQ(a.rows, c.rows);
+    EXPECT_EQ(a.line, c.line);
+    EXPECT_EQ(a.blank, c.blank);
+    EXPECT_EQ(a.blank_first, c.blank_first);
+    EXPECT_EQ(a.comment, c.comment);
+    EXPECT_EQ(a.comment_first, c.comment_first);
+    EXPECT_EQ(a.next_expected_line, c.next_expected_line);
+    EXPECT_EQ(a.frac_digits, c.frac_digits);
+    EXPECT_EQ(a.exponent, c.exponent);
+    ASSERT_EQ(a.jumps.size(), c.jumps.size());
+    for (std::size_t j = 0; j < a.jumps.size(); ++j) {
+      EXPECT_EQ(a.jumps[j].row, c.jumps[j].row);
+      EXPECT_EQ(a.jumps[j].line, c.jumps[j].line);
+    }
+    for (int k = 0; k < cols; ++k)
+      for (std::int64_t r = 0; r < a.rows; ++r)
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(whole.cols[static_cast<std::size_t>(k)][static_cast<std::size_t>(r)]),
+                  std::bit_cast<std::uint64_t>(lines.cols[static_cast<std::size_t>(k)][static_cast<std::size_t>(r)]))
+            << "trial " << trial << " axis " << k << " row " << r;
+  }
 }
 
 // --threads 1: the helpers beside the parse (first touch of the big columns, the spike scan, the
