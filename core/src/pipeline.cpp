@@ -407,6 +407,34 @@ std::string joined(const std::vector<std::string>& names) {
 
 }  // namespace
 
+namespace {
+
+bool forEachParallel(std::size_t count, int threads, const std::function<void(std::size_t)>& job,
+                     const std::function<bool(std::size_t)>& progress);  // below, with the fits
+
+// Axes of at most this many samples are computed side by side, one per worker with its own
+// workspace (phase and identification buffers, ~16 bytes a sample in flight per worker); longer
+// ones one after another, each on all the workers and in one reused workspace, so that a long
+// log needs its samples' memory and one axis's buffers. Either way every axis gets the same
+// StatOptions::threads: its curve is the same bit for bit.
+constexpr std::size_t kSideBySideSamples = std::size_t{1} << 21;
+
+// One axis's curve: the statistic and the non-Gaussian flags from the phase it was built from,
+// or the robust estimator.
+Result<std::vector<DevPoint>> axisCurve(const Axis& axis, const AnalysisSettings& settings, const StatOptions& stat,
+                                        StatWorkspace& ws, const ProgressFn& progress) {
+  if (settings.robust) {
+    auto robust = computeRobustAllan(axis.data, axis.kind, axis.tau0, stat, {}, progress);
+    if (!robust) return robust.error();
+    return std::move(robust->points);
+  }
+  auto curve = computeStatistic(axis, stat, progress, &ws);
+  if (curve) flagNonGaussianPointsOfPhase(ws.phase(), stat.stat, *curve, stat.threads);
+  return curve;
+}
+
+}  // namespace
+
 Result<AnalysisRecord> computeCurves(const Session& session, const AnalysisSettings& settings,
                                      AnalysisProvenance provenance, const ProgressFn& progress) {
   if (auto ok = settings.validate(); !ok) return ok.error();
@@ -418,38 +446,71 @@ Result<AnalysisRecord> computeCurves(const Session& session, const AnalysisSetti
   rec.settings = settings;
   const StatOptions stat = settings.statOptionsForFit();
   const bool blank_intervals = !settings.showsIntervals();
-  std::size_t total = 0;
-  for (const auto& r : session.runs) total += r.axes.size();
-  const double span = 1.0 / static_cast<double>(std::max<std::size_t>(1, total));
-  std::size_t done = 0;
-  for (const auto& run : session.runs) {
+  std::vector<std::pair<const Run*, const Axis*>> axes;
+  std::size_t longest = 0;
+  for (const auto& run : session.runs)
     for (const auto& axis : run.axes) {
-      const double base = static_cast<double>(done) * span;
-      auto sub = [&](double f) { return reportProgress(progress, base + span * f); };
-      Result<std::vector<DevPoint>> curve = Error::cancelled();
-      if (settings.robust) {
-        auto robust = computeRobustAllan(axis.data, axis.kind, axis.tau0, stat, {}, sub);
-        if (robust) curve = std::move(robust->points);
-        else curve = robust.error();
-      } else {
-        curve = computeStatistic(axis, stat, sub);
-        if (curve) flagNonGaussianPoints(axis.data, axis.kind, axis.tau0, stat.stat, *curve, stat.threads);
-      }
-      if (!curve) {
-        Error e = curve.error();
-        if (e.path.empty()) e.path = run.source_path;
-        if (e.message.find(axis.name) == std::string::npos) e.message = run.name + " / " + axis.name + ": " + e.message;
-        return e;
-      }
-      // The fit's covariance structure is built here, with the curves (fitRecord runs live).
-      // It spans the whole curve, so any fit range or region takes its rows.
-      if (settings.do_fit && settings.fits()) prepareFit(*curve, stat.stat);
-      if (blank_intervals)
-        for (auto& p : *curve) p.dev_lo = p.dev_hi = kNaN;
-      rec.axes.push_back(makeAxisRecord(run, axis, std::move(*curve)));
-      ++done;
-      if (!reportProgress(progress, static_cast<double>(done) * span)) return Error::cancelled();
+      axes.emplace_back(&run, &axis);
+      longest = std::max(longest, axis.data.size());
     }
+  const double span = 1.0 / static_cast<double>(std::max<std::size_t>(1, axes.size()));
+  std::vector<Result<std::vector<DevPoint>>> curves(axes.size(), Error::cancelled());
+  // The records without their curves (the samples' LSB is a sort of 2e5 of them) with the curves.
+  std::vector<AxisRecord> records(axes.size());
+  auto compute = [&](std::size_t i, StatWorkspace& ws, const ProgressFn& sub) {
+    curves[i] = axisCurve(*axes[i].second, settings, stat, ws, sub);
+    if (curves[i]) records[i] = makeAxisRecord(*axes[i].first, *axes[i].second, {});
+  };
+  if (longest <= kSideBySideSamples && axes.size() > 1) {
+    // Short axes: too little work each to keep both cores busy inside one. The progress callback
+    // is called from this thread only: the axes it computes itself report through it, the
+    // workers' axes see its cancel through `stop`.
+    const std::thread::id caller = std::this_thread::get_id();
+    std::atomic<bool> failed{false}, stop{false};
+    std::atomic<std::size_t> axes_done{0};
+    const bool finished = forEachParallel(
+        axes.size(), stat.threads,
+        [&](std::size_t i) {
+          StatWorkspace ws;
+          compute(i, ws, [&](double f) {
+            if (std::this_thread::get_id() == caller &&
+                !reportProgress(progress, std::min(1.0, (static_cast<double>(axes_done.load()) + f) * span)))
+              stop = true;
+            return !stop.load();
+          });
+          if (!curves[i]) failed = true;
+          ++axes_done;
+        },
+        [&](std::size_t done) { return !failed && !stop && reportProgress(progress, static_cast<double>(done) * span); });
+    if (stop || (!failed && (!finished || !reportProgress(progress, 1.0)))) return Error::cancelled();
+  } else {
+    StatWorkspace ws;
+    for (std::size_t i = 0; i < axes.size(); ++i) {
+      const double base = static_cast<double>(i) * span;
+      compute(i, ws, [&](double f) { return reportProgress(progress, base + span * f); });
+      if (!curves[i]) break;
+      if (!reportProgress(progress, static_cast<double>(i + 1) * span)) return Error::cancelled();
+    }
+  }
+  // In axis order: the first axis that failed is the one named (every axis before it has run).
+  for (std::size_t i = 0; i < axes.size(); ++i) {
+    const Run& run = *axes[i].first;
+    const Axis& axis = *axes[i].second;
+    Result<std::vector<DevPoint>>& curve = curves[i];
+    if (!curve) {
+      Error e = curve.error();
+      if (e.path.empty()) e.path = run.source_path;
+      if (e.message.find(axis.name) == std::string::npos) e.message = run.name + " / " + axis.name + ": " + e.message;
+      return e;
+    }
+    // The fit's covariance structure is built here, with the curves (fitRecord runs live), one
+    // axis after another: axes of one length and grid share one cached structure. It spans the
+    // whole curve, so any fit range or region takes its rows.
+    if (settings.do_fit && settings.fits()) prepareFit(*curve, stat.stat);
+    if (blank_intervals)
+      for (auto& p : *curve) p.dev_lo = p.dev_hi = kNaN;
+    records[i].curve = std::move(*curve);
+    rec.axes.push_back(std::move(records[i]));
   }
   return rec;
 }

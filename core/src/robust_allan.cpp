@@ -264,7 +264,56 @@ std::int64_t flagNonGaussianPoints(std::span<const double> samples, DataKind kin
   detail::HugeBuffer phase(static_cast<std::size_t>(std::max<std::int64_t>(phasePointCount(kind, static_cast<std::int64_t>(samples.size())), 0)));
   if (!phase.ok()) throw std::bad_alloc();
   detail::buildPhaseInto(samples, kind, tau0, phase.span(), nullptr, threads);
-  const std::span<const double> x = std::as_const(phase).span();
+  return flagNonGaussianPointsOfPhase(std::as_const(phase).span(), stat, points, threads);
+}
+
+namespace {
+
+// Sums of d^2 and d^4 of the Allan differences d = x[k+2m] - 2 x[k+m] + x[k], k = 0, stride,
+// ... (k + 2m < n), for G factors at once: each factor's sums are added in squaredDifferences'
+// order (the same bits as one factor alone), the G independent chains hide the adds' latency.
+struct DifferenceMoments {
+  double s2 = 0.0, s4 = 0.0;
+  std::int64_t count = 0;
+};
+
+template <int G>
+void differenceMoments(const double* p, std::int64_t n, const std::int64_t* ms, std::int64_t stride,
+                       DifferenceMoments* out) {
+  std::int64_t counts[G];
+  std::int64_t common = std::numeric_limits<std::int64_t>::max();
+  for (int g = 0; g < G; ++g) {
+    counts[g] = n - 2 * ms[g] > 0 ? (n - 2 * ms[g] + stride - 1) / stride : 0;
+    common = std::min(common, counts[g]);
+  }
+  double s2[G], s4[G];
+  for (int g = 0; g < G; ++g) s2[g] = s4[g] = 0.0;
+  for (std::int64_t j = 0; j < common; ++j) {
+    const double* q = p + j * stride;
+    for (int g = 0; g < G; ++g) {
+      const double d = q[2 * ms[g]] - 2.0 * q[ms[g]] + q[0];
+      const double v = d * d;
+      s2[g] += v;
+      s4[g] += v * v;
+    }
+  }
+  for (int g = 0; g < G; ++g) {
+    for (std::int64_t j = common; j < counts[g]; ++j) {
+      const double* q = p + j * stride;
+      const double d = q[2 * ms[g]] - 2.0 * q[ms[g]] + q[0];
+      const double v = d * d;
+      s2[g] += v;
+      s4[g] += v * v;
+    }
+    out[g] = {s2[g], s4[g], counts[g]};
+  }
+}
+
+}  // namespace
+
+std::int64_t flagNonGaussianPointsOfPhase(std::span<const double> x, Statistic stat, std::vector<DevPoint>& points,
+                                          int threads) {
+  if (!isAllan(stat) || points.empty()) return 0;
   // Long grids ("all") are checked at about 200 log-spaced points; the others take the flag of
   // the nearest checked one. Long series use at most ~2^18 differences per point.
   const std::size_t np = points.size();
@@ -276,35 +325,54 @@ std::int64_t flagNonGaussianPoints(std::span<const double> samples, DataKind kin
     const std::size_t i = std::min(idx, np - 1);
     if (checked.empty() || i > checked.back()) checked.push_back(i);
   }
+  const auto n_phase = static_cast<std::int64_t>(x.size());
+  // The checked points with differences, in groups of up to four of one stride (a strided walk
+  // over the whole phase for each group).
+  struct Check {
+    std::size_t point;
+    std::int64_t stride;
+  };
+  std::vector<std::vector<Check>> groups;
+  for (const std::size_t i : checked) {
+    const std::int64_t terms = n_phase - 2 * points[i].m;
+    if (terms <= 0) continue;
+    std::int64_t stride = stat == Statistic::Adev ? points[i].m : 1;
+    stride = std::max(stride, terms / (std::int64_t{1} << 18));
+    if (groups.empty() || groups.back().size() == 4 || groups.back().front().stride != stride) groups.emplace_back();
+    groups.back().push_back({i, stride});
+  }
   std::vector<char> flag(np, 0);
-  // Each checked point on its own (a strided walk over the whole phase): the workers take
-  // every workers-th one, each with its own buffer, and the flags are the same for any count.
-  const int workers = static_cast<std::int64_t>(x.size()) >= (std::int64_t{1} << 20)
-                          ? std::min<int>(detail::workerCount(threads, static_cast<double>(x.size())), static_cast<int>(checked.size()))
+  // The workers take every workers-th group; the flags are the same for any count.
+  const int workers = n_phase >= (std::int64_t{1} << 20) && !groups.empty()
+                          ? std::min<int>(detail::workerCount(threads, static_cast<double>(x.size())), static_cast<int>(groups.size()))
                           : 1;
   detail::forEachRange(workers, workers, [&](int w, std::int64_t, std::int64_t) {
-    std::vector<double> d2;
-    for (std::size_t c = static_cast<std::size_t>(w); c < checked.size(); c += static_cast<std::size_t>(workers)) {
-      const std::size_t i = checked[c];
-      const DevPoint& pt = points[i];
-      const std::int64_t terms = static_cast<std::int64_t>(x.size()) - 2 * pt.m;
-      if (terms <= 0) continue;
-      std::int64_t stride = stat == Statistic::Adev ? pt.m : 1;
-      stride = std::max(stride, terms / (std::int64_t{1} << 18));
-      squaredDifferences(x, pt.m, stride, d2);
-      double s2 = 0.0, s4 = 0.0;
-      for (double v : d2) {
-        s2 += v;
-        s4 += v * v;
+    for (std::size_t c = static_cast<std::size_t>(w); c < groups.size(); c += static_cast<std::size_t>(workers)) {
+      const std::vector<Check>& group = groups[c];
+      std::int64_t ms[4];
+      DifferenceMoments moments[4];
+      for (std::size_t g = 0; g < group.size(); ++g) ms[g] = points[group[g].point].m;
+      const std::int64_t stride = group.front().stride;
+      switch (group.size()) {
+        case 4: differenceMoments<4>(x.data(), n_phase, ms, stride, moments); break;
+        case 3: differenceMoments<3>(x.data(), n_phase, ms, stride, moments); break;
+        case 2: differenceMoments<2>(x.data(), n_phase, ms, stride, moments); break;
+        default: differenceMoments<1>(x.data(), n_phase, ms, stride, moments); break;
       }
-      const double n = static_cast<double>(d2.size());
-      if (d2.size() < 8 || !(s2 > 0.0)) continue;
-      const double kurt = n * s4 / (s2 * s2) - 3.0;
-      // Effective number of independent differences: the EDF when known, else one per 2m.
-      double eff_n = std::isfinite(pt.edf) && pt.edf > 0.0 ? pt.edf
-                                                           : static_cast<double>(terms) / static_cast<double>(2 * pt.m);
-      eff_n = std::min(eff_n, n);
-      flag[i] = kurt > kurtosisThreshold(static_cast<std::int64_t>(std::max(1.0, eff_n))) ? 1 : 0;
+      for (std::size_t g = 0; g < group.size(); ++g) {
+        const std::size_t i = group[g].point;
+        const DevPoint& pt = points[i];
+        const auto [s2, s4, count] = moments[g];
+        const double n = static_cast<double>(count);
+        if (count < 8 || !(s2 > 0.0)) continue;
+        const double kurt = n * s4 / (s2 * s2) - 3.0;
+        // Effective number of independent differences: the EDF when known, else one per 2m.
+        const std::int64_t terms = n_phase - 2 * pt.m;
+        double eff_n = std::isfinite(pt.edf) && pt.edf > 0.0 ? pt.edf
+                                                             : static_cast<double>(terms) / static_cast<double>(2 * pt.m);
+        eff_n = std::min(eff_n, n);
+        flag[i] = kurt > kurtosisThreshold(static_cast<std::int64_t>(std::max(1.0, eff_n))) ? 1 : 0;
+      }
     }
   });
   std::int64_t count = 0;

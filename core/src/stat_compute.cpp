@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
 #include <new>
 #include <utility>
 #include <vector>
@@ -35,11 +36,22 @@ std::string formatTau(double tau) {
 
 }  // namespace
 
+struct StatWorkspace::Impl {
+  std::unique_ptr<detail::HugeBuffer> buffer;  // uninitialised: grown, never shrunk
+  std::span<const double> phase;               // the last series' phase, inside buffer
+  NoiseIdWorkspace noise;
+};
+
+StatWorkspace::StatWorkspace() : impl_(std::make_unique<Impl>()) {}
+StatWorkspace::~StatWorkspace() = default;
+std::span<const double> StatWorkspace::phase() const { return impl_->phase; }
+
 namespace {
 
 Result<std::vector<StatCurve>> computeAll(std::span<const double> samples, DataKind kind, double tau0,
                                           std::span<const Statistic> stats, const StatOptions& options,
-                                          const ProgressFn& progress) {
+                                          const ProgressFn& progress, StatWorkspace::Impl& work) {
+  work.phase = {};
   if (!(tau0 > 0.0) || !std::isfinite(tau0))
     return Error::usage("the sample period must be positive and finite");
   if (stats.empty()) return Error::usage("no statistic requested");
@@ -76,14 +88,24 @@ Result<std::vector<StatCurve>> computeAll(std::span<const double> samples, DataK
     for (auto m : factors.back().m) total_work += static_cast<double>(termCount(s, np, m));
   }
 
-  detail::HugeBuffer phase_buffer(static_cast<std::size_t>(np));
-  if (!phase_buffer.ok()) return Error::computation("out of memory for the phase buffer");
+  // A buffer the workspace already holds is reused: a fresh one costs a page fault per 2 MB
+  // (or 4 kB) of phase, about 1 s of zeroing on a 10-hour 6-axis log.
+  if (!work.buffer || work.buffer->span().size() < static_cast<std::size_t>(np)) {
+    work.buffer.reset();
+    work.buffer = std::make_unique<detail::HugeBuffer>(static_cast<std::size_t>(np));
+    if (!work.buffer->ok()) {
+      work.buffer.reset();
+      return Error::computation("out of memory for the phase buffer");
+    }
+  }
+  const std::span<double> phase = work.buffer->span().first(static_cast<std::size_t>(np));
   {
     ProgressScope phase_scope = root.sub(0.0, 0.02);
-    if (!detail::buildPhaseInto(samples, kind, tau0, phase_buffer.span(), &phase_scope, options.threads))
+    if (!detail::buildPhaseInto(samples, kind, tau0, phase, &phase_scope, options.threads))
       return Error::cancelled();
   }
-  const std::span<const double> x = std::as_const(phase_buffer).span();
+  const std::span<const double> x = phase;
+  work.phase = x;
 
   // A constant rate (linear phase) makes every statistic zero; its second differences are
   // then pure rounding, which no estimator (and no error bound) can resolve, so say so and
@@ -165,7 +187,7 @@ Result<std::vector<StatCurve>> computeAll(std::span<const double> samples, DataK
   }
 
   std::vector<StatCurve> curves;
-  NoiseIdWorkspace ws;
+  NoiseIdWorkspace& ws = work.noise;
   ws.threads = options.threads;
   // Stable32 identifies the noise of the data as given: phase input as phase, rate and
   // increment input (frequency) as frequency.
@@ -225,18 +247,23 @@ Result<std::vector<StatCurve>> computeAll(std::span<const double> samples, DataK
 
 Result<std::vector<StatCurve>> computeStatistics(std::span<const double> samples, DataKind kind,
                                                  double tau0, std::span<const Statistic> stats,
-                                                 const StatOptions& options, const ProgressFn& progress) {
+                                                 const StatOptions& options, const ProgressFn& progress,
+                                                 StatWorkspace* workspace) {
+  StatWorkspace local;
+  StatWorkspace::Impl& work = (workspace ? *workspace : local).impl();
   try {
-    return computeAll(samples, kind, tau0, stats, options, progress);
+    return computeAll(samples, kind, tau0, stats, options, progress, work);
   } catch (const std::bad_alloc&) {
+    work.phase = {};
     return Error::computation("out of memory for " + std::to_string(samples.size()) + " samples");
   }
 }
 
 Result<std::vector<DevPoint>> computeStatistic(std::span<const double> samples, DataKind kind, double tau0,
-                                               const StatOptions& options, const ProgressFn& progress) {
+                                               const StatOptions& options, const ProgressFn& progress,
+                                               StatWorkspace* workspace) {
   const Statistic one[] = {options.stat};
-  auto r = computeStatistics(samples, kind, tau0, one, options, progress);
+  auto r = computeStatistics(samples, kind, tau0, one, options, progress, workspace);
   if (!r.ok()) return r.error();
   return std::move(r.value().front().points);
 }

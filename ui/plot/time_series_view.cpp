@@ -74,6 +74,20 @@ TimeSeriesView::TimeSeriesView(QWidget* parent) : QWidget(parent) {
     if (!updating_) redecimate();
   });
   applyPlotTheme(plot_, theme_);
+  connect(plot_, &QCustomPlot::afterReplot, this, [this] { draw_pending_ = false; });
+  plot_->installEventFilter(this);
+}
+
+void TimeSeriesView::requestReplot() {
+  draw_pending_ = true;
+  plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+bool TimeSeriesView::eventFilter(QObject* watched, QEvent* event) {
+  // A paint before the queued replot ran (grab(), a first show) draws the layers now: the
+  // plot's buffers would otherwise show what it held before.
+  if (watched == plot_ && event->type() == QEvent::Paint && draw_pending_) plot_->replot(QCustomPlot::rpQueuedRefresh);
+  return QWidget::eventFilter(watched, event);
 }
 
 int TimeSeriesView::paneCount() const { return plot_->axisRectCount(); }
@@ -117,7 +131,7 @@ void TimeSeriesView::setRun(const Run* run, int run_index, RunEnvelopes envelope
   useEnvelopes(std::move(envelopes));
   if (!run_ || run_->axes.empty()) {
     setPaneCount(1);
-    plot_->replot();
+    requestReplot();
     return;
   }
   const QVector<CurveGroup> groups = curveGroups(*run_);
@@ -143,7 +157,9 @@ void TimeSeriesView::setRun(const Run* run, int run_index, RunEnvelopes envelope
   redecimate();
   for (int g = 0; g < paneCount(); ++g) pane(g)->axis(QCPAxis::atLeft)->rescale();
   applyPlotTheme(plot_, theme_);
-  plot_->replot();
+  // Queued: the caller's replot or the event loop's draws the run once (a direct replot here
+  // plus the caller's drew it twice).
+  requestReplot();
 }
 
 void TimeSeriesView::useEnvelopes(RunEnvelopes envelopes) {
@@ -177,7 +193,7 @@ void TimeSeriesView::changeEvent(QEvent* event) {
   if (event->type() == QEvent::LanguageChange) {
     relabel();
     applyPlotTheme(plot_, theme_);  // and the new locale's tick labels
-    plot_->replot(QCustomPlot::rpQueuedReplot);
+    requestReplot();
   }
   QWidget::changeEvent(event);
 }
@@ -202,7 +218,7 @@ void TimeSeriesView::redecimate() {
                    envelopes_ && a < envelopes_->size() ? &(*envelopes_)[a] : nullptr);
     graphs_[static_cast<int>(a)]->setData(keys, values, true);
   }
-  plot_->replot(QCustomPlot::rpQueuedReplot);
+  requestReplot();
 }
 
 }  // namespace allanite::ui

@@ -36,6 +36,8 @@ class TimeSeriesView : public QWidget {
   // Shows run `run_index` of the session (axes in colour order); the session must outlive the view's use.
   // `envelopes`: the run's indexes built with the load (AnalysisDocument::envelopes); without
   // them (or for other data) the view scans the run here.
+  // The plot is drawn at the next replot (the caller's or the event loop's queued one), once; a
+  // paint before that (grab()) draws it first.
   void setRun(const Run* run, int run_index, RunEnvelopes envelopes = {});
   void setTheme(PlotTheme theme);
   // The panes (axis rects) of the current run, one per quantity.
@@ -44,12 +46,14 @@ class TimeSeriesView : public QWidget {
 
  protected:
   void changeEvent(QEvent* event) override;
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
   void relabel();
   void useEnvelopes(RunEnvelopes envelopes);
   void redecimate();
   void setPaneCount(int count);
+  void requestReplot();
 
   QCustomPlot* plot_;
   const Run* run_ = nullptr;
@@ -58,6 +62,7 @@ class TimeSeriesView : public QWidget {
   QVector<QCPLegend*> legends_;  // one per pane (pane 0: the plot's own legend)
   PlotTheme theme_ = PlotTheme::Light;
   bool updating_ = false;
+  bool draw_pending_ = false;  // a queued replot has not drawn yet
 };
 
 }  // namespace allanite::ui

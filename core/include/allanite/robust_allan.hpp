@@ -50,6 +50,10 @@ Result<RobustCurve> computeRobustAllan(std::span<const double> samples, DataKind
 // StatOptions::threads (1: this thread only); the flags are the same for any count.
 std::int64_t flagNonGaussianPoints(std::span<const double> samples, DataKind kind, double tau0, Statistic stat,
                                    std::vector<DevPoint>& points, int threads = 1);
+// The same from the samples' phase x as buildPhase gives it (StatWorkspace::phase() after
+// computeStatistic): the same flags, without building the phase again.
+std::int64_t flagNonGaussianPointsOfPhase(std::span<const double> phase, Statistic stat, std::vector<DevPoint>& points,
+                                          int threads = 1);
 
 // The asymptotic efficiency of the Huber scale estimator at the Gaussian relative to the mean
 // of squares: (E[2 Z^2 1{|Z| < c}])^2 / (2 Var(min(Z^2, c^2))).

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -91,13 +92,35 @@ struct StatCurve {
   std::vector<std::string> warnings;
 };
 
+// Work memory computeStatistics can keep from one series to the next (the axes of a session):
+// the phase buffer and the noise identification's buffer grow to the longest series and are
+// reused, so that a further axis faults in no fresh pages. After a call that got as far as the
+// phase, phase() is that series' phase (as buildPhase gives it) until the next call; else empty.
+// One workspace serves one call at a time.
+class StatWorkspace {
+ public:
+  StatWorkspace();
+  ~StatWorkspace();
+  StatWorkspace(const StatWorkspace&) = delete;
+  StatWorkspace& operator=(const StatWorkspace&) = delete;
+  [[nodiscard]] std::span<const double> phase() const;
+
+  struct Impl;  // stat_compute.cpp
+  [[nodiscard]] Impl& impl() { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
 // Several statistics of one series in one go: the phase is built once and shared.
 // options.stat is ignored. Fails like computeStatistic; a statistic for which the series is
-// too short fails the whole call (TooShort).
+// too short fails the whole call (TooShort). `workspace` (optional) keeps the buffers and the
+// phase for the caller; the curves are the same with or without it.
 Result<std::vector<StatCurve>> computeStatistics(std::span<const double> samples, DataKind kind,
                                                  double tau0, std::span<const Statistic> stats,
                                                  const StatOptions& options,
-                                                 const ProgressFn& progress = {});
+                                                 const ProgressFn& progress = {},
+                                                 StatWorkspace* workspace = nullptr);
 
 // Computes one statistic of a series with sample period tau0 (s). Rate, increment and
 // phase input of the same signal give identical deviations; the noise identification (alpha,
@@ -107,13 +130,16 @@ Result<std::vector<StatCurve>> computeStatistics(std::span<const double> samples
 // to options.threads threads; progress is called from the calling thread only. `all` OADEV,
 // MDEV, TDEV, OHDEV and TOTDEV on long series go through FFT paths that match the direct sums
 // to better than 1e-9 (see stat_fft.cpp, stat_fft_all.cpp).
+// `workspace` as computeStatistics'.
 Result<std::vector<DevPoint>> computeStatistic(std::span<const double> samples, DataKind kind,
                                                double tau0, const StatOptions& options,
-                                               const ProgressFn& progress = {});
+                                               const ProgressFn& progress = {},
+                                               StatWorkspace* workspace = nullptr);
 
 inline Result<std::vector<DevPoint>> computeStatistic(const Axis& axis, const StatOptions& options,
-                                                      const ProgressFn& progress = {}) {
-  return computeStatistic(axis.data, axis.kind, axis.tau0, options, progress);
+                                                      const ProgressFn& progress = {},
+                                                      StatWorkspace* workspace = nullptr) {
+  return computeStatistic(axis.data, axis.kind, axis.tau0, options, progress, workspace);
 }
 
 }  // namespace allanite
