@@ -20,11 +20,16 @@ constexpr double kPi = std::numbers::pi;
 // every power-law term but white phase get their weight.
 constexpr double kStep = 0.006;
 
-// Exact mean of cos(k x) over x in [xa, xb], stable when the interval is short.
+// Exact mean of cos(k x) (sin(k x)) over x in [xa, xb], stable when the interval is short.
 double meanCos(double k, double xa, double xb) {
   const double h = 0.5 * k * (xb - xa);
   if (h < 1e-8) return std::cos(0.5 * k * (xa + xb));
   return std::cos(0.5 * k * (xa + xb)) * std::sin(h) / h;
+}
+double meanSin(double k, double xa, double xb) {
+  const double h = 0.5 * k * (xb - xa);
+  if (h < 1e-8) return std::sin(0.5 * k * (xa + xb));
+  return std::sin(0.5 * k * (xa + xb)) * std::sin(h) / h;
 }
 
 int pairIndex(int k, int l) {
@@ -69,6 +74,7 @@ AvarCovariance::AvarCovariance(std::span<const std::int64_t> m, std::int64_t sam
     u_(c) = c == 0 ? 0.5 * u_lo : std::sqrt(lo(c) * hi(c));
     du_(c) = hi(c) - lo(c);
   }
+  lo_ = lo;
   gain_.resize(cells, n);
   gain2_.resize(cells, n);
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -190,7 +196,108 @@ Eigen::MatrixXd AvarCovariance::covariance(const NoiseModel& model) const {
       I.noalias() += (a2 * sc) * g * g.transpose();
     }
   }
-  return (2.0 * I.array() * inv_m_.array()).matrix();
+  Eigen::MatrixXd C = (2.0 * I.array() * inv_m_.array()).matrix();
+  const double R = model.isEnabled(Term::R) ? model.coefficient(Term::R) : 0.0;
+  if (R != 0.0) {
+    // The ramp's cross term R^2 tau_i tau_j Cov(e_i, e_j) (the class comment): the noise's
+    // spectrum through the filters h_i h_j, the power-law part from cached integrals.
+    Eigen::MatrixXd E = Eigen::MatrixXd::Zero(size(), size());
+    for (int k = 0; k < kNumTerms; ++k)
+      if (k != termIndex(Term::R) && c2[static_cast<std::size_t>(k)] > 0.0) E += c2[static_cast<std::size_t>(k)] * rampPair(k);
+    if (extra.any()) E += integrateRamp((2.0 * du_.array() * extra.array()).matrix());
+    if (model.sinusoid && model.sinusoid->amplitude > 0.0 && model.sinusoid->frequency * tau0_ < 0.5) {
+      // The line A^2/4 at +-u0: (A^2/2) h_i(u0) h_j(u0).
+      const Eigen::VectorXd h = rampFilterAt(model.sinusoid->frequency * tau0_);
+      E.noalias() += 0.5 * model.sinusoid->amplitude * model.sinusoid->amplitude * h * h.transpose();
+    }
+    Eigen::VectorXd tau(size());
+    for (Eigen::Index i = 0; i < size(); ++i) tau(i) = tau0_ * static_cast<double>(std::max<std::int64_t>(m_[static_cast<std::size_t>(i)], 1));
+    C.noalias() += (R * R) * (tau.asDiagonal() * E * tau.asDiagonal());
+  }
+  return C;
+}
+
+void AvarCovariance::buildRampFilters() const {
+  std::call_once(ramp_once_, [&] {
+    const Eigen::Index cells = u_.size(), n = size();
+    const double span = kPi * static_cast<double>(samples_ + 1);  // A = pi u (N + 1)
+    ramp_a_.resize(cells);
+    ramp_b_.resize(cells);
+    ramp_g_.resize(cells);
+    for (Eigen::Index c = 0; c < cells; ++c) {
+      const double xa = span * lo_(c), xb = span * (lo_(c) + du_(c));
+      // The first cell [0, u_lo] is linear, not logarithmic: there a red spectrum (K: 1/u^2)
+      // and sin^2 A (~ A^2) vary together, so both are taken at the centre (their product is
+      // nearly constant), not one averaged and the other at the centre (+33 % in that cell).
+      if (c == 0 || xb - xa < 0.05) {
+        const double s = std::sin(span * u_(c)), co = std::cos(span * u_(c));
+        ramp_a_(c) = s * s;
+        ramp_b_(c) = co * co;
+        ramp_g_(c) = s * co;
+      } else {  // sin^2 A = (1 - cos 2A) / 2, cos^2 A = (1 + cos 2A) / 2, sin A cos A = sin 2A / 2
+        const double c2a = meanCos(2, xa, xb);
+        ramp_a_(c) = 0.5 * (1.0 - c2a);
+        ramp_b_(c) = 0.5 * (1.0 + c2a);
+        ramp_g_(c) = 0.5 * meanSin(2, xa, xb);
+      }
+    }
+    ramp_p_.resize(cells, n);
+    ramp_q_.resize(cells, n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double mi = static_cast<double>(std::max<std::int64_t>(m_[static_cast<std::size_t>(i)], 1));
+      const double Mi = static_cast<double>(std::max<std::int64_t>(1, samples_ - 2 * m_[static_cast<std::size_t>(i)] + 1));
+      for (Eigen::Index c = 0; c < cells; ++c) {
+        const double xa = kPi * mi * lo_(c), xb = kPi * mi * (lo_(c) + du_(c));
+        double p, q;  // averages of sin^2 x cos 2x and sin^2 x sin 2x, x = pi m u
+        if (xb - xa < 0.05) {
+          const double x = kPi * mi * u_(c), s = std::sin(x);
+          p = s * s * std::cos(2.0 * x);
+          q = s * s * std::sin(2.0 * x);
+        } else {  // sin^2 x cos 2x = cos 2x / 2 - 1/4 - cos 4x / 4; sin^2 x sin 2x = sin 2x / 2 - sin 4x / 4
+          p = 0.5 * meanCos(2, xa, xb) - 0.25 - 0.25 * meanCos(4, xa, xb);
+          q = 0.5 * meanSin(2, xa, xb) - 0.25 * meanSin(4, xa, xb);
+        }
+        const double sp = std::sin(kPi * u_(c));
+        const double env = 2.0 / (Mi * mi * sp * sp);
+        ramp_p_(c, i) = env * p;
+        ramp_q_(c, i) = env * q;
+      }
+    }
+  });
+}
+
+Eigen::MatrixXd AvarCovariance::integrateRamp(const Eigen::VectorXd& weight) const {
+  buildRampFilters();
+  // Integral S h_i h_j = sum over cells of w (a p_i p_j + b q_i q_j - g (p_i q_j + q_i p_j)).
+  const Eigen::VectorXd w = weight.cwiseMax(0.0);
+  const Eigen::MatrixXd wp = (w.array() * ramp_a_.array()).matrix().asDiagonal() * ramp_p_;
+  const Eigen::MatrixXd wq = (w.array() * ramp_b_.array()).matrix().asDiagonal() * ramp_q_;
+  const Eigen::MatrixXd gp = (w.array() * ramp_g_.array()).matrix().asDiagonal() * ramp_p_;
+  Eigen::MatrixXd E = ramp_p_.transpose() * wp;
+  E.noalias() += ramp_q_.transpose() * wq;
+  const Eigen::MatrixXd cross = ramp_q_.transpose() * gp;
+  E -= cross + cross.transpose();
+  return E;
+}
+
+const Eigen::MatrixXd& AvarCovariance::rampPair(int k) const {
+  const auto idx = static_cast<std::size_t>(k);
+  std::call_once(ramp_pair_once_[idx], [&] {
+    ramp_pair_[idx] = integrateRamp((2.0 * du_.array() * basis_[idx].array()).matrix());
+  });
+  return ramp_pair_[idx];
+}
+
+Eigen::VectorXd AvarCovariance::rampFilterAt(double u) const {
+  Eigen::VectorXd h(size());
+  const double sp = std::sin(kPi * u);
+  for (Eigen::Index i = 0; i < size(); ++i) {
+    const double mi = static_cast<double>(std::max<std::int64_t>(m_[static_cast<std::size_t>(i)], 1));
+    const double Mi = static_cast<double>(std::max<std::int64_t>(1, samples_ - 2 * m_[static_cast<std::size_t>(i)] + 1));
+    const double s = std::sin(kPi * mi * u);
+    h(i) = 2.0 * std::sin(kPi * u * Mi) * s * s / (Mi * mi * sp * sp);
+  }
+  return h;
 }
 
 Eigen::VectorXd AvarCovariance::avar(const NoiseModel& model) const {

@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <vector>
 
@@ -56,17 +57,19 @@ StatOptions oadevAt(const std::vector<std::int64_t>& m) {
   return so;
 }
 
-MonteCarlo simulate(double alpha, const std::vector<std::int64_t>& m, std::int64_t samples, int records) {
+// Sample mean and covariance of the overlapping AVAR over `records` series of unit white noise
+// from `gen`, each shaped in place by `shape(series, record)` (a filter, a deterministic signal).
+MonteCarlo monteCarlo(const std::vector<std::int64_t>& m, std::int64_t samples, int records, NormalGenerator gen,
+                      const std::function<void(std::vector<double>&, int)>& shape) {
   const auto n = static_cast<Eigen::Index>(m.size());
   Eigen::MatrixXd x(records, n);
   const StatOptions so = oadevAt(m);
-  NormalGenerator gen(4242, static_cast<std::uint64_t>(alpha * 10));
   Axis axis;
   axis.tau0 = 1.0;
   axis.data.resize(static_cast<std::size_t>(samples));
   for (int r = 0; r < records; ++r) {
     gen.fill(axis.data);
-    if (alpha > 0.0) kasdinFilter(alpha, axis.data);
+    shape(axis.data, r);
     auto c = computeStatistic(axis, so);
     EXPECT_TRUE(c.ok());
     EXPECT_EQ(c->size(), m.size());
@@ -77,6 +80,14 @@ MonteCarlo simulate(double alpha, const std::vector<std::int64_t>& m, std::int64
   const Eigen::MatrixXd d = x.rowwise() - out.mean.transpose();
   out.cov = d.transpose() * d / (records - 1.0);
   return out;
+}
+
+// Kasdin noise: alpha 0 white, 1 flicker, 2 random walk.
+MonteCarlo simulate(double alpha, const std::vector<std::int64_t>& m, std::int64_t samples, int records) {
+  return monteCarlo(m, samples, records, NormalGenerator(4242, static_cast<std::uint64_t>(alpha * 10)),
+                    [alpha](std::vector<double>& v, int) {
+                      if (alpha > 0.0) kasdinFilter(alpha, v);
+                    });
 }
 
 void compare(double alpha, Term term, double coef) {
@@ -152,25 +163,13 @@ TEST(AvarCovariance, ASinusoidInWhiteNoiseMatchesMonteCarlo) {
   const std::int64_t samples = 20000;
   const int records = 600;
   const double amplitude = 2.0, frequency = 0.03;  // tau0 = 1: a period of 33 samples
-  const StatOptions so = oadevAt(m);
-  NormalGenerator gen(777, 3);
-  Axis axis;
-  axis.tau0 = 1.0;
-  axis.data.resize(static_cast<std::size_t>(samples));
-  const auto n = static_cast<Eigen::Index>(m.size());
-  Eigen::MatrixXd x(records, n);
-  for (int r = 0; r < records; ++r) {
-    gen.fill(axis.data);
+  const MonteCarlo mcs = monteCarlo(m, samples, records, NormalGenerator(777, 3), [&](std::vector<double>& v, int r) {
     const double phase = 2.0 * std::numbers::pi * (r + 0.5) / records;
-    for (std::size_t k = 0; k < axis.data.size(); ++k)
-      axis.data[k] += amplitude * std::sin(2.0 * std::numbers::pi * frequency * static_cast<double>(k) + phase);
-    auto c = computeStatistic(axis, so);
-    ASSERT_TRUE(c.ok());
-    for (Eigen::Index i = 0; i < n; ++i) x(r, i) = (*c)[static_cast<std::size_t>(i)].dev * (*c)[static_cast<std::size_t>(i)].dev;
-  }
-  const Eigen::VectorXd mean = x.colwise().mean();
-  const Eigen::MatrixXd d = x.rowwise() - mean.transpose();
-  const Eigen::MatrixXd mc = d.transpose() * d / (records - 1.0);
+    for (std::size_t k = 0; k < v.size(); ++k) v[k] += amplitude * std::sin(2.0 * std::numbers::pi * frequency * static_cast<double>(k) + phase);
+  });
+  const auto n = static_cast<Eigen::Index>(m.size());
+  const Eigen::VectorXd& mean = mcs.mean;
+  const Eigen::MatrixXd& mc = mcs.cov;
   NoiseModel model = makeNoiseModel(0, 1.0, 0, 0, 0);
   const AvarCovariance ac(m, samples, 1.0);
   const Eigen::MatrixXd white = ac.covariance(model);
@@ -183,6 +182,88 @@ TEST(AvarCovariance, ASinusoidInWhiteNoiseMatchesMonteCarlo) {
   }
   // At the peak the white noise alone would say a few % of the variance.
   EXPECT_GT(C(3, 3), 10.0 * white(3, 3));
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = i + 1; j < n; ++j)
+      EXPECT_NEAR(C(i, j) / std::sqrt(C(i, i) * C(j, j)), mc(i, j) / std::sqrt(mc(i, i) * mc(j, j)), 0.1)
+          << "corr m " << m[static_cast<std::size_t>(i)] << "," << m[static_cast<std::size_t>(j)];
+}
+
+// The weights of e_m, the mean of the overlapping differences (ybar_{j+m} - ybar_j) / M of a
+// series of N samples, by the definition (a difference array per cluster).
+std::vector<double> meanDifferenceWeights(std::int64_t m, std::int64_t samples) {
+  const std::int64_t M = samples - 2 * m + 1;
+  std::vector<double> d(static_cast<std::size_t>(samples + 1), 0.0);
+  const double w = 1.0 / (static_cast<double>(m) * static_cast<double>(M));
+  for (std::int64_t j = 0; j < M; ++j) {
+    d[static_cast<std::size_t>(j + m)] += w;  // + on [j + m, j + 2m - 1]
+    d[static_cast<std::size_t>(j + 2 * m)] -= w;
+    d[static_cast<std::size_t>(j)] -= w;  // - on [j, j + m - 1]
+    d[static_cast<std::size_t>(j + m)] += w;
+  }
+  std::vector<double> out(static_cast<std::size_t>(samples));
+  double run = 0.0;
+  for (std::size_t k = 0; k < out.size(); ++k) out[k] = run += d[k];
+  return out;
+}
+
+// The ramp's cross term against the exact covariance of the noise's mean differences: a ramp
+// adds R tau_i e_i to each estimate, so Cov = R^2 tau_i tau_j Cov(e_i, e_j), which for white
+// noise is sum_k w_i(k) w_j(k) and for a random walk (unit innovations) the same sum over the
+// weights' tail sums. Up to the longest cluster whose two end windows still do not overlap.
+TEST(AvarCovariance, ARampsCrossTermIsExactForWhiteNoiseAndARandomWalk) {
+  const std::int64_t samples = 20000;
+  const std::vector<std::int64_t> m{1, 3, 10, 40, 200, 1000, 2500, 4000, 5000};
+  const AvarCovariance ac(m, samples, 1.0);
+  std::vector<std::vector<double>> w, tail;
+  for (auto k : m) {
+    w.push_back(meanDifferenceWeights(k, samples));
+    std::vector<double> t(w.back().size());
+    double run = 0.0;
+    for (std::size_t l = t.size(); l-- > 0;) t[l] = run += w.back()[l];
+    tail.push_back(std::move(t));
+  }
+  for (Term noise : {Term::N, Term::K}) {
+    NoiseModel without = makeNoiseModel(0, 0, 0, 0, 0), with = without;
+    without.set(noise, 1.0);
+    with.set(noise, 1.0);
+    with.set(Term::R, 1.0);
+    const Eigen::MatrixXd cross = ac.covariance(with) - ac.covariance(without);
+    const auto& v = noise == Term::N ? w : tail;
+    for (std::size_t i = 0; i < m.size(); ++i)
+      for (std::size_t j = i; j < m.size(); ++j) {
+        double exact = 0.0;
+        for (std::size_t k = 0; k < v[i].size(); ++k) exact += v[i][k] * v[j][k];
+        exact *= static_cast<double>(m[i] * m[j]);  // tau_i tau_j with tau0 = 1, R = 1
+        const double scale = std::sqrt(std::abs(cross(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i)) *
+                                                cross(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(j))));
+        EXPECT_NEAR(cross(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)), exact, 0.01 * scale)
+            << termName(noise) << " m " << m[i] << "," << m[j];
+      }
+  }
+}
+
+// A ramp in white noise, Monte Carlo: at long tau the cross term is the estimates' variance,
+// and the model without it would call the points almost exact.
+TEST(AvarCovariance, ARampInWhiteNoiseMatchesMonteCarlo) {
+  const std::vector<std::int64_t> m{10, 100, 1000, 2000, 4000};
+  const std::int64_t samples = 20000;
+  const int records = 600;
+  const double slope = 2e-4;  // per sample: R tau = 0.8 at m = 4000, the noise's sd 1
+  const MonteCarlo mcs = monteCarlo(m, samples, records, NormalGenerator(99, 5), [&](std::vector<double>& v, int) {
+    for (std::size_t k = 0; k < v.size(); ++k) v[k] += slope * static_cast<double>(k);
+  });
+  const auto n = static_cast<Eigen::Index>(m.size());
+  const Eigen::VectorXd& mean = mcs.mean;
+  const Eigen::MatrixXd& mc = mcs.cov;
+  const AvarCovariance ac(m, samples, 1.0);
+  const NoiseModel model = makeNoiseModel(0, 1.0, 0, 0, slope);
+  const Eigen::MatrixXd C = ac.covariance(model), white = ac.covariance(makeNoiseModel(0, 1.0, 0, 0, 0));
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double tau = static_cast<double>(m[static_cast<std::size_t>(i)]);
+    EXPECT_NEAR(mean(i) / model.avar(tau), 1.0, 0.05) << "mean m " << tau;
+    EXPECT_NEAR(C(i, i) / mc(i, i), 1.0, 0.2) << "var m " << tau;
+  }
+  EXPECT_GT(C(n - 1, n - 1), 10.0 * white(n - 1, n - 1));
   for (Eigen::Index i = 0; i < n; ++i)
     for (Eigen::Index j = i + 1; j < n; ++j)
       EXPECT_NEAR(C(i, j) / std::sqrt(C(i, i) * C(j, j)), mc(i, j) / std::sqrt(mc(i, i) * mc(j, j)), 0.1)

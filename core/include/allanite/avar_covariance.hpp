@@ -24,6 +24,15 @@ namespace allanite {
 // The power-law part of the spectrum is a sum of five fixed basis spectra times c_k^2, so the
 // integrals of every pair of bases are computed once per (m grid, N) and a covariance for new
 // coefficients costs O(n^2); other terms (Gauss-Markov) cost one n x F product per call.
+//
+// The deterministic ramp R t has no variance of its own, but it shifts every Allan difference by
+// R tau, so the estimate is R^2 tau^2 / 2 + R tau e_i + (the noise's own), with e_i the mean of
+// the noise's overlapping differences. That mean telescopes to the difference of two triangular
+// averages of 2m - 1 samples at the ends of the record, divided by M; its spectral filter is
+// h_m(u) = 2 sin(pi u M) sin^2(pi m u) / (M m sin^2(pi u)) up to a phase common to every m, so
+// Cov(R tau_i e_i, R tau_j e_j) = R^2 tau_i tau_j Integral S h_i h_j du, exact (not asymptotic).
+// Where R dominates, that cross term is the estimate's whole uncertainty: on a 3 h white-noise
+// record at the last octave it is ~10^4 times the noise's own variance.
 class AvarCovariance {
  public:
   // Cluster sizes m (>= 1, any order) of the estimates and the record length in samples
@@ -48,7 +57,7 @@ class AvarCovariance {
   std::vector<std::int64_t> m_;
   std::int64_t samples_ = 0;
   double tau0_ = 0.0;
-  Eigen::VectorXd u_, du_;       // frequency cells: centres and widths (cycles per sample)
+  Eigen::VectorXd u_, du_, lo_;  // frequency cells: centres, widths and lower ends (cycles per sample)
   Eigen::MatrixXd gain_;         // F x n: cell average of |G_m(u)|^2
   Eigen::MatrixXd gain2_;        // F x n: cell average of |G_m(u)|^4 (the diagonal)
   Eigen::MatrixXd inv_m_;        // n x n: 1 / max(M_i, M_j)
@@ -59,6 +68,19 @@ class AvarCovariance {
   [[nodiscard]] const Eigen::MatrixXd& pair(int k, int l) const;
   [[nodiscard]] Eigen::VectorXd extraSpectrum(const NoiseModel& model) const;
   [[nodiscard]] Eigen::MatrixXd integrate(const Eigen::VectorXd& weight) const;
+  // The ramp's cross term: per cell the averages of sin^2(pi u (N+1)), cos^2 and sin cos
+  // (ramp_a_, ramp_b_, ramp_g_) and per cell and point the averages of h's two slow factors
+  // (ramp_p_, ramp_q_: sin(pi u M_i) sin(pi u M_j) = a p p + b q q - g (p q + q p) with the
+  // 2 sin^2(pi m u) / (M m sin^2(pi u)) envelope folded into p and q), built on first use.
+  mutable Eigen::VectorXd ramp_a_, ramp_b_, ramp_g_;
+  mutable Eigen::MatrixXd ramp_p_, ramp_q_;
+  mutable std::once_flag ramp_once_;
+  mutable std::array<Eigen::MatrixXd, kNumTerms> ramp_pair_;  // Integral basis_k h_i h_j, k < R
+  mutable std::array<std::once_flag, kNumTerms> ramp_pair_once_;
+  void buildRampFilters() const;
+  [[nodiscard]] Eigen::MatrixXd integrateRamp(const Eigen::VectorXd& weight) const;
+  [[nodiscard]] const Eigen::MatrixXd& rampPair(int k) const;
+  [[nodiscard]] Eigen::VectorXd rampFilterAt(double u) const;  // h_i(u) at one frequency
 };
 
 }  // namespace allanite
