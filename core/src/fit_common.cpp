@@ -745,6 +745,24 @@ void fillQuality(const FitProblem& prob, const FitSolution& sol, const FitOption
                                                 : Eigen::VectorXd(detail::basisMatrix(prob, sol.params, sol.times) * sol.theta);
   FitQuality& q = result.quality;
   q.chi2 = glsChi2(prob, sol.params, sol.theta, sol.times, C);
+  q.deviance = 0.0;
+  if (C.rows() > 0) {
+    // ln y_i ~ N(ln p_i, C_ij / (p_i p_j)): a chi-square variate of few edf is far closer to
+    // log-normal than to normal, and in relative terms the covariance hardly depends on the
+    // model's level, so a model is not rewarded for predicting less (the Gaussian -2 ln L's
+    // ln det C) or more (chi^2 alone) variance than the data show.
+    Eigen::VectorXd z(y.size()), inv(y.size());
+    for (Eigen::Index i = 0; i < y.size(); ++i) {
+      const double p = std::max(pm(i), 1e-3 * std::abs(y(i)));
+      inv(i) = p > 0.0 ? 1.0 / p : 0.0;
+      z(i) = y(i) > 0.0 && p > 0.0 ? std::log(y(i) / p) : 0.0;
+    }
+    const Eigen::MatrixXd rel = inv.asDiagonal() * C * inv.asDiagonal();
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(rel);
+    double log_det = 0.0;
+    for (Eigen::Index i = 0; i < rel.rows(); ++i) log_det += std::log(std::max(ldlt.vectorD()(i), std::numeric_limits<double>::min()));
+    q.deviance = z.dot(ldlt.solve(z)) + log_det;
+  }
   q.dof = static_cast<int>(y.size()) - nfit;
   q.reduced_chi2 = q.dof > 0 ? q.chi2 / q.dof : 0.0;
   q.p_value = chiSquarePValue(q.chi2, q.dof);

@@ -118,13 +118,32 @@ int identifiedParameters(const FitResult& f) {
   return k;
 }
 
-// BIC of a GLS fit: chi^2 under the model's own covariance + k ln(points). The Gaussian deviance
-// (chi^2 + log det C, as glsDeviance in fit_common.cpp) would be the textbook -2 log L, but the long-tau
-// estimates have a few edf and are far from Gaussian: on simulations with known truth it rewarded
-// the deterministic ramp R (no variance of its own) and claimed it in half the runs that had none
-// (N+B+K+GM, 6 seeds), where chi^2 claimed it in none.
+// BIC of a GLS fit: chi^2 under the model's own covariance + k ln(points). A deviance (-2 ln L:
+// the Gaussian chi^2 + ln det C, or FitQuality::deviance, the estimates as log-normal) is the
+// textbook criterion, and the 20-seed calibration study shows what it changes: on Q+N+R logs it
+// picks R where chi^2 picks K (R 20/20 against K 20/20), but on N+B+K+GM logs it claims R, absent,
+// in 45-50 % of the runs (chi^2: none), and B's coverage falls from 90 % to 50-58 %. Over the last
+// decade of a 3 h record a rate random walk and a ramp are not told apart: a random walk's
+// realisation carries a ramp of ~K / sqrt(T), and both models explain the few, strongly correlated
+// long-tau estimates. So chi^2 stays the criterion (K, the conservative reading: it does not
+// extrapolate a deterministic trend), and rampOrWalk() says when the deviance reads R instead.
+//
+// A sinusoid pays for its frequency search as well (the look-elsewhere effect): its frequency is
+// the best of a dense search, and the best of N independent trials clears a chi-square threshold
+// about N times as often as one. The AVAR of a sinusoid has one main lobe about an octave wide in
+// tau, so the trials are the octaves of periods a selection accepts ([tau_first, tau_last / 2]):
+// 2 ln(octaves) more, the Bonferroni step in -2 ln L (about 5 for a 3 h log at 100 Hz).
+double sinusoidSearchPenalty(const FitResult& f) {
+  if (!f.sin_amplitude.identified || !(f.tau_first > 0.0)) return 0.0;
+  return 2.0 * std::log(std::max(1.0, std::log2(f.tau_last / (2.0 * f.tau_first))));
+}
+
 double selectionCriterion(const FitResult& f) {
-  return f.quality.chi2 + identifiedParameters(f) * std::log(std::max(2, f.points_used));
+  return f.quality.chi2 + identifiedParameters(f) * std::log(std::max(2, f.points_used)) + sinusoidSearchPenalty(f);
+}
+
+double devianceCriterion(const FitResult& f) {
+  return f.quality.deviance + identifiedParameters(f) * std::log(std::max(2, f.points_used));
 }
 
 std::string candidateLine(const AxisFit& c) {
@@ -150,7 +169,7 @@ Result<AxisFit> fitAxisTerms(std::span<const DevPoint> curve, const FitOptions& 
   const bool regions = detail::anyRegion(fo);
   if (!select || fo.method != FitMethod::Weighted || regions) return base;
   // Stepwise selection from the requested terms. Each round tries every move on the current set:
-  // add Q, R, a Gauss-Markov term (up to kMaxMarkov) or the sinusoid (one or the other), or swap the rising term (K for R or R for K: over the
+  // add Q, R, a Gauss-Markov term (up to kMaxMarkov) or the sinusoid, or swap the rising term (K for R or R for K: over the
   // few long-tau points of a record the two can stand in for each other), and keeps the
   // preferred candidate when it beats the current set (adequate where the set is not, or a BIC
   // lower by more than kMoveMargin). A move counts only when the data
@@ -202,11 +221,12 @@ Result<AxisFit> fitAxisTerms(std::span<const DevPoint> curve, const FitOptions& 
   struct Tried {
     FitOptions set;
     std::string line;
+    std::optional<FitResult> swap;  // a K <-> R swap's fit, for rampOrWalk below
   };
   auto sameSet = [](const FitOptions& a, const FitOptions& b) {
     return a.terms == b.terms && a.gauss_markov == b.gauss_markov && a.sinusoid == b.sinusoid;
   };
-  std::vector<Tried> tried{{fo, "requested: " + candidateLine(*base)}};
+  std::vector<Tried> tried{{fo, "requested: " + candidateLine(*base), std::nullopt}};
   auto wasTried = [&](const FitOptions& o) {
     return std::any_of(tried.begin(), tried.end(), [&](const Tried& t) { return sameSet(t.set, o); });
   };
@@ -217,11 +237,8 @@ Result<AxisFit> fitAxisTerms(std::span<const DevPoint> curve, const FitOptions& 
     std::vector<std::pair<int, int>> moves;  // (term brought in, term taken out or -1)
     for (int t : {q, r})
       if (!has(current_set, t)) moves.emplace_back(t, -1);
-    // Gauss-Markov terms or a sinusoid, not both: with both open, the 50-seed calibration study
-    // claimed a sinusoid (at a frequency of its own choosing: a dense search) beside the GM term
-    // in 6 % of the N+B+K+GM logs, which have none. A forced fit takes both.
-    if (current_set.gauss_markov < kMaxMarkov && !current_set.sinusoid) moves.emplace_back(kGm, -1);
-    if (!current_set.sinusoid && current_set.gauss_markov == 0) moves.emplace_back(kSin, -1);
+    if (current_set.gauss_markov < kMaxMarkov) moves.emplace_back(kGm, -1);
+    if (!current_set.sinusoid) moves.emplace_back(kSin, -1);
     if (has(current_set, k) && !has(current_set, r)) moves.emplace_back(r, k);
     if (has(current_set, r) && !has(current_set, k)) moves.emplace_back(k, r);
     std::optional<AxisFit> best;
@@ -242,7 +259,8 @@ Result<AxisFit> fitAxisTerms(std::span<const DevPoint> curve, const FitOptions& 
         return t == kGm ? "GM" + std::to_string(c.gauss_markov) : t == kSin ? std::string("SIN1") : std::string(termName(static_cast<Term>(t)));
       };
       const std::string move = out >= 0 ? name(out) + "→" + name(in) : "+" + name(in);
-      tried.push_back({c, move + (brought ? ": " + candidateLine(*fit) : ": " + name(in) + " not identified")});
+      tried.push_back({c, move + (brought ? ": " + candidateLine(*fit) : ": " + name(in) + " not identified"),
+                       out >= 0 && brought ? std::optional<FitResult>(fit->fit) : std::nullopt});
       if (!brought) continue;
       if (!best || preferred(fit->fit, best->fit)) {
         best = std::move(*fit);
@@ -261,10 +279,39 @@ Result<AxisFit> fitAxisTerms(std::span<const DevPoint> curve, const FitOptions& 
     if (!full) return full.error();
     current = std::move(*full);
   }
+  // K or R: the chosen rising term against the other one in its place, by the deviance (see
+  // selectionCriterion). Where -2 ln L prefers the swap, the record cannot tell a rate random walk
+  // from a ramp, and the fit says so.
+  const bool has_k = current.fit.coefficients[static_cast<std::size_t>(k)].identified;
+  const bool has_r = current.fit.coefficients[static_cast<std::size_t>(r)].identified;
+  if (has_k != has_r) {
+    FitOptions swapped = current_set;
+    set(swapped, has_k ? k : r, false);
+    set(swapped, has_k ? r : k, true);
+    std::optional<FitResult> alt;
+    for (const Tried& t : tried)
+      if (t.swap && sameSet(t.set, swapped)) alt = t.swap;
+    if (!alt && !wasTried(swapped)) {
+      swapped.reweight_steps = kScreenSteps;
+      auto fit = fitTerms(curve, swapped, range);
+      if (!fit && fit.error().code == ErrorCode::Cancelled) return fit.error();
+      if (fit && identified(fit->fit, has_k ? r : k)) alt = std::move(fit->fit);
+    }
+    if (alt && alt->quality.adequate && devianceCriterion(*alt) < devianceCriterion(current.fit)) {
+      const Coefficient& other = alt->coefficients[static_cast<std::size_t>(has_k ? r : k)];
+      // No figure of merit in the text: on simulated logs the deviance prefers the ramp by tens
+      // of units whether the truth is a ramp or a random walk.
+      current.fit.warnings.push_back(std::string("the rise at long tau fits ") + (has_k ? "a ramp R = " : "a rate random walk K = ") +
+                                     formatNumber(other.value, 4) + (has_k ? " in place of K" : " in place of R") +
+                                     " too: over the last decade of this record a rate random walk and a ramp are not told "
+                                     "apart (check the temperature for a drift); " +
+                                     (has_k ? "K is reported" : "R is reported"));
+    }
+  }
   std::string others;
   for (const Tried& t : tried)
     if (!sameSet(t.set, current_set)) others += (others.empty() ? "" : "; ") + t.line;
-  current.selection = "model " + candidateLine(current) + " chosen by stepwise selection (adequate first, then a BIC = χ² + k ln n lower by more than 6)" +
+  current.selection = "model " + candidateLine(current) + " chosen by stepwise selection (adequate first, then a BIC = χ² + k ln n (+ 2 ln of the octaves searched for a sinusoid) lower by more than 6)" +
                       (others.empty() ? std::string() : "; also tried: " + others);
   return current;
 }

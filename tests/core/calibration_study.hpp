@@ -72,6 +72,7 @@ struct CaseTally {
   std::map<std::string, TermTally> terms;  // "Q".."R" and the extra terms' fitParamName names
   std::map<std::string, int> chosen;       // model_terms -> count
   int adequate = 0;                        // runs whose fit was adequate
+  int ramp_or_walk = 0;                    // runs whose fit says K and R are not told apart
 };
 
 inline void tallyTerm(CaseTally& t, const std::string& name, bool identified, double value, double sigma, double truth) {
@@ -104,6 +105,9 @@ inline void runSeed(const CalibrationCase& c, int s, CaseTally& t) {
   ++t.runs;
   ++t.chosen[a.model_terms];
   t.adequate += a.fit_quality.adequate ? 1 : 0;
+  t.ramp_or_walk += std::any_of(a.fit_warnings.begin(), a.fit_warnings.end(), [](const std::string& w) {
+    return w.find("the rise at long tau fits") != std::string::npos;
+  }) ? 1 : 0;
   const double truth[kNumTerms] = {c.truth.Q, c.truth.N, c.truth.B, c.truth.K, c.truth.R};
   for (Term term : kAllTerms) {
     const double tv = truth[termIndex(term)];
@@ -158,6 +162,7 @@ inline bool present(const CalibrationCase& c, const std::string& term) {
 inline void printCase(const CalibrationCase& c, const CaseTally& t) {
   std::printf("case %s: %d runs, %d adequate; fitted models:", c.name.c_str(), t.runs, t.adequate);
   for (const auto& [k, v] : t.chosen) std::printf(" %s x%d", k.c_str(), v);
+  std::printf("; K or R not told apart (said) in %d/%d", t.ramp_or_walk, t.runs);
   std::printf("\n  %-9s %-8s %-11s %-14s %-6s %-10s %s\n", "term", "truth", "identified", "inside 2sigma", "rms z",
               "mean/truth", "bound holds");
   for (const auto& [name, x] : t.terms) {

@@ -175,6 +175,26 @@ TEST(PipelineSelect, AnOscillationBumpIsFittedAsASinusoid) {
   EXPECT_FALSE(o.sinusoid.has_value()) << o.model_selection;
 }
 
+// A ramp over the last decade of a 3 h record (R dominates beyond ~1000 s): the chi^2 criterion
+// reads it as a rate random walk (K), and the fit says that a ramp of about the true R fits too.
+TEST(PipelineSelect, ARampReadAsARandomWalkSaysSo) {
+  AxisNoise n;
+  n.Q = 1.8e-4;
+  n.N = 1e-3;
+  n.R = 4.5e-8;
+  for (std::uint64_t seed : {5u, 6u}) {
+    const AxisRecord a = analyzed(simulated(n, seed), AnalysisSettings{});
+    ASSERT_NE(a.model_terms.find('K'), std::string::npos) << a.model_selection;
+    const std::string* note = nullptr;
+    for (const auto& w : a.fit_warnings)
+      if (w.find("a ramp R = ") != std::string::npos) note = &w;
+    ASSERT_NE(note, nullptr) << a.model_selection;
+    const double r = std::stod(note->substr(note->find("R = ") + 4));
+    EXPECT_NEAR(r / n.R, 1.0, 0.3) << *note;
+    EXPECT_NE(note->find("K is reported"), std::string::npos);
+  }
+}
+
 TEST(PipelineSelect, WhiteNoiseStaysWhite) {
   AxisNoise n;
   n.N = 1e-3;

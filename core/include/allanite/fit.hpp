@@ -109,6 +109,10 @@ struct Coefficient {
 // How well the model describes the curve under the covariance of the estimates.
 struct FitQuality {
   double chi2 = 0.0;           // GLS chi-square (r^T C^-1 r)
+  // -2 ln L of the estimates taken as log-normal (ln y Gaussian, with the model's covariance
+  // transformed to relative terms), up to a constant common to every model of the same points:
+  // the criterion model selection compares (see selectionCriterion in pipeline.cpp).
+  double deviance = 0.0;
   int dof = 0;                 // points - fitted parameters
   double reduced_chi2 = 0.0;   // chi2 / dof
   double p_value = 1.0;        // P(chi2_dof >= chi2)
