@@ -2,7 +2,9 @@
 #include "allanite/fit_range.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "allanite/text_format.hpp"
@@ -118,14 +120,32 @@ FitRange detectFitRange(std::span<const DevPoint> curve, const FitRangeOptions& 
 }
 
 std::optional<double> estimateLsb(std::span<const double> samples, std::size_t max_samples) {
+  constexpr std::size_t kMaxLevels = 4096;
   const std::size_t n = std::min(samples.size(), max_samples);
+  // The distinct levels in an open-addressing set of bit patterns (+0 and -0 as one, as ==
+  // counts them), given up at the first level past kMaxLevels: a sensor's noise has far more
+  // levels than that or few, and sorting every sample only to count them cost more than the rest
+  // of the axis's record.
+  constexpr std::size_t kSlots = 4 * kMaxLevels;  // a power of two, at most 1/4 full
+  constexpr std::uint64_t kEmpty = 0x7FF8000000000001ULL;  // a NaN: never a finite sample's bits
+  thread_local std::vector<std::uint64_t> table;
+  table.assign(kSlots, kEmpty);
   std::vector<double> v;
-  v.reserve(n);
-  for (std::size_t i = 0; i < n; ++i)
-    if (std::isfinite(samples[i])) v.push_back(samples[i]);
+  v.reserve(kMaxLevels + 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = samples[i];
+    if (!std::isfinite(x)) continue;
+    const std::uint64_t bits = std::bit_cast<std::uint64_t>(x == 0.0 ? 0.0 : x);
+    std::size_t slot = static_cast<std::size_t>((bits * 0x9E3779B97F4A7C15ULL) >> 50);  // top 14 bits
+    while (table[slot] != kEmpty && table[slot] != bits) slot = (slot + 1) & (kSlots - 1);
+    if (table[slot] == bits) continue;
+    table[slot] = bits;
+    v.push_back(x == 0.0 ? 0.0 : x);
+    if (v.size() > kMaxLevels) return std::nullopt;
+  }
+  static_assert(kSlots == std::size_t{1} << 14);
   std::sort(v.begin(), v.end());
-  v.erase(std::unique(v.begin(), v.end()), v.end());
-  if (v.size() < 2 || v.size() > 4096) return std::nullopt;
+  if (v.size() < 2) return std::nullopt;
   double step = std::numeric_limits<double>::infinity();
   for (std::size_t i = 1; i < v.size(); ++i) step = std::min(step, v[i] - v[i - 1]);
   const double scale = std::max(std::abs(v.front()), std::abs(v.back()));

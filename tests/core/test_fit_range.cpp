@@ -3,7 +3,10 @@
 // truth (model selection itself: test_pipeline_select).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <vector>
 
 #include "allanite/fit_range.hpp"
@@ -110,4 +113,68 @@ TEST(RegionProposal, BandsFollowTheDominantTerm) {
   EXPECT_LT(b[0].tau_hi, 173.2);
   EXPECT_GT(b[1].tau_lo, 173.2);
   EXPECT_TRUE(proposeRegions(NoiseModel{}, taus).empty());
+}
+
+namespace {
+// The LSB by the definition: sort every finite sample, keep the distinct levels (== as the
+// judge: +0 and -0 are one), refuse one level or more than 4096, then the smallest gap refined
+// by least squares over whole multiples of it.
+std::optional<double> lsbBySorting(std::vector<double> v) {
+  std::erase_if(v, [](double x) { return !std::isfinite(x); });
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+  if (v.size() < 2 || v.size() > 4096) return std::nullopt;
+  double step = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 1; i < v.size(); ++i) step = std::min(step, v[i] - v[i - 1]);
+  if (!(step > 1e-12 * std::max(std::abs(v.front()), std::abs(v.back())))) return std::nullopt;
+  double skk = 0.0, skd = 0.0;
+  for (double x : v) {
+    const double d = x - v.front(), k = std::nearbyint(d / step);
+    if (std::abs(d - k * step) > 0.1 * step) return std::nullopt;
+    skk += k * k;
+    skd += k * d;
+  }
+  return skk > 0.0 ? skd / skk : step;
+}
+}  // namespace
+
+// estimateLsb counts levels in a hash set and stops past 4096: the same answer as sorting every
+// sample, on quantised noise (with -0, NaN and infinities among the samples), 4096 and 4097
+// levels, one level, two levels and continuous values.
+TEST(FitRange, TheLsbByAHashSetEqualsTheSortedLevels) {
+  NormalGenerator gen(2024, 1);
+  std::vector<double> g(50000);
+  gen.fill(g);
+  auto quantised = [&](double lsb, double spread) {
+    std::vector<double> v(g.size());
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = lsb * std::nearbyint(spread * g[i]);
+    return v;
+  };
+  std::vector<std::vector<double>> cases;
+  cases.push_back(quantised(0.01, 3.0));
+  cases.back()[7] = -0.0;
+  cases.back()[8] = std::numeric_limits<double>::quiet_NaN();
+  cases.back()[9] = std::numeric_limits<double>::infinity();
+  cases.push_back(quantised(2.5e-6, 200.0));
+  for (int levels : {4096, 4097}) {
+    std::vector<double> v;
+    for (int k = 0; k < levels; ++k) v.push_back(0.125 * (k - 2000));
+    for (int k = 0; k < levels; ++k) v.push_back(0.125 * (k - 2000));  // each level twice
+    cases.push_back(v);
+  }
+  cases.push_back(std::vector<double>(100, 3.0));
+  cases.push_back({0.0, -0.0, 0.5, 0.0});
+  cases.push_back(g);
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    const auto fast = estimateLsb(cases[c]);
+    const auto ref = lsbBySorting(cases[c]);
+    ASSERT_EQ(fast.has_value(), ref.has_value()) << "case " << c;
+    if (fast) {
+      EXPECT_EQ(*fast, *ref) << "case " << c;
+    }
+  }
+  EXPECT_TRUE(estimateLsb(cases[0]).has_value());
+  EXPECT_TRUE(estimateLsb(cases[2]).has_value());   // 4096 levels
+  EXPECT_FALSE(estimateLsb(cases[3]).has_value());  // 4097
+  EXPECT_FALSE(estimateLsb(cases[6]).has_value());  // continuous
 }
