@@ -269,13 +269,17 @@ void AvarCovariance::buildRampFilters() const {
 Eigen::MatrixXd AvarCovariance::integrateRamp(const Eigen::VectorXd& weight) const {
   buildRampFilters();
   // Integral S h_i h_j = sum over cells of w (a p_i p_j + b q_i q_j - g (p_i q_j + q_i p_j)).
+  // One F x n buffer of this thread for the weighted filters, reused (as in integrate(): a GM
+  // model with R calls this every GLS step, and a fresh buffer costs its page faults).
   const Eigen::VectorXd w = weight.cwiseMax(0.0);
-  const Eigen::MatrixXd wp = (w.array() * ramp_a_.array()).matrix().asDiagonal() * ramp_p_;
-  const Eigen::MatrixXd wq = (w.array() * ramp_b_.array()).matrix().asDiagonal() * ramp_q_;
-  const Eigen::MatrixXd gp = (w.array() * ramp_g_.array()).matrix().asDiagonal() * ramp_p_;
-  Eigen::MatrixXd E = ramp_p_.transpose() * wp;
-  E.noalias() += ramp_q_.transpose() * wq;
-  const Eigen::MatrixXd cross = ramp_q_.transpose() * gp;
+  thread_local Eigen::MatrixXd weighted;
+  weighted.resize(ramp_p_.rows(), ramp_p_.cols());
+  weighted.noalias() = (w.array() * ramp_a_.array()).matrix().asDiagonal() * ramp_p_;
+  Eigen::MatrixXd E = ramp_p_.transpose() * weighted;
+  weighted.noalias() = (w.array() * ramp_b_.array()).matrix().asDiagonal() * ramp_q_;
+  E.noalias() += ramp_q_.transpose() * weighted;
+  weighted.noalias() = (w.array() * ramp_g_.array()).matrix().asDiagonal() * ramp_p_;
+  const Eigen::MatrixXd cross = ramp_q_.transpose() * weighted;
   E -= cross + cross.transpose();
   return E;
 }
