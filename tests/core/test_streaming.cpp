@@ -5,10 +5,13 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <span>
+#include <utility>
 #include <vector>
 
 #include "allanite/statistics.hpp"
 #include "allanite/streaming.hpp"
+#include "stat_streaming_kernels.hpp"
 
 using namespace allanite;
 
@@ -45,6 +48,21 @@ void expectSameCurve(const std::vector<DevPoint>& got, const std::vector<DevPoin
     EXPECT_EQ(got[k].n, want[k].n);
     EXPECT_DOUBLE_EQ(got[k].tau, want[k].tau);
     EXPECT_NEAR(got[k].dev / want[k].dev, 1.0, tol) << "m=" << got[k].m;
+  }
+}
+
+// Every point of every curve, deviation and bounds, bit for bit.
+void expectSameBits(const StreamingAllan::Curves& a, const StreamingAllan::Curves& b) {
+  ASSERT_EQ(a.curves.size(), b.curves.size());
+  for (std::size_t c = 0; c < a.curves.size(); ++c) {
+    const auto& p = a.curves[c].points;
+    const auto& q = b.curves[c].points;
+    ASSERT_EQ(p.size(), q.size());
+    ASSERT_FALSE(p.empty());
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      EXPECT_EQ(std::memcmp(&p[k].dev, &q[k].dev, sizeof(double)), 0) << "curve " << c << " m " << p[k].m;
+      EXPECT_EQ(std::memcmp(&p[k].dev_lo, &q[k].dev_lo, sizeof(double)), 0) << "curve " << c << " m " << p[k].m;
+    }
   }
 }
 
@@ -96,6 +114,93 @@ TEST(Streaming, EveryStatisticEqualsInMemoryFromWindowAndPhaseFile) {
   expectSameAsInMemory(y, DataKind::Rate, tau0, 0, true, 1e-9);
 }
 
+// The fast paths (phase as a TwoSum pair, offset taken before scaling, double block sums, the
+// vector kernels, the pipelined worker, the phase file) against the direct sums in long double of
+// a phase built from the rate less its mean: 1e7 samples of 1 g plus 1e-7 noise and a slow random
+// walk. Relative error of each deviation below 1e-11 (2e-13 seen; a phase summed without the offset removed,
+// or in float, is off by far more).
+TEST(Streaming, LargeOffsetTenMillionSamplesEqualDirectSums) {
+  const double tau0 = 0.01;
+  const std::int64_t samples = 10000001, n = samples + 1;  // n phase points
+  std::vector<long double> x(static_cast<std::size_t>(n));
+  StreamingAllan s({tau0, DataKind::Rate, std::int64_t{1} << 17, 0.0, kAll, {}, 2});
+  {
+    std::vector<double> chunk;
+    std::uint64_t state = 1234567, walk_state = 89;
+    double walk = 0.0;
+    long double sum = 0.0L;
+    std::vector<double> y(static_cast<std::size_t>(samples));
+    for (auto& v : y) {
+      auto uniform4 = [](std::uint64_t& st) {
+        double acc = 0.0;
+        for (int k = 0; k < 4; ++k) {
+          st = st * 6364136223846793005ULL + 1442695040888963407ULL;
+          acc += static_cast<double>(st >> 11) * 0x1.0p-53 - 0.5;
+        }
+        return acc;
+      };
+      walk += 3e-10 * uniform4(walk_state);
+      v = 9.80665 + 1e-7 * uniform4(state) + walk;
+      sum += v;
+    }
+    const long double mean = sum / static_cast<long double>(samples);
+    x[0] = 0.0L;
+    for (std::int64_t i = 0; i < samples; ++i)
+      x[static_cast<std::size_t>(i + 1)] = x[static_cast<std::size_t>(i)] + (static_cast<long double>(y[static_cast<std::size_t>(i)]) - mean) * tau0;
+    for (std::size_t pos = 0; pos < y.size(); pos += 65536)
+      s.push(std::span<const double>(y).subspan(pos, std::min<std::size_t>(65536, y.size() - pos)));
+  }
+  auto r = s.finish();
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_GT(r->spilled_bytes, 0);  // the long octaves came from the phase file
+  auto X = [&](std::int64_t k) { return x[static_cast<std::size_t>(k)]; };
+  auto d2 = [&](std::int64_t j, std::int64_t m) { return X(j + 2 * m) - 2.0L * X(j + m) + X(j); };
+  auto d3 = [&](std::int64_t j, std::int64_t m) { return X(j + 3 * m) - 3.0L * X(j + 2 * m) + 3.0L * X(j + m) - X(j); };
+  auto reflected = [&](std::int64_t k) {  // TOTVAR's extension (SP 1065)
+    if (k < 0) return 2.0L * X(0) - X(-k);
+    if (k > n - 1) return 2.0L * X(n - 1) - X(2 * (n - 1) - k);
+    return X(k);
+  };
+  for (const std::int64_t m : {std::int64_t{1}, std::int64_t{16}, std::int64_t{1024}, std::int64_t{1} << 16, std::int64_t{1} << 21}) {
+    SCOPED_TRACE("m " + std::to_string(m));
+    const long double mt2 = static_cast<long double>(m) * m * tau0 * tau0;
+    long double adev = 0.0L, hdev = 0.0L, oadev = 0.0L, ohdev = 0.0L, mdev = 0.0L, totdev = 0.0L;
+    const std::int64_t na = (n - 1) / m - 1, nh = (n - 1) / m - 2;
+    for (std::int64_t j = 0; j < na; ++j) adev += d2(j * m, m) * d2(j * m, m);
+    for (std::int64_t j = 0; j < nh; ++j) hdev += d3(j * m, m) * d3(j * m, m);
+    for (std::int64_t j = 0; j < n - 2 * m; ++j) oadev += d2(j, m) * d2(j, m);
+    for (std::int64_t j = 0; j < n - 3 * m; ++j) ohdev += d3(j, m) * d3(j, m);
+    long double inner = 0.0L;  // MDEV: sum_{i=j}^{j+m-1} d_i, slid along
+    for (std::int64_t i = 0; i < m; ++i) inner += d2(i, m);
+    for (std::int64_t j = 0; j <= n - 3 * m; ++j) {
+      mdev += inner * inner;
+      if (j < n - 3 * m) inner += d2(j + m, m) - d2(j, m);
+    }
+    for (std::int64_t i = 1; i <= n - 2; ++i) {
+      const long double t = reflected(i - m) - 2.0L * reflected(i) + reflected(i + m);
+      totdev += t * t;
+    }
+    const std::pair<Statistic, long double> want[] = {
+        {Statistic::Adev, adev / (2.0L * mt2 * na)},
+        {Statistic::Hdev, hdev / (6.0L * mt2 * nh)},
+        {Statistic::Oadev, oadev / (2.0L * mt2 * (n - 2 * m))},
+        {Statistic::Ohdev, ohdev / (6.0L * mt2 * (n - 3 * m))},
+        {Statistic::Mdev, mdev / (2.0L * mt2 * m * m * (n - 3 * m + 1))},
+        {Statistic::Totdev, totdev / (2.0L * mt2 * (n - 2))},
+    };
+    for (const auto& [stat, var] : want) {
+      SCOPED_TRACE(std::string(statisticName(stat)));
+      const auto* curve = r->curve(stat);
+      ASSERT_NE(curve, nullptr);
+      const DevPoint* p = nullptr;
+      for (const auto& q : *curve)
+        if (q.m == m) p = &q;
+      ASSERT_NE(p, nullptr);
+      EXPECT_NEAR(p->dev / std::sqrt(static_cast<double>(var)), 1.0, 1e-11);
+    }
+  }
+}
+
 // A second thread (the window sums beside the cluster levels) changes no bit of any curve: ragged
 // pushes (some long enough for the second thread, some not), rate and phase input, with the
 // window holding every octave, some and none.
@@ -111,17 +216,29 @@ TEST(Streaming, TwoThreadsGiveTheSameCurvesBitForBit) {
         ASSERT_TRUE(r.ok()) << r.error().message;
         got.push_back(std::move(r.value()));
       }
-      ASSERT_EQ(got[0].curves.size(), got[1].curves.size());
-      for (std::size_t c = 0; c < got[0].curves.size(); ++c) {
-        const auto& a = got[0].curves[c].points;
-        const auto& b = got[1].curves[c].points;
-        ASSERT_EQ(a.size(), b.size());
-        for (std::size_t k = 0; k < a.size(); ++k) {
-          EXPECT_EQ(std::memcmp(&a[k].dev, &b[k].dev, sizeof(double)), 0) << "window_m " << window_m << " curve " << c << " m " << a[k].m;
-          EXPECT_EQ(std::memcmp(&a[k].dev_lo, &b[k].dev_lo, sizeof(double)), 0);
-        }
-      }
+      SCOPED_TRACE("window_m " + std::to_string(window_m));
+      expectSameBits(got[0], got[1]);
     }
+  }
+}
+
+// The portable kernels (a processor without AVX2) give the bits of the vector ones this
+// processor takes, with every octave in the window, some and none.
+TEST(Streaming, PortableKernelsGiveTheSameBits) {
+  auto y = noise(120001, 31, 9.80665, 1e-6);
+  for (std::int64_t window_m : {std::int64_t{1} << 16, std::int64_t{32}, std::int64_t{0}}) {
+    std::vector<StreamingAllan::Curves> got;
+    for (bool vector : {true, false}) {
+      detail::setStreamingVectorKernels(vector);
+      StreamingAllan s({0.01, DataKind::Rate, window_m, 0.0, kAll, {}, 2});
+      pushInChunks(s, y);
+      auto r = s.finish();
+      detail::setStreamingVectorKernels(true);
+      ASSERT_TRUE(r.ok()) << r.error().message;
+      got.push_back(std::move(r.value()));
+    }
+    SCOPED_TRACE("window_m " + std::to_string(window_m));
+    expectSameBits(got[0], got[1]);
   }
 }
 

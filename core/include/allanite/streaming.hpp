@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -25,8 +26,9 @@ struct StreamingOptions {
   double ci_level = 0.683;             // bounds from B1 noise identification; <= 0: none
   std::vector<Statistic> stats{Statistic::Adev, Statistic::Oadev};  // any of the seven
   std::string spill_dir;               // "": the system's temporary folder (TMPDIR)
-  int threads = 1;                     // 2 or more: push() sums the window octaves on a second
-                                       // thread beside the cluster levels (the same results)
+  int threads = 1;                     // 2 or more: a second thread sums the window octaves of
+                                       // each push while the caller reads the next (finish() splits
+                                       // the file octaves and TOTDEV's edges); the same bits
 
   // The window's largest size in phase points for these stats and window_m (0: no window).
   [[nodiscard]] std::int64_t windowPoints() const;
@@ -38,9 +40,13 @@ struct StreamingOptions {
 // - OADEV, MDEV/TDEV, OHDEV and TOTDEV (SP 1065 eqs. 11, 15, 18, 25 and the TOTVAR reflection) at
 //   every octave m up to the record's limit (as maxAveragingFactor): m <= window_m chunk by chunk
 //   from the window of the last ~3 m phase points, longer m from the phase file, one sequential
-//   pass per octave with four read cursors (m apart). Memory: the window plus 4 MB of read
-//   buffers; disk: 8 bytes per phase point once the record outgrows the window.
-// All equal the in-memory computeStatistics of the same data on the octave grid (to rounding).
+//   pass per octave with four read cursors (m apart). Memory: the window (8 bytes per point,
+//   windowPoints() at most for pushes of up to 65536 samples) plus 4 MB of read buffers per
+//   thread; disk: 8 bytes per phase point once the record outgrows the window.
+// Precision: the offset (the first sample) is removed before scaling by tau0, the phase is a
+// running TwoSum pair rounded once to double per point, and every sum is taken in double over
+// blocks of 4096 terms added in long double. All equal the in-memory computeStatistics of the
+// same data on the octave grid and the direct long double sums (to rounding, ~1e-13 relative).
 class StreamingAllan {
  public:
   explicit StreamingAllan(const StreamingOptions& options);
@@ -65,43 +71,68 @@ class StreamingAllan {
 
  private:
   struct Level {                   // cluster size 2^k increments
-    long double partial = 0.0L;    // sum of the first child cluster (level > 0)
+    double partial = 0.0;          // sum of the first child cluster (levels above the block)
     bool half = false;             // one child cluster is in `partial`
-    long double prev = 0.0L, prev2 = 0.0L;  // sums of the last two complete clusters
+    double prev = 0.0, prev2 = 0.0;  // sums of the last two complete clusters
     std::int64_t clusters = 0;
     long double sum_sq_diff = 0.0L;   // sum of (S_j - S_{j-1})^2      (ADEV)
     long double sum_sq_diff2 = 0.0L;  // sum of (S_j - 2S_{j-1} + S_{j-2})^2  (HDEV)
     long double sum = 0.0L, sum_sq = 0.0L;  // of the cluster sums (for the B1 ratio)
   };
   struct OctaveSums;                // overlapping sums of one octave (stat_streaming.cpp)
+  struct Worker;                    // the second thread of push() (threads >= 2)
 
-  long double addPhase(long double u);  // the phase point of increment u; u less the offset
-  void addLevels(long double u);        // the cluster levels of that increment
-  void flushLevel0();
-  void windowChunk();
+  void addSamples(const double* v, std::int64_t count);  // increments, phase and level blocks
+  void levelBlock(std::int64_t len);  // the clusters of the aligned block of increments in lvl_
+  void levelTerms(Level& level, const double* c, std::int64_t len);
+  void upperLevels(double c);         // a complete cluster of the block's size, cascaded up
+  void windowOctaves(int owner, std::int64_t end);  // the owner's window octaves up to point end
   void compact();
-  bool readPhase(std::int64_t first, std::int64_t count, double* out);
-  bool fileOctave(OctaveSums& o, std::int64_t n);
+  bool readPhase(std::int64_t first, std::int64_t count, double* out, std::string& error) const;
+  bool fileOctave(OctaveSums& o, std::int64_t n, std::string& error) const;
 
   StreamingOptions options_;
   bool want_[7] = {};              // per Statistic
+  bool want_h_ = false;            // OHDEV or MDEV/TDEV: the third differences too
   int span_ = 0;                   // window span in m: 3 (mdev, ohdev), 2 (oadev, totdev), 0
   std::vector<Level> levels_;
-  // Level 0 sees every increment: its sums run in double over blocks, added to levels_[0] in
-  // long double (flushLevel0); the increments are noise-sized once the offset is removed.
-  double prev0_ = 0.0, prev20_ = 0.0;
-  double acc0_[4] = {0.0, 0.0, 0.0, 0.0};  // (S_j - S_{j-1})^2, HDEV term^2, S_j, S_j^2
-  int acc0_n_ = 0;
+  std::vector<double> lvl_;        // the increments of the current aligned block, then its clusters
+  std::int64_t lvl_n_ = 0;         // increments in lvl_
   std::vector<OctaveSums> octaves_;  // window octaves
-  std::vector<long double> incs_;    // a push's increments (with threads >= 2), reused
+  std::unique_ptr<Worker> worker_;
+  std::vector<int> owner_;         // per window octave: 0 this thread, 1 the worker
+  std::int64_t worker_end_ = 0;    // the point up to which the worker's job sums
 
-  std::vector<double> hist_;       // phase points hist_base_ .. ; values minus shift_
+  // Phase points in memory that is not zeroed before it is written, in 2 MB pages where the
+  // system has them (a 4 kB page fault per 512 points costs more than summing them).
+  class PhaseWindow {
+   public:
+    PhaseWindow() = default;
+    PhaseWindow(const PhaseWindow&) = delete;
+    PhaseWindow& operator=(const PhaseWindow&) = delete;
+    ~PhaseWindow();
+    void reserve(std::size_t n);
+    double* extend(std::size_t n);  // n more points, not initialised; grows as needed
+    void push_back(double v) { *extend(1) = v; }
+    void shrink(std::size_t n) { size_ = n < size_ ? n : size_; }
+    [[nodiscard]] std::size_t size() const { return size_; }
+    [[nodiscard]] std::size_t capacity() const { return cap_; }
+    [[nodiscard]] double* data() { return p_; }
+    [[nodiscard]] const double* data() const { return p_; }
+    double& operator[](std::size_t i) { return p_[i]; }
+    double operator[](std::size_t i) const { return p_[i]; }
+
+   private:
+    double* p_ = nullptr;
+    std::size_t size_ = 0, cap_ = 0;
+  };
+  PhaseWindow hist_;               // phase points hist_base_ .. ; values minus shift_
   std::vector<double> head_;       // the first points (TOTDEV start edges of window octaves)
   std::int64_t hist_base_ = 0;
   long double shift_ = 0.0L;       // subtracted from hist_ so far (the stored phase stays small)
-  long double phase_ = 0.0L;       // running phase (offset removed), minus shift_
+  double phase_hi_ = 0.0, phase_lo_ = 0.0;  // running phase (offset removed) minus shift_, TwoSum pair
   std::int64_t points_ = 0;        // phase points so far (incl. the origin once a sample came)
-  long double offset_ = 0.0L;      // first increment, removed from all (keeps sums small)
+  double first_ = 0.0;             // the first sample (rate, increment) or increment (phase)
   bool have_offset_ = false;
   double last_phase_sample_ = 0.0; // Phase input: previous sample
   std::int64_t samples_ = 0;
@@ -109,6 +140,7 @@ class StreamingAllan {
 
   std::FILE* spill_ = nullptr;     // phase points 0 .. hist_base_ (unlinked temporary file)
   std::string spill_error_;
+  std::vector<double> spill_buf_;  // points converted for the file, reused
   std::int64_t spilled_ = 0;       // points written
   bool finished_ = false;
 };
