@@ -20,6 +20,7 @@
 #include "allanite/fit.hpp"
 #include "allanite/fit_range.hpp"
 #include "allanite/model_select.hpp"
+#include "allanite/ramp_or_walk.hpp"
 #include "allanite/record_builder.hpp"
 #include "allanite/robust_allan.hpp"
 #include "allanite/text_format.hpp"
@@ -125,8 +126,9 @@ int identifiedParameters(const FitResult& f) {
 // in 45-50 % of the runs (chi^2: none), and B's coverage falls from 90 % to 50-58 %. Over the last
 // decade of a 3 h record a rate random walk and a ramp are not told apart: a random walk's
 // realisation carries a ramp of ~K / sqrt(T), and both models explain the few, strongly correlated
-// long-tau estimates. So chi^2 stays the criterion (K, the conservative reading: it does not
-// extrapolate a deterministic trend), and rampOrWalk() says when the deviance reads R instead.
+// long-tau estimates. So chi^2 stays the criterion of the Allan curve, and K or R is decided by
+// the record's block means (rampOrWalk, below in fitAxisTerms), where a walk's wander about its
+// trend shows and a ramp's absence of it.
 //
 // A sinusoid pays for its frequency search as well (the look-elsewhere effect): its frequency is
 // the best of a dense search, and the best of N independent trials clears a chi-square threshold
@@ -163,7 +165,28 @@ bool preferred(const FitResult& a, const FitResult& b, double margin = 0.0) {
   return selectionCriterion(a) < selectionCriterion(b) - margin;
 }
 
-Result<AxisFit> fitAxisTerms(std::span<const DevPoint> curve, const FitOptions& fo, const FitRange& range, bool select) {
+// The block means of the records a curve came from (AxisRecord::blocks, one per run for a pooled
+// curve).
+using BlockData = std::vector<const BlockMeans*>;
+
+// rampOrWalk over independent records: the deviances add; nullopt when no record has one.
+std::optional<RampOrWalk> rampOrWalkOver(const BlockData& records, const NoiseModel& walk, const NoiseModel& ramp) {
+  std::optional<RampOrWalk> sum;
+  for (const BlockMeans* b : records) {
+    auto e = rampOrWalk(*b, walk, ramp);
+    if (!e) continue;
+    if (!sum) {
+      sum = e;
+      continue;
+    }
+    sum->deviance_difference += e->deviance_difference;
+    sum->blocks += e->blocks;
+  }
+  return sum;
+}
+
+Result<AxisFit> fitAxisTerms(std::span<const DevPoint> curve, const FitOptions& fo, const FitRange& range, bool select,
+                             const BlockData& blocks) {
   auto base = fitTerms(curve, fo, range);
   if (!base) return base;
   const bool regions = detail::anyRegion(fo);
@@ -279,11 +302,13 @@ Result<AxisFit> fitAxisTerms(std::span<const DevPoint> curve, const FitOptions& 
     if (!full) return full.error();
     current = std::move(*full);
   }
-  // K or R: the chosen rising term against the other one in its place, by the deviance (see
-  // selectionCriterion). Where -2 ln L prefers the swap, the record cannot tell a rate random walk
-  // from a ramp, and the fit says so.
+  // K or R: the chosen rising term against the other one in its place. The Allan curve cannot
+  // decide (see selectionCriterion); the record itself can: a random walk wanders about its trend, a ramp does not (rampOrWalk).
+  // Where it favours the other term by more than kMoveMargin, that term is chosen; where it does
+  // not decide and the deviance prefers the swap, the fit says the two are not told apart.
   const bool has_k = current.fit.coefficients[static_cast<std::size_t>(k)].identified;
   const bool has_r = current.fit.coefficients[static_cast<std::size_t>(r)].identified;
+  std::string evidence_line;
   if (has_k != has_r) {
     FitOptions swapped = current_set;
     set(swapped, has_k ? k : r, false);
@@ -297,21 +322,45 @@ Result<AxisFit> fitAxisTerms(std::span<const DevPoint> curve, const FitOptions& 
       if (!fit && fit.error().code == ErrorCode::Cancelled) return fit.error();
       if (fit && identified(fit->fit, has_k ? r : k)) alt = std::move(fit->fit);
     }
-    if (alt && alt->quality.adequate && devianceCriterion(*alt) < devianceCriterion(current.fit)) {
+    std::optional<RampOrWalk> evidence;
+    if (alt)
+      evidence = rampOrWalkOver(blocks, has_k ? current.fit.model : alt->model, has_k ? alt->model : current.fit.model);
+    // > 0: the block means favour the other term.
+    const double for_other = evidence ? (has_k ? 1.0 : -1.0) * evidence->deviance_difference : 0.0;
+    const auto said = [&] {
+      return "the record's " + std::to_string(evidence->blocks) + " block means of " + formatNumber(evidence->block_tau, 3) +
+             " s favour " + (evidence->deviance_difference > 0.0 ? "the ramp" : "the random walk") + " by −2 ln L " +
+             formatNumber(std::abs(evidence->deviance_difference), 3);
+    };
+    if (evidence) evidence_line = "; " + said();
+    if (alt && for_other > kMoveMargin && (alt->quality.adequate || !current.fit.quality.adequate)) {
+      swapped.reweight_steps = fo.reweight_steps;
+      auto full = fitTerms(curve, swapped, range);
+      if (!full && full.error().code == ErrorCode::Cancelled) return full.error();
+      if (full && identified(full->fit, has_k ? r : k)) {
+        current = std::move(*full);
+        current_set = swapped;
+        current.fit.warnings.push_back(std::string(has_k ? "a ramp R in place of K: " : "a rate random walk K in place of R: ") +
+                                       said() + (has_k ? " (it does not wander about its trend as a random walk would)" : " (it wanders about its trend as a random walk does)"));
+      }
+    } else if (alt && alt->quality.adequate && devianceCriterion(*alt) < devianceCriterion(current.fit) &&
+               !(for_other < -kMoveMargin)) {
       const Coefficient& other = alt->coefficients[static_cast<std::size_t>(has_k ? r : k)];
-      // No figure of merit in the text: on simulated logs the deviance prefers the ramp by tens
-      // of units whether the truth is a ramp or a random walk.
+      // No figure of merit from the deviance in the text: on simulated logs it prefers the ramp by
+      // tens of units whether the truth is a ramp or a random walk.
       current.fit.warnings.push_back(std::string("the rise at long tau fits ") + (has_k ? "a ramp R = " : "a rate random walk K = ") +
                                      formatNumber(other.value, 4) + (has_k ? " in place of K" : " in place of R") +
-                                     " too: over the last decade of this record a rate random walk and a ramp are not told "
-                                     "apart (check the temperature for a drift); " +
-                                     (has_k ? "K is reported" : "R is reported"));
+                                     " too: the Allan curve does not tell a rate random walk from a ramp over the last decade of "
+                                     "this record" +
+                                     (evidence ? ", and " + said() + ", not enough to decide" : std::string()) +
+                                     " (check the temperature for a drift); " + (has_k ? "K is reported" : "R is reported"));
     }
   }
   std::string others;
   for (const Tried& t : tried)
     if (!sameSet(t.set, current_set)) others += (others.empty() ? "" : "; ") + t.line;
-  current.selection = "model " + candidateLine(current) + " chosen by stepwise selection (adequate first, then a BIC = χ² + k ln n (+ 2 ln of the octaves searched for a sinusoid) lower by more than 6)" +
+  current.selection = "model " + candidateLine(current) + " chosen by stepwise selection (adequate first, then a BIC = χ² + k ln n (+ 2 ln of the octaves searched for a sinusoid) lower by more than 6" +
+                      (evidence_line.empty() ? std::string() : "; K or R by the likelihood of the block means, by more than 6") + ")" + evidence_line +
                       (others.empty() ? std::string() : "; also tried: " + others);
   return current;
 }
@@ -370,8 +419,9 @@ void addRangeShift(std::span<const DevPoint> curve, const FitOptions& fo, FitRes
                          " s) " + moved + " move beyond their sigmas; that shift is added to their uncertainty");
 }
 
-Result<AxisFit> fitAxis(std::span<const DevPoint> curve, const FitOptions& fo, const FitRange& range, bool select) {
-  auto chosen = fitAxisTerms(curve, fo, range, select);
+Result<AxisFit> fitAxis(std::span<const DevPoint> curve, const FitOptions& fo, const FitRange& range, bool select,
+                        const BlockData& blocks) {
+  auto chosen = fitAxisTerms(curve, fo, range, select, blocks);
   if (chosen) addRangeShift(curve, chosen->options, chosen->fit);
   return chosen;
 }
@@ -434,7 +484,10 @@ void homogeneityTest(const std::vector<const FitResult*>& fits, const FitResult&
     ++used;
   }
   std::string names;
-  for (int j : ids) names += (names.empty() ? "" : ",") + std::string(termName(static_cast<Term>(j)));
+  for (int j : ids) {
+    if (!names.empty()) names += ',';
+    names += termName(static_cast<Term>(j));
+  }
   if (used < 2) {
     out.test = "the runs' covariances of " + names + " are singular: no test";
     return;
@@ -480,6 +533,13 @@ Result<std::vector<DevPoint>> axisCurve(const Axis& axis, const AnalysisSettings
   return curve;
 }
 
+// The block means of the phase the curve was built from (after axisCurve; none for the robust
+// estimator, which builds no phase here).
+BlockMeans axisBlocks(const Axis& axis, const AnalysisSettings& settings, const StatWorkspace& ws) {
+  if (settings.robust) return {};
+  return blockMeans(ws.phase(), axis.tau0);
+}
+
 }  // namespace
 
 Result<AnalysisRecord> computeCurves(const Session& session, const AnalysisSettings& settings,
@@ -506,7 +566,10 @@ Result<AnalysisRecord> computeCurves(const Session& session, const AnalysisSetti
   std::vector<AxisRecord> records(axes.size());
   auto compute = [&](std::size_t i, StatWorkspace& ws, const ProgressFn& sub) {
     curves[i] = axisCurve(*axes[i].second, settings, stat, ws, sub);
-    if (curves[i]) records[i] = makeAxisRecord(*axes[i].first, *axes[i].second, {});
+    if (curves[i]) {
+      records[i] = makeAxisRecord(*axes[i].first, *axes[i].second, {});
+      records[i].blocks = axisBlocks(*axes[i].second, settings, ws);
+    }
   };
   if (longest <= kSideBySideSamples && axes.size() > 1) {
     // Short axes: too little work each to keep both cores busy inside one. The progress callback
@@ -628,7 +691,9 @@ void pooledFit(const AnalysisRecord& rec, const std::vector<std::optional<FitRes
   if (!curve) return;
   FitRange range;
   const FitOptions fo = curveFitOptions(*curve, sm.axis, runs.front()->unit, s, &range);
-  auto chosen = fitAxis(*curve, fo, range, s.select_terms);
+  BlockData blocks;
+  for (const AxisRecord* a : runs) blocks.push_back(&a->blocks);
+  auto chosen = fitAxis(*curve, fo, range, s.select_terms, blocks);
   if (!chosen) {
     out.reason = "the pooled fit failed: " + chosen.error().message;
     return;
@@ -671,7 +736,7 @@ Status fitRecord(AnalysisRecord& rec, const AnalysisSettings& settings, const Pr
         [&](std::size_t i) {
           const AxisRecord& a = rec.axes[i];
           const FitOptions fo = curveFitOptions(a.curve, a.axis, a.unit, s, &ranges[i]);
-          results[i] = fitAxis(a.curve, fo, ranges[i], s.select_terms);
+          results[i] = fitAxis(a.curve, fo, ranges[i], s.select_terms, BlockData{&a.blocks});
         },
         [&](std::size_t done) { return reportProgress(progress, 0.9 * static_cast<double>(done) / static_cast<double>(total)); });
     if (!finished) return Error::cancelled();

@@ -374,6 +374,11 @@ std::vector<std::string> compareRecords(const AnalysisRecord& a, const AnalysisR
           !same(p.edf, q.edf) || !same(p.alpha, q.alpha))
         diff(name + ": curve point " + std::to_string(k) + " (tau " + formatNumber(p.tau, 6) + " s) differs");
     }
+    // Results written before the block means have none: nothing to compare.
+    if (!x.blocks.means.empty() && (x.blocks.length != y.blocks.length || !same(x.blocks.tau0, y.blocks.tau0) ||
+                                    x.blocks.means.size() != y.blocks.means.size() ||
+                                    !std::equal(x.blocks.means.begin(), x.blocks.means.end(), y.blocks.means.begin(), same)))
+      diff(name + ": block means differ");
     if (x.terms.size() != y.terms.size() || x.params.size() != y.params.size()) {
       diff(name + ": fitted terms differ");
       continue;

@@ -343,6 +343,10 @@ void curveToJson(const AxisRecord& a, Value& ax) {
   for (const auto& p : a.curve)
     curve.push(Value(Value::Array{p.tau, p.m, p.n, p.dev, p.dev_lo, p.dev_hi, p.alpha, p.edf, p.non_gaussian ? 1 : 0}));
   ax.set("curve", std::move(curve));
+  if (a.blocks.means.empty()) return;
+  Value means = Value::array();
+  for (double v : a.blocks.means) means.push(v);
+  ax.set("block_means", Value::object().set("samples", a.blocks.length).set("tau0", a.blocks.tau0).set("means", std::move(means)));
 }
 
 void curveFromJson(Reader& r, const Value& ao, const std::string& ap, AxisRecord& a) {
@@ -361,6 +365,15 @@ void curveFromJson(Reader& r, const Value& ao, const std::string& ap, AxisRecord
     auto d = [&](std::size_t j) { return c.items()[j].isNull() ? kNaN : c.items()[j].asNumber(); };
     a.curve.push_back(DevPoint{d(0), static_cast<std::int64_t>(d(1)), static_cast<std::int64_t>(d(2)), d(3), d(4), d(5),
                                d(6), d(7), columns == 9 && d(8) != 0.0});
+  }
+  // block_means{samples, tau0, means}: absent in results written before them.
+  if (const Value* bm = ao.find("block_means"); bm && !bm->isNull()) {
+    const std::string bp = child(ap, "block_means");
+    a.blocks.length = r.integer(*bm, "samples", bp);
+    a.blocks.tau0 = r.number(*bm, "tau0", bp);
+    a.blocks.means = r.numbers(*bm, "means", bp);
+    if (!r.failed() && (a.blocks.length < 1 || !(a.blocks.tau0 > 0.0)))
+      r.fail(bp, "expected samples >= 1 and tau0 > 0");
   }
 }
 

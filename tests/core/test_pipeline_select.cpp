@@ -175,23 +175,35 @@ TEST(PipelineSelect, AnOscillationBumpIsFittedAsASinusoid) {
   EXPECT_FALSE(o.sinusoid.has_value()) << o.model_selection;
 }
 
-// A ramp over the last decade of a 3 h record (R dominates beyond ~1000 s): the chi^2 criterion
-// reads it as a rate random walk (K), and the fit says that a ramp of about the true R fits too.
-TEST(PipelineSelect, ARampReadAsARandomWalkSaysSo) {
+// A ramp over the last decade of a 3 h record (R dominates beyond ~500 s): the chi^2 criterion
+// of the Allan curve reads it as a rate random walk (K) as well, but the record's block means do
+// not wander about the trend as a walk's would: R is reported, near the truth, and the fit says
+// why. A random walk of the same Allan rise keeps its K.
+TEST(PipelineSelect, ARampIsToldFromARandomWalkByTheRecord) {
   AxisNoise n;
   n.Q = 1.8e-4;
   n.N = 1e-3;
-  n.R = 4.5e-8;
+  n.R = 9e-8;
   for (std::uint64_t seed : {5u, 6u}) {
     const AxisRecord a = analyzed(simulated(n, seed), AnalysisSettings{});
-    ASSERT_NE(a.model_terms.find('K'), std::string::npos) << a.model_selection;
-    const std::string* note = nullptr;
-    for (const auto& w : a.fit_warnings)
-      if (w.find("a ramp R = ") != std::string::npos) note = &w;
-    ASSERT_NE(note, nullptr) << a.model_selection;
-    const double r = std::stod(note->substr(note->find("R = ") + 4));
-    EXPECT_NEAR(r / n.R, 1.0, 0.3) << *note;
-    EXPECT_NE(note->find("K is reported"), std::string::npos);
+    EXPECT_EQ(a.model_terms.find('K'), std::string::npos) << a.model_selection;
+    const TermRecord* r = termOf(a, Term::R);
+    ASSERT_NE(r, nullptr) << a.model_selection;
+    ASSERT_TRUE(r->determined) << a.model_selection;
+    EXPECT_NEAR(r->coefficient.value / n.R, 1.0, 0.3);
+    bool said = false;
+    for (const auto& w : a.fit_warnings) said = said || w.find("a ramp R in place of K: the record's 64 block means") != std::string::npos;
+    EXPECT_TRUE(said) << a.model_selection;
+    EXPECT_NE(a.model_selection.find("favour the ramp"), std::string::npos) << a.model_selection;
+  }
+  AxisNoise w;
+  w.N = 1e-3;
+  w.K = 5e-6;
+  for (std::uint64_t seed : {7u, 8u}) {
+    const AxisRecord a = analyzed(simulated(w, seed), AnalysisSettings{});
+    EXPECT_NE(a.model_terms.find('K'), std::string::npos) << a.model_selection;
+    EXPECT_EQ(a.model_terms.find('R'), std::string::npos) << a.model_selection;
+    for (const auto& x : a.fit_warnings) EXPECT_EQ(x.find("in place of K"), std::string::npos) << x;
   }
 }
 

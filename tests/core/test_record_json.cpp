@@ -144,6 +144,17 @@ TEST(RecordJson, AnalysedRecordRoundTripsExactly) {
   auto back = parseResultsJson(text, "r.json");
   ASSERT_TRUE(back.ok()) << back.error().toString();
   for (const auto& d : compareRecords(*rec, *back, 100)) ADD_FAILURE() << d;
+  // The block means the ramp-or-walk test reads (compared by compareRecords too).
+  ASSERT_EQ(back->axes[0].blocks.means.size(), static_cast<std::size_t>(kRampOrWalkBlocks));
+  EXPECT_EQ(back->axes[0].blocks.means, rec->axes[0].blocks.means);
+  EXPECT_EQ(back->axes[0].blocks.length, rec->axes[0].blocks.length);
+  {
+    AnalysisRecord moved = *back;
+    moved.axes[0].blocks.means[3] += 1e-12;
+    bool said = false;
+    for (const auto& d : compareRecords(moved, *rec, 100)) said = said || d.find("block means differ") != std::string::npos;
+    EXPECT_TRUE(said);
+  }
   EXPECT_TRUE(back->settings == rec->settings);
   ASSERT_TRUE(back->import.has_value());
   EXPECT_EQ(back->import->delimiter, ';');

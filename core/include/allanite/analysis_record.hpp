@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "allanite/ramp_or_walk.hpp"
 #include "allanite/analysis_settings.hpp"
 #include "allanite/export.hpp"
 #include "allanite/fit.hpp"
@@ -103,6 +104,10 @@ struct AxisRecord {
   // on a grid; the fit is checked against it (checkQuantisation: a note in fit_warnings).
   double lsb = kNaN;
   std::vector<DevPoint> curve;      // the statistic of AnalysisRecord::settings.curves
+  // The rate's block means (blockMeans, ramp_or_walk.hpp): what tells a rate random walk from a
+  // ramp when the fit's rising term could be either (none for the robust estimator and in
+  // results written before them).
+  BlockMeans blocks;
   bool has_fit = false;
   std::string fit_error;            // why there is no fit ("" when fitted or not asked for)
   std::string fit_method;           // e.g. "weighted least squares on log σ"
