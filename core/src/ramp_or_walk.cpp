@@ -98,7 +98,11 @@ std::optional<RampOrWalk> rampOrWalk(const BlockMeans& blocks, const NoiseModel&
   for (int k = 1; k <= n; ++k) unit(k) = tau * (k - 1.0 / 3.0);
   const Eigen::MatrixXd c_walk = differenceCovariance(unit, n);
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
-  const auto walkDeviance = [&](double k2) { return deviance(d, zero, c_other + k2 * c_walk); };
+  // Not positive definite (e.g. a walk model with no stationary term at K -> 0) reads as worst.
+  const auto walkDeviance = [&](double k2) {
+    const double v = deviance(d, zero, c_other + k2 * c_walk);
+    return std::isfinite(v) ? v : std::numeric_limits<double>::infinity();
+  };
   const double k_fit = walk.isEnabled(Term::K) ? walk.coefficient(Term::K) : 0.0;
   // The scale of K^2 the record can see: the variance of the differences over the walk's unit.
   const double k2_scale = k_fit > 0.0 ? k_fit * k_fit : d.squaredNorm() / (n * tau);
@@ -107,7 +111,7 @@ std::optional<RampOrWalk> rampOrWalk(const BlockMeans& blocks, const NoiseModel&
   double a = hi - kGolden * (hi - lo), b = lo + kGolden * (hi - lo);
   double fa = walkDeviance(std::exp(a)), fb = walkDeviance(std::exp(b));
   for (int it = 0; it < 60 && hi - lo > 1e-4; ++it) {
-    if (!(fa >= fb)) {  // NaN at a reads as worse
+    if (fa < fb) {
       hi = b;
       b = a;
       fb = fa;

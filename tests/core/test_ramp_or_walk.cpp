@@ -131,6 +131,23 @@ TEST(RampOrWalk, TheBlockMeansTellARampFromARandomWalk) {
   }
   EXPECT_GE(ramp_right, 5);
   EXPECT_GE(walk_right, 4);
+  // Models without a stationary term: the walk alone still has a maximum; a ramp alone has no
+  // covariance for its residuals (no verdict, no failure).
+  {
+    AxisNoise w;
+    w.N = N;
+    w.K = K;
+    const BlockMeans b = blocksOf(simulatedRate(w, 200, 3 * 3600.0, 10.0), 0.1);
+    NoiseModel only_k = makeNoiseModel(0.0, 0.0, 0.0, K, 0.0);
+    only_k.enabled = {false, false, false, true, false};
+    NoiseModel only_r = makeNoiseModel(0.0, 0.0, 0.0, 0.0, R);
+    only_r.enabled = {false, false, false, false, true};
+    EXPECT_FALSE(rampOrWalk(b, only_k, only_r).has_value());
+    const auto v = rampOrWalk(b, only_k, ramp);
+    ASSERT_TRUE(v.has_value());
+    EXPECT_TRUE(std::isfinite(v->deviance_difference));
+    EXPECT_GT(v->walk_k, 0.0);
+  }
   // Too few blocks: no verdict.
   BlockMeans few;
   few.length = 10;
