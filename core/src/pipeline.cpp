@@ -165,6 +165,83 @@ bool preferred(const FitResult& a, const FitResult& b, double margin = 0.0) {
   return selectionCriterion(a) < selectionCriterion(b) - margin;
 }
 
+// Adds `extra` (over the fit's parameters) to the coefficients' covariance and refreshes their
+// sigmas, intervals (sqrt(max(0, c^2 -/+ k sigma(c^2)))) and correlations.
+void addCoefficientCovariance(FitResult& fit, const Eigen::MatrixXd& extra, double interval_sigmas) {
+  fit.covariance += extra;
+  for (int j = 0; j < kNumTerms; ++j) {
+    if (extra(j, j) == 0.0) continue;
+    Coefficient& c = fit.coefficients[static_cast<std::size_t>(j)];
+    c.sigma = std::sqrt(fit.covariance(j, j));
+    const double th = c.value * c.value, sth = 2.0 * c.value * c.sigma;
+    c.ci_low = std::sqrt(std::max(0.0, th - interval_sigmas * sth));
+    c.ci_high = std::sqrt(th + interval_sigmas * sth);
+  }
+  for (int a = 0; a < kNumFitParams; ++a)
+    for (int b = 0; b < kNumFitParams; ++b) {
+      const double n = std::sqrt(fit.covariance(a, a) * fit.covariance(b, b));
+      fit.correlation(a, b) = a == b ? (fit.covariance(a, a) > 0.0 ? 1.0 : 0.0) : (n > 0.0 ? fit.covariance(a, b) / n : 0.0);
+    }
+}
+
+// Model-selection uncertainty. A stepwise selection keeps the current set unless a candidate
+// beats it by kMoveMargin, so a candidate with a BIC as low or lower can be left out; the chosen
+// model's sigmas then say nothing of what that choice does to its coefficients (on a simulated
+// N+B+K+GM log the selection kept N,B against N,B,GM1 at a BIC 5.7 lower, and B came out 2.3
+// times the truth at 19 of its sigmas). So the candidates' spread about the chosen coefficients
+// is added to their covariance with the BIC weights w = exp(-BIC/2) normalised over the chosen
+// set and the candidates (Burnham & Anderson 2002, sec. 4.3: the unconditional variance, taken
+// about the chosen value instead of the average). Only adequate candidates count when the chosen
+// set is adequate. The five power-law coefficients of the chosen set are spread, a term a
+// candidate does not identify counting at 0.
+void addModelChoiceSpread(const std::vector<const FitResult*>& candidates, FitResult& fit, double interval_sigmas) {
+  const double own = selectionCriterion(fit);
+  double total = 1.0;  // the chosen set's weight (exp(0))
+  Eigen::MatrixXd extra = Eigen::MatrixXd::Zero(kNumFitParams, kNumFitParams);
+  std::string lead;
+  double lead_weight = 0.0;
+  for (const FitResult* c : candidates) {
+    if (fit.quality.adequate && !c->quality.adequate) continue;
+    // A candidate more than kMoveMargin below would have been chosen (screened and full fits
+    // differ a little): its weight is capped there.
+    const double w = std::exp(-0.5 * std::max(-kMoveMargin, selectionCriterion(*c) - own));
+    if (!(w > 1e-6) || !std::isfinite(w)) continue;
+    total += w;
+    Eigen::VectorXd d = Eigen::VectorXd::Zero(kNumFitParams);
+    for (int j = 0; j < kNumTerms; ++j) {
+      const Coefficient& mine = fit.coefficients[static_cast<std::size_t>(j)];
+      if (!mine.identified) continue;
+      const Coefficient& theirs = c->coefficients[static_cast<std::size_t>(j)];
+      d(j) = (theirs.identified ? theirs.value : 0.0) - mine.value;
+    }
+    extra += w * d * d.transpose();
+    if (w > lead_weight) {
+      lead_weight = w;
+      lead = joined(modelTermNames(c->model));
+    }
+  }
+  extra /= total;
+  std::string moved;
+  for (int j = 0; j < kNumTerms; ++j) {
+    const Coefficient& c = fit.coefficients[static_cast<std::size_t>(j)];
+    // Spreads below a third of the sigma change it by under 5 %: left out (and not worth a word).
+    if (!c.identified || !(extra(j, j) > 0.1025 * c.sigma * c.sigma)) {
+      extra.row(j).setZero();
+      extra.col(j).setZero();
+      continue;
+    }
+    moved += std::string(moved.empty() ? "" : ", ") + std::string(termName(static_cast<Term>(j))) + " ×" +
+             formatNumber(std::sqrt(1.0 + extra(j, j) / (c.sigma * c.sigma)), 3);
+  }
+  if (moved.empty()) return;
+  addCoefficientCovariance(fit, extra, interval_sigmas);
+  fit.sigma_kind += "; plus the spread of the candidate models near the chosen one (BIC weights)";
+  const double delta = -2.0 * std::log(lead_weight);
+  fit.warnings.push_back("model choice: candidates near the chosen set (the closest " + lead + ", BIC " +
+                         (delta < 0.0 ? "lower by " : "higher by ") + formatNumber(std::abs(delta), 3) +
+                         ") move the coefficients; their spread is added to the uncertainty: sigma of " + moved);
+}
+
 // The block means of the records a curve came from (AxisRecord::blocks, one per run for a pooled
 // curve).
 using BlockData = std::vector<const BlockMeans*>;
@@ -244,12 +321,12 @@ Result<AxisFit> fitAxisTerms(std::span<const DevPoint> curve, const FitOptions& 
   struct Tried {
     FitOptions set;
     std::string line;
-    std::optional<FitResult> swap;  // a K <-> R swap's fit, for rampOrWalk below
+    std::optional<FitResult> fit;  // the candidate's (screened) fit when it brought its term in
   };
   auto sameSet = [](const FitOptions& a, const FitOptions& b) {
     return a.terms == b.terms && a.gauss_markov == b.gauss_markov && a.sinusoid == b.sinusoid;
   };
-  std::vector<Tried> tried{{fo, "requested: " + candidateLine(*base), std::nullopt}};
+  std::vector<Tried> tried{{fo, "requested: " + candidateLine(*base), base->fit}};
   auto wasTried = [&](const FitOptions& o) {
     return std::any_of(tried.begin(), tried.end(), [&](const Tried& t) { return sameSet(t.set, o); });
   };
@@ -283,7 +360,7 @@ Result<AxisFit> fitAxisTerms(std::span<const DevPoint> curve, const FitOptions& 
       };
       const std::string move = out >= 0 ? name(out) + "→" + name(in) : "+" + name(in);
       tried.push_back({c, move + (brought ? ": " + candidateLine(*fit) : ": " + name(in) + " not identified"),
-                       out >= 0 && brought ? std::optional<FitResult>(fit->fit) : std::nullopt});
+                       brought ? std::optional<FitResult>(fit->fit) : std::nullopt});
       if (!brought) continue;
       if (!best || preferred(fit->fit, best->fit)) {
         best = std::move(*fit);
@@ -309,13 +386,14 @@ Result<AxisFit> fitAxisTerms(std::span<const DevPoint> curve, const FitOptions& 
   const bool has_k = current.fit.coefficients[static_cast<std::size_t>(k)].identified;
   const bool has_r = current.fit.coefficients[static_cast<std::size_t>(r)].identified;
   std::string evidence_line;
+  bool kr_decided = false;  // the block means favour one rising term by more than kMoveMargin
   if (has_k != has_r) {
     FitOptions swapped = current_set;
     set(swapped, has_k ? k : r, false);
     set(swapped, has_k ? r : k, true);
     std::optional<FitResult> alt;
     for (const Tried& t : tried)
-      if (t.swap && sameSet(t.set, swapped)) alt = t.swap;
+      if (t.fit && sameSet(t.set, swapped)) alt = t.fit;
     if (!alt && !wasTried(swapped)) {
       swapped.reweight_steps = kScreenSteps;
       auto fit = fitTerms(curve, swapped, range);
@@ -333,6 +411,7 @@ Result<AxisFit> fitAxisTerms(std::span<const DevPoint> curve, const FitOptions& 
              formatNumber(std::abs(evidence->deviance_difference), 3);
     };
     if (evidence) evidence_line = "; " + said();
+    kr_decided = evidence && std::abs(evidence->deviance_difference) > kMoveMargin;
     if (alt && for_other > kMoveMargin && (alt->quality.adequate || !current.fit.quality.adequate)) {
       swapped.reweight_steps = fo.reweight_steps;
       auto full = fitTerms(curve, swapped, range);
@@ -356,6 +435,16 @@ Result<AxisFit> fitAxisTerms(std::span<const DevPoint> curve, const FitOptions& 
                                      " (check the temperature for a drift); " + (has_k ? "K is reported" : "R is reported"));
     }
   }
+  // The other candidates near the chosen one: their coefficients' spread is the selection's own
+  // uncertainty (see addModelChoiceSpread). Where the block means decided K or R, a candidate with
+  // the other rising term is not a reading of the data.
+  std::vector<const FitResult*> near;
+  for (const Tried& t : tried) {
+    if (!t.fit || sameSet(t.set, current_set)) continue;
+    if (kr_decided && has(t.set, k) != has(current_set, k)) continue;
+    near.push_back(&*t.fit);
+  }
+  addModelChoiceSpread(near, current.fit, fo.interval_sigmas);
   std::string others;
   for (const Tried& t : tried)
     if (!sameSet(t.set, current_set)) others += (others.empty() ? "" : "; ") + t.line;
@@ -400,20 +489,7 @@ void addRangeShift(std::span<const DevPoint> curve, const FitOptions& fo, FitRes
              formatNumber(100.0 * shift / a.value, 2) + " % (" + formatNumber(std::abs(shift) / std::sqrt(var), 2) + "σ)";
   }
   if (moved.empty()) return;
-  fit.covariance += d * d.transpose();
-  for (int j = 0; j < kNumTerms; ++j) {
-    if (d(j) == 0.0) continue;
-    Coefficient& c = fit.coefficients[static_cast<std::size_t>(j)];
-    c.sigma = std::sqrt(fit.covariance(j, j));
-    const double th = c.value * c.value, sth = 2.0 * c.value * c.sigma, k = fo.interval_sigmas;
-    c.ci_low = std::sqrt(std::max(0.0, th - k * sth));
-    c.ci_high = std::sqrt(th + k * sth);
-  }
-  for (int a = 0; a < kNumFitParams; ++a)
-    for (int b = 0; b < kNumFitParams; ++b) {
-      const double n = std::sqrt(fit.covariance(a, a) * fit.covariance(b, b));
-      fit.correlation(a, b) = a == b ? (fit.covariance(a, a) > 0.0 ? 1.0 : 0.0) : (n > 0.0 ? fit.covariance(a, b) / n : 0.0);
-    }
+  addCoefficientCovariance(fit, d * d.transpose(), fo.interval_sigmas);
   fit.sigma_kind += "; plus the shift when the first octave of the fitted range is left out";
   fit.warnings.push_back("model form: without the first octave of the fitted range (tau < " + formatNumber(sub.range.tau_min, 3) +
                          " s) " + moved + " move beyond their sigmas; that shift is added to their uncertainty");

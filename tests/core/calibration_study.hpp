@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <string>
 #include <vector>
@@ -117,6 +118,12 @@ inline void runSeed(const CalibrationCase& c, int s, CaseTally& t) {
       continue;
     }
     tallyTerm(t, std::string(termName(term)), it->determined, it->coefficient.value, it->sigma, tv);
+    // ALLANITE_CALIBRATION_VERBOSE: every identified term outside its 2 sigma, with the run's model.
+    if (std::getenv("ALLANITE_CALIBRATION_VERBOSE") && it->determined && tv > 0.0 && std::abs(it->coefficient.value - tv) > 2.0 * it->sigma)
+      std::printf("  seed %d %s: %s = %.4g +- %.2g (truth %.4g, z %.1f)%s%s\n", 4200 + s, a.model_terms.c_str(), std::string(termName(term)).c_str(),
+                  it->coefficient.value, it->sigma, tv, (it->coefficient.value - tv) / it->sigma,
+                  std::abs(it->coefficient.value - tv) > 5.0 * it->sigma ? "\n    " : "",
+                  std::abs(it->coefficient.value - tv) > 5.0 * it->sigma ? a.model_selection.c_str() : "");
     TermTally& x = t.terms[std::string(termName(term))];
     if (tv > 0.0 && std::isfinite(it->estimate)) {
       x.estimate_sum += it->estimate / tv;
@@ -142,6 +149,9 @@ inline void runSeed(const CalibrationCase& c, int s, CaseTally& t) {
     const auto p = std::find_if(a.params.begin(), a.params.end(), [&](const ParamRecord& x) { return x.name == name; });
     const bool id = p != a.params.end() && p->determined;
     tallyTerm(t, name, id, id ? p->value.value : 0.0, id ? p->sigma : 0.0, truth);
+    if (std::getenv("ALLANITE_CALIBRATION_VERBOSE") && id && truth > 0.0 && std::abs(p->value.value - truth) > 2.0 * p->sigma)
+      std::printf("  seed %d %s: %s = %.4g +- %.2g (truth %.4g, z %.1f)\n", 4200 + s, a.model_terms.c_str(), name.c_str(), p->value.value,
+                  p->sigma, truth, (p->value.value - truth) / p->sigma);
   }
 }
 

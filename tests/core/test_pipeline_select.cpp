@@ -5,6 +5,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "allanite/pipeline.hpp"
 #include "allanite/record_json.hpp"
 #include "allanite/simulate.hpp"
+#include "calibration_study.hpp"
 
 using namespace allanite;
 
@@ -205,6 +207,27 @@ TEST(PipelineSelect, ARampIsToldFromARandomWalkByTheRecord) {
     EXPECT_EQ(a.model_terms.find('R'), std::string::npos) << a.model_selection;
     for (const auto& x : a.fit_warnings) EXPECT_EQ(x.find("in place of K"), std::string::npos) << x;
   }
+}
+
+// A candidate the selection leaves out at a BIC gap below its margin still says something about
+// the chosen coefficients. On this N+B+K+GM log (the calibration study's seed 4219, flicker as a
+// sum of Gauss-Markov processes) the selection keeps N,B against N,B,GM1 at a BIC 5.7 lower, and B
+// takes the hump: 3.3 times the truth at 19 of its GLS sigmas. With the candidates' spread in its
+// uncertainty the error is about 2 of its sigmas (2.1), and the fit says why the sigma grew.
+TEST(PipelineSelect, ACandidateLeftOutWidensTheSigmasItWouldMove) {
+  const auto cases = test::calibrationCases();
+  const auto gm = std::find_if(cases.begin(), cases.end(), [](const auto& c) { return c.name == "N+B+K+GM"; });
+  ASSERT_NE(gm, cases.end());
+  const AxisNoise& n = gm->truth;
+  const AxisRecord a = analyzed(simulated(n, 4219), AnalysisSettings{});
+  const TermRecord* b = termOf(a, Term::B);
+  ASSERT_NE(b, nullptr);
+  if (a.gauss_markov) GTEST_SKIP() << "the selection now takes the hump: " << a.model_selection;
+  ASSERT_TRUE(b->determined) << a.model_selection;
+  EXPECT_LE(std::abs(b->coefficient.value - n.B), 3.0 * b->sigma) << b->coefficient.value << " ± " << b->sigma;
+  bool said = false;
+  for (const auto& w : a.fit_warnings) said = said || (w.find("model choice:") != std::string::npos && w.find("N,B,GM1") != std::string::npos);
+  EXPECT_TRUE(said) << a.model_selection;
 }
 
 TEST(PipelineSelect, WhiteNoiseStaysWhite) {
