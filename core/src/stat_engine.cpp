@@ -50,40 +50,16 @@ long double blockedSquares(std::int64_t begin, std::int64_t end, Term term) {
   return total;
 }
 
-// The OADEV numerator sum of t_j^2, t_j = x[j+2m] - 2 x[j+m] + x[j], over [begin, end) in the
-// lanes and blocks of blockedSquares, with each square added by one fused multiply-add
-// (a = fma(t, t, a): t^2 is not rounded before it is added). t itself is x[j+2m] - 2 x[j+m]
-// rounded once (2 x[j+m] is exact) plus x[j], as before. std::fma is the exact fused operation
-// wherever it runs, so this loop and the vector ones below give the same bits.
-long double oadevSquaresPortable(const double* x, std::int64_t m, std::int64_t begin, std::int64_t end) {
-  long double total = 0.0L;
-  for (std::int64_t b = begin; b < end; b += kBlock) {
-    const std::int64_t e = std::min(end, b + kBlock);
-    double a[4] = {0.0, 0.0, 0.0, 0.0};
-    std::int64_t j = b;
-    for (; j + 4 <= e; j += 4)
-      for (int k = 0; k < 4; ++k) {
-        const double t = std::fma(-2.0, x[j + k + m], x[j + k + 2 * m]) + x[j + k];
-        a[k] = std::fma(t, t, a[k]);
-      }
-    for (; j < e; ++j) {
-      const double t = std::fma(-2.0, x[j + m], x[j + 2 * m]) + x[j];
-      a[0] = std::fma(t, t, a[0]);
-    }
-    total += static_cast<long double>(a[0]) + a[1] + a[2] + a[3];
-  }
-  return total;
-}
-
 #if defined(__x86_64__) && defined(__GNUC__)
-// oadevSquaresPortable in AVX2 + FMA: lane k of the vector accumulator is a[k] there (terms
-// j + k, j + 4 + k, ...), the same fused operations in the same order and the same tail, so the
-// result is bit-identical. Per four terms: two FMAs and one add instead of one multiply and
-// four adds (the add ports were the loop's limit).
-__attribute__((target("avx2,fma"))) long double oadevSquaresAvx2(const double* x, std::int64_t m, std::int64_t begin,
-                                                                 std::int64_t end) {
+// blockedSquares for the OADEV term x[j+2m] - 2 x[j+m] + x[j] in AVX2: lane k of the one vector
+// accumulator is a_k of blockedSquares (terms j + k, j + 4 + k, ...), the same operations in the
+// same order and the same tail, so the result is bit-identical to the portable version; only
+// the loop carries four terms per instruction instead of two. (No FMA: a fused multiply-add
+// would round differently.)
+__attribute__((target("avx2"))) long double oadevSquaresAvx2(const double* x, std::int64_t m, std::int64_t begin,
+                                                             std::int64_t end) {
   long double total = 0.0L;
-  const __m256d minus_two = _mm256_set1_pd(-2.0);
+  const __m256d two = _mm256_set1_pd(2.0);
   for (std::int64_t b = begin; b < end; b += kBlock) {
     const std::int64_t e = std::min(end, b + kBlock);
     __m256d acc = _mm256_setzero_pd();
@@ -92,14 +68,14 @@ __attribute__((target("avx2,fma"))) long double oadevSquaresAvx2(const double* x
       const __m256d x0 = _mm256_loadu_pd(x + j);
       const __m256d x1 = _mm256_loadu_pd(x + j + m);
       const __m256d x2 = _mm256_loadu_pd(x + j + 2 * m);
-      const __m256d t = _mm256_add_pd(_mm256_fmadd_pd(minus_two, x1, x2), x0);
-      acc = _mm256_fmadd_pd(t, t, acc);
+      const __m256d t = _mm256_add_pd(_mm256_sub_pd(x2, _mm256_mul_pd(two, x1)), x0);
+      acc = _mm256_add_pd(acc, _mm256_mul_pd(t, t));
     }
     alignas(32) double a[4];
     _mm256_store_pd(a, acc);
     for (; j < e; ++j) {
-      const double t = __builtin_fma(-2.0, x[j + m], x[j + 2 * m]) + x[j];
-      a[0] = __builtin_fma(t, t, a[0]);
+      const double t = x[j + 2 * m] - 2.0 * x[j + m] + x[j];
+      a[0] += t * t;
     }
     total += static_cast<long double>(a[0]) + a[1] + a[2] + a[3];
   }
@@ -109,8 +85,8 @@ __attribute__((target("avx2,fma"))) long double oadevSquaresAvx2(const double* x
 // oadevSquaresAvx2 for N factors over the same [begin, end) in one loop: factor k's lanes,
 // blocks and tail are exactly those of oadevSquaresAvx2(x, ms[k], begin, end).
 template <int N>
-__attribute__((target("avx2,fma"))) void oadevGroupAvx2(const double* x, const std::int64_t* ms, std::int64_t begin,
-                                                        std::int64_t end, long double* sums) {
+__attribute__((target("avx2"))) void oadevGroupAvx2(const double* x, const std::int64_t* ms, std::int64_t begin,
+                                                    std::int64_t end, long double* sums) {
   long double total[N];
   const double* p1[N];
   const double* p2[N];
@@ -119,7 +95,7 @@ __attribute__((target("avx2,fma"))) void oadevGroupAvx2(const double* x, const s
     p1[k] = x + ms[k];
     p2[k] = x + 2 * ms[k];
   }
-  const __m256d minus_two = _mm256_set1_pd(-2.0);
+  const __m256d two = _mm256_set1_pd(2.0);
   for (std::int64_t b = begin; b < end; b += kBlock) {
     const std::int64_t e = std::min(end, b + kBlock);
     __m256d acc[N];
@@ -130,16 +106,16 @@ __attribute__((target("avx2,fma"))) void oadevGroupAvx2(const double* x, const s
       for (int k = 0; k < N; ++k) {
         const __m256d x1 = _mm256_loadu_pd(p1[k] + j);
         const __m256d x2 = _mm256_loadu_pd(p2[k] + j);
-        const __m256d t = _mm256_add_pd(_mm256_fmadd_pd(minus_two, x1, x2), x0);
-        acc[k] = _mm256_fmadd_pd(t, t, acc[k]);
+        const __m256d t = _mm256_add_pd(_mm256_sub_pd(x2, _mm256_mul_pd(two, x1)), x0);
+        acc[k] = _mm256_add_pd(acc[k], _mm256_mul_pd(t, t));
       }
     }
     for (int k = 0; k < N; ++k) {
       alignas(32) double a[4];
       _mm256_store_pd(a, acc[k]);
       for (std::int64_t i = j; i < e; ++i) {
-        const double t = __builtin_fma(-2.0, p1[k][i], p2[k][i]) + x[i];
-        a[0] = __builtin_fma(t, t, a[0]);
+        const double t = p2[k][i] - 2.0 * p1[k][i] + x[i];
+        a[0] += t * t;
       }
       total[k] += static_cast<long double>(a[0]) + a[1] + a[2] + a[3];
     }
@@ -147,8 +123,8 @@ __attribute__((target("avx2,fma"))) void oadevGroupAvx2(const double* x, const s
   for (int k = 0; k < N; ++k) sums[k] = total[k];
 }
 
-bool haveAvx2Fma() {
-  static const bool yes = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+bool haveAvx2() {
+  static const bool yes = __builtin_cpu_supports("avx2");
   return yes;
 }
 #endif
@@ -429,7 +405,7 @@ std::int64_t sumTerms(SumKind kind, std::int64_t n, std::int64_t m) {
 long double partialSum(SumKind kind, const double* x, std::int64_t n, std::int64_t m,
                        std::int64_t begin, std::int64_t end) {
 #if defined(__x86_64__) && defined(__GNUC__)
-  if (kind == SumKind::Oadev && end > begin && haveAvx2Fma()) return oadevSquaresAvx2(x, m, begin, end);
+  if (kind == SumKind::Oadev && end > begin && haveAvx2()) return oadevSquaresAvx2(x, m, begin, end);
 #endif
   return partialSumPortable(kind, x, n, m, begin, end);
 }
@@ -443,7 +419,10 @@ long double partialSumPortable(SumKind kind, const double* x, std::int64_t n, st
         const double* p = x + j * m;
         return p[2 * m] - 2.0 * p[m] + p[0];
       });
-    case SumKind::Oadev: return oadevSquaresPortable(x, m, begin, end);
+    case SumKind::Oadev:
+      return blockedSquares(begin, end, [x, m](std::int64_t j) {
+        return x[j + 2 * m] - 2.0 * x[j + m] + x[j];
+      });
     case SumKind::Mdev: return mdevPartial(x, m, begin, end);
     case SumKind::Hdev:
       return blockedSquares(begin, end, [x, m](std::int64_t j) {
@@ -462,7 +441,7 @@ long double partialSumPortable(SumKind kind, const double* x, std::int64_t n, st
 void oadevGroupSums(const double* x, std::int64_t n_phase, const std::int64_t* ms, int count, std::int64_t begin,
                     std::int64_t end, long double* sums) {
 #if defined(__x86_64__) && defined(__GNUC__)
-  if (end > begin && haveAvx2Fma()) {
+  if (end > begin && haveAvx2()) {
     switch (count) {
       case 2: return oadevGroupAvx2<2>(x, ms, begin, end, sums);
       case 3: return oadevGroupAvx2<3>(x, ms, begin, end, sums);

@@ -585,36 +585,6 @@ TEST(StatNumerics, OadevVectorSumIsBitIdenticalToPortable) {
   }
 }
 
-// Each OADEV square is added by one fused multiply-add (lane k of a block takes terms k, k + 4,
-// ...; the tail goes to lane 0): five terms at m = 1 of 200 random records give exactly
-// fma(t4, t4, t0^2) + t1^2 + t2^2 + t3^2, and the vector loop (when the processor has one) gives
-// the same bits; the unfused sum differs in many of them, so the test tells the two apart.
-TEST(StatNumerics, OadevSquaresAreAddedFused) {
-  std::uint64_t s = 12345;
-  auto next = [&s] {
-    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
-    return static_cast<double>(static_cast<std::int64_t>(s >> 11) - (std::int64_t{1} << 52)) * 1e-16;
-  };
-  int told_apart = 0;
-  for (int trial = 0; trial < 200; ++trial) {
-    std::vector<double> x(7);
-    for (auto& v : x) v = next();
-    auto term = [&](int j) {
-      return std::fma(-2.0, x[static_cast<std::size_t>(j + 1)], x[static_cast<std::size_t>(j + 2)]) +
-             x[static_cast<std::size_t>(j)];
-    };
-    const double t0 = term(0), t1 = term(1), t2 = term(2), t3 = term(3), t4 = term(4);
-    const long double want = static_cast<long double>(std::fma(t4, t4, t0 * t0)) + t1 * t1 + t2 * t2 + t3 * t3;
-    const long double port = detail::partialSumPortable(detail::SumKind::Oadev, x.data(), 7, 1, 0, 5);
-    const long double fast = detail::partialSum(detail::SumKind::Oadev, x.data(), 7, 1, 0, 5);
-    ASSERT_EQ(std::memcmp(&port, &want, 10), 0) << "trial " << trial;
-    ASSERT_EQ(std::memcmp(&fast, &want, 10), 0) << "trial " << trial;
-    const long double unfused = static_cast<long double>(t0 * t0 + t4 * t4) + t1 * t1 + t2 * t2 + t3 * t3;
-    told_apart += std::memcmp(&unfused, &want, 10) != 0;
-  }
-  EXPECT_GT(told_apart, 20);  // the unfused sum differs often enough for the test to tell them apart
-}
-
 // threads = 1 keeps the first touch of a big phase buffer on this thread; the phase is the same.
 TEST(StatNumerics, PhaseBuildIsTheSameOnOneThread) {
   const std::size_t n = 2200000;  // 17.6 MB of phase: a second thread would touch half of it
