@@ -140,13 +140,12 @@ double sinusoidSearchPenalty(const FitResult& f) {
   return 2.0 * std::log(std::max(1.0, std::log2(f.tau_last / (2.0 * f.tau_first))));
 }
 
-double selectionCriterion(const FitResult& f) {
-  return f.quality.chi2 + identifiedParameters(f) * std::log(std::max(2, f.points_used)) + sinusoidSearchPenalty(f);
-}
+// BIC's complexity term: k ln(points).
+double complexityPenalty(const FitResult& f) { return identifiedParameters(f) * std::log(std::max(2, f.points_used)); }
 
-double devianceCriterion(const FitResult& f) {
-  return f.quality.deviance + identifiedParameters(f) * std::log(std::max(2, f.points_used));
-}
+double selectionCriterion(const FitResult& f) { return f.quality.chi2 + complexityPenalty(f) + sinusoidSearchPenalty(f); }
+
+double devianceCriterion(const FitResult& f) { return f.quality.deviance + complexityPenalty(f); }
 
 std::string candidateLine(const AxisFit& c) {
   const std::string name = joined(modelTermNames(c.fit.model));

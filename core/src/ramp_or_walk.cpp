@@ -61,13 +61,11 @@ Eigen::MatrixXd differenceCovariance(const Eigen::VectorXd& v, int n) {
 
 // The variogram of block means of length tau from the stationary terms of `model`.
 Eigen::VectorXd stationaryVariogram(const NoiseModel& model, double tau, int n) {
+  Eigen::VectorXd d(n + 2);  // D(k tau), k = 0 .. n + 1
+  for (int k = 0; k <= n + 1; ++k) d(k) = stationaryPhaseStructure(model, k * tau);
   Eigen::VectorXd v(n + 1);
-  const double d1 = stationaryPhaseStructure(model, tau);
   v(0) = 0.0;
-  for (int k = 1; k <= n; ++k)
-    v(k) = (2.0 * d1 + 2.0 * stationaryPhaseStructure(model, k * tau) - stationaryPhaseStructure(model, (k + 1) * tau) -
-            stationaryPhaseStructure(model, (k - 1) * tau)) /
-           (tau * tau);
+  for (int k = 1; k <= n; ++k) v(k) = (2.0 * d(1) + 2.0 * d(k) - d(k + 1) - d(k - 1)) / (tau * tau);
   return v;
 }
 
@@ -76,7 +74,7 @@ double deviance(const Eigen::VectorXd& d, const Eigen::VectorXd& mu, const Eigen
   Eigen::LLT<Eigen::MatrixXd> llt(c);
   if (llt.info() != Eigen::Success) return std::numeric_limits<double>::quiet_NaN();
   const Eigen::VectorXd r = d - mu;
-  const double log_det = 2.0 * llt.matrixL().toDenseMatrix().diagonal().array().log().sum();
+  const double log_det = 2.0 * llt.matrixLLT().diagonal().array().log().sum();
   return r.dot(llt.solve(r)) + log_det;
 }
 
